@@ -1,0 +1,29 @@
+# vsing: singularity maps, cylinder reconstruction and active-vision servoing for three-point visual servoing.
+cmake_minimum_required(VERSION 3.24)
+project(vsing VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(VSING_BUILD_TESTS "Build the test suite" ON)
+option(VSING_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(VSING_WITH_MPI "Build MPI support into vsing sweep" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(VsingDependencies)
+include(VsingWarnings)
+
+add_subdirectory(src)
+add_subdirectory(apps)
+
+if(VSING_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(VsingPackage)

@@ -1,0 +1,13 @@
+# The vsing command line: one file per subcommand (cmd_*.cpp), each registering itself; thin over the libraries.
+file(GLOB VSING_CMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+add_executable(vsing main.cpp command.cpp ${VSING_CMD_SOURCES})
+target_link_libraries(vsing PRIVATE vsing::io CLI11::CLI11 TBB::tbb vsing_warnings)
+foreach(lib map reconstruct servo validate temporal)
+  if(TARGET vsing::${lib})
+    target_link_libraries(vsing PRIVATE vsing::${lib})
+    target_compile_definitions(vsing PRIVATE VSING_HAVE_${lib})
+  endif()
+endforeach()
+target_compile_definitions(vsing PRIVATE VSING_VERSION="${PROJECT_VERSION}"
+  VSING_ANALYSIS_DIR="${PROJECT_SOURCE_DIR}/analysis" VSING_PYTHON="${VSING_PYTHON}")
+install(TARGETS vsing)

@@ -1,0 +1,62 @@
+// `vsing run`: the main job. Runs every registered stage on a scenario (the bundled default one when none
+// is given) and writes the resolved scenario, a manifest and a summary beside the outputs.
+#include <chrono>
+#include <iostream>
+#include <sstream>
+
+#include "command.h"
+#include "vsing/io/atomic_file.h"
+
+namespace vsing::app {
+namespace {
+
+struct RunOptions {
+  std::string scenario;
+  std::string out;
+  int threads = 0;
+  std::vector<std::string> only;
+};
+
+void run_main(const RunOptions& o) {
+  const std::filesystem::path file = o.scenario.empty() ? default_scenario_path() : std::filesystem::path(o.scenario);
+  const Scenario sc = load_scenario(file);
+  const std::filesystem::path out = o.out.empty() ? std::filesystem::path("vsing-out") / sc.name : std::filesystem::path(o.out);
+  ensure_writable_dir(out);
+  const auto t0 = std::chrono::steady_clock::now();
+  Manifest manifest("run");
+  manifest.json()["scenario"] = {{"name", sc.name}, {"file", std::filesystem::absolute(file).string()}};
+  nlohmann::json summary;
+  summary["scenario"] = sc.name;
+  write_file_atomic(out / "scenario.resolved.yaml", sc.resolved_yaml());
+  manifest.add_output("scenario.resolved.yaml", "yaml", "the scenario with every default filled in");
+  std::ostringstream log;
+  RunContext rc{sc, out, manifest, summary, o.threads, log};
+  const auto stages = run_stages();
+  for (const auto& st : stages) {
+    if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), st.name) == o.only.end()) continue;
+    const auto s0 = std::chrono::steady_clock::now();
+    std::cerr << "vsing run: " << st.name << " ...\n";
+    st.run(rc);
+    manifest.set_timing(st.name, std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count());
+  }
+  manifest.set_timing("total", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  write_json_atomic(out / "summary.json", summary);
+  manifest.add_output("summary.json", "json", "key numbers of every stage");
+  manifest.write(out / "manifest.json");
+  std::cout << "vsing run: scenario '" << sc.name << "' (" << sc.points.size() << " points)\n" << log.str();
+  std::cout << "results in " << std::filesystem::absolute(out).lexically_normal().string()
+            << " (manifest.json lists every output)\n";
+}
+
+CommandRegistrar reg(0, [](CLI::App& root) {
+  auto opts = std::make_shared<RunOptions>();
+  auto* sub = root.add_subcommand("run", "the main job: every stage on a scenario (default: the bundled one)");
+  sub->add_option("scenario", opts->scenario, "scenario YAML (default: data/scenarios/default.yaml)");
+  sub->add_option("-o,--output", opts->out, "output directory (default: ./vsing-out/<scenario name>)");
+  sub->add_option("--only", opts->only, "run only these stages");
+  add_threads_option(sub, opts->threads);
+  sub->callback([opts] { run_main(*opts); });
+});
+
+}  // namespace
+}  // namespace vsing::app

@@ -1,0 +1,37 @@
+# The bundled default scenario: three points on a table (z = 0), a camera looking down at them.
+# Lengths in metres, normalized image noise, angles in degrees. README documents every field.
+name: default
+description: three points, a paper-like setup; maps, reconstruction and servo experiments around their cylinder
+points:
+  - [0.10, 0.00, 0.0]
+  - [-0.05, 0.08, 0.0]
+  - [-0.07, -0.06, 0.0]
+noise:
+  sigma: 1.0            # σx = σy in normalized image units (S = I)
+camera:                 # pinhole intrinsics, used for fields of view
+  fx: 800
+  fy: 800
+  u0: 320
+  v0: 240
+  width: 640
+  height: 480
+eval:
+  rank_rtol: 1.0e-10
+  poses:
+    - name: above_circumcentre      # on the cylinder's axis: the best-conditioned height-0.5 view
+      centre: [0.0, 0.0, 0.5]
+      look_at: circumcentre
+    - name: oblique
+      centre: [0.3, 0.2, 0.4]
+      look_at: centroid
+    - name: far_above
+      centre: [0.0, 0.0, 5.0]
+      look_at: centroid
+    - name: looking_away            # every point behind the camera: valid = 0
+      centre: [0.0, 0.0, 0.5]
+      look_at: [0.0, 0.0, 1.0]
+  cylinder_probe:                   # poses at signed distances from the analytic cylinder
+    height: 0.5
+    distances: [-0.01, -0.001, -1.0e-6, 0.0, 1.0e-6, 0.001, 0.01]
+    azimuths: 3
+    look_at: centroid

@@ -1,0 +1,281 @@
+// Scenario loading and validation.
+#include "vsing/io/scenario.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "vsing/io/pose_csv.h"
+
+#ifndef VSING_SOURCE_DATA_DIR
+#define VSING_SOURCE_DATA_DIR "data"
+#endif
+
+namespace vsing {
+
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+
+Vec3 resolve_target(const YamlSection& s, const std::string& key, const Scenario& sc) {
+  if (!s.has(key)) return sc.centroid();
+  const YamlSection t = s.child(key);
+  if (t.is_scalar()) {
+    const std::string name = t.as_string();
+    if (name == "centroid") return sc.centroid();
+    if (name == "circumcentre" || name == "circumcenter") {
+      if (sc.points.size() != 3) t.fail("'circumcentre' needs exactly three points");
+      return sc.cylinder().center;
+    }
+    t.fail("expected 'centroid', 'circumcentre' or a point [x, y, z], found '" + name + "'");
+  }
+  return t.as_vec3();
+}
+
+Pose parse_pose(const YamlSection& p, const Scenario& sc) {
+  const Vec3 c = p.vec3("centre");
+  if (p.has("quaternion")) {
+    if (p.has("look_at") || p.has("roll")) p.fail("quaternion", "give either 'quaternion' or 'look_at'/'roll', not both");
+    const auto q = p.numbers("quaternion");
+    if (q.size() != 4) p.fail("quaternion", "expected [qw, qx, qy, qz]");
+    const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    if (!(std::abs(n - 1) <= 1e-6)) p.fail("quaternion", "expected a unit quaternion, norm is " + std::to_string(n));
+    return Pose::from_quaternion(c, q[0], q[1], q[2], q[3]);
+  }
+  const Vec3 target = resolve_target(p, "look_at", sc);
+  if ((target - c).norm() < 1e-12) p.fail("look_at", "the look-at target coincides with the camera centre");
+  return look_at(c, target, p.number("roll_deg", 0.0) * kDeg);
+}
+
+void parse_eval(const YamlSection& e, Scenario& sc) {
+  e.allow_only({"rank_rtol", "z_min", "poses", "cylinder_probe"});
+  sc.rank_rtol = e.positive("rank_rtol", sc.rank_rtol);
+  sc.z_min = e.positive("z_min", sc.z_min);
+  if (auto ps = e.optional_child("poses")) {
+    for (const auto& p : ps->items()) {
+      p.allow_only({"name", "centre", "look_at", "roll_deg", "quaternion"});
+      sc.eval_poses.push_back({p.string("name", "pose" + std::to_string(sc.eval_poses.size() + 1)), parse_pose(p, sc)});
+    }
+  }
+  if (auto cp = e.optional_child("cylinder_probe")) {
+    cp->allow_only({"height", "distances", "azimuths", "look_at"});
+    if (sc.points.size() != 3) cp->fail("a cylinder probe needs exactly three points");
+    const Cylinder cyl = sc.cylinder();
+    const double h = cp->number("height");
+    const auto dists = cp->numbers("distances");
+    const long naz = cp->integer("azimuths", 4);
+    if (naz < 1) cp->fail("azimuths", "expected an integer >= 1");
+    const Vec3 target = resolve_target(*cp, "look_at", sc);
+    // An in-plane basis (e1, e2) of the triangle: e1 towards the first point.
+    Vec3 e1 = sc.points[0] - cyl.center;
+    e1 = (e1 - cyl.axis * cyl.axis.dot(e1)).normalized();
+    const Vec3 e2 = cyl.axis.cross(e1);
+    for (long k = 0; k < naz; ++k) {
+      const double phi = 2 * M_PI * (k + 0.5) / naz;
+      for (double d : dists) {
+        const double rho = cyl.radius + d;
+        if (rho < 0) cp->fail("distances", "distance " + std::to_string(d) + " is inside the axis (radius " + std::to_string(cyl.radius) + ")");
+        const Vec3 c = cyl.center + h * cyl.axis + rho * (std::cos(phi) * e1 + std::sin(phi) * e2);
+        if ((target - c).norm() < 1e-12) cp->fail("look_at", "the look-at target coincides with a probe centre");
+        std::ostringstream name;
+        name.precision(6);
+        name << "probe_az" << k << "_d" << d;
+        sc.eval_poses.push_back({name.str(), look_at(c, target)});
+      }
+    }
+  }
+}
+
+void parse_noise(const YamlSection& s, Scenario& sc) {
+  const int n = static_cast<int>(sc.points.size());
+  s.allow_only({"sigma", "sigma_px", "sigma_x", "sigma_y"});
+  const int kinds = s.has("sigma") + s.has("sigma_px") + (s.has("sigma_x") || s.has("sigma_y"));
+  if (kinds > 1) s.fail("give one of sigma, sigma_px (with camera), or sigma_x and sigma_y");
+  if (s.has("sigma_px")) {
+    if (!sc.camera) s.fail("sigma_px", "pixel noise needs the camera intrinsics (a 'camera' section)");
+    sc.noise = NoiseModel::from_pixels(n, s.positive("sigma_px", 1.0), sc.camera->fx, sc.camera->fy);
+  } else if (s.has("sigma_x") || s.has("sigma_y")) {
+    const auto sx = s.numbers("sigma_x"), sy = s.numbers("sigma_y");
+    if (static_cast<int>(sx.size()) != n || static_cast<int>(sy.size()) != n)
+      s.fail("expected sigma_x and sigma_y with one value per point (" + std::to_string(n) + ")");
+    sc.noise.sigma_x = Eigen::Map<const VecX>(sx.data(), n);
+    sc.noise.sigma_y = Eigen::Map<const VecX>(sy.data(), n);
+    if (!(sc.noise.sigma_x.array() > 0).all() || !(sc.noise.sigma_y.array() > 0).all())
+      s.fail("every sigma must be > 0");
+  } else {
+    sc.noise = NoiseModel::uniform(n, s.positive("sigma", 1.0));
+  }
+}
+}  // namespace
+
+const std::vector<std::string>& scenario_top_level_keys() {
+  static const std::vector<std::string> keys = {"name",  "description", "points",      "points_file",
+                                                "noise", "camera",      "eval",        "sweep",
+                                                "reconstruct", "servo", "validate", "temporal", "run"};
+  return keys;
+}
+
+Vec3 Scenario::centroid() const {
+  Vec3 c = Vec3::Zero();
+  for (const auto& p : points) c += p;
+  return c / static_cast<double>(points.size());
+}
+
+void validate_points(const Points3& points, const std::string& file, int line, const std::string& where) {
+  if (points.empty()) throw InputError(file, line, where, "no object points");
+  if (points.size() == 3) {
+    try {
+      triangle_geometry(points[0], points[1], points[2]);
+    } catch (const GeometryError& e) {
+      throw InputError(file, line, where, e.what());
+    }
+  } else if (points.size() > 3) {
+    double scale = 0;
+    for (const auto& p : points) scale = std::max(scale, (p - points[0]).norm());
+    double best = 0;
+    for (std::size_t i = 1; i < points.size(); ++i)
+      for (std::size_t j = i + 1; j < points.size(); ++j)
+        best = std::max(best, (points[i] - points[0]).cross(points[j] - points[0]).norm());
+    if (!(best > 1e-9 * scale * scale))
+      throw InputError(file, line, where, "all object points are collinear: L is singular at every pose");
+  }
+}
+
+Scenario parse_scenario_section(const YamlSection& root) {
+  Scenario sc;
+  sc.file = root.file();
+  sc.root = root;
+  if (!root.is_map()) root.fail("a scenario is a YAML mapping (name:, points:, ...)");
+  root.allow_only(scenario_top_level_keys());
+  sc.name = root.string("name", sc.file.empty() ? "scenario" : sc.file.stem().string());
+  for (char ch : sc.name)
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.'))
+      root.fail("name", "expected letters, digits, '_', '-' or '.', found '" + sc.name + "'");
+  sc.description = root.string("description", "");
+  if (root.has("points") == root.has("points_file")) root.fail("give exactly one of 'points' or 'points_file'");
+  int pts_line = root.line();
+  if (root.has("points")) {
+    const YamlSection ps = root.child("points");
+    pts_line = ps.line();
+    for (const auto& p : ps.items()) sc.points.push_back(p.as_vec3());
+    validate_points(sc.points, root.file(), pts_line, "points");
+  } else {
+    std::filesystem::path pf = root.string("points_file");
+    if (pf.is_relative() && !sc.file.empty()) pf = sc.file.parent_path() / pf;
+    sc.points = read_points_csv(pf);
+    validate_points(sc.points, pf.string(), 0, "points");
+  }
+  if (auto cam = root.optional_child("camera")) {
+    cam->allow_only({"fx", "fy", "u0", "v0", "width", "height"});
+    Intrinsics k;
+    k.fx = cam->positive("fx", k.fx);
+    k.fy = cam->positive("fy", k.fy);
+    k.u0 = cam->number("u0", k.u0);
+    k.v0 = cam->number("v0", k.v0);
+    k.width = static_cast<int>(cam->integer("width", k.width));
+    k.height = static_cast<int>(cam->integer("height", k.height));
+    if (k.width <= 0 || k.height <= 0) cam->fail("width and height must be > 0");
+    sc.camera = k;
+  }
+  if (auto nz = root.optional_child("noise")) parse_noise(*nz, sc);
+  else sc.noise = NoiseModel::uniform(static_cast<int>(sc.points.size()), 1.0);
+  if (auto ev = root.optional_child("eval")) parse_eval(*ev, sc);
+  return sc;
+}
+
+Scenario load_scenario(const std::filesystem::path& file) {
+  return parse_scenario_section(YamlSection::load_file(file));
+}
+
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name) {
+  return parse_scenario_section(YamlSection::parse(yaml_text, source_name));
+}
+
+Scenario scenario_from_points(const Points3& points, const std::string& name, double sigma) {
+  validate_points(points, "", 0, "points");
+  Scenario sc;
+  sc.name = name;
+  sc.points = points;
+  sc.noise = NoiseModel::uniform(static_cast<int>(points.size()), sigma);
+  YAML::Node root(YAML::NodeType::Map);
+  root["name"] = name;
+  for (const auto& p : points) {
+    YAML::Node v(YAML::NodeType::Sequence);
+    v.SetStyle(YAML::EmitterStyle::Flow);
+    for (int k = 0; k < 3; ++k) v.push_back(p[k]);
+    root["points"].push_back(v);
+  }
+  sc.root = YamlSection(root, "", "");
+  return sc;
+}
+
+std::string Scenario::resolved_yaml() const {
+  YAML::Node out = YAML::Clone(root.node());
+  if (!out.IsMap()) out = YAML::Node(YAML::NodeType::Map);
+  out["name"] = name;
+  out.remove("points_file");
+  YAML::Node pts(YAML::NodeType::Sequence);
+  for (const auto& p : points) {
+    YAML::Node v(YAML::NodeType::Sequence);
+    v.SetStyle(YAML::EmitterStyle::Flow);
+    for (int k = 0; k < 3; ++k) v.push_back(p[k]);
+    pts.push_back(v);
+  }
+  out["points"] = pts;
+  YAML::Node nz(YAML::NodeType::Map);
+  YAML::Node sx(YAML::NodeType::Sequence), sy(YAML::NodeType::Sequence);
+  sx.SetStyle(YAML::EmitterStyle::Flow);
+  sy.SetStyle(YAML::EmitterStyle::Flow);
+  for (int i = 0; i < noise.size(); ++i) {
+    sx.push_back(noise.sigma_x[i]);
+    sy.push_back(noise.sigma_y[i]);
+  }
+  nz["sigma_x"] = sx;
+  nz["sigma_y"] = sy;
+  out["noise"] = nz;
+  YAML::Node ev(YAML::NodeType::Map);
+  ev["rank_rtol"] = rank_rtol;
+  ev["z_min"] = z_min;
+  YAML::Node poses(YAML::NodeType::Sequence);
+  for (const auto& p : eval_poses) {
+    YAML::Node e(YAML::NodeType::Map);
+    e["name"] = p.name;
+    YAML::Node c(YAML::NodeType::Sequence), q(YAML::NodeType::Sequence);
+    c.SetStyle(YAML::EmitterStyle::Flow);
+    q.SetStyle(YAML::EmitterStyle::Flow);
+    for (int k = 0; k < 3; ++k) c.push_back(p.w_T_c.w_c[k]);
+    const auto qq = p.w_T_c.quaternion();
+    q.push_back(qq.w());
+    q.push_back(qq.x());
+    q.push_back(qq.y());
+    q.push_back(qq.z());
+    e["centre"] = c;
+    e["quaternion"] = q;
+    poses.push_back(e);
+  }
+  ev["poses"] = poses;
+  out["eval"] = ev;
+  YAML::Emitter em;
+  em.SetDoublePrecision(17);
+  em << out;
+  return std::string(em.c_str()) + "\n";
+}
+
+EvalContext make_eval_context(const Scenario& sc) {
+  EvalContext ctx;
+  ctx.points = sc.points;
+  ctx.s = sc.noise.information_diagonal();
+  if (sc.points.size() == 3) ctx.cylinder = sc.cylinder();
+  ctx.rank_rtol = sc.rank_rtol;
+  ctx.z_min = sc.z_min;
+  return ctx;
+}
+
+std::filesystem::path data_dir() {
+  if (const char* d = std::getenv("VSING_DATA_DIR")) return d;
+  return VSING_SOURCE_DATA_DIR;
+}
+
+std::filesystem::path default_scenario_path() { return data_dir() / "scenarios" / "default.yaml"; }
+
+}  // namespace vsing

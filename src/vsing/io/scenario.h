@@ -1,0 +1,79 @@
+// The scenario: object points, noise, camera intrinsics and the evaluation poses, read from YAML with
+// field-level validation. Sections of the other areas (sweep, reconstruct, servo, validate, temporal) are
+// kept as YamlSections and parsed by those areas.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vsing/core/cylinder.h"
+#include "vsing/core/evaluate.h"
+#include "vsing/core/fisher.h"
+#include "vsing/core/metrics.h"
+#include "vsing/core/pose.h"
+#include "vsing/io/yaml_section.h"
+
+namespace vsing {
+
+/// Pinhole intrinsics in pixels and the image size.
+struct Intrinsics {
+  double fx = 800, fy = 800, u0 = 320, v0 = 240;
+  int width = 640, height = 480;
+  /// True when the normalized point (x, y) falls inside the image.
+  bool contains(double x, double y) const {
+    const double u = u0 + fx * x, v = v0 + fy * y;
+    return u >= 0 && u <= width && v >= 0 && v <= height;
+  }
+};
+
+struct NamedPose {
+  std::string name;
+  Pose w_T_c;
+};
+
+struct Scenario {
+  std::string name = "scenario";
+  std::string description;
+  std::filesystem::path file;  ///< where it was read from (empty when built in code)
+  Points3 points;
+  NoiseModel noise;
+  std::optional<Intrinsics> camera;
+  double rank_rtol = kDefaultRankRtol;
+  double z_min = 1e-9;
+  std::vector<NamedPose> eval_poses;
+  YamlSection root{YAML::Node(YAML::NodeType::Map), "", ""};
+
+  /// The analytic cylinder; precondition points.size() == 3 (validated on load).
+  Cylinder cylinder() const { return singularity_cylinder(points); }
+  Vec3 centroid() const;
+  /// The other areas' section (e.g. "sweep"), if present.
+  std::optional<YamlSection> section(const std::string& key) const { return root.optional_child(key); }
+  /// The scenario with every default filled and every pose explicit, as YAML text.
+  std::string resolved_yaml() const;
+};
+
+/// The evaluation context of a scenario (points, S, the cylinder when n = 3, tolerances).
+EvalContext make_eval_context(const Scenario& sc);
+
+/// Top-level keys a scenario may have.
+const std::vector<std::string>& scenario_top_level_keys();
+
+/// Reads and validates a scenario file. Throws InputError with file, line and field.
+Scenario load_scenario(const std::filesystem::path& file);
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name);
+
+/// A scenario made from points alone (quick commands): uniform σ = sigma, no eval poses.
+Scenario scenario_from_points(const Points3& points, const std::string& name, double sigma = 1.0);
+
+/// Checks the object points: three distinct, non-collinear points for a three-point scene (n = 3), and
+/// not all collinear for n > 3. Throws InputError at `where`.
+void validate_points(const Points3& points, const std::string& file, int line, const std::string& where);
+
+/// Path of the bundled default scenario: $VSING_DATA_DIR/scenarios/default.yaml, else the source tree's.
+std::filesystem::path default_scenario_path();
+/// The data directory ($VSING_DATA_DIR, else the one the build was configured from).
+std::filesystem::path data_dir();
+
+}  // namespace vsing

@@ -1,0 +1,26 @@
+# Unit, golden and end-to-end tests (ctest + GoogleTest); one test file per concept, under its area.
+include(GoogleTest)
+# vsing_add_test(NAME SOURCES ... LIBS ...): one GoogleTest executable, its cases registered with ctest.
+function(vsing_add_test name)
+  cmake_parse_arguments(A "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${A_SOURCES})
+  target_link_libraries(${name} PRIVATE ${A_LIBS} vsing_test_support GTest::gtest_main vsing_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "VSING_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+endfunction()
+
+add_library(vsing_test_support INTERFACE)
+target_include_directories(vsing_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(vsing_test_support INTERFACE
+  VSING_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  VSING_BINARY="$<TARGET_FILE:vsing>"
+  VSING_TEST_PYTHON="${VSING_PYTHON}"
+  VSING_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+foreach(area core io apps map reconstruct servo validate temporal)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
+if(VSING_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
