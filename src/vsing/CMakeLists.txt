@@ -10,7 +10,7 @@ function(vsing_add_library name)
   target_link_libraries(vsing_${name} PUBLIC ${A_DEPS} PRIVATE ${A_PRIVATE_DEPS} $<BUILD_INTERFACE:vsing_warnings>)
 endfunction()
 
-foreach(area core io map reconstruct servo validate temporal)
+foreach(area core io export map reconstruct servo validate temporal)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -1,0 +1,7 @@
+# Exporters: point clouds as PCD (through PCL), PLY with scalar_ properties (CloudCompare) and CSV.
+# PCL stays in pcd.cpp alone.
+vsing_add_library(export
+  SOURCES point_cloud.cpp pcd.cpp
+  DEPS vsing::io
+  PRIVATE_DEPS vsing_pcl::io)
+install(TARGETS vsing_export EXPORT vsingTargets)

@@ -1,0 +1,1 @@
+vsing_add_test(test_point_cloud SOURCES test_point_cloud.cpp LIBS vsing::export)
