@@ -1,0 +1,72 @@
+// Tests of vsing/io/scenario: the bundled default scenario, the schema's field-level errors.
+#include "vsing/io/scenario.h"
+
+#include <gtest/gtest.h>
+
+using namespace vsing;
+
+namespace {
+std::string error_of(const std::string& yaml) {
+  try {
+    parse_scenario(yaml, "s.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+const std::string kPts = "points: [[0.1, 0, 0], [-0.05, 0.08, 0], [-0.07, -0.06, 0]]\n";
+}  // namespace
+
+TEST(Scenario, DefaultScenarioLoads) {
+  const Scenario sc = load_scenario(std::string(VSING_TEST_DATA_DIR) + "/scenarios/default.yaml");
+  EXPECT_EQ(sc.name, "default");
+  ASSERT_EQ(sc.points.size(), 3u);
+  // 4 named poses + a probe of 7 distances × 3 azimuths.
+  EXPECT_EQ(sc.eval_poses.size(), 25u);
+  EXPECT_TRUE(sc.camera.has_value());
+  EXPECT_NEAR(sc.noise.sigma_x[0], 1.0, 0);
+  // Probe poses sit at their stated distance from the analytic cylinder.
+  const Cylinder cyl = sc.cylinder();
+  int probes = 0;
+  for (const auto& p : sc.eval_poses) {
+    if (p.name == "probe_az0_d0.001") {
+      EXPECT_NEAR(cyl.signed_distance(p.w_T_c.w_c), 1e-3, 1e-15);
+      ++probes;
+    }
+  }
+  EXPECT_EQ(probes, 1);
+}
+
+TEST(Scenario, ResolvedYamlReloadsToTheSamePoses) {
+  const Scenario sc = load_scenario(std::string(VSING_TEST_DATA_DIR) + "/scenarios/default.yaml");
+  const Scenario again = parse_scenario(sc.resolved_yaml(), "resolved.yaml");
+  ASSERT_EQ(again.eval_poses.size(), sc.eval_poses.size());
+  for (std::size_t i = 0; i < sc.eval_poses.size(); ++i) {
+    EXPECT_LT((again.eval_poses[i].w_T_c.w_R_c - sc.eval_poses[i].w_T_c.w_R_c).norm(), 1e-14);
+    EXPECT_EQ(again.eval_poses[i].name, sc.eval_poses[i].name);
+  }
+}
+
+TEST(Scenario, FieldLevelErrors) {
+  EXPECT_EQ(error_of(kPts + "colour: red\n"),
+            "s.yaml:2: 'colour': unknown field (allowed here: name, description, points, points_file, noise, camera, "
+            "eval, sweep, reconstruct, servo, validate, temporal, run)");
+  EXPECT_NE(error_of("points: [[0,0,0], [1,1,1], [2,2,2]]\n").find("collinear"), std::string::npos);
+  EXPECT_NE(error_of("points: [[0,0,0], [1,1,1], [1,1,1]]\n").find("coincide"), std::string::npos);
+  EXPECT_NE(error_of(kPts + "noise: {sigma: -1}\n").find("'noise.sigma': expected a number > 0"), std::string::npos);
+  EXPECT_NE(error_of(kPts + "noise: {sigma_px: 1}\n").find("needs the camera intrinsics"), std::string::npos);
+  EXPECT_NE(error_of(kPts + "eval:\n  poses:\n    - {centre: [0, 0, 1], look_at: [0, 0, 1]}\n").find("coincides"),
+            std::string::npos);
+  EXPECT_NE(error_of(kPts + "eval:\n  poses:\n    - {centre: [0, 0, 1], quaternion: [1, 0, 0, 0.1]}\n")
+                .find("s.yaml:4: 'eval.poses[0].quaternion': expected a unit quaternion"),
+            std::string::npos);
+  EXPECT_NE(error_of(kPts + "eval: {poses: [{centre: [0, 0]}]}\n").find("'eval.poses[0].centre': expected a list of 3"),
+            std::string::npos);
+  EXPECT_NE(error_of("name: x\n").find("give exactly one of 'points' or 'points_file'"), std::string::npos);
+}
+
+TEST(Scenario, PixelNoiseUsesTheFocalLength) {
+  const Scenario sc = parse_scenario(kPts + "camera: {fx: 500, fy: 250}\nnoise: {sigma_px: 2}\n", "s.yaml");
+  EXPECT_DOUBLE_EQ(sc.noise.sigma_x[0], 2.0 / 500);
+  EXPECT_DOUBLE_EQ(sc.noise.sigma_y[2], 2.0 / 250);
+}

@@ -1,0 +1,39 @@
+// Tests of vsing/io/yaml_section: typed getters with dotted paths and lines in errors, unknown keys.
+#include "vsing/io/yaml_section.h"
+
+#include <gtest/gtest.h>
+
+using namespace vsing;
+
+namespace {
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(YamlSection, GettersAndDefaults) {
+  const YamlSection s = YamlSection::parse("a: 1.5\nb: [1, 2, 3]\nc: {d: true, e: text}\nn: 4\n", "s.yaml");
+  EXPECT_DOUBLE_EQ(s.number("a"), 1.5);
+  EXPECT_DOUBLE_EQ(s.number("zz", 7.0), 7.0);
+  EXPECT_EQ(s.vec3("b"), Vec3(1, 2, 3));
+  EXPECT_TRUE(s.child("c").boolean("d", false));
+  EXPECT_EQ(s.child("c").string("e"), "text");
+  EXPECT_EQ(s.integer("n"), 4);
+  EXPECT_EQ(s.child("c").path(), "c");
+}
+
+TEST(YamlSection, ErrorsCarryFileLineAndPath) {
+  const YamlSection s = YamlSection::parse("a: x\nlist:\n  - {r: -1}\n  - {r: 2, extra: 3}\n", "s.yaml");
+  EXPECT_EQ(error_of([&] { s.number("a"); }), "s.yaml:1: 'a': expected a number, found 'x'");
+  const auto items = s.child("list").items();
+  EXPECT_EQ(error_of([&] { items[0].positive("r", 1.0); }), "s.yaml:3: 'list[0].r': expected a number > 0, found -1.000000");
+  EXPECT_EQ(error_of([&] { items[1].allow_only({"r"}); }), "s.yaml:4: 'list[1].extra': unknown field (allowed here: r)");
+  EXPECT_EQ(error_of([&] { s.child("missing"); }), "s.yaml:1: 'missing': missing field");
+  EXPECT_NE(error_of([] { YamlSection::parse("a: [1, 2\n", "bad.yaml"); }).find("bad.yaml:"), std::string::npos);
+  EXPECT_NE(error_of([&] { s.vec3("a"); }).find("expected a list of 3 numbers"), std::string::npos);
+}
