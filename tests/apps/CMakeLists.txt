@@ -1,0 +1,8 @@
+# End-to-end tests of the vsing binary.
+foreach(t cli_eval cli_run)
+  vsing_add_test(test_${t} SOURCES test_${t}.cpp LIBS vsing::io nlohmann_json::nlohmann_json)
+  add_dependencies(test_${t} vsing)
+endforeach()
+# vsing eval against an independent numpy implementation on random poses it generates (seeded).
+add_test(NAME IndependentEval.RandomPosesAgreeWithNumpy
+  COMMAND ${VSING_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/independent_eval.py $<TARGET_FILE:vsing> 20261212)
