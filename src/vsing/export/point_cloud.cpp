@@ -12,6 +12,21 @@
 
 namespace vsing {
 
+namespace {
+// One point as text: x, y, z and its fields with 9 significant digits (a float's precision).
+void write_text_row(std::ostream& o, const PointCloud& cloud, std::size_t i, char sep) {
+  const std::size_t nf = cloud.field_count();
+  char buf[32];
+  for (std::size_t k = 0; k < 3 + nf; ++k) {
+    const float v = k < 3 ? cloud.xyz[3 * i + k] : cloud.fields[nf * i + (k - 3)];
+    std::snprintf(buf, sizeof buf, "%.9g", v);
+    if (k) o << sep;
+    o << buf;
+  }
+  o << '\n';
+}
+}  // namespace
+
 void PointCloud::add(const Vec3& p, const double* values) {
   xyz.push_back(static_cast<float>(p.x()));
   xyz.push_back(static_cast<float>(p.y()));
@@ -43,18 +58,7 @@ void write_ply(const std::filesystem::path& file, const PointCloud& cloud, bool 
       o.write(reinterpret_cast<const char*>(row.data()), static_cast<std::streamsize>(row.size() * sizeof(float)));
     }
   } else {
-    char buf[32];
-    for (std::size_t i = 0; i < n; ++i) {
-      for (int k = 0; k < 3; ++k) {
-        std::snprintf(buf, sizeof buf, "%.9g", cloud.xyz[3 * i + k]);
-        o << (k ? " " : "") << buf;
-      }
-      for (std::size_t k = 0; k < nf; ++k) {
-        std::snprintf(buf, sizeof buf, "%.9g", cloud.fields[nf * i + k]);
-        o << ' ' << buf;
-      }
-      o << '\n';
-    }
+    for (std::size_t i = 0; i < n; ++i) write_text_row(o, cloud, i, ' ');
   }
   f.commit();
 }
@@ -122,19 +126,7 @@ void write_cloud_csv(const std::filesystem::path& file, const PointCloud& cloud)
   o << "x,y,z";
   for (const auto& name : cloud.field_names) o << ',' << name;
   o << '\n';
-  const std::size_t nf = cloud.field_count();
-  char buf[32];
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    for (int k = 0; k < 3; ++k) {
-      std::snprintf(buf, sizeof buf, "%.9g", cloud.xyz[3 * i + k]);
-      o << (k ? "," : "") << buf;
-    }
-    for (std::size_t k = 0; k < nf; ++k) {
-      std::snprintf(buf, sizeof buf, "%.9g", cloud.fields[nf * i + k]);
-      o << ',' << buf;
-    }
-    o << '\n';
-  }
+  for (std::size_t i = 0; i < cloud.size(); ++i) write_text_row(o, cloud, i, ',');
   f.commit();
 }
 
