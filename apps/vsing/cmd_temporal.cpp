@@ -1,0 +1,223 @@
+// `vsing temporal`: single-image versus temporal (batch smoother, filter, finite window) pose uncertainty
+// along a trajectory; `vsing temporal-trajectory`: the generated test trajectories; and the temporal stage
+// of `vsing run` (a line crossing the singularity cylinder twice and a circle around it).
+#include <iostream>
+
+#include "command.h"
+#include "vsing/io/atomic_file.h"
+#include "vsing/io/pose_csv.h"
+#include "vsing/temporal/report.h"
+#include "vsing/temporal/trajectory.h"
+
+namespace vsing::app {
+namespace {
+
+using namespace vsing::temporal;
+
+struct TemporalCliOptions {
+  std::string trajectory, points, scenario, out, prior = "random_walk";
+  double q = 1e-4, q_rot = -1, sigma = -1, dt = 1.0, exclusion = -1;
+  int window = 10, monte_carlo = 0;
+  std::uint64_t seed = 1;
+  bool no_plot = false;
+};
+
+// Loads the scene: --scenario, --points, or the bundled default scenario.
+Scenario load_scene(const std::string& points, const std::string& scenario) {
+  if (!points.empty() && !scenario.empty()) throw Error("give either --points or --scenario, not both");
+  if (!points.empty()) {
+    const Points3 pts = read_points_csv(points);
+    validate_points(pts, points, 0, "points");
+    return scenario_from_points(pts, "points", 1.0);
+  }
+  return load_scenario(scenario.empty() ? default_scenario_path() : std::filesystem::path(scenario));
+}
+
+EvalContext scene_context(const Scenario& sc, double sigma) {
+  if (sc.points.size() != 3) throw InputError(sc.file.string(), 0, "points", "the temporal analysis needs exactly three points");
+  EvalContext ctx = make_eval_context(sc);
+  if (sigma > 0) ctx.s = VecX::Constant(2 * static_cast<int>(sc.points.size()), 1.0 / (sigma * sigma));
+  return ctx;
+}
+
+// Analysis + CSV + JSON + PNG in `dir` (created only once the analysis has succeeded). Returns the summary.
+nlohmann::json analyze_to_dir(const Trajectory& traj, const EvalContext& ctx, const TemporalOptions& opt,
+                              double sigma, double exclusion, const std::filesystem::path& dir, bool plot,
+                              Manifest* manifest, const std::string& rel) {
+  const TemporalResult r = analyze_trajectory(traj, ctx, opt);
+  nlohmann::json s = temporal_summary(r, opt, sigma, exclusion);
+  ensure_writable_dir(dir);
+  write_temporal_csv(dir / "temporal.csv", r);
+  write_tum(dir / "trajectory.tum", traj);
+  write_json_atomic(dir / "temporal_summary.json", s);
+  bool png = false;
+  if (plot) png = run_analysis_script("temporal_plots.py", {(dir / "temporal.csv").string(), (dir / "temporal_summary.json").string(), (dir / "temporal.png").string()});
+  if (manifest) {
+    manifest->add_output(rel + "temporal.csv", "csv", "per-step single-image, batch, filter and window covariance metrics");
+    manifest->add_output(rel + "trajectory.tum", "tum", "the analysed trajectory (t tx ty tz qx qy qz qw)");
+    manifest->add_output(rel + "temporal_summary.json", "json", "crossings, extremes, Monte Carlo agreement, timings");
+    if (png) manifest->add_output(rel + "temporal.png", "png", "single-image vs temporal uncertainty, cylinder crossings marked");
+  }
+  return s;
+}
+
+void run_temporal(const TemporalCliOptions& o) {
+  const Scenario sc = load_scene(o.points, o.scenario);
+  const EvalContext ctx = scene_context(sc, o.sigma);
+  const Trajectory traj = read_trajectory(o.trajectory, o.dt);
+  TemporalOptions opt;
+  opt.prior.kind = parse_motion_prior(o.prior);
+  opt.prior.q_trans = o.q;
+  opt.prior.q_rot = o.q_rot > 0 ? o.q_rot : o.q;
+  opt.window = o.window;
+  opt.monte_carlo = o.monte_carlo;
+  opt.seed = o.seed;
+  const double sigma = o.sigma > 0 ? o.sigma : 1.0 / std::sqrt(ctx.s[0]);
+  const double excl = o.exclusion > 0 ? o.exclusion : 0.1 * ctx.cylinder->radius;
+  Manifest manifest("temporal");
+  manifest.json()["options"] = {{"trajectory", o.trajectory}, {"prior", o.prior}, {"process_noise", opt.prior.q_trans},
+                                {"process_noise_rot", opt.prior.q_rot}, {"sigma", sigma}, {"window", o.window},
+                                {"monte_carlo", o.monte_carlo}, {"seed", o.seed}};
+  const std::filesystem::path dir(o.out);
+  const auto s = analyze_to_dir(traj, ctx, opt, sigma, excl, dir, !o.no_plot, &manifest, "");
+  manifest.write(dir / "manifest.json");
+  std::cerr << "vsing temporal: " << traj.size() << " steps, " << s["crossings"].size() << " cylinder crossings -> "
+            << o.out << "\n";
+}
+
+struct GenOptions {
+  std::string points, scenario, out, kind = "line";
+  TrajectorySpec spec;
+};
+
+void run_generate(const GenOptions& o) {
+  const Scenario sc = load_scene(o.points, o.scenario);
+  if (sc.points.size() != 3) throw Error("a generated trajectory needs exactly three points");
+  TrajectorySpec spec = o.spec;
+  if (o.kind == "line") spec.kind = TrajectorySpec::Kind::Line;
+  else if (o.kind == "circle") spec.kind = TrajectorySpec::Kind::Circle;
+  else throw Error("unknown trajectory kind '" + o.kind + "': expected line or circle");
+  const Trajectory tr = generate_trajectory(spec, sc.cylinder(), sc.points[0], sc.centroid());
+  const std::filesystem::path out(o.out);
+  if (out.has_parent_path()) ensure_writable_dir(out.parent_path());
+  write_tum(out, tr);
+  std::cerr << "vsing temporal-trajectory: " << tr.size() << " poses -> " << o.out << "\n";
+}
+
+CommandRegistrar reg(50, [](CLI::App& root) {
+  auto o = std::make_shared<TemporalCliOptions>();
+  auto* sub = root.add_subcommand("temporal", "single-image vs temporal pose uncertainty along a trajectory (batch "
+                                              "information with a motion prior, CHOLMOD)");
+  sub->add_option("trajectory", o->trajectory, "TUM (t tx ty tz qx qy qz qw) or pose CSV ([id,][t,]cx,cy,cz,qw,qx,qy,qz)")->required();
+  sub->add_option("--points", o->points, "object points CSV (X,Y,Z); exactly three");
+  sub->add_option("--scenario", o->scenario, "scenario YAML (default: the bundled one)");
+  sub->add_option("--prior", o->prior, "motion prior: random_walk or constant_velocity");
+  sub->add_option("--process-noise", o->q, "process-noise density q (translation; random walk m²/s, constant velocity m²/s³)")->check(CLI::PositiveNumber);
+  sub->add_option("--process-noise-rot", o->q_rot, "rotation process-noise density (default: = --process-noise)")->check(CLI::PositiveNumber);
+  sub->add_option("--sigma", o->sigma, "image noise σ in normalized units (default: the scenario's)")->check(CLI::PositiveNumber);
+  sub->add_option("--window", o->window, "steps of the finite-memory causal tracker")->check(CLI::PositiveNumber);
+  sub->add_option("--dt", o->dt, "time step of a pose CSV without a t column")->check(CLI::PositiveNumber);
+  sub->add_option("--monte-carlo", o->monte_carlo, "Gauss-Newton smoother runs for the empirical check (0: none)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--seed", o->seed, "Monte Carlo seed (run i uses seed + i)");
+  sub->add_option("--exclusion", o->exclusion, "|signed distance| below which a step counts as near the cylinder (default 0.1 r)")->check(CLI::PositiveNumber);
+  sub->add_flag("--no-plot", o->no_plot, "skip the PNG");
+  sub->add_option("-o,--output", o->out, "output directory")->required();
+  sub->callback([o] { run_temporal(*o); });
+
+  auto g = std::make_shared<GenOptions>();
+  auto* gen = root.add_subcommand("temporal-trajectory", "generate a TUM trajectory: a line crossing the singularity "
+                                                         "cylinder twice, or a circle around it");
+  gen->add_option("--kind", g->kind, "line or circle");
+  gen->add_option("--points", g->points, "object points CSV (X,Y,Z)");
+  gen->add_option("--scenario", g->scenario, "scenario YAML (default: the bundled one)");
+  gen->add_option("--n", g->spec.n, "poses")->check(CLI::Range(2, 100000000));
+  gen->add_option("--duration", g->spec.duration, "seconds")->check(CLI::PositiveNumber);
+  gen->add_option("--height", g->spec.height, "height above the points' plane along the cylinder axis");
+  gen->add_option("--offset", g->spec.offset, "line: distance from the axis in radii (|offset| < 1 crosses twice)");
+  gen->add_option("--half-length", g->spec.half_length, "line: half length in radii")->check(CLI::PositiveNumber);
+  gen->add_option("--radius", g->spec.radius, "circle: radius in radii (> 1 stays outside)")->check(CLI::PositiveNumber);
+  gen->add_option("--turns", g->spec.turns, "circle: turns")->check(CLI::PositiveNumber);
+  gen->add_option("-o,--output", g->out, "output TUM file")->required();
+  gen->callback([g] { run_generate(*g); });
+});
+
+// Stage of `vsing run`: the scenario's `temporal` section (defaults when absent).
+RunStageRegistrar stage(50, "temporal", [](RunContext& rc) {
+  const Scenario& sc = rc.scenario;
+  if (sc.points.size() != 3) {
+    rc.log << "  temporal: skipped (needs three points)\n";
+    return;
+  }
+  TemporalOptions opt;
+  double sigma = -1;
+  struct Named {
+    std::string name;
+    TrajectorySpec spec;
+  };
+  std::vector<Named> trajs;
+  const auto sec = sc.section("temporal");
+  if (sec) {
+    sec->allow_only({"prior", "process_noise", "process_noise_rot", "sigma", "window", "monte_carlo", "seed", "trajectories"});
+    try {
+      opt.prior.kind = parse_motion_prior(sec->string("prior", "random_walk"));
+    } catch (const InputError&) {
+      throw;
+    } catch (const Error& e) {
+      sec->fail("prior", e.what());
+    }
+    opt.prior.q_trans = sec->positive("process_noise", opt.prior.q_trans);
+    opt.prior.q_rot = sec->positive("process_noise_rot", opt.prior.q_trans);
+    if (sec->has("sigma")) sigma = sec->positive("sigma", 1.0);
+    opt.window = static_cast<int>(sec->integer("window", opt.window));
+    if (opt.window < 1) sec->fail("window", "expected an integer >= 1");
+    opt.monte_carlo = static_cast<int>(sec->integer("monte_carlo", 0));
+    if (opt.monte_carlo < 0) sec->fail("monte_carlo", "expected an integer >= 0");
+    opt.seed = static_cast<std::uint64_t>(sec->integer("seed", 1));
+    if (auto ts = sec->optional_child("trajectories")) {
+      for (const auto& t : ts->items()) {
+        t.allow_only({"name", "kind", "n", "duration", "height", "offset", "half_length", "radius", "turns"});
+        Named nt;
+        nt.name = t.string("name", "trajectory" + std::to_string(trajs.size() + 1));
+        const std::string kind = t.string("kind", "line");
+        if (kind == "line") nt.spec.kind = TrajectorySpec::Kind::Line;
+        else if (kind == "circle") nt.spec.kind = TrajectorySpec::Kind::Circle;
+        else t.fail("kind", "expected line or circle, found '" + kind + "'");
+        const long n = t.integer("n", nt.spec.n);
+        if (n < 2) t.fail("n", "expected an integer >= 2");
+        nt.spec.n = static_cast<int>(n);
+        nt.spec.duration = t.positive("duration", nt.spec.duration);
+        nt.spec.height = t.number("height", nt.spec.height);
+        nt.spec.offset = t.number("offset", nt.spec.offset);
+        nt.spec.half_length = t.positive("half_length", nt.spec.half_length);
+        nt.spec.radius = t.positive("radius", nt.spec.radius);
+        nt.spec.turns = t.positive("turns", nt.spec.turns);
+        trajs.push_back(nt);
+      }
+    }
+  }
+  if (trajs.empty()) {
+    trajs.push_back({"crossing", TrajectorySpec{}});
+    TrajectorySpec c;
+    c.kind = TrajectorySpec::Kind::Circle;
+    trajs.push_back({"around", c});
+  }
+  const EvalContext ctx = scene_context(sc, sigma);
+  const double sig = sigma > 0 ? sigma : 1.0 / std::sqrt(ctx.s[0]);
+  nlohmann::json all;
+  for (const auto& nt : trajs) {
+    const Trajectory tr = generate_trajectory(nt.spec, sc.cylinder(), sc.points[0], sc.centroid());
+    const std::string rel = "temporal/" + nt.name + "/";
+    const auto s = analyze_to_dir(tr, ctx, opt, sig, 0.1 * ctx.cylinder->radius, rc.out_dir / rel, true, &rc.manifest, rel);
+    all[nt.name] = s;
+    rc.log << "  temporal " << nt.name << ": " << tr.size() << " steps, " << s["crossings"].size()
+           << " crossings, max tr(F^-1) finite " << s["single"].value("max_trace", 0.0) << " ("
+           << s["single"]["infinite_steps"] << " infinite), max tr(batch) " << s["batch"].value("max_trace", 0.0);
+    if (s.contains("monte_carlo") && s["monte_carlo"].contains("mean_trace_ratio_away"))
+      rc.log << ", MC trace ratio away " << s["monte_carlo"]["mean_trace_ratio_away"].get<double>();
+    rc.log << "\n";
+  }
+  rc.summary["temporal"] = all;
+});
+
+}  // namespace
+}  // namespace vsing::app

@@ -1,0 +1,53 @@
+// End to end: `vsing temporal-trajectory` and `vsing temporal` on a small crossing trajectory, and bad input.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "support/run_command.h"
+#include "vsing/io/csv.h"
+
+using namespace vsing;
+using namespace vsing::test;
+
+TEST(TemporalCommand, CrossingLineEndToEnd) {
+  TempDir dir;
+  const auto traj = dir / "line.tum";
+  auto r = run_vsing("temporal-trajectory --kind line --n 81 --duration 0.8 -o '" + traj.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_vsing("temporal '" + traj.string() + "' --sigma 1e-3 --process-noise 1e-4 --window 5 --monte-carlo 40 "
+                "--no-plot -o '" + (dir / "out").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const CsvTable t = CsvTable::read(dir / "out" / "temporal.csv");
+  ASSERT_EQ(t.rows(), 81u);
+  const int single = t.require("single_trace"), batch = t.require("batch_trace"), win = t.require("window_trace"),
+            filt = t.require("filter_trace"), d = t.require("cyl_distance");
+  t.require("mc_ratio");
+  for (std::size_t k = 0; k < t.rows(); ++k) {
+    // The smoother uses a superset of the filter's data, which uses a superset of the window's, which uses a
+    // superset of the single image's: each covariance trace is no larger than the next (Loewner order).
+    EXPECT_LE(t.number(k, batch), t.number(k, filt) * (1 + 1e-9));
+    EXPECT_LE(t.number(k, filt), t.number(k, win) * (1 + 1e-9));
+    if (std::isfinite(t.number(k, single))) {
+      EXPECT_LE(t.number(k, win), t.number(k, single) * (1 + 1e-9));
+    }
+  }
+  (void)d;
+  std::ifstream js(dir / "out" / "temporal_summary.json");
+  const auto j = nlohmann::json::parse(js);
+  EXPECT_EQ(j["steps"], 81);
+  EXPECT_EQ(j["crossings"].size(), 2u);  // the line crosses the cylinder twice (offset 0.5 r)
+  EXPECT_EQ(j["monte_carlo"]["runs"], 40);
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "manifest.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "trajectory.tum"));
+}
+
+TEST(TemporalCommand, BadTrajectoryFailsCleanlyWithoutOutput) {
+  TempDir dir;
+  write_text(dir / "bad.tum", "0 0 0 0.5 0 0 0 1\n0.1 0 0 0.5 0 0 0 1.5\n");
+  const auto r = run_vsing("temporal '" + (dir / "bad.tum").string() + "' --no-plot -o '" + (dir / "out").string() + "'");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("bad.tum:2: 'qw'"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  const auto r2 = run_vsing("temporal '" + (dir / "bad.tum").string() + "' --prior brownian -o '" + (dir / "o2").string() + "'");
+  EXPECT_NE(r2.exit_code, 0);
+}
