@@ -35,3 +35,26 @@ eval:
     distances: [-0.01, -0.001, -1.0e-6, 0.0, 1.0e-6, 0.001, 0.01]
     azimuths: 3
     look_at: centroid
+temporal:                           # vsing temporal / the temporal stage of vsing run (README-temporal.md)
+  prior: random_walk                # or constant_velocity
+  process_noise: 1.0e-3             # q: translation density (random walk m²/s; constant velocity m²/s³)
+  process_noise_rot: 1.0e-3         # rotation density (rad²/s, rad²/s³)
+  sigma: 1.25e-3                    # image noise for this stage (1 px at f = 800), overrides noise.sigma
+  window: 10                        # steps of the finite-memory causal tracker
+  monte_carlo: 40                   # Gauss–Newton smoother runs per trajectory (0: none)
+  seed: 1
+  trajectories:                     # generated: look-at the centroid, up = e2 (in the points' plane)
+    - name: crossing                # a line that crosses the cylinder twice
+      kind: line
+      n: 200
+      duration: 4.0
+      height: 0.5
+      offset: 0.5                   # distance of the line from the axis, in radii
+      half_length: 2.0              # in radii
+    - name: around                  # a circle outside the cylinder
+      kind: circle
+      n: 200
+      duration: 4.0
+      height: 0.5
+      radius: 1.5                   # in radii
+      turns: 1.0

@@ -131,7 +131,7 @@ nlohmann::json temporal_summary(const TemporalResult& r, const TemporalOptions& 
   j["prior"] = to_string(opt.prior.kind);
   j["process_noise"] = {{"translation", opt.prior.q_trans}, {"rotation", opt.prior.q_rot}};
   j["sigma"] = sigma_hint;
-  j["window"] = opt.window;
+  j["window_steps"] = opt.window;
   j["factor_nonzeros"] = r.factor_nonzeros;
   nlohmann::json cr = nlohmann::json::array();
   for (int k : r.crossings) {

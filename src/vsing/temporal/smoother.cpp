@@ -95,19 +95,32 @@ SmootherResult gauss_newton_smoother(const std::vector<Pose>& init, const std::v
     }
     const InformationFactor H(assemble_lower(bi));
     const VecX delta = -H.solve(g);
+    // Backtracking: halve the step until the cost does not increase (and no point falls behind a camera).
     double step = 1.0;
     std::vector<Pose> trial(N);
     double trial_cost = std::numeric_limits<double>::infinity();
-    for (int h = 0; h < 10; ++h, step *= 0.5) {
+    bool accepted = false;
+    for (int h = 0; h < 12; ++h, step *= 0.5) {
       for (int k = 0; k < N; ++k) trial[k] = T[k] * se3_exp(step * delta.segment<6>(6 * k));
       trial_cost = cost_of(trial, t, pts, s, opt, obs, z_min);
-      if (std::isfinite(trial_cost)) break;
+      if (trial_cost <= cost) {
+        accepted = true;
+        break;
+      }
     }
-    if (!std::isfinite(trial_cost)) break;
-    T.swap(trial);
-    cost = trial_cost;
     res.iterations = it + 1;
-    if (step * delta.cwiseAbs().maxCoeff() < tol) {
+    if (!accepted) {
+      // No step along the GN direction lowers the cost: stationary to working precision when the full
+      // step is already tiny relative to the pose scale, otherwise a failure.
+      res.converged = delta.cwiseAbs().maxCoeff() < 1e-6;
+      break;
+    }
+    T.swap(trial);
+    const double decrease = cost - trial_cost;
+    cost = trial_cost;
+    // Near the cylinder GN converges only linearly (the residual curvature is comparable to the weak
+    // direction of the information): a step that no longer lowers the cost (relative 1e-12) also ends it.
+    if (step * delta.cwiseAbs().maxCoeff() < tol || decrease <= 1e-12 * cost) {
       res.converged = true;
       break;
     }
@@ -127,7 +140,7 @@ MonteCarloResult monte_carlo_smoother(const std::vector<Pose>& truth, const std:
     const Observations obs = simulate_observations(truth, t, pts, s, opt, rng, z_min);
     SmootherResult r;
     try {
-      r = gauss_newton_smoother(truth, t, pts, s, opt, obs, 20, 1e-10, z_min);
+      r = gauss_newton_smoother(truth, t, pts, s, opt, obs, 50, 1e-10, z_min);
     } catch (const GeometryError&) {
       return;
     }

@@ -29,7 +29,7 @@ struct SmootherResult {
 
 /// Minimizes ½ Σ_k ‖xy_k − h(T_k)‖²_S + ½ Σ_f ‖r_f(T) − z_f‖²_{Q_f⁻¹} by Gauss–Newton from `init`, with the
 /// update T_k ← T_k·exp(δ_k); the normal matrix is the batch information at the current estimate,
-/// factorized by CHOLMOD. Converged when max |δ| < tol. A step whose pose puts a point behind the camera
+/// factorized by CHOLMOD. Converged when max |δ| < tol or a step lowers the cost by less than 1e-12 relative. A step whose pose puts a point behind the camera
 /// is halved (at most 10 times).
 SmootherResult gauss_newton_smoother(const std::vector<Pose>& init, const std::vector<double>& t,
                                      const Points3& w_points, const VecX& s, const PriorOptions& opt,
@@ -46,7 +46,8 @@ struct MonteCarloResult {
   std::vector<Mat6> error_moment;  ///< per step E[e eᵀ], e = log(T̄_k⁻¹ T̂_k) (camera frame)
 };
 
-/// `runs` seeded simulations (run i uses mt19937_64(seed + i)), each smoothed from the truth; the result is
+/// `runs` seeded simulations (run i uses mt19937_64(seed + i)), each smoothed from the truth (at most 50 GN
+/// iterations); the result is
 /// independent of the thread count.
 MonteCarloResult monte_carlo_smoother(const std::vector<Pose>& truth, const std::vector<double>& t,
                                       const Points3& w_points, const VecX& s, const PriorOptions& opt, int runs,
