@@ -51,3 +51,57 @@ TEST(TemporalCommand, BadTrajectoryFailsCleanlyWithoutOutput) {
   const auto r2 = run_vsing("temporal '" + (dir / "bad.tum").string() + "' --prior brownian -o '" + (dir / "o2").string() + "'");
   EXPECT_NE(r2.exit_code, 0);
 }
+
+namespace {
+const char* kScenarioHead = R"(name: tiny
+points:
+  - [0.10, 0.00, 0.0]
+  - [-0.05, 0.08, 0.0]
+  - [-0.07, -0.06, 0.0]
+)";
+}  // namespace
+
+TEST(TemporalCommand, RunStageWritesBothTrajectoriesAndRegistersThem) {
+  TempDir dir;
+  write_text(dir / "s.yaml", std::string(kScenarioHead) + R"(temporal:
+  prior: constant_velocity
+  process_noise: 1.0e-3
+  sigma: 1.25e-3
+  window: 4
+  monte_carlo: 5
+  trajectories:
+    - {name: crossing, kind: line, n: 30, duration: 1.0}
+    - {name: around, kind: circle, n: 30, duration: 1.0, radius: 1.5}
+)");
+  const auto r = run_vsing("run '" + (dir / "s.yaml").string() + "' --only temporal -o '" + (dir / "run").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream ms(dir / "run" / "manifest.json");
+  const auto m = nlohmann::json::parse(ms);
+  int registered = 0;
+  for (const auto& o : m["outputs"]) {
+    const std::string p = o["path"];
+    if (p.rfind("temporal/", 0) == 0) {
+      ++registered;
+      EXPECT_TRUE(std::filesystem::exists(dir / "run" / p)) << p;
+    }
+  }
+  EXPECT_GE(registered, 6);  // csv, tum, json (+ png when matplotlib is there) for each trajectory
+  std::ifstream ss(dir / "run" / "summary.json");
+  const auto s = nlohmann::json::parse(ss);
+  EXPECT_EQ(s["temporal"]["crossing"]["crossings"].size(), 2u);
+  EXPECT_EQ(s["temporal"]["around"]["crossings"].size(), 0u);
+  EXPECT_EQ(s["temporal"]["crossing"]["prior"], "constant_velocity");
+}
+
+TEST(TemporalCommand, RunStageRejectsUnknownKeysWithTheirLine) {
+  TempDir dir;
+  write_text(dir / "s.yaml", std::string(kScenarioHead) + "temporal:\n  prior: random_walk\n  windw: 3\n");
+  const auto r = run_vsing("run '" + (dir / "s.yaml").string() + "' --only temporal -o '" + (dir / "run").string() + "'");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("windw"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("s.yaml:"), std::string::npos) << r.err;
+  write_text(dir / "t.yaml", std::string(kScenarioHead) + "temporal:\n  prior: brownian\n");
+  const auto r2 = run_vsing("run '" + (dir / "t.yaml").string() + "' --only temporal -o '" + (dir / "run2").string() + "'");
+  EXPECT_EQ(r2.exit_code, 1);
+  EXPECT_NE(r2.err.find("temporal.prior"), std::string::npos) << r2.err;
+}
