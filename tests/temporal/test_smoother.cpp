@@ -41,7 +41,7 @@ TEST(TemporalSmoother, ExactDataRecoversTheTruthFromAPerturbedStart) {
   }
 }
 
-TEST(TemporalSmoother, MonteCarloCovarianceMatchesMarginalsAwayFromTheCylinder) {
+TEST(TemporalSmoother, MonteCarloCovarianceMatchesMarginalsAwayFromAndAtTheCylinder) {
   // Far from the cylinder the estimator is efficient (domain.md: GN pose ≈ CRB at σ = 1e-3), so
   // tr(E[e eᵀ]) / tr(Σ_k) = 1 within the Monte Carlo error: for e ~ N(0, Σ), sd(eᵀe) = √(2 tr Σ²), hence
   // sd(ratio) = √(2 tr Σ² / M) / tr Σ. We allow 5 sd per step.
@@ -56,16 +56,19 @@ TEST(TemporalSmoother, MonteCarloCovarianceMatchesMarginalsAwayFromTheCylinder) 
   const auto bi = build_batch_information(traj.w_T_c, traj.t, pts, s, opt);
   const auto marg = InformationFactor(assemble_lower(bi)).marginal_blocks();
   const Cylinder cyl = singularity_cylinder(pts);
-  int checked = 0;
+  int away = 0, near = 0;
   for (int k = 0; k < traj.size(); ++k) {
-    if (std::abs(cyl.signed_distance(traj.w_T_c[k].w_c)) < 0.1 * cyl.radius) continue;
     const double tr = marg[k].trace();
     const double ratio = mc.error_moment[k].trace() / tr;
     const double sd = std::sqrt(2 * (marg[k] * marg[k]).trace() / (M - mc.failed)) / tr;
-    EXPECT_NEAR(ratio, 1.0, 5 * sd) << "step " << k;
-    ++checked;
+    EXPECT_NEAR(ratio, 1.0, 5 * sd) << "step " << k << ", signed distance " << cyl.signed_distance(traj.w_T_c[k].w_c);
+    (std::abs(cyl.signed_distance(traj.w_T_c[k].w_c)) < 0.1 * cyl.radius ? near : away) += 1;
   }
-  EXPECT_GE(checked, 30);
+  // The finding at the crossings: with this prior (q = 1e-4) the smoother stays efficient there too, even
+  // though the single-image F_k is (nearly) singular: the steps within 0.1 r of the cylinder pass the same
+  // 5-sd test. (With weak priors, q ≳ 1e-2, GN becomes slow and some runs fail: see README-temporal.md.)
+  EXPECT_GE(away, 30);
+  EXPECT_GE(near, 2);
 }
 
 TEST(TemporalSmoother, MonteCarloIsIndependentOfTheThreadCount) {
