@@ -16,6 +16,9 @@ using namespace vsing::temporal;
 
 struct TemporalCliOptions {
   std::string trajectory, points, scenario, out, prior = "random_walk";
+  // Options given on the command line (they override the scenario's temporal section).
+  bool has_prior = false, has_q = false, has_q_rot = false, has_sigma = false, has_window = false, has_mc = false,
+       has_seed = false;
   double q = 1e-4, q_rot = -1, sigma = -1, dt = 1.0, exclusion = -1;
   int window = 10, monte_carlo = 0;
   std::uint64_t seed = 1;
@@ -38,6 +41,66 @@ EvalContext scene_context(const Scenario& sc, double sigma) {
   EvalContext ctx = make_eval_context(sc);
   if (sigma > 0) ctx.s = VecX::Constant(2 * static_cast<int>(sc.points.size()), 1.0 / (sigma * sigma));
   return ctx;
+}
+
+struct NamedSpec {
+  std::string name;
+  TrajectorySpec spec;
+};
+
+// The scenario's `temporal` section (README-temporal.md): options, σ override (−1: none), trajectories.
+struct TemporalSection {
+  TemporalOptions opt;
+  double sigma = -1;
+  std::vector<NamedSpec> trajs;
+};
+
+TemporalSection parse_temporal_section(const Scenario& sc) {
+  TemporalSection ts;
+  TemporalOptions& opt = ts.opt;
+  double& sigma = ts.sigma;
+  std::vector<NamedSpec>& trajs = ts.trajs;
+  const auto sec = sc.section("temporal");
+  if (sec) {
+    sec->allow_only({"prior", "process_noise", "process_noise_rot", "sigma", "window", "monte_carlo", "seed", "trajectories"});
+    try {
+      opt.prior.kind = parse_motion_prior(sec->string("prior", "random_walk"));
+    } catch (const InputError&) {
+      throw;
+    } catch (const Error& e) {
+      sec->fail("prior", e.what());
+    }
+    opt.prior.q_trans = sec->positive("process_noise", opt.prior.q_trans);
+    opt.prior.q_rot = sec->positive("process_noise_rot", opt.prior.q_trans);
+    if (sec->has("sigma")) sigma = sec->positive("sigma", 1.0);
+    opt.window = static_cast<int>(sec->integer("window", opt.window));
+    if (opt.window < 1) sec->fail("window", "expected an integer >= 1");
+    opt.monte_carlo = static_cast<int>(sec->integer("monte_carlo", 0));
+    if (opt.monte_carlo < 0) sec->fail("monte_carlo", "expected an integer >= 0");
+    opt.seed = static_cast<std::uint64_t>(sec->integer("seed", 1));
+    if (auto tl = sec->optional_child("trajectories")) {
+      for (const auto& t : tl->items()) {
+        t.allow_only({"name", "kind", "n", "duration", "height", "offset", "half_length", "radius", "turns"});
+        NamedSpec nt;
+        nt.name = t.string("name", "trajectory" + std::to_string(trajs.size() + 1));
+        const std::string kind = t.string("kind", "line");
+        if (kind == "line") nt.spec.kind = TrajectorySpec::Kind::Line;
+        else if (kind == "circle") nt.spec.kind = TrajectorySpec::Kind::Circle;
+        else t.fail("kind", "expected line or circle, found '" + kind + "'");
+        const long n = t.integer("n", nt.spec.n);
+        if (n < 2) t.fail("n", "expected an integer >= 2");
+        nt.spec.n = static_cast<int>(n);
+        nt.spec.duration = t.positive("duration", nt.spec.duration);
+        nt.spec.height = t.number("height", nt.spec.height);
+        nt.spec.offset = t.number("offset", nt.spec.offset);
+        nt.spec.half_length = t.positive("half_length", nt.spec.half_length);
+        nt.spec.radius = t.positive("radius", nt.spec.radius);
+        nt.spec.turns = t.positive("turns", nt.spec.turns);
+        trajs.push_back(nt);
+      }
+    }
+  }
+  return ts;
 }
 
 // Analysis + CSV + JSON + PNG in `dir` (created only once the analysis has succeeded). Returns the summary.
@@ -63,21 +126,27 @@ nlohmann::json analyze_to_dir(const Trajectory& traj, const EvalContext& ctx, co
 
 void run_temporal(const TemporalCliOptions& o) {
   const Scenario sc = load_scene(o.points, o.scenario);
-  const EvalContext ctx = scene_context(sc, o.sigma);
+  // Defaults: the scenario's temporal section (none with --points), then the command line.
+  TemporalSection ts;
+  if (o.points.empty()) ts = parse_temporal_section(sc);
+  else ts.opt.prior.q_trans = ts.opt.prior.q_rot = o.q;
+  TemporalOptions opt = ts.opt;
+  if (o.has_prior) opt.prior.kind = parse_motion_prior(o.prior);
+  if (o.has_q) opt.prior.q_trans = o.q;
+  if (o.has_q_rot) opt.prior.q_rot = o.q_rot;
+  else if (o.has_q) opt.prior.q_rot = o.q;
+  if (o.has_window) opt.window = o.window;
+  if (o.has_mc) opt.monte_carlo = o.monte_carlo;
+  if (o.has_seed) opt.seed = o.seed;
+  const double sigma_in = o.has_sigma ? o.sigma : ts.sigma;
+  const EvalContext ctx = scene_context(sc, sigma_in);
   const Trajectory traj = read_trajectory(o.trajectory, o.dt);
-  TemporalOptions opt;
-  opt.prior.kind = parse_motion_prior(o.prior);
-  opt.prior.q_trans = o.q;
-  opt.prior.q_rot = o.q_rot > 0 ? o.q_rot : o.q;
-  opt.window = o.window;
-  opt.monte_carlo = o.monte_carlo;
-  opt.seed = o.seed;
-  const double sigma = o.sigma > 0 ? o.sigma : 1.0 / std::sqrt(ctx.s[0]);
+  const double sigma = sigma_in > 0 ? sigma_in : 1.0 / std::sqrt(ctx.s[0]);
   const double excl = o.exclusion > 0 ? o.exclusion : 0.1 * ctx.cylinder->radius;
   Manifest manifest("temporal");
-  manifest.json()["options"] = {{"trajectory", o.trajectory}, {"prior", o.prior}, {"process_noise", opt.prior.q_trans},
-                                {"process_noise_rot", opt.prior.q_rot}, {"sigma", sigma}, {"window", o.window},
-                                {"monte_carlo", o.monte_carlo}, {"seed", o.seed}};
+  manifest.json()["options"] = {{"trajectory", o.trajectory}, {"prior", to_string(opt.prior.kind)}, {"process_noise", opt.prior.q_trans},
+                                {"process_noise_rot", opt.prior.q_rot}, {"sigma", sigma}, {"window", opt.window},
+                                {"monte_carlo", opt.monte_carlo}, {"seed", opt.seed}};
   const std::filesystem::path dir(o.out);
   const auto s = analyze_to_dir(traj, ctx, opt, sigma, excl, dir, !o.no_plot, &manifest, "");
   manifest.write(dir / "manifest.json");
@@ -110,7 +179,7 @@ CommandRegistrar reg(50, [](CLI::App& root) {
                                               "information with a motion prior, CHOLMOD)");
   sub->add_option("trajectory", o->trajectory, "TUM (t tx ty tz qx qy qz qw) or pose CSV ([id,][t,]cx,cy,cz,qw,qx,qy,qz)")->required();
   sub->add_option("--points", o->points, "object points CSV (X,Y,Z); exactly three");
-  sub->add_option("--scenario", o->scenario, "scenario YAML (default: the bundled one)");
+  sub->add_option("--scenario", o->scenario, "scenario YAML (default: the bundled one); its temporal section gives the defaults");
   sub->add_option("--prior", o->prior, "motion prior: random_walk or constant_velocity");
   sub->add_option("--process-noise", o->q, "process-noise density q (translation; random walk m²/s, constant velocity m²/s³)")->check(CLI::PositiveNumber);
   sub->add_option("--process-noise-rot", o->q_rot, "rotation process-noise density (default: = --process-noise)")->check(CLI::PositiveNumber);
@@ -122,7 +191,16 @@ CommandRegistrar reg(50, [](CLI::App& root) {
   sub->add_option("--exclusion", o->exclusion, "|signed distance| below which a step counts as near the cylinder (default 0.1 r)")->check(CLI::PositiveNumber);
   sub->add_flag("--no-plot", o->no_plot, "skip the PNG");
   sub->add_option("-o,--output", o->out, "output directory")->required();
-  sub->callback([o] { run_temporal(*o); });
+  sub->callback([o, sub] {
+    o->has_prior = sub->count("--prior") > 0;
+    o->has_q = sub->count("--process-noise") > 0;
+    o->has_q_rot = sub->count("--process-noise-rot") > 0;
+    o->has_sigma = sub->count("--sigma") > 0;
+    o->has_window = sub->count("--window") > 0;
+    o->has_mc = sub->count("--monte-carlo") > 0;
+    o->has_seed = sub->count("--seed") > 0;
+    run_temporal(*o);
+  });
 
   auto g = std::make_shared<GenOptions>();
   auto* gen = root.add_subcommand("temporal-trajectory", "generate a TUM trajectory: a line crossing the singularity "
@@ -148,53 +226,10 @@ RunStageRegistrar stage(50, "temporal", [](RunContext& rc) {
     rc.log << "  temporal: skipped (needs three points)\n";
     return;
   }
-  TemporalOptions opt;
-  double sigma = -1;
-  struct Named {
-    std::string name;
-    TrajectorySpec spec;
-  };
-  std::vector<Named> trajs;
-  const auto sec = sc.section("temporal");
-  if (sec) {
-    sec->allow_only({"prior", "process_noise", "process_noise_rot", "sigma", "window", "monte_carlo", "seed", "trajectories"});
-    try {
-      opt.prior.kind = parse_motion_prior(sec->string("prior", "random_walk"));
-    } catch (const InputError&) {
-      throw;
-    } catch (const Error& e) {
-      sec->fail("prior", e.what());
-    }
-    opt.prior.q_trans = sec->positive("process_noise", opt.prior.q_trans);
-    opt.prior.q_rot = sec->positive("process_noise_rot", opt.prior.q_trans);
-    if (sec->has("sigma")) sigma = sec->positive("sigma", 1.0);
-    opt.window = static_cast<int>(sec->integer("window", opt.window));
-    if (opt.window < 1) sec->fail("window", "expected an integer >= 1");
-    opt.monte_carlo = static_cast<int>(sec->integer("monte_carlo", 0));
-    if (opt.monte_carlo < 0) sec->fail("monte_carlo", "expected an integer >= 0");
-    opt.seed = static_cast<std::uint64_t>(sec->integer("seed", 1));
-    if (auto ts = sec->optional_child("trajectories")) {
-      for (const auto& t : ts->items()) {
-        t.allow_only({"name", "kind", "n", "duration", "height", "offset", "half_length", "radius", "turns"});
-        Named nt;
-        nt.name = t.string("name", "trajectory" + std::to_string(trajs.size() + 1));
-        const std::string kind = t.string("kind", "line");
-        if (kind == "line") nt.spec.kind = TrajectorySpec::Kind::Line;
-        else if (kind == "circle") nt.spec.kind = TrajectorySpec::Kind::Circle;
-        else t.fail("kind", "expected line or circle, found '" + kind + "'");
-        const long n = t.integer("n", nt.spec.n);
-        if (n < 2) t.fail("n", "expected an integer >= 2");
-        nt.spec.n = static_cast<int>(n);
-        nt.spec.duration = t.positive("duration", nt.spec.duration);
-        nt.spec.height = t.number("height", nt.spec.height);
-        nt.spec.offset = t.number("offset", nt.spec.offset);
-        nt.spec.half_length = t.positive("half_length", nt.spec.half_length);
-        nt.spec.radius = t.positive("radius", nt.spec.radius);
-        nt.spec.turns = t.positive("turns", nt.spec.turns);
-        trajs.push_back(nt);
-      }
-    }
-  }
+  const TemporalSection ts = parse_temporal_section(sc);
+  TemporalOptions opt = ts.opt;
+  const double sigma = ts.sigma;
+  std::vector<NamedSpec> trajs = ts.trajs;
   if (trajs.empty()) {
     trajs.push_back({"crossing", TrajectorySpec{}});
     TrajectorySpec c;
