@@ -111,3 +111,19 @@ BENCHMARK(BM_Factorize) VSING_TEMPORAL_ARGS;
 BENCHMARK(BM_Marginals) VSING_TEMPORAL_ARGS;
 BENCHMARK(BM_Total) VSING_TEMPORAL_ARGS;
 BENCHMARK(BM_Filter) VSING_TEMPORAL_ARGS;
+
+namespace {
+// The finite-memory causal tracker: O(N·W).
+void BM_Window(benchmark::State& st) {
+  const Scene sc(static_cast<int>(st.range(0)));
+  const PriorOptions opt = prior_of(0);
+  const auto bi = build_batch_information(sc.traj.w_T_c, sc.traj.t, sc.pts, sc.s, opt);
+  for (auto _ : st) {
+    const auto m = window_marginals(bi, static_cast<int>(st.range(1)));
+    benchmark::DoNotOptimize(m.back()(0, 0));
+  }
+  st.counters["VmHWM_MB"] = peak_rss_mb();
+}
+}  // namespace
+// Args: {N, W}, random walk.
+BENCHMARK(BM_Window)->Args({100000, 10})->Unit(benchmark::kMillisecond);
