@@ -1,0 +1,324 @@
+// The reconstruction pipeline and its outputs.
+#include "vsing/reconstruct/reconstruct.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "vsing/io/csv.h"
+#include "vsing/io/input_error.h"
+#include "vsing/io/manifest.h"
+#include "vsing/reconstruct/compare.h"
+
+namespace vsing::reconstruct {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+SingularSamples stride_subsample(const SingularSamples& s, std::size_t max_n) {
+  if (s.size() <= max_n || max_n == 0) return s;
+  SingularSamples o;
+  o.method = s.method;
+  const double stride = static_cast<double>(s.size()) / static_cast<double>(max_n);
+  for (std::size_t k = 0; k < max_n; ++k) {
+    const auto i = static_cast<std::size_t>(std::floor(k * stride));
+    o.points.push_back(s.points[i]);
+    if (!s.normals.empty()) o.normals.push_back(s.normals[i]);
+  }
+  return o;
+}
+
+Vec3 box_centre(const SweepBox& b) { return b.origin + b.w_R_b * (0.5 * b.extent()); }
+
+nlohmann::json fit_json(const CylinderFit& f, const Points3& pts, const std::optional<Cylinder>& analytic,
+                        const Vec3& at, double eps) {
+  nlohmann::json j;
+  j["method"] = f.method;
+  j["found"] = f.found;
+  j["seconds"] = f.seconds;
+  if (!f.note.empty()) j["note"] = f.note;
+  if (f.method == "cgal_efficient_ransac") j["cylinders_detected"] = f.shapes;
+  if (f.method == "nlopt_polish") j["evaluations"] = f.evaluations;
+  if (!f.found) return j;
+  j["cylinder"] = to_json(f.cylinder);
+  j["inliers_own"] = f.inliers;
+  j["rms_own_inliers"] = f.rms;
+  j["inliers"] = count_inliers(pts, f.cylinder, eps);
+  j["rms_all_samples"] = rms_distance(pts, f.cylinder);
+  if (analytic) j["vs_analytic"] = to_json(compare_cylinders(f.cylinder, *analytic, at));
+  return j;
+}
+}  // namespace
+
+const CylinderFit* Reconstruction::best() const {
+  if (polished.found) return &polished;
+  if (pcl.found) return &pcl;
+  if (cgal.found) return &cgal;
+  return nullptr;
+}
+
+Reconstruction reconstruct_from_samples(SingularSamples samples, const SweepBox& box,
+                                        const std::optional<Cylinder>& analytic, const ReconstructOptions& o) {
+  const auto t0 = Clock::now();
+  Reconstruction r;
+  r.box = box;
+  r.analytic = analytic;
+  r.samples = std::move(samples);
+  if (r.samples.normals.size() != r.samples.size()) r.samples.normals = estimate_normals_pcl(r.samples.points, 16);
+  const double h = box.step.minCoeff();
+  RansacOptions ro;
+  ro.epsilon = o.epsilon_steps * h;
+  ro.cluster_epsilon = o.cluster_steps * h;
+  ro.seed = o.seed;
+  ro.max_radius = box.extent().norm();
+  const SingularSamples sub = stride_subsample(r.samples, o.max_ransac_samples);
+  if (o.cgal) r.cgal = fit_cgal_ransac(sub, ro);
+  else r.cgal.method = "cgal_efficient_ransac", r.cgal.note = "disabled";
+  if (o.pcl) r.pcl = fit_pcl_sac(sub, ro);
+  else r.pcl.method = "pcl_sac_cylinder", r.pcl.note = "disabled";
+  // Guess for the polish: the RANSAC fit closer to the samples.
+  const CylinderFit* guess = nullptr;
+  for (const CylinderFit* f : {&r.pcl, &r.cgal})
+    if (f->found && (!guess || rms_distance(sub.points, f->cylinder) < rms_distance(sub.points, guess->cylinder)))
+      guess = f;
+  r.polished.method = "nlopt_polish";
+  if (guess) {
+    PolishOptions po;
+    po.inlier_threshold = o.polish_steps * h;
+    r.polished = polish_cylinder(r.samples.points, guess->cylinder, po);
+    r.polished.note = "started from " + guess->method;
+  } else {
+    r.polished.note = "no RANSAC fit to start from";
+  }
+  r.seconds_total = since(t0);
+  return r;
+}
+
+Reconstruction reconstruct_from_points(const Points3& pts, const ReconstructOptions& o) {
+  const auto t0 = Clock::now();
+  const Cylinder analytic = singularity_cylinder(pts);  // GeometryError for degenerate input
+  const SweepBox box = auto_box(pts, o.box);
+  const GridField g = sample_signed_field(pts, box);
+  const double t_sampling = since(t0);
+  const auto t1 = Clock::now();
+  const ScalarField exact = [&pts](const Vec3& c) { return signed_field(pts, c); };
+  SingularSamples s = zero_crossings(g, &exact);
+  const double t_samples = since(t1);
+  Reconstruction r = reconstruct_from_samples(std::move(s), box, analytic, o);
+  r.input = "points";
+  r.field = "g = det(L)·(Z1 Z2 Z3)³";
+  r.seconds_sampling = t_sampling;
+  r.seconds_samples = t_samples;
+  r.seconds_total = since(t0);
+  return r;
+}
+
+PointCloud read_sample_cloud(const std::filesystem::path& file) {
+  const std::string ext = file.extension().string();
+  if (ext == ".pcd") return read_pcd(file);
+  if (ext == ".ply") return read_ply(file);
+  if (ext != ".csv") throw InputError(file.string(), 0, "", "expected a .pcd, .ply or .csv sample file");
+  const CsvTable t = CsvTable::read(file);
+  int ix = t.find("x"), iy = t.find("y"), iz = t.find("z");
+  if (ix < 0 || iy < 0 || iz < 0) {
+    ix = t.find("cx");
+    iy = t.find("cy");
+    iz = t.find("cz");
+  }
+  if (ix < 0 || iy < 0 || iz < 0)
+    throw InputError(file.string(), 1, "x", "expected columns x,y,z (or cx,cy,cz) of the camera centres");
+  PointCloud c;
+  std::vector<int> cols;
+  for (std::size_t k = 0; k < t.header().size(); ++k) {
+    const int ki = static_cast<int>(k);
+    if (ki == ix || ki == iy || ki == iz) continue;
+    // Keep numeric columns only (ids and names are skipped): decided on the first row.
+    if (t.rows() == 0) continue;
+    char* end = nullptr;
+    const std::string& cell = t.cell(0, k);
+    std::strtod(cell.c_str(), &end);
+    if (cell.empty() || *end != '\0') {
+      if (cell != "nan" && cell != "inf" && cell != "-inf") continue;
+    }
+    c.field_names.push_back(t.header()[k]);
+    cols.push_back(ki);
+  }
+  c.reserve(t.rows());
+  std::vector<double> vals(cols.size());
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const Vec3 p(t.number(r, ix), t.number(r, iy), t.number(r, iz));
+    for (std::size_t k = 0; k < cols.size(); ++k) {
+      const std::string& cell = t.cell(r, static_cast<std::size_t>(cols[k]));
+      vals[k] = cell == "nan" ? std::nan("") : t.number(r, cols[k]);
+    }
+    c.add(p, vals.data());
+  }
+  return c;
+}
+
+Reconstruction reconstruct_from_cloud(const PointCloud& cloud, const std::string& source,
+                                      const std::optional<Points3>& pts, const ReconstructOptions& o) {
+  const auto t0 = Clock::now();
+  static const std::vector<std::string> signed_names = {"g", "signed_field", "det_signed", "det_identity", "det_L"};
+  static const std::vector<std::string> sigma_names = {"sigma_min", "sigma_6", "sigma6"};
+  int field = -1;
+  bool is_signed = false;
+  std::string name;
+  if (!o.field.empty()) {
+    field = cloud.field_index(o.field);
+    if (field < 0) {
+      std::string have;
+      for (const auto& f : cloud.field_names) have += (have.empty() ? "" : ", ") + f;
+      throw InputError(source, 0, o.field, "no such field in the samples (fields: " + have + ")");
+    }
+    name = o.field;
+    is_signed = std::find(sigma_names.begin(), sigma_names.end(), o.field) == sigma_names.end();
+  } else {
+    for (const auto& n : signed_names)
+      if (field < 0 && (field = cloud.field_index(n)) >= 0) name = n, is_signed = true;
+    for (const auto& n : sigma_names)
+      if (field < 0 && (field = cloud.field_index(n)) >= 0) name = n;
+    if (field < 0) {
+      std::string have;
+      for (const auto& f : cloud.field_names) have += (have.empty() ? "" : ", ") + f;
+      throw InputError(source, 0, "",
+                       "the samples have neither a signed field (g, signed_field, det_signed, det_identity, "
+                       "det_L) nor sigma_min; fields: " + (have.empty() ? std::string("none") : have) +
+                           " (choose one with --field)");
+    }
+  }
+  std::optional<Cylinder> analytic;
+  if (pts && pts->size() == 3) analytic = singularity_cylinder(*pts);
+  SingularSamples s;
+  SweepBox box;
+  bool grid_ok = true;
+  GridField g;
+  try {
+    g = grid_from_cloud(cloud, field, source);
+    box = g.box;
+  } catch (const InputError&) {
+    if (is_signed) throw;  // a signed field needs the grid's edges
+    grid_ok = false;
+  }
+  const double t_read = since(t0);
+  const auto t1 = Clock::now();
+  if (is_signed) {
+    if (analytic) {
+      const Points3 p3 = *pts;
+      const ScalarField exact = [p3](const Vec3& c) { return signed_field(p3, c); };
+      s = zero_crossings(g, &exact);
+    } else {
+      s = zero_crossings(g, nullptr);
+    }
+  } else if (grid_ok) {
+    s = sigma_min_valleys(g, o.valley_zero_tol);
+  } else {
+    std::vector<double> v;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      const double x = cloud.field(i, static_cast<std::size_t>(field));
+      if (std::isfinite(x)) v.push_back(x);
+    }
+    if (v.empty()) throw InputError(source, 0, name, "no finite value");
+    double thr = o.sigma_threshold;
+    if (!(thr > 0)) {
+      const std::size_t q = std::min(v.size() - 1, v.size() / 50);
+      std::nth_element(v.begin(), v.begin() + static_cast<long>(q), v.end());
+      thr = v[q];
+    }
+    s = sigma_min_threshold(cloud, field, thr);
+    // The box: the cloud's bounding box; its "step": the mean spacing of the samples.
+    Vec3 lo = Vec3::Constant(1e300), hi = -lo;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      const Vec3 p(cloud.xyz[3 * i], cloud.xyz[3 * i + 1], cloud.xyz[3 * i + 2]);
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    box.origin = lo;
+    const double spacing = std::cbrt((hi - lo).prod() / static_cast<double>(cloud.size()));
+    box.step = Vec3::Constant(spacing);
+    for (int k = 0; k < 3; ++k) box.n[k] = std::max(2, static_cast<int>(std::round((hi[k] - lo[k]) / spacing)) + 1);
+    for (int k = 0; k < 3; ++k) box.step[k] = (hi[k] - lo[k]) / (box.n[k] - 1);
+  }
+  const double t_samples = since(t1);
+  Reconstruction r = reconstruct_from_samples(std::move(s), box, analytic, o);
+  r.box_known = grid_ok;
+  r.input = source;
+  r.field = name;
+  r.seconds_sampling = t_read;
+  r.seconds_samples = t_samples;
+  r.seconds_total = since(t0);
+  return r;
+}
+
+nlohmann::json Reconstruction::report() const {
+  nlohmann::json j;
+  j["input"] = input;
+  j["field"] = field;
+  const Vec3 at = box_centre(box);
+  j["box"] = {{"origin", {box.origin.x(), box.origin.y(), box.origin.z()}},
+              {"axes_columns", {{box.w_R_b(0, 0), box.w_R_b(1, 0), box.w_R_b(2, 0)},
+                                {box.w_R_b(0, 1), box.w_R_b(1, 1), box.w_R_b(2, 1)},
+                                {box.w_R_b(0, 2), box.w_R_b(1, 2), box.w_R_b(2, 2)}}},
+              {"step", {box.step.x(), box.step.y(), box.step.z()}},
+              {"nodes", {box.n.x(), box.n.y(), box.n.z()}},
+              {"centre", {at.x(), at.y(), at.z()}}};
+  j["samples"] = {{"method", samples.method}, {"count", samples.size()}, {"edges_examined", samples.edges}};
+  const double eps = 0.25 * box.step.minCoeff();
+  j["inlier_threshold"] = eps;
+  j["fits"] = {{"cgal", fit_json(cgal, samples.points, analytic, at, eps)},
+               {"pcl", fit_json(pcl, samples.points, analytic, at, eps)},
+               {"polished", fit_json(polished, samples.points, analytic, at, eps)}};
+  nlohmann::json agree;
+  if (cgal.found && pcl.found) agree["cgal_vs_pcl"] = to_json(compare_cylinders(cgal.cylinder, pcl.cylinder, at));
+  if (polished.found && cgal.found) agree["cgal_vs_polished"] = to_json(compare_cylinders(cgal.cylinder, polished.cylinder, at));
+  if (polished.found && pcl.found) agree["pcl_vs_polished"] = to_json(compare_cylinders(pcl.cylinder, polished.cylinder, at));
+  j["agreement"] = agree;
+  if (analytic) {
+    j["analytic"] = to_json(*analytic);
+    j["analytic"]["rms_all_samples"] = rms_distance(samples.points, *analytic);
+    j["analytic"]["inliers"] = count_inliers(samples.points, *analytic, eps);
+  }
+  if (const CylinderFit* b = best()) {
+    j["result"] = {{"fit", b->method}, {"cylinder", to_json(b->cylinder)}};
+    if (analytic) j["result"]["vs_analytic"] = to_json(compare_cylinders(b->cylinder, *analytic, at));
+  } else {
+    j["result"] = {{"fit", "none"}};
+  }
+  j["seconds"] = {{"sampling_or_reading", seconds_sampling}, {"singular_samples", seconds_samples},
+                  {"total", seconds_total}};
+  return j;
+}
+
+std::vector<OutputFile> write_reconstruction(const Reconstruction& r, const std::filesystem::path& dir) {
+  std::vector<OutputFile> out;
+  const CylinderFit* b = r.best();
+  PointCloud c;
+  c.field_names = {"nx", "ny", "nz", "dist_fitted", "dist_analytic"};
+  c.reserve(r.samples.size());
+  const double nan = std::nan("");
+  for (std::size_t i = 0; i < r.samples.size(); ++i) {
+    const Vec3& p = r.samples.points[i];
+    const Vec3 n = i < r.samples.normals.size() ? r.samples.normals[i] : Vec3::Zero();
+    const double v[5] = {n.x(), n.y(), n.z(), b ? b->cylinder.signed_distance(p) : nan,
+                         r.analytic ? r.analytic->signed_distance(p) : nan};
+    c.add(p, v);
+  }
+  write_pcd(dir / "samples.pcd", c);
+  write_ply(dir / "samples.ply", c);
+  write_cloud_csv(dir / "samples.csv", c);
+  out.push_back({"samples.pcd", "pcd", "singular samples with normals and signed distances to the fitted and analytic cylinders"});
+  out.push_back({"samples.ply", "ply", "the same samples as PLY (scalar_ properties)"});
+  out.push_back({"samples.csv", "csv", "the same samples as CSV"});
+  if (b) {
+    const TriangleMesh m = cylinder_mesh_in_box(b->cylinder, r.box);
+    write_mesh_ply_off(m, dir / "cylinder_mesh.ply", dir / "cylinder_mesh.off");
+    out.push_back({"cylinder_mesh.ply", "ply", "triangle mesh of the fitted cylinder clipped to the swept box"});
+    out.push_back({"cylinder_mesh.off", "off", "the same mesh as OFF"});
+  }
+  write_json_atomic(dir / "report.json", r.report());
+  out.push_back({"report.json", "json", "fits (CGAL, PCL, polished), their agreement and the comparison with the analytic cylinder"});
+  return out;
+}
+
+}  // namespace vsing::reconstruct

@@ -1,0 +1,68 @@
+// The reconstruction pipeline: singular samples → CGAL and PCL RANSAC fits → NLopt polish → comparison with
+// the analytic cylinder, and the files it writes (JSON report, samples PCD/PLY/CSV, mesh PLY/OFF).
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vsing/export/point_cloud.h"
+#include "vsing/reconstruct/cylinder_fit.h"
+#include "vsing/reconstruct/refine.h"
+
+namespace vsing::reconstruct {
+
+struct ReconstructOptions {
+  AutoBoxOptions box;             ///< the sweep when samples are made on the fly
+  double epsilon_steps = 0.25;    ///< RANSAC inlier threshold, in grid steps (smallest step)
+  double cluster_steps = 3.0;     ///< CGAL cluster_epsilon, in grid steps
+  double polish_steps = 1.0;      ///< polish uses samples within this many steps of the RANSAC guess
+  std::size_t max_ransac_samples = 4000;  ///< RANSACs see a deterministic stride subsample of this size
+  unsigned seed = 1;
+  bool cgal = true, pcl = true;
+  double valley_zero_tol = 0.1;   ///< sigma_min_valleys
+  double sigma_threshold = 0;     ///< scattered σ_min clouds: threshold (0: the 2 % quantile)
+  std::string field;              ///< cloud field to use ("" = automatic)
+};
+
+struct Reconstruction {
+  SweepBox box;
+  bool box_known = true;           ///< false for scattered clouds (box = bounding box)
+  SingularSamples samples;
+  CylinderFit cgal, pcl, polished;
+  std::optional<Cylinder> analytic;
+  std::string input;               ///< "points" or the sample file
+  std::string field;               ///< field the samples came from ("g" when made on the fly)
+  double seconds_sampling = 0, seconds_samples = 0, seconds_total = 0;
+  /// The best available fit: the polished one, else PCL's, else CGAL's (nullptr when none was found).
+  const CylinderFit* best() const;
+  nlohmann::json report() const;
+};
+
+/// Fits and compares, from given samples. `box` bounds the samples (for the mesh and the comparison point).
+Reconstruction reconstruct_from_samples(SingularSamples samples, const SweepBox& box,
+                                        const std::optional<Cylinder>& analytic, const ReconstructOptions& o);
+
+/// Three points: samples g = det(L)(Z1Z2Z3)³ on the automatic box, zero crossings polished by Brent.
+/// Throws GeometryError for collinear or coincident points, or for a number of points other than three.
+Reconstruction reconstruct_from_points(const Points3& pts, const ReconstructOptions& o);
+
+/// From a point cloud (a map's samples): a signed field column (zero crossings, Brent-polished with the
+/// model when `pts` holds three points, else cubic) or a σ_min column (valleys on a grid, threshold on a
+/// scattered cloud). InputError when neither column exists (naming the columns found).
+Reconstruction reconstruct_from_cloud(const PointCloud& cloud, const std::string& source,
+                                      const std::optional<Points3>& pts, const ReconstructOptions& o);
+
+/// Reads a cloud for reconstruct_from_cloud: .pcd, .ply, or .csv with columns x,y,z (or cx,cy,cz) + fields.
+PointCloud read_sample_cloud(const std::filesystem::path& file);
+
+struct OutputFile {
+  std::string path, kind, description;
+};
+/// Writes report.json, samples.{pcd,ply,csv} (fields nx, ny, nz, dist_fitted, dist_analytic) and, when a
+/// cylinder was found, cylinder_mesh.{ply,off}. Returns what was written (relative to dir).
+std::vector<OutputFile> write_reconstruction(const Reconstruction& r, const std::filesystem::path& dir);
+
+}  // namespace vsing::reconstruct
