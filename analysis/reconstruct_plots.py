@@ -1,0 +1,92 @@
+#!/usr/bin/env python3
+"""Pictures of a `vsing cylinder` result directory: cylinder_top.png (samples projected along the axis, the
+fitted circle, the analytic circumcircle) and cylinder_3d.png (samples and the fitted cylinder).
+
+Usage: reconstruct_plots.py DIR   (DIR holds report.json and samples.csv)
+"""
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def frame(axis):
+    a = np.asarray(axis, float)
+    a /= np.linalg.norm(a)
+    t = np.array([1.0, 0, 0]) if abs(a[0]) < 0.9 else np.array([0, 1.0, 0])
+    u = np.cross(a, t)
+    u /= np.linalg.norm(u)
+    return a, u, np.cross(a, u)
+
+
+def main(d):
+    rep = json.load(open(os.path.join(d, "report.json")))
+    data = np.genfromtxt(os.path.join(d, "samples.csv"), delimiter=",", names=True)
+    data = np.atleast_1d(data)
+    xyz = np.stack([data["x"], data["y"], data["z"]], axis=1) if data.size else np.zeros((0, 3))
+    fit = rep["result"].get("cylinder")
+    ana = rep.get("analytic")
+    ref = ana or fit
+    if ref is None:
+        print("reconstruct_plots: no cylinder in the report, nothing to draw", file=sys.stderr)
+        return 0
+    a, u, v = frame(ref["axis_direction"])
+    o = np.asarray(ref["axis_point"], float)
+    P = xyz - o
+    pu, pv = P @ u, P @ v
+    dist = data["dist_fitted"] if data.size else np.zeros(0)
+
+    fig, ax = plt.subplots(figsize=(6.4, 6))
+    sc = ax.scatter(pu, pv, c=dist, s=4, cmap="coolwarm", label="singular samples")
+    if data.size:
+        fig.colorbar(sc, ax=ax, label="signed distance to the fitted cylinder")
+    th = np.linspace(0, 2 * np.pi, 400)
+    for cyl, style, name in ((fit, "k-", "fitted (%s)" % rep["result"]["fit"]), (ana, "g--", "analytic circumcircle")):
+        if cyl is None:
+            continue
+        c = np.asarray(cyl["axis_point"], float) - o
+        ax.plot(c @ u + cyl["radius"] * np.cos(th), c @ v + cyl["radius"] * np.sin(th), style, lw=1.2, label=name)
+    ax.set_aspect("equal")
+    ax.set_xlabel("u (along the axis' normal plane)")
+    ax.set_ylabel("v")
+    title = "singular samples, top view (%d)" % len(pu)
+    if "vs_analytic" in rep["result"]:
+        e = rep["result"]["vs_analytic"]
+        title += "\nradius err %.2e rel, axis %.2e°, offset %.2e" % (e["radius_error_rel"], e["axis_angle_deg"], e["axis_offset"])
+    ax.set_title(title, fontsize=9)
+    ax.legend(loc="upper right", fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(d, "cylinder_top.png"), dpi=110)
+    plt.close(fig)
+
+    fig = plt.figure(figsize=(6.4, 6))
+    ax3 = fig.add_subplot(projection="3d")
+    step = max(1, len(xyz) // 4000)
+    ax3.scatter(xyz[::step, 0], xyz[::step, 1], xyz[::step, 2], s=2, c=dist[::step], cmap="coolwarm")
+    if fit is not None:
+        fa, fu, fv = frame(fit["axis_direction"])
+        fo = np.asarray(fit["axis_point"], float)
+        s = (xyz - fo) @ fa if len(xyz) else np.array([-1.0, 1.0]) * fit["radius"]
+        for t in np.linspace(0, 2 * np.pi, 24, endpoint=False):
+            p0 = fo + fit["radius"] * (np.cos(t) * fu + np.sin(t) * fv)
+            seg = np.stack([p0 + s.min() * fa, p0 + s.max() * fa])
+            ax3.plot(seg[:, 0], seg[:, 1], seg[:, 2], "k-", lw=0.4)
+    ax3.set_xlabel("x")
+    ax3.set_ylabel("y")
+    ax3.set_zlabel("z")
+    ax3.set_title("singular samples and the fitted cylinder", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(d, "cylinder_3d.png"), dpi=110)
+    plt.close(fig)
+    return 0
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    sys.exit(main(sys.argv[1]))

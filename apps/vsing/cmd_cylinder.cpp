@@ -1,0 +1,154 @@
+// `vsing cylinder`: reconstruct the singularity cylinder from sampled poses (made on the fly around the
+// points, or read from a map's samples) and compare it with the analytic one; and the `cylinder` stage of
+// `vsing run`.
+#include <chrono>
+#include <iostream>
+#include <sstream>
+
+#include "command.h"
+#include "vsing/io/atomic_file.h"
+#include "vsing/io/pose_csv.h"
+#include "vsing/reconstruct/isolated.h"
+#include "vsing/reconstruct/reconstruct.h"
+
+namespace vsing::app {
+namespace {
+
+namespace rec = vsing::reconstruct;
+
+struct CylinderOptions {
+  std::string points, samples, out, field, frame = "plane";
+  rec::ReconstructOptions r;
+  bool plots = true;
+};
+
+rec::BoxFrame parse_frame(const std::string& s, const std::function<void(const std::string&)>& fail) {
+  if (s == "plane") return rec::BoxFrame::Plane;
+  if (s == "world") return rec::BoxFrame::World;
+  fail("expected 'plane' or 'world', found '" + s + "'");
+  return rec::BoxFrame::Plane;
+}
+
+/// Runs the reconstruction (or, for n >= 4 points, the isolated-singularity search) and writes every output
+/// into `dir`, registering it in `manifest`. Returns the report.
+nlohmann::json reconstruct_into(const std::optional<Points3>& pts, const std::string& samples,
+                                const rec::ReconstructOptions& o, const std::filesystem::path& dir,
+                                const std::string& prefix, Manifest& manifest, bool plots) {
+  ensure_writable_dir(dir);
+  nlohmann::json report;
+  if (samples.empty() && pts && pts->size() >= 4) {
+    // No cylinder is expected: say what there is.
+    const rec::SweepBox box = rec::auto_box_any(*pts, o.box);
+    const rec::IsolatedReport iso = rec::find_isolated_singularities(*pts, box);
+    report = iso.json();
+    report["points"] = pts->size();
+    write_json_atomic(dir / "report.json", report);
+    manifest.add_output(prefix + "report.json", "json", "local minima of sigma_min/sigma_max and singular positions (n >= 4: no cylinder expected)");
+    return report;
+  }
+  const rec::Reconstruction r = samples.empty() ? rec::reconstruct_from_points(*pts, o)
+                                                : rec::reconstruct_from_cloud(rec::read_sample_cloud(samples), samples, pts, o);
+  for (const auto& f : rec::write_reconstruction(r, dir)) manifest.add_output(prefix + f.path, f.kind, f.description);
+  report = r.report();
+  if (plots && run_analysis_script("reconstruct_plots.py", {dir.string()})) {
+    manifest.add_output(prefix + "cylinder_top.png", "png", "top view: samples, fitted circle, analytic circumcircle");
+    manifest.add_output(prefix + "cylinder_3d.png", "png", "3D view of the samples and the fitted cylinder");
+  }
+  return report;
+}
+
+std::string summary_line(const nlohmann::json& rep) {
+  std::ostringstream s;
+  if (rep.contains("cylinder_expected")) {
+    s << rep["singular_positions"].get<std::size_t>() << " singular position(s) among "
+      << rep["local_minima"].size() << " local minima of σ_min/σ_max (min " << rep["grid_min_ratio"].get<double>() << ")";
+    return s.str();
+  }
+  s << rep["samples"]["count"].get<std::size_t>() << " singular samples (" << rep["samples"]["method"].get<std::string>()
+    << "), fit " << rep["result"]["fit"].get<std::string>();
+  if (rep["result"].contains("vs_analytic")) {
+    const auto& v = rep["result"]["vs_analytic"];
+    s << ": radius error " << v["radius_error_rel"].get<double>() << " (rel), axis angle " << v["axis_angle_deg"].get<double>()
+      << "°, axis offset " << v["axis_offset"].get<double>();
+  } else if (rep["result"].contains("cylinder")) {
+    s << ": radius " << rep["result"]["cylinder"]["radius"].get<double>();
+  }
+  return s.str();
+}
+
+void run_cylinder(CylinderOptions o) {
+  if (o.points.empty() && o.samples.empty()) throw InputError("", 0, "--points", "give --points P.csv and/or --samples FILE");
+  std::optional<Points3> pts;
+  if (!o.points.empty()) {
+    pts = read_points_csv(o.points);
+    validate_points(*pts, o.points, 0, "points");
+    if (pts->size() < 3) throw InputError(o.points, 0, "points", "need at least three points, got " + std::to_string(pts->size()));
+  }
+  o.r.field = o.field;
+  o.r.box.frame = parse_frame(o.frame, [](const std::string& m) { throw InputError("", 0, "--box-frame", m); });
+  if (!(o.r.box.h_max > o.r.box.h_min)) throw InputError("", 0, "--h-max", "must exceed --h-min");
+  const std::filesystem::path dir(o.out);
+  Manifest manifest("cylinder");
+  const auto t0 = std::chrono::steady_clock::now();
+  const nlohmann::json rep = reconstruct_into(pts, o.samples, o.r, dir, "", manifest, o.plots);
+  manifest.set_timing("total", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  manifest.json()["options"] = {{"points", o.points}, {"samples", o.samples}, {"field", o.field},
+                                {"cells", o.r.box.cells}, {"half_width", o.r.box.half_width},
+                                {"h_min", o.r.box.h_min}, {"h_max", o.r.box.h_max}, {"box_frame", o.frame},
+                                {"cgal", o.r.cgal}, {"pcl", o.r.pcl}, {"seed", o.r.seed}};
+  manifest.write(dir / "manifest.json");
+  std::cout << "vsing cylinder: " << summary_line(rep) << "\nresults in "
+            << std::filesystem::absolute(dir).lexically_normal().string() << "\n";
+}
+
+void add_box_options(CLI::App* sub, rec::ReconstructOptions& r) {
+  sub->add_option("--cells", r.box.cells, "grid cells along the longest side of the automatic box")->check(CLI::Range(4, 2000));
+  sub->add_option("--half-width", r.box.half_width, "in-plane half-width of the box, in circumradii")->check(CLI::PositiveNumber);
+  sub->add_option("--h-min", r.box.h_min, "lowest height above the plane, in circumradii");
+  sub->add_option("--h-max", r.box.h_max, "highest height above the plane, in circumradii");
+}
+
+CommandRegistrar reg(30, [](CLI::App& root) {
+  auto o = std::make_shared<CylinderOptions>();
+  auto* sub = root.add_subcommand("cylinder", "reconstruct the singularity cylinder from sampled poses and compare it with the analytic one");
+  sub->add_option("--points", o->points, "object points CSV (X,Y,Z); alone: samples a box around them");
+  sub->add_option("--samples", o->samples, "map samples (.pcd/.ply/.csv with x,y,z and a signed field or sigma_min)");
+  sub->add_option("--field", o->field, "field of --samples to use (default: g, signed_field, det_signed, det_identity, det_L, else sigma_min)");
+  sub->add_option("-o,--output", o->out, "output directory")->required();
+  add_box_options(sub, o->r);
+  sub->add_option("--box-frame", o->frame, "axes of the automatic box: plane (triangle frame) or world");
+  sub->add_option("--sigma-threshold", o->r.sigma_threshold, "scattered sigma_min samples: threshold (default: 2 % quantile)");
+  sub->add_option("--seed", o->r.seed, "seed of CGAL's RANSAC");
+  sub->add_flag("!--no-cgal", o->r.cgal, "skip CGAL's Efficient_RANSAC");
+  sub->add_flag("!--no-pcl", o->r.pcl, "skip PCL's SAC segmentation");
+  sub->add_flag("!--no-plots", o->plots, "do not draw the PNGs");
+  sub->callback([o] { run_cylinder(*o); });
+});
+
+// Stage of `vsing run`: the default scenario's cylinder (a 32-cell box: a fraction of a second).
+RunStageRegistrar stage(30, "cylinder", [](RunContext& rc) {
+  const Scenario& sc = rc.scenario;
+  rec::ReconstructOptions o;
+  o.box.cells = 32;
+  bool plots = true;
+  if (auto s = sc.section("reconstruct")) {
+    s->allow_only({"cells", "half_width", "h_min", "h_max", "box_frame", "cgal", "pcl", "seed", "plots"});
+    o.box.cells = static_cast<int>(s->integer("cells", o.box.cells));
+    if (o.box.cells < 4 || o.box.cells > 2000) s->fail("cells", "expected an integer in [4, 2000]");
+    o.box.half_width = s->positive("half_width", o.box.half_width);
+    o.box.h_min = s->number("h_min", o.box.h_min);
+    o.box.h_max = s->number("h_max", o.box.h_max);
+    if (!(o.box.h_max > o.box.h_min)) s->fail("h_max", "must exceed h_min");
+    o.box.frame = parse_frame(s->string("box_frame", "plane"), [&](const std::string& m) { s->fail("box_frame", m); });
+    o.cgal = s->boolean("cgal", true);
+    o.pcl = s->boolean("pcl", true);
+    o.seed = static_cast<unsigned>(s->integer("seed", 1));
+    plots = s->boolean("plots", true);
+  }
+  const nlohmann::json rep = reconstruct_into(sc.points, "", o, rc.out_dir / "cylinder", "cylinder/", rc.manifest, plots);
+  rc.summary["cylinder"] = rep.contains("result") ? rep["result"] : rep;
+  rc.log << "  cylinder: " << summary_line(rep) << "\n";
+});
+
+}  // namespace
+}  // namespace vsing::app
