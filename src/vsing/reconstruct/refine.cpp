@@ -109,10 +109,11 @@ CylinderFit polish_cylinder(const Points3& all, const Cylinder& guess, const Pol
   fit.method = "nlopt_polish";
   Cylinder cur = guess;
   Points3 pts;
+  double threshold = o.inlier_threshold;
   for (int round = 0; round < std::max(1, o.rounds); ++round) {
     pts.clear();
     for (const Vec3& p : all)
-      if (o.inlier_threshold <= 0 || std::abs(cur.signed_distance(p)) <= o.inlier_threshold) pts.push_back(p);
+      if (threshold <= 0 || std::abs(cur.signed_distance(p)) <= threshold) pts.push_back(p);
     if (pts.size() < 5) {
       fit.note = "fewer than 5 samples near the guess";
       fit.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -126,6 +127,14 @@ CylinderFit polish_cylinder(const Points3& all, const Cylinder& guess, const Pol
     x = run(nlopt::LD_SLSQP, P, x, o);
     fit.evaluations += P.evals;
     cur = chart.cylinder(x.data());
+    // Next round: keep the samples within 4 RMS of this fit (never more than the first threshold), so
+    // that a few stray samples (σ_min valleys on grazing lines) do not pull the polish.
+    if (o.inlier_threshold > 0) {
+      double ss = 0;
+      for (const Vec3& p : pts) ss += std::pow(cur.signed_distance(p), 2);
+      const double rms = std::sqrt(ss / static_cast<double>(pts.size()));
+      threshold = std::min(threshold, std::max(4 * rms, 1e-9 * cur.radius));
+    }
   }
   fit.found = std::isfinite(cur.radius) && cur.radius > 0;
   fit.cylinder = cur;

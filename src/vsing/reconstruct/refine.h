@@ -22,7 +22,7 @@ struct CylinderChart {
 
 struct PolishOptions {
   double inlier_threshold = 0;  ///< samples with |d| <= this to the guess are used (0: all)
-  int rounds = 2;               ///< re-select inliers around the polished fit and polish again
+  int rounds = 3;               ///< rounds; each next one keeps the samples within 4 RMS of the last fit
   double xtol_rel = 1e-14;
   int max_evaluations = 2000;
 };

@@ -212,10 +212,30 @@ SingularSamples sigma_min_valleys(const GridField& sm, double zero_tol) {
           if (!(f0 <= fm1 && f0 < fp1)) continue;
           const double sl = fm1 - fm2, sr = fp2 - fp1;
           if (!(sl < 0 && sr > 0)) continue;
-          const double t = (fp1 - fm1 - sl - sr) / (sl - sr);
+          double t = (fp1 - fm1 - sl - sr) / (sl - sr);
           if (!(t >= -1 && t <= 1)) continue;
           const double val = fm1 + sl * (t + 1);
           if (!(std::abs(val) <= zero_tol * std::max(fm2, fp2))) continue;
+          // Unfold |d| into a signed, smooth function: flip the sign past the crossing, under both
+          // hypotheses (crossing in [i−1, i] or in [i, i+1]); the smoother one (smaller 4th difference)
+          // wins, and the root of the cubic through the four nodes around its bracket is the sample.
+          const double f5[5] = {fm2, fm1, f0, fp1, fp2};
+          double sa[5], sb[5];
+          for (int q = 0; q < 5; ++q) {
+            sa[q] = q >= 2 ? f5[q] : -f5[q];
+            sb[q] = q >= 3 ? f5[q] : -f5[q];
+          }
+          auto d4 = [](const double* s5) { return std::abs(s5[0] - 4 * s5[1] + 6 * s5[2] - 4 * s5[3] + s5[4]); };
+          const bool in_left = d4(sa) < d4(sb);
+          const double* s5 = in_left ? sa : sb;
+          const int base = in_left ? 0 : 1;  // cubic through s5[base .. base+3], bracket [base+1, base+2]
+          auto P = [&](double x) {           // x: offset from node base+1
+            const double y0 = s5[base], y1 = s5[base + 1], y2 = s5[base + 2], y3 = s5[base + 3];
+            return -y0 * x * (x - 1) * (x - 2) / 6 + y1 * (x + 1) * (x - 1) * (x - 2) / 2 -
+                   y2 * (x + 1) * x * (x - 2) / 2 + y3 * (x + 1) * x * (x - 1) / 6;
+          };
+          const double xr = brent_root(P, 0.0, 1.0, s5[base + 1], s5[base + 2], 1e-12);
+          if (std::isfinite(xr)) t = (base - 1) + xr;  // offset from node i
           Eigen::Vector3i cm = c, cp = c;
           cm[d] -= 1;
           cp[d] += 1;
