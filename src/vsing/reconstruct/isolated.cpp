@@ -62,10 +62,9 @@ bool features_at(const Points3& pts, const Vec3& w_c, Features& f) {
   double scale = 0;
   for (const Vec3& p : pts) scale = std::max(scale, (p - c).norm());
   if (!((w_c - c).norm() > 1e-12 * scale)) return false;
-  try_observe(look_at(w_c, c), pts, f, -std::numeric_limits<double>::infinity());
-  for (int i = 0; i < f.size(); ++i)
-    if (!(std::abs(f.Z[i]) > 1e-12 * scale)) return false;
-  return true;
+  // Points well in front (Z >= 0.05 |c − centroid|): σ_max → ∞ as a depth → 0, which would fake a
+  // vanishing σ_min/σ_max.
+  return try_observe(look_at(w_c, c), pts, f, 0.05 * (w_c - c).norm());
 }
 }  // namespace
 

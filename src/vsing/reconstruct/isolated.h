@@ -14,7 +14,8 @@ namespace vsing::reconstruct {
 /// [h_min, h_max] × that distance on the normal's side. For three points auto_box() is used instead.
 SweepBox auto_box_any(const Points3& pts, const AutoBoxOptions& o = {});
 
-/// σ_min / σ_max of L (compute_metrics) at the look-at pose from c to the centroid; NaN when a depth vanishes.
+/// σ_min / σ_max of L (compute_metrics) at the look-at pose from c to the centroid; NaN unless every point
+/// is well in front (Z >= 0.05 |c − centroid|: near Z = 0, σ_max → ∞ would fake a small ratio).
 double sigma_ratio(const Points3& pts, const Vec3& w_c);
 
 struct SingularCandidate {

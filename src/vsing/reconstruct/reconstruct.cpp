@@ -65,6 +65,17 @@ Reconstruction reconstruct_from_samples(SingularSamples samples, const SweepBox&
   r.box = box;
   r.analytic = analytic;
   r.samples = std::move(samples);
+  {  // drop non-finite samples (NaN normals are replaced by zero ones already)
+    SingularSamples clean;
+    clean.method = r.samples.method;
+    clean.edges = r.samples.edges;
+    for (std::size_t i = 0; i < r.samples.size(); ++i) {
+      if (!r.samples.points[i].allFinite()) continue;
+      clean.points.push_back(r.samples.points[i]);
+      if (i < r.samples.normals.size()) clean.normals.push_back(r.samples.normals[i]);
+    }
+    r.samples = std::move(clean);
+  }
   if (r.samples.normals.size() != r.samples.size()) r.samples.normals = estimate_normals_pcl(r.samples.points, 16);
   const double h = box.step.minCoeff();
   RansacOptions ro;

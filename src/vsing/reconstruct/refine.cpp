@@ -87,7 +87,8 @@ double objective(const std::vector<double>& x, std::vector<double>& grad, void* 
   return P->r.squaredNorm();
 }
 
-std::vector<double> run(nlopt::algorithm alg, Problem& P, std::vector<double> x, const PolishOptions& o) {
+std::vector<double> run(nlopt::algorithm alg, Problem& P, const std::vector<double>& x0, const PolishOptions& o) {
+  std::vector<double> x = x0;
   nlopt::opt opt(alg, 5);
   opt.set_min_objective(objective, &P);
   opt.set_xtol_rel(o.xtol_rel);
@@ -98,6 +99,9 @@ std::vector<double> run(nlopt::algorithm alg, Problem& P, std::vector<double> x,
     opt.optimize(x, f);
   } catch (const nlopt::roundoff_limited&) {
     // the minimum is reached to rounding: x holds the best point
+  } catch (const std::runtime_error&) {
+    // "nlopt failure" (e.g. SLSQP on a degenerate step): keep the input point of this stage
+    return x0;
   }
   return x;
 }

@@ -160,13 +160,24 @@ SingularSamples zero_crossings(const GridField& grid, const ScalarField* exact, 
             }
           }
           if (!polished) {
+            // Higher-order polish from the neighbours on the edge's line, used only where they are of the
+            // size a smooth field has there (|f(−1)|, |f(2)| <= 8 max(|f0|, |f1|)); a field that blows up
+            // nearby (det L ∝ (Z1 Z2 Z3)⁻³ next to the points' plane) falls back to a quadratic or linear.
             const double fm = v.along(c, d, -1), f2 = v.along(c, d, 2);
-            if (std::isfinite(fm) && std::isfinite(f2)) {
-              // Lagrange cubic through t = −1, 0, 1, 2.
-              auto P = [&](double s) {
+            const double lim = 8 * std::max(std::abs(f0), std::abs(f1));
+            const bool okm = std::isfinite(fm) && std::abs(fm) <= lim, ok2 = std::isfinite(f2) && std::abs(f2) <= lim;
+            std::function<double(double)> P;
+            if (okm && ok2) {  // Lagrange cubic through t = −1, 0, 1, 2
+              P = [=](double s) {
                 return -fm * s * (s - 1) * (s - 2) / 6 + f0 * (s + 1) * (s - 1) * (s - 2) / 2 -
                        f1 * (s + 1) * s * (s - 2) / 2 + f2 * (s + 1) * s * (s - 1) / 6;
               };
+            } else if (okm) {  // quadratic through t = −1, 0, 1
+              P = [=](double s) { return fm * s * (s - 1) / 2 - f0 * (s + 1) * (s - 1) + f1 * (s + 1) * s / 2; };
+            } else if (ok2) {  // quadratic through t = 0, 1, 2
+              P = [=](double s) { return f0 * (s - 1) * (s - 2) / 2 - f1 * s * (s - 2) + f2 * s * (s - 1) / 2; };
+            }
+            if (P) {
               const double tc = brent_root(P, 0.0, 1.0, f0, f1, o.xtol_rel);
               if (std::isfinite(tc)) t = tc;
             }
