@@ -51,6 +51,9 @@ def main(d):
             continue
         c = np.asarray(cyl["axis_point"], float) - o
         ax.plot(c @ u + cyl["radius"] * np.cos(th), c @ v + cyl["radius"] * np.sin(th), style, lw=1.2, label=name)
+    pts = np.asarray(rep.get("object_points", []), float).reshape(-1, 3)
+    if len(pts):
+        ax.plot((pts - o) @ u, (pts - o) @ v, "k^", ms=7, label="object points")
     ax.set_aspect("equal")
     ax.set_xlabel("u (along the axis' normal plane)")
     ax.set_ylabel("v")

@@ -35,3 +35,13 @@ eval:
     distances: [-0.01, -0.001, -1.0e-6, 0.0, 1.0e-6, 0.001, 0.01]
     azimuths: 3
     look_at: centroid
+reconstruct:                      # the `cylinder` stage of vsing run (README-reconstruct.md)
+  cells: 32                       # grid cells along the longest side of the automatic box
+  half_width: 2.0                 # in-plane half-width, circumradii around the circumcentre
+  h_min: 0.2                      # heights above the plane, circumradii
+  h_max: 2.0
+  box_frame: plane                # plane (triangle frame) or world (axis-aligned)
+  cgal: true
+  pcl: true
+  seed: 1
+  plots: true

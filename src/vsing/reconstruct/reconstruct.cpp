@@ -118,6 +118,7 @@ Reconstruction reconstruct_from_points(const Points3& pts, const ReconstructOpti
   const double t_samples = since(t1);
   Reconstruction r = reconstruct_from_samples(std::move(s), box, analytic, o);
   r.input = "points";
+  r.object_points = pts;
   r.field = "g = det(L)·(Z1 Z2 Z3)³";
   r.seconds_sampling = t_sampling;
   r.seconds_samples = t_samples;
@@ -254,6 +255,7 @@ Reconstruction reconstruct_from_cloud(const PointCloud& cloud, const std::string
   const double t_samples = since(t1);
   Reconstruction r = reconstruct_from_samples(std::move(s), box, analytic, o);
   r.box_known = grid_ok;
+  if (pts) r.object_points = *pts;
   r.input = source;
   r.field = name;
   r.seconds_sampling = t_read;
@@ -266,6 +268,8 @@ nlohmann::json Reconstruction::report() const {
   nlohmann::json j;
   j["input"] = input;
   j["field"] = field;
+  j["object_points"] = nlohmann::json::array();
+  for (const Vec3& p : object_points) j["object_points"].push_back({p.x(), p.y(), p.z()});
   const Vec3 at = box_centre(box);
   j["box"] = {{"origin", {box.origin.x(), box.origin.y(), box.origin.z()}},
               {"axes_columns", {{box.w_R_b(0, 0), box.w_R_b(1, 0), box.w_R_b(2, 0)},

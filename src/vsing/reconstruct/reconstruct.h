@@ -33,6 +33,7 @@ struct Reconstruction {
   SingularSamples samples;
   CylinderFit cgal, pcl, polished;
   std::optional<Cylinder> analytic;
+  Points3 object_points;           ///< the scene's points when known (reported, drawn)
   std::string input;               ///< "points" or the sample file
   std::string field;               ///< field the samples came from ("g" when made on the fly)
   double seconds_sampling = 0, seconds_samples = 0, seconds_total = 0;
