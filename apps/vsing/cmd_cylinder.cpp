@@ -1,6 +1,8 @@
 // `vsing cylinder`: reconstruct the singularity cylinder from sampled poses (made on the fly around the
 // points, or read from a map's samples) and compare it with the analytic one; and the `cylinder` stage of
 // `vsing run`.
+#include <tbb/global_control.h>
+
 #include <chrono>
 #include <iostream>
 #include <sstream>
@@ -20,6 +22,7 @@ struct CylinderOptions {
   std::string points, samples, out, field, frame = "plane";
   rec::ReconstructOptions r;
   bool plots = true;
+  int threads = 0;
 };
 
 rec::BoxFrame parse_frame(const std::string& s, const std::function<void(const std::string&)>& fail) {
@@ -88,6 +91,8 @@ void run_cylinder(CylinderOptions o) {
   o.r.box.frame = parse_frame(o.frame, [](const std::string& m) { throw InputError("", 0, "--box-frame", m); });
   if (!(o.r.box.h_max > o.r.box.h_min)) throw InputError("", 0, "--h-max", "must exceed --h-min");
   const std::filesystem::path dir(o.out);
+  std::optional<tbb::global_control> limit;
+  if (o.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(o.threads));
   Manifest manifest("cylinder");
   const auto t0 = std::chrono::steady_clock::now();
   const nlohmann::json rep = reconstruct_into(pts, o.samples, o.r, dir, "", manifest, o.plots);
@@ -122,12 +127,15 @@ CommandRegistrar reg(30, [](CLI::App& root) {
   sub->add_flag("!--no-cgal", o->r.cgal, "skip CGAL's Efficient_RANSAC");
   sub->add_flag("!--no-pcl", o->r.pcl, "skip PCL's SAC segmentation");
   sub->add_flag("!--no-plots", o->plots, "do not draw the PNGs");
+  add_threads_option(sub, o->threads);
   sub->callback([o] { run_cylinder(*o); });
 });
 
 // Stage of `vsing run`: the default scenario's cylinder (a 32-cell box: a fraction of a second).
 RunStageRegistrar stage(30, "cylinder", [](RunContext& rc) {
   const Scenario& sc = rc.scenario;
+  std::optional<tbb::global_control> limit;
+  if (rc.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(rc.threads));
   rec::ReconstructOptions o;
   o.box.cells = 32;
   bool plots = true;

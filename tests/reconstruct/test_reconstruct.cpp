@@ -3,6 +3,7 @@
 #include "vsing/reconstruct/reconstruct.h"
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <Eigen/Geometry>
 #include <random>
@@ -273,6 +274,24 @@ TEST(Isolated, FourPointsReportWhatIsThere) {
     EXPECT_EQ(m.singular, m.ratio <= 1e-7);
   }
   std::cerr << "4 points: " << j.dump() << "\n";
+}
+
+TEST(Reconstruct, SameReportForAnyThreadCount) {
+  ReconstructOptions o;
+  o.box.cells = 20;
+  const Points3 p = {Vec3(1.1, 0.2, 3.0), Vec3(0.7, 0.5, 3.1), Vec3(0.8, -0.1, 2.7)};
+  nlohmann::json many = reconstruct_from_points(p, o).report(), one;
+  {
+    tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 1);
+    one = reconstruct_from_points(p, o).report();
+  }
+  // Timings differ; everything else is bit for bit the same.
+  auto strip = [](nlohmann::json j) {
+    j.erase("seconds");
+    for (auto& [k, f] : j["fits"].items()) f.erase("seconds");
+    return j;
+  };
+  EXPECT_EQ(strip(many).dump(), strip(one).dump());
 }
 
 }  // namespace
