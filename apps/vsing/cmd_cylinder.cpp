@@ -37,12 +37,12 @@ rec::BoxFrame parse_frame(const std::string& s, const std::function<void(const s
 nlohmann::json reconstruct_into(const std::optional<Points3>& pts, const std::string& samples,
                                 const rec::ReconstructOptions& o, const std::filesystem::path& dir,
                                 const std::string& prefix, Manifest& manifest, bool plots) {
-  ensure_writable_dir(dir);
   nlohmann::json report;
   if (samples.empty() && pts && pts->size() >= 4) {
     // No cylinder is expected: say what there is.
     const rec::SweepBox box = rec::auto_box_any(*pts, o.box);
     const rec::IsolatedReport iso = rec::find_isolated_singularities(*pts, box);
+    ensure_writable_dir(dir);
     report = iso.json();
     report["points"] = pts->size();
     write_json_atomic(dir / "report.json", report);
@@ -50,7 +50,9 @@ nlohmann::json reconstruct_into(const std::optional<Points3>& pts, const std::st
     return report;
   }
   const rec::Reconstruction r = samples.empty() ? rec::reconstruct_from_points(*pts, o)
-                                                : rec::reconstruct_from_cloud(rec::read_sample_cloud(samples), samples, pts, o);
+                                                : rec::reconstruct_from_cloud(rec::read_sample_cloud(rec::find_map_samples(samples, o.field)),
+                                                                             rec::find_map_samples(samples, o.field).string(), pts, o);
+  ensure_writable_dir(dir);  // only once there is something to write: bad input leaves no directory
   for (const auto& f : rec::write_reconstruction(r, dir)) manifest.add_output(prefix + f.path, f.kind, f.description);
   report = r.report();
   if (plots && run_analysis_script("reconstruct_plots.py", {dir.string()})) {
@@ -117,7 +119,7 @@ CommandRegistrar reg(30, [](CLI::App& root) {
   auto o = std::make_shared<CylinderOptions>();
   auto* sub = root.add_subcommand("cylinder", "reconstruct the singularity cylinder from sampled poses and compare it with the analytic one");
   sub->add_option("--points", o->points, "object points CSV (X,Y,Z); alone: samples a box around them");
-  sub->add_option("--samples", o->samples, "map samples (.pcd/.ply/.csv with x,y,z and a signed field or sigma_min)");
+  sub->add_option("--samples", o->samples, "map samples (.pcd/.ply/.csv with x,y,z and a signed field or sigma_min), or a map directory holding one");
   sub->add_option("--field", o->field, "field of --samples to use (default: g, signed_field, det_signed, det_identity, det_L, else sigma_min)");
   sub->add_option("-o,--output", o->out, "output directory")->required();
   add_box_options(sub, o->r);

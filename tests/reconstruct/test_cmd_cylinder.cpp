@@ -49,8 +49,11 @@ TEST(CmdCylinder, FromAMapFile) {
         std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g\n", x, y, z, 0.5 - rho2);
         csv += line;
       }
-  write_text(tmp / "map.csv", csv);
-  const auto r = run_vsing("cylinder --samples '" + (tmp / "map.csv").string() + "' -o '" + (tmp / "out").string() + "' --no-plots");
+  // Given as a map directory: the sample file is found in it.
+  std::filesystem::create_directories(tmp / "map");
+  write_text(tmp / "map" / "samples.csv", csv);
+  write_text(tmp / "map" / "notes.txt", "not a sample file\n");
+  const auto r = run_vsing("cylinder --samples '" + (tmp / "map").string() + "' -o '" + (tmp / "out").string() + "' --no-plots");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = read_json(tmp / "out" / "report.json");
   EXPECT_EQ(j["samples"]["method"], "zero_crossing_cubic");
@@ -86,6 +89,7 @@ TEST(CmdCylinder, BadSamplesFailClearly) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("m.csv"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("sigma_min"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(tmp / "out"));
   const auto r2 = run_vsing("cylinder -o '" + (tmp / "out").string() + "'");
   EXPECT_EQ(r2.exit_code, 1);
   EXPECT_NE(r2.err.find("--points"), std::string::npos) << r2.err;

@@ -294,5 +294,24 @@ TEST(Reconstruct, SameReportForAnyThreadCount) {
   EXPECT_EQ(strip(many).dump(), strip(one).dump());
 }
 
+TEST(FindMapSamples, PrefersASignedFieldThenSigmaMin) {
+  test::TempDir tmp;
+  PointCloud a;
+  a.field_names = {"sigma_min"};
+  PointCloud b;
+  b.field_names = {"trace_F", "det_L"};
+  const double v[2] = {1, 2};
+  a.add(Vec3(0, 0, 0), v);
+  b.add(Vec3(0, 0, 0), v);
+  write_cloud_csv(tmp / "a.csv", a);
+  write_ply(tmp / "b.ply", b);
+  test::write_text(tmp / "c.pcd", "not really a pcd\n");
+  EXPECT_EQ(find_map_samples(tmp.path).filename(), "b.ply");                 // det_L: a signed field
+  EXPECT_EQ(find_map_samples(tmp.path, "sigma_min").filename(), "a.csv");   // asked for
+  EXPECT_EQ(find_map_samples(tmp / "a.csv"), tmp / "a.csv");                // a file as it is
+  std::filesystem::create_directories(tmp / "empty");
+  EXPECT_THROW(find_map_samples(tmp / "empty"), InputError);
+}
+
 }  // namespace
 }  // namespace vsing::reconstruct

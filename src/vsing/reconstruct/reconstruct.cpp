@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "vsing/io/csv.h"
 #include "vsing/io/input_error.h"
@@ -169,11 +171,82 @@ PointCloud read_sample_cloud(const std::filesystem::path& file) {
   return c;
 }
 
+namespace {
+const std::vector<std::string>& signed_names() {
+  static const std::vector<std::string> n = {"g", "signed_field", "det_signed", "det_identity", "det_L"};
+  return n;
+}
+const std::vector<std::string>& sigma_names() {
+  static const std::vector<std::string> n = {"sigma_min", "sigma_6", "sigma6"};
+  return n;
+}
+
+/// Field names of a sample file, from its header only.
+std::vector<std::string> header_fields(const std::filesystem::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  std::vector<std::string> names;
+  std::string line;
+  const std::string ext = f.extension().string();
+  if (ext == ".csv") {
+    while (std::getline(in, line))
+      if (!line.empty() && line[0] != '#') return split_csv_line(line);
+    return names;
+  }
+  for (int k = 0; k < 200 && std::getline(in, line); ++k) {
+    std::istringstream ss(line);
+    std::string w;
+    ss >> w;
+    if (ext == ".pcd" && w == "FIELDS") {
+      while (ss >> w) names.push_back(w);
+      return names;
+    }
+    if (ext == ".ply" && w == "property") {
+      std::string type, name;
+      ss >> type >> name;
+      names.push_back(name.rfind("scalar_", 0) == 0 ? name.substr(7) : name);
+    }
+    if (w == "end_header" || w == "DATA") break;
+  }
+  return names;
+}
+}  // namespace
+
+std::filesystem::path find_map_samples(const std::filesystem::path& p, const std::string& field) {
+  namespace fs = std::filesystem;
+  if (!fs::is_directory(p)) return p;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(p))
+    if (e.is_regular_file()) files.push_back(e.path());
+  auto rank = [](const fs::path& f) {
+    const std::string x = f.extension().string();
+    return x == ".pcd" ? 0 : x == ".ply" ? 1 : x == ".csv" ? 2 : 3;
+  };
+  std::sort(files.begin(), files.end(), [&](const fs::path& a, const fs::path& b) {
+    return rank(a) != rank(b) ? rank(a) < rank(b) : a.filename() < b.filename();
+  });
+  for (const auto* names : {&signed_names(), &sigma_names()})
+    for (const fs::path& f : files) {
+      if (rank(f) == 3) continue;
+      const auto h = header_fields(f);
+      auto has = [&](const std::string& n) { return std::find(h.begin(), h.end(), n) != h.end(); };
+      if (!field.empty()) {
+        if (has(field)) return f;
+        continue;
+      }
+      for (const auto& n : *names)
+        if (has(n)) return f;
+    }
+  throw InputError(p.string(), 0, field,
+                   "no .pcd/.ply/.csv sample file in this directory has " +
+                       (field.empty() ? std::string("a signed field (g, signed_field, det_signed, det_identity, det_L) or sigma_min")
+                                      : "the field '" + field + "'"));
+}
+
 Reconstruction reconstruct_from_cloud(const PointCloud& cloud, const std::string& source,
                                       const std::optional<Points3>& pts, const ReconstructOptions& o) {
   const auto t0 = Clock::now();
-  static const std::vector<std::string> signed_names = {"g", "signed_field", "det_signed", "det_identity", "det_L"};
-  static const std::vector<std::string> sigma_names = {"sigma_min", "sigma_6", "sigma6"};
+  const auto& signed_names_ = signed_names();
+  const auto& sigma_names_ = sigma_names();
   int field = -1;
   bool is_signed = false;
   std::string name;
@@ -185,11 +258,11 @@ Reconstruction reconstruct_from_cloud(const PointCloud& cloud, const std::string
       throw InputError(source, 0, o.field, "no such field in the samples (fields: " + have + ")");
     }
     name = o.field;
-    is_signed = std::find(sigma_names.begin(), sigma_names.end(), o.field) == sigma_names.end();
+    is_signed = std::find(sigma_names_.begin(), sigma_names_.end(), o.field) == sigma_names_.end();
   } else {
-    for (const auto& n : signed_names)
+    for (const auto& n : signed_names_)
       if (field < 0 && (field = cloud.field_index(n)) >= 0) name = n, is_signed = true;
-    for (const auto& n : sigma_names)
+    for (const auto& n : sigma_names_)
       if (field < 0 && (field = cloud.field_index(n)) >= 0) name = n;
     if (field < 0) {
       std::string have;

@@ -59,6 +59,12 @@ Reconstruction reconstruct_from_cloud(const PointCloud& cloud, const std::string
 /// Reads a cloud for reconstruct_from_cloud: .pcd, .ply, or .csv with columns x,y,z (or cx,cy,cz) + fields.
 PointCloud read_sample_cloud(const std::filesystem::path& file);
 
+/// A map directory's sample file: among its .pcd, .ply and .csv files (that order, then by name), the first
+/// whose header names a signed field (g, signed_field, det_signed, det_identity, det_L), else the first
+/// naming sigma_min / sigma_6; `field` ("" = automatic) must be in the header when given. A path that is
+/// a file is returned as it is. InputError naming the directory when none fits.
+std::filesystem::path find_map_samples(const std::filesystem::path& dir_or_file, const std::string& field = "");
+
 struct OutputFile {
   std::string path, kind, description;
 };
