@@ -49,9 +49,9 @@ nlohmann::json reconstruct_into(const std::optional<Points3>& pts, const std::st
     manifest.add_output(prefix + "report.json", "json", "local minima of sigma_min/sigma_max and singular positions (n >= 4: no cylinder expected)");
     return report;
   }
+  const std::filesystem::path file = samples.empty() ? std::filesystem::path() : rec::find_map_samples(samples, o.field);
   const rec::Reconstruction r = samples.empty() ? rec::reconstruct_from_points(*pts, o)
-                                                : rec::reconstruct_from_cloud(rec::read_sample_cloud(rec::find_map_samples(samples, o.field)),
-                                                                             rec::find_map_samples(samples, o.field).string(), pts, o);
+                                                : rec::reconstruct_from_cloud(rec::read_sample_cloud(file), file.string(), pts, o);
   ensure_writable_dir(dir);  // only once there is something to write: bad input leaves no directory
   for (const auto& f : rec::write_reconstruction(r, dir)) manifest.add_output(prefix + f.path, f.kind, f.description);
   report = r.report();
@@ -109,10 +109,10 @@ void run_cylinder(CylinderOptions o) {
 }
 
 void add_box_options(CLI::App* sub, rec::ReconstructOptions& r) {
-  sub->add_option("--cells", r.box.cells, "grid cells along the longest side of the automatic box")->check(CLI::Range(4, 2000));
-  sub->add_option("--half-width", r.box.half_width, "in-plane half-width of the box, in circumradii")->check(CLI::PositiveNumber);
-  sub->add_option("--h-min", r.box.h_min, "lowest height above the plane, in circumradii");
-  sub->add_option("--h-max", r.box.h_max, "highest height above the plane, in circumradii");
+  sub->add_option("--cells", r.box.cells, "grid cells along the longest side of the automatic box")->capture_default_str()->check(CLI::Range(4, 2000));
+  sub->add_option("--half-width", r.box.half_width, "in-plane half-width of the box, in circumradii")->capture_default_str()->check(CLI::PositiveNumber);
+  sub->add_option("--h-min", r.box.h_min, "lowest height above the plane, in circumradii")->capture_default_str();
+  sub->add_option("--h-max", r.box.h_max, "highest height above the plane, in circumradii")->capture_default_str();
 }
 
 CommandRegistrar reg(30, [](CLI::App& root) {
@@ -123,9 +123,9 @@ CommandRegistrar reg(30, [](CLI::App& root) {
   sub->add_option("--field", o->field, "field of --samples to use (default: g, signed_field, det_signed, det_identity, det_L, else sigma_min)");
   sub->add_option("-o,--output", o->out, "output directory")->required();
   add_box_options(sub, o->r);
-  sub->add_option("--box-frame", o->frame, "axes of the automatic box: plane (triangle frame) or world");
+  sub->add_option("--box-frame", o->frame, "axes of the automatic box: plane (triangle frame) or world")->capture_default_str();
   sub->add_option("--sigma-threshold", o->r.sigma_threshold, "scattered sigma_min samples: threshold (default: 2 % quantile)");
-  sub->add_option("--seed", o->r.seed, "seed of CGAL's RANSAC");
+  sub->add_option("--seed", o->r.seed, "seed of CGAL's RANSAC")->capture_default_str();
   sub->add_flag("!--no-cgal", o->r.cgal, "skip CGAL's Efficient_RANSAC");
   sub->add_flag("!--no-pcl", o->r.pcl, "skip PCL's SAC segmentation");
   sub->add_flag("!--no-plots", o->plots, "do not draw the PNGs");

@@ -86,10 +86,12 @@ Reconstruction reconstruct_from_samples(SingularSamples samples, const SweepBox&
   ro.seed = o.seed;
   ro.max_radius = box.extent().norm();
   const SingularSamples sub = stride_subsample(r.samples, o.max_ransac_samples);
+  r.cgal.method = "cgal_efficient_ransac";
+  r.cgal.note = "disabled";
+  r.pcl.method = "pcl_sac_cylinder";
+  r.pcl.note = "disabled";
   if (o.cgal) r.cgal = fit_cgal_ransac(sub, ro);
-  else r.cgal.method = "cgal_efficient_ransac", r.cgal.note = "disabled";
   if (o.pcl) r.pcl = fit_pcl_sac(sub, ro);
-  else r.pcl.method = "pcl_sac_cylinder", r.pcl.note = "disabled";
   // Guess for the polish: the RANSAC fit closer to the samples.
   const CylinderFit* guess = nullptr;
   for (const CylinderFit* f : {&r.pcl, &r.cgal})
