@@ -18,8 +18,10 @@ import numpy as np  # noqa: E402
 def frame(axis):
     a = np.asarray(axis, float)
     a /= np.linalg.norm(a)
+    # u: world x projected on the plane normal to the axis (world y when x is nearly along the axis), so a
+    # vertical axis gives the usual x-y top view.
     t = np.array([1.0, 0, 0]) if abs(a[0]) < 0.9 else np.array([0, 1.0, 0])
-    u = np.cross(a, t)
+    u = t - (t @ a) * a
     u /= np.linalg.norm(u)
     return a, u, np.cross(a, u)
 
@@ -55,8 +57,8 @@ def main(d):
     if len(pts):
         ax.plot((pts - o) @ u, (pts - o) @ v, "k^", ms=7, label="object points")
     ax.set_aspect("equal")
-    ax.set_xlabel("u (along the axis' normal plane)")
-    ax.set_ylabel("v")
+    ax.set_xlabel("u (world x projected on the plane normal to the axis)")
+    ax.set_ylabel("v = axis × u")
     title = "singular samples, top view (%d)" % len(pu)
     if "vs_analytic" in rep["result"]:
         e = rep["result"]["vs_analytic"]
