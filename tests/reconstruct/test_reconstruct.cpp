@@ -52,11 +52,13 @@ struct Shape {
   Vec2 a, b, c;
 };
 // Triangles in their own plane: acute, obtuse, nearly degenerate (flat: r = 12.5 sides; sliver: one side
-// 2e-3 of the others).
+// 2e-3 of the others; very flat: r = 1250 sides, the triangle far below the grid step — measured errors
+// 1e-9, as L's determinant loses digits there, still 1e5 below the targets).
 const Shape kShapes[] = {{"acute", {0, 0}, {1, 0}, {0.45, 0.8}},
                          {"obtuse", {0, 0}, {1, 0}, {0.2, 0.15}},
                          {"flat", {0, 0}, {1, 0}, {0.5, 0.01}},
-                         {"sliver", {0, 0}, {1, 0}, {1.0, 0.002}}};
+                         {"sliver", {0, 0}, {1, 0}, {1.0, 0.002}},
+                         {"very_flat", {0, 0}, {1, 0}, {0.5, 1e-4}}};
 
 TEST(Reconstruct, RandomTrianglesAnyPlaneScaleAndPlace) {
   std::mt19937 rng(2024);
