@@ -315,5 +315,45 @@ TEST(FindMapSamples, PrefersASignedFieldThenSigmaMin) {
   EXPECT_THROW(find_map_samples(tmp / "empty"), InputError);
 }
 
+TEST(ReconstructFromCloud, SignedFieldOnARotatedGridOrScattered) {
+  const Points3 p = {Vec3(1.1, 0.2, 3.0), Vec3(0.7, 0.5, 3.1), Vec3(0.8, -0.1, 2.7)};
+  // A grid in the triangle's frame (not world axes): no world grid is recognized, the k-nearest-neighbour
+  // sign changes are used; with the model, Brent puts them on the surface and the strict targets hold.
+  AutoBoxOptions bo;
+  bo.cells = 24;
+  const SweepBox b = auto_box(p, bo);
+  const GridField g = sample_signed_field(p, b);
+  PointCloud rot;
+  rot.field_names = {"g"};
+  for (int k = 0; k < b.n[2]; ++k)
+    for (int j = 0; j < b.n[1]; ++j)
+      for (int i = 0; i < b.n[0]; ++i) rot.add(b.node(i, j, k), &g.value[b.index(i, j, k)]);
+  const Reconstruction a = reconstruct_from_cloud(rot, "rotated", p, ReconstructOptions{});
+  EXPECT_EQ(a.samples.method, "scattered_crossing_brent");
+  expect_accurate(a, "rotated grid + model");
+  // Random samples with g and no model: linear roots between neighbours (g is quadratic along a segment:
+  // error ~ (segment length)² / (8 r), biased outward), PCL normals. Stated accuracy: radius 2e-3 rel,
+  // axis 0.1°, offset 1e-3 r with 40 000 samples (measured 5.7e-4, 2.6e-3°, 1.6e-5 r).
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> u(0, 1);
+  PointCloud sc;
+  sc.field_names = {"g"};
+  for (int i = 0; i < 40000; ++i) {
+    const Vec3 w = b.origin + b.w_R_b * b.extent().cwiseProduct(Vec3(u(rng), u(rng), u(rng)));
+    const double v = signed_field(p, w);
+    sc.add(w, &v);
+  }
+  Reconstruction r = reconstruct_from_cloud(sc, "scattered", std::nullopt, ReconstructOptions{});
+  EXPECT_EQ(r.samples.method, "scattered_crossing_linear");
+  r.analytic = singularity_cylinder(p);
+  ASSERT_NE(r.best(), nullptr);
+  const CylinderComparison c = compare_cylinders(r.best()->cylinder, *r.analytic, r.box.origin + 0.5 * r.box.extent());
+  std::cerr << "scattered g: n " << r.samples.size() << " fit " << r.best()->method << " radius_rel " << c.radius_rel
+            << " angle " << c.axis_angle_deg << " offset/r " << c.axis_offset / r.analytic->radius << "\n";
+  EXPECT_LE(c.radius_rel, 2e-3);
+  EXPECT_LE(c.axis_angle_deg, 0.1);
+  EXPECT_LE(c.axis_offset, 1e-3 * r.analytic->radius);
+}
+
 }  // namespace
 }  // namespace vsing::reconstruct

@@ -7,6 +7,7 @@
 #include <pcl/point_types.h>
 #include <pcl/sample_consensus/method_types.h>
 #include <pcl/sample_consensus/model_types.h>
+#include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/search/kdtree.h>
 #include <pcl/segmentation/sac_segmentation.h>
 
@@ -96,6 +97,26 @@ Points3 estimate_normals_pcl(const Points3& pts, int k) {
     const auto& n = normals[i];
     const Vec3 v(n.normal_x, n.normal_y, n.normal_z);
     if (std::isfinite(v.squaredNorm()) && v.squaredNorm() > 0) out[i] = v.normalized();
+  }
+  return out;
+}
+
+std::vector<std::pair<int, int>> sign_change_pairs(const Points3& pts, const std::vector<double>& v, int k) {
+  std::vector<std::pair<int, int>> out;
+  if (pts.size() < 2) return out;
+  auto cloud = to_pcl(pts, mean_of(pts));
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  tree.setInputCloud(cloud);
+  const int kk = std::min<int>(k + 1, static_cast<int>(pts.size()));
+  std::vector<int> idx(static_cast<std::size_t>(kk));
+  std::vector<float> d2(static_cast<std::size_t>(kk));
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (!(v[i] > 0)) continue;
+    const int found = tree.nearestKSearch((*cloud)[i], kk, idx, d2);
+    for (int q = 0; q < found; ++q) {
+      const int j = idx[static_cast<std::size_t>(q)];
+      if (j != static_cast<int>(i) && v[static_cast<std::size_t>(j)] <= 0) out.emplace_back(static_cast<int>(i), j);
+    }
   }
   return out;
 }

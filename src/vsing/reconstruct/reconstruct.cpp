@@ -213,6 +213,27 @@ std::vector<std::string> header_fields(const std::filesystem::path& f) {
 }
 }  // namespace
 
+namespace {
+/// A scattered cloud's box: its bounding box, with the mean sample spacing as the "step".
+SweepBox bounding_box(const PointCloud& cloud) {
+  SweepBox box;
+  Vec3 lo = Vec3::Constant(1e300), hi = -lo;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const Vec3 p(cloud.xyz[3 * i], cloud.xyz[3 * i + 1], cloud.xyz[3 * i + 2]);
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  box.origin = lo;
+  const Vec3 size = (hi - lo).cwiseMax(1e-300);
+  const double spacing = std::cbrt(size.prod() / static_cast<double>(std::max<std::size_t>(1, cloud.size())));
+  for (int k = 0; k < 3; ++k) {
+    box.n[k] = std::max(2, static_cast<int>(std::round(size[k] / spacing)) + 1);
+    box.step[k] = size[k] / (box.n[k] - 1);
+  }
+  return box;
+}
+}  // namespace
+
 std::filesystem::path find_map_samples(const std::filesystem::path& p, const std::string& field) {
   namespace fs = std::filesystem;
   if (!fs::is_directory(p)) return p;
@@ -285,12 +306,28 @@ Reconstruction reconstruct_from_cloud(const PointCloud& cloud, const std::string
     g = grid_from_cloud(cloud, field, source);
     box = g.box;
   } catch (const InputError&) {
-    if (is_signed) throw;  // a signed field needs the grid's edges
-    grid_ok = false;
+    grid_ok = false;  // scattered samples (or a grid in another frame)
   }
   const double t_read = since(t0);
   const auto t1 = Clock::now();
-  if (is_signed) {
+  if (is_signed && !grid_ok) {
+    Points3 p;
+    std::vector<double> v;
+    p.reserve(cloud.size());
+    v.reserve(cloud.size());
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      p.emplace_back(cloud.xyz[3 * i], cloud.xyz[3 * i + 1], cloud.xyz[3 * i + 2]);
+      v.push_back(cloud.field(i, static_cast<std::size_t>(field)));
+    }
+    if (analytic) {
+      const Points3 p3 = *pts;
+      const ScalarField exact = [p3](const Vec3& c) { return signed_field(p3, c); };
+      s = scattered_crossings(p, v, &exact);
+    } else {
+      s = scattered_crossings(p, v, nullptr);
+    }
+    box = bounding_box(cloud);
+  } else if (is_signed) {
     if (analytic) {
       const Points3 p3 = *pts;
       const ScalarField exact = [p3](const Vec3& c) { return signed_field(p3, c); };
@@ -314,18 +351,7 @@ Reconstruction reconstruct_from_cloud(const PointCloud& cloud, const std::string
       thr = v[q];
     }
     s = sigma_min_threshold(cloud, field, thr);
-    // The box: the cloud's bounding box; its "step": the mean spacing of the samples.
-    Vec3 lo = Vec3::Constant(1e300), hi = -lo;
-    for (std::size_t i = 0; i < cloud.size(); ++i) {
-      const Vec3 p(cloud.xyz[3 * i], cloud.xyz[3 * i + 1], cloud.xyz[3 * i + 2]);
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-    box.origin = lo;
-    const double spacing = std::cbrt((hi - lo).prod() / static_cast<double>(cloud.size()));
-    box.step = Vec3::Constant(spacing);
-    for (int k = 0; k < 3; ++k) box.n[k] = std::max(2, static_cast<int>(std::round((hi[k] - lo[k]) / spacing)) + 1);
-    for (int k = 0; k < 3; ++k) box.step[k] = (hi[k] - lo[k]) / (box.n[k] - 1);
+    box = bounding_box(cloud);
   }
   const double t_samples = since(t1);
   Reconstruction r = reconstruct_from_samples(std::move(s), box, analytic, o);

@@ -51,8 +51,8 @@ Reconstruction reconstruct_from_samples(SingularSamples samples, const SweepBox&
 Reconstruction reconstruct_from_points(const Points3& pts, const ReconstructOptions& o);
 
 /// From a point cloud (a map's samples): a signed field column (zero crossings, Brent-polished with the
-/// model when `pts` holds three points, else cubic) or a σ_min column (valleys on a grid, threshold on a
-/// scattered cloud). InputError when neither column exists (naming the columns found).
+/// model when `pts` holds three points, else cubic on a grid / linear between k-nearest neighbours of a
+/// scattered cloud) or a σ_min column (valleys on a grid, threshold on a scattered cloud). InputError when neither column exists (naming the columns found).
 Reconstruction reconstruct_from_cloud(const PointCloud& cloud, const std::string& source,
                                       const std::optional<Points3>& pts, const ReconstructOptions& o);
 

@@ -151,7 +151,10 @@ SingularSamples zero_crossings(const GridField& grid, const ScalarField* exact, 
           if (exact) {
             auto fe = [&](double s) { return (*exact)(p0 + s * (p1 - p0)); };
             const double e0 = fe(0.0), e1 = fe(1.0);
-            if (std::isfinite(e0) && std::isfinite(e1) && (e0 > 0) != (e1 > 0)) {
+            // The model decides: a sign change of rounded map values that the model does not confirm
+            // is no crossing.
+            if (std::isfinite(e0) && std::isfinite(e1) && (e0 > 0) == (e1 > 0)) continue;
+            if (std::isfinite(e0) && std::isfinite(e1)) {
               const double te = brent_root(fe, 0.0, 1.0, e0, e1, o.xtol_rel);
               if (std::isfinite(te)) {
                 t = te;
@@ -271,6 +274,47 @@ SingularSamples sigma_min_threshold(const PointCloud& cloud, int f, double thres
       s.points.emplace_back(cloud.xyz[3 * i], cloud.xyz[3 * i + 1], cloud.xyz[3 * i + 2]);
   }
   s.edges = cloud.size();
+  return s;
+}
+
+SingularSamples scattered_crossings(const Points3& pts, const std::vector<double>& v, const ScalarField* exact, int k) {
+  SingularSamples s;
+  s.method = exact ? "scattered_crossing_brent" : "scattered_crossing_linear";
+  const auto pairs = sign_change_pairs(pts, v, k);
+  s.edges = pairs.size();
+  for (const auto& [i, j] : pairs) {
+    const Vec3 p0 = pts[static_cast<std::size_t>(i)], p1 = pts[static_cast<std::size_t>(j)];
+    const double f0 = v[static_cast<std::size_t>(i)], f1 = v[static_cast<std::size_t>(j)];
+    double t = f0 / (f0 - f1);
+    Vec3 n = Vec3::Zero();
+    bool polished = false;
+    if (exact) {
+      auto fe = [&](double a) { return (*exact)(p0 + a * (p1 - p0)); };
+      const double e0 = fe(0.0), e1 = fe(1.0);
+      if (std::isfinite(e0) && std::isfinite(e1) && (e0 > 0) == (e1 > 0)) continue;  // the model decides
+      if (std::isfinite(e0) && std::isfinite(e1)) {
+        const double te = brent_root(fe, 0.0, 1.0, e0, e1, 1e-12);
+        if (std::isfinite(te)) {
+          t = te;
+          polished = true;
+        }
+      }
+    }
+    const Vec3 p = p0 + t * (p1 - p0);
+    if (polished) {
+      const double h = 1e-3 * (p1 - p0).norm();
+      Vec3 gr;
+      for (int a = 0; a < 3; ++a) {
+        Vec3 pa = p, pb = p;
+        pa[a] += h;
+        pb[a] -= h;
+        gr[a] = ((*exact)(pa) - (*exact)(pb)) / (2 * h);
+      }
+      n = unit_or_zero(gr);
+    }
+    s.points.push_back(p);
+    if (exact) s.normals.push_back(n);
+  }
   return s;
 }
 

@@ -46,6 +46,16 @@ SingularSamples sigma_min_valleys(const GridField& sigma_min, double zero_tol = 
 /// Samples with σ_min <= threshold (scattered clouds, no grid): the crude fallback; no normals.
 SingularSamples sigma_min_threshold(const PointCloud& cloud, int sigma_field, double threshold);
 
+/// Pairs (i, j) among each sample's k nearest neighbours (PCL kd-tree) with v[i] > 0 >= v[j]; NaN values
+/// are skipped. Deterministic order (by i, then by neighbour distance).
+std::vector<std::pair<int, int>> sign_change_pairs(const Points3& pts, const std::vector<double>& v, int k);
+
+/// Zero crossings of a signed field sampled on a scattered cloud (or a grid in another frame): on the
+/// segment of every sign-change pair, Brent on `exact` when given (normals from its gradient), else the
+/// linear root (no normals).
+SingularSamples scattered_crossings(const Points3& pts, const std::vector<double>& v, const ScalarField* exact,
+                                    int k = 8);
+
 /// Recognizes a regular grid in a cloud (unique x, y, z values with a uniform step each, world axes; missing
 /// nodes allowed and NaN): the field `field` on it. Throws InputError naming `source` when it is no grid.
 GridField grid_from_cloud(const PointCloud& cloud, int field, const std::string& source);
