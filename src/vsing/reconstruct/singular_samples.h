@@ -13,7 +13,8 @@ namespace vsing::reconstruct {
 struct SingularSamples {
   Points3 points;
   Points3 normals;       ///< unit normals (same size as points), or empty when unknown
-  std::string method;    ///< "zero_crossing_brent", "zero_crossing_cubic", "sigma_min_valley", "sigma_min_threshold"
+  std::string method;    ///< "zero_crossing_brent" / "_cubic", "scattered_crossing_brent" / "_linear",
+                         ///< "sigma_min_valley", "sigma_min_threshold"
   std::size_t edges = 0; ///< grid edges (or grid lines) examined
   std::size_t size() const { return points.size(); }
 };
@@ -39,8 +40,10 @@ SingularSamples zero_crossings(const GridField& grid, const ScalarField* exact =
 
 /// Valleys of σ_min (≈ c·|distance| near the surface) along grid lines: node i is kept when f(i) is a local
 /// minimum and the lines through (i−2, i−1) and (i+1, i+2) meet at t ∈ [i−1, i+1] with a value below
-/// `zero_tol` × max(f(i−2), f(i+2)) (a V that reaches zero, not a smooth dip). The sample is that
-/// intersection; its normal is ∇f(i+1) − ∇f(i−1) (grid differences), normalized.
+/// `zero_tol` × max(f(i−2), f(i+2)) (a V that reaches zero, not a smooth dip). The five values are then
+/// unfolded into a signed function (sign flipped past the crossing, in [i−1, i] or [i, i+1], whichever
+/// hypothesis is smoother by the 4th difference) and the sample is the root of the cubic through the four
+/// nodes around the crossing; its normal is ∇f(i+1) − ∇f(i−1) (grid differences), normalized.
 SingularSamples sigma_min_valleys(const GridField& sigma_min, double zero_tol = 0.1);
 
 /// Samples with σ_min <= threshold (scattered clouds, no grid): the crude fallback; no normals.
