@@ -58,3 +58,13 @@ temporal:                           # vsing temporal / the temporal stage of vsi
       height: 0.5
       radius: 1.5                   # in radii
       turns: 1.0
+reconstruct:                      # the `cylinder` stage of vsing run (README-reconstruct.md)
+  cells: 32                       # grid cells along the longest side of the automatic box
+  half_width: 2.0                 # in-plane half-width, circumradii around the circumcentre
+  h_min: 0.2                      # heights above the plane, circumradii
+  h_max: 2.0
+  box_frame: plane                # plane (triangle frame) or world (axis-aligned)
+  cgal: true
+  pcl: true
+  seed: 1
+  plots: true
