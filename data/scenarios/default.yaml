@@ -35,3 +35,20 @@ eval:
     distances: [-0.01, -0.001, -1.0e-6, 0.0, 1.0e-6, 0.001, 0.01]
     azimuths: 3
     look_at: centroid
+sweep:                              # singularity maps (README-map.md documents every field)
+  singular_threshold: 1.0e-3        # singular = sigma_min / sigma_max below this
+  maps:
+    - name: horizontal              # z = 0.5 above the table, looking at the centroid
+      type: horizontal
+      height: 0.5
+      extent: [-0.25, 0.25, -0.25, 0.25]
+      resolution: 101
+    - name: vertical                # through the cylinder's axis, towards the first point
+      type: vertical
+      extent: [-0.25, 0.25, 0.05, 0.8]
+      resolution: [101, 76]
+    - name: volume                  # a coarse 3D box, only the key fields
+      type: box
+      extent: [-0.25, 0.25, -0.25, 0.25, 0.1, 0.7]
+      resolution: [21, 21, 13]
+      fields: [sigma_min, sigma_max, rank, cond, det_L, sign_det_L, det_identity, trace_F, det_F, lambda_min_F, cyl_distance, singular, valid]

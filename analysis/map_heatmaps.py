@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""Heat maps of a planar vsing map: log10 sigma_min, log10 lambda_min(F), log10 det F, trace F, log10 cond,
+with the analytic singularity cylinder's trace on the plane drawn on top.
+
+usage: map_heatmaps.py MAP.pcd MAP.summary.json OUT_PREFIX   (writes OUT_PREFIX.heat_<metric>.png)
+
+The cylinder's trace is the zero set of rho(p)^2 - r^2 with p = origin + u e_u + v e_v, a conic in (u, v);
+it is evaluated on a fine grid from the summary's cylinder and plane (not from the sampled map).
+"""
+import json
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def read_pcd(path):
+    with open(path, "rb") as f:
+        fields, n = None, None
+        while True:
+            line = f.readline().decode("ascii").strip()
+            if line.startswith("FIELDS"):
+                fields = line.split()[1:]
+            elif line.startswith("POINTS"):
+                n = int(line.split()[1])
+            elif line.startswith("DATA"):
+                if line.split()[1] != "binary":
+                    raise SystemExit(f"{path}: expected a binary PCD")
+                break
+        data = np.fromfile(f, dtype="<f4", count=n * len(fields)).reshape(n, len(fields))
+    return {name: data[:, i] for i, name in enumerate(fields)}
+
+
+PLOTS = [  # (file tag, candidate fields, transform, label)
+    ("log10_sigma_min", ["sigma_6", "sigma_min_min"], "log", r"$\log_{10}\sigma_{min}(L)$"),
+    ("log10_lambda_min", ["lambda_min_F", "lambda_min_F_min"], "log", r"$\log_{10}\lambda_{min}(F)$"),
+    ("log10_det_F", ["det_F", "det_F_min"], "log", r"$\log_{10}\det F$"),
+    ("trace_F", ["trace_F", "trace_F_mean"], "lin", r"$\mathrm{tr}\,F$"),
+    ("log10_cond", ["cond", "cond_max"], "log", r"$\log_{10}\mathrm{cond}(L)$"),
+]
+
+
+def main():
+    pcd, summary_path, prefix = sys.argv[1:4]
+    s = json.load(open(summary_path))
+    g = s["grid"]
+    nu, nv = g["u"]["n"], g["v"]["n"]
+    f = read_pcd(pcd)
+    u0, u1, v0, v1 = g["u"]["lo"], g["u"]["hi"], g["v"]["lo"], g["v"]["hi"]
+    cyl = s["scene"].get("cylinder")
+    conic = None
+    if cyl:
+        o, eu, ev = (np.array(g[k]) for k in ("origin", "u_axis", "v_axis"))
+        c, a, r = np.array(cyl["centre"]), np.array(cyl["axis"]), cyl["radius"]
+        uu, vv = np.meshgrid(np.linspace(u0, u1, 1200), np.linspace(v0, v1, 1200))
+        p = o[None, None, :] + uu[..., None] * eu + vv[..., None] * ev - c
+        rho2 = (p ** 2).sum(-1) - (p @ a) ** 2
+        conic = (uu, vv, rho2 - r * r)
+    written = 0
+    for tag, cands, tr, label in PLOTS:
+        name = next((c for c in cands if c in f), None)
+        if name is None:
+            continue
+        z = f[name].astype(float).reshape(nv, nu)
+        if "valid" in f:
+            z = np.where(f["valid"].reshape(nv, nu) > 0, z, np.nan)
+        if tr == "log":
+            with np.errstate(divide="ignore", invalid="ignore"):
+                z = np.log10(np.abs(z))
+            z[~np.isfinite(z)] = np.nan
+        fig, ax = plt.subplots(figsize=(6.4, 5.4), dpi=110)
+        # Percentile limits: the few samples that fall exactly on the cylinder (1e-16) would flatten the rest.
+        finite = z[np.isfinite(z)]
+        lims = (np.percentile(finite, 1), np.percentile(finite, 99.5)) if finite.size else (None, None)
+        im = ax.imshow(z, origin="lower", extent=(u0, u1, v0, v1), aspect="equal", cmap="viridis",
+                       interpolation="nearest", vmin=lims[0], vmax=lims[1])
+        fig.colorbar(im, ax=ax, label=label)
+        if conic is not None and np.nanmin(conic[2]) < 0 < np.nanmax(conic[2]):
+            ax.contour(conic[0], conic[1], conic[2], levels=[0.0], colors="red", linewidths=1.0)
+            ax.plot([], [], color="red", label="analytic cylinder")
+            ax.legend(loc="upper right", fontsize=8)
+        ax.set_xlabel("u")
+        ax.set_ylabel("v")
+        ax.set_title(f"map '{s['map']}' ({g['shape']}): {name}")
+        fig.tight_layout()
+        fig.savefig(f"{prefix}.heat_{tag}.png")
+        plt.close(fig)
+        written += 1
+    print(f"map_heatmaps: {written} pictures for {s['map']}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()

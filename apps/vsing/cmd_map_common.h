@@ -1,0 +1,87 @@
+// Pieces shared by `vsing sweep` and `vsing merge`: engine options, the pictures and the manifest entries
+// of a finished map.
+#pragma once
+
+#include <iostream>
+
+#include "command.h"
+#include "vsing/io/atomic_file.h"
+#include "vsing/map/sweep.h"
+
+#include <sstream>
+
+namespace vsing::app {
+
+inline map::SweepOptions sweep_options(int threads, const std::string& shard, long max_chunks, bool keep_parts,
+                                       const std::string& formats) {
+  map::SweepOptions so;
+  so.threads = threads;
+  so.max_chunks = max_chunks;
+  so.keep_parts = keep_parts;
+  if (!shard.empty()) {
+    const auto slash = shard.find('/');
+    int i = -1, n = -1;
+    if (slash != std::string::npos) {
+      try {
+        std::size_t a = 0, b = 0;
+        i = std::stoi(shard.substr(0, slash), &a);
+        n = std::stoi(shard.substr(slash + 1), &b);
+        if (a != slash || b != shard.size() - slash - 1) i = -1;
+      } catch (const std::exception&) {
+        i = -1;
+      }
+    }
+    if (i < 0 || n < 1 || i >= n) throw InputError("command line", 0, "--shard", "expected i/N with 0 <= i < N, found '" + shard + "'");
+    so.shard_index = i, so.shard_count = n;
+  }
+  so.pcd = so.ply = so.csv = false;
+  std::string f;
+  std::istringstream in(formats);
+  while (std::getline(in, f, ',')) {
+    if (f == "pcd") so.pcd = true;
+    else if (f == "ply") so.ply = true;
+    else if (f == "csv") so.csv = true;
+    else throw InputError("command line", 0, "--formats", "unknown format '" + f + "': expected pcd, ply, csv");
+  }
+  return so;
+}
+
+inline void add_map_engine_options(CLI::App* sub, int& threads, std::string& shard, long& max_chunks, bool& keep_parts,
+                                   std::string& formats, bool& no_pictures) {
+  add_threads_option(sub, threads);
+  sub->add_option("--shard", shard, "compute only shard i of N (i/N, 0-based); join with vsing merge");
+  sub->add_option("--max-chunks", max_chunks, "compute at most this many chunks, then stop (rerun to continue)");
+  sub->add_flag("--keep-parts", keep_parts, "keep <map>.parts/ (the chunk files) after assembling the outputs");
+  sub->add_option("--formats", formats, "outputs: any of pcd,ply,csv (default all)");
+  sub->add_flag("--no-pictures", no_pictures, "no PNG heat maps for planar maps");
+}
+
+/// Heat maps of a planar map (analysis/map_heatmaps.py) and the manifest entries; returns every file.
+inline std::vector<std::pair<std::string, std::string>> finish_map(const map::MapRun& r, const std::filesystem::path& dir,
+                                                                    Manifest& manifest, bool pictures) {
+  auto files = r.outputs;
+  const bool planar = r.summary.contains("grid") && r.summary["grid"].contains("u");
+  if (pictures && planar && std::filesystem::exists(dir / (r.name + ".pcd"))) {
+    if (run_analysis_script("map_heatmaps.py", {(dir / (r.name + ".pcd")).string(), (dir / (r.name + ".summary.json")).string(),
+                                                (dir / r.name).string()})) {
+      for (const auto& e : std::filesystem::directory_iterator(dir)) {
+        const std::string fn = e.path().filename().string();
+        if (fn.rfind(r.name + ".heat_", 0) == 0 && e.path().extension() == ".png") files.push_back({fn, "png"});
+      }
+    }
+  }
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) manifest.add_output(f.first, f.second, "map '" + r.name + "'");
+  return files;
+}
+
+inline void print_map_summary(std::ostream& os, const map::MapRun& r) {
+  os << "vsing: map '" << r.name << "': " << r.samples << " samples (" << r.chunks_computed << "/" << r.chunks_total
+     << " chunks computed now), " << r.summary["valid"].get<std::uint64_t>() << " valid, "
+     << r.summary["singular"].get<std::uint64_t>() << " singular";
+  if (!r.summary["min_sigma_min"].is_null())
+    os << ", min σ_min " << r.summary["min_sigma_min"]["value"].get<double>() << " at " << r.summary["min_sigma_min"]["position"].dump();
+  os << "\n";
+}
+
+}  // namespace vsing::app

@@ -1,0 +1,222 @@
+// `vsing sweep`: singularity maps of a scenario's `sweep:` section, or one quick map from the command line;
+// and the sweep stage of `vsing run` (the default scenario's maps with their pictures).
+#include <iostream>
+#include <sstream>
+
+#include "command.h"
+#include "cmd_map_common.h"
+#include "vsing/io/atomic_file.h"
+#include "vsing/io/pose_csv.h"
+
+namespace vsing::app {
+namespace {
+
+struct SweepCli {
+  std::string scenario, points, out, name = "slice", slice, look_at, fixed, poses, map;
+  bool vertical = false, box = false, cylindrical = false, fov = false;
+  std::vector<double> extent, r, theta, z, cone;
+  std::vector<long> resolution;
+  std::vector<std::string> fields;
+  double roll = 0, azimuth = 0, sigma = 1.0, singular_threshold = -1;
+  long seed = 1, chunk_size = 0, max_chunks = -1;
+  int threads = 0;
+  std::string shard, formats = "pcd,ply,csv";
+  bool keep_parts = false, no_pictures = false;
+};
+
+std::string yaml_list(const std::vector<double>& v) {
+  std::ostringstream o;
+  o.precision(17);
+  o << '[';
+  for (std::size_t i = 0; i < v.size(); ++i) o << (i ? ", " : "") << v[i];
+  return o.str() + "]";
+}
+
+// The quick map as a `sweep:` section, so the command line and the YAML share one validation.
+std::string quick_map_yaml(const SweepCli& o) {
+  std::ostringstream y;
+  y.precision(17);
+  y << "maps:\n  - name: " << o.name << "\n";
+  const int kinds = !o.slice.empty() + o.vertical + o.box + o.cylindrical + !o.poses.empty();
+  if (kinds != 1) throw InputError("command line", 0, "", "give exactly one of --slice, --vertical, --box, --cylindrical, --poses");
+  auto need_extent = [&](std::size_t k, const char* what) {
+    if (o.extent.size() != k)
+      throw InputError("command line", 0, "--extent", std::string("expected ") + std::to_string(k) + " numbers (" + what + ")");
+    y << "    extent: " << yaml_list(o.extent) << "\n";
+  };
+  if (!o.slice.empty()) {
+    const auto eq = o.slice.find('=');
+    const std::string ax = o.slice.substr(0, eq);
+    double v = 0;
+    char* end = nullptr;
+    if (eq != std::string::npos) v = std::strtod(o.slice.c_str() + eq + 1, &end);
+    if (eq == std::string::npos || (ax != "x" && ax != "y" && ax != "z") || !end || *end != '\0' || end == o.slice.c_str() + eq + 1)
+      throw InputError("command line", 0, "--slice", "expected x=VALUE, y=VALUE or z=VALUE, found '" + o.slice + "'");
+    if (ax == "z") {
+      y << "    type: horizontal\n    height: " << v << "\n";
+    } else {
+      y << "    type: plane\n    origin: " << (ax == "x" ? yaml_list({v, 0, 0}) : yaml_list({0, v, 0}))
+        << "\n    u_axis: " << (ax == "x" ? "[0, 1, 0]" : "[1, 0, 0]") << "\n    v_axis: [0, 0, 1]\n";
+    }
+    need_extent(4, "u_lo,u_hi,v_lo,v_hi");
+  } else if (o.vertical) {
+    y << "    type: vertical\n    azimuth_deg: " << o.azimuth << "\n";
+    need_extent(4, "radial lo,hi, height lo,hi");
+  } else if (o.box) {
+    y << "    type: box\n";
+    need_extent(6, "x_lo,x_hi,y_lo,y_hi,z_lo,z_hi");
+  } else if (o.cylindrical) {
+    y << "    type: cylindrical\n";
+    if (o.r.size() != 2 || o.z.size() != 2) throw InputError("command line", 0, "--r/--z", "expected --r lo,hi and --z lo,hi");
+    y << "    r: " << yaml_list(o.r) << "\n    z: " << yaml_list(o.z) << "\n";
+    if (!o.theta.empty()) y << "    theta_deg: " << yaml_list(o.theta) << "\n";
+  } else {
+    y << "    type: list\n    poses_file: '" << o.poses << "'\n";
+  }
+  if (!o.resolution.empty()) {
+    y << "    resolution: [";
+    for (std::size_t i = 0; i < o.resolution.size(); ++i) y << (i ? ", " : "") << o.resolution[i];
+    y << "]\n";
+  }
+  auto target = [&]() -> std::string {
+    if (o.look_at.empty()) return "centroid";
+    if (o.look_at == "centroid" || o.look_at == "circumcentre" || o.look_at == "circumcenter") return o.look_at;
+    return "[" + o.look_at + "]";
+  };
+  if (!o.fixed.empty()) {
+    y << "    orientation: {policy: fixed, quaternion: [" << o.fixed << "]}\n";
+  } else if (!o.cone.empty()) {
+    if (o.cone.size() != 2) throw InputError("command line", 0, "--cone", "expected K,HALF_ANGLE_DEG");
+    y << "    orientation: {policy: cone, target: " << target() << ", roll_deg: " << o.roll << ", count: " << o.cone[0]
+      << ", half_angle_deg: " << o.cone[1] << ", seed: " << o.seed << "}\n";
+  } else if (o.poses.empty() || !o.look_at.empty()) {
+    y << "    orientation: {policy: look_at, target: " << target() << ", roll_deg: " << o.roll << "}\n";
+  }
+  if (!o.fields.empty()) {
+    y << "    fields: [";
+    for (std::size_t i = 0; i < o.fields.size(); ++i) y << (i ? ", " : "") << o.fields[i];
+    y << "]\n";
+  }
+  if (o.singular_threshold > 0) y << "    singular_threshold: " << o.singular_threshold << "\n";
+  if (o.fov) y << "    fov: true\n";
+  return y.str();
+}
+
+void run_sweep(const SweepCli& o) {
+  Scenario sc;
+  if (!o.scenario.empty()) {
+    if (!o.points.empty()) throw InputError("command line", 0, "--points", "give a scenario or --points, not both");
+    sc = load_scenario(o.scenario);
+  } else if (!o.points.empty()) {
+    const Points3 pts = read_points_csv(o.points);
+    validate_points(pts, o.points, 0, "points");
+    sc = scenario_from_points(pts, "sweep", o.sigma);
+  } else {
+    throw InputError("command line", 0, "", "give a scenario YAML or --points P.csv");
+  }
+  const bool quick = !o.slice.empty() || o.vertical || o.box || o.cylindrical || !o.poses.empty();
+  std::vector<map::MapSpec> maps;
+  if (quick) {
+    maps = map::parse_sweep_section(YamlSection::parse(quick_map_yaml(o), "command line"), sc);
+  } else {
+    const auto sw = sc.section("sweep");
+    if (!sw) throw InputError(sc.file.string(), 0, "sweep", "the scenario has no 'sweep:' section; give a quick map (--slice, --box, ...)");
+    maps = map::parse_sweep_section(*sw, sc);
+    if (!o.map.empty()) {
+      std::vector<map::MapSpec> sel;
+      for (const auto& m : maps)
+        if (m.name == o.map) sel.push_back(m);
+      if (sel.empty()) throw InputError(sc.file.string(), 0, "--map", "no map named '" + o.map + "' in the scenario");
+      maps = sel;
+    }
+  }
+  if (o.chunk_size < 0) throw InputError("command line", 0, "--chunk-size", "expected an integer >= 1");
+  for (auto& m : maps)
+    if (o.chunk_size > 0) m.chunk_size = static_cast<std::uint64_t>(o.chunk_size);
+  map::SweepOptions so = sweep_options(o.threads, o.shard, o.max_chunks, o.keep_parts, o.formats);
+  const std::filesystem::path out(o.out);
+  ensure_writable_dir(out);
+  Manifest manifest("sweep");
+  nlohmann::json specs = nlohmann::json::array();
+  bool incomplete = false;
+  for (const auto& m : maps) {
+    const map::MapRun r = map::run_map(m, make_eval_context(sc), sc.camera, out, so);
+    specs.push_back(m.to_json());
+    if (!r.complete) {
+      incomplete = incomplete || so.shard_count == 1;
+      std::cerr << "vsing sweep: map '" << m.name << "': " << r.chunks_present << "/" << r.chunks_total << " chunks done"
+                << (so.shard_count > 1 ? " (shard " + o.shard + "; join the shards with vsing merge)"
+                                       : "; rerun the same command to continue")
+                << "\n";
+      continue;
+    }
+    finish_map(r, out, manifest, !o.no_pictures && so.pcd);
+    print_map_summary(std::cerr, r);
+  }
+  manifest.json()["maps"] = specs;
+  manifest.json()["scenario"] = sc.file.empty() ? std::string(o.points) : sc.file.string();
+  manifest.write(out / "manifest.json");
+  if (incomplete) throw CLI::RuntimeError(2);
+}
+
+CommandRegistrar reg(20, [](CLI::App& root) {
+  auto o = std::make_shared<SweepCli>();
+  auto* sub = root.add_subcommand("sweep", "singularity maps: metrics of L and F over a grid of camera poses");
+  sub->add_option("scenario", o->scenario, "scenario YAML with a 'sweep:' section");
+  sub->add_option("--points", o->points, "object points CSV (X,Y,Z), instead of a scenario");
+  sub->add_option("-o,--output", o->out, "output directory")->required();
+  sub->add_option("--map", o->map, "run only this map of the scenario");
+  sub->add_option("--name", o->name, "name of the quick map (default: slice)");
+  sub->add_option("--slice", o->slice, "planar slice: z=H (horizontal), x=C or y=C (vertical planes)");
+  sub->add_flag("--vertical", o->vertical, "vertical slice through the cylinder's axis (extent: radial lo,hi, height lo,hi)");
+  sub->add_option("--azimuth", o->azimuth, "azimuth of the vertical slice from the first point, degrees");
+  sub->add_flag("--box", o->box, "3D box (extent: x_lo,x_hi,y_lo,y_hi,z_lo,z_hi)");
+  sub->add_flag("--cylindrical", o->cylindrical, "cylindrical grid (r, θ, z) around the cylinder's axis");
+  sub->add_option("--r", o->r, "cylindrical: r lo,hi")->delimiter(',');
+  sub->add_option("--theta", o->theta, "cylindrical: θ lo,hi in degrees (default 0,360)")->delimiter(',');
+  sub->add_option("--z", o->z, "cylindrical: height lo,hi along the axis")->delimiter(',');
+  sub->add_option("--poses", o->poses, "pose list CSV ([id,]cx,cy,cz,qw,qx,qy,qz)");
+  sub->add_option("--extent", o->extent, "ranges lo,hi per axis (write --extent=-0.3,0.3,... for negative numbers)")->delimiter(',');
+  sub->add_option("--resolution", o->resolution, "samples per axis: N or N,M[,K]")->delimiter(',');
+  sub->add_option("--look-at", o->look_at, "look-at target: centroid (default), circumcentre or x,y,z");
+  sub->add_option("--roll", o->roll, "roll about the optical axis, degrees");
+  sub->add_option("--cone", o->cone, "K,HALF_ANGLE_DEG: K seeded orientations in a cone around the look-at (min/max/mean)")->delimiter(',');
+  sub->add_option("--seed", o->seed, "seed of the cone orientations");
+  sub->add_option("--fixed", o->fixed, "fixed orientation qw,qx,qy,qz (w_R_c)");
+  sub->add_option("--fields", o->fields, "fields to record (default: all; see README-map.md)")->delimiter(',');
+  sub->add_option("--singular-threshold", o->singular_threshold, "singular = σ_min/σ_max below this (default 1e-3)");
+  sub->add_flag("--fov", o->fov, "valid also requires the points inside the scenario camera's image");
+  sub->add_option("--sigma", o->sigma, "image noise σ with --points (normalized units)")->check(CLI::PositiveNumber);
+  add_map_engine_options(sub, o->threads, o->shard, o->max_chunks, o->keep_parts, o->formats, o->no_pictures);
+  sub->add_option("--chunk-size", o->chunk_size, "samples per chunk (default 16384; part of the sweep's identity)");
+  sub->callback([o] { run_sweep(*o); });
+});
+
+// Stage of `vsing run`: the scenario's maps (a horizontal slice, a vertical slice, a coarse volume).
+RunStageRegistrar stage(20, "sweep", [](RunContext& rc) {
+  const Scenario& sc = rc.scenario;
+  const auto sw = sc.section("sweep");
+  if (!sw) {
+    rc.log << "  sweep: the scenario has no 'sweep:' section\n";
+    return;
+  }
+  const auto maps = map::parse_sweep_section(*sw, sc);
+  const std::filesystem::path dir = rc.out_dir / "maps";
+  map::SweepOptions so;
+  so.threads = rc.threads;
+  nlohmann::json s = nlohmann::json::object();
+  for (const auto& m : maps) {
+    const map::MapRun r = map::run_map(m, make_eval_context(sc), sc.camera, dir, so);
+    Manifest local("sweep");
+    const auto files = finish_map(r, dir, local, true);
+    for (const auto& f : files) rc.manifest.add_output("maps/" + f.first, f.second, "map '" + m.name + "'");
+    s[m.name] = {{"samples", r.samples}, {"valid", r.summary["valid"]}, {"singular", r.summary["singular"]},
+                 {"min_sigma_min", r.summary["min_sigma_min"]}};
+    rc.log << "  sweep: map '" << m.name << "': " << r.samples << " samples, " << r.summary["singular"].get<std::uint64_t>()
+           << " singular\n";
+  }
+  rc.summary["sweep"] = s;
+});
+
+}  // namespace
+}  // namespace vsing::app

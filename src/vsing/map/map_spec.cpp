@@ -1,0 +1,346 @@
+// Pose sets, orientation policies and the `sweep:` section.
+#include "vsing/map/map_spec.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "vsing/io/pose_csv.h"
+
+namespace vsing::map {
+
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+
+nlohmann::json vec_json(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::json range_json(const Range& r) { return {{"lo", r.lo}, {"hi", r.hi}, {"n", r.n}}; }
+
+std::uint64_t fnv1a(const void* data, std::size_t n, std::uint64_t h = 1469598103934665603ull) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  return h;
+}
+
+std::vector<long> parse_resolution(const YamlSection& m, std::size_t axes, long fallback) {
+  std::vector<long> res(axes, fallback);
+  if (!m.has("resolution")) return res;
+  const YamlSection r = m.child("resolution");
+  std::vector<double> v = r.is_scalar() ? std::vector<double>{r.as_number()} : r.as_numbers();
+  if (v.size() == 1) v.assign(axes, v[0]);
+  if (v.size() != axes) r.fail("expected one resolution or " + std::to_string(axes) + " (one per axis)");
+  for (std::size_t i = 0; i < axes; ++i) {
+    if (!(v[i] >= 1) || v[i] != std::floor(v[i]) || v[i] > 1e9)
+      r.fail("expected integer resolutions >= 1, found " + std::to_string(v[i]));
+    res[i] = static_cast<long>(v[i]);
+  }
+  return res;
+}
+
+std::vector<double> parse_pair_or_value(const YamlSection& m, const std::string& key) {
+  const YamlSection r = m.child(key);
+  if (r.is_scalar()) return {r.as_number(), r.as_number()};
+  const auto v = r.as_numbers();
+  if (v.size() != 2) r.fail("expected [lo, hi] or a single value");
+  return v;
+}
+}  // namespace
+
+Range make_range(double lo, double hi, long n, const std::string& file, int line, const std::string& where) {
+  if (n < 1) throw InputError(file, line, where, "resolution must be >= 1, found " + std::to_string(n));
+  if (!std::isfinite(lo) || !std::isfinite(hi)) throw InputError(file, line, where, "range bounds must be finite");
+  if (hi < lo)
+    throw InputError(file, line, where, "inverted range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]: expected lo < hi");
+  if (hi == lo && n > 1)
+    throw InputError(file, line, where, "empty range [" + std::to_string(lo) + ", " + std::to_string(hi) + "] with " +
+                                            std::to_string(n) + " samples: expected lo < hi");
+  return Range{lo, hi, n};
+}
+
+std::uint64_t PositionGrid::size() const {
+  switch (kind) {
+    case GridKind::Plane: return static_cast<std::uint64_t>(a.n) * static_cast<std::uint64_t>(b.n);
+    case GridKind::Box:
+    case GridKind::Cylindrical:
+      return static_cast<std::uint64_t>(a.n) * static_cast<std::uint64_t>(b.n) * static_cast<std::uint64_t>(c.n);
+    case GridKind::List: return list.size();
+  }
+  return 0;
+}
+
+Vec2 PositionGrid::plane_uv(std::uint64_t index) const {
+  const auto na = static_cast<std::uint64_t>(a.n);
+  return Vec2(a.at(static_cast<long>(index % na)), b.at(static_cast<long>(index / na)));
+}
+
+Vec3 PositionGrid::position(std::uint64_t index) const {
+  switch (kind) {
+    case GridKind::Plane: {
+      const Vec2 uv = plane_uv(index);
+      return origin + uv.x() * e_u + uv.y() * e_v;
+    }
+    case GridKind::Box:
+    case GridKind::Cylindrical: {
+      const auto na = static_cast<std::uint64_t>(a.n), nb = static_cast<std::uint64_t>(b.n);
+      const double p = a.at(static_cast<long>(index % na)), q = b.at(static_cast<long>((index / na) % nb)),
+                   r = c.at(static_cast<long>(index / (na * nb)));
+      if (kind == GridKind::Box) return Vec3(p, q, r);
+      return origin + r * axis + p * (std::cos(q) * e1 + std::sin(q) * e2);
+    }
+    case GridKind::List: return list[index].w_c;
+  }
+  return Vec3::Zero();
+}
+
+nlohmann::json MapSpec::to_json() const {
+  nlohmann::json g;
+  g["shape"] = grid.shape;
+  g["samples"] = grid.size();
+  switch (grid.kind) {
+    case GridKind::Plane:
+      g["origin"] = vec_json(grid.origin), g["u_axis"] = vec_json(grid.e_u), g["v_axis"] = vec_json(grid.e_v);
+      g["u"] = range_json(grid.a), g["v"] = range_json(grid.b);
+      break;
+    case GridKind::Box: g["x"] = range_json(grid.a), g["y"] = range_json(grid.b), g["z"] = range_json(grid.c); break;
+    case GridKind::Cylindrical:
+      g["centre"] = vec_json(grid.origin), g["axis"] = vec_json(grid.axis), g["e1"] = vec_json(grid.e1);
+      g["r"] = range_json(grid.a), g["theta_rad"] = range_json(grid.b), g["z"] = range_json(grid.c);
+      break;
+    case GridKind::List: {
+      g["poses_file"] = grid.list_file;
+      std::uint64_t h = 1469598103934665603ull;
+      for (const auto& p : grid.list) {
+        h = fnv1a(p.w_c.data(), sizeof(double) * 3, h);
+        h = fnv1a(p.w_R_c.data(), sizeof(double) * 9, h);
+      }
+      g["poses_hash"] = std::to_string(h);
+      break;
+    }
+  }
+  nlohmann::json o;
+  const char* kinds[] = {"look_at", "fixed", "cone", "file"};
+  o["policy"] = kinds[static_cast<int>(orientation.kind)];
+  if (orientation.kind == OrientationKind::LookAt || orientation.kind == OrientationKind::Cone) {
+    o["target"] = vec_json(orientation.target);
+    o["roll_rad"] = orientation.roll;
+  }
+  if (orientation.kind == OrientationKind::Fixed) {
+    const Eigen::Quaterniond q(orientation.w_R_c);
+    o["quaternion"] = {q.w(), q.x(), q.y(), q.z()};
+  }
+  if (orientation.kind == OrientationKind::Cone) {
+    o["count"] = orientation.count;
+    o["half_angle_rad"] = orientation.half_angle;
+    o["seed"] = orientation.seed;
+  }
+  return {{"name", name},           {"grid", g},     {"orientation", o},         {"fields", fields},
+          {"singular_threshold", singular_threshold}, {"fov", fov}, {"chunk_size", chunk_size}};
+}
+
+std::vector<std::string> select_fields(const std::vector<std::string>& requested, const std::vector<std::string>& available,
+                                       const std::string& file, int line, const std::string& where) {
+  if (requested.empty()) return available;
+  std::vector<bool> take(available.size(), false);
+  for (std::string r : requested) {
+    if (r == "sigma_min") r = "sigma_6";
+    if (r == "sigma_max") r = "sigma_1";
+    bool found = false;
+    for (std::size_t i = 0; i < available.size(); ++i)
+      if (available[i] == r) take[i] = found = true;
+    if (!found) {
+      std::string list;
+      for (const auto& a : available) list += (list.empty() ? "" : ", ") + a;
+      throw InputError(file, line, where, "unknown metric '" + r + "'; available: " + list);
+    }
+  }
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < available.size(); ++i)
+    if (take[i]) out.push_back(available[i]);
+  return out;
+}
+
+Vec3 parse_target(const YamlSection& s, const std::string& key, const Scenario& sc) {
+  if (!s.has(key)) return sc.centroid();
+  const YamlSection t = s.child(key);
+  if (t.is_scalar()) {
+    const std::string v = t.as_string();
+    if (v == "centroid") return sc.centroid();
+    if (v == "circumcentre" || v == "circumcenter") {
+      if (sc.points.size() != 3) t.fail("'circumcentre' needs exactly three points");
+      return sc.cylinder().center;
+    }
+    t.fail("expected 'centroid', 'circumcentre' or a point [x, y, z], found '" + v + "'");
+  }
+  return t.as_vec3();
+}
+
+void cylinder_basis(const Scenario& sc, Vec3& axis, Vec3& e1, Vec3& e2) {
+  const Cylinder cyl = sc.cylinder();
+  axis = cyl.axis;
+  if (axis.z() < 0) axis = -axis;  // "up" is +z for a table-top scene
+  e1 = sc.points[0] - cyl.center;
+  e1 = (e1 - axis * axis.dot(e1)).normalized();
+  e2 = axis.cross(e1);
+}
+
+namespace {
+OrientationPolicy parse_orientation(const YamlSection& m, const Scenario& sc, bool is_list) {
+  OrientationPolicy o;
+  o.target = sc.centroid();
+  if (!m.has("orientation")) {
+    if (is_list) o.kind = OrientationKind::File;
+    return o;
+  }
+  const YamlSection s = m.child("orientation");
+  s.allow_only({"policy", "target", "roll_deg", "quaternion", "count", "half_angle_deg", "seed"});
+  const std::string p = s.string("policy", "look_at");
+  if (p == "look_at" || p == "cone") {
+    s.allow_only({"policy", "target", "roll_deg", "count", "half_angle_deg", "seed"});
+    o.kind = p == "cone" ? OrientationKind::Cone : OrientationKind::LookAt;
+    o.target = parse_target(s, "target", sc);
+    o.roll = s.number("roll_deg", 0.0) * kDeg;
+    if (p == "cone") {
+      const long k = s.integer("count", 8);
+      if (k < 1 || k > 100000) s.fail("count", "expected an integer in [1, 100000]");
+      o.count = static_cast<int>(k);
+      const double a = s.number("half_angle_deg", 10.0);
+      if (!(a >= 0 && a < 90)) s.fail("half_angle_deg", "expected an angle in [0, 90) degrees");
+      o.half_angle = a * kDeg;
+      const long seed = s.integer("seed", 1);
+      if (seed < 0) s.fail("seed", "expected an integer >= 0");
+      o.seed = static_cast<std::uint64_t>(seed);
+    } else if (s.has("count") || s.has("half_angle_deg") || s.has("seed")) {
+      s.fail("count, half_angle_deg and seed belong to the 'cone' policy");
+    }
+  } else if (p == "fixed") {
+    s.allow_only({"policy", "quaternion"});
+    const auto q = s.numbers("quaternion");
+    if (q.size() != 4) s.fail("quaternion", "expected [qw, qx, qy, qz]");
+    const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    if (!(std::abs(n - 1) <= 1e-6)) s.fail("quaternion", "expected a unit quaternion, norm is " + std::to_string(n));
+    o.kind = OrientationKind::Fixed;
+    o.w_R_c = Pose::from_quaternion(Vec3::Zero(), q[0], q[1], q[2], q[3]).w_R_c;
+  } else if (p == "file") {
+    if (!is_list) s.fail("policy", "'file' orientations need a map of type 'list'");
+    o.kind = OrientationKind::File;
+  } else {
+    s.fail("policy", "expected look_at, fixed, cone or file, found '" + p + "'");
+  }
+  return o;
+}
+
+MapSpec parse_map(const YamlSection& m, const Scenario& sc, const YamlSection& sweep, std::size_t index) {
+  MapSpec spec;
+  spec.name = m.string("name", "map" + std::to_string(index + 1));
+  for (char ch : spec.name)
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'))
+      m.fail("name", "expected letters, digits, '_' or '-', found '" + spec.name + "'");
+  const std::string type = m.string("type");
+  const std::vector<std::string> common = {"name", "type", "orientation", "fields", "singular_threshold", "fov", "chunk_size"};
+  auto allow = [&](std::vector<std::string> extra) {
+    extra.insert(extra.end(), common.begin(), common.end());
+    m.allow_only(extra);
+  };
+  PositionGrid& g = spec.grid;
+  g.shape = type;
+  const std::string f = m.file();
+  auto extent = [&](std::size_t k) {
+    const auto e = m.numbers("extent");
+    if (e.size() != k) m.fail("extent", "expected " + std::to_string(k) + " numbers [lo, hi, ...]");
+    return e;
+  };
+  const int eline = m.has("extent") ? m.child("extent").line() : m.line();
+  const std::string ep = m.path() + ".extent";
+  if (type == "horizontal" || type == "vertical" || type == "plane") {
+    allow(type == "horizontal" ? std::vector<std::string>{"height", "extent", "resolution"}
+          : type == "vertical" ? std::vector<std::string>{"azimuth_deg", "extent", "resolution"}
+                               : std::vector<std::string>{"origin", "u_axis", "v_axis", "extent", "resolution"});
+    g.kind = GridKind::Plane;
+    const auto e = extent(4);
+    const auto res = parse_resolution(m, 2, 101);
+    g.a = make_range(e[0], e[1], res[0], f, eline, ep + " (u)");
+    g.b = make_range(e[2], e[3], res[1], f, eline, ep + " (v)");
+    if (type == "horizontal") {
+      g.origin = Vec3(0, 0, m.number("height"));
+    } else if (type == "vertical") {
+      if (sc.points.size() != 3) m.fail("type", "a vertical slice through the cylinder's axis needs three points");
+      Vec3 axis, e1, e2;
+      cylinder_basis(sc, axis, e1, e2);
+      const double az = m.number("azimuth_deg", 0.0) * kDeg;
+      g.origin = sc.cylinder().center;
+      g.e_u = std::cos(az) * e1 + std::sin(az) * e2;
+      g.e_v = axis;
+    } else {
+      g.origin = m.vec3("origin");
+      g.e_u = m.vec3("u_axis");
+      g.e_v = m.vec3("v_axis");
+      if (!(g.e_u.norm() > 0) || !(g.e_v.norm() > 0)) m.fail("u_axis", "plane axes must be non-zero");
+      g.e_u.normalize();
+      g.e_v.normalize();
+      if (g.e_u.cross(g.e_v).norm() < 1e-9) m.fail("v_axis", "plane axes must not be parallel");
+    }
+  } else if (type == "box") {
+    allow({"extent", "resolution"});
+    g.kind = GridKind::Box;
+    const auto e = extent(6);
+    const auto res = parse_resolution(m, 3, 21);
+    g.a = make_range(e[0], e[1], res[0], f, eline, ep + " (x)");
+    g.b = make_range(e[2], e[3], res[1], f, eline, ep + " (y)");
+    g.c = make_range(e[4], e[5], res[2], f, eline, ep + " (z)");
+  } else if (type == "cylindrical") {
+    allow({"r", "theta_deg", "z", "resolution"});
+    if (sc.points.size() != 3) m.fail("type", "a cylindrical grid around the cylinder's axis needs three points");
+    g.kind = GridKind::Cylindrical;
+    cylinder_basis(sc, g.axis, g.e1, g.e2);
+    g.origin = sc.cylinder().center;
+    const auto res = parse_resolution(m, 3, 21);
+    const auto r = parse_pair_or_value(m, "r");
+    const auto t = m.has("theta_deg") ? parse_pair_or_value(m, "theta_deg") : std::vector<double>{0.0, 360.0};
+    const auto z = parse_pair_or_value(m, "z");
+    if (r[0] < 0) m.fail("r", "radii must be >= 0");
+    g.a = make_range(r[0], r[1], res[0], f, m.child("r").line(), m.path() + ".r");
+    g.b = make_range(t[0] * kDeg, t[1] * kDeg, res[1], f, m.line(), m.path() + ".theta_deg");
+    g.c = make_range(z[0], z[1], res[2], f, m.child("z").line(), m.path() + ".z");
+  } else if (type == "list") {
+    allow({"poses_file"});
+    g.kind = GridKind::List;
+    std::filesystem::path pf = m.string("poses_file");
+    if (pf.is_relative() && !m.file().empty()) pf = std::filesystem::path(m.file()).parent_path() / pf;
+    g.list_file = pf.string();
+    for (const auto& r : read_poses_csv(pf)) g.list.push_back(r.w_T_c);
+    if (g.list.empty()) m.fail("poses_file", "the pose file '" + pf.string() + "' has no poses");
+  } else {
+    m.fail("type", "expected horizontal, vertical, plane, box, cylindrical or list, found '" + type + "'");
+  }
+  spec.orientation = parse_orientation(m, sc, g.kind == GridKind::List);
+  spec.singular_threshold = m.positive("singular_threshold", sweep.positive("singular_threshold", spec.singular_threshold));
+  spec.fov = m.boolean("fov", sweep.boolean("fov", false));
+  if (spec.fov && !sc.camera) m.fail("fov", "a field-of-view check needs the scenario's camera intrinsics ('camera:')");
+  const long cs = m.integer("chunk_size", sweep.integer("chunk_size", static_cast<long>(spec.chunk_size)));
+  if (cs < 1) m.fail("chunk_size", "expected an integer >= 1");
+  spec.chunk_size = static_cast<std::uint64_t>(cs);
+  std::vector<std::string> req;
+  int fline = m.line();
+  if (m.has("fields")) {
+    const YamlSection fs = m.child("fields");
+    fline = fs.line();
+    for (const auto& it : fs.items()) req.push_back(it.as_string());
+  }
+  const auto avail = available_fields(g, spec.orientation, spec.fov, static_cast<int>(sc.points.size()), sc.points.size() == 3);
+  spec.fields = select_fields(req, avail, f, fline, m.path() + ".fields");
+  return spec;
+}
+}  // namespace
+
+std::vector<MapSpec> parse_sweep_section(const YamlSection& sweep, const Scenario& sc) {
+  sweep.allow_only({"maps", "singular_threshold", "fov", "chunk_size"});
+  std::vector<MapSpec> maps;
+  const auto items = sweep.child("maps").items();
+  if (items.empty()) sweep.fail("maps", "expected at least one map");
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    maps.push_back(parse_map(items[i], sc, sweep, i));
+    for (std::size_t j = 0; j + 1 < maps.size(); ++j)
+      if (maps[j].name == maps.back().name) items[i].fail("name", "two maps are named '" + maps.back().name + "'");
+  }
+  return maps;
+}
+
+}  // namespace vsing::map

@@ -1,0 +1,226 @@
+// Per-sample fields of a map.
+#include "vsing/map/sample.h"
+
+#include <cmath>
+#include <limits>
+
+#include "vsing/core/interaction.h"
+#include "vsing/core/metrics.h"
+
+namespace vsing::map {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Orientation-dependent names aggregated by a cone policy, and where they sit in the per-orientation layout.
+const char* const kConeMetrics[] = {"sigma_min", "sigma_max", "cond", "trace_F", "det_F", "logdet_F",
+                                    "lambda_min_F", "lambda_max_F", "sigma_ratio"};
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+double unit_double(std::uint64_t& state) {  // [0, 1)
+  state = splitmix64(state);
+  return static_cast<double>(state >> 11) * 0x1.0p-53;
+}
+
+// Per-orientation layout (one slot per name), shared by every policy.
+struct Layout {
+  int n = 3;
+  bool cyl = true, fov = false;
+  int q, xy, Z, sigma, rank, cond, det_L, sign, det_id, trace, detF, logdet, lmin, lmax, cyld, singular, in_fov,
+      valid, ratio, size;
+  Layout(int n_, bool cyl_, bool fov_) : n(n_), cyl(cyl_), fov(fov_) {
+    int k = 0;
+    q = k, k += 4;
+    xy = k, k += 2 * n;
+    Z = k, k += n;
+    sigma = k, k += 6;
+    rank = k++, cond = k++, det_L = k++, sign = k++, det_id = k++, trace = k++, detF = k++, logdet = k++;
+    lmin = k++, lmax = k++;
+    cyld = k++, singular = k++, in_fov = k++, valid = k++, ratio = k++;
+    size = k;
+  }
+};
+}  // namespace
+
+std::vector<std::string> available_fields(const PositionGrid& grid, const OrientationPolicy& o, bool with_fov, int n,
+                                          bool cyl) {
+  std::vector<std::string> f;
+  if (grid.planar()) f = {"u", "v"};
+  if (o.kind == OrientationKind::Cone) {
+    f.insert(f.end(), {"det_identity", "sign_det_L"});
+    if (cyl) f.push_back("cyl_distance");
+    for (const char* m : kConeMetrics)
+      for (const char* a : {"_min", "_max", "_mean"}) f.push_back(std::string(m) + a);
+    f.insert(f.end(), {"rank_min", "rank_max", "n_valid", "singular", "valid"});
+    return f;
+  }
+  f.insert(f.end(), {"qw", "qx", "qy", "qz"});
+  for (int i = 1; i <= n; ++i) {
+    f.push_back("x" + std::to_string(i));
+    f.push_back("y" + std::to_string(i));
+  }
+  for (int i = 1; i <= n; ++i) f.push_back("Z" + std::to_string(i));
+  for (int i = 1; i <= 6; ++i) f.push_back("sigma_" + std::to_string(i));
+  f.insert(f.end(), {"rank", "cond", "det_L", "sign_det_L", "det_identity", "trace_F", "det_F", "logdet_F",
+                     "lambda_min_F", "lambda_max_F"});
+  if (cyl) f.push_back("cyl_distance");
+  f.push_back("singular");
+  if (with_fov) f.push_back("in_fov");
+  f.push_back("valid");
+  return f;
+}
+
+SampleEvaluator::SampleEvaluator(const MapSpec& spec, const EvalContext& ctx, const std::optional<Intrinsics>& camera)
+    : spec_(spec), ctx_(ctx), camera_(camera), n_points_(static_cast<int>(ctx.points.size())) {
+  all_ = available_fields(spec.grid, spec.orientation, spec.fov, n_points_, ctx.cylinder.has_value());
+  for (const auto& name : spec.fields) {
+    int idx = -1;
+    for (std::size_t i = 0; i < all_.size(); ++i)
+      if (all_[i] == name) idx = static_cast<int>(i);
+    if (idx < 0) throw Error("map '" + spec.name + "': field '" + name + "' is not available");
+    selected_.push_back(idx);
+  }
+}
+
+Pose SampleEvaluator::orientation_at(std::uint64_t index, int k, const Vec3& w_c) const {
+  const OrientationPolicy& o = spec_.orientation;
+  auto target_check = [&](const Vec3& t) {
+    if (!((t - w_c).norm() > 1e-12))
+      throw GeometryError("map '" + spec_.name + "': sample " + std::to_string(index) + " at (" + std::to_string(w_c.x()) +
+                          ", " + std::to_string(w_c.y()) + ", " + std::to_string(w_c.z()) +
+                          ") coincides with the look-at target: its orientation is undefined");
+  };
+  switch (o.kind) {
+    case OrientationKind::Fixed: return Pose(o.w_R_c, w_c);
+    case OrientationKind::File: return spec_.grid.list[index];
+    case OrientationKind::LookAt: target_check(o.target); return look_at(w_c, o.target, o.roll);
+    case OrientationKind::Cone: {
+      target_check(o.target);
+      const Vec3 d0 = (o.target - w_c).normalized();
+      const Vec3 p = (std::abs(d0.x()) < 0.9 ? d0.cross(Vec3::UnitX()) : d0.cross(Vec3::UnitY())).normalized();
+      const Vec3 q = d0.cross(p);
+      // A stream per (sample, k): the same orientations whatever the chunking or the thread count.
+      std::uint64_t st = splitmix64(o.seed ^ splitmix64(index * static_cast<std::uint64_t>(o.count) + static_cast<std::uint64_t>(k)));
+      const double ct = 1.0 - unit_double(st) * (1.0 - std::cos(o.half_angle));
+      const double phi = 2.0 * M_PI * unit_double(st);
+      const double s = std::sqrt(std::max(0.0, 1.0 - ct * ct));
+      const Vec3 d = ct * d0 + s * (std::cos(phi) * p + std::sin(phi) * q);
+      return look_at(w_c, w_c + d, o.roll);
+    }
+  }
+  return Pose();
+}
+
+bool SampleEvaluator::eval_one(const Pose& w_T_c, double* v) const {
+  const Layout L(n_points_, ctx_.cylinder.has_value(), spec_.fov);
+  const auto qq = w_T_c.quaternion();
+  v[L.q] = qq.w(), v[L.q + 1] = qq.x(), v[L.q + 2] = qq.y(), v[L.q + 3] = qq.z();
+  v[L.cyld] = ctx_.cylinder ? ctx_.cylinder->signed_distance(w_T_c.w_c) : kNaN;
+  for (int k = L.xy; k < L.cyld; ++k) v[k] = kNaN;
+  v[L.singular] = 0, v[L.in_fov] = 0, v[L.valid] = 0, v[L.ratio] = kNaN;
+  Metrics m;
+  bool in_fov = true;
+  if (n_points_ == 3) {
+    Mat6 Lm;
+    double zprod = 1.0;
+    for (int i = 0; i < 3; ++i) {
+      const Vec3 c_p = w_T_c.to_camera(ctx_.points[i]);
+      if (!(c_p.z() > ctx_.z_min)) return false;
+      const double x = c_p.x() / c_p.z(), y = c_p.y() / c_p.z();
+      v[L.xy + 2 * i] = x, v[L.xy + 2 * i + 1] = y, v[L.Z + i] = c_p.z();
+      zprod *= c_p.z();
+      if (camera_ && !camera_->contains(x, y)) in_fov = false;
+      Lm.middleRows<2>(2 * i) = interaction_point(x, y, c_p.z());
+    }
+    m = compute_metrics3(Lm, ctx_.s.head<6>(), ctx_.rank_rtol);
+    v[L.det_id] = m.det_L * zprod * zprod * zprod;
+    v[L.sign] = m.det_L > 0 ? 1.0 : (m.det_L < 0 ? -1.0 : 0.0);
+  } else {
+    const PoseEvaluation ev = evaluate_pose(w_T_c, ctx_);
+    if (!ev.valid) return false;
+    for (int i = 0; i < n_points_; ++i) {
+      v[L.xy + 2 * i] = ev.features.xy[2 * i], v[L.xy + 2 * i + 1] = ev.features.xy[2 * i + 1];
+      v[L.Z + i] = ev.features.Z[i];
+      if (camera_ && !camera_->contains(ev.features.xy[2 * i], ev.features.xy[2 * i + 1])) in_fov = false;
+    }
+    m = ev.metrics;
+  }
+  for (int i = 0; i < 6; ++i) v[L.sigma + i] = m.sigma[i];
+  v[L.rank] = m.rank, v[L.cond] = m.cond, v[L.det_L] = m.det_L, v[L.trace] = m.trace_F, v[L.detF] = m.det_F;
+  v[L.logdet] = m.logdet_F, v[L.lmin] = m.lambda_min_F, v[L.lmax] = m.lambda_max_F;
+  v[L.ratio] = m.sigma_max() > 0 ? m.sigma_min() / m.sigma_max() : 0.0;
+  v[L.singular] = v[L.ratio] < spec_.singular_threshold ? 1.0 : 0.0;
+  v[L.in_fov] = in_fov ? 1.0 : 0.0;
+  const bool valid = !spec_.fov || in_fov;
+  v[L.valid] = valid ? 1.0 : 0.0;
+  return valid;
+}
+
+Vec3 SampleEvaluator::evaluate(std::uint64_t index, double* out, double* key) const {
+  const Layout L(n_points_, ctx_.cylinder.has_value(), spec_.fov);
+  thread_local std::vector<double> one, all;
+  one.resize(static_cast<std::size_t>(L.size));
+  all.resize(all_.size());
+  const Vec3 w_c = spec_.grid.position(index);
+  std::size_t k = 0;
+  if (spec_.grid.planar()) {
+    const Vec2 uv = spec_.grid.plane_uv(index);
+    all[k++] = uv.x(), all[k++] = uv.y();
+  }
+  if (spec_.orientation.kind != OrientationKind::Cone) {
+    eval_one(orientation_at(index, 0, w_c), one.data());
+    const int src[] = {L.q, L.q + 1, L.q + 2, L.q + 3};
+    for (int s : src) all[k++] = one[s];
+    for (int i = 0; i < 3 * n_points_; ++i) all[k++] = one[L.xy + i];  // xy then Z: contiguous
+    for (int i = 0; i < 6; ++i) all[k++] = one[L.sigma + i];
+    for (int s : {L.rank, L.cond, L.det_L, L.sign, L.det_id, L.trace, L.detF, L.logdet, L.lmin, L.lmax}) all[k++] = one[s];
+    if (L.cyl) all[k++] = one[L.cyld];
+    all[k++] = one[L.singular];
+    if (L.fov) all[k++] = one[L.in_fov];
+    all[k++] = one[L.valid];
+    if (key) key[0] = one[L.valid], key[1] = one[L.singular], key[2] = one[L.sigma + 5];
+  } else {
+    constexpr int nm = sizeof(kConeMetrics) / sizeof(kConeMetrics[0]);
+    const int slot[nm] = {L.sigma + 5, L.sigma, L.cond, L.trace, L.detF, L.logdet, L.lmin, L.lmax, L.ratio};
+    double mn[nm], mx[nm], sum[nm];
+    for (int j = 0; j < nm; ++j) mn[j] = kNaN, mx[j] = kNaN, sum[j] = 0;
+    double rmin = kNaN, rmax = kNaN, det_id = kNaN, cyld = kNaN;
+    int nvalid = 0;
+    for (int r = 0; r < spec_.orientation.count; ++r) {
+      const bool ok = eval_one(orientation_at(index, r, w_c), one.data());
+      cyld = one[L.cyld];
+      if (!ok) continue;
+      if (nvalid == 0) det_id = one[L.det_id];
+      ++nvalid;
+      for (int j = 0; j < nm; ++j) {
+        const double x = one[slot[j]];
+        mn[j] = nvalid == 1 ? x : std::min(mn[j], x);
+        mx[j] = nvalid == 1 ? x : std::max(mx[j], x);
+        sum[j] += x;
+      }
+      rmin = nvalid == 1 ? one[L.rank] : std::min(rmin, one[L.rank]);
+      rmax = nvalid == 1 ? one[L.rank] : std::max(rmax, one[L.rank]);
+    }
+    all[k++] = det_id;
+    all[k++] = det_id > 0 ? 1.0 : (det_id < 0 ? -1.0 : (det_id == 0 ? 0.0 : kNaN));
+    if (L.cyl) all[k++] = cyld;
+    for (int j = 0; j < nm; ++j) {
+      all[k++] = mn[j];
+      all[k++] = mx[j];
+      all[k++] = nvalid ? sum[j] / nvalid : kNaN;
+    }
+    all[k++] = rmin, all[k++] = rmax, all[k++] = nvalid;
+    all[k++] = nvalid && mn[nm - 1] < spec_.singular_threshold ? 1.0 : 0.0;
+    all[k++] = nvalid == spec_.orientation.count ? 1.0 : 0.0;
+    if (key) key[0] = all[k - 1], key[1] = all[k - 2], key[2] = mn[0];
+  }
+  for (std::size_t i = 0; i < selected_.size(); ++i) out[i] = all[static_cast<std::size_t>(selected_[i])];
+  return w_c;
+}
+
+}  // namespace vsing::map

@@ -1,0 +1,379 @@
+// Chunked, resumable, sharded, deterministic sweeps and the streaming assembly of their outputs.
+#include "vsing/map/sweep.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "vsing/io/atomic_file.h"
+#include "vsing/io/manifest.h"
+#include "vsing/io/progress.h"
+#include "vsing/map/sample.h"
+
+namespace vsing::map {
+
+namespace fs = std::filesystem;
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr const char* kPartsFormat = "vsing-map-parts 1";
+
+std::string chunk_stem(std::uint64_t c) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "chunk-%08llu", static_cast<unsigned long long>(c));
+  return buf;
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  if (!in) throw Error("cannot read '" + p.string() + "'");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    throw Error("'" + p.string() + "' is not valid JSON: " + e.what());
+  }
+}
+
+double jnum(const nlohmann::json& j) { return j.is_null() ? kNaN : j.get<double>(); }
+nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+// What a chunk's stats file holds, and their ordered combination.
+struct Stats {
+  std::uint64_t count = 0, valid = 0, singular = 0;
+  double min_sigma = kNaN;
+  std::uint64_t min_index = 0;
+  Vec3 min_pos = Vec3::Zero();
+  std::vector<double> fmin, fmax;
+
+  explicit Stats(std::size_t nf = 0) : fmin(nf, kNaN), fmax(nf, kNaN) {}
+  void add_field(std::size_t f, double v) {
+    if (!std::isfinite(v)) return;
+    if (!(v >= fmin[f])) fmin[f] = v;
+    if (!(v <= fmax[f])) fmax[f] = v;
+  }
+  // `o` covers later samples: ties keep the earlier one.
+  void merge(const Stats& o) {
+    count += o.count, valid += o.valid, singular += o.singular;
+    if (std::isfinite(o.min_sigma) && !(o.min_sigma >= min_sigma)) {
+      min_sigma = o.min_sigma, min_index = o.min_index, min_pos = o.min_pos;
+    }
+    for (std::size_t f = 0; f < fmin.size(); ++f) {
+      add_field(f, o.fmin[f]);
+      add_field(f, o.fmax[f]);
+    }
+  }
+  nlohmann::json to_json() const {
+    nlohmann::json a = nlohmann::json::array(), b = nlohmann::json::array();
+    for (std::size_t f = 0; f < fmin.size(); ++f) a.push_back(num(fmin[f])), b.push_back(num(fmax[f]));
+    return {{"count", count}, {"valid", valid}, {"singular", singular}, {"min_sigma_min", num(min_sigma)},
+            {"min_index", min_index}, {"min_position", {min_pos.x(), min_pos.y(), min_pos.z()}},
+            {"field_min", a}, {"field_max", b}};
+  }
+  static Stats from_json(const nlohmann::json& j) {
+    Stats s(j.at("field_min").size());
+    s.count = j.at("count"), s.valid = j.at("valid"), s.singular = j.at("singular");
+    s.min_sigma = jnum(j.at("min_sigma_min"));
+    s.min_index = j.at("min_index");
+    for (int k = 0; k < 3; ++k) s.min_pos[k] = j.at("min_position")[k];
+    for (std::size_t f = 0; f < s.fmin.size(); ++f) s.fmin[f] = jnum(j["field_min"][f]), s.fmax[f] = jnum(j["field_max"][f]);
+    return s;
+  }
+};
+
+nlohmann::json parts_spec(const MapSpec& spec, const EvalContext& ctx, const std::optional<Intrinsics>& camera) {
+  const std::uint64_t n = spec.grid.size();
+  return {{"format", kPartsFormat}, {"map", spec.to_json()}, {"scene", scene_json(ctx, camera)}, {"samples", n},
+          {"chunks", (n + spec.chunk_size - 1) / spec.chunk_size}};
+}
+
+// The final outputs of a map, by file name.
+std::vector<std::string> final_names(const std::string& name) {
+  return {name + ".pcd", name + ".ply", name + ".csv", name + ".summary.json"};
+}
+
+void remove_stale_outputs(const fs::path& dir, const std::string& name) {
+  std::error_code ec;
+  for (const auto& f : final_names(name)) fs::remove(dir / f, ec);
+  if (!fs::is_directory(dir)) return;
+  const std::string prefix = name + ".heat_";
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string fn = e.path().filename().string();
+    if (fn.rfind(prefix, 0) == 0 && e.path().extension() == ".png") fs::remove(e.path(), ec);
+  }
+}
+
+bool chunk_done(const fs::path& parts, std::uint64_t c) { return fs::exists(parts / (chunk_stem(c) + ".stats.json")); }
+
+// Computes chunk c and persists it: records first, then the stats file that marks it finished.
+void compute_chunk(const SampleEvaluator& ev, const MapSpec& spec, std::uint64_t c, const fs::path& parts,
+                   Progress& progress) {
+  const std::uint64_t n = spec.grid.size(), lo = c * spec.chunk_size, hi = std::min(n, lo + spec.chunk_size);
+  const std::size_t nf = ev.field_count(), rec = 3 + nf;
+  std::vector<float> buf(static_cast<std::size_t>(hi - lo) * rec);
+  std::vector<double> row(nf);
+  Stats st(nf);
+  double key[3];
+  std::uint64_t since = 0;
+  for (std::uint64_t i = lo; i < hi; ++i) {
+    const Vec3 p = ev.evaluate(i, row.data(), key);
+    float* r = &buf[static_cast<std::size_t>(i - lo) * rec];
+    r[0] = static_cast<float>(p.x()), r[1] = static_cast<float>(p.y()), r[2] = static_cast<float>(p.z());
+    for (std::size_t f = 0; f < nf; ++f) r[3 + f] = static_cast<float>(row[f]);
+    ++st.count;
+    if (key[0] != 0) {
+      ++st.valid;
+      st.singular += key[1] != 0;
+      if (std::isfinite(key[2]) && !(key[2] >= st.min_sigma)) st.min_sigma = key[2], st.min_index = i, st.min_pos = p;
+      for (std::size_t f = 0; f < nf; ++f) st.add_field(f, row[f]);
+    }
+    if (++since == 4096) progress.add(since), since = 0;
+  }
+  progress.add(since);
+  {
+    AtomicFile f(parts / (chunk_stem(c) + ".bin"), std::ios::out | std::ios::binary);
+    f.stream().write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(buf.size() * sizeof(float)));
+    f.commit();
+  }
+  write_json_atomic(parts / (chunk_stem(c) + ".stats.json"), st.to_json());
+}
+
+// Shard i of N: a contiguous block of chunks.
+std::pair<std::uint64_t, std::uint64_t> shard_chunks(std::uint64_t m, int i, int n) {
+  return {m * static_cast<std::uint64_t>(i) / static_cast<std::uint64_t>(n),
+          m * static_cast<std::uint64_t>(i + 1) / static_cast<std::uint64_t>(n)};
+}
+
+void put_csv_float(std::string& line, float v) {
+  char buf[32];
+  const int k = std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(v));
+  line.append(buf, static_cast<std::size_t>(k));
+}
+
+// Streams the chunks (located by `chunk_path`) into the final outputs, then writes the summary last.
+MapRun assemble(const nlohmann::json& pspec, const std::function<fs::path(std::uint64_t)>& chunk_path,
+                const fs::path& out_dir, const SweepOptions& opts) {
+  const nlohmann::json& mj = pspec.at("map");
+  const std::string name = mj.at("name");
+  const std::vector<std::string> fields = mj.at("fields");
+  const std::uint64_t n = pspec.at("samples"), m = pspec.at("chunks"), cs = mj.at("chunk_size");
+  const std::size_t nf = fields.size(), rec = 3 + nf;
+  MapRun run;
+  run.name = name, run.samples = n, run.chunks_total = m, run.chunks_present = m;
+  Stats total(nf);
+  std::optional<AtomicFile> pcd, ply, csv;
+  if (opts.pcd) pcd.emplace(out_dir / (name + ".pcd"), std::ios::out | std::ios::binary), pcd->stream() << pcd_header(n, fields);
+  if (opts.ply) ply.emplace(out_dir / (name + ".ply"), std::ios::out | std::ios::binary), ply->stream() << ply_header(n, fields);
+  if (opts.csv) {
+    csv.emplace(out_dir / (name + ".csv"), std::ios::out | std::ios::binary);
+    csv->stream() << "x,y,z";
+    for (const auto& f : fields) csv->stream() << ',' << f;
+    csv->stream() << '\n';
+  }
+  std::vector<float> buf;
+  std::string line;
+  for (std::uint64_t c = 0; c < m; ++c) {
+    const fs::path bin = chunk_path(c);
+    const std::uint64_t count = std::min(n, (c + 1) * cs) - c * cs;
+    const std::uintmax_t bytes = count * rec * sizeof(float);
+    std::error_code ec;
+    if (fs::file_size(bin, ec) != bytes || ec)
+      throw Error("chunk file '" + bin.string() + "' has the wrong size (expected " + std::to_string(bytes) + " bytes)");
+    buf.resize(static_cast<std::size_t>(count * rec));
+    std::ifstream in(bin, std::ios::binary);
+    in.read(reinterpret_cast<char*>(buf.data()), static_cast<std::streamsize>(bytes));
+    if (!in) throw Error("cannot read chunk file '" + bin.string() + "'");
+    fs::path stats = bin;
+    stats.replace_extension(".stats.json");
+    total.merge(Stats::from_json(read_json(stats)));
+    const char* raw = reinterpret_cast<const char*>(buf.data());
+    if (pcd) pcd->stream().write(raw, static_cast<std::streamsize>(bytes));
+    if (ply) ply->stream().write(raw, static_cast<std::streamsize>(bytes));
+    if (csv) {
+      for (std::uint64_t i = 0; i < count; ++i) {
+        line.clear();
+        for (std::size_t k = 0; k < rec; ++k) {
+          if (k) line += ',';
+          put_csv_float(line, buf[static_cast<std::size_t>(i * rec + k)]);
+        }
+        line += '\n';
+        csv->stream().write(line.data(), static_cast<std::streamsize>(line.size()));
+      }
+    }
+  }
+  if (pcd) pcd->commit(), run.outputs.push_back({name + ".pcd", "pcd"});
+  if (ply) ply->commit(), run.outputs.push_back({name + ".ply", "ply"});
+  if (csv) csv->commit(), run.outputs.push_back({name + ".csv", "csv"});
+  nlohmann::json s;
+  s["map"] = name;
+  s["samples"] = n;
+  s["valid"] = total.valid;
+  s["singular"] = total.singular;
+  s["singular_threshold"] = mj.at("singular_threshold");
+  if (std::isfinite(total.min_sigma))
+    s["min_sigma_min"] = {{"value", total.min_sigma}, {"index", total.min_index},
+                          {"position", {total.min_pos.x(), total.min_pos.y(), total.min_pos.z()}}};
+  else
+    s["min_sigma_min"] = nullptr;
+  nlohmann::json ranges = nlohmann::json::object();
+  for (std::size_t f = 0; f < nf; ++f) ranges[fields[f]] = {num(total.fmin[f]), num(total.fmax[f])};
+  s["ranges"] = ranges;
+  s["fields"] = fields;
+  s["grid"] = mj.at("grid");
+  s["orientation"] = mj.at("orientation");
+  s["scene"] = pspec.at("scene");
+  nlohmann::json outs = nlohmann::json::array();
+  for (const auto& o : run.outputs) outs.push_back(o.first);
+  s["outputs"] = outs;
+  write_json_atomic(out_dir / (name + ".summary.json"), s);
+  run.outputs.push_back({name + ".summary.json", "json"});
+  run.summary = s;
+  run.complete = true;
+  return run;
+}
+}  // namespace
+
+std::string pcd_header(std::uint64_t n, const std::vector<std::string>& fields) {
+  std::ostringstream o;
+  o << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z";
+  for (const auto& f : fields) o << ' ' << f;
+  o << "\nSIZE 4 4 4";
+  for (std::size_t i = 0; i < fields.size(); ++i) o << " 4";
+  o << "\nTYPE F F F";
+  for (std::size_t i = 0; i < fields.size(); ++i) o << " F";
+  o << "\nCOUNT 1 1 1";
+  for (std::size_t i = 0; i < fields.size(); ++i) o << " 1";
+  o << "\nWIDTH " << n << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << n << "\nDATA binary\n";
+  return o.str();
+}
+
+std::string ply_header(std::uint64_t n, const std::vector<std::string>& fields) {
+  std::ostringstream o;
+  o << "ply\nformat binary_little_endian 1.0\ncomment written by vsing\nelement vertex " << n << "\n"
+    << "property float x\nproperty float y\nproperty float z\n";
+  for (const auto& f : fields) o << "property float scalar_" << f << "\n";
+  o << "end_header\n";
+  return o.str();
+}
+
+nlohmann::json scene_json(const EvalContext& ctx, const std::optional<Intrinsics>& camera) {
+  nlohmann::json pts = nlohmann::json::array(), s = nlohmann::json::array();
+  for (const auto& p : ctx.points) pts.push_back({p.x(), p.y(), p.z()});
+  for (int i = 0; i < ctx.s.size(); ++i) s.push_back(ctx.s[i]);
+  nlohmann::json j = {{"points", pts}, {"information_diagonal", s}, {"rank_rtol", ctx.rank_rtol}, {"z_min", ctx.z_min}};
+  if (ctx.cylinder)
+    j["cylinder"] = {{"centre", {ctx.cylinder->center.x(), ctx.cylinder->center.y(), ctx.cylinder->center.z()}},
+                     {"axis", {ctx.cylinder->axis.x(), ctx.cylinder->axis.y(), ctx.cylinder->axis.z()}},
+                     {"radius", ctx.cylinder->radius}};
+  if (camera)
+    j["camera"] = {{"fx", camera->fx}, {"fy", camera->fy}, {"u0", camera->u0}, {"v0", camera->v0},
+                   {"width", camera->width}, {"height", camera->height}};
+  return j;
+}
+
+MapRun run_map(const MapSpec& spec, const EvalContext& ctx, const std::optional<Intrinsics>& camera,
+               const fs::path& out_dir, const SweepOptions& opts) {
+  if (opts.shard_count < 1 || opts.shard_index < 0 || opts.shard_index >= opts.shard_count)
+    throw Error("shard " + std::to_string(opts.shard_index) + "/" + std::to_string(opts.shard_count) +
+                " is out of range: expected i/N with 0 <= i < N");
+  if (spec.fov && !camera) throw Error("map '" + spec.name + "': a field-of-view check needs camera intrinsics");
+  ensure_writable_dir(out_dir);
+  remove_stale_outputs(out_dir, spec.name);
+  const nlohmann::json pspec = parts_spec(spec, ctx, camera);
+  const fs::path parts = out_dir / (spec.name + ".parts");
+  fs::create_directories(parts);
+  const fs::path spec_file = parts / "spec.json";
+  if (fs::exists(spec_file)) {
+    if (read_json(spec_file) != pspec)
+      throw Error("'" + parts.string() + "' holds chunks of a different sweep of map '" + spec.name +
+                  "' (other grid, fields, scene or chunk size): remove that directory to start over");
+  } else {
+    write_json_atomic(spec_file, pspec);
+  }
+  const std::uint64_t m = pspec.at("chunks");
+  MapRun run;
+  run.name = spec.name, run.samples = spec.grid.size(), run.chunks_total = m;
+  const auto [c0, c1] = shard_chunks(m, opts.shard_index, opts.shard_count);
+  std::vector<std::uint64_t> pending;
+  std::uint64_t pending_samples = 0;
+  for (std::uint64_t c = c0; c < c1; ++c)
+    if (!chunk_done(parts, c)) {
+      if (opts.max_chunks >= 0 && pending.size() >= static_cast<std::size_t>(opts.max_chunks)) break;
+      pending.push_back(c);
+      pending_samples += std::min(run.samples, (c + 1) * spec.chunk_size) - c * spec.chunk_size;
+    }
+  SampleEvaluator ev(spec, ctx, camera);
+  {
+    Progress progress("sweep " + spec.name, pending_samples, opts.progress && progress_enabled());
+    tbb::task_arena arena(opts.threads > 0 ? opts.threads : tbb::task_arena::automatic);
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pending.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t k = r.begin(); k != r.end(); ++k) compute_chunk(ev, spec, pending[k], parts, progress);
+      });
+    });
+    progress.finish();
+  }
+  run.chunks_computed = pending.size();
+  for (std::uint64_t c = 0; c < m; ++c) run.chunks_present += chunk_done(parts, c);
+  if (opts.shard_count > 1 || run.chunks_present < m) return run;
+  run = assemble(pspec, [&](std::uint64_t c) { return parts / (chunk_stem(c) + ".bin"); }, out_dir, opts);
+  run.chunks_computed = pending.size();
+  if (!opts.keep_parts) fs::remove_all(parts);
+  return run;
+}
+
+std::vector<std::string> maps_with_parts(const fs::path& dir) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string fn = e.path().filename().string();
+    const std::string suffix = ".parts";
+    if (e.is_directory() && fn.size() > suffix.size() && fn.compare(fn.size() - suffix.size(), suffix.size(), suffix) == 0 &&
+        fs::exists(e.path() / "spec.json"))
+      names.push_back(fn.substr(0, fn.size() - suffix.size()));
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+MapRun merge_map(const std::string& name, const std::vector<fs::path>& shard_dirs, const fs::path& out_dir,
+                 const SweepOptions& opts) {
+  std::optional<nlohmann::json> pspec;
+  fs::path first;
+  std::vector<fs::path> parts_dirs;
+  for (const auto& d : shard_dirs) {
+    const fs::path parts = d / (name + ".parts");
+    if (!fs::exists(parts / "spec.json")) continue;
+    const nlohmann::json j = read_json(parts / "spec.json");
+    if (!pspec) {
+      pspec = j, first = parts;
+    } else if (j != *pspec) {
+      throw Error("shards disagree on map '" + name + "': '" + parts.string() + "' and '" + first.string() +
+                  "' hold different sweeps");
+    }
+    parts_dirs.push_back(parts);
+  }
+  if (!pspec) throw Error("no shard directory holds parts of map '" + name + "'");
+  const std::uint64_t m = pspec->at("chunks");
+  std::vector<fs::path> where(m);
+  for (std::uint64_t c = 0; c < m; ++c) {
+    for (const auto& p : parts_dirs)
+      if (chunk_done(p, c)) {
+        where[c] = p / (chunk_stem(c) + ".bin");
+        break;
+      }
+    if (where[c].empty())
+      throw Error("map '" + name + "': chunk " + std::to_string(c) + " of " + std::to_string(m) +
+                  " is in none of the shard directories (a shard is missing or unfinished)");
+  }
+  ensure_writable_dir(out_dir);
+  remove_stale_outputs(out_dir, name);
+  return assemble(*pspec, [&](std::uint64_t c) { return where[c]; }, out_dir, opts);
+}
+
+}  // namespace vsing::map

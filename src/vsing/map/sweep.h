@@ -1,0 +1,57 @@
+// The sweep engine: a map's samples in fixed-size chunks, evaluated in parallel (oneTBB), each chunk
+// persisted as its own file so that an interrupted sweep resumes and shards (--shard i/N) merge; the final
+// PCD / PLY / CSV are assembled by streaming the chunks in order, so memory stays bounded and the bytes do
+// not depend on the thread count.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vsing/map/map_spec.h"
+
+namespace vsing::map {
+
+struct SweepOptions {
+  int threads = 0;              ///< 0: all cores
+  int shard_index = 0;          ///< this process computes the chunks of shard shard_index of shard_count
+  int shard_count = 1;
+  long max_chunks = -1;         ///< compute at most this many new chunks, then stop (resumable); < 0: all
+  bool keep_parts = false;      ///< keep <name>.parts/ after the outputs are assembled
+  bool pcd = true, ply = true, csv = true;
+  bool progress = true;
+};
+
+struct MapRun {
+  std::string name;
+  bool complete = false;              ///< final outputs and summary written
+  std::uint64_t samples = 0, chunks_total = 0, chunks_present = 0, chunks_computed = 0;
+  nlohmann::json summary;             ///< when complete
+  std::vector<std::pair<std::string, std::string>> outputs;  ///< (file name in out_dir, kind) when complete
+};
+
+/// The scene numbers that, with the spec, determine a map's bytes.
+nlohmann::json scene_json(const EvalContext& ctx, const std::optional<Intrinsics>& camera);
+
+/// Runs (or resumes) one map into out_dir: <name>.parts/ while in progress; then <name>.pcd/.ply/.csv and
+/// <name>.summary.json. Stale final outputs of the map are removed first, so a failed run never leaves
+/// files that look complete. A shard run (shard_count > 1) only computes its chunks.
+MapRun run_map(const MapSpec& spec, const EvalContext& ctx, const std::optional<Intrinsics>& camera,
+               const std::filesystem::path& out_dir, const SweepOptions& opts);
+
+/// Names of the maps with parts in `dir` (sub-directories <name>.parts).
+std::vector<std::string> maps_with_parts(const std::filesystem::path& dir);
+
+/// Joins the chunks of map `name` found in the shard directories into out_dir's final outputs. Throws
+/// vsing::Error when the shards disagree on the sweep or a chunk is missing (naming it).
+MapRun merge_map(const std::string& name, const std::vector<std::filesystem::path>& shard_dirs,
+                 const std::filesystem::path& out_dir, const SweepOptions& opts);
+
+/// Writes a binary PCD v0.7 header (the one PCL's PCDWriter writes) for n points with fields x y z + names.
+std::string pcd_header(std::uint64_t n, const std::vector<std::string>& fields);
+/// The header write_ply writes (binary little endian, `property float scalar_<name>`).
+std::string ply_header(std::uint64_t n, const std::vector<std::string>& fields);
+
+}  // namespace vsing::map
