@@ -1,0 +1,165 @@
+// End to end: `vsing sweep` quick form exactly as documented, bad input (message, non-zero exit, nothing
+// that looks complete), shards + `vsing merge`, interrupted runs, and the golden map checked by `vsing compare`.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "support/run_command.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using vsing::test::run_vsing;
+using vsing::test::slurp;
+using vsing::test::TempDir;
+using vsing::test::write_text;
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+fs::path points_file(const TempDir& t) {
+  const fs::path p = t / "P.csv";
+  write_text(p, "X,Y,Z\n0.1,0,0\n-0.05,0.08,0\n-0.07,-0.06,0\n");
+  return p;
+}
+
+bool nothing_complete(const fs::path& dir) {
+  if (!fs::exists(dir)) return true;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string fn = e.path().filename().string();
+    if (fn.find(".summary.json") != std::string::npos || e.path().extension() == ".pcd" || e.path().extension() == ".ply" ||
+        (e.path().extension() == ".csv" && e.path().parent_path() == dir))
+      return false;
+  }
+  return true;
+}
+
+TEST(MapCli, QuickFormExactlyAsDocumented) {
+  TempDir t;
+  const fs::path P = points_file(t), dir = t / "DIR";
+  const auto r = run_vsing("sweep --points " + q(P) + " --slice z=0.5 --extent=-0.3,0.3,-0.3,0.3 --resolution 301 -o " + q(dir));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto s = nlohmann::json::parse(slurp(dir / "slice.summary.json"));
+  EXPECT_EQ(s["samples"], 301 * 301);
+  EXPECT_EQ(s["valid"], 301 * 301);  // 0.5 above the table looking at the centroid: every point in front
+  // The minimum of σ_min: at a node on the cylinder. Point 2 (−0.05, 0.08) is on it, and the 0.002 grid
+  // holds the node above it, where L is singular to rounding.
+  EXPECT_LT(s["min_sigma_min"]["value"].get<double>(), 1e-12);
+  EXPECT_NEAR(s["min_sigma_min"]["position"][0].get<double>(), -0.05, 1e-12);
+  EXPECT_NEAR(s["min_sigma_min"]["position"][1].get<double>(), 0.08, 1e-12);
+  for (const char* f : {"slice.pcd", "slice.ply", "slice.csv", "manifest.json"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+  if (std::string(VSING_TEST_PYTHON).size() || fs::exists("/usr/bin/python3")) {
+    for (const char* f : {"log10_sigma_min", "log10_lambda_min", "log10_det_F", "trace_F", "log10_cond"})
+      EXPECT_TRUE(fs::exists(dir / (std::string("slice.heat_") + f + ".png"))) << f << "\n" << r.err;
+  }
+}
+
+TEST(MapCli, BadInputGetsAMessageANonZeroExitAndNoCompleteLookingOutput) {
+  TempDir t;
+  const fs::path P = points_file(t);
+  write_text(t / "a_file", "x");
+  const std::string base = "sweep --points " + q(P) + " --slice z=0.5 ";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--extent=0.3,-0.3,-0.3,0.3 --resolution 5", "inverted range"},
+      {"--extent=0.3,0.3,-0.3,0.3 --resolution 5", "empty range"},
+      {"--extent=-0.3,0.3,-0.3,0.3 --resolution 0", "resolutions >= 1"},
+      {"--extent=-0.3,0.3,-0.3,0.3 --resolution 3 --look-at 0,0,0.5", "coincides with the look-at target"},
+      {"--extent=-0.3,0.3,-0.3,0.3 --resolution 3 --fields sigma_min,bogus", "unknown metric 'bogus'"},
+      {"--extent=-0.3,0.3 --resolution 3", "expected 4 numbers"},
+  };
+  int k = 0;
+  for (const auto& [args, msg] : cases) {
+    const fs::path dir = t / ("out" + std::to_string(k++));
+    const auto r = run_vsing(base + args + " -o " + q(dir));
+    EXPECT_NE(r.exit_code, 0) << args;
+    EXPECT_NE(r.err.find(msg), std::string::npos) << args << "\n" << r.err;
+    EXPECT_TRUE(nothing_complete(dir)) << args;
+  }
+  const auto r = run_vsing(base + "--extent=-0.3,0.3,-0.3,0.3 --resolution 3 -o " + q(t / "a_file" / "sub"));
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("a_file"), std::string::npos) << r.err;
+  const auto r2 = run_vsing("sweep --slice z=0.5 --extent=-0.3,0.3,-0.3,0.3 -o " + q(t / "x"));
+  EXPECT_NE(r2.exit_code, 0);
+  EXPECT_NE(r2.err.find("--points"), std::string::npos) << r2.err;
+}
+
+TEST(MapCli, ShardsMergeAndInterruptedRunsContinue) {
+  TempDir t;
+  const fs::path P = points_file(t);
+  const std::string base = "sweep --points " + q(P) + " --box --extent=-0.2,0.2,-0.2,0.2,0.3,0.6 --resolution 9,8,5 "
+                           "--chunk-size 50 --no-pictures --fields sigma_min,det_F,sign_det_L,valid ";
+  ASSERT_EQ(run_vsing(base + "-o " + q(t / "whole")).exit_code, 0);
+  ASSERT_EQ(run_vsing(base + "--shard 0/2 -o " + q(t / "s0")).exit_code, 0);
+  ASSERT_EQ(run_vsing(base + "--shard 1/2 -o " + q(t / "s1")).exit_code, 0);
+  const auto m = run_vsing("merge " + q(t / "s0") + " " + q(t / "s1") + " --no-pictures -o " + q(t / "merged"));
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  for (const char* f : {"slice.pcd", "slice.csv", "slice.ply", "slice.summary.json"})
+    EXPECT_TRUE(slurp(t / "whole" / f) == slurp(t / "merged" / f)) << f;
+  // Interrupted (time-boxed) run: exit 2, nothing complete-looking, the rerun finishes with the same bytes.
+  const auto i1 = run_vsing(base + "--max-chunks 3 -o " + q(t / "res"));
+  EXPECT_EQ(i1.exit_code, 2) << i1.err;
+  EXPECT_NE(i1.err.find("rerun"), std::string::npos);
+  EXPECT_TRUE(nothing_complete(t / "res"));
+  ASSERT_EQ(run_vsing(base + "--threads 2 -o " + q(t / "res")).exit_code, 0);
+  EXPECT_TRUE(slurp(t / "whole" / "slice.pcd") == slurp(t / "res" / "slice.pcd"));
+  EXPECT_TRUE(slurp(t / "whole" / "slice.csv") == slurp(t / "res" / "slice.csv"));
+  EXPECT_NE(run_vsing(base + "--shard 2/2 -o " + q(t / "bad")).exit_code, 0);
+}
+
+// The golden map (data/golden/map_slice_golden.csv, provenance in data/golden/README-map.md).
+TEST(MapCli, GoldenMapMatchesAndCompareCatchesADifference) {
+  TempDir t;
+  const fs::path P = points_file(t), golden = fs::path(VSING_TEST_DATA_DIR) / "golden" / "map_slice_golden.csv";
+  const auto r = run_vsing("sweep --points " + q(P) + " --slice z=0.4 --extent=-0.15,0.15,-0.15,0.15 --resolution 11 "
+                           "--roll 20 --formats csv --no-pictures -o " + q(t / "new"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // Float32 storage: 9 significant digits, hence rtol 1e-6 (well above one float ulp, 6e-8).
+  const auto c = run_vsing("compare " + q(golden) + " " + q(t / "new" / "slice.csv") + " --rtol 1e-6 --atol 1e-12");
+  EXPECT_EQ(c.exit_code, 0) << c.out << c.err;
+  // Change one σ_min by 1e-4 relative: beyond tolerance, exit 1, and the worst sample is that one.
+  std::string text = slurp(t / "new" / "slice.csv");
+  std::istringstream in(text);
+  std::string line, header, out;
+  std::getline(in, header);
+  out = header + "\n";
+  int row = 0;
+  std::size_t col = 0;
+  {
+    std::istringstream h(header);
+    std::string name;
+    for (std::size_t k = 0; std::getline(h, name, ','); ++k)
+      if (name == "sigma_6") col = k;
+  }
+  while (std::getline(in, line)) {
+    if (++row == 60) {
+      std::vector<std::string> cells;
+      std::istringstream l(line);
+      std::string cell;
+      while (std::getline(l, cell, ',')) cells.push_back(cell);
+      cells[col] = std::to_string(std::stod(cells[col]) * (1 + 1e-4));
+      line.clear();
+      for (std::size_t k = 0; k < cells.size(); ++k) line += (k ? "," : "") + cells[k];
+    }
+    out += line + "\n";
+  }
+  write_text(t / "bad.csv", out);
+  const auto d = run_vsing("compare " + q(golden) + " " + q(t / "bad.csv") + " --rtol 1e-6 --atol 1e-12");
+  EXPECT_EQ(d.exit_code, 1) << d.out << d.err;
+  EXPECT_NE(d.out.find("row 60  sigma_6"), std::string::npos) << d.out;
+  EXPECT_NE(d.out.find("1 beyond"), std::string::npos) << d.out;
+}
+
+TEST(MapCli, CompareTakesEvalCsvs) {
+  TempDir t;
+  const fs::path P = points_file(t);
+  write_text(t / "poses.csv", "id,cx,cy,cz,qw,qx,qy,qz\na,0,0,0.5,0,1,0,0\nb,0.02,0.01,0.6,0,1,0,0\n");
+  ASSERT_EQ(run_vsing("eval --points " + q(P) + " --poses " + q(t / "poses.csv") + " -o " + q(t / "e1.csv")).exit_code, 0);
+  ASSERT_EQ(run_vsing("eval --points " + q(P) + " --poses " + q(t / "poses.csv") + " --sigma 2 -o " + q(t / "e2.csv")).exit_code, 0);
+  EXPECT_EQ(run_vsing("compare " + q(t / "e1.csv") + " " + q(t / "e1.csv")).exit_code, 0);
+  // σ = 2 scales F by 1/4: the σ's of L agree, trace_F does not.
+  EXPECT_EQ(run_vsing("compare " + q(t / "e1.csv") + " " + q(t / "e2.csv") + " --fields sigma_1,sigma_6,rank").exit_code, 0);
+  const auto d = run_vsing("compare " + q(t / "e1.csv") + " " + q(t / "e2.csv"));
+  EXPECT_EQ(d.exit_code, 1);
+  EXPECT_NE(d.out.find("trace_F"), std::string::npos) << d.out;
+}
+
+}  // namespace

@@ -1,0 +1,141 @@
+// Per-sample fields: the same numbers as `vsing eval`'s evaluate_pose, the orientation-free identity
+// det(L)(Z1Z2Z3)³ = (2A)²(r² − ρ²), the cone aggregates, and the circumcircle on a horizontal slice.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "map_test_util.h"
+#include "vsing/map/sample.h"
+
+namespace vsing::map {
+namespace {
+
+using test::map_scenario;
+using test::maps_of;
+
+int col(const MapSpec& m, const std::string& name) {
+  const auto it = std::find(m.fields.begin(), m.fields.end(), name);
+  return it == m.fields.end() ? -1 : static_cast<int>(it - m.fields.begin());
+}
+
+TEST(MapSample, MatchesEvaluatePoseAndTheDetIdentity) {
+  const Scenario sc = map_scenario(
+      "  maps:\n    - {name: h, type: horizontal, height: 0.4, extent: [-0.3, 0.3, -0.2, 0.2], resolution: [13, 9],"
+      " orientation: {policy: look_at, target: [0.01, 0.02, 0.0], roll_deg: 30}}\n");
+  const MapSpec m = maps_of(sc).at(0);
+  const EvalContext ctx = make_eval_context(sc);
+  SampleEvaluator ev(m, ctx, std::nullopt);
+  std::vector<double> v(ev.field_count());
+  const TriangleGeometry tg = triangle_geometry(sc.points[0], sc.points[1], sc.points[2]);
+  for (std::uint64_t i = 0; i < m.grid.size(); ++i) {
+    const Vec3 c = ev.evaluate(i, v.data());
+    const Pose p = look_at(c, Vec3(0.01, 0.02, 0.0), 30 * M_PI / 180);
+    const PoseEvaluation ref = evaluate_pose(p, ctx);
+    ASSERT_TRUE(ref.valid);
+    // Same code path as `vsing eval` (compute_metrics3): equal to rounding.
+    for (int k = 0; k < 6; ++k)
+      EXPECT_NEAR(v[col(m, "sigma_" + std::to_string(k + 1))], ref.metrics.sigma[k], 1e-12 * ref.metrics.sigma[0]);
+    EXPECT_DOUBLE_EQ(v[col(m, "det_F")], ref.metrics.det_F);
+    EXPECT_DOUBLE_EQ(v[col(m, "trace_F")], ref.metrics.trace_F);
+    EXPECT_DOUBLE_EQ(v[col(m, "Z2")], ref.features.Z[1]);
+    EXPECT_DOUBLE_EQ(v[col(m, "cyl_distance")], ref.cyl_distance);
+    // Closed form of the domain notes: det(L)(Z1Z2Z3)³ = (2A)²(r² − ρ²), independent of the orientation.
+    const double rhs = det_identity_rhs(sc.points, c);
+    EXPECT_NEAR(v[col(m, "det_identity")], rhs, 1e-9 * (2 * tg.area) * (2 * tg.area) * tg.circumradius * tg.circumradius);
+    // (nodes right above a point lie on the cylinder: there the sign is rounding noise)
+    const double scale = (2 * tg.area) * (2 * tg.area) * tg.circumradius * tg.circumradius;
+    if (std::abs(rhs) > 1e-9 * scale) {
+      EXPECT_EQ(v[col(m, "sign_det_L")], rhs > 0 ? 1.0 : -1.0) << i;
+    }
+    EXPECT_EQ(v[col(m, "valid")], 1.0);
+    EXPECT_DOUBLE_EQ(v[col(m, "u")], c.x());
+  }
+}
+
+TEST(MapSample, HorizontalSliceMinimaLieOnTheCircumcircleAndTheSignFlipsAcrossIt) {
+  // 201 × 201 at z = 0.5, offset by 0.37 spacing so that no node falls exactly on the circle.
+  const double d = 0.4 / 200, off = 0.37 * d;
+  const std::string e = std::to_string(-0.2 + off) + ", " + std::to_string(0.2 + off);
+  const Scenario sc = map_scenario("  maps:\n    - {name: h, type: horizontal, height: 0.5, extent: [" + e + ", " + e +
+                                   "], resolution: 201, fields: [sigma_min, sign_det_L, cyl_distance]}\n");
+  const MapSpec m = maps_of(sc).at(0);
+  const EvalContext ctx = make_eval_context(sc);
+  SampleEvaluator ev(m, ctx, std::nullopt);
+  const std::size_t n = m.grid.size();
+  std::vector<double> smin(n), sign(n), dist(n), v(3);
+  for (std::size_t i = 0; i < n; ++i) {
+    ev.evaluate(i, v.data());
+    smin[i] = v[0], sign[i] = v[1], dist[i] = v[2];
+  }
+  // The 300 smallest σ_min (about half the nodes within one spacing of the circle: 2·2πr/d ≈ 610).
+  std::vector<std::size_t> idx(n);
+  for (std::size_t i = 0; i < n; ++i) idx[i] = i;
+  std::partial_sort(idx.begin(), idx.begin() + 300, idx.end(), [&](auto a, auto b) { return smin[a] < smin[b]; });
+  for (int k = 0; k < 300; ++k) EXPECT_LE(std::abs(dist[idx[k]]), d) << "sample " << idx[k];
+  // sign(det L) against the analytic side of the cylinder (ρ < r inside: det > 0), at every node, and so the
+  // flips between neighbours are exactly the crossings of the circle.
+  const Cylinder cyl = singularity_cylinder(sc.points);
+  int flips = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 c = m.grid.position(i);
+    EXPECT_EQ(sign[i], cyl.signed_distance(c) < 0 ? 1.0 : -1.0) << "sample " << i;
+    if (i % 201 != 200) flips += sign[i] != sign[i + 1];
+  }
+  // Each grid row that crosses the circle does so twice: rows with |v − c_y| < r.
+  int crossing_rows = 0;
+  for (int r = 0; r < 201; ++r) crossing_rows += std::abs(m.grid.b.at(r) - cyl.center.y()) < cyl.radius;
+  EXPECT_EQ(flips, 2 * crossing_rows);
+}
+
+TEST(MapSample, ConeAggregatesBracketTheLookAtAndAreSeeded) {
+  const std::string base = "  maps:\n    - {name: c, type: box, extent: [-0.2, 0.2, -0.2, 0.2, 0.3, 0.6], resolution: [3, 3, 2], ";
+  const Scenario sc = map_scenario(base + "orientation: {policy: cone, count: 16, half_angle_deg: 15, seed: 7}}\n");
+  const Scenario sc0 = map_scenario(base + "orientation: {policy: cone, count: 3, half_angle_deg: 0}}\n");
+  const Scenario la = map_scenario(base + "fields: [sigma_min, det_F]}\n");
+  const MapSpec m = maps_of(sc).at(0), m0 = maps_of(sc0).at(0), ml = maps_of(la).at(0);
+  const EvalContext ctx = make_eval_context(sc);
+  SampleEvaluator ev(m, ctx, std::nullopt), ev0(m0, ctx, std::nullopt), evl(ml, ctx, std::nullopt);
+  std::vector<double> v(ev.field_count()), w(ev.field_count()), v0(ev0.field_count()), vl(2);
+  for (std::uint64_t i = 0; i < m.grid.size(); ++i) {
+    ev.evaluate(i, v.data());
+    ev.evaluate(i, w.data());
+    for (std::size_t k = 0; k < v.size(); ++k) EXPECT_TRUE(v[k] == w[k] || (std::isnan(v[k]) && std::isnan(w[k])));
+    EXPECT_LE(v[col(m, "sigma_min_min")], v[col(m, "sigma_min_mean")]);
+    EXPECT_LE(v[col(m, "sigma_min_mean")], v[col(m, "sigma_min_max")]);
+    EXPECT_LT(v[col(m, "sigma_min_min")], v[col(m, "sigma_min_max")]);  // σ_min depends on the orientation
+    EXPECT_EQ(v[col(m, "n_valid")], 16);
+    // The rank (and sign of det L) depends on the centre only: equal across the cone.
+    EXPECT_EQ(v[col(m, "rank_min")], v[col(m, "rank_max")]);
+    // A zero half-angle reproduces the look-at numbers (to the rounding of the rotation build).
+    evl.evaluate(i, vl.data());
+    ev0.evaluate(i, v0.data());
+    EXPECT_NEAR(v0[col(m0, "sigma_min_min")], vl[0], 1e-12);
+    EXPECT_NEAR(v0[col(m0, "det_F_max")], vl[1], 1e-9 * vl[1]);
+  }
+}
+
+TEST(MapSample, FieldOfViewMarksSamplesInvalid) {
+  const std::string cam = "camera: {fx: 800, fy: 800, u0: 320, v0: 240, width: 640, height: 480}\n";
+  // Looking straight down from 0.5 m with a fixed orientation (camera z = −world z): the points span
+  // 0.17 m, the image half-width at 0.5 m is 0.5·320/800 = 0.2 m, so a camera 0.3 m off-centre loses a point.
+  const Scenario sc = test::map_scenario(
+      "  maps:\n    - {name: f, type: horizontal, height: 0.5, extent: [0.0, 0.3, 0.0, 0.0], resolution: [2, 1], fov: true,"
+      " orientation: {policy: fixed, quaternion: [0, 1, 0, 0]}, fields: [in_fov, valid, sigma_min]}\n",
+      cam);
+  const MapSpec m = maps_of(sc).at(0);
+  const EvalContext ctx = make_eval_context(sc);
+  SampleEvaluator ev(m, ctx, sc.camera);
+  double v[3];
+  const int fov = col(m, "in_fov"), valid = col(m, "valid"), smin = col(m, "sigma_6");
+  ev.evaluate(0, v);
+  EXPECT_EQ(v[fov], 1.0);
+  EXPECT_EQ(v[valid], 1.0);
+  ev.evaluate(1, v);
+  EXPECT_EQ(v[fov], 0.0);
+  EXPECT_EQ(v[valid], 0.0);
+  EXPECT_TRUE(std::isfinite(v[smin]));  // still computed: all points are in front
+}
+
+}  // namespace
+}  // namespace vsing::map
