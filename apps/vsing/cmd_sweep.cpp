@@ -7,6 +7,7 @@
 #include "cmd_map_common.h"
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/pose_csv.h"
+#include "vsing/map/mpi_world.h"
 
 namespace vsing::app {
 namespace {
@@ -135,13 +136,52 @@ void run_sweep(const SweepCli& o) {
     if (o.chunk_size > 0) m.chunk_size = static_cast<std::uint64_t>(o.chunk_size);
   map::SweepOptions so = sweep_options(o.threads, o.shard, o.max_chunks, o.keep_parts, o.formats);
   const std::filesystem::path out(o.out);
+  // Under mpirun: rank r of K computes shard r/K into the shared directory, rank 0 assembles.
+  std::unique_ptr<map::MpiWorld> mpi;
+  if (map::MpiWorld::launched()) {
+    mpi = std::make_unique<map::MpiWorld>();
+    if (mpi->size() == 1) {
+      mpi.reset();
+    } else {
+      if (!o.shard.empty()) throw InputError("command line", 0, "--shard", "under mpirun the ranks are the shards: drop --shard");
+      if (o.max_chunks >= 0) throw InputError("command line", 0, "--max-chunks", "not supported under mpirun");
+      so.shard_index = mpi->rank(), so.shard_count = mpi->size();
+      so.progress = mpi->rank() == 0;
+    }
+  }
   ensure_writable_dir(out);
   Manifest manifest("sweep");
   nlohmann::json specs = nlohmann::json::array();
+  for (const auto& m : maps) specs.push_back(m.to_json());
+  manifest.json()["maps"] = specs;
+  manifest.json()["scenario"] = sc.file.empty() ? std::string(o.points) : sc.file.string();
+  if (mpi) {
+    std::string err;
+    try {
+      for (const auto& m : maps) map::run_map(m, make_eval_context(sc), sc.camera, out, so);
+    } catch (const std::exception& e) {
+      err = e.what();
+    }
+    const bool all_ok = mpi->all(err.empty());
+    if (!err.empty()) throw Error(err);
+    if (!all_ok) throw Error("another MPI rank failed (see its message)");
+    if (mpi->rank() != 0) return;
+    manifest.json()["mpi_ranks"] = mpi->size();
+    map::SweepOptions whole = so;
+    whole.shard_index = 0, whole.shard_count = 1;
+    for (const auto& m : maps) {
+      map::MapRun r = map::merge_map(m.name, {out}, out, whole);
+      r.chunks_computed = r.chunks_total;  // by all ranks
+      if (!o.keep_parts) std::filesystem::remove_all(out / (m.name + ".parts"));
+      finish_map(r, out, manifest, !o.no_pictures && so.pcd);
+      print_map_summary(std::cerr, r);
+    }
+    manifest.write(out / "manifest.json");
+    return;
+  }
   bool incomplete = false;
   for (const auto& m : maps) {
     const map::MapRun r = map::run_map(m, make_eval_context(sc), sc.camera, out, so);
-    specs.push_back(m.to_json());
     if (!r.complete) {
       incomplete = incomplete || so.shard_count == 1;
       std::cerr << "vsing sweep: map '" << m.name << "': " << r.chunks_present << "/" << r.chunks_total << " chunks done"
@@ -153,8 +193,6 @@ void run_sweep(const SweepCli& o) {
     finish_map(r, out, manifest, !o.no_pictures && so.pcd);
     print_map_summary(std::cerr, r);
   }
-  manifest.json()["maps"] = specs;
-  manifest.json()["scenario"] = sc.file.empty() ? std::string(o.points) : sc.file.string();
   manifest.write(out / "manifest.json");
   if (incomplete) throw CLI::RuntimeError(2);
 }

@@ -163,3 +163,23 @@ TEST(MapCli, CompareTakesEvalCsvs) {
 }
 
 }  // namespace
+
+#ifdef VSING_TEST_MPIEXEC
+namespace {
+// mpirun -np 2 on localhost: each rank computes half of the chunks, rank 0 assembles; same bytes as one process.
+TEST(MapCli, MpiTwoRanksEqualOneProcess) {
+  TempDir t;
+  const fs::path P = points_file(t);
+  const std::string args = "sweep --points " + q(P) + " --box --extent=-0.2,0.2,-0.2,0.2,0.3,0.6 --resolution 12,10,6 "
+                           "--chunk-size 64 --no-pictures ";
+  ASSERT_EQ(run_vsing(args + "-o " + q(t / "one")).exit_code, 0);
+  const auto r = vsing::test::run_shell(std::string(VSING_TEST_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2 '" +
+                                        VSING_BINARY + "' " + args + "-o " + q(t / "mpi"));
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp(t / "mpi" / "manifest.json"))["mpi_ranks"], 2);
+  for (const char* f : {"slice.pcd", "slice.ply", "slice.csv", "slice.summary.json"})
+    EXPECT_TRUE(slurp(t / "one" / f) == slurp(t / "mpi" / f)) << f;
+  EXPECT_FALSE(fs::exists(t / "mpi" / "slice.parts"));
+}
+}  // namespace
+#endif

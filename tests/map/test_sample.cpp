@@ -33,10 +33,11 @@ TEST(MapSample, MatchesEvaluatePoseAndTheDetIdentity) {
     const Pose p = look_at(c, Vec3(0.01, 0.02, 0.0), 30 * M_PI / 180);
     const PoseEvaluation ref = evaluate_pose(p, ctx);
     ASSERT_TRUE(ref.valid);
-    // Same code path as `vsing eval` (compute_metrics3): equal to rounding.
+    // The map kernel (kernel.h) runs the scheme of `vsing eval`'s compute_metrics3 with other solvers:
+    // equal to rounding (σ's to ε σ_max, det F to a few ε relative; test_kernel.cpp bounds it in general).
     for (int k = 0; k < 6; ++k)
       EXPECT_NEAR(v[col(m, "sigma_" + std::to_string(k + 1))], ref.metrics.sigma[k], 1e-12 * ref.metrics.sigma[0]);
-    EXPECT_DOUBLE_EQ(v[col(m, "det_F")], ref.metrics.det_F);
+    EXPECT_NEAR(v[col(m, "det_F")], ref.metrics.det_F, 1e-12 * ref.metrics.det_F);
     EXPECT_DOUBLE_EQ(v[col(m, "trace_F")], ref.metrics.trace_F);
     EXPECT_DOUBLE_EQ(v[col(m, "Z2")], ref.features.Z[1]);
     EXPECT_DOUBLE_EQ(v[col(m, "cyl_distance")], ref.cyl_distance);

@@ -1,0 +1,130 @@
+// Throughput of singularity maps: the full per-sample field set on a look-at grid (one thread), the core
+// evaluate_pose path it builds on, and the whole engine (chunk files, no final formats) with 1 and 2 threads.
+// Every benchmark prints poses/s.
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <random>
+
+#include <Eigen/SVD>
+
+#include "vsing/core/evaluate.h"
+#include "vsing/core/interaction.h"
+#include "vsing/map/kernel.h"
+#include "vsing/io/scenario.h"
+#include "vsing/map/sample.h"
+#include "vsing/map/sweep.h"
+
+using namespace vsing;
+
+namespace {
+const char* kYaml =
+    "name: bench\npoints:\n  - [0.10, 0.00, 0.0]\n  - [-0.05, 0.08, 0.0]\n  - [-0.07, -0.06, 0.0]\n"
+    "sweep:\n  maps:\n"
+    "    - {name: full, type: horizontal, height: 0.5, extent: [-0.3, 0.3, -0.3, 0.3], resolution: 1000}\n"
+    "    - {name: key, type: horizontal, height: 0.5, extent: [-0.3, 0.3, -0.3, 0.3], resolution: 1000,"
+    " fields: [sigma_min, sigma_max, cond, rank, det_L, trace_F, det_F, lambda_min_F]}\n";
+
+struct Setup {
+  Scenario sc = parse_scenario(kYaml, "bench.yaml");
+  std::vector<map::MapSpec> maps = map::parse_sweep_section(*sc.section("sweep"), sc);
+  EvalContext ctx = make_eval_context(sc);
+};
+Setup& setup() {
+  static Setup s;
+  return s;
+}
+
+void rate(benchmark::State& st, double per_iter = 1) {
+  st.counters["poses/s"] = benchmark::Counter(per_iter * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+
+// The core path: look_at + evaluate_pose (what `vsing eval` does per pose).
+void BM_CoreLookAtEvaluatePose(benchmark::State& st) {
+  Setup& s = setup();
+  const auto& g = s.maps[0].grid;
+  const Vec3 target = s.sc.centroid();
+  std::uint64_t i = 0;
+  for (auto _ : st) {
+    const PoseEvaluation ev = evaluate_pose(look_at(g.position(i), target), s.ctx);
+    benchmark::DoNotOptimize(ev.metrics.sigma);
+    i = (i + 7919) % g.size();
+  }
+  rate(st);
+}
+BENCHMARK(BM_CoreLookAtEvaluatePose);
+
+// The metrics alone on precomputed L's: the core's compute_metrics3 (Eigen LU + SelfAdjointEigenSolver)
+// against the map kernel (fixed-size tridiagonal QL + LU), and Eigen's JacobiSVD for scale.
+struct Ls {
+  std::vector<Mat6, Eigen::aligned_allocator<Mat6>> L;
+  Ls() {
+    Setup& s = setup();
+    const auto& g = s.maps[0].grid;
+    for (std::uint64_t i = 0; i < g.size(); i += 97)
+      L.push_back(interaction_matrix3(observe(look_at(g.position(i), s.sc.centroid()), s.ctx.points)));
+  }
+};
+const Ls& ls() {
+  static Ls l;
+  return l;
+}
+void BM_MetricsCoreCompute3(benchmark::State& st) {
+  const auto& L = ls().L;
+  const Vec6 s = Vec6::Ones();
+  std::size_t k = 0;
+  for (auto _ : st) benchmark::DoNotOptimize(compute_metrics3(L[k++ % L.size()], s).sigma);
+  rate(st);
+}
+BENCHMARK(BM_MetricsCoreCompute3);
+void BM_MetricsMapKernel(benchmark::State& st) {
+  const auto& L = ls().L;
+  const Vec6 s = Vec6::Ones();
+  std::size_t k = 0;
+  for (auto _ : st) benchmark::DoNotOptimize(map::fast_metrics3(L[k++ % L.size()], s).sigma);
+  rate(st);
+}
+BENCHMARK(BM_MetricsMapKernel);
+void BM_ReferenceJacobiSvd6(benchmark::State& st) {
+  const auto& L = ls().L;
+  std::size_t k = 0;
+  for (auto _ : st) benchmark::DoNotOptimize(Eigen::JacobiSVD<Mat6>(L[k++ % L.size()]).singularValues());
+  rate(st);
+}
+BENCHMARK(BM_ReferenceJacobiSvd6);
+
+// One map sample, every field (34 of them) or the key set (σ_min, σ_max, cond, rank, det L, trace,
+// det F, λ_min): grid position, look-at, projection, L, metrics, det identity, quaternion.
+void BM_MapSample(benchmark::State& st) {
+  Setup& s = setup();
+  const map::MapSpec& m = s.maps[static_cast<std::size_t>(st.range(0))];
+  map::SampleEvaluator ev(m, s.ctx, std::nullopt);
+  std::vector<double> out(ev.field_count());
+  std::uint64_t i = 0;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(ev.evaluate(i, out.data()));
+    i = (i + 7919) % m.grid.size();
+  }
+  rate(st);
+}
+BENCHMARK(BM_MapSample)->Arg(0)->Arg(1)->ArgName("key_fields");
+
+// The engine end to end without the final formats: 1e6 samples in 16384-sample chunks, persisted.
+void BM_SweepEngine(benchmark::State& st) {
+  Setup& s = setup();
+  map::MapSpec m = s.maps[1];
+  const auto dir = std::filesystem::temp_directory_path() / ("vsing-bench-map-" + std::to_string(::getpid()));
+  map::SweepOptions o;
+  o.threads = static_cast<int>(st.range(0));
+  o.pcd = o.ply = o.csv = false;
+  o.progress = false;
+  for (auto _ : st) {
+    std::filesystem::remove_all(dir);
+    benchmark::DoNotOptimize(map::run_map(m, s.ctx, std::nullopt, dir, o));
+  }
+  std::filesystem::remove_all(dir);
+  rate(st, static_cast<double>(m.grid.size()));
+}
+BENCHMARK(BM_SweepEngine)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+}  // namespace
