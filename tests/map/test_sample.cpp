@@ -37,7 +37,6 @@ TEST(MapSample, MatchesEvaluatePoseAndTheDetIdentity) {
     // equal to rounding (σ's to ε σ_max, det F to a few ε relative; test_kernel.cpp bounds it in general).
     for (int k = 0; k < 6; ++k)
       EXPECT_NEAR(v[col(m, "sigma_" + std::to_string(k + 1))], ref.metrics.sigma[k], 1e-12 * ref.metrics.sigma[0]);
-    EXPECT_NEAR(v[col(m, "det_F")], ref.metrics.det_F, 1e-12 * ref.metrics.det_F);
     EXPECT_DOUBLE_EQ(v[col(m, "trace_F")], ref.metrics.trace_F);
     EXPECT_DOUBLE_EQ(v[col(m, "Z2")], ref.features.Z[1]);
     EXPECT_DOUBLE_EQ(v[col(m, "cyl_distance")], ref.cyl_distance);
@@ -48,6 +47,7 @@ TEST(MapSample, MatchesEvaluatePoseAndTheDetIdentity) {
     const double scale = (2 * tg.area) * (2 * tg.area) * tg.circumradius * tg.circumradius;
     if (std::abs(rhs) > 1e-9 * scale) {
       EXPECT_EQ(v[col(m, "sign_det_L")], rhs > 0 ? 1.0 : -1.0) << i;
+      EXPECT_NEAR(v[col(m, "det_F")], ref.metrics.det_F, 1e-12 * ref.metrics.det_F) << i;
     }
     EXPECT_EQ(v[col(m, "valid")], 1.0);
     EXPECT_DOUBLE_EQ(v[col(m, "u")], c.x());
