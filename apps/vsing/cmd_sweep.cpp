@@ -193,8 +193,8 @@ void run_sweep(const SweepCli& o) {
     finish_map(r, out, manifest, !o.no_pictures && so.pcd);
     print_map_summary(std::cerr, r);
   }
+  if (incomplete) throw CLI::RuntimeError(2);  // no manifest: nothing of an unfinished sweep looks complete
   manifest.write(out / "manifest.json");
-  if (incomplete) throw CLI::RuntimeError(2);
 }
 
 CommandRegistrar reg(20, [](CLI::App& root) {

@@ -94,6 +94,11 @@ TEST(MapCli, ShardsMergeAndInterruptedRunsContinue) {
   ASSERT_EQ(m.exit_code, 0) << m.err;
   for (const char* f : {"slice.pcd", "slice.csv", "slice.ply", "slice.summary.json"})
     EXPECT_TRUE(slurp(t / "whole" / f) == slurp(t / "merged" / f)) << f;
+  // Directory form of compare: every .pcd and .csv of the reference directory, exact here.
+  const auto c = run_vsing("compare " + q(t / "whole") + " " + q(t / "merged") + " --rtol 0 --atol 0");
+  EXPECT_EQ(c.exit_code, 0) << c.out;
+  EXPECT_NE(c.out.find("slice.pcd"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("slice.csv"), std::string::npos) << c.out;
   // Interrupted (time-boxed) run: exit 2, nothing complete-looking, the rerun finishes with the same bytes.
   const auto i1 = run_vsing(base + "--max-chunks 3 -o " + q(t / "res"));
   EXPECT_EQ(i1.exit_code, 2) << i1.err;

@@ -24,7 +24,7 @@ class SampleEvaluator {
   Vec3 evaluate(std::uint64_t index, double* out, double* key = nullptr) const;
 
  private:
-  struct One;  // one orientation's numbers
+  /// One orientation's numbers in the internal layout; false when the sample is not valid.
   bool eval_one(const Pose& w_T_c, double* all) const;
   Pose orientation_at(std::uint64_t index, int k, const Vec3& w_c) const;
 
