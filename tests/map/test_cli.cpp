@@ -188,3 +188,25 @@ TEST(MapCli, MpiTwoRanksEqualOneProcess) {
 }
 }  // namespace
 #endif
+
+namespace {
+// The sweep stage of `vsing run` on the bundled default scenario: its three maps, registered in the manifest.
+TEST(MapCli, RunStageWritesTheDefaultScenarioMaps) {
+  TempDir t;
+  const auto r = run_vsing("run --only sweep -o " + q(t / "run"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto manifest = nlohmann::json::parse(slurp(t / "run" / "manifest.json"));
+  std::vector<std::string> listed;
+  for (const auto& o : manifest["outputs"]) listed.push_back(o["path"]);
+  for (const char* m : {"horizontal", "vertical", "volume"}) {
+    const fs::path s = t / "run" / "maps" / (std::string(m) + ".summary.json");
+    ASSERT_TRUE(fs::exists(s)) << s;
+    EXPECT_NE(std::find(listed.begin(), listed.end(), "maps/" + std::string(m) + ".pcd"), listed.end()) << m;
+    // Every default map crosses the cylinder: some samples are singular.
+    EXPECT_GT(nlohmann::json::parse(slurp(s))["singular"].get<int>(), 0) << m;
+  }
+  EXPECT_NE(std::find(listed.begin(), listed.end(), "maps/horizontal.heat_log10_sigma_min.png"), listed.end());
+  const auto summary = nlohmann::json::parse(slurp(t / "run" / "summary.json"));
+  EXPECT_EQ(summary["sweep"]["horizontal"]["samples"], 101 * 101);
+}
+}  // namespace
