@@ -19,7 +19,7 @@ struct SweepCli {
   std::vector<long> resolution;
   std::vector<std::string> fields;
   double roll = 0, azimuth = 0, sigma = 1.0, singular_threshold = -1;
-  long seed = 1, chunk_size = 0, max_chunks = -1;
+  long seed = 1, chunk_size = -1, max_chunks = -1;  // chunk_size -1: not given
   int threads = 0;
   std::string shard, formats = "pcd,ply,csv";
   bool keep_parts = false, no_pictures = false;
@@ -131,7 +131,8 @@ void run_sweep(const SweepCli& o) {
       maps = sel;
     }
   }
-  if (o.chunk_size < 0) throw InputError("command line", 0, "--chunk-size", "expected an integer >= 1");
+  if (o.chunk_size != -1 && (o.chunk_size < 1 || o.chunk_size > (1L << 22)))
+    throw InputError("command line", 0, "--chunk-size", "expected an integer in [1, 4194304]");
   for (auto& m : maps)
     if (o.chunk_size > 0) m.chunk_size = static_cast<std::uint64_t>(o.chunk_size);
   map::SweepOptions so = sweep_options(o.threads, o.shard, o.max_chunks, o.keep_parts, o.formats);

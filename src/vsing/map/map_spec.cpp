@@ -315,7 +315,8 @@ MapSpec parse_map(const YamlSection& m, const Scenario& sc, const YamlSection& s
   spec.fov = m.boolean("fov", sweep.boolean("fov", false));
   if (spec.fov && !sc.camera) m.fail("fov", "a field-of-view check needs the scenario's camera intrinsics ('camera:')");
   const long cs = m.integer("chunk_size", sweep.integer("chunk_size", static_cast<long>(spec.chunk_size)));
-  if (cs < 1) m.fail("chunk_size", "expected an integer >= 1");
+  // The chunk size bounds the memory (one chunk per worker): keep it below 4 Mi samples.
+  if (cs < 1 || cs > (1L << 22)) m.fail("chunk_size", "expected an integer in [1, 4194304]");
   spec.chunk_size = static_cast<std::uint64_t>(cs);
   std::vector<std::string> req;
   int fline = m.line();
