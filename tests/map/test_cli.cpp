@@ -73,6 +73,7 @@ TEST(MapCli, BadInputGetsAMessageANonZeroExitAndNoCompleteLookingOutput) {
     EXPECT_NE(r.exit_code, 0) << args;
     EXPECT_NE(r.err.find(msg), std::string::npos) << args << "\n" << r.err;
     EXPECT_TRUE(nothing_complete(dir)) << args;
+    EXPECT_FALSE(fs::exists(dir / "slice.parts")) << args;  // no leftovers that would block the corrected run
   }
   const auto r = run_vsing(base + "--extent=-0.3,0.3,-0.3,0.3 --resolution 3 -o " + q(t / "a_file" / "sub"));
   EXPECT_NE(r.exit_code, 0);

@@ -311,11 +311,19 @@ MapRun run_map(const MapSpec& spec, const EvalContext& ctx, const std::optional<
   {
     Progress progress("sweep " + spec.name, pending_samples, opts.progress && progress_enabled());
     tbb::task_arena arena(opts.threads > 0 ? opts.threads : tbb::task_arena::automatic);
-    arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pending.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t k = r.begin(); k != r.end(); ++k) compute_chunk(ev, spec, pending[k], parts, progress);
+    try {
+      arena.execute([&] {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pending.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
+          for (std::size_t k = r.begin(); k != r.end(); ++k) compute_chunk(ev, spec, pending[k], parts, progress);
+        });
       });
-    });
+    } catch (const GeometryError&) {
+      // A geometric problem of the spec itself (a look-at target on a sample): the chunks of this sweep are
+      // worthless, and keeping them would make the corrected sweep refuse to start.
+      std::error_code ec;
+      fs::remove_all(parts, ec);
+      throw;
+    }
     progress.finish();
   }
   run.chunks_computed = pending.size();
