@@ -1,0 +1,191 @@
+// `vsing servo`: runs a scenario's servo experiments (the paper's Sec. V) and writes per experiment the
+// per-step CSV, the trajectory (PLY, PCD, TUM), a JSON summary and the figures; and the servo stage of
+// `vsing run`.
+#include <chrono>
+#include <iostream>
+#include <sstream>
+
+#include "command.h"
+#include "vsing/io/atomic_file.h"
+#include "vsing/servo/output.h"
+
+namespace vsing::app {
+namespace {
+
+using namespace vsing::servo;
+
+struct ServoOptions {
+  std::string scenario, out;
+  std::vector<std::string> only;
+  bool no_figures = false, no_variants = false, no_clouds = false;
+};
+
+nlohmann::json scene_json(const Scenario& sc, const Experiment& ex) {
+  nlohmann::json j;
+  for (const auto& p : sc.points) j["points"].push_back({p.x(), p.y(), p.z()});
+  if (sc.points.size() == 3) {
+    const Cylinder c = sc.cylinder();
+    j["cylinder"] = {{"center", {c.center.x(), c.center.y(), c.center.z()}},
+                     {"axis", {c.axis.x(), c.axis.y(), c.axis.z()}},
+                     {"radius", c.radius}};
+  }
+  const Features fd = observe(ex.sim.w_T_desired, sc.points);
+  for (int i = 0; i < fd.xy.size(); ++i) j["desired_xy"].push_back(fd.xy[i]);
+  const Features fs = observe(ex.w_T_start, sc.points);
+  for (int i = 0; i < fs.xy.size(); ++i) j["start_xy"].push_back(fs.xy[i]);
+  j["start_centre"] = {ex.w_T_start.w_c.x(), ex.w_T_start.w_c.y(), ex.w_T_start.w_c.z()};
+  j["desired_centre"] = {ex.sim.w_T_desired.w_c.x(), ex.sim.w_T_desired.w_c.y(), ex.sim.w_T_desired.w_c.z()};
+  if (ex.sim.controller.position)
+    j["goal"] = {ex.sim.controller.pos_goal.x(), ex.sim.controller.pos_goal.y(), ex.sim.controller.pos_goal.z()};
+  j["title"] = ex.name + (ex.description.empty() ? "" : ": " + ex.description);
+  if (ex.sim.controller.active_vision) j["metric"] = to_string(ex.sim.controller.av.metric.kind);
+  if (sc.camera) j["camera"] = {{"fx", sc.camera->fx}, {"fy", sc.camera->fy}, {"u0", sc.camera->u0},
+                                {"v0", sc.camera->v0}, {"width", sc.camera->width}, {"height", sc.camera->height}};
+  return j;
+}
+
+// Runs every experiment (and its variants) and writes the outputs; returns the combined summary.
+nlohmann::json run_plan(const Scenario& sc, const ServoPlan& plan, const std::filesystem::path& out,
+                        const ServoOptions& o, Manifest& manifest, const std::string& prefix, std::ostream& log) {
+  nlohmann::json all = nlohmann::json::object();
+  for (const auto& ex : plan.experiments) {
+    if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), ex.name) == o.only.end()) continue;
+    const auto dir = out / ex.name;
+    ensure_writable_dir(dir);
+    const std::string rel = prefix + ex.name + "/";
+    const SimResult r = simulate(ex.sim, ex.w_T_start);
+    write_steps_csv(dir / "steps.csv", r.trajectory);
+    manifest.add_output(rel + "steps.csv", "csv", ex.name + ": per-step log");
+    write_tum(dir / "trajectory.tum", r.trajectory);
+    manifest.add_output(rel + "trajectory.tum", "tum", ex.name + ": camera poses (t tx ty tz qx qy qz qw)");
+    if (!o.no_clouds) {
+      const PointCloud cloud = trajectory_cloud(r.trajectory);
+      write_ply(dir / "trajectory.ply", cloud);
+      write_pcd(dir / "trajectory.pcd", cloud);
+      manifest.add_output(rel + "trajectory.ply", "ply", ex.name + ": camera centres with t and metrics");
+      manifest.add_output(rel + "trajectory.pcd", "pcd", ex.name + ": camera centres with t and metrics");
+    }
+    nlohmann::json js;
+    js["experiment"] = ex.name;
+    js["description"] = ex.description;
+    js["controller"] = controller_json(ex.sim.controller);
+    js["sim"] = {{"dt", ex.sim.dt},
+                 {"duration", ex.sim.duration},
+                 {"convergence_threshold", ex.sim.convergence_threshold},
+                 {"image_sigma", ex.sim.noise.image_sigma},
+                 {"depth_bias", ex.sim.noise.depth_bias},
+                 {"depth_sigma", ex.sim.noise.depth_sigma},
+                 {"seed", ex.sim.noise.seed}};
+    js["summary"] = summary_json(r.summary);
+    js["events"] = events_json(r.trajectory);
+    if (ex.variants && !o.no_variants) {
+      nlohmann::json table = nlohmann::json::array();
+      int avoid = 0;
+      for (const auto& vc : active_vision_variants(ex.sim.controller)) {
+        SimConfig sim = ex.sim;
+        sim.controller = vc;
+        const Summary s = simulate(sim, ex.w_T_start).summary;
+        const bool ok = s.crossings == 0 && s.converged && !s.behind_camera;
+        avoid += ok;
+        table.push_back({{"variant", vc.name},
+                         {"metric", to_string(vc.av.metric.kind)},
+                         {"derivative", to_string(vc.av.derivative)},
+                         {"normalization", to_string(vc.av.normalization)},
+                         {"crossings", s.crossings},
+                         {"converged", s.converged},
+                         {"at_desired_pose", s.at_desired_pose},
+                         {"behind_camera", s.behind_camera},
+                         {"avoids_cylinder", ok},
+                         {"min_abs_distance", s.min_abs_distance},
+                         {"min_sigma_min", s.min_sigma_min},
+                         {"peak_v_classical", s.peak_v_classical},
+                         {"peak_v", s.peak_v},
+                         {"final_error", s.final_error},
+                         {"nonfinite", s.nonfinite}});
+      }
+      js["variants"] = table;
+      js["variants_avoiding"] = avoid;
+    }
+    write_file_atomic(dir / "scene.json", scene_json(sc, ex).dump(2));
+    write_json_atomic(dir / "summary.json", js);
+    manifest.add_output(rel + "summary.json", "json", ex.name + ": summary, events, variants");
+    manifest.add_output(rel + "scene.json", "json", ex.name + ": points, cylinder, references (for the figures)");
+    if (!o.no_figures) {
+      if (run_analysis_script("servo_figures.py", {dir.string()})) {
+        for (const char* fig : {"top_view", "image", "errors", "v_classical", "metric"})
+          manifest.add_output(rel + fig + std::string(".png"), "png", ex.name + ": " + fig);
+      }
+    }
+    const Summary& s = r.summary;
+    log << "  servo " << ex.name << ": " << (s.converged ? "converged" : "not converged") << " (|e| "
+        << s.final_error << "), " << s.crossings << " cylinder crossings, min |d| " << s.min_abs_distance
+        << ", peak |v_classical| " << s.peak_v_classical << ", peak |v| " << s.peak_v
+        << (s.at_desired_pose ? ", at the desired pose" : s.converged ? ", at another P3P solution" : "");
+    if (js.contains("variants_avoiding"))
+      log << "; " << js["variants_avoiding"].get<int>() << "/20 active-vision variants avoid the cylinder";
+    log << "\n";
+    nlohmann::json brief = js["summary"];
+    if (js.contains("variants")) {
+      brief["variants"] = js["variants"];
+      brief["variants_avoiding"] = js["variants_avoiding"];
+    }
+    all[ex.name] = brief;
+  }
+  return all;
+}
+
+void run_servo(const ServoOptions& o) {
+  const std::filesystem::path file =
+      o.scenario.empty() ? data_dir() / "scenarios" / "paper_servo.yaml" : std::filesystem::path(o.scenario);
+  const Scenario sc = load_scenario(file);
+  const ServoPlan plan = parse_servo_plan(sc);
+  if (plan.experiments.empty())
+    throw InputError(file.string(), 0, "servo", "the scenario has no servo section with experiments");
+  for (const auto& name : o.only) {
+    bool found = false;
+    for (const auto& ex : plan.experiments) found = found || ex.name == name;
+    if (!found) throw Error("--only: no experiment named '" + name + "' in " + file.string());
+  }
+  const std::filesystem::path out(o.out);
+  ensure_writable_dir(out);
+  const auto t0 = std::chrono::steady_clock::now();
+  Manifest manifest("servo");
+  manifest.json()["scenario"] = {{"name", sc.name}, {"file", std::filesystem::absolute(file).string()}};
+  write_file_atomic(out / "scenario.resolved.yaml", sc.resolved_yaml());
+  manifest.add_output("scenario.resolved.yaml", "yaml", "the scenario with every default filled in");
+  std::ostringstream log;
+  const nlohmann::json all = run_plan(sc, plan, out, o, manifest, "", log);
+  write_json_atomic(out / "servo_summary.json", all);
+  manifest.add_output("servo_summary.json", "json", "every experiment's summary");
+  manifest.set_timing("servo", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  manifest.write(out / "manifest.json");
+  std::cout << "vsing servo: scenario '" << sc.name << "'\n" << log.str();
+}
+
+CommandRegistrar reg(40, [](CLI::App& root) {
+  auto opts = std::make_shared<ServoOptions>();
+  auto* sub = root.add_subcommand("servo", "closed-loop servo experiments of the paper (eq. 7, 19) and variants");
+  sub->add_option("scenario", opts->scenario, "scenario YAML with a servo section (default: data/scenarios/paper_servo.yaml)");
+  sub->add_option("-o,--output", opts->out, "output directory")->required();
+  sub->add_option("--only", opts->only, "run only these experiments");
+  sub->add_flag("--no-figures", opts->no_figures, "skip the PNG figures");
+  sub->add_flag("--no-variants", opts->no_variants, "skip the metric x derivative x normalization table");
+  sub->add_flag("--no-clouds", opts->no_clouds, "skip the PLY/PCD trajectory clouds");
+  sub->callback([opts] { run_servo(*opts); });
+});
+
+// Stage of `vsing run`: the scenario's servo experiments (skipped when it has no servo section).
+RunStageRegistrar stage(40, "servo", [](RunContext& rc) {
+  const ServoPlan plan = parse_servo_plan(rc.scenario);
+  if (plan.experiments.empty()) {
+    rc.log << "  servo: no servo section in the scenario (skipped)\n";
+    return;
+  }
+  ServoOptions o;
+  const auto out = rc.out_dir / "servo";
+  ensure_writable_dir(out);
+  rc.summary["servo"] = run_plan(rc.scenario, plan, out, o, rc.manifest, "servo/", rc.log);
+});
+
+}  // namespace
+}  // namespace vsing::app

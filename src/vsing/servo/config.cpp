@@ -1,0 +1,240 @@
+// Parsing the servo section of a scenario.
+#include "vsing/servo/config.h"
+
+#include <cmath>
+
+namespace vsing::servo {
+
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+
+Vec3 resolve_target(const YamlSection& p, const Scenario& sc) {
+  if (!p.has("look_at")) return sc.centroid();
+  const YamlSection t = p.child("look_at");
+  if (t.is_scalar()) {
+    const std::string name = t.as_string();
+    if (name == "centroid") return sc.centroid();
+    if (name == "circumcentre" || name == "circumcenter") {
+      if (sc.points.size() != 3) t.fail("'circumcentre' needs exactly three points");
+      return sc.cylinder().center;
+    }
+    t.fail("expected 'centroid', 'circumcentre' or a point [x, y, z], found '" + name + "'");
+  }
+  return t.as_vec3();
+}
+
+// A pose: centre + look_at (+ roll_deg), or centre + quaternion [qw, qx, qy, qz]; every point in front.
+Pose parse_pose(const YamlSection& p, const Scenario& sc, const std::string& role) {
+  p.allow_only({"centre", "look_at", "roll_deg", "quaternion"});
+  const Vec3 c = p.vec3("centre");
+  Pose pose;
+  if (p.has("quaternion")) {
+    if (p.has("look_at") || p.has("roll_deg")) p.fail("quaternion", "give either 'quaternion' or 'look_at'/'roll_deg'");
+    const auto q = p.numbers("quaternion");
+    if (q.size() != 4) p.fail("quaternion", "expected [qw, qx, qy, qz]");
+    try {
+      pose = Pose::from_quaternion(c, q[0], q[1], q[2], q[3]);
+    } catch (const Error& e) {
+      p.fail("quaternion", e.what());
+    }
+  } else {
+    const Vec3 target = resolve_target(p, sc);
+    if ((target - c).norm() < 1e-12) p.fail("look_at", "the look-at target coincides with the camera centre");
+    pose = look_at(c, target, p.number("roll_deg", 0.0) * kDeg);
+  }
+  Features f;
+  for (std::size_t i = 0; i < sc.points.size(); ++i) {
+    const Vec3 cp = pose.to_camera(sc.points[i]);
+    if (!(cp.z() > sc.z_min))
+      p.fail("the " + role + " pose has point " + std::to_string(i + 1) + " behind the camera (Z = " +
+             std::to_string(cp.z()) + ")");
+  }
+  return pose;
+}
+
+template <class F>
+auto with_field(const YamlSection& s, const std::string& key, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& e) {
+    s.fail(key, e.what());
+  }
+}
+
+void parse_noise(const YamlSection& s, SimNoise& n) {
+  s.allow_only({"image_sigma", "depth_bias", "depth_sigma", "seed"});
+  n.image_sigma = s.positive("image_sigma", n.image_sigma, true);
+  n.depth_bias = s.number("depth_bias", n.depth_bias);
+  if (!(n.depth_bias > -1)) s.fail("depth_bias", "expected a relative depth error > -1");
+  n.depth_sigma = s.positive("depth_sigma", n.depth_sigma, true);
+  const long seed = s.integer("seed", static_cast<long>(n.seed));
+  if (seed < 0) s.fail("seed", "expected an integer >= 0");
+  n.seed = static_cast<std::uint64_t>(seed);
+}
+
+// The simulation keys shared by the section and each experiment (an experiment overrides the section).
+void parse_sim_keys(const YamlSection& s, const Scenario& sc, SimConfig& sim, Pose& start, bool& has_start,
+                    bool& has_desired) {
+  if (s.has("dt")) sim.dt = s.positive("dt", sim.dt);
+  if (s.has("duration")) sim.duration = s.positive("duration", sim.duration);
+  if (s.has("convergence_threshold")) sim.convergence_threshold = s.positive("convergence_threshold", 1e-4);
+  sim.stop_at_convergence = s.boolean("stop_at_convergence", sim.stop_at_convergence);
+  if (s.has("classical_gain")) sim.classical_gain = s.positive("classical_gain", 1.0);
+  if (auto nz = s.optional_child("noise")) parse_noise(*nz, sim.noise);
+  if (auto st = s.optional_child("start")) {
+    start = parse_pose(*st, sc, "start");
+    has_start = true;
+  }
+  if (auto de = s.optional_child("desired")) {
+    sim.w_T_desired = parse_pose(*de, sc, "desired");
+    has_desired = true;
+  }
+}
+
+const std::vector<std::string> kSimKeys = {"dt", "duration", "convergence_threshold", "stop_at_convergence",
+                                           "classical_gain", "noise", "start", "desired"};
+}  // namespace
+
+ControllerConfig parse_controller(const YamlSection& s, const Scenario& sc, const Vec3& w_desired_centre) {
+  s.allow_only({"kind", "visual", "active_vision", "position", "regularization", "velocity_bounds", "fov",
+                "lambda_min", "priorities"});
+  ControllerConfig c;
+  c.kind = with_field(s, "kind", [&] { return parse_controller_kind(s.string("kind", "weighted")); });
+  if (auto v = s.optional_child("visual")) {
+    v->allow_only({"weight", "gain", "interaction"});
+    c.vs_weight = v->positive("weight", c.vs_weight, true);
+    c.vs_gain = v->positive("gain", c.vs_gain, true);
+    c.vs_interaction = with_field(*v, "interaction", [&] { return parse_interaction_at(v->string("interaction", "current")); });
+  }
+  if (auto a = s.optional_child("active_vision")) {
+    a->allow_only({"enabled", "weight", "gain", "metric", "derivative", "normalization", "softmin_tau", "adaptive"});
+    c.active_vision = a->boolean("enabled", true);
+    c.av_weight = a->positive("weight", c.av_weight, true);
+    c.av_gain = a->positive("gain", c.av_gain, true);
+    c.av.metric.kind = with_field(*a, "metric", [&] { return parse_metric(a->string("metric", "trace")); });
+    c.av.metric.softmin_tau = a->positive("softmin_tau", c.av.metric.softmin_tau);
+    c.av.derivative = with_field(*a, "derivative", [&] { return parse_metric_derivative(a->string("derivative", "paper")); });
+    c.av.normalization =
+        with_field(*a, "normalization", [&] { return parse_metric_normalization(a->string("normalization", "paper")); });
+    if (auto ad = a->optional_child("adaptive")) {
+      ad->allow_only({"on", "threshold", "power", "max_factor"});
+      c.av_adaptive.enabled = true;
+      c.av_adaptive.on = ad->string("on", c.av_adaptive.on);
+      if (c.av_adaptive.on != "sigma_min" && c.av_adaptive.on != "lambda_min")
+        ad->fail("on", "expected sigma_min or lambda_min, found '" + c.av_adaptive.on + "'");
+      c.av_adaptive.threshold = ad->positive("threshold", c.av_adaptive.threshold);
+      c.av_adaptive.power = ad->positive("power", c.av_adaptive.power);
+      c.av_adaptive.max_factor = ad->positive("max_factor", c.av_adaptive.max_factor);
+      if (c.av_adaptive.max_factor < 1) ad->fail("max_factor", "expected a number >= 1");
+    }
+  }
+  if (auto p = s.optional_child("position")) {
+    p->allow_only({"enabled", "weight", "gain", "goal"});
+    c.position = p->boolean("enabled", true);
+    c.pos_weight = p->positive("weight", c.pos_weight, true);
+    c.pos_gain = p->positive("gain", c.pos_gain, true);
+    if (!p->has("goal")) p->fail("goal", "missing field (a point [x, y, z] or 'desired')");
+    const YamlSection g = p->child("goal");
+    if (g.is_scalar()) {
+      if (g.as_string() != "desired") g.fail("expected a point [x, y, z] or 'desired', found '" + g.as_string() + "'");
+      c.pos_goal = w_desired_centre;
+    } else {
+      c.pos_goal = g.as_vec3();
+    }
+  }
+  c.regularization = s.positive("regularization", c.regularization, true);
+  if (auto b = s.optional_child("velocity_bounds")) {
+    b->allow_only({"linear", "angular"});
+    if (b->has("linear")) c.v_max_linear = b->positive("linear", 1.0);
+    if (b->has("angular")) c.v_max_angular = b->positive("angular", 1.0);
+  }
+  if (auto f = s.optional_child("fov")) {
+    f->allow_only({"margin_px", "gain"});
+    if (!sc.camera) f->fail("the fov constraint needs the scenario's camera intrinsics (camera:)");
+    c.fov = true;
+    c.fov_margin_px = f->positive("margin_px", c.fov_margin_px, true);
+    c.fov_gain = f->positive("gain", c.fov_gain);
+  }
+  if (auto l = s.optional_child("lambda_min")) {
+    l->allow_only({"epsilon", "gain"});
+    c.lambda_min_constraint = true;
+    c.lambda_min_eps = l->positive("epsilon", c.lambda_min_eps, true);
+    c.lambda_min_gain = l->positive("gain", c.lambda_min_gain);
+  }
+  if (auto pr = s.optional_child("priorities")) {
+    c.priorities.clear();
+    for (const auto& it : pr->items()) {
+      const std::string t = it.as_string();
+      if (t != "visual" && t != "active_vision" && t != "position" && t != "regularization")
+        it.fail("unknown task '" + t + "': expected visual, active_vision, position or regularization");
+      c.priorities.push_back(t);
+    }
+  }
+  with_field(s, "kind", [&] {
+    c.validate();
+    return 0;
+  });
+  return c;
+}
+
+ServoPlan parse_servo_plan(const Scenario& sc) {
+  ServoPlan plan;
+  const auto sec = sc.section("servo");
+  if (!sec) return plan;
+  std::vector<std::string> keys = kSimKeys;
+  keys.push_back("experiments");
+  sec->allow_only(keys);
+  SimConfig base;
+  base.points = sc.points;
+  base.s = sc.noise.information_diagonal();
+  base.camera = sc.camera;
+  Pose base_start;
+  bool has_start = false, has_desired = false;
+  parse_sim_keys(*sec, sc, base, base_start, has_start, has_desired);
+  for (const auto& e : sec->child("experiments").items()) {
+    std::vector<std::string> ekeys = kSimKeys;
+    for (const char* k : {"name", "description", "controller", "variants"}) ekeys.push_back(k);
+    e.allow_only(ekeys);
+    Experiment ex;
+    ex.name = e.string("name");
+    for (char ch : ex.name)
+      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'))
+        e.fail("name", "expected letters, digits, '_' or '-', found '" + ex.name + "'");
+    for (const auto& other : plan.experiments)
+      if (other.name == ex.name) e.fail("name", "duplicate experiment name '" + ex.name + "'");
+    ex.description = e.string("description", "");
+    ex.sim = base;
+    ex.w_T_start = base_start;
+    bool hs = has_start, hd = has_desired;
+    parse_sim_keys(e, sc, ex.sim, ex.w_T_start, hs, hd);
+    if (!hs) e.fail("start", "missing field (in the experiment or the servo section)");
+    if (!hd) e.fail("desired", "missing field (in the experiment or the servo section)");
+    ex.sim.controller = parse_controller(e.child("controller"), sc, ex.sim.w_T_desired.w_c);
+    ex.sim.controller.name = ex.name;
+    ex.variants = e.boolean("variants", false);
+    if (ex.variants && !ex.sim.controller.active_vision)
+      e.fail("variants", "variants vary the active-vision task: the controller has none");
+    plan.experiments.push_back(std::move(ex));
+  }
+  return plan;
+}
+
+std::vector<ControllerConfig> active_vision_variants(const ControllerConfig& base) {
+  std::vector<ControllerConfig> out;
+  for (MetricKind m : {MetricKind::Trace, MetricKind::Det, MetricKind::LogDet, MetricKind::LambdaMin, MetricKind::SoftMin})
+    for (MetricDerivative d : {MetricDerivative::Paper, MetricDerivative::Full})
+      for (MetricNormalization nz : {MetricNormalization::Paper, MetricNormalization::LogRate}) {
+        ControllerConfig c = base;
+        c.active_vision = true;
+        c.av.metric.kind = m;
+        c.av.derivative = d;
+        c.av.normalization = nz;
+        c.name = to_string(m) + "/" + to_string(d) + "/" + to_string(nz);
+        out.push_back(c);
+      }
+  return out;
+}
+
+}  // namespace vsing::servo

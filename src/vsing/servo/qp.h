@@ -1,0 +1,51 @@
+// A dense dual active-set QP solver (Goldfarb–Idnani) sized for the servo problems: 6 unknowns, a few dozen
+// inequalities, a positive-definite Hessian.
+#pragma once
+
+#include <string>
+
+#include "vsing/core/types.h"
+
+namespace vsing::servo {
+
+inline constexpr int kMaxConstraints = 64;
+using ConstraintMat = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxConstraints, 6>;
+using ConstraintVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxConstraints, 1>;
+
+/// min ½ vᵀ H v + gᵀ v  subject to  A v ≤ b.
+struct QpProblem {
+  Mat6 H = Mat6::Identity();
+  Vec6 g = Vec6::Zero();
+  ConstraintMat A;
+  ConstraintVec b;
+  int constraints() const { return static_cast<int>(A.rows()); }
+};
+
+enum class QpStatus {
+  Optimal,        ///< KKT conditions hold to the tolerances
+  Infeasible,     ///< a violated constraint depends linearly on active ones with no multiplier to release
+  MaxIterations,  ///< the iteration cap was hit (cycling): v is the last iterate
+  InvalidInput,   ///< H not positive definite, non-finite data, or too many constraints
+};
+std::string to_string(QpStatus s);
+
+struct QpResult {
+  QpStatus status = QpStatus::InvalidInput;
+  Vec6 v = Vec6::Zero();  ///< always finite; the last iterate (the unconstrained minimum at worst) on failure
+  ConstraintVec multipliers;  ///< λ_i ≥ 0, zero for inactive constraints
+  int iterations = 0;
+  int active = 0;
+};
+
+struct QpOptions {
+  double feasibility_tol = 1e-9;  ///< on (a_i v − b_i) / max(1, ‖a_i‖)
+  int max_iterations = 200;
+};
+
+/// Goldfarb & Idnani (1983) dual method: starts at the unconstrained minimum −H⁻¹g and adds the most
+/// violated constraint while keeping the multipliers of the active ones ≥ 0; each step solves the
+/// equality-constrained problem of the active set densely (range-space, H's Cholesky factor), which is
+/// cheap and robust at this size. Linearly dependent constraints are handled by the dual step.
+QpResult solve_qp(const QpProblem& p, const QpOptions& opt = {});
+
+}  // namespace vsing::servo

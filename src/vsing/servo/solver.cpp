@@ -1,0 +1,158 @@
+// Weighted least squares, constrained QP, strict priorities and the classical pseudo-inverse law.
+#include "vsing/servo/solver.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/SVD>
+#include <cassert>
+#include <cmath>
+#include <map>
+
+namespace vsing::servo {
+
+std::string to_string(SolveStatus s) {
+  switch (s) {
+    case SolveStatus::Ok: return "ok";
+    case SolveStatus::Infeasible: return "infeasible";
+    case SolveStatus::Failed: return "failed";
+  }
+  return "?";
+}
+
+void TaskStack::add_constraint(const Row6& a, double bi) {
+  const int m = constraints();
+  assert(m < kMaxConstraints);
+  A.conservativeResize(m + 1, 6);
+  b.conservativeResize(m + 1);
+  A.row(m) = a;
+  b[m] = bi;
+}
+
+void normal_equations(const TaskStack& stack, Mat6& H, Vec6& g) {
+  H.setZero();
+  g.setZero();
+  for (const auto& t : stack.tasks) {
+    const TaskRows& r = *t.rows;
+    H.noalias() += t.weight * (r.J.transpose() * r.J);
+    g.noalias() -= t.weight * (r.J.transpose() * r.r);
+  }
+}
+
+namespace {
+Vec6 pinv_solve(const Mat6& H, const Vec6& rhs, double rtol) {
+  Eigen::JacobiSVD<Mat6> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Vec6 sv = svd.singularValues();
+  Vec6 y = svd.matrixU().transpose() * rhs;
+  for (int i = 0; i < 6; ++i) y[i] = sv[i] > rtol * sv[0] && sv[i] > 0 ? y[i] / sv[i] : 0.0;
+  return svd.matrixV() * y;
+}
+
+Vec6 closed_form(const Mat6& H, const Vec6& g) {
+  Eigen::LDLT<Mat6> ldlt(H);
+  const double scale = H.diagonal().cwiseAbs().maxCoeff();
+  if (ldlt.info() == Eigen::Success && ldlt.isPositive() && scale > 0 &&
+      ldlt.vectorD().minCoeff() > 1e-13 * scale) {
+    Vec6 v = -ldlt.solve(g);
+    if (v.allFinite()) return v;
+  }
+  if (!(scale > 0) || !H.allFinite() || !g.allFinite()) return Vec6::Zero();
+  return pinv_solve(H, -g, 1e-13);
+}
+}  // namespace
+
+SolveOutput WeightedLeastSquares::solve(const TaskStack& stack) const {
+  assert(stack.constraints() == 0);
+  Mat6 H;
+  Vec6 g;
+  normal_equations(stack, H, g);
+  SolveOutput out;
+  out.v = closed_form(H, g);
+  return out;
+}
+
+SolveOutput ActiveSetSolver::solve(const TaskStack& stack) const {
+  QpProblem p;
+  normal_equations(stack, p.H, p.g);
+  p.A = stack.A;
+  p.b = stack.b;
+  const QpResult r = solve_qp(p, opt_);
+  SolveOutput out;
+  out.qp = r.status;
+  out.iterations = r.iterations;
+  if (r.status == QpStatus::Optimal) {
+    out.v = r.v;
+    return out;
+  }
+  out.status = r.status == QpStatus::Infeasible ? SolveStatus::Infeasible : SolveStatus::Failed;
+  // Fallback: the unconstrained solution scaled into the constraints that v = 0 meets.
+  Vec6 v = closed_form(p.H, p.g);
+  double alpha = 1.0;
+  for (int i = 0; i < p.constraints(); ++i) {
+    if (p.b[i] < 0) continue;
+    const double av = p.A.row(i).dot(v);
+    if (av > p.b[i]) alpha = std::min(alpha, p.b[i] / av);
+  }
+  out.v = alpha * v;
+  if (!out.v.allFinite()) out.v.setZero();
+  return out;
+}
+
+SolveOutput HierarchicalSolver::solve(const TaskStack& stack) const {
+  assert(stack.constraints() == 0);
+  std::map<int, std::vector<const StackEntry*>> levels;
+  for (const auto& t : stack.tasks) levels[t.level].push_back(&t);
+  Vec6 v = Vec6::Zero();
+  Mat6 N = Mat6::Identity();
+  using Rows = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 4 * kMaxTaskRows, 6>;
+  using RowsVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 4 * kMaxTaskRows, 1>;
+  for (const auto& [lvl, entries] : levels) {
+    (void)lvl;
+    int rows = 0;
+    for (const auto* e : entries) rows += static_cast<int>(e->rows->J.rows());
+    if (rows > 4 * kMaxTaskRows) rows = 4 * kMaxTaskRows;
+    Rows J(rows, 6);
+    RowsVec r(rows);
+    int at = 0;
+    for (const auto* e : entries) {
+      const int m = static_cast<int>(e->rows->J.rows());
+      if (at + m > rows) break;
+      const double sw = std::sqrt(std::max(0.0, e->weight));
+      J.middleRows(at, m) = sw * e->rows->J;
+      r.segment(at, m) = sw * e->rows->r;
+      at += m;
+    }
+    const Rows JN = J * N;
+    Eigen::JacobiSVD<Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 4 * kMaxTaskRows, 6>> svd(
+        JN, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    const auto& sv = svd.singularValues();
+    if (sv.size() == 0 || !(sv[0] > 0)) continue;
+    const int k = static_cast<int>(sv.size());
+    Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> Vk = svd.matrixV();
+    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> y = svd.matrixU().transpose() * (r - J * v);
+    Mat6 P = Mat6::Zero();  // (JN)⁺ (JN): projector on the kept right singular vectors
+    Vec6 z = Vec6::Zero();
+    for (int i = 0; i < k; ++i) {
+      if (!(sv[i] > rtol_ * sv[0])) continue;
+      z += Vk.col(i) * (y[i] / sv[i]);
+      P += Vk.col(i) * Vk.col(i).transpose();
+    }
+    v += N * z;
+    N = N - N * P;  // N·(I − (JN)⁺JN); N z already lies in range(N) since z ∈ row space of JN
+  }
+  SolveOutput out;
+  out.v = v.allFinite() ? v : Vec6::Zero();
+  if (!v.allFinite()) out.status = SolveStatus::Failed;
+  return out;
+}
+
+Vec6 classical_velocity(const MatX6& L, const VecX& e, double gain, double rtol) {
+  Eigen::JacobiSVD<MatX6> svd(L, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const auto& sv = svd.singularValues();
+  const VecX y = svd.matrixU().transpose() * e;
+  Vec6 v = Vec6::Zero();
+  for (int i = 0; i < sv.size(); ++i)
+    if (sv[i] > rtol * sv[0]) v += svd.matrixV().col(i) * (y[i] / sv[i]);
+  v *= -gain;
+  return v.allFinite() ? v : Vec6::Zero();
+}
+
+}  // namespace vsing::servo
