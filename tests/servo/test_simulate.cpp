@@ -110,6 +110,15 @@ TEST(ServoSimulate, StartingOnTheCylinderStaysFinite) {
     sim.duration = 0.3;
     EXPECT_FALSE(simulate(sim, start).summary.nonfinite) << to_string(kind);
   }
+}
+
+// Velocity bounds + the lambda_min inequality + the log-rate lambda_min task from a start on the cylinder:
+// cond(H) ~ 1e14 there (the task row scales as 1/λ_min); the QP must keep the bounds (this caught an
+// explicit-H⁻¹ version of the solver that lost the active constraints).
+TEST(ServoSimulate, BoundedQpOnTheCylinderStaysFiniteAndBounded) {
+  const auto& base = paper_plan().experiments.back();
+  const Points3& pts = base.sim.points;
+  const Pose start = look_at(test::centre_at_distance(pts, 0.0, 0.5, 0.3), (pts[0] + pts[1] + pts[2]) / 3);
   SimConfig sim = base.sim;
   sim.controller.v_max_linear = 0.5;
   sim.controller.v_max_angular = 1.0;

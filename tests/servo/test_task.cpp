@@ -145,7 +145,7 @@ TEST(ServoTask, LogDetOnTheCylinderIsDegenerateNotNaN) {
 
 TEST(ServoP3P, FindsThePoseOfItsOwnImageAmongAtMostFour) {
   std::mt19937 rng(8);
-  for (int trial = 0; trial < 20; ++trial) {
+  for (int trial = 0; trial < 200; ++trial) {
     const Points3 pts = test::random_triangle(rng);
     const Pose p = test::random_view(rng, pts);
     const Features f = observe(p, pts);

@@ -31,8 +31,11 @@ struct Branches {
   double D12, D13, D23, c12, c13;
   // Residual of the (s2, s3) branch at depth d1; false when that branch does not exist there.
   bool eval(double d1, int s2, int s3, double& res, double* d = nullptr) const {
-    const double q2 = D12 * D12 - d1 * d1 * (1 - c12 * c12);
-    const double q3 = D13 * D13 - d1 * d1 * (1 - c13 * c13);
+    double q2 = D12 * D12 - d1 * d1 * (1 - c12 * c12);
+    double q3 = D13 * D13 - d1 * d1 * (1 - c13 * c13);
+    // Rounding at d1 = d_max, where the two branches of a pair meet.
+    if (q2 < 0 && q2 > -1e-12 * D12 * D12) q2 = 0;
+    if (q3 < 0 && q3 > -1e-12 * D13 * D13) q3 = 0;
     if (q2 < 0 || q3 < 0) return false;
     const double d2 = d1 * c12 + (s2 ? 1 : -1) * std::sqrt(q2);
     const double d3 = d1 * c13 + (s3 ? 1 : -1) * std::sqrt(q3);
@@ -67,7 +70,10 @@ std::vector<Pose> p3p_solutions(const Points3& w_points, const Eigen::VectorXd& 
       double prev_d = 0, prev_r = 0;
       bool prev_ok = false;
       for (int k = 1; k <= samples; ++k) {
-        const double d1 = dmax * k / samples;
+        // d1 = d_max (1 − (1 − t)²): uniform in √(d_max − d1), the branches' natural parameter near d_max,
+        // where roots crowd (the depth of the first point is then near its largest possible value).
+        const double tt = 1.0 - static_cast<double>(k) / samples;
+        const double d1 = dmax * (1.0 - tt * tt);
         double r = 0;
         const bool ok = br.eval(d1, s2, s3, r);
         if (ok && prev_ok && ((r <= 0) != (prev_r <= 0))) {

@@ -2,6 +2,7 @@
 #include "vsing/servo/qp.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/QR>
 #include <cmath>
 #include <limits>
 
@@ -13,16 +14,19 @@ std::string to_string(QpStatus s) {
     case QpStatus::Infeasible: return "infeasible";
     case QpStatus::MaxIterations: return "max_iterations";
     case QpStatus::InvalidInput: return "invalid_input";
+    case QpStatus::Inaccurate: return "inaccurate";
   }
   return "?";
 }
 
 namespace {
-using SmallMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+using ActiveCols = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>;
 using SmallVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
-using ActiveRows = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6>;
 }  // namespace
 
+// Works in the scaled variable y = Lᵀ v (H = L Lᵀ): the objective becomes ½‖y‖² + g̃ᵀy with g̃ = L⁻¹g and
+// the constraints Ã y ≤ b with Ãᵀ = L⁻¹Aᵀ, so the active-set steps only need a QR of the active rows
+// (no explicit H⁻¹, whose rounding ruins the active constraints when cond(H) is large near the cylinder).
 QpResult solve_qp(const QpProblem& p, const QpOptions& opt) {
   QpResult res;
   const int m = p.constraints();
@@ -39,9 +43,12 @@ QpResult solve_qp(const QpProblem& p, const QpOptions& opt) {
       llt.matrixL().toDenseMatrix().diagonal().minCoeff() <= 1e-12 * std::sqrt(hscale)) {
     return res;  // InvalidInput: H must be positive definite
   }
-  const Mat6 Hinv = llt.solve(Mat6::Identity());
-  Vec6 x = -(Hinv * p.g);
-  res.v = x;
+  const Vec6 gt = llt.matrixL().solve(p.g);
+  const Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxConstraints> At =
+      llt.matrixL().solve(p.A.transpose());  // column i = ã_i
+  auto to_v = [&](const Vec6& y) { return Vec6(llt.matrixU().solve(y)); };
+  Vec6 y = -gt;
+  res.v = to_v(y);
 
   ConstraintVec norms(m);
   for (int i = 0; i < m; ++i) norms[i] = std::max(1.0, p.A.row(i).norm());
@@ -59,10 +66,20 @@ QpResult solve_qp(const QpProblem& p, const QpOptions& opt) {
   };
   auto finish = [&](QpStatus st) {
     res.status = st;
-    res.v = x;
+    res.v = to_v(y);
     res.multipliers.setZero(m);
     for (int j = 0; j < k; ++j) res.multipliers[act[j]] = u[j];
     res.active = k;
+    if (st == QpStatus::Optimal) {
+      // Every constraint, active ones included, must hold: otherwise accuracy was lost.
+      for (int i = 0; i < m; ++i)
+        if ((p.A.row(i).dot(res.v) - p.b[i]) / norms[i] > 1e3 * opt.feasibility_tol * (1 + std::abs(p.b[i])))
+          res.status = QpStatus::Inaccurate;
+    }
+    if (!res.v.allFinite()) {
+      res.v.setZero();
+      res.status = QpStatus::Inaccurate;
+    }
     return res;
   };
 
@@ -73,7 +90,7 @@ QpResult solve_qp(const QpProblem& p, const QpOptions& opt) {
     double worst = opt.feasibility_tol;
     for (int i = 0; i < m; ++i) {
       if (is_active[i]) continue;
-      const double s = (p.A.row(i).dot(x) - p.b[i]) / norms[i];
+      const double s = (At.col(i).dot(y) - p.b[i]) / norms[i];
       if (s > worst) {
         worst = s;
         ip = i;
@@ -87,21 +104,23 @@ QpResult solve_qp(const QpProblem& p, const QpOptions& opt) {
         return finish(QpStatus::MaxIterations);
       }
       res.iterations = iter;
-      const Vec6 n = p.A.row(ip).transpose();
-      const Vec6 Hn = Hinv * n;
-      Vec6 dx;
+      const Vec6 n = At.col(ip);
+      // Step: dy = −(I − Q1 Q1ᵀ) ñ (stays on the active constraints), du = −R⁻¹ Q1ᵀ ñ.
+      Vec6 dy;
       SmallVec du(k);
       if (k > 0) {
-        ActiveRows N(k, 6);
-        for (int j = 0; j < k; ++j) N.row(j) = p.A.row(act[j]);
-        const SmallMat M = N * Hinv * N.transpose();
-        du = -M.ldlt().solve(N * Hn);
-        dx = -(Hn + Hinv * N.transpose() * du);
+        ActiveCols N(6, k);
+        for (int j = 0; j < k; ++j) N.col(j) = At.col(act[j]);
+        const Eigen::HouseholderQR<ActiveCols> qr(N);
+        const Mat6 Q = qr.householderQ();
+        const SmallVec q1n = Q.leftCols(k).transpose() * n;
+        dy = -(n - Q.leftCols(k) * q1n);
+        du = -qr.matrixQR().topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(q1n);
       } else {
-        dx = -Hn;
+        dy = -n;
       }
-      const double curvature = -n.dot(dx);  // = dxᵀ H dx ≥ 0
-      const bool dependent = !(curvature > 1e-13 * n.dot(Hn));
+      const double curvature = dy.squaredNorm();
+      const bool dependent = k >= 6 || !(curvature > 1e-16 * n.squaredNorm());  // six active rows span R⁶
       // Dual step: the largest t keeping the active multipliers ≥ 0.
       double t2 = std::numeric_limits<double>::infinity();
       int jb = -1;
@@ -122,10 +141,10 @@ QpResult solve_qp(const QpProblem& p, const QpOptions& opt) {
         remove_active(jb);
         continue;
       }
-      const double s = n.dot(x) - p.b[ip];
+      const double s = n.dot(y) - p.b[ip];
       const double t1 = std::max(0.0, s) / curvature;
       const double t = std::min(t1, t2);
-      x += t * dx;
+      y += t * dy;
       for (int j = 0; j < k; ++j) u[j] += t * du[j];
       tp += t;
       if (t1 <= t2) {

@@ -26,6 +26,7 @@ enum class QpStatus {
   Infeasible,     ///< a violated constraint depends linearly on active ones with no multiplier to release
   MaxIterations,  ///< the iteration cap was hit (cycling): v is the last iterate
   InvalidInput,   ///< H not positive definite, non-finite data, or too many constraints
+  Inaccurate,     ///< finished, but a constraint is violated beyond 1e3·tol (accuracy lost): v not trusted
 };
 std::string to_string(QpStatus s);
 
@@ -45,7 +46,8 @@ struct QpOptions {
 /// Goldfarb & Idnani (1983) dual method: starts at the unconstrained minimum −H⁻¹g and adds the most
 /// violated constraint while keeping the multipliers of the active ones ≥ 0; each step solves the
 /// equality-constrained problem of the active set densely (range-space, H's Cholesky factor), which is
-/// cheap and robust at this size. Linearly dependent constraints are handled by the dual step.
+/// cheap and robust at this size. Linearly dependent constraints are handled by the dual step. The
+/// problem is solved in y = Lᵀv (H = LLᵀ) with a Householder QR of the active rows.
 QpResult solve_qp(const QpProblem& p, const QpOptions& opt = {});
 
 }  // namespace vsing::servo

@@ -113,7 +113,8 @@ SimResult simulate(const SimConfig& cfg, const Pose& w_T_start) {
     const bool finite = rec.v.allFinite() && rec.v_classical.allFinite() && rec.xy.allFinite() &&
                         std::isfinite(rec.sigma_min) && std::isfinite(rec.trace_F) && std::isfinite(rec.det_F) &&
                         std::isfinite(rec.lambda_min_F) && (!cyl || std::isfinite(rec.cyl_distance)) &&
-                        (!cfg.controller.active_vision || std::isfinite(rec.av_metric));
+                        (!cfg.controller.active_vision || cfg.controller.kind == ControllerKind::Classical ||
+                         std::isfinite(rec.av_metric));
     if (!finite && !sm.nonfinite) {
       sm.nonfinite = true;
       tr.events.push_back({t, "nonfinite", "a logged quantity is not finite"});

@@ -83,7 +83,12 @@ SolveOutput ActiveSetSolver::solve(const TaskStack& stack) const {
     return out;
   }
   out.status = r.status == QpStatus::Infeasible ? SolveStatus::Infeasible : SolveStatus::Failed;
-  // Fallback: the unconstrained solution scaled into the constraints that v = 0 meets.
+  // Fallback: the unconstrained solution scaled into the constraints that v = 0 meets; v = 0 when the
+  // problem itself holds non-finite numbers.
+  if (!(p.H.allFinite() && p.g.allFinite() && p.A.allFinite() && p.b.allFinite())) {
+    out.v.setZero();
+    return out;
+  }
   Vec6 v = closed_form(p.H, p.g);
   double alpha = 1.0;
   for (int i = 0; i < p.constraints(); ++i) {

@@ -1,0 +1,89 @@
+// One servo control step (all tasks + solve) at the paper scenario's start pose: closed form (eq. 19), with
+// velocity bounds (active-set QP), and the classical law's SVD for reference.
+#include <benchmark/benchmark.h>
+
+#include "vsing/core/interaction.h"
+#include "vsing/servo/controller.h"
+#include "vsing/servo/qp.h"
+
+using namespace vsing;
+using namespace vsing::servo;
+
+namespace {
+struct Setup {
+  ServoScene scene;
+  Pose w_T_c;
+  Features f;
+  Setup() {
+    scene.points = {Vec3(0.10, 0.00, 0.0), Vec3(-0.05, 0.08, 0.0), Vec3(-0.07, -0.06, 0.0)};
+    scene.s = VecX::Ones(6);
+    scene.w_T_desired = look_at(Vec3(-0.28, -0.04, 0.5), Vec3(-0.0067, 0.0067, 0));
+    scene.desired = observe(scene.w_T_desired, scene.points);
+    w_T_c = look_at(Vec3(0.30, 0.04, 0.5), Vec3(-0.0067, 0.0067, 0));
+    f = observe(w_T_c, scene.points);
+  }
+};
+ControllerConfig eq19(MetricKind m) {
+  ControllerConfig c;
+  c.active_vision = true;
+  c.av_weight = 0.01;
+  c.av_gain = 0.1;
+  c.av.metric.kind = m;
+  c.av.derivative = MetricDerivative::Full;
+  c.av.normalization = MetricNormalization::LogRate;
+  c.position = true;
+  c.pos_goal = Vec3(-0.28, -0.04, 0.5);
+  c.regularization = 1e-4;
+  return c;
+}
+void run(benchmark::State& st, ControllerConfig c) {
+  Setup s;
+  Controller ctl(c, std::nullopt);
+  MatX6 L;
+  for (auto _ : st) benchmark::DoNotOptimize(ctl.step(s.scene, s.w_T_c, s.f, L).v);
+}
+void BM_StepEq7(benchmark::State& st) { run(st, ControllerConfig{}); }
+void BM_StepEq19Trace(benchmark::State& st) { run(st, eq19(MetricKind::Trace)); }
+void BM_StepEq19LambdaMin(benchmark::State& st) { run(st, eq19(MetricKind::LambdaMin)); }
+void BM_StepEq19LambdaMinBounded(benchmark::State& st) {
+  ControllerConfig c = eq19(MetricKind::LambdaMin);
+  c.v_max_linear = 0.05;
+  c.v_max_angular = 0.1;
+  run(st, c);
+}
+void BM_StepEq7Bounded(benchmark::State& st) {
+  ControllerConfig c;
+  c.v_max_linear = 0.05;
+  c.v_max_angular = 0.1;
+  run(st, c);
+}
+void BM_QpBounds(benchmark::State& st) {
+  QpProblem p;
+  Mat6 M;
+  for (int i = 0; i < 36; ++i) M(i) = std::sin(1.7 * i + 0.3);
+  p.H = M.transpose() * M + 0.1 * Mat6::Identity();
+  for (int i = 0; i < 6; ++i) p.g[i] = 3 * std::cos(2.1 * i);
+  p.A.resize(12, 6);
+  p.A.setZero();
+  p.b.resize(12);
+  for (int i = 0; i < 6; ++i) {
+    p.A(2 * i, i) = 1;
+    p.A(2 * i + 1, i) = -1;
+    p.b[2 * i] = p.b[2 * i + 1] = 0.5;
+  }
+  for (auto _ : st) benchmark::DoNotOptimize(solve_qp(p).v);
+}
+void BM_ClassicalSvd(benchmark::State& st) {
+  Setup s;
+  const MatX6 L = interaction_matrix(s.f);
+  const VecX e = s.f.xy - s.scene.desired.xy;
+  for (auto _ : st) benchmark::DoNotOptimize(classical_velocity(L, e, 1.0));
+}
+}  // namespace
+BENCHMARK(BM_StepEq7);
+BENCHMARK(BM_StepEq19Trace);
+BENCHMARK(BM_StepEq19LambdaMin);
+BENCHMARK(BM_StepEq7Bounded);
+BENCHMARK(BM_StepEq19LambdaMinBounded);
+BENCHMARK(BM_QpBounds);
+BENCHMARK(BM_ClassicalSvd);
