@@ -35,3 +35,34 @@ eval:
     distances: [-0.01, -0.001, -1.0e-6, 0.0, 1.0e-6, 0.001, 0.01]
     azimuths: 3
     look_at: centroid
+# Servo experiments of the paper (Sec. V), the same as data/scenarios/paper_servo.yaml (README-servo.md).
+servo:
+  dt: 0.01
+  duration: 15.0
+  convergence_threshold: 1.0e-4
+  start:
+    centre: [0.30, 0.04, 0.50]
+    look_at: centroid
+  desired:
+    centre: [-0.28, -0.04, 0.50]
+    look_at: centroid
+  experiments:
+    - name: eq7
+      description: visual servoing alone (eq. 7), Figs. 1-2
+      controller:
+        visual: {weight: 1.0, gain: 1.0}
+        regularization: 1.0e-4
+    - name: eq19_no_av
+      description: eq. 19 without active vision, heavy position task across the cylinder, Figs. 3-4
+      controller:
+        visual: {weight: 1.0, gain: 1.0}
+        position: {weight: 100.0, gain: 1.0, goal: desired}
+        regularization: 1.0e-4
+    - name: eq19
+      description: full eq. 19 with active vision, Figs. 5-8
+      variants: true
+      controller:
+        visual: {weight: 1.0, gain: 1.0}
+        active_vision: {weight: 0.01, gain: 0.1, metric: lambda_min, derivative: full, normalization: log_rate}
+        position: {weight: 1.0, gain: 1.0, goal: desired}
+        regularization: 1.0e-4

@@ -36,13 +36,16 @@ ControllerConfig eq19(MetricKind m) {
   c.regularization = 1e-4;
   return c;
 }
-void run(benchmark::State& st, ControllerConfig c) {
+void run(benchmark::State& st, const ControllerConfig& c) {
   Setup s;
   Controller ctl(c, std::nullopt);
   MatX6 L;
   for (auto _ : st) benchmark::DoNotOptimize(ctl.step(s.scene, s.w_T_c, s.f, L).v);
 }
-void BM_StepEq7(benchmark::State& st) { run(st, ControllerConfig{}); }
+void BM_StepEq7(benchmark::State& st) {
+  const ControllerConfig c;
+  run(st, c);
+}
 void BM_StepEq19Trace(benchmark::State& st) { run(st, eq19(MetricKind::Trace)); }
 void BM_StepEq19LambdaMin(benchmark::State& st) { run(st, eq19(MetricKind::LambdaMin)); }
 void BM_StepEq19LambdaMinBounded(benchmark::State& st) {
