@@ -132,8 +132,9 @@ TEST(ServoQp, MatchesCgalExactSolverOnRandomProblems) {
       EXPECT_GE(r.multipliers[i], 0.0);
       EXPECT_LE(p.A.row(i).dot(r.v) - p.b[i], 1e-8);
       // Complementarity: a constraint with a positive multiplier is tight (to round-off of ‖a‖‖v‖).
-      if (r.multipliers[i] > 1e-12)
+      if (r.multipliers[i] > 1e-12) {
         EXPECT_LT(std::abs(p.A.row(i).dot(r.v) - p.b[i]), 1e-9 * (1 + std::abs(p.b[i]) + p.A.row(i).norm() * r.v.norm()));
+      }
     }
   }
   EXPECT_GT(feasible, 60);  // the random set covers both outcomes
@@ -152,7 +153,9 @@ TEST(ServoQp, MatchesNloptSlsqpOnFeasibleProblems) {
     // SLSQP point, and must agree with it (to SLSQP's ~1e-6, deps.md) on most problems.
     const double viol = (p.A * x - p.b).maxCoeff();
     const double f_ours = 0.5 * r.v.dot(p.H * r.v) + p.g.dot(r.v), f_nl = 0.5 * x.dot(p.H * x) + p.g.dot(x);
-    if (viol <= 1e-8) EXPECT_LE(f_ours, f_nl + 1e-9 * (1 + std::abs(f_nl))) << "trial " << trial;
+    if (viol <= 1e-8) {
+      EXPECT_LE(f_ours, f_nl + 1e-9 * (1 + std::abs(f_nl))) << "trial " << trial;
+    }
     agree += (r.v - x).norm() < 1e-5 * (1 + r.v.norm());
     ++compared;
   }
@@ -274,4 +277,11 @@ TEST(ServoSolvers, ClassicalLawIsMinusGainTimesInverseOnRegularL) {
   // Rank-deficient L: the pseudo-inverse stays finite.
   L.row(5) = L.row(4);
   EXPECT_TRUE(classical_velocity(L, e, 0.5).allFinite());
+  // Four points (8 × 6): the least-squares pseudo-inverse (LᵀL)⁻¹Lᵀ.
+  MatX6 L8(8, 6);
+  VecX e8(8);
+  for (int i = 0; i < 48; ++i) L8(i) = g(rng);
+  for (int i = 0; i < 8; ++i) e8[i] = g(rng);
+  const Vec6 ref8 = -0.5 * (L8.transpose() * L8).ldlt().solve(L8.transpose() * e8);
+  EXPECT_LT((classical_velocity(L8, e8, 0.5) - ref8).norm(), 1e-10 * ref8.norm());
 }

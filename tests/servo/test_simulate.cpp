@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "support/random_scene.h"
+#include "vsing/core/interaction.h"
+#include "vsing/core/metrics.h"
 #include "vsing/servo/config.h"
 
 using namespace vsing;
@@ -161,4 +163,119 @@ TEST(ServoConfig, BadInputGetsAClearMessage) {
   const std::string m = bad_input_message(behind);
   EXPECT_NE(m.find("behind the camera"), std::string::npos) << m;
   EXPECT_NE(m.find("servo.desired"), std::string::npos) << m;
+}
+
+namespace {
+SimConfig simple_config() {
+  SimConfig sim;
+  sim.points = {Vec3(0.10, 0.00, 0.0), Vec3(-0.05, 0.08, 0.0), Vec3(-0.07, -0.06, 0.0)};
+  sim.s = VecX::Ones(6);
+  sim.w_T_desired = look_at(Vec3(0.25, 0.05, 0.5), Vec3::Zero());
+  sim.dt = 0.01;
+  sim.duration = 10;
+  sim.convergence_threshold = 1e-5;
+  return sim;
+}
+}  // namespace
+
+TEST(ServoSimulate, ClassicalLawDecaysTheErrorExponentially) {
+  // With the true L (current features and depths), v = −λL⁻¹e gives e_{k+1} ≈ (1 − λ dt) e_k for small
+  // motions: the max error after k steps is e0 (1 − λ dt)^k to first order in the step.
+  SimConfig sim = simple_config();
+  sim.controller.kind = ControllerKind::Classical;
+  sim.controller.vs_gain = 2.0;
+  const Pose start = look_at(Vec3(0.252, 0.049, 0.501), Vec3(0.001, 0, 0));
+  const SimResult r = simulate(sim, start);
+  ASSERT_TRUE(r.summary.converged);
+  const double e0 = r.trajectory.steps.front().e_max;
+  const double expected_steps = std::log(1e-5 / e0) / std::log(1 - 2.0 * 0.01);
+  EXPECT_NEAR(r.summary.convergence_time / 0.01, expected_steps, 2.0);
+}
+
+TEST(ServoSimulate, StrictPriorityOfTheVisualTaskReproducesTheClassicalLaw) {
+  // Level 0 = visual (L regular off the cylinder): its rows are met exactly, so the image error follows the
+  // classical law whatever the position task below asks (a 100x weight would bend it in the weighted QP).
+  SimConfig sim = simple_config();
+  const Pose start = look_at(Vec3(0.26, 0.04, 0.52), Vec3(0.002, 0.001, 0));
+  sim.controller.kind = ControllerKind::Classical;
+  const SimResult a = simulate(sim, start);
+  sim.controller.kind = ControllerKind::Hierarchical;
+  sim.controller.position = true;
+  sim.controller.pos_weight = 100;
+  sim.controller.pos_goal = Vec3(0.0, 0.3, 0.4);
+  sim.controller.priorities = {"visual", "position", "regularization"};
+  const SimResult b = simulate(sim, start);
+  ASSERT_EQ(a.trajectory.steps.size(), b.trajectory.steps.size());
+  for (std::size_t k = 0; k < a.trajectory.steps.size(); k += 50)
+    EXPECT_LT((a.trajectory.steps[k].e - b.trajectory.steps[k].e).norm(), 1e-9) << "step " << k;
+}
+
+TEST(ServoSimulate, FieldOfViewConstraintKeepsThePointsInTheImage) {
+  // A position task pulls the camera 0.52 m sideways with no visual task: without the FOV inequality all
+  // three points leave the 640x480 image; with it (20 px margin) none does.
+  SimConfig sim = simple_config();
+  sim.camera = Intrinsics{};
+  sim.w_T_desired = look_at(Vec3(0, 0, 0.5), Vec3(-0.0067, 0.0067, 0));
+  sim.stop_at_convergence = false;
+  sim.duration = 2.0;
+  sim.controller.vs_weight = 0.0;
+  sim.controller.position = true;
+  sim.controller.pos_weight = 100;
+  sim.controller.pos_goal = Vec3(0.6, 0.0, 0.5);
+  const Pose start = sim.w_T_desired;
+  const Summary free = simulate(sim, start).summary;
+  sim.controller.fov = true;
+  sim.controller.fov_margin_px = 20;
+  const SimResult r = simulate(sim, start);
+  EXPECT_EQ(free.fov_exits, 3);
+  EXPECT_EQ(r.summary.fov_exits, 0);
+  EXPECT_EQ(r.summary.infeasible_steps, 0);
+  EXPECT_FALSE(r.summary.converged);  // the image moved: "converged" at t = 0 does not stick
+  const Intrinsics k;
+  for (const auto& st : r.trajectory.steps)
+    for (int i = 0; i < 3; ++i) {
+      const double u = k.u0 + k.fx * st.xy[2 * i], v = k.v0 + k.fy * st.xy[2 * i + 1];
+      EXPECT_GT(u, 20 - 1.0);  // the linearized inequality: at most ~1 px past the margin per step
+      EXPECT_LT(u, k.width - 20 + 1.0);
+      EXPECT_GT(v, 20 - 1.0);
+      EXPECT_LT(v, k.height - 20 + 1.0);
+    }
+}
+
+TEST(ServoController, AdaptiveWeightRisesAsSigmaMinFalls) {
+  // w_eff = w · clamp((q0 / σ_min)², 1, max): compare with σ_min from compute_metrics at two poses.
+  ControllerConfig c;
+  c.active_vision = true;
+  c.av_weight = 0.01;
+  c.av_adaptive.enabled = true;
+  c.av_adaptive.on = "sigma_min";
+  c.av_adaptive.threshold = 0.05;
+  c.av_adaptive.power = 2;
+  c.av_adaptive.max_factor = 1e3;
+  Controller ctl(c, std::nullopt);
+  SimConfig sim = simple_config();
+  const ServoScene scene = make_scene(sim);
+  MatX6 L;
+  for (double d : {0.2, 0.01, 1e-4}) {
+    const Pose p = look_at(test::centre_at_distance(sim.points, d, 0.5, 0.4), Vec3::Zero());
+    const Features f = observe(p, sim.points);
+    const double smin = compute_metrics(interaction_matrix(f), scene.s).sigma_min();
+    const ControlStep st = ctl.step(scene, p, f, L);
+    const double expected = 0.01 * std::clamp(std::pow(0.05 / smin, 2), 1.0, 1e3);
+    EXPECT_NEAR(st.av_weight, expected, 1e-12 * expected) << "d = " << d;
+  }
+}
+
+TEST(ServoSimulate, DepthErrorsAndImageNoiseStillConverge) {
+  // IBVS with L at current features tolerates depth errors (Chaumette & Hutchinson 2006): a 30 % bias and
+  // 5 % noise on Z still reach the threshold; image noise (σ = 1e-5) sets the error floor near σ.
+  SimConfig sim = simple_config();
+  sim.convergence_threshold = 1e-4;
+  sim.noise.depth_bias = 0.3;
+  sim.noise.depth_sigma = 0.05;
+  sim.noise.image_sigma = 1e-5;
+  const Pose start = look_at(Vec3(0.27, 0.02, 0.55), Vec3(0.01, 0, 0));
+  const Summary s = simulate(sim, start).summary;
+  EXPECT_TRUE(s.converged);
+  EXPECT_LT(s.final_position_error, 1e-2);
 }

@@ -89,11 +89,16 @@ SimResult simulate(const SimConfig& cfg, const Pose& w_T_start) {
         }
       }
     }
+    // Converged = below the threshold at the end; convergence_time = when it last went below.
     const bool converged_now = rec.e_max < cfg.convergence_threshold;
     if (converged_now && !sm.converged) {
       sm.converged = true;
       sm.convergence_time = t;
       tr.events.push_back({t, "converged", "max |e| < " + std::to_string(cfg.convergence_threshold)});
+    } else if (!converged_now && sm.converged) {
+      sm.converged = false;
+      sm.convergence_time = -1;
+      tr.events.push_back({t, "left_convergence", "max |e| >= " + std::to_string(cfg.convergence_threshold)});
     }
     // Measurement: noisy image points, estimated depths.
     fm = f;

@@ -52,13 +52,13 @@ struct StepRecord {
 
 struct Event {
   double t = 0;
-  std::string kind;   ///< cylinder_crossing, left_fov, entered_fov, converged, behind_camera, nonfinite
+  std::string kind;   ///< cylinder_crossing, left_fov, entered_fov, converged, left_convergence, behind_camera, nonfinite
   std::string detail;
 };
 
 struct Summary {
-  bool converged = false;
-  double convergence_time = -1;
+  bool converged = false;         ///< max |e| < threshold at the last step
+  double convergence_time = -1;   ///< when max |e| last went below the threshold (-1: not converged)
   double final_error = 0;       ///< ‖e‖ at the last step
   double final_error_max = 0;
   int steps = 0;

@@ -125,20 +125,24 @@ SolveOutput HierarchicalSolver::solve(const TaskStack& stack) const {
       r.segment(at, m) = sw * e->rows->r;
       at += m;
     }
-    const Rows JN = J * N;
-    Eigen::JacobiSVD<Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 4 * kMaxTaskRows, 6>> svd(
-        JN, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    // SVD of (JN)ᵀ (6 × rows: a dynamic column count, so thin factors are allowed): JN = V Σ Uᵀ with U the
+    // right singular vectors of JN.
+    const Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 4 * kMaxTaskRows> JNt = (J * N).transpose();
+    Eigen::JacobiSVD<Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 4 * kMaxTaskRows>> svd(
+        JNt, Eigen::ComputeFullU | Eigen::ComputeThinV);
     const auto& sv = svd.singularValues();
-    if (sv.size() == 0 || !(sv[0] > 0)) continue;
+    // Threshold relative to J itself, not to JN: once the levels above use up a direction, JN is rounding
+    // noise there, and inverting it relative to its own size would let this level overwrite them.
+    const double tol = rtol_ * std::max(1e-300, J.norm());
+    if (sv.size() == 0 || !(sv[0] > tol)) continue;
     const int k = static_cast<int>(sv.size());
-    Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> Vk = svd.matrixV();
-    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> y = svd.matrixU().transpose() * (r - J * v);
+    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> y = svd.matrixV().transpose() * (r - J * v);
     Mat6 P = Mat6::Zero();  // (JN)⁺ (JN): projector on the kept right singular vectors
     Vec6 z = Vec6::Zero();
     for (int i = 0; i < k; ++i) {
-      if (!(sv[i] > rtol_ * sv[0])) continue;
-      z += Vk.col(i) * (y[i] / sv[i]);
-      P += Vk.col(i) * Vk.col(i).transpose();
+      if (!(sv[i] > tol)) continue;
+      z += svd.matrixU().col(i) * (y[i] / sv[i]);
+      P += svd.matrixU().col(i) * svd.matrixU().col(i).transpose();
     }
     v += N * z;
     N = N - N * P;  // N·(I − (JN)⁺JN); N z already lies in range(N) since z ∈ row space of JN
@@ -150,12 +154,14 @@ SolveOutput HierarchicalSolver::solve(const TaskStack& stack) const {
 }
 
 Vec6 classical_velocity(const MatX6& L, const VecX& e, double gain, double rtol) {
-  Eigen::JacobiSVD<MatX6> svd(L, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  // SVD of Lᵀ (6 × 2n, dynamic columns: thin factors allowed): L = V Σ Uᵀ, L⁺ e = U Σ⁺ Vᵀ e.
+  const Eigen::Matrix<double, 6, Eigen::Dynamic> Lt = L.transpose();
+  Eigen::JacobiSVD<Eigen::Matrix<double, 6, Eigen::Dynamic>> svd(Lt, Eigen::ComputeFullU | Eigen::ComputeThinV);
   const auto& sv = svd.singularValues();
-  const VecX y = svd.matrixU().transpose() * e;
+  const VecX y = svd.matrixV().transpose() * e;
   Vec6 v = Vec6::Zero();
   for (int i = 0; i < sv.size(); ++i)
-    if (sv[i] > rtol * sv[0]) v += svd.matrixV().col(i) * (y[i] / sv[i]);
+    if (sv[i] > rtol * sv[0]) v += svd.matrixU().col(i) * (y[i] / sv[i]);
   v *= -gain;
   return v.allFinite() ? v : Vec6::Zero();
 }

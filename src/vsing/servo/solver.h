@@ -79,7 +79,8 @@ class ActiveSetSolver : public Solver {
 
 /// Strict priorities (Siciliano & Slotine; Kanoun et al. for the equality part): level k minimizes its
 /// weighted residual in the null space of levels < k: z = (J_k N)⁺ (r_k − J_k v), v += N z,
-/// N −= (J_k N)⁺ (J_k N). Pseudo-inverses by SVD with singular values below rtol·σ_max dropped.
+/// N −= (J_k N)⁺ (J_k N). Pseudo-inverses by SVD, singular values below rtol·‖J_k‖_F dropped (relative to
+/// the level's own Jacobian, so directions used up above are not re-opened by rounding noise).
 /// Constraints are not supported (asserted).
 class HierarchicalSolver : public Solver {
  public:
