@@ -36,6 +36,12 @@ TEST(ServoCommand, WritesCsvCloudsTumAndSummaryOfAnExperiment) {
   EXPECT_EQ(static_cast<int>(pcd.size()), steps);
   EXPECT_TRUE(std::filesystem::exists(tmp / "out" / "manifest.json"));
   EXPECT_FALSE(std::filesystem::exists(tmp / "out" / "eq7"));  // --only
+  // Determinism: a second run writes the same bytes.
+  const auto r2 = test::run_vsing("servo '" + kScenario + "' --only eq19_no_av --no-figures --no-clouds -o '" +
+                                  (tmp / "out2").string() + "'");
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  EXPECT_EQ(test::slurp(tmp / "out2" / "eq19_no_av" / "steps.csv"), csv);
+  EXPECT_EQ(test::slurp(tmp / "out2" / "eq19_no_av" / "trajectory.tum"), tum);
 }
 
 TEST(ServoCommand, BadInputFailsWithAClearMessageAndNoOutput) {

@@ -93,19 +93,25 @@ TEST(ServoPaper, TraceTaskOfThePaperDoesNotAvoidTheCylinderHere) {
   EXPECT_EQ(avoiding, 1);
 }
 
-TEST(ServoSimulate, StartingOnTheCylinderStaysFinite) {
-  // Every controller from a start exactly on the cylinder (L singular): no NaN or inf anywhere.
+TEST(ServoSimulate, StartingOnOrNearTheCylinderStaysFinite) {
+  // Every controller from starts on the cylinder (L singular) and at ±1e-9, ±1e-6, 1e-3 from it: no NaN or
+  // inf anywhere in the log.
   const auto& base = paper_plan().experiments.back();
   const Points3& pts = base.sim.points;
-  const Pose start = look_at(test::centre_at_distance(pts, 0.0, 0.5, 0.3), (pts[0] + pts[1] + pts[2]) / 3);
-  for (const auto& c : active_vision_variants(base.sim.controller)) {
-    SimConfig sim = base.sim;
-    sim.controller = c;
-    sim.duration = 0.3;
-    const SimResult r = simulate(sim, start);
-    EXPECT_FALSE(r.summary.nonfinite) << c.name;
-    EXPECT_LT(r.trajectory.steps.front().sigma_min, 1e-6);
+  for (double d : {0.0, 1e-9, -1e-9, 1e-6, -1e-6, 1e-3}) {
+    const Pose near = look_at(test::centre_at_distance(pts, d, 0.5, 0.3), (pts[0] + pts[1] + pts[2]) / 3);
+    for (const auto& c : active_vision_variants(base.sim.controller)) {
+      SimConfig sim = base.sim;
+      sim.controller = c;
+      sim.duration = 0.2;
+      const SimResult r = simulate(sim, near);
+      EXPECT_FALSE(r.summary.nonfinite) << c.name << " d = " << d;
+      if (d == 0.0) {
+        EXPECT_LT(r.trajectory.steps.front().sigma_min, 1e-6);
+      }
+    }
   }
+  const Pose start = look_at(test::centre_at_distance(pts, 0.0, 0.5, 0.3), (pts[0] + pts[1] + pts[2]) / 3);
   for (auto kind : {ControllerKind::Classical, ControllerKind::Hierarchical}) {
     SimConfig sim = base.sim;
     sim.controller.kind = kind;
