@@ -51,3 +51,37 @@ servo:
         active_vision: {weight: 0.01, gain: 0.1, metric: lambda_min, derivative: full, normalization: log_rate}
         position: {weight: 1.0, gain: 1.0, goal: desired}
         regularization: 1.0e-4
+    # Beyond the paper (its Sec. V discussion and future work), same start and goal:
+    - name: eq19_adaptive
+      description: eq. 19 with the adaptive weight w_F (q0 / sigma_min)^2 (base 10x lower than eq19)
+      controller:
+        visual: {weight: 1.0, gain: 1.0}
+        active_vision:
+          weight: 0.001
+          gain: 0.1
+          metric: lambda_min
+          derivative: full
+          normalization: log_rate
+          adaptive: {on: sigma_min, threshold: 0.03, power: 2, max_factor: 10000}
+        position: {weight: 1.0, gain: 1.0, goal: desired}
+        regularization: 1.0e-4
+    - name: eq19_adaptive_trace
+      description: the paper's trace task with an adaptive weight (it still crosses)
+      controller:
+        visual: {weight: 1.0, gain: 1.0}
+        active_vision:
+          weight: 0.01
+          gain: 0.1
+          metric: trace
+          derivative: full
+          normalization: log_rate
+          adaptive: {on: sigma_min, threshold: 0.05, power: 2, max_factor: 10000}
+        position: {weight: 1.0, gain: 1.0, goal: desired}
+        regularization: 1.0e-4
+    - name: eq19_lambda_min_inequality
+      description: the heavy position task of eq19_no_av plus the inequality lambda_min(F) >= 1e-4 (QP)
+      controller:
+        visual: {weight: 1.0, gain: 1.0}
+        position: {weight: 100.0, gain: 1.0, goal: desired}
+        regularization: 1.0e-4
+        lambda_min: {epsilon: 1.0e-4, gain: 2.0}

@@ -285,3 +285,28 @@ TEST(ServoSimulate, DepthErrorsAndImageNoiseStillConverge) {
   EXPECT_TRUE(s.converged);
   EXPECT_LT(s.final_position_error, 1e-2);
 }
+
+// Beyond the paper, same start and goal (measured values in README-servo.md).
+TEST(ServoPaper, AdaptiveWeightAvoidsWithATenTimesLowerBaseWeight) {
+  const Summary s = run("eq19_adaptive");
+  EXPECT_EQ(s.crossings, 0);
+  EXPECT_TRUE(s.at_desired_pose);
+  EXPECT_GT(s.min_abs_distance, 0.02);  // measured 0.045
+}
+
+TEST(ServoPaper, AdaptiveWeightDoesNotRescueTheTraceTask) {
+  const Summary s = run("eq19_adaptive_trace");
+  EXPECT_EQ(s.crossings, 2);
+  EXPECT_GT(s.peak_v_classical, 50.0);  // measured 186
+}
+
+TEST(ServoPaper, LambdaMinInequalityAvoidsDespiteTheHeavyPositionTask) {
+  // The same weights as eq19_no_av (position weight 100), plus λ_min(F) ≥ 1e-4 as a QP inequality.
+  const Summary no_av = run("eq19_no_av");
+  const Summary s = run("eq19_lambda_min_inequality");
+  EXPECT_EQ(s.crossings, 0);
+  EXPECT_TRUE(s.at_desired_pose);
+  EXPECT_EQ(s.infeasible_steps, 0);
+  EXPECT_EQ(s.failed_steps, 0);
+  EXPECT_GT(no_av.peak_v_classical / s.peak_v_classical, 8.0);  // measured 88.5 / 4.96 ≈ 18
+}
