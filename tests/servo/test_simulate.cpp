@@ -18,6 +18,11 @@ const ServoPlan& paper_plan() {
   static const ServoPlan plan = parse_servo_plan(sc);
   return plan;
 }
+const Experiment& experiment(const std::string& name) {
+  for (const auto& ex : paper_plan().experiments)
+    if (ex.name == name) return ex;
+  throw std::runtime_error("no experiment " + name);
+}
 Summary run(const std::string& name) {
   for (const auto& ex : paper_plan().experiments)
     if (ex.name == name) return simulate(ex.sim, ex.w_T_start).summary;
@@ -96,7 +101,7 @@ TEST(ServoPaper, TraceTaskOfThePaperDoesNotAvoidTheCylinderHere) {
 TEST(ServoSimulate, StartingOnOrNearTheCylinderStaysFinite) {
   // Every controller from starts on the cylinder (L singular) and at ±1e-9, ±1e-6, 1e-3 from it: no NaN or
   // inf anywhere in the log.
-  const auto& base = paper_plan().experiments.back();
+  const auto& base = experiment("eq19");
   const Points3& pts = base.sim.points;
   for (double d : {0.0, 1e-9, -1e-9, 1e-6, -1e-6, 1e-3}) {
     const Pose near = look_at(test::centre_at_distance(pts, d, 0.5, 0.3), (pts[0] + pts[1] + pts[2]) / 3);
@@ -124,7 +129,7 @@ TEST(ServoSimulate, StartingOnOrNearTheCylinderStaysFinite) {
 // cond(H) ~ 1e14 there (the task row scales as 1/λ_min); the QP must keep the bounds (this caught an
 // explicit-H⁻¹ version of the solver that lost the active constraints).
 TEST(ServoSimulate, BoundedQpOnTheCylinderStaysFiniteAndBounded) {
-  const auto& base = paper_plan().experiments.back();
+  const auto& base = experiment("eq19");
   const Points3& pts = base.sim.points;
   const Pose start = look_at(test::centre_at_distance(pts, 0.0, 0.5, 0.3), (pts[0] + pts[1] + pts[2]) / 3);
   SimConfig sim = base.sim;
@@ -141,12 +146,12 @@ TEST(ServoSimulate, BoundedQpOnTheCylinderStaysFiniteAndBounded) {
 }
 
 TEST(ServoSimulate, SeededNoiseIsDeterministic) {
-  SimConfig sim = paper_plan().experiments.back().sim;
+  SimConfig sim = experiment("eq19").sim;
   sim.noise.image_sigma = 1e-3;
   sim.noise.depth_sigma = 0.05;
   sim.noise.seed = 9;
   sim.duration = 0.5;
-  const Pose start = paper_plan().experiments.back().w_T_start;
+  const Pose start = experiment("eq19").w_T_start;
   const auto a = simulate(sim, start), b = simulate(sim, start);
   ASSERT_EQ(a.trajectory.steps.size(), b.trajectory.steps.size());
   EXPECT_EQ(a.trajectory.steps.back().w_T_c.w_c, b.trajectory.steps.back().w_T_c.w_c);
