@@ -5,7 +5,9 @@
 # Measured (vsing servo, this file): eq7 converges to the other P3P solution on the start side without
 # crossing; eq19_no_av crosses twice, peak |v_classical| ~ 89; eq19 (lambda_min, full derivative, log rate)
 # goes around (min |d| ~ 0.05 m) to the desired pose, peak |v_classical| ~ 4. The trace task of the paper
-# does not avoid the cylinder here: see eq19's variants table in its summary.json.
+# does not avoid the cylinder here: see eq19's variants table in its summary.json. Three more experiments
+# try the paper's open directions: an adaptive active-vision weight (lambda_min: avoids; trace: still
+# crosses) and lambda_min(F) >= eps as a QP inequality (avoids even with the heavy position task).
 name: paper_servo
 description: eq. 7 alone, eq. 19 without active vision (heavy position task), full eq. 19
 points:
