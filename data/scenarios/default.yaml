@@ -35,3 +35,40 @@ eval:
     distances: [-0.01, -0.001, -1.0e-6, 0.0, 1.0e-6, 0.001, 0.01]
     azimuths: 3
     look_at: centroid
+validate:                         # a small validation campaign (vsing validate; the validate stage of vsing run)
+  seed: 7
+  count: 40                       # starts per controller (the same starts for every controller)
+  region:                         # camera centres around the singularity cylinder
+    kind: shell
+    distance: [0.03, 0.25]        # signed distance to the cylinder (m): outside it
+    height: [0.35, 0.6]           # along the axis, above the points' plane (m)
+    azimuth_deg: [0, 360]
+  orientation:
+    look_at: centroid
+    jitter_deg: 2.0
+  desired:
+    centre: [-0.28, -0.04, 0.50]
+    look_at: centroid
+  dt: 0.01
+  duration: 3.0
+  convergence_threshold: 1.0e-3
+  block_size: 32
+  cloud_stride: 10
+  bootstrap: 500
+  pose_check: {runs: 1, samples: 100, stride: 30, sigma: 1.0e-3}
+  controllers:
+    - name: classical             # v = -lambda L+ e
+      controller: {kind: classical, visual: {gain: 1.0}}
+    - name: eq7                   # visual servoing alone, weighted least squares
+      controller: {visual: {weight: 1.0, gain: 1.0}, regularization: 1.0e-4}
+    - name: eq19_wF0              # eq. 19 with w_F = 0 (no active vision), position task towards the desired pose
+      controller:
+        visual: {weight: 1.0, gain: 1.0}
+        position: {weight: 1.0, gain: 1.0, goal: desired}
+        regularization: 1.0e-4
+    - name: eq19_lmin             # the same with active vision on lambda_min(F)
+      controller:
+        visual: {weight: 1.0, gain: 1.0}
+        active_vision: {weight: 0.01, gain: 0.1, metric: lambda_min, derivative: full, normalization: log_rate}
+        position: {weight: 1.0, gain: 1.0, goal: desired}
+        regularization: 1.0e-4

@@ -1,0 +1,230 @@
+// `vsing validate`: a validation campaign (the scenario's validate section): many starts × many controllers,
+// run in parallel, resumable, shardable; writes the per-run records, the aggregate table, the trajectory
+// cloud, the pose-estimation check and the figures. Also the validate stage of `vsing run`, which ends the
+// run with report.md indexing every output.
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "command.h"
+#include "vsing/io/atomic_file.h"
+#include "vsing/validate/outputs.h"
+
+namespace vsing::app {
+namespace {
+
+using namespace vsing::validate;
+
+struct ValidateOptions {
+  std::string scenario, out, shard;
+  bool merge = false, no_figures = false, no_pose_check = false;
+  long count = 0;
+  int threads = 0;
+};
+
+std::pair<int, int> parse_shard(const std::string& s) {
+  const auto slash = s.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("");
+    std::size_t a = 0, b = 0;
+    const int i = std::stoi(s.substr(0, slash), &a), n = std::stoi(s.substr(slash + 1), &b);
+    if (a != slash || b != s.size() - slash - 1 || n < 1 || i < 0 || i >= n) throw std::invalid_argument("");
+    return {i, n};
+  } catch (const std::exception&) {
+    throw Error("--shard: expected i/N with 0 <= i < N, found '" + s + "'");
+  }
+}
+
+// Runs the campaign's figures script; returns the PNGs it wrote (relative to dir).
+std::vector<OutputFile> figures(const std::filesystem::path& dir) {
+  std::vector<OutputFile> out;
+  if (!run_analysis_script("validate_plots.py", {dir.string()})) return out;
+  const std::pair<const char*, const char*> figs[] = {
+      {"outcomes_by_start.png", "validate: start positions over the circumcircle, coloured by outcome, per controller"},
+      {"distributions.png", "validate: distributions of peak |v_classical|, peak |v|, min |d| and min sigma_min"},
+      {"pose_check.png", "validate: empirical pose-estimation MSE / Cramer-Rao bound against the distance to the cylinder"}};
+  for (const auto& [f, d] : figs)
+    if (std::filesystem::exists(dir / f)) out.push_back({f, "png", d});
+  return out;
+}
+
+struct CampaignRun {
+  CampaignOutputs outputs;
+  EngineResult engine;
+  double seconds = 0;
+};
+
+CampaignRun run_and_write(const Campaign& c, const std::filesystem::path& dir, const EngineOptions& eo,
+                          bool pose_check, bool figs) {
+  CampaignRun cr;
+  const auto t0 = std::chrono::steady_clock::now();
+  cr.engine = run_campaign(c, eo);
+  cr.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  Campaign cc = c;
+  if (!pose_check) cc.pose_check.enabled = false;
+  const auto pc = run_pose_check(cc, eo.threads);
+  cr.outputs = write_campaign_outputs(cc, cr.engine, pc, dir);
+  if (figs)
+    for (auto& f : figures(dir)) cr.outputs.files.push_back(f);
+  cr.outputs.summary["seconds"] = cr.seconds;
+  return cr;
+}
+
+void log_summary(std::ostream& os, const std::string& prefix, const nlohmann::json& s) {
+  for (const auto& [name, v] : s["per_controller"].items())
+    os << prefix << name << ": success " << 100 * v["success_rate"].get<double>() << "%, avoidance "
+       << 100 * v["avoidance_rate"].get<double>() << "%, other P3P solution " << 100 * v["other_solution_rate"].get<double>()
+       << "%, median peak |v_classical| " << v["median_peak_v_classical"].get<double>() << "\n";
+  if (s.contains("pose_check"))
+    os << prefix << "pose check: the Cramer-Rao bound holds at " << s["pose_check"]["holds"] << " of "
+       << s["pose_check"]["points"] << " trajectory points\n";
+}
+
+void run_validate(const ValidateOptions& o) {
+  const std::filesystem::path file = o.scenario.empty() ? default_scenario_path() : std::filesystem::path(o.scenario);
+  const Scenario sc = load_scenario(file);
+  Campaign c = parse_campaign(sc);
+  if (c.count == 0) throw InputError(file.string(), 0, "validate", "the scenario has no validate section");
+  if (o.count > 0) {
+    if (c.region.kind == RegionKind::List) throw Error("--count: a list region has a fixed number of starts");
+    c.count = o.count;
+  }
+  const std::filesystem::path out(o.out);
+  ensure_writable_dir(out);
+  EngineOptions eo;
+  eo.threads = o.threads;
+  eo.state_dir = out;
+  if (!o.shard.empty()) {
+    if (o.merge) throw Error("--shard and --merge exclude each other: run the shards, then --merge");
+    std::tie(eo.shard, eo.shards) = parse_shard(o.shard);
+    const auto t0 = std::chrono::steady_clock::now();
+    const EngineResult r = run_campaign(c, eo);
+    std::cout << "vsing validate: shard " << o.shard << ": " << r.computed_blocks << " blocks computed, "
+              << r.reused_blocks << " reused, " << r.records.size() << " runs, "
+              << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s; "
+              << r.missing_blocks << " of " << block_count(c) << " blocks still missing in "
+              << (out / "blocks").string() << (r.missing_blocks ? "" : " (complete: run --merge)") << "\n";
+    return;
+  }
+  eo.compute = !o.merge;
+  Manifest manifest("validate");
+  manifest.json()["scenario"] = {{"name", sc.name}, {"file", std::filesystem::absolute(file).string()}};
+  const CampaignRun cr = run_and_write(c, out, eo, !o.no_pose_check, !o.no_figures);
+  for (const auto& f : cr.outputs.files) manifest.add_output(f.relative_path, f.kind, f.description);
+  write_json_atomic(out / "validate_summary.json", cr.outputs.summary);
+  manifest.add_output("validate_summary.json", "json", "validate: key numbers");
+  manifest.set_timing("validate", cr.seconds);
+  manifest.json()["resume"] = {{"computed_blocks", cr.engine.computed_blocks}, {"reused_blocks", cr.engine.reused_blocks}};
+  manifest.write(out / "manifest.json");
+  std::cout << "vsing validate: " << c.runs() << " runs (" << c.count << " starts x " << c.controllers.size()
+            << " controllers), " << cr.engine.computed_blocks << " blocks computed, " << cr.engine.reused_blocks
+            << " reused, " << cr.seconds << " s\n";
+  log_summary(std::cout, "  ", cr.outputs.summary);
+}
+
+CommandRegistrar reg(60, [](CLI::App& root) {
+  auto o = std::make_shared<ValidateOptions>();
+  auto* sub = root.add_subcommand("validate", "validation campaign: many starts x many controllers, one report");
+  sub->add_option("scenario", o->scenario, "scenario YAML with a validate section (default: the bundled one)");
+  sub->add_option("-o,--output", o->out, "output directory (also the resume state: blocks/)")->required();
+  sub->add_option("--shard", o->shard, "compute only shard i of N (i/N) into DIR/blocks; then --merge");
+  sub->add_flag("--merge", o->merge, "write the outputs from the blocks already in DIR (every block must exist)");
+  sub->add_option("--count", o->count, "override the number of starts");
+  sub->add_flag("--no-figures", o->no_figures, "skip the PNG figures");
+  sub->add_flag("--no-pose-check", o->no_pose_check, "skip the Monte Carlo pose-estimation check");
+  add_threads_option(sub, o->threads);
+  sub->callback([o] { run_validate(*o); });
+});
+
+// --- report.md of `vsing run` ---------------------------------------------------------------------------
+
+std::string scalar_text(const nlohmann::json& v) {
+  if (v.is_number_float()) {
+    std::ostringstream os;
+    os.precision(4);
+    os << v.get<double>();
+    return os.str();
+  }
+  if (v.is_string()) return v.get<std::string>();
+  return v.dump();
+}
+
+// Key numbers: the scalars of each stage's object (nested objects flattened with dotted names, arrays of
+// up to 4 scalars inline), at most `limit` lines per stage.
+void key_numbers(std::ostream& os, const nlohmann::json& j, const std::string& prefix, int& budget) {
+  for (const auto& [k, v] : j.items()) {
+    if (budget <= 0) return;
+    const std::string name = prefix.empty() ? k : prefix + "." + k;
+    if (v.is_object()) {
+      key_numbers(os, v, name, budget);
+    } else if (v.is_array()) {
+      if (v.size() <= 4 && std::all_of(v.begin(), v.end(), [](const nlohmann::json& e) { return e.is_primitive(); })) {
+        std::string s;
+        for (const auto& e : v) s += (s.empty() ? "" : ", ") + scalar_text(e);
+        os << "| " << name << " | [" << s << "] |\n";
+        --budget;
+      }
+    } else {
+      os << "| " << name << " | " << scalar_text(v) << " |\n";
+      --budget;
+    }
+  }
+}
+
+std::string run_report(const RunContext& rc) {
+  std::ostringstream os;
+  os << "# vsing run: " << rc.scenario.name << "\n\n";
+  if (!rc.scenario.description.empty()) os << rc.scenario.description << "\n\n";
+  os << "Scenario file: `" << rc.scenario.file.string() << "`. Every output below is listed in `manifest.json`; "
+        "the numbers come from `summary.json` (each stage writes its own).\n\n";
+  os << "## Key numbers\n\n";
+  for (const auto& [stage, v] : rc.summary.items()) {
+    if (!v.is_object()) continue;
+    os << "### " << stage << "\n\n| quantity | value |\n|---|---|\n";
+    int budget = 60;
+    key_numbers(os, v, "", budget);
+    if (budget <= 0) os << "| ... | (more in summary.json) |\n";
+    os << "\n";
+  }
+  const nlohmann::json outputs = rc.manifest.json().value("outputs", nlohmann::json::array());
+  os << "## Outputs\n\n| file | kind | what |\n|---|---|---|\n";
+  std::vector<std::pair<std::string, std::string>> pngs;
+  for (const auto& e : outputs) {
+    const std::string path = e.value("path", e.value("file", std::string("?")));
+    const std::string kind = e.value("kind", std::string(""));
+    const std::string desc = e.value("description", std::string(""));
+    os << "| [" << path << "](" << path << ") | " << kind << " | " << desc << " |\n";
+    if (kind == "png") pngs.emplace_back(path, desc);
+  }
+  os << "\n## Figures\n\n";
+  if (pngs.empty()) os << "(no figures: no python with matplotlib was found)\n";
+  for (const auto& [p, d] : pngs) os << "### " << p << "\n\n" << d << "\n\n![" << d << "](" << p << ")\n\n";
+  return os.str();
+}
+
+// Stage of `vsing run`: the scenario's campaign (skipped without a validate section), then report.md.
+RunStageRegistrar stage(60, "validate", [](RunContext& rc) {
+  const Campaign c = parse_campaign(rc.scenario);
+  if (c.count > 0) {
+    const auto dir = rc.out_dir / "validate";
+    EngineOptions eo;
+    eo.threads = rc.threads;
+    eo.state_dir = dir;
+    const CampaignRun cr = run_and_write(c, dir, eo, true, true);
+    for (const auto& f : cr.outputs.files) rc.manifest.add_output("validate/" + f.relative_path, f.kind, f.description);
+    nlohmann::json s = cr.outputs.summary;
+    rc.summary["validate"] = s;
+    rc.log << "  validate: " << c.runs() << " runs (" << c.count << " starts x " << c.controllers.size()
+           << " controllers) in " << cr.seconds << " s\n";
+    log_summary(rc.log, "    ", s);
+  } else {
+    rc.log << "  validate: no validate section in the scenario (campaign skipped)\n";
+  }
+  write_file_atomic(rc.out_dir / "report.md", run_report(rc));
+  rc.manifest.add_output("report.md", "md", "the run's report: every output so far and the key numbers");
+  rc.log << "  report: " << (rc.out_dir / "report.md").string() << "\n";
+});
+
+}  // namespace
+}  // namespace vsing::app

@@ -1,0 +1,170 @@
+// Aggregate statistics with a seeded bootstrap.
+#include "vsing/validate/aggregate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <sstream>
+
+namespace vsing::validate {
+
+namespace {
+double quantile_sorted(const std::vector<double>& v, double q) {
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const auto i = static_cast<std::size_t>(std::floor(pos));
+  if (i + 1 >= v.size()) return v.back();
+  return v[i] + (pos - static_cast<double>(i)) * (v[i + 1] - v[i]);
+}
+}  // namespace
+
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return quantile_sorted(v, q);
+}
+
+namespace {
+using Stat = std::function<double(const std::vector<double>&)>;
+
+// Percentile bootstrap: resample indices with counter-based draws (seed, stream, b, k). The statistics
+// take a sorted sample: x is sorted once and each resample is rebuilt sorted from its index counts (O(n)).
+Estimate bootstrap(std::vector<double> x, const Stat& stat, int resamples, std::uint64_t seed, std::uint64_t stream) {
+  Estimate e;
+  if (x.empty()) return e;
+  std::sort(x.begin(), x.end());
+  e.value = e.lo = e.hi = stat(x);
+  if (resamples <= 0) return e;
+  std::vector<double> reps(static_cast<std::size_t>(resamples)), y;
+  y.reserve(x.size());
+  std::vector<std::uint32_t> counts(x.size());
+  for (int b = 0; b < resamples; ++b) {
+    std::fill(counts.begin(), counts.end(), 0u);
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      const double u = uniform01(seed, stream, static_cast<std::uint64_t>(b), k);
+      ++counts[std::min(x.size() - 1, static_cast<std::size_t>(u * static_cast<double>(x.size())))];
+    }
+    y.clear();
+    for (std::size_t k = 0; k < x.size(); ++k) y.insert(y.end(), counts[k], x[k]);
+    reps[static_cast<std::size_t>(b)] = stat(y);
+  }
+  e.lo = quantile(reps, 0.025);
+  e.hi = quantile(reps, 0.975);
+  return e;
+}
+
+double mean(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? 0 : s / static_cast<double>(v.size());
+}
+
+nlohmann::json est(const Estimate& e) { return {{"value", e.value}, {"ci95", {e.lo, e.hi}}}; }
+
+std::string fmt(double v, int prec = 3) {
+  std::ostringstream os;
+  os.precision(prec);
+  os << v;
+  return os.str();
+}
+std::string fmt_est(const Estimate& e, bool percent = false) {
+  if (percent) return fmt(100 * e.value, 3) + "% [" + fmt(100 * e.lo, 3) + ", " + fmt(100 * e.hi, 3) + "]";
+  return fmt(e.value) + " [" + fmt(e.lo) + ", " + fmt(e.hi) + "]";
+}
+}  // namespace
+
+std::vector<ControllerStats> aggregate(const Campaign& c, const std::vector<RunRecord>& records) {
+  std::vector<ControllerStats> out;
+  const Stat med = [](const std::vector<double>& v) { return quantile_sorted(v, 0.5); };
+  const Stat p95 = [](const std::vector<double>& v) { return quantile_sorted(v, 0.95); };
+  const Stat avg = [](const std::vector<double>& v) { return mean(v); };
+  for (std::size_t k = 0; k < c.controllers.size(); ++k) {
+    ControllerStats s;
+    s.name = c.controllers[k].name;
+    std::vector<double> succ, avoid, pvc, pv, dmin, smin, tconv;
+    for (const auto& r : records) {
+      if (r.controller != static_cast<int>(k)) continue;
+      ++s.runs;
+      succ.push_back(r.outcome == Outcome::Desired);
+      avoid.push_back(r.crossings == 0);
+      s.converged += r.converged;
+      s.other_solution += r.outcome == Outcome::OtherSolution;
+      s.not_converged += r.outcome == Outcome::NotConverged;
+      s.behind_camera += r.outcome == Outcome::BehindCamera;
+      s.left_fov += r.fov_exits > 0;
+      pvc.push_back(r.peak_v_classical);
+      pv.push_back(r.peak_v);
+      dmin.push_back(r.min_abs_distance);
+      smin.push_back(r.min_sigma_min);
+      if (r.converged) tconv.push_back(r.convergence_time);
+    }
+    if (s.runs > 0) {
+      const double n = static_cast<double>(s.runs);
+      s.converged /= n;
+      s.other_solution /= n;
+      s.not_converged /= n;
+      s.behind_camera /= n;
+      s.left_fov /= n;
+      const std::uint64_t base = 1000003ULL * (k + 1);
+      const int B = c.bootstrap;
+      s.success = bootstrap(succ, avg, B, c.seed, base + 1);
+      s.avoidance = bootstrap(avoid, avg, B, c.seed, base + 2);
+      s.median_peak_v_classical = bootstrap(pvc, med, B, c.seed, base + 3);
+      s.p95_peak_v_classical = bootstrap(pvc, p95, B, c.seed, base + 4);
+      s.median_peak_v = bootstrap(pv, med, B, c.seed, base + 5);
+      s.p95_peak_v = bootstrap(pv, p95, B, c.seed, base + 6);
+      // Minima: the 95th percentile of "how close" is the 5th percentile of the minimum distance.
+      s.median_min_distance = bootstrap(dmin, med, B, c.seed, base + 7);
+      s.p95_min_distance = bootstrap(dmin, [](const std::vector<double>& v) { return quantile_sorted(v, 0.05); }, B, c.seed, base + 8);
+      s.median_min_sigma = bootstrap(smin, med, B, c.seed, base + 9);
+      s.p95_min_sigma = bootstrap(smin, [](const std::vector<double>& v) { return quantile_sorted(v, 0.05); }, B, c.seed, base + 10);
+      if (!tconv.empty()) s.median_time_to_converge = quantile(tconv, 0.5);
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+nlohmann::json aggregate_json(const Campaign& c, const std::vector<ControllerStats>& stats) {
+  nlohmann::json j;
+  j["count"] = c.count;
+  j["seed"] = c.seed;
+  j["bootstrap_resamples"] = c.bootstrap;
+  j["note"] = "ci95: percentile bootstrap; p05 of the minima is the 95th percentile of closeness";
+  for (const auto& s : stats) {
+    j["controllers"].push_back({{"name", s.name},
+                                {"runs", s.runs},
+                                {"success_rate", est(s.success)},
+                                {"avoidance_rate", est(s.avoidance)},
+                                {"converged_rate", s.converged},
+                                {"other_solution_rate", s.other_solution},
+                                {"not_converged_rate", s.not_converged},
+                                {"behind_camera_rate", s.behind_camera},
+                                {"left_fov_rate", s.left_fov},
+                                {"median_time_to_converge", s.median_time_to_converge},
+                                {"peak_v_classical", {{"median", est(s.median_peak_v_classical)}, {"p95", est(s.p95_peak_v_classical)}}},
+                                {"peak_v", {{"median", est(s.median_peak_v)}, {"p95", est(s.p95_peak_v)}}},
+                                {"min_abs_distance", {{"median", est(s.median_min_distance)}, {"p05", est(s.p95_min_distance)}}},
+                                {"min_sigma_min", {{"median", est(s.median_min_sigma)}, {"p05", est(s.p95_min_sigma)}}}});
+  }
+  return j;
+}
+
+std::string aggregate_markdown(const std::vector<ControllerStats>& stats) {
+  std::ostringstream os;
+  os << "| controller | runs | success (desired pose) | avoidance (no crossing) | other P3P solution | not converged | "
+        "median peak v_classical | p95 peak v_classical | median peak v | p95 peak v | median min d | p05 min d | "
+        "median min sigma | p05 min sigma |\n";
+  os << "|---|---:|---|---|---:|---:|---|---|---|---|---|---|---|---|\n";
+  for (const auto& s : stats) {
+    os << "| " << s.name << " | " << s.runs << " | " << fmt_est(s.success, true) << " | " << fmt_est(s.avoidance, true)
+       << " | " << fmt(100 * s.other_solution) << "% | " << fmt(100 * (s.not_converged + s.behind_camera)) << "% | "
+       << fmt_est(s.median_peak_v_classical) << " | " << fmt_est(s.p95_peak_v_classical) << " | "
+       << fmt_est(s.median_peak_v) << " | " << fmt_est(s.p95_peak_v) << " | " << fmt_est(s.median_min_distance)
+       << " | " << fmt_est(s.p95_min_distance) << " | " << fmt_est(s.median_min_sigma) << " | "
+       << fmt_est(s.p95_min_sigma) << " |\n";
+  }
+  os << "\nBrackets: percentile-bootstrap 95 % confidence intervals (seeded). p05 of a minimum = the 95th percentile "
+        "of how close the runs came.\n";
+  return os.str();
+}
+
+}  // namespace vsing::validate

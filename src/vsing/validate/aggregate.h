@@ -1,0 +1,38 @@
+// The aggregate table of a campaign: per controller, success and avoidance rates and the median and 95th
+// percentile of the peaks and minima, each with a seeded percentile-bootstrap 95 % confidence interval.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "vsing/validate/engine.h"
+
+namespace vsing::validate {
+
+/// A statistic and its bootstrap 95 % interval (lo = hi = value when there are no resamples).
+struct Estimate {
+  double value = 0, lo = 0, hi = 0;
+};
+
+struct ControllerStats {
+  std::string name;
+  long runs = 0;
+  Estimate success;        ///< fraction converged to the desired pose
+  Estimate avoidance;      ///< fraction with no cylinder crossing
+  double converged = 0, other_solution = 0, not_converged = 0, behind_camera = 0, left_fov = 0;
+  Estimate median_peak_v_classical, p95_peak_v_classical, median_peak_v, p95_peak_v;
+  Estimate median_min_distance, p95_min_distance, median_min_sigma, p95_min_sigma;
+  double median_time_to_converge = -1;  ///< over converged runs (-1: none)
+};
+
+/// Linear-interpolation quantile (type 7) of `v` (sorted or not), q in [0, 1]. Precondition: v non-empty.
+double quantile(std::vector<double> v, double q);
+
+/// Per controller, in campaign order; `bootstrap` resamples drawn from (seed, controller) counters.
+std::vector<ControllerStats> aggregate(const Campaign& c, const std::vector<RunRecord>& records);
+
+nlohmann::json aggregate_json(const Campaign& c, const std::vector<ControllerStats>& stats);
+std::string aggregate_markdown(const std::vector<ControllerStats>& stats);
+
+}  // namespace vsing::validate

@@ -1,0 +1,282 @@
+// Parsing the validate section and drawing the start poses.
+#include "vsing/validate/campaign.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "vsing/servo/config.h"
+#include "vsing/servo/output.h"
+
+namespace vsing::validate {
+
+std::uint64_t mix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+double uniform01(std::uint64_t seed, std::uint64_t index, std::uint64_t stream, std::uint64_t k) {
+  const std::uint64_t h = mix64(mix64(mix64(mix64(seed) ^ index) ^ stream) ^ k);
+  return static_cast<double>(h >> 11) * 0x1.0p-53;
+}
+
+double gaussian(std::uint64_t seed, std::uint64_t index, std::uint64_t stream, std::uint64_t k) {
+  const double u1 = 1.0 - uniform01(seed, index, stream, 2 * k);  // (0, 1]
+  const double u2 = uniform01(seed, index, stream, 2 * k + 1);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * M_PI * u2);
+}
+
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+
+Vec3 resolve_target(const YamlSection& p, const std::string& key, const Scenario& sc) {
+  if (!p.has(key)) return sc.centroid();
+  const YamlSection t = p.child(key);
+  if (t.is_scalar()) {
+    const std::string name = t.as_string();
+    if (name == "centroid") return sc.centroid();
+    if (name == "circumcentre" || name == "circumcenter") return sc.cylinder().center;
+    t.fail("expected 'centroid', 'circumcentre' or a point [x, y, z], found '" + name + "'");
+  }
+  return t.as_vec3();
+}
+
+bool all_in_front(const Pose& T, const Scenario& sc) {
+  for (const auto& p : sc.points)
+    if (!(T.to_camera(p).z() > sc.z_min)) return false;
+  return true;
+}
+
+// centre + look_at (+ roll_deg), or centre + quaternion [qw, qx, qy, qz]; every point in front.
+Pose parse_pose(const YamlSection& p, const Scenario& sc, const std::string& role) {
+  p.allow_only({"centre", "look_at", "roll_deg", "quaternion"});
+  const Vec3 c = p.vec3("centre");
+  Pose pose;
+  if (p.has("quaternion")) {
+    if (p.has("look_at") || p.has("roll_deg")) p.fail("quaternion", "give either 'quaternion' or 'look_at'/'roll_deg'");
+    const auto q = p.numbers("quaternion");
+    if (q.size() != 4) p.fail("quaternion", "expected [qw, qx, qy, qz]");
+    try {
+      pose = Pose::from_quaternion(c, q[0], q[1], q[2], q[3]);
+    } catch (const Error& e) {
+      p.fail("quaternion", e.what());
+    }
+  } else {
+    const Vec3 target = resolve_target(p, "look_at", sc);
+    if ((target - c).norm() < 1e-12) p.fail("look_at", "the look-at target coincides with the camera centre");
+    pose = look_at(c, target, p.number("roll_deg", 0.0) * kDeg);
+  }
+  if (!all_in_front(pose, sc)) p.fail("the " + role + " pose has a point behind the camera");
+  return pose;
+}
+
+std::pair<double, double> range(const YamlSection& s, const std::string& key, double scale = 1.0) {
+  const auto v = s.numbers(key);
+  if (v.size() != 2) s.fail(key, "expected a range [lo, hi]");
+  if (!(v[0] <= v[1])) s.fail(key, "expected lo <= hi, found [" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + "]");
+  return {v[0] * scale, v[1] * scale};
+}
+
+void parse_region(const YamlSection& r, const Scenario& sc, Campaign& c) {
+  const std::string kind = r.string("kind");
+  if (kind == "box") {
+    r.allow_only({"kind", "min", "max"});
+    c.region.kind = RegionKind::Box;
+    c.region.lo = r.vec3("min");
+    c.region.hi = r.vec3("max");
+    if (!(c.region.lo.array() <= c.region.hi.array()).all()) r.fail("max", "expected max >= min in every coordinate");
+  } else if (kind == "shell") {
+    r.allow_only({"kind", "distance", "height", "azimuth_deg"});
+    c.region.kind = RegionKind::Shell;
+    std::tie(c.region.d_lo, c.region.d_hi) = range(r, "distance");
+    if (c.region.d_lo < -c.cylinder.radius)
+      r.fail("distance", "a signed distance below -radius (" + std::to_string(-c.cylinder.radius) + ") is not a place");
+    std::tie(c.region.h_lo, c.region.h_hi) = range(r, "height");
+    if (r.has("azimuth_deg")) std::tie(c.region.az_lo, c.region.az_hi) = range(r, "azimuth_deg", kDeg);
+  } else if (kind == "list") {
+    r.allow_only({"kind", "poses"});
+    c.region.kind = RegionKind::List;
+    for (const auto& p : r.child("poses").items()) c.region.poses.push_back(parse_pose(p, sc, "start"));
+    if (c.region.poses.empty()) r.fail("poses", "expected at least one pose");
+  } else {
+    r.fail("kind", "expected box, shell or list, found '" + kind + "'");
+  }
+  (void)sc;
+}
+}  // namespace
+
+Campaign parse_campaign(const Scenario& sc) {
+  Campaign c;
+  c.file = sc.file.string();
+  const auto sec = sc.section("validate");
+  if (!sec) return c;
+  sec->allow_only({"seed", "count", "region", "orientation", "desired", "dt", "duration", "convergence_threshold",
+                   "controllers", "block_size", "cloud_stride", "bootstrap", "pose_check"});
+  if (sc.points.size() != 3) sec->fail("a validation campaign needs exactly three object points (the cylinder)");
+  c.cylinder = sc.cylinder();
+  const long seed = sec->integer("seed", 1);
+  if (seed < 0) sec->fail("seed", "expected an integer >= 0");
+  c.seed = static_cast<std::uint64_t>(seed);
+  parse_region(sec->child("region"), sc, c);
+  if (c.region.kind == RegionKind::List) {
+    if (sec->has("count") && sec->integer("count") != static_cast<long>(c.region.poses.size()))
+      sec->fail("count", "a list region has as many starts as poses (" + std::to_string(c.region.poses.size()) + ")");
+    c.count = static_cast<long>(c.region.poses.size());
+  } else {
+    c.count = sec->integer("count");
+    if (c.count < 1 || c.count > 100000000) sec->fail("count", "expected an integer in [1, 1e8]");
+  }
+  c.orientation.target = sc.centroid();
+  if (auto o = sec->optional_child("orientation")) {
+    o->allow_only({"look_at", "jitter_deg"});
+    c.orientation.target = resolve_target(*o, "look_at", sc);
+    c.orientation.jitter_rad = o->positive("jitter_deg", 0.0, true) * kDeg;
+  }
+  c.sim.points = sc.points;
+  c.sim.s = sc.noise.information_diagonal();
+  c.sim.camera = sc.camera;
+  c.sim.w_T_desired = parse_pose(sec->child("desired"), sc, "desired");
+  c.sim.dt = sec->positive("dt", 0.01);
+  c.sim.duration = sec->positive("duration", 5.0);
+  c.sim.convergence_threshold = sec->positive("convergence_threshold", 1e-4);
+  if (c.sim.duration / c.sim.dt > 1e7) sec->fail("duration", "duration / dt exceeds 1e7 steps");
+  c.block_size = static_cast<int>(sec->integer("block_size", 64));
+  if (c.block_size < 1 || c.block_size > 1000000) sec->fail("block_size", "expected an integer in [1, 1e6]");
+  c.cloud_stride = static_cast<int>(sec->integer("cloud_stride", 10));
+  if (c.cloud_stride < 0) sec->fail("cloud_stride", "expected an integer >= 0 (0: no trajectory cloud)");
+  c.bootstrap = static_cast<int>(sec->integer("bootstrap", 1000));
+  if (c.bootstrap < 0 || c.bootstrap > 100000) sec->fail("bootstrap", "expected an integer in [0, 100000]");
+
+  const auto items = sec->child("controllers").items();
+  if (items.empty()) sec->fail("controllers", "expected at least one controller");
+  for (const auto& it : items) {
+    it.allow_only({"name", "controller", "variants"});
+    const std::string name = it.string("name");
+    if (name.empty()) it.fail("name", "expected a non-empty name");
+    for (char ch : name)
+      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'))
+        it.fail("name", "expected letters, digits, '_' or '-', found '" + name + "'");
+    servo::ControllerConfig cfg = servo::parse_controller(it.child("controller"), sc, c.sim.w_T_desired.w_c);
+    cfg.name = name;
+    std::vector<NamedController> add;
+    if (it.boolean("variants", false)) {
+      if (!cfg.active_vision) it.fail("variants", "variants vary the active-vision task: the controller has none");
+      for (auto v : servo::active_vision_variants(cfg)) {
+        std::string vn = name + ":" + v.name;
+        v.name = vn;
+        add.push_back({vn, v});
+      }
+    } else {
+      add.push_back({name, cfg});
+    }
+    for (auto& a : add) {
+      for (const auto& o : c.controllers)
+        if (o.name == a.name) it.fail("name", "duplicate controller name '" + a.name + "'");
+      c.controllers.push_back(std::move(a));
+    }
+  }
+  if (c.controllers.size() > 10000) sec->fail("controllers", "at most 10000 controllers");
+
+  if (auto p = sec->optional_child("pose_check")) {
+    p->allow_only({"enabled", "runs", "controllers", "samples", "stride", "sigma", "iterations"});
+    auto& pc = c.pose_check;
+    pc.enabled = p->boolean("enabled", true);
+    pc.runs = static_cast<int>(p->integer("runs", pc.runs));
+    if (pc.runs < 0) p->fail("runs", "expected an integer >= 0");
+    pc.samples = static_cast<int>(p->integer("samples", pc.samples));
+    if (pc.samples < 10) p->fail("samples", "expected at least 10 Monte Carlo samples");
+    pc.stride = static_cast<int>(p->integer("stride", pc.stride));
+    if (pc.stride < 1) p->fail("stride", "expected an integer >= 1");
+    pc.sigma = p->positive("sigma", pc.sigma);
+    pc.iterations = static_cast<int>(p->integer("iterations", pc.iterations));
+    if (pc.iterations < 1) p->fail("iterations", "expected an integer >= 1");
+    if (auto cs = p->optional_child("controllers")) {
+      for (const auto& n : cs->items()) {
+        const std::string name = n.as_string();
+        bool found = false;
+        for (const auto& o : c.controllers) found = found || o.name == name;
+        if (!found) n.fail("no controller named '" + name + "' in validate.controllers");
+        pc.controllers.push_back(name);
+      }
+    }
+  }
+  if (c.pose_check.controllers.empty()) c.pose_check.controllers.push_back(c.controllers.front().name);
+
+  // Every start must be usable: draw them all once (cheap) so that a bad region fails here, with its field.
+  for (long i = 0; i < c.count; ++i) {
+    try {
+      (void)start_pose(c, i);
+    } catch (const Error& e) {
+      sec->fail("region", e.what());
+    }
+  }
+  try {
+    c.sim.validate();
+    for (const auto& nc : c.controllers) nc.config.validate();
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& e) {
+    sec->fail(e.what());
+  }
+  return c;
+}
+
+Pose start_pose(const Campaign& c, long i) {
+  if (c.region.kind == RegionKind::List) return c.region.poses.at(static_cast<std::size_t>(i));
+  const auto idx = static_cast<std::uint64_t>(i);
+  // A few attempts (streams 100+a) when a drawn pose has a point behind the camera or sits on the target.
+  for (std::uint64_t a = 0; a < 16; ++a) {
+    const std::uint64_t st = 100 * (a + 1);
+    Vec3 centre;
+    if (c.region.kind == RegionKind::Box) {
+      for (int k = 0; k < 3; ++k)
+        centre[k] = c.region.lo[k] + (c.region.hi[k] - c.region.lo[k]) * uniform01(c.seed, idx, st, k);
+    } else {
+      const Cylinder& cy = c.cylinder;
+      const Vec3 ax = cy.axis.normalized();
+      const Vec3 e1 = (std::abs(ax.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(ax).normalized();
+      const Vec3 e2 = ax.cross(e1);
+      const double d = c.region.d_lo + (c.region.d_hi - c.region.d_lo) * uniform01(c.seed, idx, st, 0);
+      const double h = c.region.h_lo + (c.region.h_hi - c.region.h_lo) * uniform01(c.seed, idx, st, 1);
+      const double az = c.region.az_lo + (c.region.az_hi - c.region.az_lo) * uniform01(c.seed, idx, st, 2);
+      centre = cy.center + (cy.radius + d) * (std::cos(az) * e1 + std::sin(az) * e2) + h * ax;
+    }
+    if ((c.orientation.target - centre).norm() < 1e-9) continue;
+    Pose T = look_at(centre, c.orientation.target);
+    if (c.orientation.jitter_rad > 0) {
+      Vec6 xi = Vec6::Zero();
+      for (int k = 0; k < 3; ++k) xi[3 + k] = c.orientation.jitter_rad * gaussian(c.seed, idx, st + 1, k);
+      T = T * se3_exp(xi);
+    }
+    bool ok = true;
+    for (const auto& p : c.sim.points) ok = ok && T.to_camera(p).z() > 1e-9;
+    if (ok) return T;
+  }
+  throw GeometryError("start " + std::to_string(i) +
+                      ": no pose with every point in front of the camera in 16 draws (is the region below the points?)");
+}
+
+std::string campaign_fingerprint(const Campaign& c) {
+  nlohmann::json j;
+  j["seed"] = c.seed;
+  j["count"] = c.count;
+  j["region"] = {{"kind", c.region.kind == RegionKind::Box ? "box" : c.region.kind == RegionKind::Shell ? "shell" : "list"}};
+  for (long i = 0; i < c.count && i < 4096; ++i) {  // the starts themselves (enough to tell regions apart)
+    const Pose T = start_pose(c, i);
+    const auto q = T.quaternion();
+    j["starts"].push_back({T.w_c.x(), T.w_c.y(), T.w_c.z(), q.w(), q.x(), q.y(), q.z()});
+  }
+  const Pose& D = c.sim.w_T_desired;
+  const auto qd = D.quaternion();
+  j["desired"] = {D.w_c.x(), D.w_c.y(), D.w_c.z(), qd.w(), qd.x(), qd.y(), qd.z()};
+  j["dt"] = c.sim.dt;
+  j["duration"] = c.sim.duration;
+  j["convergence_threshold"] = c.sim.convergence_threshold;
+  j["block_size"] = c.block_size;
+  j["cloud_stride"] = c.cloud_stride;
+  for (const auto& nc : c.controllers) j["controllers"].push_back({{"name", nc.name}, {"config", servo::controller_json(nc.config)}});
+  return j.dump();
+}
+
+}  // namespace vsing::validate

@@ -1,0 +1,31 @@
+// The files of a campaign: runs.csv, aggregate.{md,json}, trajectories.{pcd,ply}, pose_check.{csv,json},
+// campaign.json (the resolved spec). All atomic; the list comes back for the manifest.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "vsing/validate/aggregate.h"
+#include "vsing/validate/pose_check.h"
+
+namespace vsing::validate {
+
+struct OutputFile {
+  std::string relative_path, kind, description;
+};
+
+struct CampaignOutputs {
+  std::vector<OutputFile> files;
+  nlohmann::json summary;  ///< key numbers (per controller success/avoidance, pose check bands, sizes)
+};
+
+/// Writes every output of a complete campaign under `dir` (file names prefixed by `prefix`, e.g. "").
+CampaignOutputs write_campaign_outputs(const Campaign& c, const EngineResult& r, const std::vector<PoseCheckPoint>& pc,
+                                       const std::filesystem::path& dir);
+
+/// The resolved campaign as JSON (region, orientation, count, seed, desired pose, controllers, settings).
+nlohmann::json campaign_json(const Campaign& c);
+
+}  // namespace vsing::validate

@@ -1,0 +1,90 @@
+// End-to-end tests of `vsing validate` and the validate stage of `vsing run`: outputs and manifest, shards +
+// merge equal to one run, resume, bad input with its field and no output.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "support/run_command.h"
+#include "vsing/export/point_cloud.h"
+#include "vsing/io/csv.h"
+
+using namespace vsing::test;
+
+namespace {
+const char* kScenario =
+    "name: cli\npoints:\n  - [0.10, 0.00, 0.0]\n  - [-0.05, 0.08, 0.0]\n  - [-0.07, -0.06, 0.0]\n"
+    "validate:\n  seed: 2\n  count: 10\n  region: {kind: shell, distance: [0.03, 0.25], height: [0.35, 0.6]}\n"
+    "  desired: {centre: [-0.28, -0.04, 0.5]}\n  duration: 1.0\n  block_size: 4\n  cloud_stride: 25\n"
+    "  bootstrap: 200\n  pose_check: {runs: 1, samples: 20, stride: 50}\n"
+    "  controllers:\n    - {name: classical, controller: {kind: classical}}\n"
+    "    - {name: eq7, controller: {visual: {weight: 1.0, gain: 1.0}}}\n";
+}  // namespace
+
+TEST(ValidateCli, WritesEveryOutputAndShardsMergeToTheSameBytes) {
+  TempDir dir;
+  write_text(dir / "s.yaml", kScenario);
+  const auto full = dir / "full";
+  auto r = run_vsing("validate '" + (dir / "s.yaml").string() + "' -o '" + full.string() + "' --no-figures");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"runs.csv", "aggregate.md", "aggregate.json", "trajectories.pcd", "trajectories.ply",
+                        "pose_check.csv", "pose_check.json", "campaign.json", "manifest.json", "validate_summary.json"})
+    EXPECT_TRUE(std::filesystem::exists(full / f)) << f;
+  const auto runs = vsing::CsvTable::read(full / "runs.csv");
+  EXPECT_EQ(runs.rows(), 20u);  // 10 starts x 2 controllers
+  const auto pcd = vsing::read_pcd(full / "trajectories.pcd");
+  EXPECT_GT(pcd.size(), 20u);
+  EXPECT_GE(pcd.field_index("controller"), 0);
+  const auto m = nlohmann::json::parse(slurp(full / "manifest.json"));
+  EXPECT_GE(m["outputs"].size(), 9u);
+  // Rerun: every block reused, same bytes.
+  const std::string before = slurp(full / "runs.csv");
+  r = run_vsing("validate '" + (dir / "s.yaml").string() + "' -o '" + full.string() + "' --no-figures --no-pose-check");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("0 blocks computed, 5 reused"), std::string::npos) << r.out;
+  EXPECT_EQ(slurp(full / "runs.csv"), before);
+  // Two shards (one thread each) into one directory, then --merge.
+  const auto sh = dir / "sharded";
+  for (const char* s : {"0/2", "1/2"}) {
+    r = run_vsing("validate '" + (dir / "s.yaml").string() + "' -o '" + sh.string() + "' --shard " + s + " --threads 1");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  r = run_vsing("validate '" + (dir / "s.yaml").string() + "' -o '" + sh.string() + "' --merge --no-figures");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(slurp(sh / "runs.csv"), before);
+  EXPECT_EQ(slurp(sh / "aggregate.json"), slurp(full / "aggregate.json"));
+}
+
+TEST(ValidateCli, BadInputFailsClearlyWithoutOutput) {
+  TempDir dir;
+  std::string bad = kScenario;
+  bad.replace(bad.find("count: 10"), 9, "count: -3");
+  write_text(dir / "bad.yaml", bad);
+  auto r = run_vsing("validate '" + (dir / "bad.yaml").string() + "' -o '" + (dir / "o").string() + "'");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("validate.count"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "o" / "runs.csv"));
+  write_text(dir / "s.yaml", kScenario);
+  r = run_vsing("validate '" + (dir / "s.yaml").string() + "' -o '" + (dir / "o2").string() + "' --shard 3/2");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("i/N"), std::string::npos) << r.err;
+  r = run_vsing("validate '" + (dir / "s.yaml").string() + "' -o '" + (dir / "o3").string() + "' --merge");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("blocks missing"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "o3" / "runs.csv"));
+}
+
+TEST(ValidateCli, RunStageWritesTheReport) {
+  TempDir dir;
+  write_text(dir / "s.yaml", kScenario);
+  const auto out = dir / "run";
+  const auto r = run_vsing("run '" + (dir / "s.yaml").string() + "' -o '" + out.string() + "' --only validate");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string report = slurp(out / "report.md");
+  EXPECT_NE(report.find("validate/runs.csv"), std::string::npos);
+  EXPECT_NE(report.find("validate/trajectories.ply"), std::string::npos);
+  EXPECT_NE(report.find("per_controller.classical.success_rate"), std::string::npos) << report;
+  const auto m = nlohmann::json::parse(slurp(out / "manifest.json"));
+  bool listed = false;
+  for (const auto& o : m["outputs"]) listed = listed || o["path"] == "report.md";
+  EXPECT_TRUE(listed);
+}

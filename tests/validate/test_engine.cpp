@@ -1,0 +1,141 @@
+// Tests of vsing/validate/engine: outcomes of a small fixed campaign, byte-identical records for any thread
+// count, resume from persisted blocks, shards + merge, and refusal to mix campaigns.
+#include "vsing/validate/engine.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "support/run_command.h"
+#include "vsing/io/csv.h"
+
+using namespace vsing;
+using namespace vsing::validate;
+
+namespace {
+const char* kPoints = "name: t\npoints:\n  - [0.10, 0.00, 0.0]\n  - [-0.05, 0.08, 0.0]\n  - [-0.07, -0.06, 0.0]\n";
+
+Campaign small(long count = 12, int block = 5, const std::string& extra = "") {
+  const std::string y = std::string(kPoints) +
+                        "validate:\n  seed: 5\n  count: " + std::to_string(count) +
+                        "\n  region: {kind: shell, distance: [0.03, 0.25], height: [0.35, 0.6]}\n"
+                        "  orientation: {jitter_deg: 2}\n"
+                        "  desired: {centre: [-0.28, -0.04, 0.5]}\n  duration: 1.0\n  convergence_threshold: 1.0e-3\n"
+                        "  block_size: " + std::to_string(block) + "\n  cloud_stride: 20\n" + extra +
+                        "  controllers:\n"
+                        "    - {name: classical, controller: {kind: classical}}\n"
+                        "    - {name: eq7, controller: {visual: {weight: 1.0, gain: 1.0}, regularization: 1.0e-4}}\n";
+  return parse_campaign(parse_scenario(y, "small.yaml"));
+}
+
+std::string cloud_bytes(const PointCloud& pc) {
+  return std::string(reinterpret_cast<const char*>(pc.xyz.data()), pc.xyz.size() * sizeof(float)) +
+         std::string(reinterpret_cast<const char*>(pc.fields.data()), pc.fields.size() * sizeof(float));
+}
+}  // namespace
+
+TEST(ValidateEngine, RecordsMatchASingleRunAndStayInOrder) {
+  const Campaign c = small();
+  EngineOptions o;
+  o.threads = 2;
+  o.progress = false;
+  const EngineResult r = run_campaign(c, o);
+  ASSERT_EQ(r.records.size(), 24u);
+  ASSERT_TRUE(r.complete);
+  for (std::size_t t = 0; t < r.records.size(); ++t) {
+    EXPECT_EQ(r.records[t].controller, static_cast<int>(t / 12));
+    EXPECT_EQ(r.records[t].run, static_cast<long>(t % 12));
+  }
+  // Task 17 recomputed alone equals its record (counter-based starts: no shared RNG state).
+  const RunRecord alone = run_one(c, 17);
+  EXPECT_EQ(records_csv(c, {alone}), records_csv(c, {r.records[17]}));
+  // Every record parses back to the same bytes.
+  const std::string csv = records_csv(c, r.records);
+  EXPECT_EQ(records_csv(c, parse_records_csv(c, csv, "x.csv")), csv);
+  // The cloud holds every 20th step (+ the last) of each run: sum over runs of ceil(steps/20) (+1 if the
+  // last step is not a multiple of 20).
+  std::size_t expected = 0;
+  for (const auto& rec : r.records) expected += (rec.steps + 19) / 20 + ((rec.steps - 1) % 20 != 0);
+  EXPECT_EQ(r.cloud.size(), expected);
+}
+
+TEST(ValidateEngine, SameBytesForAnyThreadCount) {
+  const Campaign c = small();
+  EngineOptions o1, o2;
+  o1.threads = 1;
+  o2.threads = 2;
+  o1.progress = o2.progress = false;
+  const EngineResult a = run_campaign(c, o1), b = run_campaign(c, o2);
+  EXPECT_EQ(records_csv(c, a.records), records_csv(c, b.records));
+  EXPECT_EQ(cloud_bytes(a.cloud), cloud_bytes(b.cloud));
+}
+
+TEST(ValidateEngine, ResumeRecomputesOnlyMissingBlocks) {
+  const Campaign c = small();
+  vsing::test::TempDir dir;
+  EngineOptions o;
+  o.state_dir = dir.path;
+  o.progress = false;
+  const EngineResult first = run_campaign(c, o);
+  EXPECT_EQ(first.computed_blocks, 5);  // ceil(24 / 5)
+  EXPECT_EQ(first.reused_blocks, 0);
+  std::filesystem::remove(dir.path / "blocks" / "block_000002.csv");
+  const EngineResult second = run_campaign(c, o);
+  EXPECT_EQ(second.computed_blocks, 1);
+  EXPECT_EQ(second.reused_blocks, 4);
+  EXPECT_EQ(records_csv(c, second.records), records_csv(c, first.records));
+  EXPECT_EQ(cloud_bytes(second.cloud), cloud_bytes(first.cloud));
+  // Another campaign in the same directory is refused, not mixed.
+  const Campaign other = small(13);
+  try {
+    run_campaign(other, o);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("another campaign"), std::string::npos) << e.what();
+  }
+  // A truncated block is an error naming the file.
+  {
+    std::ofstream f(dir.path / "blocks" / "block_000001.csv", std::ios::trunc);
+    f << "controller,controller_id\n";
+  }
+  try {
+    run_campaign(c, o);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("block_000001.csv"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ValidateEngine, ShardsThenMergeEqualOneRun) {
+  const Campaign c = small();
+  vsing::test::TempDir dir;
+  EngineOptions o;
+  o.state_dir = dir.path;
+  o.progress = false;
+  o.compute = false;
+  try {
+    run_campaign(c, o);
+    ADD_FAILURE() << "merge without blocks must fail";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("5 of 5 blocks missing"), std::string::npos) << e.what();
+  }
+  o.compute = true;
+  o.shards = 2;
+  o.shard = 1;
+  const EngineResult s1 = run_campaign(c, o);
+  EXPECT_EQ(s1.computed_blocks, 2);  // blocks 1 and 3
+  EXPECT_FALSE(s1.complete);
+  EXPECT_EQ(s1.missing_blocks, 3);
+  o.shard = 0;
+  const EngineResult s0 = run_campaign(c, o);
+  EXPECT_EQ(s0.computed_blocks, 3);  // blocks 0, 2, 4
+  EXPECT_TRUE(s0.complete);
+  o.shards = 1;
+  o.shard = 0;
+  o.compute = false;
+  const EngineResult merged = run_campaign(c, o);
+  EXPECT_EQ(merged.reused_blocks, 5);
+  EngineOptions fresh;
+  fresh.progress = false;
+  EXPECT_EQ(records_csv(c, merged.records), records_csv(c, run_campaign(c, fresh).records));
+}

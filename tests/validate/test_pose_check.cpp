@@ -1,0 +1,75 @@
+// Tests of vsing/validate/pose_check: the Gauss–Newton Jacobian (check_jacobian), convergence from a
+// perturbed pose, and the Monte Carlo comparison with the Cramér–Rao bound far from and near the cylinder.
+#include "vsing/validate/pose_check.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "support/check_jacobian.h"
+#include "support/random_scene.h"
+#include "vsing/core/interaction.h"
+#include "vsing/core/projection.h"
+
+using namespace vsing;
+using namespace vsing::validate;
+
+namespace {
+const Points3 kPts = {Vec3(0.10, 0.00, 0.0), Vec3(-0.05, 0.08, 0.0), Vec3(-0.07, -0.06, 0.0)};
+
+// A camera at signed distance d from the cylinder of kPts, height 0.5, looking at the centroid.
+Pose at_distance(double d, double azimuth = 0.7) {
+  const Cylinder c = singularity_cylinder(kPts);
+  const Vec3 centre = c.center + (c.radius + d) * Vec3(std::cos(azimuth), std::sin(azimuth), 0) + Vec3(0, 0, 0.5);
+  return look_at(centre, (kPts[0] + kPts[1] + kPts[2]) / 3.0);
+}
+}  // namespace
+
+TEST(ValidatePoseCheck, ResidualJacobianMatchesFiniteDifferencesAndL) {
+  std::mt19937 rng(21);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Points3 pts = vsing::test::random_triangle(rng);
+    const Pose T = vsing::test::random_view(rng, pts);
+    const MatX6 J = pose_residual_jacobian(T, pts);
+    // f(ξ) = xy(T · exp(ξ)): the GN linearization is at ξ = 0.
+    auto f = [&](const Eigen::VectorXd& xi) -> Eigen::VectorXd { return observe(T * se3_exp(Vec6(xi)), pts).xy; };
+    EXPECT_TRUE(vsing::test::check_jacobian("d xy(T exp(xi)) / d xi", J, f, Eigen::VectorXd::Zero(6)));
+    // Eq. (4): the same matrix as the interaction matrix (independent code in core).
+    EXPECT_LT((J - interaction_matrix(observe(T, pts))).cwiseAbs().maxCoeff(), 1e-12 * (1 + J.cwiseAbs().maxCoeff()));
+  }
+}
+
+TEST(ValidatePoseCheck, GaussNewtonRecoversTheTruePose) {
+  const Pose T = at_distance(0.2);
+  const VecX xy = observe(T, kPts).xy;
+  Vec6 d;
+  d << 0.01, -0.01, 0.02, 0.02, -0.01, 0.015;
+  const GaussNewtonResult g = estimate_pose_gn(kPts, xy, T * se3_exp(d), 30);
+  ASSERT_TRUE(g.converged);
+  // Noise-free image, square system: converges to the true pose (to ~1e-10, well above rounding).
+  EXPECT_LT(se3_log(T.inverse() * g.w_T_c).norm(), 1e-9);
+  EXPECT_LT(g.iterations, 10);  // quadratic convergence from ~2 cm / 1°
+}
+
+TEST(ValidatePoseCheck, CramerRaoBoundHoldsFarAndFailsNearTheCylinder) {
+  // Far (d = 0.2 m): GN is efficient at σ = 1e-3, tr(MSE)/tr(F⁻¹) ≈ 1 (domain.md: 0.99). With 2000 samples the
+  // trace's relative standard error is ~ sqrt(2/2000)·(spread) < 5 %: tolerance 15 %.
+  {
+    const Pose T = at_distance(0.2);
+    std::vector<Pose> est(2000, T);
+    const PoseCheckPoint p = pose_check_at(kPts, T, est, 1e-3, 20, 3, 1);
+    EXPECT_EQ(p.converged, 2000);
+    EXPECT_NEAR(p.trace_ratio, 1.0, 0.15);
+    EXPECT_TRUE(p.holds);
+  }
+  // Near (d = 1e-4 m): the linearized bound fails (domain.md): many noisy images have no nearby solution,
+  // and the estimates that converge are far tighter than F⁻¹ says.
+  {
+    const Pose T = at_distance(1e-4);
+    std::vector<Pose> est(500, T);
+    const PoseCheckPoint p = pose_check_at(kPts, T, est, 1e-3, 20, 3, 2);
+    EXPECT_FALSE(p.holds);
+    EXPECT_LT(p.trace_ratio, 0.5);
+    EXPECT_LT(p.converged, 500);
+  }
+}
