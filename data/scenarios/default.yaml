@@ -49,13 +49,13 @@ validate:                         # a small validation campaign (vsing validate;
   desired:
     centre: [-0.28, -0.04, 0.50]
     look_at: centroid
-  dt: 0.01
-  duration: 3.0
+  dt: 0.02
+  duration: 10.0
   convergence_threshold: 1.0e-3
   block_size: 32
   cloud_stride: 10
   bootstrap: 500
-  pose_check: {runs: 1, samples: 100, stride: 30, sigma: 1.0e-3}
+  pose_check: {controllers: [eq19_wF0], runs: 2, samples: 200, stride: 5, sigma: 1.0e-3}  # run 1 crosses the cylinder
   controllers:
     - name: classical             # v = -lambda L+ e
       controller: {kind: classical, visual: {gain: 1.0}}

@@ -15,7 +15,9 @@ Campaign one_controller(int bootstrap) {
   c.count = 400;
   c.seed = 11;
   c.bootstrap = bootstrap;
-  c.controllers.push_back({"a", {}});
+  NamedController nc;
+  nc.name = "a";
+  c.controllers.push_back(nc);
   return c;
 }
 }  // namespace

@@ -139,3 +139,48 @@ TEST(ValidateEngine, ShardsThenMergeEqualOneRun) {
   fresh.progress = false;
   EXPECT_EQ(records_csv(c, merged.records), records_csv(c, run_campaign(c, fresh).records));
 }
+
+// The fixed campaign data/scenarios/validate_small.yaml (40 starts around the cylinder, desired pose outside
+// it on the -x side): measured once with this code (vsing validate) and asserted with margins:
+// classical IBVS converged to another P3P solution from 1 start (run 1); eq. 19 with w_F = 0 crossed the
+// cylinder from 8 starts, the same controller with the lambda_min active-vision task from none.
+TEST(ValidateEngine, FixedCampaignOutcomes) {
+  const Scenario sc = load_scenario(std::string(VSING_TEST_DATA_DIR) + "/scenarios/validate_small.yaml");
+  const Campaign c = parse_campaign(sc);
+  ASSERT_EQ(c.runs(), 160);
+  EngineOptions o;
+  o.progress = false;
+  const EngineResult r = run_campaign(c, o);
+  auto id = [&](const std::string& name) {
+    for (std::size_t k = 0; k < c.controllers.size(); ++k)
+      if (c.controllers[k].name == name) return static_cast<int>(k);
+    ADD_FAILURE() << name;
+    return -1;
+  };
+  const int classical = id("classical"), wf0 = id("eq19_wF0"), av = id("eq19_lmin");
+  int classical_other = 0, wf0_cross = 0, av_cross = 0, av_only = 0, av_desired = 0;
+  for (long i = 0; i < c.count; ++i) {
+    const RunRecord& rc = r.records[static_cast<std::size_t>(classical * c.count + i)];
+    const RunRecord& rw = r.records[static_cast<std::size_t>(wf0 * c.count + i)];
+    const RunRecord& ra = r.records[static_cast<std::size_t>(av * c.count + i)];
+    ASSERT_EQ(rw.run, i);
+    classical_other += rc.outcome == Outcome::OtherSolution;
+    wf0_cross += rw.crossings > 0;
+    av_cross += ra.crossings > 0;
+    av_only += ra.crossings > 0 && rw.crossings == 0;
+    av_desired += ra.outcome == Outcome::Desired;
+    EXPECT_FALSE(ra.nonfinite || rw.nonfinite || rc.nonfinite);
+    // A crossing run crosses an even number of times here: start and desired pose are both outside.
+    EXPECT_EQ(rw.crossings % 2, 0);
+  }
+  EXPECT_GE(classical_other, 1);     // measured 1
+  EXPECT_GE(wf0_cross, 5);           // measured 8
+  EXPECT_LE(av_cross, 1);            // measured 0
+  EXPECT_EQ(av_only, 0);             // paired: active vision never adds a crossing
+  EXPECT_GE(av_desired, 38);         // measured 40 of 40
+  // The other solution is a genuine P3P solution of the desired image, not a failure to converge.
+  const RunRecord& other = r.records[static_cast<std::size_t>(classical * c.count + 1)];
+  EXPECT_EQ(other.outcome, Outcome::OtherSolution);
+  EXPECT_TRUE(other.converged);
+  EXPECT_NE(other.final_solution, other.desired_solution);
+}

@@ -79,13 +79,19 @@ PoseCheckPoint pose_check_at(const Points3& w_points, const Pose& w_T_true, std:
     const GaussNewtonResult g = estimate_pose_gn(w_points, xy, estimates[static_cast<std::size_t>(j)], iterations);
     if (!g.converged) continue;
     estimates[static_cast<std::size_t>(j)] = g.w_T_c;
-    const Vec6 xi = se3_log(w_T_true.inverse() * g.w_T_c);
-    M += xi * xi.transpose();
     ++p.converged;
+    const Vec6 xi = se3_log(w_T_true.inverse() * g.w_T_c);
+    // A Gaussian error has ‖ξ‖² ≈ tr(F⁻¹); 25× that is a jump to another solution of the image (P3P).
+    if (xi.squaredNorm() > 25 * p.crb_trace) {
+      ++p.other_solution;
+      continue;
+    }
+    M += xi * xi.transpose();
   }
-  if (p.converged > 0) p.empirical_trace = M.trace() / p.converged;
+  const int near = p.converged - p.other_solution;
+  if (near > 0) p.empirical_trace = M.trace() / near;
   p.trace_ratio = std::isfinite(p.crb_trace) && p.crb_trace > 0 ? p.empirical_trace / p.crb_trace : 0.0;
-  p.holds = p.converged >= 0.95 * p.samples && p.trace_ratio >= 0.8 && p.trace_ratio <= 1.25;
+  p.holds = near >= 0.95 * p.samples && p.trace_ratio >= 0.8 && p.trace_ratio <= 1.25;
   return p;
 }
 
@@ -115,6 +121,7 @@ std::vector<PoseCheckPoint> pose_check_run(const Campaign& c, int controller, lo
                                            task * 1000003ULL + k);
     p.samples = q.samples;
     p.converged = q.converged;
+    p.other_solution = q.other_solution;
     p.crb_trace = q.crb_trace;
     p.empirical_trace = q.empirical_trace;
     p.trace_ratio = q.trace_ratio;
@@ -143,11 +150,11 @@ std::vector<PoseCheckPoint> run_pose_check(const Campaign& c, int threads) {
 
 std::string pose_check_csv(const Campaign& c, const std::vector<PoseCheckPoint>& pts) {
   std::ostringstream os;
-  os << "controller,run,step,t,distance,sigma_min,samples,converged,crb_trace,empirical_trace,trace_ratio,holds\n";
+  os << "controller,run,step,t,distance,sigma_min,samples,converged,other_solution,crb_trace,empirical_trace,trace_ratio,holds\n";
   for (const auto& p : pts)
     os << c.controllers.at(static_cast<std::size_t>(p.controller)).name << ',' << p.run << ',' << p.step << ','
        << format_double(p.t) << ',' << format_double(p.distance) << ',' << format_double(p.sigma_min) << ','
-       << p.samples << ',' << p.converged << ',' << format_double(p.crb_trace) << ','
+       << p.samples << ',' << p.converged << ',' << p.other_solution << ',' << format_double(p.crb_trace) << ','
        << format_double(p.empirical_trace) << ',' << format_double(p.trace_ratio) << ',' << int(p.holds) << "\n";
   return os.str();
 }
@@ -163,15 +170,18 @@ nlohmann::json pose_check_summary(const std::vector<PoseCheckPoint>& pts) {
   long holds = 0;
   for (const auto& p : pts) holds += p.holds;
   j["holds"] = holds;
-  j["criterion"] = "holds: >= 95% of the Gauss-Newton estimates converge and 0.8 <= tr(MSE)/tr(F^-1) <= 1.25";
+  j["criterion"] =
+      "holds: >= 95% of the Gauss-Newton estimates converge near the true pose and 0.8 <= tr(MSE)/tr(F^-1) <= 1.25; "
+      "estimates with |xi|^2 > 25 tr(F^-1) count as other P3P solutions (a tracker that jumped branch at the fold)";
   for (const auto& b : bands) {
-    std::vector<double> ratios, conv;
+    std::vector<double> ratios, conv, other;
     long h = 0;
     for (const auto& p : pts) {
       const double d = std::abs(p.distance);
       if (d < b.lo || d >= b.hi) continue;
       ratios.push_back(p.trace_ratio);
       conv.push_back(static_cast<double>(p.converged) / std::max(1, p.samples));
+      other.push_back(static_cast<double>(p.other_solution) / std::max(1, p.samples));
       h += p.holds;
     }
     nlohmann::json jb = {{"band", b.name}, {"points", ratios.size()}, {"holds", h}};
@@ -180,6 +190,7 @@ nlohmann::json pose_check_summary(const std::vector<PoseCheckPoint>& pts) {
       jb["min_trace_ratio"] = quantile(ratios, 0.0);
       jb["max_trace_ratio"] = quantile(ratios, 1.0);
       jb["median_converged_fraction"] = quantile(conv, 0.5);
+      jb["max_other_solution_fraction"] = quantile(other, 1.0);
     }
     j["bands"].push_back(jb);
   }

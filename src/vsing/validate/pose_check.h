@@ -33,10 +33,11 @@ struct PoseCheckPoint {
   int step = 0;
   double t = 0, distance = 0, sigma_min = 0;
   int samples = 0, converged = 0;
+  int other_solution = 0;     ///< converged to a far pose (‖ξ‖² > 25 tr(F⁻¹)): another P3P branch, not in the MSE
   double crb_trace = 0;       ///< tr(F⁻¹), F = LᵀL / σ²
-  double empirical_trace = 0; ///< tr(E[ξ ξᵀ]) over the converged samples
+  double empirical_trace = 0; ///< tr(E[ξ ξᵀ]) over the converged samples near the true pose
   double trace_ratio = 0;     ///< empirical / CRB (≈ 1 where the linearized bound holds)
-  bool holds = false;         ///< ≥ 95 % converged and 0.8 ≤ ratio ≤ 1.25
+  bool holds = false;         ///< ≥ 95 % converged near the true pose and 0.8 ≤ ratio ≤ 1.25
 };
 
 /// The check at one true pose: `estimates.size()` Monte Carlo samples, sample j measured with noise drawn from
