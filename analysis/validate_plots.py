@@ -43,12 +43,12 @@ def outcomes_by_start(d, camp, runs):
             xs = [float(row["cx"]) for row in sel if row["outcome"] == oc]
             ys = [float(row["cy"]) for row in sel if row["outcome"] == oc]
             if xs:
-                ax.scatter(xs, ys, s=14, c=colour, label=oc)
+                ax.scatter(xs, ys, s=14, c=colour, label="reached " + oc if oc in ("desired", "other_solution") else oc)
         xs = [float(row["cx"]) for row in sel if int(row["crossings"]) > 0]
         ys = [float(row["cy"]) for row in sel if int(row["crossings"]) > 0]
         if xs:
             ax.scatter(xs, ys, s=40, facecolors="none", edgecolors="k", lw=0.7, label="crossed the cylinder")
-        ax.plot(des[0], des[1], "b*", ms=10, label="desired")
+        ax.plot(des[0], des[1], "b*", ms=10, label="desired pose")
         ax.set_aspect("equal")
         ax.set_title(name, fontsize=9)
         ax.tick_params(labelsize=7)
