@@ -139,6 +139,12 @@ CommandRegistrar reg(60, [](CLI::App& root) {
 
 // --- report.md of `vsing run` ---------------------------------------------------------------------------
 
+// A Markdown table cell: '|' escaped.
+std::string cell(std::string s) {
+  for (std::size_t p = 0; (p = s.find('|', p)) != std::string::npos; p += 2) s.replace(p, 1, "\\|");
+  return s;
+}
+
 std::string scalar_text(const nlohmann::json& v) {
   if (v.is_number_float()) {
     std::ostringstream os;
@@ -162,11 +168,11 @@ void key_numbers(std::ostream& os, const nlohmann::json& j, const std::string& p
       if (v.size() <= 4 && std::all_of(v.begin(), v.end(), [](const nlohmann::json& e) { return e.is_primitive(); })) {
         std::string s;
         for (const auto& e : v) s += (s.empty() ? "" : ", ") + scalar_text(e);
-        os << "| " << name << " | [" << s << "] |\n";
+        os << "| " << cell(name) << " | [" << cell(s) << "] |\n";
         --budget;
       }
     } else {
-      os << "| " << name << " | " << scalar_text(v) << " |\n";
+      os << "| " << cell(name) << " | " << cell(scalar_text(v)) << " |\n";
       --budget;
     }
   }
@@ -194,7 +200,7 @@ std::string run_report(const RunContext& rc) {
     const std::string path = e.value("path", e.value("file", std::string("?")));
     const std::string kind = e.value("kind", std::string(""));
     const std::string desc = e.value("description", std::string(""));
-    os << "| [" << path << "](" << path << ") | " << kind << " | " << desc << " |\n";
+    os << "| [" << path << "](" << path << ") | " << kind << " | " << cell(desc) << " |\n";
     if (kind == "png") pngs.emplace_back(path, desc);
   }
   os << "\n## Figures\n\n";

@@ -1,0 +1,60 @@
+// Throughput of validation campaigns: runs/s and steps/s of the engine (oneTBB over runs), for fixed-length
+// runs of 1,000 steps (no early stop), with and without the trajectory cloud; and one run alone, to split
+// the per-run cost (the end-of-run P3P solve in servo::simulate) from the per-step cost.
+#include <benchmark/benchmark.h>
+
+#include "vsing/io/scenario.h"
+#include "vsing/servo/p3p.h"
+#include "vsing/validate/engine.h"
+
+using namespace vsing;
+using namespace vsing::validate;
+
+namespace {
+Campaign bench_campaign(long count, const std::string& controller) {
+  const std::string y =
+      "name: bench\npoints:\n  - [0.10, 0.00, 0.0]\n  - [-0.05, 0.08, 0.0]\n  - [-0.07, -0.06, 0.0]\n"
+      "validate:\n  seed: 1\n  count: " + std::to_string(count) +
+      "\n  region: {kind: shell, distance: [0.03, 0.25], height: [0.35, 0.6]}\n"
+      "  desired: {centre: [-0.28, -0.04, 0.5]}\n  dt: 0.01\n  duration: 9.99\n  block_size: 256\n  cloud_stride: 0\n"
+      "  controllers:\n    - {name: c, controller: " + controller + "}\n";
+  Campaign c = parse_campaign(parse_scenario(y, "bench.yaml"));
+  c.sim.stop_at_convergence = false;  // exactly 1,000 steps per run (t = 0 .. 9.99)
+  return c;
+}
+const char* kClassical = "{kind: classical}";
+const char* kEq19 =
+    "{visual: {weight: 1.0, gain: 1.0}, active_vision: {weight: 0.01, gain: 0.1, metric: lambda_min, derivative: full, "
+    "normalization: log_rate}, position: {weight: 1.0, gain: 1.0, goal: desired}, regularization: 1.0e-4}";
+
+void campaign(benchmark::State& state, const char* controller, bool with_cloud) {
+  Campaign c = bench_campaign(state.range(0), controller);
+  if (with_cloud) c.cloud_stride = 10;
+  EngineOptions o;
+  o.threads = static_cast<int>(state.range(1));
+  o.progress = false;
+  long steps = 0, runs = 0;
+  for (auto _ : state) {
+    const EngineResult r = run_campaign(c, o);
+    steps += r.total_steps;
+    runs += static_cast<long>(r.records.size());
+    benchmark::DoNotOptimize(r.records.data());
+  }
+  state.counters["runs/s"] = benchmark::Counter(static_cast<double>(runs), benchmark::Counter::kIsRate);
+  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
+void BM_CampaignClassical(benchmark::State& s) { campaign(s, kClassical, false); }
+void BM_CampaignEq19(benchmark::State& s) { campaign(s, kEq19, false); }
+void BM_CampaignEq19Cloud(benchmark::State& s) { campaign(s, kEq19, true); }
+BENCHMARK(BM_CampaignClassical)->Args({200, 1})->Args({200, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CampaignEq19)->Args({200, 1})->Args({200, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CampaignEq19Cloud)->Args({200, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The P3P solve that servo::simulate does once per run (4,000-sample scan of the first depth).
+void BM_P3PPerRun(benchmark::State& state) {
+  const Points3 pts = {Vec3(0.1, 0, 0), Vec3(-0.05, 0.08, 0), Vec3(-0.07, -0.06, 0)};
+  const VecX xy = observe(look_at(Vec3(-0.28, -0.04, 0.5), (pts[0] + pts[1] + pts[2]) / 3.0), pts).xy;
+  for (auto _ : state) benchmark::DoNotOptimize(servo::p3p_solutions(pts, xy));
+}
+BENCHMARK(BM_P3PPerRun)->Unit(benchmark::kMicrosecond);
+}  // namespace
