@@ -89,11 +89,16 @@ SimResult simulate(const SimConfig& cfg, const Pose& w_T_start) {
         }
       }
     }
+    // Converged = below the threshold at the end; convergence_time = when it last went below.
     const bool converged_now = rec.e_max < cfg.convergence_threshold;
     if (converged_now && !sm.converged) {
       sm.converged = true;
       sm.convergence_time = t;
       tr.events.push_back({t, "converged", "max |e| < " + std::to_string(cfg.convergence_threshold)});
+    } else if (!converged_now && sm.converged) {
+      sm.converged = false;
+      sm.convergence_time = -1;
+      tr.events.push_back({t, "left_convergence", "max |e| >= " + std::to_string(cfg.convergence_threshold)});
     }
     // Measurement: noisy image points, estimated depths.
     fm = f;
@@ -113,7 +118,8 @@ SimResult simulate(const SimConfig& cfg, const Pose& w_T_start) {
     const bool finite = rec.v.allFinite() && rec.v_classical.allFinite() && rec.xy.allFinite() &&
                         std::isfinite(rec.sigma_min) && std::isfinite(rec.trace_F) && std::isfinite(rec.det_F) &&
                         std::isfinite(rec.lambda_min_F) && (!cyl || std::isfinite(rec.cyl_distance)) &&
-                        (!cfg.controller.active_vision || std::isfinite(rec.av_metric));
+                        (!cfg.controller.active_vision || cfg.controller.kind == ControllerKind::Classical ||
+                         std::isfinite(rec.av_metric));
     if (!finite && !sm.nonfinite) {
       sm.nonfinite = true;
       tr.events.push_back({t, "nonfinite", "a logged quantity is not finite"});
