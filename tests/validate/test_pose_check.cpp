@@ -73,3 +73,29 @@ TEST(ValidatePoseCheck, CramerRaoBoundHoldsFarAndFailsNearTheCylinder) {
     EXPECT_LT(p.converged, 500);
   }
 }
+
+// Along the trajectory of data/scenarios/validate_small.yaml, eq19_wF0, run 1 (a run that crosses the cylinder
+// twice; test_engine.cpp): measured once with this code (vsing validate, pose_check.csv): the bound holds at
+// the start (|d| = 0.12), fails within 1 cm of the cylinder (60-93 % of the samples converge), and after the
+// two crossings ~70 % of the tracked samples stay on another P3P solution while the rest match F⁻¹.
+TEST(ValidatePoseCheck, AlongACrossingTrajectory) {
+  const Scenario sc = load_scenario(std::string(VSING_TEST_DATA_DIR) + "/scenarios/validate_small.yaml");
+  const Campaign c = parse_campaign(sc);
+  int k = -1;
+  for (std::size_t i = 0; i < c.controllers.size(); ++i)
+    if (c.controllers[i].name == "eq19_wF0") k = static_cast<int>(i);
+  ASSERT_GE(k, 0);
+  const auto pts = pose_check_run(c, k, 1);
+  ASSERT_GT(pts.size(), 20u);
+  EXPECT_TRUE(pts.front().holds);
+  EXPECT_NEAR(pts.front().trace_ratio, 1.0, 0.25);
+  bool near_fails = false;
+  for (const auto& p : pts)
+    if (std::abs(p.distance) < 0.01) near_fails = near_fails || (!p.holds && p.converged < 0.95 * p.samples);
+  EXPECT_TRUE(near_fails);
+  const auto& last = pts.back();
+  EXPECT_GT(last.distance, 0.1);
+  EXPECT_GT(last.other_solution, 0.5 * last.samples);
+  EXPECT_LT(last.other_solution, 0.9 * last.samples);
+  EXPECT_NEAR(last.trace_ratio, 1.0, 0.35);  // the estimates left near the truth still match the bound
+}

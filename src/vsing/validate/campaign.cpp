@@ -1,6 +1,7 @@
 // Parsing the validate section and drawing the start poses.
 #include "vsing/validate/campaign.h"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -203,8 +204,9 @@ Campaign parse_campaign(const Scenario& sc) {
   }
   if (c.pose_check.controllers.empty()) c.pose_check.controllers.push_back(c.controllers.front().name);
 
-  // Every start must be usable: draw them all once (cheap) so that a bad region fails here, with its field.
-  for (long i = 0; i < c.count; ++i) {
+  // Starts must be usable: draw them once (cheap, up to 1e5) so that a bad region fails here, with its field;
+  // beyond that a bad draw fails the run that needs it (GeometryError naming the start).
+  for (long i = 0; i < std::min<long>(c.count, 100000); ++i) {
     try {
       (void)start_pose(c, i);
     } catch (const Error& e) {
