@@ -18,6 +18,11 @@ const ServoPlan& paper_plan() {
   static const ServoPlan plan = parse_servo_plan(sc);
   return plan;
 }
+const Experiment& experiment(const std::string& name) {
+  for (const auto& ex : paper_plan().experiments)
+    if (ex.name == name) return ex;
+  throw std::runtime_error("no experiment " + name);
+}
 Summary run(const std::string& name) {
   for (const auto& ex : paper_plan().experiments)
     if (ex.name == name) return simulate(ex.sim, ex.w_T_start).summary;
@@ -93,19 +98,25 @@ TEST(ServoPaper, TraceTaskOfThePaperDoesNotAvoidTheCylinderHere) {
   EXPECT_EQ(avoiding, 1);
 }
 
-TEST(ServoSimulate, StartingOnTheCylinderStaysFinite) {
-  // Every controller from a start exactly on the cylinder (L singular): no NaN or inf anywhere.
-  const auto& base = paper_plan().experiments.back();
+TEST(ServoSimulate, StartingOnOrNearTheCylinderStaysFinite) {
+  // Every controller from starts on the cylinder (L singular) and at ±1e-9, ±1e-6, 1e-3 from it: no NaN or
+  // inf anywhere in the log.
+  const auto& base = experiment("eq19");
   const Points3& pts = base.sim.points;
-  const Pose start = look_at(test::centre_at_distance(pts, 0.0, 0.5, 0.3), (pts[0] + pts[1] + pts[2]) / 3);
-  for (const auto& c : active_vision_variants(base.sim.controller)) {
-    SimConfig sim = base.sim;
-    sim.controller = c;
-    sim.duration = 0.3;
-    const SimResult r = simulate(sim, start);
-    EXPECT_FALSE(r.summary.nonfinite) << c.name;
-    EXPECT_LT(r.trajectory.steps.front().sigma_min, 1e-6);
+  for (double d : {0.0, 1e-9, -1e-9, 1e-6, -1e-6, 1e-3}) {
+    const Pose near = look_at(test::centre_at_distance(pts, d, 0.5, 0.3), (pts[0] + pts[1] + pts[2]) / 3);
+    for (const auto& c : active_vision_variants(base.sim.controller)) {
+      SimConfig sim = base.sim;
+      sim.controller = c;
+      sim.duration = 0.2;
+      const SimResult r = simulate(sim, near);
+      EXPECT_FALSE(r.summary.nonfinite) << c.name << " d = " << d;
+      if (d == 0.0) {
+        EXPECT_LT(r.trajectory.steps.front().sigma_min, 1e-6);
+      }
+    }
   }
+  const Pose start = look_at(test::centre_at_distance(pts, 0.0, 0.5, 0.3), (pts[0] + pts[1] + pts[2]) / 3);
   for (auto kind : {ControllerKind::Classical, ControllerKind::Hierarchical}) {
     SimConfig sim = base.sim;
     sim.controller.kind = kind;
@@ -118,7 +129,7 @@ TEST(ServoSimulate, StartingOnTheCylinderStaysFinite) {
 // cond(H) ~ 1e14 there (the task row scales as 1/λ_min); the QP must keep the bounds (this caught an
 // explicit-H⁻¹ version of the solver that lost the active constraints).
 TEST(ServoSimulate, BoundedQpOnTheCylinderStaysFiniteAndBounded) {
-  const auto& base = paper_plan().experiments.back();
+  const auto& base = experiment("eq19");
   const Points3& pts = base.sim.points;
   const Pose start = look_at(test::centre_at_distance(pts, 0.0, 0.5, 0.3), (pts[0] + pts[1] + pts[2]) / 3);
   SimConfig sim = base.sim;
@@ -135,12 +146,12 @@ TEST(ServoSimulate, BoundedQpOnTheCylinderStaysFiniteAndBounded) {
 }
 
 TEST(ServoSimulate, SeededNoiseIsDeterministic) {
-  SimConfig sim = paper_plan().experiments.back().sim;
+  SimConfig sim = experiment("eq19").sim;
   sim.noise.image_sigma = 1e-3;
   sim.noise.depth_sigma = 0.05;
   sim.noise.seed = 9;
   sim.duration = 0.5;
-  const Pose start = paper_plan().experiments.back().w_T_start;
+  const Pose start = experiment("eq19").w_T_start;
   const auto a = simulate(sim, start), b = simulate(sim, start);
   ASSERT_EQ(a.trajectory.steps.size(), b.trajectory.steps.size());
   EXPECT_EQ(a.trajectory.steps.back().w_T_c.w_c, b.trajectory.steps.back().w_T_c.w_c);
@@ -278,4 +289,29 @@ TEST(ServoSimulate, DepthErrorsAndImageNoiseStillConverge) {
   const Summary s = simulate(sim, start).summary;
   EXPECT_TRUE(s.converged);
   EXPECT_LT(s.final_position_error, 1e-2);
+}
+
+// Beyond the paper, same start and goal (measured values in README-servo.md).
+TEST(ServoPaper, AdaptiveWeightAvoidsWithATenTimesLowerBaseWeight) {
+  const Summary s = run("eq19_adaptive");
+  EXPECT_EQ(s.crossings, 0);
+  EXPECT_TRUE(s.at_desired_pose);
+  EXPECT_GT(s.min_abs_distance, 0.02);  // measured 0.045
+}
+
+TEST(ServoPaper, AdaptiveWeightDoesNotRescueTheTraceTask) {
+  const Summary s = run("eq19_adaptive_trace");
+  EXPECT_EQ(s.crossings, 2);
+  EXPECT_GT(s.peak_v_classical, 50.0);  // measured 186
+}
+
+TEST(ServoPaper, LambdaMinInequalityAvoidsDespiteTheHeavyPositionTask) {
+  // The same weights as eq19_no_av (position weight 100), plus λ_min(F) ≥ 1e-4 as a QP inequality.
+  const Summary no_av = run("eq19_no_av");
+  const Summary s = run("eq19_lambda_min_inequality");
+  EXPECT_EQ(s.crossings, 0);
+  EXPECT_TRUE(s.at_desired_pose);
+  EXPECT_EQ(s.infeasible_steps, 0);
+  EXPECT_EQ(s.failed_steps, 0);
+  EXPECT_GT(no_av.peak_v_classical / s.peak_v_classical, 8.0);  // measured 88.5 / 4.96 ≈ 18
 }
