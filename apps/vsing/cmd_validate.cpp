@@ -9,6 +9,7 @@
 
 #include "command.h"
 #include "vsing/io/atomic_file.h"
+#include "vsing/validate/mpi_shard.h"
 #include "vsing/validate/outputs.h"
 
 namespace vsing::app {
@@ -18,7 +19,7 @@ using namespace vsing::validate;
 
 struct ValidateOptions {
   std::string scenario, out, shard;
-  bool merge = false, no_figures = false, no_pose_check = false;
+  bool merge = false, no_figures = false, no_pose_check = false, mpi = false;
   long count = 0;
   int threads = 0;
 };
@@ -95,7 +96,30 @@ void run_validate(const ValidateOptions& o) {
   EngineOptions eo;
   eo.threads = o.threads;
   eo.state_dir = out;
-  if (!o.shard.empty()) {
+  if (o.mpi) {
+    if (!mpi_available()) throw Error("--mpi: this vsing was built without MPI (configure with -DVSING_WITH_MPI=ON)");
+    if (o.merge || !o.shard.empty()) throw Error("--mpi sets the shards itself: no --shard or --merge with it");
+    const MpiShard m = mpi_begin();
+    eo.shard = m.rank;
+    eo.shards = m.size;
+    eo.progress = m.rank == 0;
+    // Ranks run concurrently: blocks are disjoint, and the fingerprint file every rank may create has the
+    // same content and is renamed into place atomically.
+    try {
+      (void)run_campaign(c, eo);
+    } catch (const std::exception& e) {
+      std::cerr << "vsing validate (rank " << m.rank << "): " << e.what() << "\n";
+      mpi_abort(1);
+    }
+    mpi_barrier();
+    if (m.rank != 0) {
+      mpi_end();
+      return;
+    }
+    eo.shards = 1;
+    eo.shard = 0;
+    eo.compute = false;  // rank 0 merges what every rank wrote
+  } else if (!o.shard.empty()) {
     if (o.merge) throw Error("--shard and --merge exclude each other: run the shards, then --merge");
     std::tie(eo.shard, eo.shards) = parse_shard(o.shard);
     const auto t0 = std::chrono::steady_clock::now();
@@ -121,6 +145,7 @@ void run_validate(const ValidateOptions& o) {
             << " controllers), " << cr.engine.computed_blocks << " blocks computed, " << cr.engine.reused_blocks
             << " reused, " << cr.seconds << " s\n";
   log_summary(std::cout, "  ", cr.outputs.summary);
+  if (o.mpi) mpi_end();
 }
 
 CommandRegistrar reg(60, [](CLI::App& root) {
@@ -131,6 +156,7 @@ CommandRegistrar reg(60, [](CLI::App& root) {
   sub->add_option("--shard", o->shard, "compute only shard i of N (i/N) into DIR/blocks; then --merge");
   sub->add_flag("--merge", o->merge, "write the outputs from the blocks already in DIR (every block must exist)");
   sub->add_option("--count", o->count, "override the number of starts");
+  sub->add_flag("--mpi", o->mpi, "under mpirun: rank i computes shard i/N, rank 0 merges (needs an MPI build)");
   sub->add_flag("--no-figures", o->no_figures, "skip the PNG figures");
   sub->add_flag("--no-pose-check", o->no_pose_check, "skip the Monte Carlo pose-estimation check");
   add_threads_option(sub, o->threads);

@@ -1,6 +1,11 @@
 # Validation campaigns: many starts × many controllers (servo), block-persisted parallel engine, aggregate
-# statistics with bootstrap intervals, Monte Carlo pose estimation against the Cramér–Rao bound.
+# statistics with bootstrap intervals, Monte Carlo pose estimation against the Cramér–Rao bound; MPI ranks
+# as shards when VSING_WITH_MPI (only mpi_shard.cpp sees mpi.h).
 vsing_add_library(validate
-  SOURCES campaign.cpp engine.cpp aggregate.cpp pose_check.cpp outputs.cpp
+  SOURCES campaign.cpp engine.cpp aggregate.cpp pose_check.cpp outputs.cpp mpi_shard.cpp
   DEPS vsing::servo vsing::export vsing::io TBB::tbb)
+if(VSING_WITH_MPI AND TARGET MPI::MPI_CXX)
+  target_link_libraries(vsing_validate PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(vsing_validate PRIVATE VSING_VALIDATE_MPI)
+endif()
 install(TARGETS vsing_validate EXPORT vsingTargets)
