@@ -48,6 +48,8 @@ void BM_CampaignEq19(benchmark::State& s) { campaign(s, kEq19, false); }
 void BM_CampaignEq19Cloud(benchmark::State& s) { campaign(s, kEq19, true); }
 BENCHMARK(BM_CampaignClassical)->Args({200, 1})->Args({200, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_CampaignEq19)->Args({200, 1})->Args({200, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+// The target: 10,000 runs x 1,000 steps on 2 threads, one iteration (~1-2 min here).
+BENCHMARK(BM_CampaignEq19)->Name("BM_Target10kRuns")->Args({10000, 2})->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_CampaignEq19Cloud)->Args({200, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The P3P solve that servo::simulate does once per run (4,000-sample scan of the first depth).

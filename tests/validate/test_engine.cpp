@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 
 #include "support/run_command.h"
 #include "vsing/io/csv.h"
@@ -183,4 +185,19 @@ TEST(ValidateEngine, FixedCampaignOutcomes) {
   EXPECT_EQ(other.outcome, Outcome::OtherSolution);
   EXPECT_TRUE(other.converged);
   EXPECT_NE(other.final_solution, other.desired_solution);
+}
+
+// A run that produced non-finite numbers must still resume: nan / inf cells round-trip through a block.
+TEST(ValidateEngine, NonFiniteRecordsRoundTrip) {
+  const Campaign c = small();
+  RunRecord r;
+  r.final_error = std::numeric_limits<double>::quiet_NaN();
+  r.peak_v = std::numeric_limits<double>::infinity();
+  r.nonfinite = true;
+  const std::string csv = records_csv(c, {r});
+  EXPECT_NE(csv.find(",nan,"), std::string::npos);
+  const auto back = parse_records_csv(c, csv, "nf.csv");
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_TRUE(std::isnan(back[0].final_error));
+  EXPECT_EQ(records_csv(c, back), csv);
 }

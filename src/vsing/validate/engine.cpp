@@ -6,6 +6,7 @@
 #include <tbb/task_arena.h>
 
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 #include "vsing/io/atomic_file.h"
@@ -128,7 +129,14 @@ std::vector<RunRecord> parse_records_csv(const Campaign& c, const std::string& t
   out.reserve(t.rows());
   for (std::size_t i = 0; i < t.rows(); ++i) {
     RunRecord r;
-    auto num = [&](int col) { return t.number(i, col); };
+    // format_double writes non-finite numbers as nan / inf / -inf (a run with nonfinite = 1 may have them).
+    auto num = [&](int col) {
+      const std::string& v = t.cell(i, static_cast<std::size_t>(col));
+      if (v == "nan") return std::numeric_limits<double>::quiet_NaN();
+      if (v == "inf") return std::numeric_limits<double>::infinity();
+      if (v == "-inf") return -std::numeric_limits<double>::infinity();
+      return t.number(i, col);
+    };
     auto integer = [&](int col) { return static_cast<long>(num(col)); };
     r.controller = static_cast<int>(integer(1));
     if (r.controller < 0 || r.controller >= static_cast<int>(c.controllers.size()) ||
