@@ -6,6 +6,8 @@
 #include <CGAL/QP_models.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/QR>
+
 #include <nlopt.hpp>
 #include <random>
 
@@ -277,6 +279,9 @@ TEST(ServoSolvers, ClassicalLawIsMinusGainTimesInverseOnRegularL) {
   // Rank-deficient L: the pseudo-inverse stays finite.
   L.row(5) = L.row(4);
   EXPECT_TRUE(classical_velocity(L, e, 0.5).allFinite());
+  // ... and equals the minimum-norm least-squares solution (the square fast path must hand it to the SVD).
+  const Vec6 ref_pinv = -0.5 * Eigen::MatrixXd(L).completeOrthogonalDecomposition().solve(Eigen::VectorXd(e));
+  EXPECT_LT((classical_velocity(L, e, 0.5) - ref_pinv).norm(), 1e-9 * ref_pinv.norm());
   // Four points (8 × 6): the least-squares pseudo-inverse (LᵀL)⁻¹Lᵀ.
   MatX6 L8(8, 6);
   VecX e8(8);

@@ -2,6 +2,7 @@
 #include "vsing/servo/solver.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <Eigen/SVD>
 #include <cassert>
 #include <cmath>
@@ -154,6 +155,17 @@ SolveOutput HierarchicalSolver::solve(const TaskStack& stack) const {
 }
 
 Vec6 classical_velocity(const MatX6& L, const VecX& e, double gain, double rtol) {
+  if (L.rows() == 6) {
+    // Square L (three points): L⁺ = L⁻¹ unless a singular value falls below rtol·σ₁. κ₂ ≤ 6 κ₁ and the LU
+    // estimate of 1/κ₁ is taken with a margin of 100, so the fast path never replaces a truncated
+    // pseudo-inverse; the SVD below handles the (rare) rest.
+    const Mat6 Ls = L;
+    const Eigen::PartialPivLU<Mat6> lu(Ls);
+    if (lu.rcond() > 600.0 * rtol) {
+      const Vec6 v = -gain * lu.solve(Vec6(e));
+      if (v.allFinite()) return v;
+    }
+  }
   // SVD of Lᵀ (6 × 2n, dynamic columns: thin factors allowed): L = V Σ Uᵀ, L⁺ e = U Σ⁺ Vᵀ e.
   const Eigen::Matrix<double, 6, Eigen::Dynamic> Lt = L.transpose();
   Eigen::JacobiSVD<Eigen::Matrix<double, 6, Eigen::Dynamic>> svd(Lt, Eigen::ComputeFullU | Eigen::ComputeThinV);
