@@ -111,7 +111,7 @@ TEST(MapCli, ShardsMergeAndInterruptedRunsContinue) {
   EXPECT_NE(run_vsing(base + "--shard 2/2 -o " + q(t / "bad")).exit_code, 0);
 }
 
-// The golden map (data/golden/map_slice_golden.csv, provenance in data/golden/README-map.md).
+// The golden map (data/golden/map_slice_golden.csv, provenance in data/golden/README.md).
 TEST(MapCli, GoldenMapMatchesAndCompareCatchesADifference) {
   TempDir t;
   const fs::path P = points_file(t), golden = fs::path(VSING_TEST_DATA_DIR) / "golden" / "map_slice_golden.csv";
