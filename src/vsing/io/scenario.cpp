@@ -17,44 +17,13 @@ namespace vsing {
 namespace {
 constexpr double kDeg = M_PI / 180.0;
 
-Vec3 resolve_target(const YamlSection& s, const std::string& key, const Scenario& sc) {
-  if (!s.has(key)) return sc.centroid();
-  const YamlSection t = s.child(key);
-  if (t.is_scalar()) {
-    const std::string name = t.as_string();
-    if (name == "centroid") return sc.centroid();
-    if (name == "circumcentre" || name == "circumcenter") {
-      if (sc.points.size() != 3) t.fail("'circumcentre' needs exactly three points");
-      return sc.cylinder().center;
-    }
-    t.fail("expected 'centroid', 'circumcentre' or a point [x, y, z], found '" + name + "'");
-  }
-  return t.as_vec3();
-}
-
-Pose parse_pose(const YamlSection& p, const Scenario& sc) {
-  const Vec3 c = p.vec3("centre");
-  if (p.has("quaternion")) {
-    if (p.has("look_at") || p.has("roll")) p.fail("quaternion", "give either 'quaternion' or 'look_at'/'roll', not both");
-    const auto q = p.numbers("quaternion");
-    if (q.size() != 4) p.fail("quaternion", "expected [qw, qx, qy, qz]");
-    const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    if (!(std::abs(n - 1) <= 1e-6)) p.fail("quaternion", "expected a unit quaternion, norm is " + std::to_string(n));
-    return Pose::from_quaternion(c, q[0], q[1], q[2], q[3]);
-  }
-  const Vec3 target = resolve_target(p, "look_at", sc);
-  if ((target - c).norm() < 1e-12) p.fail("look_at", "the look-at target coincides with the camera centre");
-  return look_at(c, target, p.number("roll_deg", 0.0) * kDeg);
-}
-
 void parse_eval(const YamlSection& e, Scenario& sc) {
   e.allow_only({"rank_rtol", "z_min", "poses", "cylinder_probe"});
   sc.rank_rtol = e.positive("rank_rtol", sc.rank_rtol);
   sc.z_min = e.positive("z_min", sc.z_min);
   if (auto ps = e.optional_child("poses")) {
     for (const auto& p : ps->items()) {
-      p.allow_only({"name", "centre", "look_at", "roll_deg", "quaternion"});
-      sc.eval_poses.push_back({p.string("name", "pose" + std::to_string(sc.eval_poses.size() + 1)), parse_pose(p, sc)});
+      sc.eval_poses.push_back({p.string("name", "pose" + std::to_string(sc.eval_poses.size() + 1)), parse_pose_section(p, sc, "", {"name"})});
     }
   }
   if (auto cp = e.optional_child("cylinder_probe")) {
@@ -65,7 +34,7 @@ void parse_eval(const YamlSection& e, Scenario& sc) {
     const auto dists = cp->numbers("distances");
     const long naz = cp->integer("azimuths", 4);
     if (naz < 1) cp->fail("azimuths", "expected an integer >= 1");
-    const Vec3 target = resolve_target(*cp, "look_at", sc);
+    const Vec3 target = parse_look_target(*cp, "look_at", sc);
     // An in-plane basis (e1, e2) of the triangle: e1 towards the first point.
     Vec3 e1 = sc.points[0] - cyl.center;
     e1 = (e1 - cyl.axis * cyl.axis.dot(e1)).normalized();
@@ -107,6 +76,50 @@ void parse_noise(const YamlSection& s, Scenario& sc) {
   }
 }
 }  // namespace
+
+Vec3 parse_look_target(const YamlSection& s, const std::string& key, const Scenario& sc) {
+  if (!s.has(key)) return sc.centroid();
+  const YamlSection t = s.child(key);
+  if (t.is_scalar()) {
+    const std::string name = t.as_string();
+    if (name == "centroid") return sc.centroid();
+    if (name == "circumcentre" || name == "circumcenter") {
+      if (sc.points.size() != 3) t.fail("'circumcentre' needs exactly three points");
+      return sc.cylinder().center;
+    }
+    t.fail("expected 'centroid', 'circumcentre' or a point [x, y, z], found '" + name + "'");
+  }
+  return t.as_vec3();
+}
+
+Pose parse_pose_section(const YamlSection& p, const Scenario& sc, const std::string& role,
+                        const std::vector<std::string>& extra_keys) {
+  std::vector<std::string> keys = {"centre", "look_at", "roll_deg", "quaternion"};
+  keys.insert(keys.end(), extra_keys.begin(), extra_keys.end());
+  p.allow_only(keys);
+  const Vec3 c = p.vec3("centre");
+  Pose pose;
+  if (p.has("quaternion")) {
+    if (p.has("look_at") || p.has("roll_deg")) p.fail("quaternion", "give either 'quaternion' or 'look_at'/'roll_deg', not both");
+    const auto q = p.numbers("quaternion");
+    if (q.size() != 4) p.fail("quaternion", "expected [qw, qx, qy, qz]");
+    const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    if (!(std::abs(n - 1) <= 1e-6)) p.fail("quaternion", "expected a unit quaternion, norm is " + std::to_string(n));
+    pose = Pose::from_quaternion(c, q[0], q[1], q[2], q[3]);
+  } else {
+    const Vec3 target = parse_look_target(p, "look_at", sc);
+    if ((target - c).norm() < 1e-12) p.fail("look_at", "the look-at target coincides with the camera centre");
+    pose = look_at(c, target, p.number("roll_deg", 0.0) * kDeg);
+  }
+  if (!role.empty()) {
+    for (std::size_t i = 0; i < sc.points.size(); ++i) {
+      const double z = pose.to_camera(sc.points[i]).z();
+      if (!(z > sc.z_min))
+        p.fail("the " + role + " pose has point " + std::to_string(i + 1) + " behind the camera (Z = " + std::to_string(z) + ")");
+    }
+  }
+  return pose;
+}
 
 const std::vector<std::string>& scenario_top_level_keys() {
   static const std::vector<std::string> keys = {"name",  "description", "points",      "points_file",

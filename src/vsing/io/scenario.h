@@ -57,6 +57,16 @@ struct Scenario {
 /// The evaluation context of a scenario (points, S, the cylinder when n = 3, tolerances).
 EvalContext make_eval_context(const Scenario& sc);
 
+/// A look-at target at member `key` of s: 'centroid' (also when absent), 'circumcentre' (three points) or
+/// [x, y, z]. Throws InputError.
+Vec3 parse_look_target(const YamlSection& s, const std::string& key, const Scenario& sc);
+
+/// A pose mapping: {centre, look_at, roll_deg} or {centre, quaternion: [qw, qx, qy, qz]} (w_R_c). With a
+/// non-empty `role` ("start", "desired", ...), every point must be in front of the camera. Keys other than
+/// these and `extra_keys` are errors. Throws InputError (file, line, field).
+Pose parse_pose_section(const YamlSection& p, const Scenario& sc, const std::string& role = "",
+                        const std::vector<std::string>& extra_keys = {});
+
 /// Top-level keys a scenario may have.
 const std::vector<std::string>& scenario_top_level_keys();
 

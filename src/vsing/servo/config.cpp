@@ -6,51 +6,6 @@
 namespace vsing::servo {
 
 namespace {
-constexpr double kDeg = M_PI / 180.0;
-
-Vec3 resolve_target(const YamlSection& p, const Scenario& sc) {
-  if (!p.has("look_at")) return sc.centroid();
-  const YamlSection t = p.child("look_at");
-  if (t.is_scalar()) {
-    const std::string name = t.as_string();
-    if (name == "centroid") return sc.centroid();
-    if (name == "circumcentre" || name == "circumcenter") {
-      if (sc.points.size() != 3) t.fail("'circumcentre' needs exactly three points");
-      return sc.cylinder().center;
-    }
-    t.fail("expected 'centroid', 'circumcentre' or a point [x, y, z], found '" + name + "'");
-  }
-  return t.as_vec3();
-}
-
-// A pose: centre + look_at (+ roll_deg), or centre + quaternion [qw, qx, qy, qz]; every point in front.
-Pose parse_pose(const YamlSection& p, const Scenario& sc, const std::string& role) {
-  p.allow_only({"centre", "look_at", "roll_deg", "quaternion"});
-  const Vec3 c = p.vec3("centre");
-  Pose pose;
-  if (p.has("quaternion")) {
-    if (p.has("look_at") || p.has("roll_deg")) p.fail("quaternion", "give either 'quaternion' or 'look_at'/'roll_deg'");
-    const auto q = p.numbers("quaternion");
-    if (q.size() != 4) p.fail("quaternion", "expected [qw, qx, qy, qz]");
-    try {
-      pose = Pose::from_quaternion(c, q[0], q[1], q[2], q[3]);
-    } catch (const Error& e) {
-      p.fail("quaternion", e.what());
-    }
-  } else {
-    const Vec3 target = resolve_target(p, sc);
-    if ((target - c).norm() < 1e-12) p.fail("look_at", "the look-at target coincides with the camera centre");
-    pose = look_at(c, target, p.number("roll_deg", 0.0) * kDeg);
-  }
-  Features f;
-  for (std::size_t i = 0; i < sc.points.size(); ++i) {
-    const Vec3 cp = pose.to_camera(sc.points[i]);
-    if (!(cp.z() > sc.z_min))
-      p.fail("the " + role + " pose has point " + std::to_string(i + 1) + " behind the camera (Z = " +
-             std::to_string(cp.z()) + ")");
-  }
-  return pose;
-}
 
 template <class F>
 auto with_field(const YamlSection& s, const std::string& key, F&& f) -> decltype(f()) {
@@ -84,11 +39,11 @@ void parse_sim_keys(const YamlSection& s, const Scenario& sc, SimConfig& sim, Po
   if (s.has("classical_gain")) sim.classical_gain = s.positive("classical_gain", 1.0);
   if (auto nz = s.optional_child("noise")) parse_noise(*nz, sim.noise);
   if (auto st = s.optional_child("start")) {
-    start = parse_pose(*st, sc, "start");
+    start = parse_pose_section(*st, sc, "start");
     has_start = true;
   }
   if (auto de = s.optional_child("desired")) {
-    sim.w_T_desired = parse_pose(*de, sc, "desired");
+    sim.w_T_desired = parse_pose_section(*de, sc, "desired");
     has_desired = true;
   }
 }

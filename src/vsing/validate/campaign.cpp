@@ -31,47 +31,6 @@ double gaussian(std::uint64_t seed, std::uint64_t index, std::uint64_t stream, s
 namespace {
 constexpr double kDeg = M_PI / 180.0;
 
-Vec3 resolve_target(const YamlSection& p, const std::string& key, const Scenario& sc) {
-  if (!p.has(key)) return sc.centroid();
-  const YamlSection t = p.child(key);
-  if (t.is_scalar()) {
-    const std::string name = t.as_string();
-    if (name == "centroid") return sc.centroid();
-    if (name == "circumcentre" || name == "circumcenter") return sc.cylinder().center;
-    t.fail("expected 'centroid', 'circumcentre' or a point [x, y, z], found '" + name + "'");
-  }
-  return t.as_vec3();
-}
-
-bool all_in_front(const Pose& T, const Scenario& sc) {
-  for (const auto& p : sc.points)
-    if (!(T.to_camera(p).z() > sc.z_min)) return false;
-  return true;
-}
-
-// centre + look_at (+ roll_deg), or centre + quaternion [qw, qx, qy, qz]; every point in front.
-Pose parse_pose(const YamlSection& p, const Scenario& sc, const std::string& role) {
-  p.allow_only({"centre", "look_at", "roll_deg", "quaternion"});
-  const Vec3 c = p.vec3("centre");
-  Pose pose;
-  if (p.has("quaternion")) {
-    if (p.has("look_at") || p.has("roll_deg")) p.fail("quaternion", "give either 'quaternion' or 'look_at'/'roll_deg'");
-    const auto q = p.numbers("quaternion");
-    if (q.size() != 4) p.fail("quaternion", "expected [qw, qx, qy, qz]");
-    try {
-      pose = Pose::from_quaternion(c, q[0], q[1], q[2], q[3]);
-    } catch (const Error& e) {
-      p.fail("quaternion", e.what());
-    }
-  } else {
-    const Vec3 target = resolve_target(p, "look_at", sc);
-    if ((target - c).norm() < 1e-12) p.fail("look_at", "the look-at target coincides with the camera centre");
-    pose = look_at(c, target, p.number("roll_deg", 0.0) * kDeg);
-  }
-  if (!all_in_front(pose, sc)) p.fail("the " + role + " pose has a point behind the camera");
-  return pose;
-}
-
 std::pair<double, double> range(const YamlSection& s, const std::string& key, double scale = 1.0) {
   const auto v = s.numbers(key);
   if (v.size() != 2) s.fail(key, "expected a range [lo, hi]");
@@ -98,7 +57,7 @@ void parse_region(const YamlSection& r, const Scenario& sc, Campaign& c) {
   } else if (kind == "list") {
     r.allow_only({"kind", "poses"});
     c.region.kind = RegionKind::List;
-    for (const auto& p : r.child("poses").items()) c.region.poses.push_back(parse_pose(p, sc, "start"));
+    for (const auto& p : r.child("poses").items()) c.region.poses.push_back(parse_pose_section(p, sc, "start"));
     if (c.region.poses.empty()) r.fail("poses", "expected at least one pose");
   } else {
     r.fail("kind", "expected box, shell or list, found '" + kind + "'");
@@ -131,13 +90,13 @@ Campaign parse_campaign(const Scenario& sc) {
   c.orientation.target = sc.centroid();
   if (auto o = sec->optional_child("orientation")) {
     o->allow_only({"look_at", "jitter_deg"});
-    c.orientation.target = resolve_target(*o, "look_at", sc);
+    c.orientation.target = parse_look_target(*o, "look_at", sc);
     c.orientation.jitter_rad = o->positive("jitter_deg", 0.0, true) * kDeg;
   }
   c.sim.points = sc.points;
   c.sim.s = sc.noise.information_diagonal();
   c.sim.camera = sc.camera;
-  c.sim.w_T_desired = parse_pose(sec->child("desired"), sc, "desired");
+  c.sim.w_T_desired = parse_pose_section(sec->child("desired"), sc, "desired");
   c.sim.dt = sec->positive("dt", 0.01);
   c.sim.duration = sec->positive("duration", 5.0);
   c.sim.convergence_threshold = sec->positive("convergence_threshold", 1e-4);
