@@ -11,7 +11,6 @@
 
 #include "vsing/core/evaluate.h"
 #include "vsing/core/interaction.h"
-#include "vsing/map/kernel.h"
 #include "vsing/io/scenario.h"
 #include "vsing/map/sample.h"
 #include "vsing/map/sweep.h"
@@ -55,8 +54,8 @@ void BM_CoreLookAtEvaluatePose(benchmark::State& st) {
 }
 BENCHMARK(BM_CoreLookAtEvaluatePose);
 
-// The metrics alone on precomputed L's: the core's compute_metrics3 (Eigen LU + SelfAdjointEigenSolver)
-// against the map kernel (fixed-size tridiagonal QL + LU), and Eigen's JacobiSVD for scale.
+// The metrics alone on precomputed L's: the core's compute_metrics3 (fixed-size tridiagonal QL + LU,
+// core/eigen6.h), and Eigen's JacobiSVD for scale.
 struct Ls {
   std::vector<Mat6, Eigen::aligned_allocator<Mat6>> L;
   Ls() {
@@ -78,14 +77,6 @@ void BM_MetricsCoreCompute3(benchmark::State& st) {
   rate(st);
 }
 BENCHMARK(BM_MetricsCoreCompute3);
-void BM_MetricsMapKernel(benchmark::State& st) {
-  const auto& L = ls().L;
-  const Vec6 s = Vec6::Ones();
-  std::size_t k = 0;
-  for (auto _ : st) benchmark::DoNotOptimize(map::fast_metrics3(L[k++ % L.size()], s).sigma);
-  rate(st);
-}
-BENCHMARK(BM_MetricsMapKernel);
 void BM_ReferenceJacobiSvd6(benchmark::State& st) {
   const auto& L = ls().L;
   std::size_t k = 0;

@@ -1,7 +1,6 @@
 # Map tests: per-sample fields, pose sets and their validation, the sweep engine (determinism, resume,
 # shards, formats), and the command line (quick form, bad inputs, golden map, compare).
 vsing_add_test(test_map_sample SOURCES test_sample.cpp LIBS vsing::map)
-vsing_add_test(test_map_kernel SOURCES test_kernel.cpp LIBS vsing::map)
 vsing_add_test(test_map_spec SOURCES test_map_spec.cpp LIBS vsing::map)
 vsing_add_test(test_map_sweep SOURCES test_sweep.cpp LIBS vsing::map)
 vsing_add_test(test_map_cli SOURCES test_cli.cpp LIBS vsing::map)

@@ -33,8 +33,8 @@ TEST(MapSample, MatchesEvaluatePoseAndTheDetIdentity) {
     const Pose p = look_at(c, Vec3(0.01, 0.02, 0.0), 30 * M_PI / 180);
     const PoseEvaluation ref = evaluate_pose(p, ctx);
     ASSERT_TRUE(ref.valid);
-    // The map kernel (kernel.h) runs the scheme of `vsing eval`'s compute_metrics3 with other solvers:
-    // equal to rounding (σ's to ε σ_max, det F to a few ε relative; test_kernel.cpp bounds it in general).
+    // Map samples and `vsing eval` share compute_metrics3; they differ only in how the pose is built (grid
+    // position vs look_at here): equal to rounding (σ's to ε σ_max, det F to a few ε relative).
     for (int k = 0; k < 6; ++k)
       EXPECT_NEAR(v[col(m, "sigma_" + std::to_string(k + 1))], ref.metrics.sigma[k], 1e-12 * ref.metrics.sigma[0]);
     EXPECT_DOUBLE_EQ(v[col(m, "trace_F")], ref.metrics.trace_F);

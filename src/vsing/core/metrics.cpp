@@ -1,6 +1,8 @@
 // Rank, conditioning and FIM metrics of L.
 #include "vsing/core/metrics.h"
 
+#include "vsing/core/eigen6.h"
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/SVD>
@@ -22,11 +24,11 @@ void finish(Metrics& m, double rank_rtol) {
 }  // namespace
 
 Vec6 singular_values6(const Mat6& A, double* det_out) {
-  const double det = A.partialPivLu().determinant();
+  const double det = determinant6(A);
   if (det_out) *det_out = det;
-  const Mat6 G = A.transpose() * A;
-  Eigen::SelfAdjointEigenSolver<Mat6> es(G, Eigen::EigenvaluesOnly);
-  const Vec6& ev = es.eigenvalues();  // ascending
+  Mat6 G;
+  G.noalias() = A.transpose() * A;
+  const Vec6 ev = symmetric_eigenvalues6(G);  // ascending
   Vec6 s;
   for (int i = 0; i < 6; ++i) s[i] = std::sqrt(std::max(ev[5 - i], 0.0));
   const double p5 = s[0] * s[1] * s[2] * s[3] * s[4];
@@ -37,12 +39,18 @@ Vec6 singular_values6(const Mat6& A, double* det_out) {
 Metrics compute_metrics3(const Mat6& L, const Vec6& s, double rank_rtol) {
   Metrics m;
   m.sigma = singular_values6(L, &m.det_L);
-  double prod_s = 1.0, sum_log_s = 0.0;
+  double prod_s = 1.0;
   bool isotropic = true;
   for (int i = 0; i < 6; ++i) {
     prod_s *= s[i];
-    sum_log_s += std::log(s[i]);
     isotropic = isotropic && s[i] == s[0];
+  }
+  // One log instead of six when the product is a normal number (it is for any sensible noise model).
+  double sum_log_s = 0.0;
+  if (std::isnormal(prod_s)) {
+    sum_log_s = std::log(prod_s);
+  } else {
+    for (int i = 0; i < 6; ++i) sum_log_s += std::log(s[i]);
   }
   m.trace_F = (L.rowwise().squaredNorm().transpose() * s).value();
   m.det_F = m.det_L * m.det_L * prod_s;

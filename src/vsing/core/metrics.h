@@ -26,7 +26,7 @@ struct Metrics {
 
 /// Metrics of L (2n × 6) with S = diag(s).
 ///
-/// Square L (three points): σ_1..σ_5 are square roots of the eigenvalues of LᵀL, and
+/// Square L (three points): σ_1..σ_5 are square roots of the eigenvalues of LᵀL (eigen6.h), and
 /// σ_6 = |det L| / (σ_1⋯σ_5) with det L from a pivoted LU, so σ_6 keeps a relative accuracy of about
 /// ε·cond(L) instead of ε·cond(L)² next to the cylinder. det F = det(L)² ∏ s_i,
 /// λ_min(F) = σ_min(S^½ L)², trace F = Σ s_r ‖L_r‖². Other sizes use a Jacobi SVD.

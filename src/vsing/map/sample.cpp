@@ -6,7 +6,6 @@
 
 #include "vsing/core/interaction.h"
 #include "vsing/core/metrics.h"
-#include "vsing/map/kernel.h"
 
 namespace vsing::map {
 
@@ -138,7 +137,7 @@ bool SampleEvaluator::eval_one(const Pose& w_T_c, double* v) const {
       if (camera_ && !camera_->contains(x, y)) in_fov = false;
       Lm.middleRows<2>(2 * i) = interaction_point(x, y, c_p.z());
     }
-    m = fast_metrics3(Lm, ctx_.s.head<6>(), ctx_.rank_rtol);  // the core compute_metrics3 scheme, faster (kernel.h)
+    m = compute_metrics3(Lm, ctx_.s.head<6>(), ctx_.rank_rtol);
     v[L.det_id] = m.det_L * zprod * zprod * zprod;
     v[L.sign] = m.det_L > 0 ? 1.0 : (m.det_L < 0 ? -1.0 : 0.0);
   } else {

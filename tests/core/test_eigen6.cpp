@@ -1,6 +1,6 @@
-// The sweep kernel against references: Eigen's JacobiSVD for the σ's (1e-9 relative away from the cylinder,
-// the issue's accuracy bar), Eigen's SelfAdjointEigenSolver and LU for eigenvalues and det, and the core's
-// compute_metrics3 for every metric.
+// Tests of vsing/core/eigen6 and the singular values built on it: Eigen's JacobiSVD for the σ's (1e-9
+// relative away from the cylinder, issue #3's accuracy bar), Eigen's SelfAdjointEigenSolver and LU for the
+// eigenvalues and the determinant, σ_min linear in the distance to the cylinder.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -10,12 +10,13 @@
 
 #include "support/random_scene.h"
 #include "vsing/core/interaction.h"
-#include "vsing/map/kernel.h"
+#include "vsing/core/eigen6.h"
+#include "vsing/core/metrics.h"
 
-namespace vsing::map {
+namespace vsing {
 namespace {
 
-TEST(MapKernel, SymmetricEigenvaluesAndDeterminantMatchEigen) {
+TEST(Eigen6, SymmetricEigenvaluesAndDeterminantMatchEigen) {
   std::mt19937 rng(11);
   std::normal_distribution<double> g;
   for (int t = 0; t < 500; ++t) {
@@ -39,7 +40,7 @@ TEST(MapKernel, SymmetricEigenvaluesAndDeterminantMatchEigen) {
   for (int i = 0; i < 5; ++i) EXPECT_NEAR(r1[i], 0.0, 1e-13 * u.squaredNorm());
 }
 
-TEST(MapKernel, SingularValuesWithin1e9OfJacobiSvdAwayFromTheCylinder) {
+TEST(Eigen6, SingularValuesWithin1e9OfJacobiSvdAwayFromTheCylinder) {
   std::mt19937 rng(5);
   int checked = 0;
   double worst = 0;
@@ -51,7 +52,7 @@ TEST(MapKernel, SingularValuesWithin1e9OfJacobiSvdAwayFromTheCylinder) {
     const Mat6 L = interaction_matrix3(observe(p, pts));
     const Vec6 ref = Eigen::JacobiSVD<Mat6>(L).singularValues();
     double det = 0;
-    const Vec6 got = fast_singular_values6(L, &det);
+    const Vec6 got = singular_values6(L, &det);
     for (int i = 0; i < 6; ++i) {
       const double rel = std::abs(got[i] - ref[i]) / ref[i];
       worst = std::max(worst, rel);
@@ -64,37 +65,7 @@ TEST(MapKernel, SingularValuesWithin1e9OfJacobiSvdAwayFromTheCylinder) {
   RecordProperty("worst_relative_error", std::to_string(worst));
 }
 
-TEST(MapKernel, MetricsEqualTheCoreComputeMetrics3) {
-  std::mt19937 rng(9);
-  for (int t = 0; t < 300; ++t) {
-    const Points3 pts = test::random_triangle(rng);
-    const Mat6 L = interaction_matrix3(observe(test::random_view(rng, pts), pts));
-    // isotropic and anisotropic S
-    for (const Vec6& s : {Vec6(Vec6::Constant(4.0)), Vec6(Vec6::LinSpaced(1.0, 3.0))}) {
-      const Metrics a = compute_metrics3(L, s), b = fast_metrics3(L, s);
-      // Both are Gram schemes: σ_i (i < 6) carries a relative error ~ε (σ_1/σ_i)², and σ_6 = |det|/(σ_1⋯σ_5)
-      // the sum of those; the tolerances are 64× these bounds (two different eigen solvers).
-      double rel6 = 0;
-      for (int i = 0; i < 5; ++i) {
-        const double r = 64 * 2.2e-16 * (a.sigma[0] / a.sigma[i]) * (a.sigma[0] / a.sigma[i]);
-        EXPECT_NEAR(b.sigma[i], a.sigma[i], r * a.sigma[i]);
-        rel6 += r;
-      }
-      EXPECT_NEAR(b.sigma[5], a.sigma[5], rel6 * a.sigma[5]);
-      EXPECT_EQ(b.rank, a.rank);
-      EXPECT_NEAR(b.det_L, a.det_L, 1e-11 * std::abs(a.det_L));
-      EXPECT_NEAR(b.det_F, a.det_F, 1e-10 * std::abs(a.det_F));
-      EXPECT_NEAR(b.logdet_F, a.logdet_F, 1e-10 * std::abs(a.logdet_F) + 1e-12);
-      EXPECT_NEAR(b.trace_F, a.trace_F, 1e-14 * a.trace_F);
-      if (s[0] == s[5]) EXPECT_NEAR(b.lambda_min_F, a.lambda_min_F, 2 * rel6 * a.lambda_min_F);
-      else EXPECT_NEAR(b.lambda_min_F, a.lambda_min_F, 1e-6 * a.lambda_min_F);  // σ's of S^½L: cond differs
-      EXPECT_NEAR(b.lambda_max_F, a.lambda_max_F, 1e-11 * a.lambda_max_F);
-      EXPECT_NEAR(b.cond, a.cond, 2 * rel6 * a.cond);
-    }
-  }
-}
-
-TEST(MapKernel, OnTheCylinderSigmaMinFollowsTheDistance) {
+TEST(Eigen6, OnTheCylinderSigmaMinFollowsTheDistance) {
   // σ_min is linear in the distance d to the cylinder (domain notes: log-log slope 1): from d = 1e-4 to
   // 1e-6 (two decades) σ_min must drop two decades, which the det-based σ_6 resolves and a Gram eigenvalue
   // alone (relative accuracy ε cond²) would not.
@@ -102,14 +73,11 @@ TEST(MapKernel, OnTheCylinderSigmaMinFollowsTheDistance) {
   const Vec3 centroid = (pts[0] + pts[1] + pts[2]) / 3.0;
   auto smin = [&](double d) {
     const Pose p = look_at(test::centre_at_distance(pts, d, 0.5, 0.7), centroid);
-    return fast_singular_values6(interaction_matrix3(observe(p, pts)))[5];
+    return singular_values6(interaction_matrix3(observe(p, pts)))[5];
   };
   const double slope = std::log10(smin(1e-4) / smin(1e-6)) / 2.0;
   EXPECT_NEAR(slope, 1.0, 1e-3);
-  const Pose p = look_at(test::centre_at_distance(pts, 1e-7, 0.5, 0.7), centroid);
-  const Mat6 L = interaction_matrix3(observe(p, pts));
-  EXPECT_NEAR(fast_singular_values6(L)[5], singular_values6(L)[5], 1e-9 * singular_values6(L)[5]);
 }
 
 }  // namespace
-}  // namespace vsing::map
+}  // namespace vsing
