@@ -7,4 +7,5 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/vsingConfig.cmake.in
   ${PROJECT_BINARY_DIR}/vsingConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vsing)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/vsingConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/vsingConfig.cmake ${PROJECT_BINARY_DIR}/vsingConfigVersion.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/VsingImportedTargets.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vsing)
