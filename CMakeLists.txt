@@ -15,6 +15,7 @@ option(VSING_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(VSING_WITH_MPI "Build MPI support into vsing sweep" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)  # before the libraries: their INSTALL_INTERFACE include dir needs it
 include(VsingDependencies)
 include(VsingWarnings)
 
