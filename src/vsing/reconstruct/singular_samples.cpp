@@ -49,6 +49,18 @@ Vec3 unit_or_zero(const Vec3& v) {
   return n > 0 && std::isfinite(n) ? Vec3(v / n) : Vec3::Zero();
 }
 
+// Central-difference gradient of the model field at p (step h): the surface normal direction.
+Vec3 central_gradient(const ScalarField& f, const Vec3& p, double h) {
+  Vec3 gr;
+  for (int a = 0; a < 3; ++a) {
+    Vec3 pa = p, pb = p;
+    pa[a] += h;
+    pb[a] -= h;
+    gr[a] = (f(pa) - f(pb)) / (2 * h);
+  }
+  return gr;
+}
+
 /// Runs `per_slab(k, out)` for every k-slab in parallel and concatenates the outputs in k order.
 template <class F>
 SingularSamples gather_slabs(int nk, F per_slab) {
@@ -188,14 +200,7 @@ SingularSamples zero_crossings(const GridField& grid, const ScalarField* exact, 
           const Vec3 p = p0 + t * (p1 - p0);
           Vec3 n;
           if (exact && polished) {
-            Vec3 gr;
-            for (int a = 0; a < 3; ++a) {
-              Vec3 pa = p, pb = p;
-              pa[a] += h_normal;
-              pb[a] -= h_normal;
-              gr[a] = ((*exact)(pa) - (*exact)(pb)) / (2 * h_normal);
-            }
-            n = unit_or_zero(gr);
+            n = unit_or_zero(central_gradient(*exact, p, h_normal));
           } else {
             n = unit_or_zero(box.w_R_b * ((1 - t) * v.gradient(c) + t * v.gradient(c1)));
           }
@@ -303,14 +308,7 @@ SingularSamples scattered_crossings(const Points3& pts, const std::vector<double
     const Vec3 p = p0 + t * (p1 - p0);
     if (polished) {
       const double h = 1e-3 * (p1 - p0).norm();
-      Vec3 gr;
-      for (int a = 0; a < 3; ++a) {
-        Vec3 pa = p, pb = p;
-        pa[a] += h;
-        pb[a] -= h;
-        gr[a] = ((*exact)(pa) - (*exact)(pb)) / (2 * h);
-      }
-      n = unit_or_zero(gr);
+      n = unit_or_zero(central_gradient(*exact, p, h));
     }
     s.points.push_back(p);
     if (exact) s.normals.push_back(n);
