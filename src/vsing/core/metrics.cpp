@@ -1,8 +1,6 @@
 // Rank, conditioning and FIM metrics of L.
 #include "vsing/core/metrics.h"
 
-#include "vsing/core/eigen6.h"
-
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/SVD>
@@ -21,51 +19,89 @@ void finish(Metrics& m, double rank_rtol) {
     if (m.sigma[i] > rank_rtol * m.sigma[0]) ++m.rank;
   m.cond = m.sigma[5] > 0 ? m.sigma[0] / m.sigma[5] : kInf;
 }
-}  // namespace
 
-Vec6 singular_values6(const Mat6& A, double* det_out) {
-  const double det = determinant6(A);
-  if (det_out) *det_out = det;
-  Mat6 G;
-  G.noalias() = A.transpose() * A;
-  const Vec6 ev = symmetric_eigenvalues6(G);  // ascending
-  Vec6 s;
-  for (int i = 0; i < 6; ++i) s[i] = std::sqrt(std::max(ev[5 - i], 0.0));
-  const double p5 = s[0] * s[1] * s[2] * s[3] * s[4];
-  if (p5 > 0 && std::isfinite(det)) s[5] = std::min(std::abs(det) / p5, s[4]);
-  return s;
+// What the noise model contributes to every pose: ∏ s_i, Σ log s_i, and whether S is a multiple of I.
+struct Noise {
+  double prod = 1.0, sum_log = 0.0;
+  bool isotropic = true;
+  Vec6 sqrt_s;
+  explicit Noise(const Vec6& s) {
+    for (int i = 0; i < 6; ++i) {
+      prod *= s[i];
+      isotropic = isotropic && s[i] == s[0];
+      sqrt_s[i] = std::sqrt(s[i]);
+    }
+    // One log instead of six when the product is a normal number (it is for any sensible noise model).
+    if (std::isnormal(prod)) {
+      sum_log = std::log(prod);
+    } else {
+      for (int i = 0; i < 6; ++i) sum_log += std::log(s[i]);
+    }
+  }
+};
+
+// Everything after the singular values, for one matrix; `at(r, c)` reads L. sw0 and sw5: σ_max and σ_min
+// of S^½ L, read only when S is not isotropic. The one-matrix and batched paths both end here, so they
+// agree bit for bit.
+template <class At>
+void finish_square(Metrics& m, const At& at, const Vec6& s, const Noise& noise, double sw0, double sw5,
+                   double rank_rtol) {
+  double trace = 0.0;
+  for (int r = 0; r < 6; ++r) {
+    double row = 0.0;
+    for (int c = 0; c < 6; ++c) row += at(r, c) * at(r, c);
+    trace += s[r] * row;
+  }
+  m.trace_F = trace;
+  m.det_F = m.det_L * m.det_L * noise.prod;
+  m.logdet_F = 2.0 * std::log(std::abs(m.det_L)) + noise.sum_log;
+  if (noise.isotropic) {
+    m.lambda_min_F = s[0] * m.sigma[5] * m.sigma[5];
+    m.lambda_max_F = s[0] * m.sigma[0] * m.sigma[0];
+  } else {
+    m.lambda_min_F = sw5 * sw5;
+    m.lambda_max_F = sw0 * sw0;
+  }
+  finish(m, rank_rtol);
 }
+}  // namespace
 
 Metrics compute_metrics3(const Mat6& L, const Vec6& s, double rank_rtol) {
   Metrics m;
   m.sigma = singular_values6(L, &m.det_L);
-  double prod_s = 1.0;
-  bool isotropic = true;
-  for (int i = 0; i < 6; ++i) {
-    prod_s *= s[i];
-    isotropic = isotropic && s[i] == s[0];
-  }
-  // One log instead of six when the product is a normal number (it is for any sensible noise model).
-  double sum_log_s = 0.0;
-  if (std::isnormal(prod_s)) {
-    sum_log_s = std::log(prod_s);
-  } else {
-    for (int i = 0; i < 6; ++i) sum_log_s += std::log(s[i]);
-  }
-  m.trace_F = (L.rowwise().squaredNorm().transpose() * s).value();
-  m.det_F = m.det_L * m.det_L * prod_s;
-  m.logdet_F = 2.0 * std::log(std::abs(m.det_L)) + sum_log_s;
-  if (isotropic) {
-    m.lambda_min_F = s[0] * m.sigma[5] * m.sigma[5];
-    m.lambda_max_F = s[0] * m.sigma[0] * m.sigma[0];
-  } else {
-    const Mat6 W = s.cwiseSqrt().asDiagonal() * L;
+  const Noise noise(s);
+  double sw0 = 0, sw5 = 0;
+  if (!noise.isotropic) {
+    Mat6 W;
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < 6; ++c) W(r, c) = noise.sqrt_s[r] * L(r, c);
     const Vec6 sw = singular_values6(W);
-    m.lambda_min_F = sw[5] * sw[5];
-    m.lambda_max_F = sw[0] * sw[0];
+    sw0 = sw[0], sw5 = sw[5];
   }
-  finish(m, rank_rtol);
+  finish_square(m, [&](int r, int c) { return L(r, c); }, s, noise, sw0, sw5, rank_rtol);
   return m;
+}
+
+void compute_metrics3(const Batch6& L, const Vec6& s, double rank_rtol, Metrics (&out)[kLanes6], int lanes) {
+  Batch6Vec sigma, sigma_w;
+  double det[kLanes6], det_w[kLanes6];
+  singular_values6(L, sigma, det);
+  const Noise noise(s);
+  if (!noise.isotropic) {
+    Batch6 W;
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < 6; ++c)
+        for (int k = 0; k < kLanes6; ++k) W.a[r][c][k] = noise.sqrt_s[r] * L.a[r][c][k];
+    singular_values6(W, sigma_w, det_w);
+  }
+  for (int k = 0; k < lanes; ++k) {
+    Metrics& m = out[k];
+    m = Metrics{};
+    for (int i = 0; i < 6; ++i) m.sigma[i] = sigma.v[i][k];
+    m.det_L = det[k];
+    const double sw0 = noise.isotropic ? 0.0 : sigma_w.v[0][k], sw5 = noise.isotropic ? 0.0 : sigma_w.v[5][k];
+    finish_square(m, [&](int r, int c) { return L.a[r][c][k]; }, s, noise, sw0, sw5, rank_rtol);
+  }
 }
 
 Metrics compute_metrics(const MatX6& L, const VecX& s, double rank_rtol) {

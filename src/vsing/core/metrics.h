@@ -2,6 +2,7 @@
 // accurate next to the singularity cylinder.
 #pragma once
 
+#include "vsing/core/eigen6.h"
 #include "vsing/core/types.h"
 
 namespace vsing {
@@ -32,10 +33,11 @@ struct Metrics {
 /// λ_min(F) = σ_min(S^½ L)², trace F = Σ s_r ‖L_r‖². Other sizes use a Jacobi SVD.
 Metrics compute_metrics(const MatX6& L, const VecX& s, double rank_rtol = kDefaultRankRtol);
 
-/// The fixed-size square path of compute_metrics (no allocation), for sweeps.
+/// The fixed-size square path of compute_metrics (no allocation).
 Metrics compute_metrics3(const Mat6& L, const Vec6& s, double rank_rtol = kDefaultRankRtol);
-
-/// Singular values (descending) of a square 6×6 matrix by the Gram + determinant scheme above.
-Vec6 singular_values6(const Mat6& A, double* det_out = nullptr);
+/// compute_metrics3 of the first `lanes` matrices of a batch (eigen6.h), bit for bit the one-matrix results;
+/// what sweeps use (the batched kernels run several matrices in vector registers at once). Lanes past
+/// `lanes` are computed but not written: fill them with any finite matrix.
+void compute_metrics3(const Batch6& L, const Vec6& s, double rank_rtol, Metrics (&out)[kLanes6], int lanes = kLanes6);
 
 }  // namespace vsing
