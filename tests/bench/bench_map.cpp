@@ -9,6 +9,7 @@
 
 #include <Eigen/SVD>
 
+#include "vsing/core/eigen6.h"
 #include "vsing/core/evaluate.h"
 #include "vsing/core/interaction.h"
 #include "vsing/io/scenario.h"
@@ -77,6 +78,24 @@ void BM_MetricsCoreCompute3(benchmark::State& st) {
   rate(st);
 }
 BENCHMARK(BM_MetricsCoreCompute3);
+// The same metrics through the batched kernels (kLanes6 matrices per call), on each instruction set this CPU
+// has: "avx512", "avx2", "generic" (set through VSING_ISA before the first call, so one process per set:
+// run with --benchmark_filter=Batch and VSING_ISA=...).
+void BM_MetricsCoreCompute3Batch(benchmark::State& st) {
+  const auto& L = ls().L;
+  std::vector<Batch6> B(L.size() / kLanes6);
+  for (std::size_t i = 0; i < B.size() * kLanes6; ++i) B[i / kLanes6].set(static_cast<int>(i % kLanes6), L[i]);
+  const Vec6 s = Vec6::Ones();
+  Metrics m[kLanes6];
+  std::size_t k = 0;
+  for (auto _ : st) {
+    compute_metrics3(B[k++ % B.size()], s, kDefaultRankRtol, m);
+    benchmark::DoNotOptimize(m);
+  }
+  rate(st, kLanes6);
+  st.SetLabel(eigen6_isa());
+}
+BENCHMARK(BM_MetricsCoreCompute3Batch);
 void BM_ReferenceJacobiSvd6(benchmark::State& st) {
   const auto& L = ls().L;
   std::size_t k = 0;
@@ -100,6 +119,26 @@ void BM_MapSample(benchmark::State& st) {
   rate(st);
 }
 BENCHMARK(BM_MapSample)->Arg(0)->Arg(1)->ArgName("key_fields");
+
+// The same in blocks of 256 samples, as the sweep engine evaluates them (batched metrics): the issue's
+// throughput figure is BM_MapBlock/key_fields:1.
+void BM_MapBlock(benchmark::State& st) {
+  Setup& s = setup();
+  const map::MapSpec& m = s.maps[static_cast<std::size_t>(st.range(0))];
+  map::SampleEvaluator ev(m, s.ctx, std::nullopt);
+  constexpr std::size_t kBlock = 256;
+  std::vector<double> out(kBlock * ev.field_count()), keys(3 * kBlock);
+  std::vector<Vec3> centres(kBlock);
+  std::uint64_t i = 0;
+  for (auto _ : st) {
+    ev.evaluate(i, kBlock, out.data(), centres.data(), keys.data());
+    benchmark::DoNotOptimize(out.data());
+    i = (i + 7919 * kBlock) % (m.grid.size() - kBlock);
+  }
+  rate(st, kBlock);
+  st.SetLabel(eigen6_isa());
+}
+BENCHMARK(BM_MapBlock)->Arg(0)->Arg(1)->ArgName("key_fields");
 
 // The engine end to end without the final formats: 1e6 samples in 16384-sample chunks, persisted.
 void BM_SweepEngine(benchmark::State& st) {

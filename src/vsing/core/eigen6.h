@@ -1,5 +1,6 @@
 // Fixed-size 6×6 kernels for the three-point case: symmetric eigenvalues (Householder tridiagonalisation,
-// implicit QL with Wilkinson-type shifts, values only: the classic tred2 + tqli pair, Golub & Van Loan §8.3),
+// then the root-free implicit QL of Pal, Walker and Kahan with Wilkinson-type shifts, values only, as in
+// LAPACK dsterf; Golub & Van Loan §8.3),
 // a partial-pivoting LU determinant, and the singular values of L built on them. No allocation.
 //
 // Each kernel also comes batched over kLanes6 lane-interleaved matrices, which is what sweeps use: the lanes

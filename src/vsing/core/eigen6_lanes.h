@@ -31,6 +31,8 @@ struct Scalar {
   static D sel(M m, D a, D b) { return m ? a : b; }
   static bool lane(M m, int) { return m; }
   static double lane(D x, int) { return x; }
+  static bool any(M m) { return m; }
+  static double max(D x) { return x; }
   static D load(const double* p) { return *p; }
   static void store(double* p, D x) { *p = x; }
 };
@@ -74,6 +76,17 @@ struct Vector {
   static D sel(M m, D a, D b) { return m ? a : b; }
   static bool lane(M m, int k) { return m[k] != 0; }
   static double lane(D x, int k) { return x[k]; }
+  // Branch-free reductions (a branch per lane mispredicts).
+  static bool any(M m) {
+    std::int64_t r = 0;
+    for (int k = 0; k < N; ++k) r |= m[k];
+    return r != 0;
+  }
+  static double max(D x) {
+    double r = x[0];
+    for (int k = 1; k < N; ++k) r = x[k] > r ? x[k] : r;
+    return r;
+  }
   static D load(const double* p) {
     D r;
     std::memcpy(&r, p, sizeof r);
@@ -118,22 +131,17 @@ struct Twin {
   static D sel(M m, D a, D b) { return {V0::sel(m.lo, a.lo, b.lo), V0::sel(m.hi, a.hi, b.hi)}; }
   static bool lane(M m, int k) { return k < V0::kWidth ? V0::lane(m.lo, k) : V0::lane(m.hi, k - V0::kWidth); }
   static double lane(D x, int k) { return k < V0::kWidth ? V0::lane(x.lo, k) : V0::lane(x.hi, k - V0::kWidth); }
+  static bool any(M m) { return V0::any(m.lo | m.hi); }
+  static double max(D x) { return V0::max(V0::sel(x.lo > x.hi, x.lo, x.hi)); }
 };
 
-template <class V>
-bool any(typename V::M m, int lanes) {
-  for (int k = 0; k < lanes; ++k)
-    if (V::lane(m, k)) return true;
-  return false;
-}
 
-/// tred2 (Householder to tridiagonal, values only) + tqli (implicit QL, Wilkinson-type shift), eigenvalues
+/// tred2 (Householder to tridiagonal, values only) + root-free QL (Pal–Walker–Kahan, as LAPACK dsterf), eigenvalues
 /// ascending (a sorting network). a: the lower triangle of the matrix, overwritten.
 template <class V>
 void eigenvalues_lanes(typename V::D (&a)[6][6], typename V::D (&ev)[6]) {
   using D = typename V::D;
   using M = typename V::M;
-  constexpr int W = V::kWidth;
   constexpr int n = 6;
   const D zero = V::splat(0.0), one = V::splat(1.0), two = V::splat(2.0);
   D d[n], e[n];
@@ -181,9 +189,15 @@ void eigenvalues_lanes(typename V::D (&a)[6][6], typename V::D (&ev)[6]) {
   for (int i = 1; i < n; ++i) e[i - 1] = e[i];
   e[n - 1] = zero;
 
-  // Implicit QL on (d, e), values only. Per lane: m is the first negligible off-diagonal at or after l; the
-  // lane iterates while m != l (at most 60 times: finite input needs a few, NaN input must not loop).
-  const D eps = V::splat(kEps);
+  // Root-free implicit QL on (d, e²): the Pal–Walker–Kahan variant (LAPACK dsterf, QL branch), which
+  // needs no square root in the rotation chain: two divisions per rotation instead of a square root and a
+  // division, on the critical path of every iteration. Per lane: m is the first negligible off-diagonal at
+  // or after l (|e_m| ≤ ε(|d_m| + |d_m+1|), tqli's test, squared); a 2×2 block left at the top is solved in
+  // closed form (dlae2); otherwise the lane iterates (at most 60 times: finite input needs a few, NaN
+  // input must not loop).
+  D e2[n];
+  for (int i = 0; i < n; ++i) e2[i] = e[i] * e[i];
+  const D eps2 = V::splat(kEps * kEps), half = V::splat(0.5);
   for (int l = 0; l < n; ++l) {
     D iter = zero;
     M done = zero != zero;
@@ -191,49 +205,60 @@ void eigenvalues_lanes(typename V::D (&a)[6][6], typename V::D (&ev)[6]) {
       D m = V::splat(n - 1);
       for (int mm = n - 2; mm >= l; --mm) {
         const D dd = V::abs(d[mm]) + V::abs(d[mm + 1]);
-        m = V::sel(V::abs(e[mm]) <= eps * dd, V::splat(mm), m);
+        m = V::sel(e2[mm] <= eps2 * (dd * dd), V::splat(mm), m);
       }
+      for (int mm = l; mm < n - 1; ++mm) e2[mm] = V::sel((!done) & (m == V::splat(mm)), zero, e2[mm]);
       done = done | (m == V::splat(l));
+      if (l + 1 < n) {
+        // dlae2 on [[d_l, e_l], [e_l, d_l+1]]: rt1 is the eigenvalue of larger magnitude, rt2 from the
+        // determinant (no cancellation).
+        const M pair = (!done) & (m == V::splat(l + 1));
+        if (V::any(pair)) {
+          const D ta = d[l], tc = d[l + 1], b = V::sqrt(e2[l]);
+          const D sm = ta + tc, df = ta - tc;
+          const D rt = V::sqrt(df * df + (b + b) * (b + b));
+          const M big_a = V::abs(ta) > V::abs(tc);
+          const D acmx = V::sel(big_a, ta, tc), acmn = V::sel(big_a, tc, ta);
+          const D rt1 = V::sel(sm < zero, half * (sm - rt), half * (sm + rt));
+          const D rt2 = (acmx / rt1) * acmn - (b / rt1) * b;
+          const M flat = sm == zero;
+          d[l] = V::sel(pair, V::sel(flat, half * rt, rt1), d[l]);
+          d[l + 1] = V::sel(pair, V::sel(flat, -half * rt, rt2), d[l + 1]);
+          e2[l] = V::sel(pair, zero, e2[l]);
+          done = done | pair;
+        }
+      }
       iter = V::sel(done, iter, iter + one);
       done = done | (iter > V::splat(60));
-      M alive = !done;
-      if (!any<V>(alive, W)) break;  // every lane has converged for this l
-      int m_top = l;
-      for (int k = 0; k < W; ++k)
-        if (V::lane(alive, k) && V::lane(m, k) > m_top) m_top = static_cast<int>(V::lane(m, k));
+      const M alive = !done;
+      if (!V::any(alive)) break;  // every lane has converged for this l
+      const int m_top = static_cast<int>(V::max(V::sel(alive, m, V::splat(l))));
       D dm = d[n - 1];
       for (int mm = l + 1; mm < n - 1; ++mm) dm = V::sel(m == V::splat(mm), d[mm], dm);
-      D g = (d[l + 1] - d[l]) / (two * e[l]);
-      const D r0 = V::sqrt(g * g + one);
-      g = dm - d[l] + e[l] / (g + V::sel(g >= zero, V::abs(r0), -V::abs(r0)));
-      D s = one, c = one, p = zero;
-      M split = zero != zero;  // the rotation chain met an exact zero: this lane restarts its iteration
+      // Wilkinson-type shift from the top 2×2.
+      const D p0 = d[l];
+      const D rte = V::sqrt(e2[l]);
+      const D sg = (d[l + 1] - p0) / (two * rte);
+      const D r0 = V::sqrt(sg * sg + one);
+      const D sigma = p0 - rte / (sg + V::sel(sg >= zero, r0, -r0));
+      D c = one, s = zero, gamma = dm - sigma, p = gamma * gamma;
       for (int i = m_top - 1; i >= l; --i) {
         const M run = alive & (V::splat(i) < m);
-        const D f = s * e[i];
-        const D b = c * e[i];
-        // sqrt instead of std::hypot (several times slower): G = LᵀL of image-point Jacobians has entries
-        // far from overflow (|G| < 1e150 is needed).
-        const D r = V::sqrt(f * f + g * g);
-        e[i + 1] = V::sel(run, r, e[i + 1]);
-        const M hit = run & (r == zero);
-        const M rot = run & (r != zero);
+        const D bb = e2[i];
+        const D r = p + bb;
+        e2[i + 1] = V::sel(run & (V::splat(i + 1) < m), s * r, e2[i + 1]);
         const D inv_r = one / r;
-        const D s2 = f * inv_r, c2 = g * inv_r;
-        const D g2 = d[i + 1] - p;
-        const D r2 = (d[i] - g2) * s2 + two * c2 * b;
-        const D p2 = s2 * r2;
-        d[i + 1] = V::sel(rot, g2 + p2, V::sel(hit, d[i + 1] - p, d[i + 1]));
-        s = V::sel(rot, s2, s);
-        c = V::sel(rot, c2, c);
-        p = V::sel(rot, p2, p);
-        g = V::sel(rot, c2 * r2 - b, g);
-        split = split | hit;
-        alive = alive & !hit;
+        const D c2 = p * inv_r, s2 = bb * inv_r;
+        const D g2 = c2 * (d[i] - sigma) - s2 * gamma;
+        d[i + 1] = V::sel(run, gamma + (d[i] - g2), d[i + 1]);
+        const D p2 = V::sel(c2 != zero, (g2 * g2) / c2, c * bb);
+        c = V::sel(run, c2, c);
+        s = V::sel(run, s2, s);
+        gamma = V::sel(run, g2, gamma);
+        p = V::sel(run, p2, p);
       }
-      d[l] = V::sel(alive, d[l] - p, d[l]);
-      e[l] = V::sel(alive, g, e[l]);
-      for (int mm = l + 1; mm < n; ++mm) e[mm] = V::sel((alive | split) & (m == V::splat(mm)), zero, e[mm]);
+      e2[l] = V::sel(alive, s * p, e2[l]);
+      d[l] = V::sel(alive, sigma + gamma, d[l]);
     }
   }
   // Ascending order: an optimal 12-comparator network for 6 keys.

@@ -93,14 +93,34 @@ void compute_metrics3(const Batch6& L, const Vec6& s, double rank_rtol, Metrics 
       for (int c = 0; c < 6; ++c)
         for (int k = 0; k < kLanes6; ++k) W.a[r][c][k] = noise.sqrt_s[r] * L.a[r][c][k];
     singular_values6(W, sigma_w, det_w);
+  } else {
+    for (int k = 0; k < kLanes6; ++k) sigma_w.v[0][k] = sigma_w.v[5][k] = 0.0;
+  }
+  // finish_square lane by lane, its arithmetic in loops over the lanes (which vectorise), the same
+  // operations in the same order per lane.
+  alignas(64) double trace[kLanes6], row[kLanes6];
+  for (int k = 0; k < kLanes6; ++k) trace[k] = 0.0;
+  for (int r = 0; r < 6; ++r) {
+    for (int k = 0; k < kLanes6; ++k) row[k] = 0.0;
+    for (int c = 0; c < 6; ++c)
+      for (int k = 0; k < kLanes6; ++k) row[k] += L.a[r][c][k] * L.a[r][c][k];
+    for (int k = 0; k < kLanes6; ++k) trace[k] += s[r] * row[k];
   }
   for (int k = 0; k < lanes; ++k) {
     Metrics& m = out[k];
-    m = Metrics{};
     for (int i = 0; i < 6; ++i) m.sigma[i] = sigma.v[i][k];
     m.det_L = det[k];
-    const double sw0 = noise.isotropic ? 0.0 : sigma_w.v[0][k], sw5 = noise.isotropic ? 0.0 : sigma_w.v[5][k];
-    finish_square(m, [&](int r, int c) { return L.a[r][c][k]; }, s, noise, sw0, sw5, rank_rtol);
+    m.trace_F = trace[k];
+    m.det_F = m.det_L * m.det_L * noise.prod;
+    m.logdet_F = 2.0 * std::log(std::abs(m.det_L)) + noise.sum_log;
+    if (noise.isotropic) {
+      m.lambda_min_F = s[0] * m.sigma[5] * m.sigma[5];
+      m.lambda_max_F = s[0] * m.sigma[0] * m.sigma[0];
+    } else {
+      m.lambda_min_F = sigma_w.v[5][k] * sigma_w.v[5][k];
+      m.lambda_max_F = sigma_w.v[0][k] * sigma_w.v[0][k];
+    }
+    finish(m, rank_rtol);
   }
 }
 

@@ -22,10 +22,23 @@ class SampleEvaluator {
   /// given, receives (valid, singular, σ_min) whatever the selected fields (σ_min: the cone's minimum).
   /// Throws GeometryError when a look-at target coincides with the centre.
   Vec3 evaluate(std::uint64_t index, double* out, double* key = nullptr) const;
+  /// The same for samples [first, first + count): rows of field_count() doubles in `out`, centres in
+  /// `centres`, 3 keys per sample in `keys`. Three-point metrics go through the batched kernels, so a block
+  /// is several times faster per sample than one sample at a time, with the same bytes.
+  void evaluate(std::uint64_t first, std::size_t count, double* out, Vec3* centres, double* keys = nullptr) const;
 
  private:
-  /// One orientation's numbers in the internal layout; false when the sample is not valid.
-  bool eval_one(const Pose& w_T_c, double* all) const;
+  /// Three points: one orientation's pose-only numbers in the internal layout (quaternion, image points,
+  /// depths, distance to the cylinder, in_fov; the metric slots NaN) and its L; false when a point is not
+  /// in front of the camera.
+  bool geometry(const Pose& w_T_c, double* v, Mat6& Lm) const;
+  /// The pose's own slots of a record (quaternion and distance to the cylinder when selected, NaN
+  /// elsewhere), and the flags reset.
+  void pose_fields(const Pose& w_T_c, double* v) const;
+  /// Writes the metric slots (and singular, valid) of one orientation's record.
+  void store_metrics(const Metrics& m, double* v) const;
+  /// Records of `count` orientations (internal layout, consecutive).
+  void eval_orientations(const Pose* poses, std::size_t count, double* records) const;
   Pose orientation_at(std::uint64_t index, int k, const Vec3& w_c) const;
 
   const MapSpec& spec_;
@@ -34,6 +47,8 @@ class SampleEvaluator {
   std::vector<std::string> all_;  ///< available_fields() of the spec
   std::vector<int> selected_;     ///< indices into all_
   int n_points_;
+  bool need_quaternion_ = false, need_cylinder_ = false;
+  std::vector<int> direct_;  ///< without a cone: the record slot of each selected field (negative: u, v)
 };
 
 }  // namespace vsing::map

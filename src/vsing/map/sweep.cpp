@@ -116,23 +116,33 @@ void compute_chunk(const SampleEvaluator& ev, const MapSpec& spec, std::uint64_t
   const std::uint64_t n = spec.grid.size(), lo = c * spec.chunk_size, hi = std::min(n, lo + spec.chunk_size);
   const std::size_t nf = ev.field_count(), rec = 3 + nf;
   std::vector<float> buf(static_cast<std::size_t>(hi - lo) * rec);
-  std::vector<double> row(nf);
+  // Blocks of samples: the batched metrics need several orientations at once (sample.h).
+  constexpr std::uint64_t kBlock = 256;
+  std::vector<double> rows(static_cast<std::size_t>(kBlock) * nf), keys(3 * kBlock);
+  std::vector<Vec3> centres(kBlock);
   Stats st(nf);
-  double key[3];
   std::uint64_t since = 0;
-  for (std::uint64_t i = lo; i < hi; ++i) {
-    const Vec3 p = ev.evaluate(i, row.data(), key);
-    float* r = &buf[static_cast<std::size_t>(i - lo) * rec];
-    r[0] = static_cast<float>(p.x()), r[1] = static_cast<float>(p.y()), r[2] = static_cast<float>(p.z());
-    for (std::size_t f = 0; f < nf; ++f) r[3 + f] = static_cast<float>(row[f]);
-    ++st.count;
-    if (key[0] != 0) {
-      ++st.valid;
-      st.singular += key[1] != 0;
-      if (std::isfinite(key[2]) && !(key[2] >= st.min_sigma)) st.min_sigma = key[2], st.min_index = i, st.min_pos = p;
-      for (std::size_t f = 0; f < nf; ++f) st.add_field(f, row[f]);
+  for (std::uint64_t b = lo; b < hi; b += kBlock) {
+    const std::size_t count = static_cast<std::size_t>(std::min(kBlock, hi - b));
+    ev.evaluate(b, count, rows.data(), centres.data(), keys.data());
+    for (std::size_t s = 0; s < count; ++s) {
+      const std::uint64_t i = b + s;
+      const Vec3& p = centres[s];
+      const double* row = &rows[s * nf];
+      const double* key = &keys[3 * s];
+      float* r = &buf[static_cast<std::size_t>(i - lo) * rec];
+      r[0] = static_cast<float>(p.x()), r[1] = static_cast<float>(p.y()), r[2] = static_cast<float>(p.z());
+      for (std::size_t f = 0; f < nf; ++f) r[3 + f] = static_cast<float>(row[f]);
+      ++st.count;
+      if (key[0] != 0) {
+        ++st.valid;
+        st.singular += key[1] != 0;
+        if (std::isfinite(key[2]) && !(key[2] >= st.min_sigma)) st.min_sigma = key[2], st.min_index = i, st.min_pos = p;
+        for (std::size_t f = 0; f < nf; ++f) st.add_field(f, row[f]);
+      }
     }
-    if (++since == 4096) progress.add(since), since = 0;
+    since += count;
+    if (since >= 4096) progress.add(since), since = 0;
   }
   progress.add(since);
   {
