@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "command.h"
+#include "vsing/core/eigen6.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"vsing: singularity maps, cylinder reconstruction and active-vision servoing for three-point visual servoing"};
@@ -9,6 +10,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   vsing::app::setup_commands(app);
   try {
+    vsing::eigen6_isa();  // a bad VSING_ISA is reported before any work starts
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);

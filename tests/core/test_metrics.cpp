@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include <Eigen/SVD>
 #include <Eigen/Eigenvalues>
 #include <random>
@@ -55,6 +57,40 @@ TEST(Metrics, FisherMetricsMatchTheirDefinitions) {
   const Metrics g = compute_metrics(MatX6(L), VecX(s));
   EXPECT_NEAR(g.lambda_min_F, m.lambda_min_F, 1e-9 * m.lambda_min_F);
   EXPECT_NEAR(g.trace_F, m.trace_F, 1e-12 * m.trace_F);
+}
+
+// The batched compute_metrics3 (what sweeps use) equals the one-matrix one bit for bit, for isotropic and
+// anisotropic noise, and writes only the lanes it is asked for.
+TEST(Metrics, BatchedMetricsEqualTheOneMatrixMetricsBitForBit) {
+  std::mt19937 rng(31);
+  Vec6 aniso;
+  aniso << 4, 1, 2, 3, 0.5, 6;
+  auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  for (const Vec6& s : {Vec6(Vec6::Constant(2.5)), aniso})
+    for (int b = 0; b < 8; ++b) {
+      Batch6 batch;
+      Mat6 L[kLanes6];
+      for (int k = 0; k < kLanes6; ++k) {
+        const Points3 pts = test::random_triangle(rng);
+        L[k] = L_at(pts, test::random_view(rng, pts));
+        if (k == 5) L[k] = L_at(pts, look_at(test::centre_at_distance(pts, 0.0, 0.5, 1.0), pts[0]));  // on the cylinder
+        batch.set(k, L[k]);
+      }
+      const int lanes = b == 7 ? 5 : kLanes6;
+      Metrics out[kLanes6];
+      out[kLanes6 - 1].trace_F = -1.0;  // must stay untouched when lanes < kLanes6
+      compute_metrics3(batch, s, kDefaultRankRtol, out, lanes);
+      for (int k = 0; k < lanes; ++k) {
+        const Metrics m = compute_metrics3(L[k], s);
+        for (int i = 0; i < 6; ++i) EXPECT_TRUE(same(out[k].sigma[i], m.sigma[i])) << k;
+        EXPECT_EQ(out[k].rank, m.rank);
+        for (auto [x, y] : {std::pair{out[k].cond, m.cond}, {out[k].det_L, m.det_L}, {out[k].trace_F, m.trace_F},
+                            {out[k].det_F, m.det_F}, {out[k].logdet_F, m.logdet_F},
+                            {out[k].lambda_min_F, m.lambda_min_F}, {out[k].lambda_max_F, m.lambda_max_F}})
+          EXPECT_TRUE(same(x, y)) << "lane " << k << ": " << x << " vs " << y;
+      }
+      if (lanes < kLanes6) EXPECT_EQ(out[kLanes6 - 1].trace_F, -1.0);
+    }
 }
 
 TEST(Metrics, DetIdentityHoldsOnRandomTrianglesAndPoses) {

@@ -83,6 +83,28 @@ TEST(MapCli, BadInputGetsAMessageANonZeroExitAndNoCompleteLookingOutput) {
   EXPECT_NE(r2.err.find("--points"), std::string::npos) << r2.err;
 }
 
+// The batched kernels run on the best instruction set the CPU has (VSING_ISA sets a ceiling): every one
+// gives the same bytes, and a bad VSING_ISA is a clear error before anything is written.
+TEST(MapCli, SameBytesOnEveryInstructionSet) {
+  TempDir t;
+  const fs::path P = points_file(t);
+  const std::string base = "sweep --points " + q(P) + " --slice z=0.3 --extent=-0.2,0.2,-0.2,0.2 --resolution 41 --no-pictures ";
+  ASSERT_EQ(run_vsing(base + "-o " + q(t / "best")).exit_code, 0);
+  const std::string isa = nlohmann::json::parse(slurp(t / "best" / "manifest.json"))["versions"]["kernels"];
+  EXPECT_TRUE(isa == "avx512" || isa == "avx2" || isa == "generic") << isa;
+  for (const char* lower : {"avx2", "generic"}) {
+    const auto r = vsing::test::run_shell(std::string("VSING_ISA=") + lower + " '" + VSING_BINARY + "' " + base + "-o " +
+                                          q(t / lower));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    for (const char* f : {"slice.pcd", "slice.csv", "slice.ply", "slice.summary.json"})
+      EXPECT_TRUE(slurp(t / "best" / f) == slurp(t / lower / f)) << lower << " " << f;
+  }
+  const auto bad = vsing::test::run_shell(std::string("VSING_ISA=sse9 '") + VSING_BINARY + "' " + base + "-o " + q(t / "bad"));
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("VSING_ISA='sse9': expected avx512, avx2 or generic"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(t / "bad"));
+}
+
 TEST(MapCli, ShardsMergeAndInterruptedRunsContinue) {
   TempDir t;
   const fs::path P = points_file(t);

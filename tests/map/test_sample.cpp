@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "map_test_util.h"
 #include "vsing/map/sample.h"
@@ -52,6 +53,51 @@ TEST(MapSample, MatchesEvaluatePoseAndTheDetIdentity) {
     EXPECT_EQ(v[col(m, "valid")], 1.0);
     EXPECT_DOUBLE_EQ(v[col(m, "u")], c.x());
   }
+}
+
+// Blocks of samples (the sweep engine's path, through the batched metrics) give the same bytes as one
+// sample at a time, for every orientation policy, a field of view, and four points (no batching), with
+// block sizes that are not multiples of the batch width.
+TEST(MapSample, BlocksEqualOneSampleAtATime) {
+  const std::string cam = "camera: {fx: 800, fy: 800, u0: 320, v0: 240, width: 640, height: 480}\n";
+  const std::string box = "type: box, extent: [-0.3, 0.3, -0.3, 0.3, 0.05, 0.6], resolution: [7, 6, 5]";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"    - {name: a, " + box + "}\n", ""},
+      {"    - {name: b, " + box + ", fov: true, orientation: {policy: look_at, target: [0.02, 0.0, 0.0], roll_deg: 20}}\n", cam},
+      {"    - {name: c, " + box + ", orientation: {policy: cone, count: 5, half_angle_deg: 25, seed: 3}}\n", ""},
+      {"    - {name: d, " + box + ", orientation: {policy: fixed, quaternion: [0, 1, 0, 0]}}\n", ""},
+      {"    - {name: e, type: vertical, extent: [-0.3, 0.3, 0.02, 0.5], resolution: [23, 19],"
+       " fields: [sigma_min, cond, det_L, lambda_min_F, cyl_distance]}\n", ""},
+  };
+  auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  for (int four = 0; four < 2; ++four)
+    for (const auto& [yaml, extra] : cases) {
+      if (four && yaml.find("vertical") != std::string::npos) continue;  // needs the three points' cylinder
+      const std::string pts4 = four ? "points:\n  - [0.10, 0.00, 0.0]\n  - [-0.05, 0.08, 0.0]\n  - [-0.07, -0.06, 0.0]\n  - [0.0, 0.02, 0.05]\n" : "";
+      const Scenario sc = four ? parse_scenario("name: t\n" + pts4 + extra + "sweep:\n  maps:\n" + yaml, "t.yaml")
+                               : map_scenario("  maps:\n" + yaml, extra);
+      const MapSpec m = maps_of(sc).at(0);
+      const EvalContext ctx = make_eval_context(sc);
+      SampleEvaluator ev(m, ctx, sc.camera);
+      const std::size_t nf = ev.field_count(), n = m.grid.size();
+      std::vector<double> one(nf), key1(3), rows(n * nf), keys(3 * n);
+      std::vector<Vec3> centres(n);
+      for (std::size_t first = 0, bs = 1; first < n; first += bs, bs = bs * 3 + 1) {
+        const std::size_t count = std::min(bs, n - first);
+        ev.evaluate(first, count, rows.data() + first * nf, centres.data() + first, keys.data() + 3 * first);
+      }
+      int singular = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const Vec3 c = ev.evaluate(i, one.data(), key1.data());
+        ASSERT_EQ(c, centres[i]);
+        for (std::size_t f = 0; f < nf; ++f)
+          ASSERT_TRUE(same(one[f], rows[i * nf + f])) << m.name << " sample " << i << " field " << m.fields[f] << ": " << one[f] << " vs " << rows[i * nf + f];
+        for (int k = 0; k < 3; ++k) ASSERT_TRUE(same(key1[static_cast<std::size_t>(k)], keys[3 * i + static_cast<std::size_t>(k)]));
+        singular += keys[3 * i + 1] != 0;
+      }
+      // The vertical slice through the axis crosses the cylinder: singular samples are among the compared.
+      if (m.name == "e" && !four) EXPECT_GT(singular, 0);
+    }
 }
 
 TEST(MapSample, HorizontalSliceMinimaLieOnTheCircumcircleAndTheSignFlipsAcrossIt) {

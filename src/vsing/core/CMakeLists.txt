@@ -14,7 +14,6 @@ set_source_files_properties(eigen6.cpp metrics.cpp PROPERTIES COMPILE_OPTIONS "$
 set(VSING_EIGEN6_ISAS "generic;Generic;")
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   list(APPEND VSING_EIGEN6_ISAS "avx2;Avx2;-march=x86-64-v3" "avx512;Avx512;-march=x86-64-v4")
-  target_compile_definitions(vsing_core PRIVATE VSING_EIGEN6_X86)
 endif()
 list(LENGTH VSING_EIGEN6_ISAS n)
 math(EXPR last "${n} - 1")

@@ -23,7 +23,7 @@ const detail::Eigen6Kernels& pick_kernels() {
   const std::string want = env ? env : "";
   if (!want.empty() && want != "avx512" && want != "avx2" && want != "generic")
     throw Error("environment variable VSING_ISA='" + want + "': expected avx512, avx2 or generic (or unset)");
-#if defined(VSING_EIGEN6_X86)
+#if defined(__x86_64__)  // built for x86-64 with GCC or Clang (src/vsing/core/CMakeLists.txt)
   __builtin_cpu_init();
   const bool v4 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
                   __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl") &&

@@ -19,7 +19,7 @@ struct Eigen6Kernels {
 };
 
 extern const Eigen6Kernels kEigen6Generic;
-#if defined(VSING_EIGEN6_X86)
+#if defined(__x86_64__)  // built for x86-64 with GCC or Clang (src/vsing/core/CMakeLists.txt)
 extern const Eigen6Kernels kEigen6Avx2;
 extern const Eigen6Kernels kEigen6Avx512;
 #endif

@@ -5,6 +5,7 @@
 #include <ctime>
 #include <yaml-cpp/yaml.h>
 
+#include "vsing/core/eigen6.h"
 #include "vsing/io/atomic_file.h"
 
 #ifndef VSING_VERSION
@@ -21,6 +22,7 @@ nlohmann::json build_versions() {
   v["nlohmann_json"] = std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." + std::to_string(NLOHMANN_JSON_VERSION_MINOR) +
                        "." + std::to_string(NLOHMANN_JSON_VERSION_PATCH);
   v["compiler"] = std::string("gcc ") + __VERSION__;
+  v["kernels"] = eigen6_isa();  // the instruction set of the batched 6×6 kernels (same bytes on each)
   return v;
 }
 
