@@ -79,10 +79,18 @@ Pose look_at(const Vec3& w_c, const Vec3& w_target, double roll, const Vec3& w_u
   const double dn = d.norm();
   if (!(dn > 1e-12)) throw GeometryError("look-at target coincides with the camera centre");
   const Vec3 z = d / dn;
-  Vec3 up = w_up.normalized();
-  if (z.cross(up).norm() < 1e-9) up = Vec3::UnitX();
+  // (Sweeps call this per sample: a unit `up` is not renormalised, and z × up is formed once; the same
+  // numbers as normalising and forming it twice, since u / 1 = u.)
+  Vec3 up = w_up.squaredNorm() == 1.0 ? w_up : w_up.normalized();
+  Vec3 z_up = z.cross(up);
+  double z_up_norm = z_up.norm();
+  if (z_up_norm < 1e-9) {
+    up = Vec3::UnitX();
+    z_up = z.cross(up);
+    z_up_norm = z_up.norm();
+  }
   // Camera y points down (away from up), x = y × z completes a right-handed frame.
-  Vec3 x = z.cross(up).normalized();
+  Vec3 x = z_up / z_up_norm;
   // For a camera looking horizontally with up = +z: x = z × up points to the right of the view.
   // (x right, y down, z forward is right-handed: x × y = z.)
   Vec3 y = z.cross(x);
