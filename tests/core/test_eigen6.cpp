@@ -111,6 +111,18 @@ TEST(Eigen6, GradedClusteredAndSplitSpectra) {
       const double scale = ref.cwiseAbs().maxCoeff();
       for (int i = 0; i < 6; ++i) EXPECT_NEAR(got[i], ref[i], 64 * 2.2e-16 * scale) << lam.transpose() << " trial " << t;
     }
+  // Scale: the root-free QL squares the off-diagonals, so it is specified for entries within 1e±100
+  // (eigen6.h); at 1e±60 it must agree with Eigen to the same relative bound.
+  for (double scale : {1e60, 1e-60})
+    for (int t = 0; t < 50; ++t) {
+      Mat6 B;
+      for (int i = 0; i < 36; ++i) B.data()[i] = g(rng);
+      const Mat6 S = scale * (B + B.transpose());
+      const Vec6 ref = Eigen::SelfAdjointEigenSolver<Mat6>(S, Eigen::EigenvaluesOnly).eigenvalues();
+      const Vec6 got = symmetric_eigenvalues6(S);
+      const double big = ref.cwiseAbs().maxCoeff();
+      for (int i = 0; i < 6; ++i) EXPECT_NEAR(got[i], ref[i], 64 * 2.2e-16 * big) << scale << " trial " << t;
+    }
   // Three 2×2 blocks (the closed form runs on each) and a 2×2 block beside a 4×4 one.
   Mat6 blocks = Mat6::Zero();
   blocks.block<2, 2>(0, 0) << 4, 1, 1, 3;

@@ -29,7 +29,8 @@ struct Batch6Vec {
 };
 
 /// Eigenvalues (ascending) of a symmetric 6×6 matrix (only its lower triangle is read). Backward stable:
-/// absolute accuracy of a few ε‖A‖.
+/// absolute accuracy of a few ε‖A‖, for entries of magnitude within 1e±100 (the QL works on squared
+/// off-diagonals; the matrices of vsing are far inside).
 Vec6 symmetric_eigenvalues6(const Mat6& A);
 /// The same for every lane of a batch (ev.v[i][k]: eigenvalue i of matrix k).
 void symmetric_eigenvalues6(const Batch6& A, Batch6Vec& ev);
