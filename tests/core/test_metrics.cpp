@@ -89,7 +89,9 @@ TEST(Metrics, BatchedMetricsEqualTheOneMatrixMetricsBitForBit) {
                             {out[k].lambda_min_F, m.lambda_min_F}, {out[k].lambda_max_F, m.lambda_max_F}})
           EXPECT_TRUE(same(x, y)) << "lane " << k << ": " << x << " vs " << y;
       }
-      if (lanes < kLanes6) EXPECT_EQ(out[kLanes6 - 1].trace_F, -1.0);
+      if (lanes < kLanes6) {
+        EXPECT_EQ(out[kLanes6 - 1].trace_F, -1.0);
+      }
     }
 }
 

@@ -40,18 +40,11 @@ struct Noise {
   }
 };
 
-// Everything after the singular values, for one matrix; `at(r, c)` reads L. sw0 and sw5: σ_max and σ_min
-// of S^½ L, read only when S is not isotropic. The one-matrix and batched paths both end here, so they
-// agree bit for bit.
-template <class At>
-void finish_square(Metrics& m, const At& at, const Vec6& s, const Noise& noise, double sw0, double sw5,
+// Everything after the singular values and trace F, for one matrix. sw0 and sw5: σ_max and σ_min of
+// S^½ L, read only when S is not isotropic. The one-matrix and batched paths both end here, and both form
+// trace F = Σ_r s_r Σ_c L_rc² in this order, so they agree bit for bit.
+void finish_square(Metrics& m, double trace, const Vec6& s, const Noise& noise, double sw0, double sw5,
                    double rank_rtol) {
-  double trace = 0.0;
-  for (int r = 0; r < 6; ++r) {
-    double row = 0.0;
-    for (int c = 0; c < 6; ++c) row += at(r, c) * at(r, c);
-    trace += s[r] * row;
-  }
   m.trace_F = trace;
   m.det_F = m.det_L * m.det_L * noise.prod;
   m.logdet_F = 2.0 * std::log(std::abs(m.det_L)) + noise.sum_log;
@@ -78,7 +71,13 @@ Metrics compute_metrics3(const Mat6& L, const Vec6& s, double rank_rtol) {
     const Vec6 sw = singular_values6(W);
     sw0 = sw[0], sw5 = sw[5];
   }
-  finish_square(m, [&](int r, int c) { return L(r, c); }, s, noise, sw0, sw5, rank_rtol);
+  double trace = 0.0;
+  for (int r = 0; r < 6; ++r) {
+    double row = 0.0;
+    for (int c = 0; c < 6; ++c) row += L(r, c) * L(r, c);
+    trace += s[r] * row;
+  }
+  finish_square(m, trace, s, noise, sw0, sw5, rank_rtol);
   return m;
 }
 
@@ -96,8 +95,7 @@ void compute_metrics3(const Batch6& L, const Vec6& s, double rank_rtol, Metrics 
   } else {
     for (int k = 0; k < kLanes6; ++k) sigma_w.v[0][k] = sigma_w.v[5][k] = 0.0;
   }
-  // finish_square lane by lane, its arithmetic in loops over the lanes (which vectorise), the same
-  // operations in the same order per lane.
+  // trace F in loops over the lanes (which vectorise): per lane the same operations in the same order.
   alignas(64) double trace[kLanes6], row[kLanes6];
   for (int k = 0; k < kLanes6; ++k) trace[k] = 0.0;
   for (int r = 0; r < 6; ++r) {
@@ -110,17 +108,7 @@ void compute_metrics3(const Batch6& L, const Vec6& s, double rank_rtol, Metrics 
     Metrics& m = out[k];
     for (int i = 0; i < 6; ++i) m.sigma[i] = sigma.v[i][k];
     m.det_L = det[k];
-    m.trace_F = trace[k];
-    m.det_F = m.det_L * m.det_L * noise.prod;
-    m.logdet_F = 2.0 * std::log(std::abs(m.det_L)) + noise.sum_log;
-    if (noise.isotropic) {
-      m.lambda_min_F = s[0] * m.sigma[5] * m.sigma[5];
-      m.lambda_max_F = s[0] * m.sigma[0] * m.sigma[0];
-    } else {
-      m.lambda_min_F = sigma_w.v[5][k] * sigma_w.v[5][k];
-      m.lambda_max_F = sigma_w.v[0][k] * sigma_w.v[0][k];
-    }
-    finish(m, rank_rtol);
+    finish_square(m, trace[k], s, noise, sigma_w.v[0][k], sigma_w.v[5][k], rank_rtol);
   }
 }
 
