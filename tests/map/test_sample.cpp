@@ -96,7 +96,9 @@ TEST(MapSample, BlocksEqualOneSampleAtATime) {
         singular += keys[3 * i + 1] != 0;
       }
       // The vertical slice through the axis crosses the cylinder: singular samples are among the compared.
-      if (m.name == "e" && !four) EXPECT_GT(singular, 0);
+      if (m.name == "e" && !four) {
+        EXPECT_GT(singular, 0);
+      }
     }
 }
 
