@@ -1,6 +1,9 @@
 // The batched 6×6 kernels for one instruction set: CMake compiles this file once per set, with
-// VSING_EIGEN6_ISA naming it (generic, avx2, avx512) and the matching -march. The lane width is the
-// register width, so GCC's vectors map onto whole registers.
+// VSING_EIGEN6_ISA naming it (generic, avx2, avx512) and the matching -march. A lane group is several
+// independent register-wide vectors in lockstep (GCC lowers vectors wider than a register element by
+// element, which is slower than scalar code): several QL chains in flight hide the latency of the
+// divisions. Measured on an AMD EPYC (Zen 4, medians of 10): AVX-512 2 × 8 lanes; AVX2 4 × 4 lanes
+// (1.14× over 2 × 4 for the metrics); generic 4 × 2 lanes (1.1× over 2 × 2).
 #include <cstring>
 
 #include "vsing/core/eigen6_kernels.h"
@@ -15,12 +18,12 @@ namespace vsing::detail {
 
 namespace {
 
-#if defined(__AVX512F__)
+#if defined(__AVX512F__)  // a 32-lane group (4 × 8) was no faster
 using V = Twin<Vector<8>>;
 #elif defined(__AVX__)
-using V = Twin<Vector<4>>;
+using V = Twin<Twin<Vector<4>>>;
 #else
-using V = Twin<Vector<2>>;
+using V = Twin<Twin<Vector<2>>>;
 #endif
 constexpr int kN = V::kWidth;
 static_assert(kLanes6 % kN == 0, "a batch is a whole number of vectors");

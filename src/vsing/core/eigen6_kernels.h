@@ -4,8 +4,8 @@
 
 namespace vsing {
 
-/// Matrices per batch: two vectors of registers (16 doubles: 2 AVX-512, 4 AVX2 or 8 SSE2 registers), so
-/// that two QL chains are in flight at once; measured: 16 lanes 1.4× faster than 8 per matrix, 32 no better.
+/// Matrices per batch: 16 doubles, 2 AVX-512, 4 AVX2 or 8 SSE2 registers, run as independent chains in
+/// lockstep (eigen6_isa.cpp); measured: 16 lanes 1.4× faster than 8 per matrix with AVX-512, 32 no better.
 inline constexpr int kLanes6 = 16;
 
 namespace detail {
