@@ -1,10 +1,12 @@
 // Cost per pose of the core: build L for three points and compute every metric; plus the references the
-// issue quotes (Eigen's JacobiSVD and SelfAdjointEigenSolver on 6×6), and the metric gradient.
+// issue quotes (Eigen's JacobiSVD and SelfAdjointEigenSolver on 6×6), the 6×6 eigenvalue kernel one matrix
+// at a time and batched, and the metric gradient.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
+#include "vsing/core/eigen6.h"
 #include "vsing/core/evaluate.h"
 #include "vsing/core/interaction.h"
 #include "vsing/core/metric_gradient.h"
@@ -77,6 +79,46 @@ void BM_ReferenceSelfAdjointEigen(benchmark::State& st) {
   st.counters["poses/s"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ReferenceSelfAdjointEigen);
+
+// The 6×6 eigenvalue kernel alone on Gram matrices LᵀL: one matrix, and a batch of kLanes6 (eigen6.h; the
+// label says which instruction set ran). The ratio is what lockstep lanes buy.
+struct Grams {
+  std::vector<Mat6, Eigen::aligned_allocator<Mat6>> G;
+  std::vector<Batch6> B;
+  Grams() {
+    const Grid& g = grid();
+    for (const auto& p : g.poses) {
+      const Mat6 L = interaction_matrix3(observe(p, g.ctx.points));
+      G.push_back(L.transpose() * L);
+    }
+    B.resize(G.size() / kLanes6);
+    for (std::size_t i = 0; i < B.size() * kLanes6; ++i) B[i / kLanes6].set(static_cast<int>(i % kLanes6), G[i]);
+  }
+};
+const Grams& grams() {
+  static Grams g;
+  return g;
+}
+void BM_Eigenvalues6(benchmark::State& st) {
+  const auto& G = grams().G;
+  std::size_t k = 0;
+  for (auto _ : st) benchmark::DoNotOptimize(symmetric_eigenvalues6(G[k++ % G.size()]));
+  st.counters["matrices/s"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Eigenvalues6);
+void BM_Eigenvalues6Batch(benchmark::State& st) {
+  const auto& B = grams().B;
+  Batch6Vec ev;
+  std::size_t k = 0;
+  for (auto _ : st) {
+    symmetric_eigenvalues6(B[k++ % B.size()], ev);
+    benchmark::DoNotOptimize(ev);
+  }
+  st.counters["matrices/s"] =
+      benchmark::Counter(static_cast<double>(st.iterations()) * kLanes6, benchmark::Counter::kIsRate);
+  st.SetLabel(eigen6_isa());
+}
+BENCHMARK(BM_Eigenvalues6Batch);
 
 void BM_MetricGradient(benchmark::State& st) {
   const Grid& g = grid();
