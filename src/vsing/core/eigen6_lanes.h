@@ -1,5 +1,5 @@
-// The 6×6 kernels of eigen6.h written once over a lane type: `Scalar` (one matrix) or `Vector<N>` (N
-// matrices in lockstep, one per lane of a GCC vector). Every lane runs the exact operation sequence of the
+// The 6×6 kernels of eigen6.h written once over a lane type: `Scalar` (one matrix), `Vector<N>` (N
+// matrices in lockstep, one per lane of a GCC vector) or `Twin<V>` (two V's side by side). Every lane runs the exact operation sequence of the
 // one-matrix algorithm (branches become per-lane selects, data-dependent loop bounds become masks), so a
 // lane's result does not depend on its neighbours or on N; with only correctly rounded IEEE operations (no
 // FMA contraction: every includer is compiled with -ffp-contract=off) the bytes are the same for one matrix
@@ -12,7 +12,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 
 namespace vsing::detail {
@@ -29,12 +28,8 @@ struct Scalar {
   static D sqrt(D x) { return std::sqrt(x); }
   static D abs(D x) { return std::abs(x); }
   static D sel(M m, D a, D b) { return m ? a : b; }
-  static bool lane(M m, int) { return m; }
-  static double lane(D x, int) { return x; }
   static bool any(M m) { return m; }
   static double max(D x) { return x; }
-  static D load(const double* p) { return *p; }
-  static void store(double* p, D x) { *p = x; }
 };
 
 /// N lanes: a GCC vector of N doubles, N the width of the target's registers (wider vectors are lowered
@@ -74,8 +69,6 @@ struct Vector {
   }
   static D abs(D x) { return (D)((M)x & std::numeric_limits<std::int64_t>::max()); }
   static D sel(M m, D a, D b) { return m ? a : b; }
-  static bool lane(M m, int k) { return m[k] != 0; }
-  static double lane(D x, int k) { return x[k]; }
   // Branch-free reductions (a branch per lane mispredicts).
   static bool any(M m) {
     std::int64_t r = 0;
@@ -87,12 +80,6 @@ struct Vector {
     for (int k = 1; k < N; ++k) r = x[k] > r ? x[k] : r;
     return r;
   }
-  static D load(const double* p) {
-    D r;
-    std::memcpy(&r, p, sizeof r);
-    return r;
-  }
-  static void store(double* p, D x) { std::memcpy(p, &x, sizeof x); }
 };
 
 /// Two independent vectors of V0 in lockstep: twice the lanes, and two dependency chains in flight, which
@@ -129,8 +116,6 @@ struct Twin {
   static D sqrt(D x) { return {V0::sqrt(x.lo), V0::sqrt(x.hi)}; }
   static D abs(D x) { return {V0::abs(x.lo), V0::abs(x.hi)}; }
   static D sel(M m, D a, D b) { return {V0::sel(m.lo, a.lo, b.lo), V0::sel(m.hi, a.hi, b.hi)}; }
-  static bool lane(M m, int k) { return k < V0::kWidth ? V0::lane(m.lo, k) : V0::lane(m.hi, k - V0::kWidth); }
-  static double lane(D x, int k) { return k < V0::kWidth ? V0::lane(x.lo, k) : V0::lane(x.hi, k - V0::kWidth); }
   static bool any(M m) { return V0::any(m.lo | m.hi); }
   static double max(D x) { return V0::max(V0::sel(x.lo > x.hi, x.lo, x.hi)); }
 };
