@@ -66,6 +66,10 @@ TEST(MapSample, BlocksEqualOneSampleAtATime) {
       {"    - {name: b, " + box + ", fov: true, orientation: {policy: look_at, target: [0.02, 0.0, 0.0], roll_deg: 20}}\n", cam},
       {"    - {name: c, " + box + ", orientation: {policy: cone, count: 5, half_angle_deg: 25, seed: 3}}\n", ""},
       {"    - {name: d, " + box + ", orientation: {policy: fixed, quaternion: [0, 1, 0, 0]}}\n", ""},
+      // Looking along +x (camera z = world x): from centres between the points some are behind the camera,
+      // so blocks mix valid samples with samples that stop half-way through their points.
+      {"    - {name: g, type: box, extent: [-0.12, 0.12, -0.1, 0.1, 0.05, 0.2], resolution: [13, 5, 4],"
+       " orientation: {policy: fixed, quaternion: [0.5, 0.5, 0.5, 0.5]}}\n", ""},
       {"    - {name: e, type: vertical, extent: [-0.3, 0.3, 0.02, 0.5], resolution: [23, 19],"
        " fields: [sigma_min, cond, det_L, lambda_min_F, cyl_distance]}\n", ""},
   };
@@ -86,7 +90,19 @@ TEST(MapSample, BlocksEqualOneSampleAtATime) {
         const std::size_t count = std::min(bs, n - first);
         ev.evaluate(first, count, rows.data() + first * nf, centres.data() + first, keys.data() + 3 * first);
       }
-      int singular = 0;
+      // And every pair of neighbours as a block of two (a valid sample followed by one that stops at a point
+      // behind the camera leaves one lane for the one-matrix kernel).
+      std::vector<double> pair_rows(2 * nf), pair_keys(6), single(nf);
+      std::vector<Vec3> pair_centres(2);
+      for (std::size_t first = 0; first + 1 < n; ++first) {
+        ev.evaluate(first, 2, pair_rows.data(), pair_centres.data(), pair_keys.data());
+        for (std::size_t j = 0; j < 2; ++j) {
+          ev.evaluate(first + j, single.data());
+          for (std::size_t f = 0; f < nf; ++f)
+            ASSERT_TRUE(same(single[f], pair_rows[j * nf + f])) << m.name << " pair at " << first << " field " << m.fields[f];
+        }
+      }
+      int singular = 0, valid = 0;
       for (std::size_t i = 0; i < n; ++i) {
         const Vec3 c = ev.evaluate(i, one.data(), key1.data());
         ASSERT_EQ(c, centres[i]);
@@ -94,10 +110,16 @@ TEST(MapSample, BlocksEqualOneSampleAtATime) {
           ASSERT_TRUE(same(one[f], rows[i * nf + f])) << m.name << " sample " << i << " field " << m.fields[f] << ": " << one[f] << " vs " << rows[i * nf + f];
         for (int k = 0; k < 3; ++k) ASSERT_TRUE(same(key1[static_cast<std::size_t>(k)], keys[3 * i + static_cast<std::size_t>(k)]));
         singular += keys[3 * i + 1] != 0;
+        valid += keys[3 * i] != 0;
       }
-      // The vertical slice through the axis crosses the cylinder: singular samples are among the compared.
+      // The vertical slice through the axis crosses the cylinder: singular samples are among the compared;
+      // the +x views have samples with points behind the camera (valid 0) among valid ones.
       if (m.name == "e" && !four) {
         EXPECT_GT(singular, 0);
+      }
+      if (m.name == "g") {
+        EXPECT_GT(valid, 0);
+        EXPECT_LT(valid, static_cast<int>(n));
       }
     }
 }

@@ -213,7 +213,10 @@ void SampleEvaluator::eval_orientations(const Pose* poses, std::size_t count, do
   Mat6 Lm;
   auto flush = [&] {
     if (lanes == 1) {  // one matrix: the one-matrix kernel (the same bytes, a sixteenth of the work)
-      store_metrics(compute_metrics3(Lm, ctx_.s.head<6>(), ctx_.rank_rtol), pending[0]);
+      Mat6 L0;  // from the batch: Lm may hold rows of a later pose that had a point behind the camera
+      for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j) L0(i, j) = batch.a[i][j][0];
+      store_metrics(compute_metrics3(L0, ctx_.s.head<6>(), ctx_.rank_rtol), pending[0]);
       lanes = 0;
       return;
     }
