@@ -107,7 +107,10 @@ SampleEvaluator::SampleEvaluator(const MapSpec& spec, const EvalContext& ctx, co
     if (L.fov) slot.push_back(L.in_fov);
     slot.push_back(L.valid);
     if (slot.size() != all_.size()) throw std::logic_error("sample layout and available_fields() disagree");
-    for (int idx : selected_) direct_.push_back(slot[static_cast<std::size_t>(idx)]);
+    for (int idx : selected_) {
+      direct_.push_back(slot[static_cast<std::size_t>(idx)]);
+      need_uv_ = need_uv_ || direct_.back() < 0;
+    }
   }
 }
 
@@ -266,7 +269,7 @@ void SampleEvaluator::evaluate(std::uint64_t first, std::size_t count, double* o
       const double* one = records.data() + s * rs;
       double* row = out + s * selected_.size();
       Vec2 uv(kNaN, kNaN);
-      if (spec_.grid.planar()) uv = spec_.grid.plane_uv(index);
+      if (need_uv_) uv = spec_.grid.plane_uv(index);
       for (std::size_t i = 0; i < direct_.size(); ++i) {
         const int j = direct_[i];
         row[i] = j >= 0 ? one[j] : (j == kSlotU ? uv.x() : uv.y());

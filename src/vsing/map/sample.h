@@ -47,7 +47,7 @@ class SampleEvaluator {
   std::vector<std::string> all_;  ///< available_fields() of the spec
   std::vector<int> selected_;     ///< indices into all_
   int n_points_;
-  bool need_quaternion_ = false, need_cylinder_ = false;
+  bool need_quaternion_ = false, need_cylinder_ = false, need_uv_ = false;
   std::vector<int> direct_;  ///< without a cone: the record slot of each selected field (negative: u, v)
 };
 
