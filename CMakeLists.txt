@@ -14,6 +14,12 @@ option(VSING_BUILD_TESTS "Build the test suite" ON)
 option(VSING_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(VSING_WITH_MPI "Build MPI support into vsing sweep" ON)
 
+# ccache, where installed, makes rebuilds and parallel checkouts cheap; it changes no output.
+find_program(VSING_CCACHE ccache)
+if(VSING_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${VSING_CCACHE})
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)  # before the libraries: their INSTALL_INTERFACE include dir needs it
 include(VsingDependencies)
