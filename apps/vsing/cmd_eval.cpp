@@ -5,12 +5,13 @@
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/eval_csv.h"
 #include "vsing/io/pose_csv.h"
+#include "vsing/io/pose_io.h"
 
 namespace vsing::app {
 namespace {
 
 struct EvalOptions {
-  std::string points, poses, out;
+  std::string points, poses, out, pose_format;
   double sigma = 1.0;
   double rank_rtol = kDefaultRankRtol;
 };
@@ -18,8 +19,9 @@ struct EvalOptions {
 void run_eval(const EvalOptions& o) {
   const Points3 pts = read_points_csv(o.points);
   validate_points(pts, o.points, 0, "points");
-  bool has_id = false;
-  const auto recs = read_poses_csv(o.poses, &has_id);
+  const PoseList list = read_pose_list(o.poses, resolve_pose_format(o.pose_format, o.poses, "command line", "--pose-format"));
+  const auto& recs = list.poses;
+  const bool has_id = list.has_id;
   Scenario sc = scenario_from_points(pts, "eval", o.sigma);
   sc.rank_rtol = o.rank_rtol;
   std::vector<Pose> poses;
@@ -42,7 +44,8 @@ CommandRegistrar reg(10, [](CLI::App& root) {
   auto opts = std::make_shared<EvalOptions>();
   auto* sub = root.add_subcommand("eval", "metrics of L and F at each pose of a pose CSV");
   sub->add_option("--points", opts->points, "object points CSV (X,Y,Z)")->required();
-  sub->add_option("--poses", opts->poses, "camera poses CSV ([id,]cx,cy,cz,qw,qx,qy,qz)")->required();
+  sub->add_option("--poses", opts->poses, "camera poses CSV ([id,]cx,cy,cz,qw,qx,qy,qz), or another format (--pose-format)")->required();
+  sub->add_option("--pose-format", opts->pose_format, "format of --poses: " + pose_format_choices() + " (default auto: by extension, see docs/conventions.md)");
   sub->add_option("-o,--output", opts->out, "output CSV")->required();
   sub->add_option("--sigma", opts->sigma, "image noise σx = σy in normalized units")->check(CLI::PositiveNumber);
   sub->add_option("--rank-rtol", opts->rank_rtol, "relative tolerance of the numerical rank")->check(CLI::PositiveNumber);

@@ -7,6 +7,7 @@
 #include "cmd_map_common.h"
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/pose_csv.h"
+#include "vsing/io/pose_io.h"
 #include "vsing/map/mpi_world.h"
 
 namespace vsing::app {
@@ -22,6 +23,7 @@ struct SweepCli {
   long seed = 1, chunk_size = -1, max_chunks = -1;  // chunk_size -1: not given
   int threads = 0;
   std::string shard, formats = "pcd,ply,csv";
+  std::string pose_format;  // of --poses
   bool keep_parts = false, no_pictures = false;
 };
 
@@ -73,6 +75,8 @@ std::string quick_map_yaml(const SweepCli& o) {
     if (!o.theta.empty()) y << "    theta_deg: " << yaml_list(o.theta) << "\n";
   } else {
     y << "    type: list\n    poses_file: '" << o.poses << "'\n";
+    if (!o.pose_format.empty())  // checked here so that a bad name is reported as the option's
+      y << "    pose_format: " << pose_format_name(resolve_pose_format(o.pose_format, o.poses, "command line", "--pose-format")) << "\n";
   }
   if (!o.resolution.empty()) {
     y << "    resolution: [";
@@ -214,7 +218,8 @@ CommandRegistrar reg(20, [](CLI::App& root) {
   sub->add_option("--r", o->r, "cylindrical: r lo,hi")->delimiter(',');
   sub->add_option("--theta", o->theta, "cylindrical: θ lo,hi in degrees (default 0,360)")->delimiter(',');
   sub->add_option("--z", o->z, "cylindrical: height lo,hi along the axis")->delimiter(',');
-  sub->add_option("--poses", o->poses, "pose list CSV ([id,]cx,cy,cz,qw,qx,qy,qz)");
+  sub->add_option("--poses", o->poses, "pose list CSV ([id,]cx,cy,cz,qw,qx,qy,qz), or another format (--pose-format)");
+  sub->add_option("--pose-format", o->pose_format, "format of --poses: " + pose_format_choices() + " (default auto: by extension)");
   sub->add_option("--extent", o->extent, "ranges lo,hi per axis (write --extent=-0.3,0.3,... for negative numbers)")->delimiter(',');
   sub->add_option("--resolution", o->resolution, "samples per axis: N or N,M[,K]")->delimiter(',');
   sub->add_option("--look-at", o->look_at, "look-at target: centroid (default), circumcentre or x,y,z");

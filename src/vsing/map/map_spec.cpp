@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "vsing/io/pose_csv.h"
+#include "vsing/io/pose_io.h"
 
 namespace vsing::map {
 
@@ -300,12 +301,16 @@ MapSpec parse_map(const YamlSection& m, const Scenario& sc, const YamlSection& s
     g.b = make_range(t[0] * kDeg, t[1] * kDeg, res[1], f, m.line(), m.path() + ".theta_deg");
     g.c = make_range(z[0], z[1], res[2], f, m.child("z").line(), m.path() + ".z");
   } else if (type == "list") {
-    allow({"poses_file"});
+    allow({"poses_file", "pose_format"});
     g.kind = GridKind::List;
     std::filesystem::path pf = m.string("poses_file");
     if (pf.is_relative() && !m.file().empty()) pf = std::filesystem::path(m.file()).parent_path() / pf;
     g.list_file = pf.string();
-    for (const auto& r : read_poses_csv(pf)) g.list.push_back(r.w_T_c);
+    const std::string fmt = m.string("pose_format", "auto");
+    if (fmt != "auto" && !parse_pose_format(fmt))
+      m.fail("pose_format", "expected one of " + pose_format_choices() + ", found '" + fmt + "'");
+    for (const auto& r : read_pose_list(pf, fmt == "auto" ? std::nullopt : parse_pose_format(fmt)).poses)
+      g.list.push_back(r.w_T_c);
     if (g.list.empty()) m.fail("poses_file", "the pose file '" + pf.string() + "' has no poses");
   } else {
     m.fail("type", "expected horizontal, vertical, plane, box, cylindrical or list, found '" + type + "'");
