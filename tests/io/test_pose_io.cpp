@@ -8,6 +8,7 @@
 #include <random>
 
 #include "support/run_command.h"
+#include "vsing/io/csv.h"
 #include "vsing/io/input_error.h"
 
 using namespace vsing;
@@ -239,4 +240,61 @@ TEST(PoseIo, LineAndFieldErrors) {
     EXPECT_NE(e.message().find(c.message), std::string::npos) << e.what();
   }
   EXPECT_NE(read_error(d / "missing.tum").message().find("no such file"), std::string::npos);
+}
+
+// The commands that take a pose list: the golden poses (data/golden/core_golden_poses.csv, reference values
+// from an independent numpy implementation, data/golden/README.md) written in every format and read back by
+// `vsing eval --pose-format` and `vsing sweep --poses --pose-format` give the golden numbers.
+TEST(PoseIoCli, EvalAndSweepReadEveryFormat) {
+  const std::string data = VSING_TEST_DATA_DIR;
+  const std::string points = data + "/golden/core_golden_points.csv";
+  const CsvTable ref = CsvTable::read(data + "/golden/core_golden.csv");
+  PoseList golden = read_pose_list(data + "/golden/core_golden_poses.csv");
+  test::TempDir d;
+  for (PoseFormat f : kAll) {
+    SCOPED_TRACE(pose_format_name(f));
+    // An extension that says nothing, so that --pose-format decides.
+    const auto poses = d / (std::string("poses-") + pose_format_name(f) + ".txt");
+    write_pose_list(poses, golden, f);
+    const auto out = d / (std::string("eval-") + pose_format_name(f) + ".csv");
+    const auto r = test::run_vsing("eval --points '" + points + "' --poses '" + poses.string() + "' --pose-format " +
+                                   pose_format_name(f) + " -o '" + out.string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const CsvTable got = CsvTable::read(out);
+    ASSERT_EQ(got.rows(), ref.rows());
+    for (std::size_t i = 0; i < got.rows(); ++i) {
+      ASSERT_EQ(got.cell(i, got.require("valid")), ref.cell(i, ref.require("valid")));
+      if (ref.cell(i, ref.require("valid")) == "0") continue;
+      for (const char* col : {"trace_F", "sigma_1"}) {
+        // 1e-12 relative: the golden file's own tolerance (tests/apps/test_cli_eval.cpp); the formats add a
+        // few ulps to the pose.
+        const double v = ref.number(i, ref.require(col));
+        EXPECT_NEAR(got.number(i, got.require(col)), v, 1e-12 * std::abs(v)) << col << " row " << i;
+      }
+    }
+    if (f != PoseFormat::Kitti) continue;
+    const auto dir = d / "sweep-kitti";
+    const auto s = test::run_vsing("sweep --points '" + points + "' --poses '" + poses.string() +
+                                   "' --pose-format kitti --formats csv --no-pictures -o '" + dir.string() + "'");
+    ASSERT_EQ(s.exit_code, 0) << s.err;
+    const CsvTable map = CsvTable::read(dir / "slice.csv");
+    ASSERT_EQ(map.rows(), golden.poses.size());
+    for (std::size_t i = 0; i < map.rows(); ++i)
+      for (int k = 0; k < 3; ++k) {
+        // The map CSV holds float32 values with 9 significant digits.
+        const double c = golden.poses[i].w_T_c.w_c(k);
+        EXPECT_NEAR(map.number(i, k), c, 1e-7 * std::max(1.0, std::abs(c))) << i;
+      }
+  }
+  // A bad name is reported as the option's, with exit status 1 and no output.
+  const auto bad = test::run_vsing("eval --points '" + points + "' --poses '" + (d / "poses-tum.txt").string() +
+                                   "' --pose-format evo -o '" + (d / "bad.csv").string() + "'");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("'--pose-format': expected one of auto, csv, tum"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(d / "bad.csv"));
+  // Without --pose-format a .txt that is not a CSV is refused with the list of formats.
+  const auto amb = test::run_vsing("sweep --points '" + points + "' --poses '" + (d / "poses-tum.txt").string() +
+                                   "' --formats csv --no-pictures -o '" + (d / "amb").string() + "'");
+  EXPECT_EQ(amb.exit_code, 1);
+  EXPECT_NE(amb.err.find("cannot tell the pose format"), std::string::npos) << amb.err;
 }
