@@ -1,0 +1,9 @@
+# The documentation's checks: README's C++ example built against the library targets and checked against
+# numpy, and README's links, length, quick-start commands and example text (check_readme.py).
+add_subdirectory(${PROJECT_SOURCE_DIR}/examples/cpp ${CMAKE_CURRENT_BINARY_DIR}/examples-cpp)
+add_test(NAME Docs.CppExampleMatchesNumpy
+  COMMAND ${VSING_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_example.py $<TARGET_FILE:vsing_example_minimal>)
+# Files the README links to that are written on other branches of the same change; checked once they exist.
+set(VSING_DOCS_PENDING docs/commands.md docs/results.md docs/python.md docs/report.md docs/robustness.md)
+add_test(NAME Docs.ReadmeLinksLengthAndExample
+  COMMAND ${VSING_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_readme.py ${PROJECT_SOURCE_DIR} ${VSING_DOCS_PENDING})
