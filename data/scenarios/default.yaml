@@ -1,5 +1,5 @@
 # The bundled default scenario: three points on a table (z = 0), a camera looking down at them.
-# Lengths in metres, normalized image noise, angles in degrees. README documents every field.
+# Lengths in metres, normalized image noise, angles in degrees. docs/scenario.md documents every field.
 name: default
 description: three points, a paper-like setup; maps, reconstruction and servo experiments around their cylinder
 points:
@@ -35,7 +35,7 @@ eval:
     distances: [-0.01, -0.001, -1.0e-6, 0.0, 1.0e-6, 0.001, 0.01]
     azimuths: 3
     look_at: centroid
-temporal:                           # vsing temporal / the temporal stage of vsing run (README.md)
+temporal:                           # vsing temporal / the temporal stage of vsing run (docs/scenario.md)
   prior: random_walk                # or constant_velocity
   process_noise: 1.0e-3             # q: translation density (random walk m²/s; constant velocity m²/s³)
   process_noise_rot: 1.0e-3         # rotation density (rad²/s, rad²/s³)
@@ -58,7 +58,7 @@ temporal:                           # vsing temporal / the temporal stage of vsi
       height: 0.5
       radius: 1.5                   # in radii
       turns: 1.0
-reconstruct:                      # the `cylinder` stage of vsing run (README.md)
+reconstruct:                      # the `cylinder` stage of vsing run (docs/scenario.md)
   cells: 32                       # grid cells along the longest side of the automatic box
   half_width: 2.0                 # in-plane half-width, circumradii around the circumcentre
   h_min: 0.2                      # heights above the plane, circumradii
@@ -68,7 +68,7 @@ reconstruct:                      # the `cylinder` stage of vsing run (README.md
   pcl: true
   seed: 1
   plots: true
-sweep:                              # singularity maps (README.md documents every field)
+sweep:                              # singularity maps (docs/scenario.md documents every field)
   singular_threshold: 1.0e-3        # singular = sigma_min / sigma_max below this
   maps:
     - name: horizontal              # z = 0.5 above the table, looking at the centroid
@@ -85,7 +85,7 @@ sweep:                              # singularity maps (README.md documents ever
       extent: [-0.25, 0.25, -0.25, 0.25, 0.1, 0.7]
       resolution: [21, 21, 13]
       fields: [sigma_min, sigma_max, rank, cond, det_L, sign_det_L, det_identity, trace_F, det_F, lambda_min_F, cyl_distance, singular, valid]
-# Servo experiments of the paper (Sec. V), the same as data/scenarios/paper_servo.yaml (README.md).
+# Servo experiments of the paper (Sec. V), the same as data/scenarios/paper_servo.yaml (docs/scenario.md).
 servo:
   dt: 0.01
   duration: 15.0

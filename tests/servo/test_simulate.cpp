@@ -45,7 +45,7 @@ const char* kBase =
     "  experiments:\n    - name: a\n      controller:\n";
 }  // namespace
 
-// Expected numbers: measured with this scenario when it was designed (README.md); the tolerances
+// Expected numbers: measured with this scenario when it was designed (docs/performance.md, measured results); the tolerances
 // allow small numerical changes, not a change of behaviour.
 TEST(ServoPaper, Eq7AloneConvergesWithoutCrossingToAnotherSolution) {
   const Summary s = run("eq7");
@@ -291,7 +291,7 @@ TEST(ServoSimulate, DepthErrorsAndImageNoiseStillConverge) {
   EXPECT_LT(s.final_position_error, 1e-2);
 }
 
-// Beyond the paper, same start and goal (measured values in README.md).
+// Beyond the paper, same start and goal (measured values in docs/performance.md).
 TEST(ServoPaper, AdaptiveWeightAvoidsWithATenTimesLowerBaseWeight) {
   const Summary s = run("eq19_adaptive");
   EXPECT_EQ(s.crossings, 0);

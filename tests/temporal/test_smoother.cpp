@@ -66,7 +66,7 @@ TEST(TemporalSmoother, MonteCarloCovarianceMatchesMarginalsAwayFromAndAtTheCylin
   }
   // The finding at the crossings: with this prior (q = 1e-4) the smoother stays efficient there too, even
   // though the single-image F_k is (nearly) singular: the steps within 0.1 r of the cylinder pass the same
-  // 5-sd test. (With weak priors, q ≳ 1e-2, GN becomes slow and some runs fail: see README.md.)
+  // 5-sd test. (With weak priors, q ≳ 1e-2, GN becomes slow and some runs fail: see docs/performance.md.)
   EXPECT_GE(away, 30);
   EXPECT_GE(near, 2);
 }

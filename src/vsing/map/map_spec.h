@@ -67,7 +67,7 @@ struct MapSpec {
   nlohmann::json to_json() const;
 };
 
-/// Every field a map of this policy can record for n points, in output order (see README.md).
+/// Every field a map of this policy can record for n points, in output order (see docs/conventions.md).
 std::vector<std::string> available_fields(const PositionGrid& grid, const OrientationPolicy& o, bool with_fov, int n,
                                           bool with_cylinder);
 

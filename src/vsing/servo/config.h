@@ -1,5 +1,5 @@
 // The scenario's `servo` section: simulation settings, start and desired poses, and named experiments, each
-// with a controller (ControllerConfig) — read with field-level errors. README.md documents the schema.
+// with a controller (ControllerConfig) — read with field-level errors. docs/scenario.md documents the schema.
 #pragma once
 
 #include <string>

@@ -1,6 +1,6 @@
 // A validation campaign (the scenario's `validate:` section): a region of start poses, an orientation
 // policy, a count and a seed, the desired pose, and named controllers; and the deterministic start poses.
-// README.md documents the schema.
+// docs/scenario.md documents the schema.
 #pragma once
 
 #include <cstdint>

@@ -67,7 +67,7 @@ long block_count(const Campaign& c);
 /// is an error naming it.
 EngineResult run_campaign(const Campaign& c, const EngineOptions& o);
 
-/// Per-run CSV (header documented in README.md), 17 significant digits.
+/// Per-run CSV (header documented in docs/conventions.md), 17 significant digits.
 std::string records_csv(const Campaign& c, const std::vector<RunRecord>& records);
 /// Parses a records CSV written by records_csv (controller names resolved against the campaign).
 std::vector<RunRecord> parse_records_csv(const Campaign& c, const std::string& text, const std::string& source);
