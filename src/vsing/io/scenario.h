@@ -73,6 +73,8 @@ const std::vector<std::string>& scenario_top_level_keys();
 /// Reads and validates a scenario file. Throws InputError with file, line and field.
 Scenario load_scenario(const std::filesystem::path& file);
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name);
+/// The same from a YAML node already in memory (e.g. built from a Python dict): the same validation.
+Scenario parse_scenario_section(const YamlSection& root);
 
 /// A scenario made from points alone (quick commands): uniform σ = sigma, no eval poses.
 Scenario scenario_from_points(const Points3& points, const std::string& name, double sigma = 1.0);
