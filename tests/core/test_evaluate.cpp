@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <memory>
+#include <vector>
+
 #include "vsing/core/interaction.h"
 
 using namespace vsing;
@@ -28,4 +32,50 @@ TEST(Evaluate, PointBehindTheCameraIsInvalidNotAnException) {
   const PoseEvaluation ev = evaluate_pose(look_at(Vec3(0, 0, 0.5), Vec3(0, 0, 1)), ctx);
   EXPECT_FALSE(ev.valid);
   EXPECT_EQ(ev.behind_point, 0);
+}
+
+// evaluate_poses (the batched path the Python package uses) against evaluate_pose one pose at a time: the
+// same bits for every pose, whatever its place in a batch, with poses behind the camera in between.
+TEST(Evaluate, ManyPosesGiveTheBitsOfOnePoseAtATime) {
+  EvalContext ctx;
+  ctx.points = {Vec3(0.1, 0, 0), Vec3(-0.05, 0.08, 0), Vec3(-0.07, -0.06, 0)};
+  ctx.s = VecX::Constant(6, 4.0);
+  ctx.cylinder = singularity_cylinder(ctx.points);
+  std::vector<Pose> poses;
+  for (int k = 0; k < 37; ++k) {
+    const Vec3 c(0.3 * std::cos(0.7 * k), 0.25 * std::sin(1.3 * k), k % 5 == 2 ? -0.4 : 0.2 + 0.02 * k);
+    poses.push_back(k % 5 == 2 ? look_at(c, Vec3(0, 0, -1)) : look_at(c, Vec3::Zero()));  // k % 5 == 2: behind
+  }
+  const std::size_t N = poses.size();
+  std::vector<double> xy(6 * N), Z(3 * N), sigma(6 * N), cond(N), det_L(N), trace_F(N), det_F(N), logdet_F(N),
+      lmin(N), lmax(N), cyl(N);
+  std::vector<int> rank(N);
+  std::unique_ptr<bool[]> valid(new bool[N]);
+  EvalColumns out{xy.data(), Z.data(), sigma.data(), rank.data(), cond.data(), det_L.data(), trace_F.data(),
+                  det_F.data(), logdet_F.data(), lmin.data(), lmax.data(), cyl.data(), valid.get()};
+  evaluate_poses(poses.data(), N, ctx, out);
+  int invalid = 0;
+  for (std::size_t k = 0; k < N; ++k) {
+    const PoseEvaluation ev = evaluate_pose(poses[k], ctx);
+    ASSERT_EQ(valid[k], ev.valid) << k;
+    EXPECT_EQ(cyl[k], ev.cyl_distance) << k;
+    if (!ev.valid) {
+      ++invalid;
+      EXPECT_EQ(rank[k], -1);
+      EXPECT_TRUE(std::isnan(sigma[6 * k]) && std::isnan(lmin[k]));
+      continue;
+    }
+    for (int i = 0; i < 6; ++i) EXPECT_EQ(sigma[6 * k + i], ev.metrics.sigma[i]) << k;
+    for (int i = 0; i < 6; ++i) EXPECT_EQ(xy[6 * k + i], ev.features.xy[i]) << k;
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(Z[3 * k + i], ev.features.Z[i]) << k;
+    EXPECT_EQ(rank[k], ev.metrics.rank);
+    EXPECT_EQ(cond[k], ev.metrics.cond);
+    EXPECT_EQ(det_L[k], ev.metrics.det_L);
+    EXPECT_EQ(trace_F[k], ev.metrics.trace_F);
+    EXPECT_EQ(det_F[k], ev.metrics.det_F);
+    EXPECT_EQ(logdet_F[k], ev.metrics.logdet_F);
+    EXPECT_EQ(lmin[k], ev.metrics.lambda_min_F);
+    EXPECT_EQ(lmax[k], ev.metrics.lambda_max_F);
+  }
+  EXPECT_EQ(invalid, 7);  // k = 2, 7, ..., 32 look away from the points
 }

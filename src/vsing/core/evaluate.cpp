@@ -1,6 +1,8 @@
 // One-pose evaluation.
 #include "vsing/core/evaluate.h"
 
+#include <limits>
+
 #include "vsing/core/interaction.h"
 
 namespace vsing {
@@ -27,6 +29,93 @@ PoseEvaluation evaluate_pose(const Pose& w_T_c, const EvalContext& ctx) {
   else
     ev.metrics = compute_metrics(interaction_matrix(ev.features), ctx.s, ctx.rank_rtol);
   return ev;
+}
+
+namespace {
+
+void store(const Metrics& m, std::size_t k, const EvalColumns& o) {
+  for (int i = 0; i < 6; ++i) o.sigma[6 * k + i] = m.sigma[i];
+  o.rank[k] = m.rank;
+  o.cond[k] = m.cond, o.det_L[k] = m.det_L, o.trace_F[k] = m.trace_F, o.det_F[k] = m.det_F;
+  o.logdet_F[k] = m.logdet_F, o.lambda_min_F[k] = m.lambda_min_F, o.lambda_max_F[k] = m.lambda_max_F;
+}
+
+void store_invalid(std::size_t k, int n, const EvalColumns& o) {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  for (int i = 0; i < 2 * n; ++i) o.xy[2 * n * k + i] = nan;
+  for (int i = 0; i < n; ++i) o.Z[n * k + i] = nan;
+  for (int i = 0; i < 6; ++i) o.sigma[6 * k + i] = nan;
+  o.rank[k] = -1;
+  for (double* c : {o.cond, o.det_L, o.trace_F, o.det_F, o.logdet_F, o.lambda_min_F, o.lambda_max_F}) c[k] = nan;
+  o.valid[k] = false;
+}
+
+}  // namespace
+
+void evaluate_poses(const Pose* poses, std::size_t count, const EvalContext& ctx, const EvalColumns& out) {
+  const int n = static_cast<int>(ctx.points.size());
+  for (std::size_t k = 0; k < count; ++k)
+    out.cyl_distance[k] = ctx.cylinder ? ctx.cylinder->signed_distance(poses[k].w_c) : std::numeric_limits<double>::quiet_NaN();
+  if (n != 3) {
+    for (std::size_t k = 0; k < count; ++k) {
+      const PoseEvaluation ev = evaluate_pose(poses[k], ctx);
+      if (!ev.valid) {
+        store_invalid(k, n, out);
+        continue;
+      }
+      for (int i = 0; i < 2 * n; ++i) out.xy[2 * n * k + i] = ev.features.xy[i];
+      for (int i = 0; i < n; ++i) out.Z[n * k + i] = ev.features.Z[i];
+      store(ev.metrics, k, out);
+      out.valid[k] = true;
+    }
+    return;
+  }
+  // The features exactly as evaluate_pose computes them, L as interaction_matrix3 stacks it; the poses with
+  // every point in front fill the lanes of a batch (unused lanes repeat lane 0, a finite matrix).
+  const Vec6 s(ctx.s);
+  Batch6 batch;
+  Metrics m[kLanes6];
+  std::size_t pending[kLanes6];
+  int lanes = 0;
+  auto flush = [&] {
+    if (lanes == 1) {  // one matrix: the one-matrix kernel, the same bytes for a sixteenth of the work
+      Mat6 L0;
+      for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j) L0(i, j) = batch.a[i][j][0];
+      store(compute_metrics3(L0, s, ctx.rank_rtol), pending[0], out);
+      lanes = 0;
+      return;
+    }
+    for (int l = lanes; l < kLanes6; ++l)
+      for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j) batch.a[i][j][l] = batch.a[i][j][0];
+    compute_metrics3(batch, s, ctx.rank_rtol, m, lanes);
+    for (int l = 0; l < lanes; ++l) store(m[l], pending[l], out);
+    lanes = 0;
+  };
+  for (std::size_t k = 0; k < count; ++k) {
+    Mat6 L;
+    bool ok = true;
+    for (int i = 0; i < 3 && ok; ++i) {
+      const Vec3 c_p = poses[k].to_camera(ctx.points[i]);
+      if (!(c_p.z() > ctx.z_min)) {
+        ok = false;
+        break;
+      }
+      const double x = c_p.x() / c_p.z(), y = c_p.y() / c_p.z();
+      out.xy[6 * k + 2 * i] = x, out.xy[6 * k + 2 * i + 1] = y, out.Z[3 * k + i] = c_p.z();
+      L.middleRows<2>(2 * i) = interaction_point(x, y, c_p.z());
+    }
+    if (!ok) {
+      store_invalid(k, 3, out);
+      continue;
+    }
+    out.valid[k] = true;
+    batch.set(lanes, L);
+    pending[lanes++] = k;
+    if (lanes == kLanes6) flush();
+  }
+  if (lanes > 0) flush();
 }
 
 }  // namespace vsing

@@ -1,6 +1,7 @@
 // Everything vsing reports at one camera pose: features, metrics of L and F, distance to the cylinder.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 
 #include "vsing/core/cylinder.h"
@@ -28,5 +29,21 @@ struct EvalContext {
 
 /// Evaluates one pose; never throws for a point behind the camera (valid = false instead).
 PoseEvaluation evaluate_pose(const Pose& w_T_c, const EvalContext& ctx);
+
+/// Where evaluate_poses writes pose k (row-major arrays the caller owns, e.g. numpy's): xy[k·2n + j],
+/// Z[k·n + i], sigma[k·6 + i], and element k of every other array.
+struct EvalColumns {
+  double *xy = nullptr, *Z = nullptr, *sigma = nullptr;
+  int* rank = nullptr;
+  double *cond = nullptr, *det_L = nullptr, *trace_F = nullptr, *det_F = nullptr, *logdet_F = nullptr,
+         *lambda_min_F = nullptr, *lambda_max_F = nullptr, *cyl_distance = nullptr;
+  bool* valid = nullptr;
+};
+
+/// evaluate_pose of poses[0..count) into columns, the same bits, with no allocation per pose: three points go
+/// through the batched metrics kernels (metrics.h). A pose with a point behind the camera gets valid = false,
+/// NaN in every number but cyl_distance and rank −1, as `vsing eval` writes it; cyl_distance is NaN without
+/// a cylinder (n != 3).
+void evaluate_poses(const Pose* poses, std::size_t count, const EvalContext& ctx, const EvalColumns& out);
 
 }  // namespace vsing
