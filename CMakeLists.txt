@@ -13,6 +13,7 @@ endif()
 option(VSING_BUILD_TESTS "Build the test suite" ON)
 option(VSING_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(VSING_WITH_MPI "Build MPI support into vsing sweep" ON)
+option(VSING_BUILD_PYTHON "Build the Python package vsing (pybind11)" ON)
 
 # ccache, where installed, makes rebuilds and parallel checkouts cheap; it changes no output.
 find_program(VSING_CCACHE ccache)
@@ -31,6 +32,9 @@ add_subdirectory(apps)
 if(VSING_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(VSING_BUILD_PYTHON)
+  add_subdirectory(python)  # after enable_testing(): it registers the pytest suite
 endif()
 
 include(VsingPackage)

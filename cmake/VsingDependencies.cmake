@@ -30,3 +30,17 @@ find_program(VSING_PYTHON NAMES python3 HINTS /usr/bin NO_DEFAULT_PATH)
 if(NOT VSING_PYTHON)
   find_program(VSING_PYTHON python3)
 endif()
+
+# The Python package uses the same interpreter (numpy, pytest): FindPython3 would otherwise take the first
+# python3 on PATH, which may be another installation without them.
+if(VSING_BUILD_PYTHON)
+  if(NOT Python3_EXECUTABLE AND VSING_PYTHON)
+    set(Python3_EXECUTABLE ${VSING_PYTHON} CACHE FILEPATH "Interpreter of the vsing Python package")
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG)
+  if(NOT Python3_FOUND OR NOT pybind11_FOUND)
+    message(STATUS "vsing: Python 3 development files or pybind11 not found, building without the Python package")
+    set(VSING_BUILD_PYTHON OFF)
+  endif()
+endif()

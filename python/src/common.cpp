@@ -1,0 +1,178 @@
+// Argument checks, pose layouts, dict → YAML and JSON → Python for the compiled module.
+#include "common.h"
+
+#include <cmath>
+#include <sstream>
+#include <thread>
+
+#include "vsing/io/input_error.h"
+
+namespace vsing::py {
+
+namespace {
+std::string shape_str(const py::array& a) {
+  std::string s = "(";
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
+  return s + (a.ndim() == 1 ? ",)" : ")");
+}
+
+std::string num(double v) {
+  std::ostringstream o;
+  o.precision(17);
+  o << v;
+  return o.str();
+}
+}  // namespace
+
+Array as_array(const py::handle& obj, const std::string& name) {
+  py::array raw = py::array::ensure(obj);
+  if (!raw) throw ArgumentError(name + ": expected an array of numbers, got " + std::string(py::str(py::type::of(obj).attr("__name__"))));
+  const char kind = raw.dtype().kind();
+  if (kind != 'f' && kind != 'i' && kind != 'u')
+    throw ArgumentError(name + ": expected an array of real numbers (float or int dtype), got dtype " +
+                        std::string(py::str(raw.dtype())));
+  return Array::ensure(raw);
+}
+
+void require_finite(const Array& a, const std::string& name) {
+  const double* d = a.data();
+  const py::ssize_t n = a.size();
+  const py::ssize_t row = a.ndim() > 1 ? a.size() / std::max<py::ssize_t>(a.shape(0), 1) : 1;
+  for (py::ssize_t i = 0; i < n; ++i)
+    if (!std::isfinite(d[i])) {
+      const std::string where = a.ndim() > 1 ? name + "[" + std::to_string(i / row) + "]" : name;
+      throw ArgumentError(where + ": expected finite numbers, found " + num(d[i]));
+    }
+}
+
+Points3 points_arg(const py::handle& obj, const std::string& name) {
+  const Array a = as_array(obj, name);
+  if (a.ndim() != 2 || a.shape(1) != 3 || a.shape(0) < 3)
+    throw ArgumentError(name + ": expected an array of shape (n, 3) with n >= 3, got " + shape_str(a));
+  require_finite(a, name);
+  Points3 p(static_cast<std::size_t>(a.shape(0)));
+  for (std::size_t i = 0; i < p.size(); ++i) p[i] = Vec3(a.at(i, 0), a.at(i, 1), a.at(i, 2));
+  try {
+    validate_points(p, "", 0, name);
+  } catch (const InputError& e) {
+    throw ArgumentError(name + ": " + e.message());
+  }
+  return p;
+}
+
+PoseArray poses_arg(const py::handle& obj, const std::string& name) {
+  PoseArray p;
+  p.a = as_array(obj, name);
+  const auto& a = p.a;
+  if (a.ndim() == 1 && a.shape(0) == 7) {
+    p.single = true, p.size = 1;
+  } else if (a.ndim() == 2 && a.shape(0) == 4 && a.shape(1) == 4) {
+    p.single = true, p.matrix = true, p.size = 1;
+  } else if (a.ndim() == 2 && a.shape(1) == 7) {
+    p.size = static_cast<std::size_t>(a.shape(0));
+  } else if (a.ndim() == 3 && a.shape(1) == 4 && a.shape(2) == 4) {
+    p.matrix = true, p.size = static_cast<std::size_t>(a.shape(0));
+  } else {
+    throw ArgumentError(name + ": expected poses of shape (N, 7) [cx, cy, cz, qw, qx, qy, qz] or (N, 4, 4) w_T_c, got " +
+                        shape_str(a));
+  }
+  if (p.single) {
+    require_finite(a, name);
+  } else {
+    const double* d = a.data();
+    const std::size_t row = p.matrix ? 16 : 7;
+    for (std::size_t i = 0; i < p.size * row; ++i)
+      if (!std::isfinite(d[i])) throw ArgumentError(name + "[" + std::to_string(i / row) + "]: expected finite numbers, found " + num(d[i]));
+  }
+  return p;
+}
+
+Pose PoseArray::at(std::size_t k, const std::string& name) const {
+  const std::string where = single ? name : name + "[" + std::to_string(k) + "]";
+  if (!matrix) {
+    const double* r = a.data() + 7 * k;
+    try {
+      return Pose::from_quaternion(Vec3(r[0], r[1], r[2]), r[3], r[4], r[5], r[6]);
+    } catch (const Error& e) {
+      throw ArgumentError(where + ": " + e.what() + " (columns cx, cy, cz, qw, qx, qy, qz)");
+    }
+  }
+  const double* m = a.data() + 16 * k;
+  Mat3 R;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) R(i, j) = m[4 * i + j];
+  if (m[12] != 0 || m[13] != 0 || m[14] != 0 || m[15] != 1)
+    throw ArgumentError(where + ": expected a homogeneous matrix w_T_c with last row [0, 0, 0, 1]");
+  const double err = (R.transpose() * R - Mat3::Identity()).cwiseAbs().maxCoeff();
+  if (!(err <= 1e-6) || !(R.determinant() > 0))
+    throw ArgumentError(where + ": the rotation block is not a rotation (max |RᵀR − I| = " + num(err) + ", det = " +
+                        num(R.determinant()) + "), expected orthonormal within 1e-6 with det +1");
+  return Pose(R, Vec3(m[3], m[7], m[11]));
+}
+
+Pose pose_arg(const py::handle& obj, const std::string& name) {
+  const PoseArray p = poses_arg(obj, name);
+  if (!p.single) throw ArgumentError(name + ": expected one pose, shape (7,) or (4, 4)");
+  return p.at(0, name);
+}
+
+void pose_row(const Pose& p, double* o) {
+  const Eigen::Quaterniond q = p.quaternion();
+  o[0] = p.w_c.x(), o[1] = p.w_c.y(), o[2] = p.w_c.z(), o[3] = q.w(), o[4] = q.x(), o[5] = q.y(), o[6] = q.z();
+}
+
+YAML::Node to_yaml(const py::handle& obj) {
+  if (obj.is_none()) return YAML::Node(YAML::NodeType::Null);
+  if (py::isinstance<py::bool_>(obj)) return YAML::Node(obj.cast<bool>() ? "true" : "false");
+  if (py::isinstance<py::int_>(obj)) return YAML::Node(std::string(py::str(obj)));
+  if (py::isinstance<py::float_>(obj)) return YAML::Node(num(obj.cast<double>()));
+  if (py::isinstance<py::str>(obj)) return YAML::Node(obj.cast<std::string>());
+  if (py::isinstance<py::dict>(obj)) {
+    YAML::Node n(YAML::NodeType::Map);
+    for (const auto& kv : obj.cast<py::dict>()) n[std::string(py::str(kv.first))] = to_yaml(kv.second);
+    return n;
+  }
+  if (py::isinstance<py::array>(obj)) return to_yaml(obj.attr("tolist")());
+  if (py::hasattr(obj, "item") && py::hasattr(obj, "dtype")) return to_yaml(obj.attr("item")());  // numpy scalar
+  if (py::isinstance<py::list>(obj) || py::isinstance<py::tuple>(obj)) {
+    YAML::Node n(YAML::NodeType::Sequence);
+    for (const auto& v : obj) n.push_back(to_yaml(v));
+    return n;
+  }
+  throw ArgumentError("cannot express a " + std::string(py::str(py::type::of(obj).attr("__name__"))) +
+                      " in YAML: expected dict, list, str, number, bool or None");
+}
+
+YamlSection section_from_dict(const py::handle& obj, const std::string& name) {
+  if (!py::isinstance<py::dict>(obj)) throw ArgumentError(name + ": expected a dict (the YAML mapping of the section)");
+  return YamlSection(to_yaml(obj), "", name);
+}
+
+py::object from_json(const nlohmann::json& j) {
+  switch (j.type()) {
+    case nlohmann::json::value_t::null: return py::none();
+    case nlohmann::json::value_t::boolean: return py::bool_(j.get<bool>());
+    case nlohmann::json::value_t::number_integer: return py::int_(j.get<std::int64_t>());
+    case nlohmann::json::value_t::number_unsigned: return py::int_(j.get<std::uint64_t>());
+    case nlohmann::json::value_t::number_float: return py::float_(j.get<double>());
+    case nlohmann::json::value_t::string: return py::str(j.get<std::string>());
+    case nlohmann::json::value_t::array: {
+      py::list l;
+      for (const auto& v : j) l.append(from_json(v));
+      return std::move(l);
+    }
+    case nlohmann::json::value_t::object: {
+      py::dict d;
+      for (auto it = j.begin(); it != j.end(); ++it) d[py::str(it.key())] = from_json(it.value());
+      return std::move(d);
+    }
+    default: return py::none();
+  }
+}
+
+int threads_arg(int threads) {
+  if (threads < 0) throw ArgumentError("threads: expected 0 (all cores) or a positive number, got " + std::to_string(threads));
+  return threads;
+}
+
+}  // namespace vsing::py

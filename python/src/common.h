@@ -1,0 +1,69 @@
+// Shared pieces of the compiled module vsing._vsing: array checks that name the argument and the row, the
+// pose layouts, the dict → YAML bridge (so a dict goes through the YAML section parsers) and JSON → Python.
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <yaml-cpp/yaml.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "vsing/core/pose.h"
+#include "vsing/io/scenario.h"
+
+namespace vsing::py {
+
+namespace py = pybind11;
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+/// Raised as ValueError: a bad argument, named with its row.
+struct ArgumentError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+/// A C-contiguous float64 view of `obj` (a copy only when needed). ValueError unless it holds real numbers.
+Array as_array(const py::handle& obj, const std::string& name);
+/// The first non-finite entry of a row-major array, as "name[row]" (empty when all are finite).
+void require_finite(const Array& a, const std::string& name);
+
+/// Object points (n, 3), n >= 3, finite, validated as the scenario's points are (collinear → ValueError).
+Points3 points_arg(const py::handle& obj, const std::string& name = "points");
+
+/// Poses as (N, 7) [cx, cy, cz, qw, qx, qy, qz] or (N, 4, 4) w_T_c, or one pose (7,) / (4, 4) (single = true).
+struct PoseArray {
+  Array a;
+  bool matrix = false;  ///< (…, 4, 4)
+  bool single = false;  ///< one pose, no leading N
+  std::size_t size = 0;
+  /// Pose k; throws ArgumentError "name[k]: …" on a non-unit quaternion or a non-rigid matrix.
+  Pose at(std::size_t k, const std::string& name) const;
+};
+PoseArray poses_arg(const py::handle& obj, const std::string& name);
+/// One pose (7,) or (4, 4).
+Pose pose_arg(const py::handle& obj, const std::string& name);
+
+/// (x, y, z, qw, qx, qy, qz) of a pose (qw >= 0).
+void pose_row(const Pose& p, double* out7);
+
+/// A Python value (dict, list, tuple, numpy array, str, number, bool, None) as a YAML node.
+YAML::Node to_yaml(const py::handle& obj);
+/// The YamlSection a section parser reads for a dict argument `name` (errors say "<name>.<field>").
+YamlSection section_from_dict(const py::handle& obj, const std::string& name);
+
+/// JSON (from the library's summaries and reports) as Python objects (dict, list, float, int, str, None).
+py::object from_json(const nlohmann::json& j);
+
+/// Worker threads: 0 = all cores, else the number given (ValueError below 0).
+int threads_arg(int threads);
+
+void bind_core(py::module_& m);
+void bind_scenario(py::module_& m);
+void bind_map(py::module_& m);
+void bind_reconstruct(py::module_& m);
+void bind_servo(py::module_& m);
+void bind_validate(py::module_& m);
+void bind_temporal(py::module_& m);
+
+}  // namespace vsing::py

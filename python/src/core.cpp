@@ -1,0 +1,239 @@
+// Bindings of vsing/core: evaluate (the `vsing eval` table over many poses), L, F, metric gradients and the
+// analytic singularity cylinder.
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "common.h"
+#include "vsing/core/evaluate.h"
+#include "vsing/core/fisher.h"
+#include "vsing/core/interaction.h"
+#include "vsing/core/metric_gradient.h"
+
+namespace vsing::py {
+namespace {
+
+double sigma_arg(double sigma) {
+  if (!(sigma > 0) || !std::isfinite(sigma))
+    throw ArgumentError("sigma: expected a finite number > 0 (image noise, normalized units), got " + std::to_string(sigma));
+  return sigma;
+}
+
+template <class T>
+py::array_t<T> empty(std::vector<py::ssize_t> shape) {
+  return py::array_t<T>(shape);
+}
+
+py::dict evaluate_ctx(const EvalContext& ctx, const PoseArray& poses, int threads) {
+  threads_arg(threads);
+  const py::ssize_t N = static_cast<py::ssize_t>(poses.size), n = static_cast<py::ssize_t>(ctx.points.size());
+  auto xy = empty<double>({N, 2 * n}), Z = empty<double>({N, n}), sig = empty<double>({N, 6});
+  auto rank = empty<int>({N});
+  auto cond = empty<double>({N}), det_L = empty<double>({N}), trace_F = empty<double>({N}), det_F = empty<double>({N}),
+       logdet_F = empty<double>({N}), lmin = empty<double>({N}), lmax = empty<double>({N}), cyl = empty<double>({N});
+  auto valid = empty<bool>({N});
+  EvalColumns cols{xy.mutable_data(), Z.mutable_data(), sig.mutable_data(), rank.mutable_data(), cond.mutable_data(),
+                   det_L.mutable_data(), trace_F.mutable_data(), det_F.mutable_data(), logdet_F.mutable_data(),
+                   lmin.mutable_data(), lmax.mutable_data(), cyl.mutable_data(), valid.mutable_data()};
+  // Blocks of poses, each converted and evaluated by one task into its own rows: the bytes do not depend on
+  // the thread count. The first bad pose (lowest row) is reported, whichever task met it.
+  constexpr std::size_t kBlock = 2048;
+  const std::size_t blocks = (poses.size + kBlock - 1) / kBlock;
+  std::vector<std::string> errors(blocks);
+  {
+    py::gil_scoped_release nogil;
+    tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+        std::vector<Pose> local;
+        local.reserve(kBlock);
+        for (std::size_t b = r.begin(); b != r.end(); ++b) {
+          const std::size_t lo = b * kBlock, hi = std::min(poses.size, lo + kBlock);
+          local.clear();
+          try {
+            for (std::size_t k = lo; k < hi; ++k) local.push_back(poses.at(k, "poses"));
+          } catch (const ArgumentError& e) {
+            errors[b] = e.what();
+            continue;
+          }
+          EvalColumns c = cols;
+          const auto o2 = static_cast<std::ptrdiff_t>(lo);
+          c.xy += o2 * 2 * n, c.Z += o2 * n, c.sigma += o2 * 6;
+          c.rank += o2, c.valid += o2;
+          for (double** p : {&c.cond, &c.det_L, &c.trace_F, &c.det_F, &c.logdet_F, &c.lambda_min_F, &c.lambda_max_F, &c.cyl_distance})
+            *p += o2;
+          evaluate_poses(local.data(), local.size(), ctx, c);
+        }
+      });
+    });
+  }
+  for (const auto& e : errors)
+    if (!e.empty()) throw ArgumentError(e);
+  py::dict d;
+  d["x"] = xy, d["Z"] = Z, d["sigma"] = sig, d["rank"] = rank, d["cond"] = cond, d["det_L"] = det_L;
+  d["trace_F"] = trace_F, d["det_F"] = det_F, d["logdet_F"] = logdet_F, d["lambda_min_F"] = lmin;
+  d["lambda_max_F"] = lmax, d["cyl_distance"] = cyl, d["valid"] = valid;
+  d["single"] = poses.single;
+  return d;
+}
+
+py::dict evaluate(const py::object& points_obj, const py::object& poses_obj, double sigma, double rank_rtol, int threads) {
+  const Points3 pts = points_arg(points_obj);
+  const PoseArray poses = poses_arg(poses_obj, "poses");
+  sigma_arg(sigma);
+  if (!(rank_rtol > 0) || !std::isfinite(rank_rtol))
+    throw ArgumentError("rank_rtol: expected a finite number > 0, got " + std::to_string(rank_rtol));
+  // The context exactly as `vsing eval` makes it.
+  Scenario sc = scenario_from_points(pts, "eval", sigma);
+  sc.rank_rtol = rank_rtol;
+  return evaluate_ctx(make_eval_context(sc), poses, threads);
+}
+
+py::dict evaluate_scenario(const std::shared_ptr<Scenario>& sc, const py::object& poses_obj, int threads) {
+  return evaluate_ctx(make_eval_context(*sc), poses_arg(poses_obj, "poses"), threads);
+}
+
+Features features_at(const Pose& p, const Points3& pts, const PoseArray& poses, std::size_t k) {
+  try {
+    return observe(p, pts);
+  } catch (const BehindCameraError& e) {
+    throw ArgumentError((poses.single ? std::string("pose") : "pose[" + std::to_string(k) + "]") + ": " + e.what());
+  }
+}
+
+py::array interaction(const py::object& points_obj, const py::object& pose_obj) {
+  const Points3 pts = points_arg(points_obj);
+  const PoseArray poses = poses_arg(pose_obj, "pose");
+  const py::ssize_t n = static_cast<py::ssize_t>(pts.size()), N = static_cast<py::ssize_t>(poses.size);
+  auto out = poses.single ? empty<double>({2 * n, 6}) : empty<double>({N, 2 * n, 6});
+  double* o = out.mutable_data();
+  for (std::size_t k = 0; k < poses.size; ++k) {
+    const MatX6 L = interaction_matrix(features_at(poses.at(k, "pose"), pts, poses, k));
+    for (py::ssize_t r = 0; r < 2 * n; ++r)
+      for (int c = 0; c < 6; ++c) o[(static_cast<py::ssize_t>(k) * 2 * n + r) * 6 + c] = L(r, c);
+  }
+  return std::move(out);
+}
+
+py::array fisher(const py::object& points_obj, const py::object& pose_obj, double sigma) {
+  const Points3 pts = points_arg(points_obj);
+  const PoseArray poses = poses_arg(pose_obj, "pose");
+  sigma_arg(sigma);
+  const VecX s = NoiseModel::uniform(static_cast<int>(pts.size()), sigma).information_diagonal();
+  auto out = poses.single ? empty<double>({6, 6}) : empty<double>({static_cast<py::ssize_t>(poses.size), 6, 6});
+  double* o = out.mutable_data();
+  for (std::size_t k = 0; k < poses.size; ++k) {
+    const Mat6 F = fisher_information(interaction_matrix(features_at(poses.at(k, "pose"), pts, poses, k)), s);
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < 6; ++c) o[k * 36 + r * 6 + c] = F(r, c);
+  }
+  return std::move(out);
+}
+
+py::dict gradient(const py::object& points_obj, const py::object& pose_obj, const std::string& metric, double sigma,
+                  double softmin_tau) {
+  const Points3 pts = points_arg(points_obj);
+  const PoseArray poses = poses_arg(pose_obj, "pose");
+  sigma_arg(sigma);
+  MetricSpec spec;
+  try {
+    spec.kind = parse_metric(metric);
+  } catch (const Error& e) {
+    throw ArgumentError(std::string("metric: ") + e.what());
+  }
+  if (!(softmin_tau > 0) || !std::isfinite(softmin_tau)) throw ArgumentError("softmin_tau: expected a finite number > 0");
+  spec.softmin_tau = softmin_tau;
+  const VecX s = NoiseModel::uniform(static_cast<int>(pts.size()), sigma).information_diagonal();
+  const py::ssize_t n = static_cast<py::ssize_t>(pts.size()), N = static_cast<py::ssize_t>(poses.size);
+  auto shape = [&](std::vector<py::ssize_t> tail) {
+    if (!poses.single) tail.insert(tail.begin(), N);
+    return tail;
+  };
+  auto value = empty<double>(shape({})), image = empty<double>(shape({2 * n})), depth = empty<double>(shape({n})),
+       held = empty<double>(shape({6})), full = empty<double>(shape({6}));
+  for (std::size_t k = 0; k < poses.size; ++k) {
+    const MetricGradient g = metric_gradient(features_at(poses.at(k, "pose"), pts, poses, k), s, spec);
+    value.mutable_data()[k] = g.value;
+    for (py::ssize_t i = 0; i < 2 * n; ++i) image.mutable_data()[k * 2 * n + i] = g.d_image[i];
+    for (py::ssize_t i = 0; i < n; ++i) depth.mutable_data()[k * n + i] = g.d_depth[i];
+    for (int i = 0; i < 6; ++i) held.mutable_data()[k * 6 + i] = g.d_v_paper[i], full.mutable_data()[k * 6 + i] = g.d_v_full[i];
+  }
+  py::dict d;
+  d["value"] = poses.single ? py::object(py::float_(value.data()[0])) : py::object(value);
+  d["image"] = image, d["depth"] = depth, d["depth_held"] = held, d["full"] = full;
+  return d;
+}
+
+py::dict cylinder(const py::object& points_obj) {
+  const Points3 pts = points_arg(points_obj);
+  if (pts.size() != 3) throw ArgumentError("points: the singularity cylinder needs exactly three points, got " + std::to_string(pts.size()));
+  const Cylinder c = singularity_cylinder(pts);
+  py::dict d;
+  auto v3 = [](const Vec3& v) {
+    auto a = empty<double>({3});
+    for (int i = 0; i < 3; ++i) a.mutable_data()[i] = v[i];
+    return a;
+  };
+  d["centre"] = v3(c.center), d["axis"] = v3(c.axis), d["radius"] = c.radius;
+  return d;
+}
+
+py::object cylinder_distance(const py::object& centre, const py::object& axis, double radius, const py::object& centres) {
+  const Array c = as_array(centre, "centre"), a = as_array(axis, "axis");
+  Cylinder cyl;
+  cyl.center = Vec3(c.at(0), c.at(1), c.at(2)), cyl.axis = Vec3(a.at(0), a.at(1), a.at(2)), cyl.radius = radius;
+  const Array p = as_array(centres, "centres");
+  const bool one = p.ndim() == 1;
+  if (!(one && p.shape(0) == 3) && !(p.ndim() == 2 && p.shape(1) == 3))
+    throw ArgumentError("centres: expected camera centres of shape (M, 3) or (3,)");
+  require_finite(p, "centres");
+  const py::ssize_t M = one ? 1 : p.shape(0);
+  auto out = empty<double>({M});
+  for (py::ssize_t k = 0; k < M; ++k) out.mutable_data()[k] = cyl.signed_distance(Vec3(p.data()[3 * k], p.data()[3 * k + 1], p.data()[3 * k + 2]));
+  if (one) return py::float_(out.data()[0]);
+  return std::move(out);
+}
+
+py::array look_at_poses(const py::object& centres, const py::object& target, double roll) {
+  const Array p = as_array(centres, "centres"), t = as_array(target, "target");
+  if (p.ndim() != 2 || p.shape(1) != 3) throw ArgumentError("centres: expected camera centres of shape (M, 3)");
+  if (t.ndim() != 1 || t.shape(0) != 3) throw ArgumentError("target: expected a point of shape (3,)");
+  require_finite(p, "centres");
+  require_finite(t, "target");
+  const Vec3 w_t(t.at(0), t.at(1), t.at(2));
+  auto out = empty<double>({p.shape(0), 7});
+  for (py::ssize_t k = 0; k < p.shape(0); ++k) {
+    const Vec3 c(p.at(k, 0), p.at(k, 1), p.at(k, 2));
+    try {
+      pose_row(look_at(c, w_t, roll), out.mutable_data() + 7 * k);
+    } catch (const Error& e) {
+      throw ArgumentError("centres[" + std::to_string(k) + "]: " + e.what());
+    }
+  }
+  return std::move(out);
+}
+
+}  // namespace
+
+void bind_core(py::module_& m) {
+  m.def("evaluate", &evaluate, py::arg("points"), py::arg("poses"), py::arg("sigma") = 1.0,
+        py::arg("rank_rtol") = kDefaultRankRtol, py::arg("threads") = 0,
+        "The columns of `vsing eval` as arrays (dict); see vsing.evaluate.");
+  m.def("evaluate_scenario", &evaluate_scenario, py::arg("scenario"), py::arg("poses"), py::arg("threads") = 0,
+        "evaluate with a scenario's points, S and tolerances (the eval stage of vsing run).");
+  m.def("interaction_matrix", &interaction, py::arg("points"), py::arg("pose"), "Stacked L, (2n, 6) or (N, 2n, 6).");
+  m.def("fisher", &fisher, py::arg("points"), py::arg("pose"), py::arg("sigma") = 1.0, "F = Lᵀ S L, (6, 6) or (N, 6, 6).");
+  m.def("metric_gradient", &gradient, py::arg("points"), py::arg("pose"), py::arg("metric") = "lambda_min",
+        py::arg("sigma") = 1.0, py::arg("softmin_tau") = 0.05, "m(F) and its derivatives (dict).");
+  m.def("singularity_cylinder", &cylinder, py::arg("points"), "centre, axis, radius of the analytic cylinder (dict).");
+  m.def("cylinder_distance", &cylinder_distance, py::arg("centre"), py::arg("axis"), py::arg("radius"), py::arg("centres"),
+        "Signed distance ρ − r of camera centres to a cylinder.");
+  m.def("look_at", &look_at_poses, py::arg("centres"), py::arg("target"), py::arg("roll") = 0.0,
+        "(M, 7) look-at poses [cx, cy, cz, qw, qx, qy, qz].");
+}
+
+}  // namespace vsing::py

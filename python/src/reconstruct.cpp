@@ -1,0 +1,67 @@
+// Bindings of vsing/reconstruct: the cylinder fits from three points (samples made on the fly) or from a
+// map's samples, returned as report.json holds them.
+#include "common.h"
+#include "vsing/reconstruct/reconstruct.h"
+
+namespace vsing::py {
+namespace {
+
+namespace rec = vsing::reconstruct;
+
+rec::ReconstructOptions options(unsigned seed, const std::string& field) {
+  rec::ReconstructOptions o;
+  o.seed = seed;
+  o.field = field;
+  return o;
+}
+
+py::object from_points(const py::object& points, unsigned seed) {
+  const Points3 pts = points_arg(points);
+  if (pts.size() != 3) throw ArgumentError("points: the cylinder reconstruction needs exactly three points, got " + std::to_string(pts.size()));
+  nlohmann::json j;
+  {
+    py::gil_scoped_release nogil;
+    j = rec::reconstruct_from_points(pts, options(seed, "")).report();
+  }
+  return from_json(j);
+}
+
+py::object from_samples(const py::object& centres_obj, const py::dict& fields, const py::object& points, unsigned seed,
+                        const std::string& field) {
+  const Array c = as_array(centres_obj, "samples.centres");
+  if (c.ndim() != 2 || c.shape(1) != 3) throw ArgumentError("samples.centres: expected shape (M, 3)");
+  PointCloud cloud;
+  std::vector<Array> cols;
+  for (const auto& kv : fields) {
+    const std::string name = py::str(kv.first);
+    Array a = as_array(kv.second, "samples.fields['" + name + "']");
+    if (a.ndim() != 1 || a.shape(0) != c.shape(0)) throw ArgumentError("samples.fields['" + name + "']: expected shape (M,) like the centres");
+    cloud.field_names.push_back(name);
+    cols.push_back(a);
+  }
+  const std::size_t M = static_cast<std::size_t>(c.shape(0)), nf = cols.size();
+  cloud.reserve(M);
+  std::vector<double> row(nf);
+  for (std::size_t i = 0; i < M; ++i) {
+    for (std::size_t f = 0; f < nf; ++f) row[f] = cols[f].at(i);
+    cloud.add(Vec3(c.at(i, 0), c.at(i, 1), c.at(i, 2)), row.data());
+  }
+  std::optional<Points3> pts;
+  if (!points.is_none()) pts = points_arg(points);
+  nlohmann::json j;
+  {
+    py::gil_scoped_release nogil;
+    j = rec::reconstruct_from_cloud(cloud, "map", pts, options(seed, field)).report();
+  }
+  return from_json(j);
+}
+
+}  // namespace
+
+void bind_reconstruct(py::module_& m) {
+  m.def("reconstruct_from_points", &from_points, py::arg("points"), py::arg("seed") = 1u);
+  m.def("reconstruct_from_samples", &from_samples, py::arg("centres"), py::arg("fields"), py::arg("points") = py::none(),
+        py::arg("seed") = 1u, py::arg("field") = "");
+}
+
+}  // namespace vsing::py

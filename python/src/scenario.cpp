@@ -1,0 +1,59 @@
+// Bindings of vsing/io/scenario: a scenario from a YAML file or a dict, through the same parser.
+#include "common.h"
+
+namespace vsing::py {
+
+void bind_scenario(py::module_& m) {
+  py::class_<Scenario, std::shared_ptr<Scenario>>(m, "Scenario", "A validated scenario (see vsing.Scenario).")
+      .def_static("load", [](const std::string& path) { return std::make_shared<Scenario>(load_scenario(path)); }, py::arg("path"))
+      .def_static("from_dict",
+                  [](const py::object& d) {
+                    if (!py::isinstance<py::dict>(d)) throw ArgumentError("d: expected a dict (the YAML mapping of a scenario)");
+                    return std::make_shared<Scenario>(parse_scenario_section(YamlSection(to_yaml(d), "", "")));
+                  },
+                  py::arg("d"))
+      .def_static("from_points",
+                  [](const py::object& pts, double sigma) {
+                    if (!(sigma > 0)) throw ArgumentError("sigma: expected a number > 0");
+                    return std::make_shared<Scenario>(scenario_from_points(points_arg(pts), "points", sigma));
+                  },
+                  py::arg("points"), py::arg("sigma") = 1.0)
+      .def_property_readonly("name", [](const Scenario& s) { return s.name; })
+      .def_property_readonly("description", [](const Scenario& s) { return s.description; })
+      .def_property_readonly("file", [](const Scenario& s) { return s.file.string(); })
+      .def_property_readonly("points",
+                             [](const Scenario& s) {
+                               py::array_t<double> a({static_cast<py::ssize_t>(s.points.size()), py::ssize_t(3)});
+                               for (std::size_t i = 0; i < s.points.size(); ++i)
+                                 for (int j = 0; j < 3; ++j) a.mutable_at(i, j) = s.points[i][j];
+                               return a;
+                             })
+      .def_property_readonly("sigma_diagonal",
+                             [](const Scenario& s) {
+                               const VecX d = s.noise.information_diagonal();
+                               py::array_t<double> a(d.size());
+                               for (int i = 0; i < d.size(); ++i) a.mutable_at(i) = 1.0 / std::sqrt(d[i]);
+                               return a;
+                             })
+      .def_property_readonly("sections",
+                             [](const Scenario& s) {
+                               py::list l;
+                               for (const auto& kv : s.root.node()) l.append(kv.first.as<std::string>());
+                               return l;
+                             })
+      .def_property_readonly("eval_poses",
+                             [](const Scenario& s) {
+                               py::array_t<double> a({static_cast<py::ssize_t>(s.eval_poses.size()), py::ssize_t(7)});
+                               for (std::size_t k = 0; k < s.eval_poses.size(); ++k) pose_row(s.eval_poses[k].w_T_c, a.mutable_data() + 7 * k);
+                               return a;
+                             })
+      .def_property_readonly("eval_pose_names",
+                             [](const Scenario& s) {
+                               py::list l;
+                               for (const auto& p : s.eval_poses) l.append(p.name);
+                               return l;
+                             })
+      .def("resolved_yaml", &Scenario::resolved_yaml);
+}
+
+}  // namespace vsing::py

@@ -1,0 +1,92 @@
+// Bindings of vsing/validate: a scenario's campaign run in memory (no blocks persisted), its per-run records
+// as the columns of runs.csv and its aggregate as aggregate.json.
+#include <cstdlib>
+#include <sstream>
+
+#include "common.h"
+#include "vsing/validate/aggregate.h"
+#include "vsing/validate/engine.h"
+
+namespace vsing::py {
+namespace {
+
+using namespace vsing::validate;
+
+// The columns of the records CSV, typed: int64 when every cell is an integer, float64 when every cell is a
+// number, else str. Going through records_csv keeps the names and values of runs.csv whatever it holds.
+py::dict columns(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  {
+    std::stringstream h(line);
+    std::string c;
+    while (std::getline(h, c, ',')) names.push_back(c);
+  }
+  std::vector<std::vector<std::string>> cells(names.size());
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::stringstream r(line);
+    std::string c;
+    for (std::size_t i = 0; i < names.size() && std::getline(r, c, ','); ++i) cells[i].push_back(c);
+  }
+  py::dict d;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const auto& col = cells[i];
+    bool numeric = true, integer = true;
+    std::vector<double> v(col.size());
+    for (std::size_t k = 0; k < col.size() && numeric; ++k) {
+      char* end = nullptr;
+      v[k] = std::strtod(col[k].c_str(), &end);
+      numeric = !col[k].empty() && end && *end == '\0';
+      integer = integer && col[k].find_first_not_of("-0123456789") == std::string::npos;
+    }
+    if (numeric && integer) {
+      py::array_t<long long> a(static_cast<py::ssize_t>(col.size()));
+      for (std::size_t k = 0; k < col.size(); ++k) a.mutable_at(k) = std::atoll(col[k].c_str());
+      d[py::str(names[i])] = a;
+    } else if (numeric) {
+      py::array_t<double> a(static_cast<py::ssize_t>(col.size()));
+      for (std::size_t k = 0; k < col.size(); ++k) a.mutable_at(k) = v[k];
+      d[py::str(names[i])] = a;
+    } else {
+      py::list l;
+      for (const auto& c : col) l.append(c);
+      d[py::str(names[i])] = py::module_::import("numpy").attr("array")(l);
+    }
+  }
+  return d;
+}
+
+py::dict run_validate(const std::shared_ptr<Scenario>& sc, int threads) {
+  threads_arg(threads);
+  const Campaign c = parse_campaign(*sc);
+  if (c.count == 0) throw InputError(sc->file.string(), 0, "validate", "the scenario has no 'validate:' section");
+  EngineOptions o;
+  o.threads = threads;
+  o.progress = false;
+  EngineResult r;
+  std::string csv;
+  std::vector<ControllerStats> stats;
+  {
+    py::gil_scoped_release nogil;
+    r = run_campaign(c, o);
+    csv = records_csv(c, r.records);
+    stats = aggregate(c, r.records);
+  }
+  py::dict d;
+  d["records"] = columns(csv);
+  d["aggregate"] = from_json(aggregate_json(c, stats));
+  d["runs"] = static_cast<long>(r.records.size());
+  d["total_steps"] = r.total_steps;
+  return d;
+}
+
+}  // namespace
+
+void bind_validate(py::module_& m) {
+  m.def("validate", &run_validate, py::arg("scenario"), py::arg("threads") = 0, "The scenario's campaign, in memory.");
+}
+
+}  // namespace vsing::py

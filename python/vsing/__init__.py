@@ -1,0 +1,263 @@
+"""vsing: singularity maps, FIM metrics, cylinder reconstruction and active-vision servoing for three-point
+visual servoing, numpy in and numpy out.
+
+Conventions (those of the command line): the world frame is the object points' frame, lengths in metres;
+camera x right, y down, z forward; image points in normalized units x = X/Z, y = Y/Z; velocities
+v = (vx, vy, vz, wx, wy, wz) in the camera frame. Points are (n, 3) arrays. Poses are (N, 7) arrays
+[cx, cy, cz, qw, qx, qy, qz] (camera centre and unit quaternion of w_R_c, the pose CSV columns) or (N, 4, 4)
+homogeneous matrices w_T_c (spatialmath's ``SE3.A``); a single pose is (7,) or (4, 4).
+
+Bad arguments raise ValueError naming the argument and the row; scenario and section errors raise
+vsing.InputError (a ValueError) with ``.field`` and ``.line``.
+"""
+from __future__ import annotations
+
+import os
+from typing import Any, Dict, Optional, Sequence, Tuple, Union
+
+import numpy as np
+
+from . import _vsing
+from ._errors import InputError
+from ._results import Cylinder, Evaluation, Map, MetricGradient, Reconstruction, Temporal, Trajectory, Validation
+
+__all__ = [
+    "InputError", "Evaluation", "MetricGradient", "Cylinder", "Map", "Trajectory", "Validation", "Temporal",
+    "Reconstruction", "Scenario", "evaluate", "interaction_matrix", "fisher", "metric_gradient",
+    "singularity_cylinder", "look_at", "sweep", "reconstruct_cylinder", "servo", "simulate", "validate", "temporal",
+]
+__version__ = "0.1.0"
+
+
+def evaluate(points, poses, sigma: float = 1.0, rank_rtol: float = 1e-10, threads: int = 0) -> Evaluation:
+    """Metrics of L and F at every pose: the numbers of ``vsing eval``, bit for bit.
+
+    points: (n, 3) object points (world frame). poses: (N, 7) or (N, 4, 4) (see the module doc).
+    sigma: image noise σx = σy in normalized units (S = I / σ²). rank_rtol: σ_i counts in the rank when
+    σ_i > rank_rtol·σ_1. threads: worker threads (0: all cores); the result does not depend on it.
+    Runs without the GIL, through the batched 6×6 kernels.
+
+    >>> ev = vsing.evaluate(points, poses); ev.sigma[:, 5]   # σ_min of L at each pose
+    """
+    d = _vsing.evaluate(points, poses, sigma, rank_rtol, threads)
+    return Evaluation(d)
+
+
+def interaction_matrix(points, pose) -> np.ndarray:
+    """Stacked interaction matrix L (eq. 3-4 of the paper): (2n, 6) for one pose, (N, 2n, 6) for N poses.
+    Rows x1, y1, x2, y2, ...; columns vx, vy, vz, wx, wy, wz. ValueError when a point is behind the camera."""
+    return _vsing.interaction_matrix(points, pose)
+
+
+def fisher(points, pose, sigma: float = 1.0) -> np.ndarray:
+    """Fisher information F = Lᵀ S L with S = I/σ² (eq. 8, 12): (6, 6) for one pose, (N, 6, 6) for N poses."""
+    return _vsing.fisher(points, pose, sigma)
+
+
+def metric_gradient(points, pose, metric: str = "lambda_min", sigma: float = 1.0, softmin_tau: float = 0.05) -> MetricGradient:
+    """The FIM metric m(F) ("trace", "det", "logdet", "lambda_min", "softmin") and its derivatives: ``value``,
+    ``image`` (the paper's L_F, 2n), ``depth`` (n), ``depth_held`` (L_F L, the eq. 15 row, 6) and ``full``
+    (the full derivative ∂m/∂v, 6). For N poses every array gains a leading N."""
+    return MetricGradient(_vsing.metric_gradient(points, pose, metric, sigma, softmin_tau))
+
+
+def singularity_cylinder(points) -> Cylinder:
+    """The analytic singularity cylinder of three points: through them, axis normal to their plane through the
+    circumcentre, radius the circumradius. ``.distance(centres)`` gives signed distances (M,)."""
+    d = _vsing.singularity_cylinder(points)
+    return Cylinder(d["centre"], d["axis"], d["radius"])
+
+
+def look_at(centres, target, roll: float = 0.0) -> np.ndarray:
+    """(M, 7) poses [cx, cy, cz, qw, qx, qy, qz] whose optical axis points from each centre (M, 3) to
+    ``target`` (3,), camera x horizontal (world z up), rolled by ``roll`` radians."""
+    return _vsing.look_at(centres, np.asarray(target, dtype=float), roll)
+
+
+def _target(look_at_: Any) -> Any:
+    if isinstance(look_at_, str):
+        return look_at_
+    t = np.asarray(look_at_, dtype=float)
+    if t.shape != (3,) or not np.isfinite(t).all():
+        raise ValueError(f"look_at: expected 'centroid', 'circumcentre' or a point [x, y, z], got {look_at_!r}")
+    return t.tolist()
+
+
+def _quick_map(slice: str, extent, resolution, fields, look_at_, roll_deg: float, name: str) -> Dict[str, Any]:
+    """The quick map of ``vsing sweep --slice`` as a ``sweep:`` section (the same parser validates both)."""
+    m: Dict[str, Any] = {"name": name}
+    ax, eq, val = str(slice).partition("=")
+    try:
+        v = float(val)
+    except ValueError:
+        v = None
+    if not eq or ax not in ("x", "y", "z") or v is None:
+        raise ValueError(f"slice: expected 'x=VALUE', 'y=VALUE' or 'z=VALUE', found {slice!r}")
+    if ax == "z":
+        m.update(type="horizontal", height=v)
+    else:
+        m.update(type="plane", origin=[v, 0.0, 0.0] if ax == "x" else [0.0, v, 0.0],
+                 u_axis=[0, 1, 0] if ax == "x" else [1, 0, 0], v_axis=[0, 0, 1])
+    ext = np.asarray(extent, dtype=float).ravel()
+    if ext.shape != (4,):
+        raise ValueError(f"extent: expected 4 numbers (u_lo, u_hi, v_lo, v_hi), got {extent!r}")
+    m["extent"] = ext.tolist()
+    m["resolution"] = [int(r) for r in np.atleast_1d(resolution)]
+    m["orientation"] = {"policy": "look_at", "target": _target(look_at_), "roll_deg": float(roll_deg)}
+    if fields is not None:
+        m["fields"] = [fields] if isinstance(fields, str) else list(fields)
+    return {"maps": [m]}
+
+
+def sweep(points, slice: str = "z=0.5", extent=(-0.3, 0.3, -0.3, 0.3), resolution: Union[int, Sequence[int]] = 301,
+          fields: Optional[Sequence[str]] = None, look_at: Any = "centroid", sigma: float = 1.0, roll_deg: float = 0.0,
+          name: str = "slice", threads: int = 0) -> Map:
+    """A planar singularity map, the quick map of ``vsing sweep --points P --slice ...`` (same samples, same
+    fields; the map files hold them as float32, here they are float64).
+
+    slice: "z=H" (a horizontal plane at height H), "x=C" or "y=C" (vertical planes); extent: (u_lo, u_hi, v_lo,
+    v_hi) in metres (x, y for z=H; y, z for x=C; x, z for y=C); resolution: samples per axis, N or (N_u, N_v);
+    fields: names to record (None: all; aliases sigma_min, sigma_max); look_at: "centroid", "circumcentre" or
+    [x, y, z]; roll_deg about the optical axis. Returns a Map; ``m.grid("sigma_6")`` is an (N_v, N_u) image.
+    """
+    sc = _vsing.Scenario.from_points(points, sigma)
+    return Map(_vsing.sweep(sc, _quick_map(slice, extent, resolution, fields, look_at, roll_deg, name), "", threads))
+
+
+def reconstruct_cylinder(points=None, samples: Optional[Map] = None, seed: int = 1, field: str = "") -> Reconstruction:
+    """Reconstructs the singularity cylinder (CGAL and PCL RANSAC, NLopt polish) and compares it with the
+    analytic one: what ``vsing cylinder`` writes to report.json, as attributes.
+
+    Give ``points`` (three, (3, 3)): samples of det(L)(Z1Z2Z3)³ are made on an automatic box; or ``samples``, a
+    Map (its centres and fields, e.g. from vsing.sweep with a σ_min field), with ``points`` optional.
+    """
+    if samples is None:
+        if points is None:
+            raise ValueError("reconstruct_cylinder: give points=(3, 3) array or samples=Map")
+        return Reconstruction(_vsing.reconstruct_from_points(points, seed))
+    if not isinstance(samples, Map):
+        raise ValueError(f"samples: expected a vsing.Map, got {type(samples).__name__}")
+    return Reconstruction(_vsing.reconstruct_from_samples(samples.centres, samples.fields, points, seed, field))
+
+
+def servo(scenario: "Scenario", experiment: str = "eq19") -> Trajectory:
+    """Runs one experiment of the scenario's ``servo:`` section (as ``vsing servo`` does, without files)."""
+    return Trajectory(_vsing.servo(_scenario(scenario), experiment))
+
+
+def simulate(points, start, desired, controller: Optional[Dict[str, Any]] = None, dt: float = 0.01,
+             duration: float = 10.0, sigma: float = 1.0, convergence_threshold: float = 1e-4,
+             stop_at_convergence: bool = True) -> Trajectory:
+    """One closed-loop servo run: the camera starts at ``start`` and servoes to the image of ``desired``
+    (poses (7,) or (4, 4)). ``controller`` is the YAML mapping of a servo experiment's ``controller`` (e.g.
+    ``{"visual": {"weight": 1, "gain": 1}, "active_vision": {"weight": 0.01, "gain": 0.1, "metric": "lambda_min"}}``),
+    validated by the same parser (InputError with ``.field``). dt, duration in seconds; sigma the image noise
+    of S; convergence on max |e| (normalized units)."""
+    if controller is None:
+        controller = {"visual": {"weight": 1.0, "gain": 1.0}}
+    return Trajectory(_vsing.simulate(points, start, desired, controller, dt, duration, sigma, convergence_threshold,
+                                      stop_at_convergence))
+
+
+def validate(scenario: "Scenario", threads: int = 0) -> Validation:
+    """Runs the scenario's ``validate:`` campaign in memory (every controller from every start): the records
+    of runs.csv as a dict of arrays and the aggregate (aggregate.json). Deterministic for any thread count."""
+    return Validation(_vsing.validate(_scenario(scenario), threads))
+
+
+def temporal(trajectory, points, prior: str = "random_walk", process_noise: float = 1e-4,
+             process_noise_rot: Optional[float] = None, sigma: float = 1.0, window: int = 10, monte_carlo: int = 0,
+             seed: int = 1, exclusion: Optional[float] = None) -> Temporal:
+    """Single-image versus temporal (batch smoother, filter, finite window) pose uncertainty along a trajectory,
+    as ``vsing temporal --points`` computes it.
+
+    trajectory: a vsing.Trajectory (its ``t`` and ``pose``) or a pair (t (N,), poses (N, 7) | (N, 4, 4)).
+    prior: "random_walk" or "constant_velocity"; process_noise: density q of the translation (random walk m²/s,
+    constant velocity m²/s³); process_noise_rot: of the rotation (default: = process_noise); sigma: image noise
+    (normalized units); window: steps of the causal tracker; monte_carlo: smoother runs for the empirical check.
+    """
+    if isinstance(trajectory, Trajectory):
+        t, poses = trajectory.t, trajectory.pose
+    else:
+        try:
+            t, poses = trajectory
+        except (TypeError, ValueError):
+            raise ValueError("trajectory: expected a vsing.Trajectory or a pair (t, poses)") from None
+    return Temporal(_vsing.temporal(t, poses, points, prior, process_noise,
+                                    -1.0 if process_noise_rot is None else process_noise_rot, sigma, window,
+                                    monte_carlo, seed, -1.0 if exclusion is None else exclusion))
+
+
+def _scenario(s: Any) -> Any:
+    if isinstance(s, Scenario):
+        return s._sc
+    if isinstance(s, (str, os.PathLike)):
+        return Scenario.load(s)._sc
+    raise ValueError(f"scenario: expected a vsing.Scenario or a path, got {type(s).__name__}")
+
+
+class Scenario:
+    """A validated scenario: points, noise, camera, evaluation poses and the sections of the other areas
+    (sweep, reconstruct, servo, validate, temporal), read by the parsers the command line uses."""
+
+    def __init__(self, sc: Any):
+        self._sc = sc
+
+    @classmethod
+    def load(cls, path: Union[str, os.PathLike]) -> "Scenario":
+        """Reads a scenario YAML file. InputError (``.file``, ``.line``, ``.field``) on bad input."""
+        return cls(_vsing.Scenario.load(os.fspath(path)))
+
+    @classmethod
+    def from_dict(cls, d: Dict[str, Any]) -> "Scenario":
+        """A scenario from the dict a YAML file would give: the same validation, InputError with ``.field``."""
+        return cls(_vsing.Scenario.from_dict(d))
+
+    @classmethod
+    def from_points(cls, points, sigma: float = 1.0) -> "Scenario":
+        """A scenario of points alone (uniform σ, no sections)."""
+        return cls(_vsing.Scenario.from_points(points, sigma))
+
+    name = property(lambda self: self._sc.name, doc="The scenario's name.")
+    description = property(lambda self: self._sc.description)
+    file = property(lambda self: self._sc.file or None, doc="The file it was read from (None for a dict).")
+    points = property(lambda self: self._sc.points, doc="(n, 3) object points.")
+    eval_poses = property(lambda self: self._sc.eval_poses, doc="(K, 7) the eval section's poses.")
+    eval_pose_names = property(lambda self: self._sc.eval_pose_names)
+    sections = property(lambda self: self._sc.sections, doc="Top-level keys of the scenario.")
+
+    @property
+    def maps(self) -> list:
+        """Names of the maps of the ``sweep:`` section."""
+        return _vsing.map_names(self._sc)
+
+    @property
+    def experiments(self) -> list:
+        """Names of the experiments of the ``servo:`` section."""
+        return _vsing.experiment_names(self._sc)
+
+    def evaluate(self, poses=None, threads: int = 0) -> Evaluation:
+        """evaluate() with the scenario's points, S and rank tolerance; poses default to the eval section's."""
+        if poses is None:
+            poses = self.eval_poses
+        return Evaluation(_vsing.evaluate_scenario(self._sc, poses, threads))
+
+    def sweep(self, name: Optional[str] = None, section: Optional[Dict[str, Any]] = None, threads: int = 0) -> Map:
+        """Map ``name`` of the scenario's ``sweep:`` section (the first one when None), or of ``section`` (a dict
+        with the layout of a sweep section), evaluated in memory: the samples of ``vsing sweep``."""
+        return Map(_vsing.sweep(self._sc, section, name or "", threads))
+
+    def servo(self, experiment: str = "eq19") -> Trajectory:
+        """vsing.servo(self, experiment)."""
+        return servo(self, experiment)
+
+    def validate(self, threads: int = 0) -> Validation:
+        """vsing.validate(self, threads)."""
+        return validate(self, threads)
+
+    def resolved_yaml(self) -> str:
+        """The scenario with every default filled and every pose explicit, as YAML."""
+        return self._sc.resolved_yaml()
+
+    def __repr__(self) -> str:
+        return f"Scenario({self.name!r}, {len(self.points)} points, sections={self.sections})"

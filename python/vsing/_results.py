@@ -1,0 +1,205 @@
+"""Result classes of the vsing package: plain containers of numpy arrays and dicts, with the names of the
+columns and keys the command line writes."""
+from __future__ import annotations
+
+from typing import Any, Dict
+
+import numpy as np
+
+from . import _vsing
+
+EVAL_SCALARS = ("rank", "cond", "det_L", "trace_F", "det_F", "logdet_F", "lambda_min_F", "lambda_max_F")
+
+
+class Evaluation:
+    """Metrics of L and F at N poses (the columns of ``vsing eval``), one row per pose, in input order.
+
+    Attributes (numpy arrays, N rows): ``x`` (N, 2n) image points (x1, y1, x2, y2, ...) in normalized units;
+    ``Z`` (N, n) depths in the camera frame; ``sigma`` (N, 6) singular values of L, descending; ``rank`` (int32,
+    -1 where invalid); ``cond``, ``det_L``, ``trace_F``, ``det_F``, ``logdet_F``, ``lambda_min_F``, ``lambda_max_F``
+    (float64); ``cyl_distance`` signed distance of the camera centre to the analytic cylinder (metres, NaN unless
+    n = 3); ``valid`` (bool): False when a point is behind the camera, then every number but cyl_distance is NaN.
+    """
+
+    def __init__(self, d: Dict[str, Any]):
+        self.x = d["x"]
+        self.Z = d["Z"]
+        self.sigma = d["sigma"]
+        for k in EVAL_SCALARS:
+            setattr(self, k, d[k])
+        self.cyl_distance = d["cyl_distance"]
+        self.valid = d["valid"]
+
+    def __len__(self) -> int:
+        return len(self.valid)
+
+    @property
+    def sigma_min(self) -> np.ndarray:
+        """σ_6 (N,), the smallest singular value of L."""
+        return self.sigma[:, 5]
+
+    def to_dict(self) -> Dict[str, np.ndarray]:
+        """The 1-D columns of ``vsing eval`` (x1, y1, ..., Z1, ..., sigma_1..sigma_6, rank, ..., cyl_distance,
+        valid), so that ``pandas.DataFrame(ev.to_dict())`` is the eval table."""
+        out: Dict[str, np.ndarray] = {}
+        n = self.Z.shape[1]
+        for i in range(n):
+            out[f"x{i + 1}"] = self.x[:, 2 * i]
+            out[f"y{i + 1}"] = self.x[:, 2 * i + 1]
+        for i in range(n):
+            out[f"Z{i + 1}"] = self.Z[:, i]
+        for i in range(6):
+            out[f"sigma_{i + 1}"] = self.sigma[:, i]
+        for k in EVAL_SCALARS:
+            out[k] = getattr(self, k)
+        if n == 3:
+            out["cyl_distance"] = self.cyl_distance
+        out["valid"] = self.valid
+        return out
+
+    def __repr__(self) -> str:
+        return f"Evaluation({len(self)} poses, {int(self.valid.sum())} valid)"
+
+
+class MetricGradient:
+    """m(F) and its derivatives at one pose (arrays gain a leading N for N poses).
+
+    ``value``: m(F); ``image`` (2n,): ∂m/∂(x1, y1, ...) with depths held, the paper's L_F (eq. 11, 14);
+    ``depth`` (n,): ∂m/∂(Z1, ...); ``depth_held`` (6,): L_F L, the paper's eq. (15) row (ṁ = L_F L v, the depth
+    change ignored); ``full`` (6,): the full derivative ∂m/∂v including the depth change.
+    """
+
+    def __init__(self, d: Dict[str, Any]):
+        self.value = d["value"]
+        self.image = d["image"]
+        self.depth = d["depth"]
+        self.depth_held = d["depth_held"]
+        self.full = d["full"]
+
+    @property
+    def L_F(self) -> np.ndarray:
+        """Alias of ``image`` (the paper's name)."""
+        return self.image
+
+    def __repr__(self) -> str:
+        return f"MetricGradient(value={self.value!r})"
+
+
+class Cylinder:
+    """A cylinder in the world frame: ``centre`` (3,) a point of the axis (metres), ``axis`` (3,) unit
+    direction, ``radius`` (metres)."""
+
+    def __init__(self, centre, axis, radius: float):
+        self.centre = np.asarray(centre, dtype=float)
+        self.axis = np.asarray(axis, dtype=float)
+        self.radius = float(radius)
+
+    def distance(self, centres) -> Any:
+        """Signed distance ρ − r (metres, negative inside) of camera centres (M, 3) → (M,), or (3,) → float."""
+        return _vsing.cylinder_distance(self.centre, self.axis, self.radius, centres)
+
+    def __repr__(self) -> str:
+        return f"Cylinder(centre={self.centre.tolist()}, axis={self.axis.tolist()}, radius={self.radius!r})"
+
+
+class Map:
+    """One singularity map evaluated in memory.
+
+    ``name``; ``centres`` (M, 3) camera centres (world frame, metres), first grid axis fastest; ``shape`` the grid
+    as a C-order shape (plane: (n_v, n_u); box: (n_z, n_y, n_x)), so ``m.fields["sigma_6"].reshape(m.shape)`` is an
+    image; ``fields`` dict of float64 arrays (M,) named as the map's PCD/CSV columns; ``summary`` the dict of
+    ``<name>.summary.json`` (without ``outputs``); ``spec`` the resolved map specification.
+    """
+
+    def __init__(self, d: Dict[str, Any]):
+        self.name = d["name"]
+        self.centres = d["centres"]
+        self.shape = tuple(d["shape"])
+        self.fields = d["fields"]
+        self.summary = d["summary"]
+        self.spec = d["spec"]
+
+    def grid(self, field: str) -> np.ndarray:
+        """``fields[field]`` reshaped to ``shape``."""
+        return self.fields[field].reshape(self.shape)
+
+    def __repr__(self) -> str:
+        return f"Map({self.name!r}, shape={self.shape}, fields={list(self.fields)})"
+
+
+class Trajectory:
+    """A closed-loop servo run, K logged steps.
+
+    Arrays: ``t`` (K,) seconds; ``pose`` (K, 7) [cx, cy, cz, qw, qx, qy, qz] (w_T_c); ``v`` (K, 6) the applied
+    camera velocity (vx, vy, vz in m/s, wx, wy, wz in rad/s, camera frame); ``v_classical`` (K, 6) −λ L⁺ e;
+    ``x`` (K, 2n) image points; ``e`` (K, 2n) their error to the desired image; ``e_norm``, ``e_max``,
+    ``sigma_min``, ``det_L``, ``trace_F``, ``det_F``, ``lambda_min_F``, ``cyl_distance`` (metres), ``av_metric``,
+    ``av_weight``, ``solve_status`` (K,). ``summary``: the numbers of summary.json's ``summary``; ``events``:
+    list of dicts (t, kind, detail); ``controller``: the resolved controller.
+    """
+
+    ARRAYS = ("t", "pose", "v", "v_classical", "x", "e", "e_norm", "e_max", "sigma_min", "det_L", "trace_F",
+              "det_F", "lambda_min_F", "cyl_distance", "av_metric", "av_weight", "solve_status")
+
+    def __init__(self, d: Dict[str, Any]):
+        for k in self.ARRAYS:
+            setattr(self, k, d[k])
+        self.summary = d["summary"]
+        self.events = d["events"]
+        self.controller = d["controller"]
+        self.experiment = d.get("experiment")
+
+    def __len__(self) -> int:
+        return len(self.t)
+
+    def __repr__(self) -> str:
+        return f"Trajectory({len(self)} steps, converged={self.summary.get('converged')})"
+
+
+class Validation:
+    """A validation campaign: ``records`` the columns of runs.csv (dict of arrays, one row per run),
+    ``aggregate`` the dict of aggregate.json, ``runs`` and ``total_steps``."""
+
+    def __init__(self, d: Dict[str, Any]):
+        self.records = d["records"]
+        self.aggregate = d["aggregate"]
+        self.runs = d["runs"]
+        self.total_steps = d["total_steps"]
+
+    def __repr__(self) -> str:
+        return f"Validation({self.runs} runs)"
+
+
+class Temporal:
+    """Single-image versus temporal pose uncertainty along a trajectory: every column of temporal.csv as an
+    attribute (``step``, ``t``, ``cx``, ``cy``, ``cz``, ``cyl_distance``, ``observed``, ``single_trace``, ...,
+    ``window_lambda_max``, and ``mc_trace``, ``mc_ratio`` with Monte Carlo), ``crossings`` (steps where the
+    signed distance changes sign), ``summary`` (temporal_summary.json)."""
+
+    def __init__(self, d: Dict[str, Any]):
+        self.columns = d["columns"]
+        for k, v in self.columns.items():
+            setattr(self, k, v)
+        self.crossings = d["crossings"]
+        self.summary = d["summary"]
+
+    def to_dict(self) -> Dict[str, np.ndarray]:
+        """The columns of temporal.csv, in its order."""
+        return dict(self.columns)
+
+    def __repr__(self) -> str:
+        return f"Temporal({len(self.t)} steps, {len(self.crossings)} crossings)"
+
+
+class Reconstruction:
+    """The cylinder reconstruction, as report.json holds it: every top-level key is an attribute (``fits``
+    the CGAL / PCL / polished fits, ``result`` the chosen one, ``analytic`` and ``agreement`` its comparison
+    with the analytic cylinder, ``samples``, ``box``, ...); ``report`` is the whole dict."""
+
+    def __init__(self, report: Dict[str, Any]):
+        self.report = report
+        for k, v in report.items():
+            setattr(self, k, v)
+
+    def __repr__(self) -> str:
+        return f"Reconstruction(keys={list(self.report)})"
