@@ -1,0 +1,15 @@
+# The pytest suite of the Python package, one ctest per file, run by the interpreter the module was built for.
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest" RESULT_VARIABLE vsing_no_pytest OUTPUT_QUIET ERROR_QUIET)
+if(vsing_no_pytest)
+  message(STATUS "vsing: pytest not found for ${Python3_EXECUTABLE}: the Python tests are not registered")
+  return()
+endif()
+foreach(t evaluate scenario sweep servo validate_temporal runtime stubs examples)
+  add_test(NAME python_${t}
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.py)
+  set_tests_properties(python_${t} PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;VSING_BINARY=$<TARGET_FILE:vsing>;VSING_DATA_DIR=${PROJECT_SOURCE_DIR}/data;CI=1"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+endforeach()
+# Timing-sensitive (two threads against one): alone on the machine.
+set_tests_properties(python_runtime PROPERTIES RUN_SERIAL TRUE)

@@ -1,0 +1,92 @@
+# vsing.servo / vsing.simulate against `vsing servo`'s steps.csv and summary.json (17 significant digits:
+# the same doubles), and the arrays' shapes.
+import json
+
+import numpy as np
+import pytest
+
+import vsing
+from conftest import POINTS, read_csv, run_cli
+
+STEP_COLUMNS = None
+
+
+def compare_steps(tr, cli):
+    n = tr.x.shape[1] // 2
+    cols = {"t": tr.t}
+    for i, c in enumerate(("cx", "cy", "cz", "qw", "qx", "qy", "qz")):
+        cols[c] = tr.pose[:, i]
+    for i in range(n):
+        cols[f"x{i + 1}"], cols[f"y{i + 1}"] = tr.x[:, 2 * i], tr.x[:, 2 * i + 1]
+        cols[f"e_x{i + 1}"], cols[f"e_y{i + 1}"] = tr.e[:, 2 * i], tr.e[:, 2 * i + 1]
+    for i, c in enumerate(("vx", "vy", "vz", "wx", "wy", "wz")):
+        cols[c] = tr.v[:, i]
+    for i, c in enumerate(("vc_x", "vc_y", "vc_z", "vc_wx", "vc_wy", "vc_wz")):
+        cols[c] = tr.v_classical[:, i]
+    for c in ("e_norm", "sigma_min", "det_L", "trace_F", "det_F", "lambda_min_F", "cyl_distance", "av_metric",
+              "av_weight", "solve_status"):
+        cols[c] = getattr(tr, c)
+    assert len(tr) == len(cli["t"])
+    for c, v in cols.items():
+        np.testing.assert_array_equal(v, np.array(cli[c], dtype=float), err_msg=c)
+
+
+@pytest.mark.parametrize("experiment", ["eq7", "eq19"])
+def test_servo_equals_cli(tmp_path, vsing_bin, data_dir, experiment):
+    f = data_dir / "scenarios" / "paper_servo.yaml"
+    run_cli(vsing_bin, "servo", f, "-o", tmp_path, "--only", experiment, "--no-figures", "--no-variants", "--no-clouds")
+    tr = vsing.servo(vsing.Scenario.load(f), experiment)
+    compare_steps(tr, read_csv(tmp_path / experiment / "steps.csv"))
+    summary = json.loads((tmp_path / experiment / "summary.json").read_text())["summary"]
+    assert tr.summary == summary
+    assert tr.experiment == experiment
+
+
+def test_simulate_equals_the_scenario_experiment(data_dir):
+    """simulate() from arrays and the controller mapping gives the experiment's run, bit for bit."""
+    sc = vsing.Scenario.load(data_dir / "scenarios" / "paper_servo.yaml")
+    ref = sc.servo("eq19")
+    c = POINTS.mean(axis=0)
+    start = vsing.look_at(np.array([[0.30, 0.04, 0.50]]), c)[0]
+    desired = vsing.look_at(np.array([[-0.28, -0.04, 0.50]]), c)[0]
+    ctrl = {"visual": {"weight": 1.0, "gain": 1.0},
+            "active_vision": {"weight": 0.01, "gain": 0.1, "metric": "lambda_min", "derivative": "full",
+                              "normalization": "log_rate"},
+            "position": {"weight": 1.0, "gain": 1.0, "goal": "desired"}, "regularization": 1.0e-4}
+    tr = vsing.simulate(POINTS, start, desired, controller=ctrl, dt=0.01, duration=15.0)
+    # The poses reach simulate() as quaternion rows (rounded once), the scenario's as look-at rotations: equal
+    # to ~1e-12 at the start; 1e-7 relative leaves room for the growth of that difference over the run.
+    assert len(tr) == len(ref)
+    for k in vsing.Trajectory.ARRAYS:
+        np.testing.assert_allclose(getattr(tr, k), getattr(ref, k), rtol=1e-7, atol=1e-9, err_msg=k)
+    assert tr.summary["crossings"] == ref.summary["crossings"] and tr.summary["converged"] == ref.summary["converged"]
+    K = len(tr)
+    assert tr.pose.shape == (K, 7) and tr.v.shape == (K, 6) and tr.e.shape == (K, 6) and tr.e_norm.shape == (K,)
+    assert tr.summary["converged"] and tr.summary["crossings"] == 0
+    # (4, 4) poses give the same run up to the rounding of R.
+    from conftest import quat_to_matrix
+    tr4 = vsing.simulate(POINTS, quat_to_matrix(start)[0], quat_to_matrix(desired)[0], controller=ctrl, duration=15.0)
+    assert abs(len(tr4) - K) <= 1
+    np.testing.assert_allclose(tr4.pose[-1, :3], tr.pose[-1, :3], atol=1e-6)
+
+
+def test_bad_simulate_arguments():
+    c = POINTS.mean(axis=0)
+    start = vsing.look_at(np.array([[0.30, 0.04, 0.50]]), c)[0]
+    desired = vsing.look_at(np.array([[-0.28, -0.04, 0.50]]), c)[0]
+    with pytest.raises(ValueError, match=r"start: expected one pose"):
+        vsing.simulate(POINTS, np.vstack([start, start]), desired)
+    with pytest.raises(ValueError, match=r"desired: quaternion norm"):
+        vsing.simulate(POINTS, start, desired * np.r_[1, 1, 1, 2, 2, 2, 2])
+    with pytest.raises(ValueError, match=r"dt: expected a finite number > 0"):
+        vsing.simulate(POINTS, start, desired, dt=0)
+    with pytest.raises(ValueError, match=r"start: point 1 is behind the camera"):
+        vsing.simulate(POINTS, [0, 0, 0.5, 1, 0, 0, 0], desired)
+    with pytest.raises(ValueError, match=r"desired: point 1 is behind"):
+        vsing.simulate(POINTS, start, [0, 0, 0.5, 1, 0, 0, 0])
+    with pytest.raises(ValueError, match=r"controller: expected a dict"):
+        vsing.simulate(POINTS, start, desired, controller=[1])
+    with pytest.raises(ValueError, match=r"experiment: no experiment named 'nope'"):
+        vsing.servo(vsing.Scenario.from_dict({"name": "s", "points": POINTS.tolist(), "servo": {
+            "start": {"centre": [0.3, 0.04, 0.5]}, "desired": {"centre": [-0.28, -0.04, 0.5]},
+            "experiments": [{"name": "x", "controller": {}}]}}), "nope")

@@ -1,0 +1,107 @@
+# vsing.validate against `vsing validate`'s runs.csv and aggregate.json, vsing.temporal against
+# `vsing temporal`'s temporal.csv, vsing.reconstruct_cylinder against the analytic cylinder.
+import json
+
+import numpy as np
+import pytest
+
+import vsing
+from conftest import POINTS, read_csv, run_cli, write_points_csv
+
+
+def test_validate_equals_cli(tmp_path, vsing_bin, data_dir):
+    f = data_dir / "scenarios" / "validate_small.yaml"
+    run_cli(vsing_bin, "validate", f, "-o", tmp_path, "--no-figures", "--no-pose-check")
+    cli = read_csv(tmp_path / "runs.csv")
+    v = vsing.validate(vsing.Scenario.load(f), threads=2)
+    assert list(v.records) == list(cli)
+    assert v.runs == len(next(iter(cli.values())))
+    for k, cells in cli.items():
+        got = v.records[k]
+        if got.dtype.kind in "iuf":
+            np.testing.assert_array_equal(got, np.array(cells, dtype=float), err_msg=k)
+        else:
+            assert got.tolist() == cells, k
+    agg = json.loads((tmp_path / "aggregate.json").read_text())
+    assert v.aggregate == agg
+    # Another thread count: the same records.
+    v1 = vsing.validate(vsing.Scenario.load(f), threads=1)
+    for k in cli:
+        np.testing.assert_array_equal(v1.records[k], v.records[k])
+
+
+def test_validate_without_section(data_dir):
+    with pytest.raises(vsing.InputError) as e:
+        vsing.validate(vsing.Scenario.from_points(POINTS))
+    assert e.value.field == "validate"
+
+
+def write_tum(path, t, poses):
+    with open(path, "w") as f:
+        for tk, p in zip(t, poses):
+            f.write(" ".join(repr(float(v)) for v in (tk, p[0], p[1], p[2], p[4], p[5], p[6], p[3])) + "\n")
+
+
+def crossing_line(n=120):
+    cyl = vsing.singularity_cylinder(POINTS)
+    s = np.linspace(-2 * cyl.radius, 2 * cyl.radius, n)
+    c = np.column_stack([cyl.centre[0] + s, cyl.centre[1] + 0.5 * cyl.radius + 0 * s, 0.5 + 0 * s])
+    return np.linspace(0, 4, n), vsing.look_at(c, POINTS.mean(axis=0))
+
+
+@pytest.mark.parametrize("prior", ["random_walk", "constant_velocity"])
+def test_temporal_equals_cli(tmp_path, vsing_bin, prior):
+    t, poses = crossing_line()
+    write_tum(tmp_path / "traj.tum", t, poses)
+    write_points_csv(tmp_path / "p.csv", POINTS)
+    run_cli(vsing_bin, "temporal", tmp_path / "traj.tum", "--points", tmp_path / "p.csv", "--prior", prior,
+            "--process-noise", "1e-3", "--sigma", "0.002", "--window", "8", "--no-plot", "-o", tmp_path / "out")
+    cli = read_csv(tmp_path / "out" / "temporal.csv")
+    r = vsing.temporal((t, poses), POINTS, prior=prior, process_noise=1e-3, sigma=0.002, window=8)
+    assert list(r.to_dict()) == list(cli)
+    for k, cells in cli.items():
+        np.testing.assert_array_equal(np.asarray(r.to_dict()[k], dtype=float), np.array(cells, dtype=float), err_msg=k)
+    s = json.loads((tmp_path / "out" / "temporal_summary.json").read_text())
+    assert r.summary["crossings"] == s["crossings"]
+    assert len(r.crossings) == 2  # the line crosses the cylinder twice
+
+
+def test_temporal_of_a_trajectory_and_bad_arguments():
+    c = POINTS.mean(axis=0)
+    tr = vsing.simulate(POINTS, vsing.look_at(np.array([[0.3, 0.04, 0.5]]), c)[0],
+                        vsing.look_at(np.array([[0.2, -0.1, 0.5]]), c)[0], duration=1.0)
+    r = vsing.temporal(tr, POINTS, sigma=1e-3)
+    assert r.t.shape == (len(tr),) and r.batch_trace.shape == (len(tr),)
+    assert (r.batch_trace <= r.single_trace * (1 + 1e-9)).all()  # a prior can only add information
+    t, poses = crossing_line(10)
+    with pytest.raises(ValueError, match=r"t\[3\]: expected strictly increasing"):
+        vsing.temporal((np.r_[t[:3], t[2], t[4:]], poses), POINTS)
+    with pytest.raises(ValueError, match=r"prior: "):
+        vsing.temporal((t, poses), POINTS, prior="brownian")
+    with pytest.raises(ValueError, match=r"t: expected times of shape \(N,\)"):
+        vsing.temporal((t[:5], poses), POINTS)
+    with pytest.raises(ValueError, match=r"trajectory: expected"):
+        vsing.temporal(42, POINTS)
+
+
+def test_reconstruct_cylinder_from_points_and_from_a_map():
+    cyl = vsing.singularity_cylinder(POINTS)
+    r = vsing.reconstruct_cylinder(points=POINTS)
+    assert "fits" in r.report and "result" in r.report
+    res = r.result["cylinder"]
+    assert abs(res["radius"] - cyl.radius) < 1e-6 * cyl.radius, res
+    assert r.result["vs_analytic"]["axis_angle_deg"] < 1e-3
+    # From a 3-D map's samples (a box, through Scenario.sweep with a sweep-section dict): a slice alone is a
+    # ring of coplanar samples, which leaves the axis undetermined.
+    sc = vsing.Scenario.from_points(POINTS)
+    m = sc.sweep(section={"maps": [{"name": "box", "type": "box", "extent": [-0.2, 0.2, -0.2, 0.2, 0.3, 0.6],
+                                    "resolution": [31, 31, 7], "fields": ["det_identity", "sigma_min"]}]})
+    assert m.shape == (7, 31, 31)
+    r2 = vsing.reconstruct_cylinder(samples=m, points=POINTS)
+    assert r2.field == "det_identity"
+    assert abs(r2.result["cylinder"]["radius"] - cyl.radius) < 1e-6 * cyl.radius, r2.result
+    assert r2.result["vs_analytic"]["axis_angle_deg"] < 1e-3
+    with pytest.raises(ValueError, match="samples: expected a vsing.Map"):
+        vsing.reconstruct_cylinder(samples={"x": 1})
+    with pytest.raises(ValueError, match="give points"):
+        vsing.reconstruct_cylinder()
