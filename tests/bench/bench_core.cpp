@@ -5,6 +5,9 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
+#include <algorithm>
+#include <memory>
+#include <vector>
 
 #include "vsing/core/eigen6.h"
 #include "vsing/core/evaluate.h"
@@ -132,3 +135,40 @@ void BM_MetricGradient(benchmark::State& st) {
 }
 BENCHMARK(BM_MetricGradient)->DenseRange(0, 4);
 }  // namespace
+
+// The C++ side of tests/bench/bench_python.py: 10⁶ look-at poses given as [cx, cy, cz, qw, qx, qy, qz] rows
+// (what vsing.evaluate receives), converted and evaluated in blocks through evaluate_poses on one thread.
+void BM_EvaluatePosesBatched(benchmark::State& st) {
+  const std::size_t N = static_cast<std::size_t>(st.range(0));
+  EvalContext ctx = grid().ctx;
+  std::vector<double> rows(7 * N);
+  for (std::size_t k = 0; k < N; ++k) {
+    const double u = static_cast<double>(k % 1000) / 999.0, v = static_cast<double>(k / 1000 % 1000) / 999.0;
+    const Pose p = look_at(Vec3(-0.3 + 0.6 * u, -0.3 + 0.6 * v, 0.5), Vec3(-0.0067, 0.0067, 0));
+    const Eigen::Quaterniond q = p.quaternion();
+    const double r[7] = {p.w_c.x(), p.w_c.y(), p.w_c.z(), q.w(), q.x(), q.y(), q.z()};
+    std::copy(r, r + 7, &rows[7 * k]);
+  }
+  std::vector<double> xy(6 * N), Z(3 * N), sigma(6 * N), c(N), dl(N), tf(N), df(N), ld(N), lmin(N), lmax(N), cyl(N);
+  std::vector<int> rank(N);
+  std::unique_ptr<bool[]> valid(new bool[N]);
+  constexpr std::size_t kBlock = 2048;
+  std::vector<Pose> local;
+  local.reserve(kBlock);
+  for (auto _ : st) {
+    for (std::size_t lo = 0; lo < N; lo += kBlock) {
+      const std::size_t hi = std::min(N, lo + kBlock);
+      local.clear();
+      for (std::size_t k = lo; k < hi; ++k) {
+        const double* r = &rows[7 * k];
+        local.push_back(Pose::from_quaternion(Vec3(r[0], r[1], r[2]), r[3], r[4], r[5], r[6]));
+      }
+      EvalColumns o{&xy[6 * lo], &Z[3 * lo], &sigma[6 * lo], &rank[lo], &c[lo], &dl[lo], &tf[lo], &df[lo], &ld[lo],
+                    &lmin[lo], &lmax[lo], &cyl[lo], &valid[lo]};
+      evaluate_poses(local.data(), local.size(), ctx, o);
+    }
+    benchmark::DoNotOptimize(sigma.data());
+  }
+  st.counters["poses/s"] = benchmark::Counter(static_cast<double>(st.iterations() * N), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_EvaluatePosesBatched)->Arg(1000000)->Unit(benchmark::kMillisecond);

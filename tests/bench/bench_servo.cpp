@@ -1,8 +1,9 @@
 // One servo control step (all tasks + solve) at the paper scenario's start pose: closed form (eq. 19), with
-// velocity bounds (active-set QP), and the classical law's SVD for reference.
+// velocity bounds (active-set QP), and the classical law's SVD for reference; and a whole 1000-step simulate.
 #include <benchmark/benchmark.h>
 
 #include "vsing/core/interaction.h"
+#include "vsing/servo/config.h"
 #include "vsing/servo/controller.h"
 #include "vsing/servo/qp.h"
 
@@ -90,3 +91,31 @@ BENCHMARK(BM_StepEq7Bounded);
 BENCHMARK(BM_StepEq19LambdaMinBounded);
 BENCHMARK(BM_QpBounds);
 BENCHMARK(BM_ClassicalSvd);
+
+// The C++ side of tests/bench/bench_python.py: simulate() of 1000 steps (dt 0.01 s, 10 s, no early stop) with
+// the eq. 19 λ_min controller parsed from the same mapping vsing.simulate receives.
+void BM_Simulate1000Steps(benchmark::State& st) {
+  const Points3 pts = {Vec3(0.10, 0.00, 0.0), Vec3(-0.05, 0.08, 0.0), Vec3(-0.07, -0.06, 0.0)};
+  const Scenario sc = scenario_from_points(pts, "bench", 1.0);
+  const Vec3 c = sc.centroid();
+  SimConfig cfg;
+  cfg.points = pts;
+  cfg.s = sc.noise.information_diagonal();
+  cfg.w_T_desired = look_at(Vec3(-0.28, -0.04, 0.5), c);
+  cfg.controller = parse_controller(
+      YamlSection::parse("visual: {weight: 1.0, gain: 1.0}\n"
+                         "active_vision: {weight: 0.01, gain: 0.1, metric: lambda_min, derivative: full, normalization: log_rate}\n"
+                         "position: {weight: 1.0, gain: 1.0, goal: desired}\nregularization: 1.0e-4\n",
+                         "bench"),
+      sc, cfg.w_T_desired.w_c);
+  cfg.dt = 0.01, cfg.duration = 10.0, cfg.stop_at_convergence = false;
+  const Pose start = look_at(Vec3(0.30, 0.04, 0.5), c);
+  std::size_t steps = 0;
+  for (auto _ : st) {
+    const SimResult r = simulate(cfg, start);
+    steps = r.trajectory.steps.size();
+    benchmark::DoNotOptimize(r.summary.final_error);
+  }
+  st.counters["steps"] = static_cast<double>(steps);
+}
+BENCHMARK(BM_Simulate1000Steps)->Unit(benchmark::kMillisecond);
