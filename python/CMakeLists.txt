@@ -26,7 +26,10 @@ if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
 else()
   set(default_site "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages")
 endif()
-set(VSING_PYTHON_INSTALL_DIR ${default_site} CACHE STRING "Where the vsing Python package is installed (relative: under the prefix)")
+# Recomputed when the prefix changes, unless given (-DVSING_PYTHON_INSTALL_DIR=..., relative: under the prefix).
+if(NOT VSING_PYTHON_INSTALL_DIR)
+  set(VSING_PYTHON_INSTALL_DIR ${default_site})
+endif()
 install(TARGETS vsing_python LIBRARY DESTINATION ${VSING_PYTHON_INSTALL_DIR}/vsing)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/vsing/ DESTINATION ${VSING_PYTHON_INSTALL_DIR}/vsing
   FILES_MATCHING PATTERN "*.py" PATTERN "*.pyi" PATTERN "py.typed" PATTERN "__pycache__" EXCLUDE)

@@ -6,7 +6,7 @@
    against the numpy reference a user would write (L stacked as (N, 6, 6), np.linalg.svd).
 2. vsing.simulate of 1000 steps against the C++ simulate (bench_servo's BM_Simulate1000Steps).
 
-Runs alternate, medians of --repeats, ratios printed (the machine may be loaded: compare ratios).
+Runs alternate, medians of --repeats of CPU time (the machine may be loaded: compare ratios).
 Usage: PYTHONPATH=build/release/python /usr/bin/python3 tests/bench/bench_python.py --build build/release
 """
 import argparse
@@ -61,13 +61,14 @@ def cpp_bench(binary, flt):
                          capture_output=True, text=True, check=True).stdout
     b = json.loads(out)["benchmarks"][0]
     scale = {"ms": 1e-3, "us": 1e-6, "ns": 1e-9, "s": 1.0}[b["time_unit"]]
-    return b["real_time"] * scale
+    return b["cpu_time"] * scale  # CPU time: the machine may be shared, wall time then measures the others
 
 
 def timed(f):
-    t0 = time.perf_counter()
+    """CPU time of the process (the calls run on one thread), like the C++ side's cpu_time."""
+    t0 = time.process_time()
     f()
-    return time.perf_counter() - t0
+    return time.process_time() - t0
 
 
 def main(argv):

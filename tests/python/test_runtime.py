@@ -74,11 +74,11 @@ def two_threads_speedup(work):
 def test_two_threads_evaluate_faster_than_one_after_the_other():
     """Two threads evaluating at once finish sooner than one after the other. The machine may be shared: the
     same measure on hashlib (which releases the GIL on large buffers) says how much two threads can gain right
-    now; when it is too little to tell (< 1.4x), the test is skipped rather than guessed."""
+    now; when it is too little to tell (< 1.6x), the test is skipped rather than guessed."""
     import hashlib
     blob = os.urandom(32 << 20)
     ref = two_threads_speedup(lambda: hashlib.sha256(blob).digest())
-    if ref < 1.4:
+    if ref < 1.6:
         pytest.skip(f"the machine is too loaded to measure a speedup (hashlib: {ref:.2f}x with two threads)")
     poses = many_poses(300_000)
     got = two_threads_speedup(lambda: vsing.evaluate(POINTS, poses, threads=1))
