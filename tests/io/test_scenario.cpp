@@ -70,3 +70,23 @@ TEST(Scenario, PixelNoiseUsesTheFocalLength) {
   EXPECT_DOUBLE_EQ(sc.noise.sigma_x[0], 2.0 / 500);
   EXPECT_DOUBLE_EQ(sc.noise.sigma_y[2], 2.0 / 250);
 }
+
+// Scenes at the edges of the supported scale: accepted within it (metres from nanometres to a million
+// kilometres), named as out-of-range scale beyond it (not "two points coincide" from an overflow).
+TEST(Scenario, PointScalesAreCheckedAndNamed) {
+  EXPECT_EQ(error_of("points: [[1e-9, 0, 0], [-0.5e-9, 0.8e-9, 0], [-0.7e-9, -0.6e-9, 0]]\n"), "");
+  EXPECT_EQ(error_of("points: [[1e9, 0, 0], [-0.5e9, 0.8e9, 0], [-0.7e9, -0.6e9, 0]]\n"), "");
+  EXPECT_EQ(error_of("points: [[1e308, 0, 0], [-1e308, 1e308, 0], [0, -1e308, 0]]\n"),
+            "s.yaml:1: 'points': point 1 has coordinate X = 1e+308, out of the supported scale: expected |value| <= "
+            "1000000000000 (rescale the scene)");
+  EXPECT_NE(error_of("points: [[1e-20, 0, 0], [0, 1e-20, 0], [0, 0, 1e-20]]\n").find("out of the supported scale: expected an extent >= 1e-12"),
+            std::string::npos);
+  EXPECT_NE(error_of("points: [[4e-320, 0, 0], [0, 4e-320, 0], [0, 0, 0]]\n").find("out of the supported scale"), std::string::npos);
+}
+
+TEST(Scenario, EmptyNameAndMissingOrNonRegularPointFilesAreRefused) {
+  EXPECT_NE(error_of("name: \"\"\n" + kPts).find("'name': expected a non-empty name"), std::string::npos);
+  EXPECT_NE(error_of("name: ..\n" + kPts).find("'name': expected a non-empty name"), std::string::npos);
+  EXPECT_NE(error_of("points_file: /tmp\n").find("/tmp: is a directory, expected a regular file"), std::string::npos);
+  EXPECT_NE(error_of("points_file: /dev/zero\n").find("/dev/zero: is a character device"), std::string::npos);
+}

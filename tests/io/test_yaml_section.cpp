@@ -37,3 +37,19 @@ TEST(YamlSection, ErrorsCarryFileLineAndPath) {
   EXPECT_NE(error_of([] { YamlSection::parse("a: [1, 2\n", "bad.yaml"); }).find("bad.yaml:"), std::string::npos);
   EXPECT_NE(error_of([&] { s.vec3("a"); }).find("expected a list of 3 numbers"), std::string::npos);
 }
+
+// What yaml-cpp's node API would let through silently, refused with the line and the key.
+TEST(YamlSection, DuplicateKeysSecondDocumentsAliasesAndDeepNestingAreRefused) {
+  auto err = [](const std::string& text) { return error_of([&] { YamlSection::parse(text, "s.yaml"); }); };
+  EXPECT_EQ(err("a: 1\nb:\n  c: 2\n  c: 3\n"), "s.yaml:4: 'b.c': duplicate key, expected each key once in a mapping");
+  EXPECT_EQ(err("a: 1\na: 2\n"), "s.yaml:2: 'a': duplicate key, expected each key once in a mapping");
+  EXPECT_EQ(err("a: 1\n---\nb: 2\n"), "s.yaml:2: a second YAML document ('---'), expected a single document");
+  EXPECT_EQ(err("---\na: 1\n---\nb: 2\n"), "s.yaml:3: a second YAML document ('---'), expected a single document");
+  EXPECT_EQ(err("a: &x [1, 2]\nb: *x\n"),
+            "s.yaml:2: YAML aliases (*name) are not supported in a scenario, expected the values written out");
+  EXPECT_NE(err(std::string(200, '[') + std::string(200, ']')).find("nesting deeper than 64 levels"), std::string::npos);
+  EXPECT_NE(err(std::string("a: 1\0b: 2\n", 10)).find("NUL byte"), std::string::npos);
+  EXPECT_NE(err("a: [1, 2\n").find("YAML syntax error"), std::string::npos);
+  // The same key in two different mappings, one document with its markers: fine.
+  EXPECT_EQ(err("---\na: {k: 1}\nb: {k: 2}\n...\n"), "");
+}

@@ -1,11 +1,14 @@
 // Strict CSV reading and number formatting.
 #include "vsing/io/csv.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+
+#include "vsing/io/input_file.h"
 
 namespace vsing {
 
@@ -33,21 +36,19 @@ std::vector<std::string> split_csv_line(const std::string& line) {
   return out;
 }
 
-CsvTable CsvTable::read(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const bool exists = std::filesystem::exists(path);
-    throw InputError(path.string(), 0, "", exists ? "cannot read the file" : "no such file");
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse(ss.str(), path.string());
-}
+CsvTable CsvTable::read(const std::filesystem::path& path) { return parse(read_input_file(path), path.string()); }
 
 CsvTable CsvTable::parse(const std::string& text, const std::string& source_name) {
   CsvTable t;
   t.source_ = source_name;
-  std::istringstream in(text);
+  // A UTF-8 byte-order mark (spreadsheets write one) is not part of the first column's name.
+  const std::size_t start = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
+  const std::size_t nul = text.find('\0', start);
+  if (nul != std::string::npos) {
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(nul), '\n'));
+    throw InputError(source_name, line, "", "NUL byte at offset " + std::to_string(nul) + ", expected a text (CSV) file");
+  }
+  std::istringstream in(text.substr(start));
   std::string line;
   int lineno = 0;
   bool have_header = false;
@@ -59,8 +60,12 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& source_name
     if (!have_header) {
       t.header_ = cells;
       have_header = true;
-      for (std::size_t i = 0; i < cells.size(); ++i)
+      for (std::size_t i = 0; i < cells.size(); ++i) {
         if (cells[i].empty()) throw InputError(source_name, lineno, "", "empty column name in the header");
+        for (std::size_t j = 0; j < i; ++j)
+          if (cells[j] == cells[i])
+            throw InputError(source_name, lineno, cells[i], "the column appears twice in the header, expected each name once");
+      }
       continue;
     }
     if (cells.size() != t.header_.size())

@@ -136,6 +136,29 @@ Vec3 Scenario::centroid() const {
 
 void validate_points(const Points3& points, const std::string& file, int line, const std::string& where) {
   if (points.empty()) throw InputError(file, line, where, "no object points");
+  if (points.size() > kMaxPoints)
+    throw InputError(file, line, where, std::to_string(points.size()) + " object points, expected at most " +
+                                            std::to_string(kMaxPoints) + " (L has two rows per point)");
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      if (!(std::abs(points[i][k]) <= kMaxCoordinate)) {
+        std::ostringstream msg;
+        msg.precision(17);
+        msg << "point " << i + 1 << " has coordinate " << "XYZ"[k] << " = " << points[i][k]
+            << ", out of the supported scale: expected |value| <= " << kMaxCoordinate << " (rescale the scene)";
+        throw InputError(file, line, where, msg.str());
+      }
+  if (points.size() >= 2) {
+    double extent = 0;  // the largest distance from the first point: within a factor 2 of the diameter
+    for (const auto& p : points) extent = std::max(extent, (p - points[0]).norm());
+    if (!(extent >= kMinSceneExtent)) {
+      std::ostringstream msg;
+      msg.precision(6);
+      msg << "the object points span " << extent << ", out of the supported scale: expected an extent >= "
+          << kMinSceneExtent << " (rescale the scene)";
+      throw InputError(file, line, where, msg.str());
+    }
+  }
   if (points.size() == 3) {
     try {
       triangle_geometry(points[0], points[1], points[2]);
@@ -161,6 +184,9 @@ Scenario parse_scenario_section(const YamlSection& root) {
   if (!root.is_map()) root.fail("a scenario is a YAML mapping (name:, points:, ...)");
   root.allow_only(scenario_top_level_keys());
   sc.name = root.string("name", sc.file.empty() ? "scenario" : sc.file.stem().string());
+  // The name becomes the output directory's name: an empty one would write straight into its parent.
+  if (sc.name.empty() || sc.name == "." || sc.name == "..")
+    root.fail("name", "expected a non-empty name of letters, digits, '_', '-' or '.', found '" + sc.name + "'");
   for (char ch : sc.name)
     if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.'))
       root.fail("name", "expected letters, digits, '_', '-' or '.', found '" + sc.name + "'");

@@ -77,7 +77,16 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source_
 /// A scenario made from points alone (quick commands): uniform σ = sigma, no eval poses.
 Scenario scenario_from_points(const Points3& points, const std::string& name, double sigma = 1.0);
 
-/// Checks the object points: three distinct, non-collinear points for a three-point scene (n = 3), and
+/// The largest coordinate magnitude vsing accepts (points, grid extents, heights): beyond it products of
+/// lengths (areas, 1/Z², det L) leave double's range and the answers would be overflow, not geometry.
+inline constexpr double kMaxCoordinate = 1e12;
+/// The most object points a scene may have (L is 2n × 6; checks over pairs of points are O(n²)).
+inline constexpr std::size_t kMaxPoints = 1000;
+/// The smallest extent of a scene of two or more points (their largest pairwise distance).
+inline constexpr double kMinSceneExtent = 1e-12;
+
+/// Checks the object points: every coordinate within ±kMaxCoordinate and an extent >= kMinSceneExtent
+/// (out-of-range scale, named as such); then three distinct, non-collinear points for a three-point scene (n = 3), and
 /// not all collinear for n > 3. Throws InputError at `where`.
 void validate_points(const Points3& points, const std::string& file, int line, const std::string& where);
 
