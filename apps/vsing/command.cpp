@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "vsing/io/thread_count.h"
+
 namespace vsing::app {
 
 namespace {
@@ -75,7 +77,9 @@ bool run_analysis_script(const std::string& script, const std::vector<std::strin
 }
 
 void add_threads_option(CLI::App* sub, int& threads) {
-  sub->add_option("--threads", threads, "worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
+  sub->add_option_function<long>(
+         "--threads", [&threads](long n) { threads = clamp_threads(n, &std::cerr); }, "worker threads (0: all cores)")
+      ->check(CLI::NonNegativeNumber);
 }
 
 }  // namespace vsing::app
