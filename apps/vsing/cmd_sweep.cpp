@@ -5,6 +5,7 @@
 
 #include "command.h"
 #include "cmd_map_common.h"
+#include "vsing/io/output_lock.h"
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/pose_csv.h"
 #include "vsing/map/mpi_world.h"
@@ -151,6 +152,10 @@ void run_sweep(const SweepCli& o) {
     }
   }
   ensure_writable_dir(out);
+  // One run per output directory; MPI ranks share theirs (rank 0 holds the lock for all of them).
+  std::optional<OutputLock> lock;
+  if (!mpi || mpi->rank() == 0) lock.emplace(out);
+  so.log = !mpi || mpi->rank() == 0 ? &std::cerr : nullptr;
   Manifest manifest("sweep");
   nlohmann::json specs = nlohmann::json::array();
   for (const auto& m : maps) specs.push_back(m.to_json());
