@@ -1,4 +1,5 @@
 // vsing: one binary with subcommands (`vsing --help` lists them).
+#include <csignal>
 #include <iostream>
 
 #include "command.h"
@@ -9,6 +10,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("vsing ") + VSING_VERSION);
   app.require_subcommand(1);
   vsing::app::setup_commands(app);
+  // Under a file-size limit (ulimit -f) a write fails with EFBIG and a message, instead of SIGXFSZ killing vsing
+  // without a word.
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     vsing::eigen6_isa();  // a bad VSING_ISA is reported before any work starts
     app.parse(argc, argv);
