@@ -3,7 +3,18 @@
 
 #include "vsing/core/interaction.h"
 
+#include <cmath>
+
 namespace vsing {
+
+const char* to_string(InvalidReason r) {
+  switch (r) {
+    case InvalidReason::None: return "";
+    case InvalidReason::BehindCamera: return "behind_camera";
+    case InvalidReason::NonFinite: return "non_finite";
+  }
+  return "?";
+}
 
 PoseEvaluation evaluate_pose(const Pose& w_T_c, const EvalContext& ctx) {
   PoseEvaluation ev;
@@ -21,11 +32,16 @@ PoseEvaluation evaluate_pose(const Pose& w_T_c, const EvalContext& ctx) {
     ev.features.xy[2 * i] = c_p.x() / c_p.z();
     ev.features.xy[2 * i + 1] = c_p.y() / c_p.z();
   }
-  ev.valid = true;
   if (n == 3)
     ev.metrics = compute_metrics3(interaction_matrix3(ev.features), Vec6(ctx.s), ctx.rank_rtol);
   else
     ev.metrics = compute_metrics(interaction_matrix(ev.features), ctx.s, ctx.rank_rtol);
+  const Metrics& m = ev.metrics;
+  const bool finite = ev.features.xy.allFinite() && ev.features.Z.allFinite() && m.sigma.allFinite() &&
+                      std::isfinite(m.trace_F) && std::isfinite(m.lambda_min_F) && std::isfinite(m.lambda_max_F) &&
+                      !std::isnan(m.det_L) && !std::isnan(m.det_F) && !std::isnan(m.cond) && !std::isnan(m.logdet_F);
+  ev.valid = finite;
+  ev.reason = finite ? InvalidReason::None : InvalidReason::NonFinite;
   return ev;
 }
 

@@ -9,8 +9,18 @@
 
 namespace vsing {
 
+/// Why a pose has no metrics.
+enum class InvalidReason {
+  None,          ///< valid
+  BehindCamera,  ///< a point at Z <= z_min
+  NonFinite,     ///< finite input, but the numbers overflow or underflow (e.g. a camera 1e150 away): NaN
+};
+/// "" for None, "behind_camera", "non_finite" (the `reason` column of eval tables).
+const char* to_string(InvalidReason r);
+
 struct PoseEvaluation {
-  bool valid = false;     ///< false when a point is at Z <= z_min: nothing else is then meaningful
+  bool valid = false;     ///< false when a point is at Z <= z_min or a metric is NaN: nothing else is then meaningful
+  InvalidReason reason = InvalidReason::BehindCamera;
   int behind_point = -1;  ///< index of the first point behind the camera, when !valid
   Features features;
   Metrics metrics;
@@ -26,7 +36,9 @@ struct EvalContext {
   double z_min = 1e-9;
 };
 
-/// Evaluates one pose; never throws for a point behind the camera (valid = false instead).
+/// Evaluates one pose; never throws for a point behind the camera (valid = false instead). A pose whose
+/// image coordinates, depths or singular values are not finite is invalid too (reason NonFinite); an
+/// infinite cond or log det at an exact singularity is a valid answer.
 PoseEvaluation evaluate_pose(const Pose& w_T_c, const EvalContext& ctx);
 
 }  // namespace vsing

@@ -19,6 +19,7 @@ std::vector<std::string> eval_columns(int n, bool with_id, bool with_cylinder) {
     c.push_back(s);
   if (with_cylinder) c.push_back("cyl_distance");
   c.push_back("valid");
+  c.push_back("reason");
   return c;
 }
 
@@ -42,6 +43,8 @@ std::string eval_row(const PoseEvaluation& ev, int n, const std::string* id, boo
     put(ev.valid ? format_double(v) : nan);
   if (with_cylinder) put(format_double(ev.cyl_distance));
   put(ev.valid ? "1" : "0");
+  r += ',';  // the reason is empty for a valid pose
+  r += ev.valid ? "" : to_string(ev.reason);
   return r;
 }
 

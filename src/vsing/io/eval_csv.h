@@ -11,7 +11,8 @@
 namespace vsing {
 
 /// Column names for n points: [id,] x1,y1,…, Z1…, sigma_1…sigma_6, rank, cond, det_L, trace_F, det_F,
-/// logdet_F, lambda_min_F, lambda_max_F, [cyl_distance,] valid.
+/// logdet_F, lambda_min_F, lambda_max_F, [cyl_distance,] valid, reason
+/// (empty when valid, else behind_camera or non_finite).
 std::vector<std::string> eval_columns(int n, bool with_id, bool with_cylinder);
 
 /// One CSV row (no newline); numeric cells are "nan" when !ev.valid.

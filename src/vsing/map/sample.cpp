@@ -184,7 +184,9 @@ void SampleEvaluator::store_metrics(const Metrics& m, double* v) const {
   v[L.logdet] = m.logdet_F, v[L.lmin] = m.lambda_min_F, v[L.lmax] = m.lambda_max_F;
   v[L.ratio] = m.sigma_max() > 0 ? m.sigma_min() / m.sigma_max() : 0.0;
   v[L.singular] = v[L.ratio] < spec_.singular_threshold ? 1.0 : 0.0;
-  v[L.valid] = !spec_.fov || v[L.in_fov] != 0 ? 1.0 : 0.0;
+  // Finite input can still overflow (a camera 1e150 away): NaN singular values are no answer.
+  const bool finite = m.sigma.allFinite() && std::isfinite(m.trace_F);
+  v[L.valid] = finite && (!spec_.fov || v[L.in_fov] != 0) ? 1.0 : 0.0;
 }
 
 void SampleEvaluator::eval_orientations(const Pose* poses, std::size_t count, double* records) const {
