@@ -61,5 +61,33 @@ TEST(MapSpec, BadInputGetsAFieldLevelMessage) {
             std::string::npos);
 }
 
+
+// Sizes a user controls, with their products checked for overflow: 4194304³ wraps 2⁶⁴ (to 0), and
+// 769546 × 494770 × 48448661 wraps to exactly 4; both were once accepted as tiny maps.
+TEST(MapSpec, SampleCountsAreOverflowCheckedAndBounded) {
+  const std::string b = "  maps:\n    - {name: b, type: box, extent: [-1, 1, -1, 1, 0.1, 1], ";
+  const std::string wrap = error_of(b + "resolution: 4194304}\n");
+  EXPECT_NE(wrap.find("the map has 4194304 × 4194304 × 4194304 = more than 2^64 (overflow) samples, expected at most 1e12"),
+            std::string::npos) << wrap;
+  EXPECT_NE(wrap.find("test.yaml:"), std::string::npos) << wrap;
+  const std::string four = error_of(b + "resolution: [769546, 494770, 48448661]}\n");
+  EXPECT_NE(four.find("769546 × 494770 × 48448661 = more than 2^64 (overflow)"), std::string::npos) << four;
+  const std::string big = error_of(b + "resolution: [100000, 100000, 1001]}\n");
+  EXPECT_NE(big.find("= 10010000000000 samples, expected at most 1e12: split the extent"), std::string::npos) << big;
+  EXPECT_EQ(error_of(b + "resolution: [10000, 10000, 10000]}\n"), "");  // exactly 1e12 is allowed
+  EXPECT_EQ(checked_sample_count(maps_of(map_scenario(b + "resolution: [2, 3, 5]}\n"))[0].grid, "", 0, ""), 30u);
+}
+
+TEST(MapSpec, ScalesNamesAndAngleSpansAreChecked) {
+  const std::string h = "  maps:\n    - {type: horizontal, height: 0.5, ";
+  const std::string huge = error_of(h + "extent: [-1e308, 1e308, -0.3, 0.3]}\n");
+  EXPECT_NE(huge.find("out of the supported scale: expected bounds within ±1e+12"), std::string::npos) << huge;
+  EXPECT_NE(error_of("  maps:\n    - {type: horizontal, height: 1e300, extent: [-1, 1, -1, 1]}\n").find("'sweep.maps[0].height': out of the supported scale"),
+            std::string::npos);
+  EXPECT_NE(error_of(h + "name: \"\", extent: [-1, 1, -1, 1]}\n").find("expected a non-empty name"), std::string::npos);
+  const std::string th = error_of("  maps:\n    - {type: cylindrical, r: [0, 0.1], z: [0.1, 0.5], theta_deg: [0, 720]}\n");
+  EXPECT_NE(th.find("'sweep.maps[0].theta_deg': expected a span of at most 360 degrees"), std::string::npos) << th;
+}
+
 }  // namespace
 }  // namespace vsing::map

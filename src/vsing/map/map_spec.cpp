@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <sstream>
 
 #include "vsing/io/pose_csv.h"
 
@@ -44,9 +45,38 @@ std::vector<double> parse_pair_or_value(const YamlSection& m, const std::string&
 }
 }  // namespace
 
+std::uint64_t checked_sample_count(const PositionGrid& g, const std::string& file, int line, const std::string& where) {
+  std::uint64_t n = 1;
+  std::string product;
+  auto times = [&](long k) {
+    product += (product.empty() ? "" : " × ") + std::to_string(k);
+    if (k < 1 || __builtin_mul_overflow(n, static_cast<std::uint64_t>(k), &n)) n = UINT64_MAX;
+  };
+  switch (g.kind) {
+    case GridKind::Plane: times(g.a.n), times(g.b.n); break;
+    case GridKind::Box:
+    case GridKind::Cylindrical: times(g.a.n), times(g.b.n), times(g.c.n); break;
+    case GridKind::List: n = g.list.size(), product = std::to_string(n); break;
+  }
+  if (n > kMaxSamples) {
+    std::ostringstream msg;
+    msg << "the map has " << product << " = "
+        << (n == UINT64_MAX ? std::string("more than 2^64 (overflow)") : std::to_string(n)) << " samples, expected at most "
+        << "1e12: split the extent into several maps (each of at most 1e12 samples), or lower the resolution";
+    throw InputError(file, line, where, msg.str());
+  }
+  return n;
+}
+
 Range make_range(double lo, double hi, long n, const std::string& file, int line, const std::string& where) {
   if (n < 1) throw InputError(file, line, where, "resolution must be >= 1, found " + std::to_string(n));
   if (!std::isfinite(lo) || !std::isfinite(hi)) throw InputError(file, line, where, "range bounds must be finite");
+  if (!(std::abs(lo) <= kMaxCoordinate) || !(std::abs(hi) <= kMaxCoordinate)) {
+    std::ostringstream msg;
+    msg.precision(17);
+    msg << "range [" << lo << ", " << hi << "] is out of the supported scale: expected bounds within ±" << kMaxCoordinate;
+    throw InputError(file, line, where, msg.str());
+  }
   if (hi < lo)
     throw InputError(file, line, where, "inverted range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]: expected lo < hi");
   if (hi == lo && n > 1)
@@ -227,9 +257,15 @@ OrientationPolicy parse_orientation(const YamlSection& m, const Scenario& sc, bo
   return o;
 }
 
+void check_sample_count(const PositionGrid& g, const YamlSection& m) {
+  const int line = m.has("resolution") ? m.child("resolution").line() : m.line();
+  checked_sample_count(g, m.file(), line, m.path() + ".resolution");
+}
+
 MapSpec parse_map(const YamlSection& m, const Scenario& sc, const YamlSection& sweep, std::size_t index) {
   MapSpec spec;
   spec.name = m.string("name", "map" + std::to_string(index + 1));
+  if (spec.name.empty()) m.fail("name", "expected a non-empty name of letters, digits, '_' or '-'");
   for (char ch : spec.name)
     if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'))
       m.fail("name", "expected letters, digits, '_' or '-', found '" + spec.name + "'");
@@ -259,7 +295,9 @@ MapSpec parse_map(const YamlSection& m, const Scenario& sc, const YamlSection& s
     g.a = make_range(e[0], e[1], res[0], f, eline, ep + " (u)");
     g.b = make_range(e[2], e[3], res[1], f, eline, ep + " (v)");
     if (type == "horizontal") {
-      g.origin = Vec3(0, 0, m.number("height"));
+      const double h = m.number("height");
+      if (!(std::abs(h) <= kMaxCoordinate)) m.fail("height", "out of the supported scale: expected |height| <= 1e12");
+      g.origin = Vec3(0, 0, h);
     } else if (type == "vertical") {
       if (sc.points.size() != 3) m.fail("type", "a vertical slice through the cylinder's axis needs three points");
       Vec3 axis, e1, e2;
@@ -270,6 +308,7 @@ MapSpec parse_map(const YamlSection& m, const Scenario& sc, const YamlSection& s
       g.e_v = axis;
     } else {
       g.origin = m.vec3("origin");
+      if (!(g.origin.cwiseAbs().maxCoeff() <= kMaxCoordinate)) m.fail("origin", "out of the supported scale: expected coordinates within ±1e12");
       g.e_u = m.vec3("u_axis");
       g.e_v = m.vec3("v_axis");
       if (!(g.e_u.norm() > 0) || !(g.e_v.norm() > 0)) m.fail("u_axis", "plane axes must be non-zero");
@@ -296,6 +335,8 @@ MapSpec parse_map(const YamlSection& m, const Scenario& sc, const YamlSection& s
     const auto t = m.has("theta_deg") ? parse_pair_or_value(m, "theta_deg") : std::vector<double>{0.0, 360.0};
     const auto z = parse_pair_or_value(m, "z");
     if (r[0] < 0) m.fail("r", "radii must be >= 0");
+    if (!(t[1] - t[0] <= 360.0))
+      m.fail("theta_deg", "expected a span of at most 360 degrees, found [" + std::to_string(t[0]) + ", " + std::to_string(t[1]) + "]");
     g.a = make_range(r[0], r[1], res[0], f, m.child("r").line(), m.path() + ".r");
     g.b = make_range(t[0] * kDeg, t[1] * kDeg, res[1], f, m.line(), m.path() + ".theta_deg");
     g.c = make_range(z[0], z[1], res[2], f, m.child("z").line(), m.path() + ".z");
@@ -310,6 +351,7 @@ MapSpec parse_map(const YamlSection& m, const Scenario& sc, const YamlSection& s
   } else {
     m.fail("type", "expected horizontal, vertical, plane, box, cylindrical or list, found '" + type + "'");
   }
+  check_sample_count(g, m);
   spec.orientation = parse_orientation(m, sc, g.kind == GridKind::List);
   spec.singular_threshold = m.positive("singular_threshold", sweep.positive("singular_threshold", spec.singular_threshold));
   spec.fov = m.boolean("fov", sweep.boolean("fov", false));

@@ -77,6 +77,14 @@ std::vector<std::string> select_fields(const std::vector<std::string>& requested
                                        const std::string& file,
                                        int line, const std::string& where);
 
+/// The most samples one map may have: at ~10 M samples/s on a workstation 1e12 is a day of compute and
+/// tens of terabytes of output; more is a mistake (a resolution's product) or needs splitting into maps.
+inline constexpr std::uint64_t kMaxSamples = 1000000000000ull;
+
+/// The grid's sample count with overflow-checked products; InputError (at `where`, naming the product)
+/// beyond kMaxSamples or on overflow.
+std::uint64_t checked_sample_count(const PositionGrid& g, const std::string& file, int line, const std::string& where);
+
 /// A checked range: lo < hi and n >= 1 (InputError otherwise, at `where`).
 Range make_range(double lo, double hi, long n, const std::string& file, int line, const std::string& where);
 

@@ -12,8 +12,11 @@
 #include <sstream>
 
 #include "vsing/io/atomic_file.h"
+#include "vsing/io/input_error.h"
+#include "vsing/io/input_file.h"
 #include "vsing/io/manifest.h"
 #include "vsing/io/progress.h"
+#include "vsing/io/thread_count.h"
 #include "vsing/map/sample.h"
 
 namespace vsing::map {
@@ -31,12 +34,11 @@ std::string chunk_stem(std::uint64_t c) {
 }
 
 nlohmann::json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) throw Error("cannot read '" + p.string() + "'");
+  const std::string text = read_input_file(p, std::uintmax_t(16) << 20);  // a spec or stats file is a few kB
   try {
-    return nlohmann::json::parse(in);
+    return nlohmann::json::parse(text);
   } catch (const std::exception& e) {
-    throw Error("'" + p.string() + "' is not valid JSON: " + e.what());
+    throw Error("'" + p.string() + "' is not valid JSON (" + e.what() + "): remove it to recompute");
   }
 }
 
@@ -75,7 +77,17 @@ struct Stats {
             {"min_index", min_index}, {"min_position", {min_pos.x(), min_pos.y(), min_pos.z()}},
             {"field_min", a}, {"field_max", b}};
   }
-  static Stats from_json(const nlohmann::json& j) {
+  // A damaged or foreign stats file is named, never trusted: its sizes decide what is read.
+  static Stats from_json(const nlohmann::json& j, std::size_t nf, const fs::path& file) {
+    try {
+      if (j.at("field_min").size() != nf || j.at("field_max").size() != nf || j.at("min_position").size() != 3)
+        throw Error("expected " + std::to_string(nf) + " field minima and maxima");
+      return parse(j);
+    } catch (const std::exception& e) {
+      throw Error("chunk stats '" + file.string() + "' are damaged (" + e.what() + "): remove it to recompute that chunk");
+    }
+  }
+  static Stats parse(const nlohmann::json& j) {
     Stats s(j.at("field_min").size());
     s.count = j.at("count"), s.valid = j.at("valid"), s.singular = j.at("singular");
     s.min_sigma = jnum(j.at("min_sigma_min"));
@@ -200,7 +212,7 @@ MapRun assemble(const nlohmann::json& pspec, const std::function<fs::path(std::u
     if (!in) throw Error("cannot read chunk file '" + bin.string() + "'");
     fs::path stats = bin;
     stats.replace_extension(".stats.json");
-    total.merge(Stats::from_json(read_json(stats)));
+    total.merge(Stats::from_json(read_json(stats), nf, stats));
     const char* raw = reinterpret_cast<const char*>(buf.data());
     if (pcd) pcd->stream().write(raw, static_cast<std::streamsize>(bytes));
     if (ply) ply->stream().write(raw, static_cast<std::streamsize>(bytes));
@@ -286,6 +298,56 @@ nlohmann::json scene_json(const EvalContext& ctx, const std::optional<Intrinsics
   return j;
 }
 
+MapSize map_size(const MapSpec& spec, const SweepOptions& opts) {
+  MapSize z;
+  z.samples = checked_sample_count(spec.grid, "", 0, "map '" + spec.name + "'");
+  z.chunks = (z.samples + spec.chunk_size - 1) / spec.chunk_size;
+  const std::uint64_t values = z.samples * (3 + spec.fields.size());  // <= 1e12 × a few hundred: no overflow
+  z.part_bytes = 4 * values;
+  z.output_bytes = (opts.pcd ? 4 * values : 0) + (opts.ply ? 4 * values : 0) + (opts.csv ? 12 * values : 0);
+  return z;
+}
+
+std::string human_bytes(double b) {
+  const char* units[] = {"B", "kB", "MB", "GB", "TB", "PB"};
+  int u = 0;
+  while (b >= 1000 && u < 5) b /= 1000, ++u;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, u ? "%.1f %s" : "%.0f %s", b, units[u]);
+  return buf;
+}
+
+namespace {
+// Refuses a map whose chunk count or output cannot be handled, and states its size: before any file of it
+// is written.
+void check_map_size(const MapSpec& spec, const fs::path& out_dir, const SweepOptions& opts) {
+  const MapSize z = map_size(spec, opts);
+  if (z.chunks > kMaxChunks)
+    throw InputError("", 0, "map '" + spec.name + "'",
+                     std::to_string(z.samples) + " samples in chunks of " + std::to_string(spec.chunk_size) + " make " +
+                         std::to_string(z.chunks) + " chunk files, expected at most " + std::to_string(kMaxChunks) +
+                         ": raise chunk_size (--chunk-size) to at least " +
+                         std::to_string((z.samples + kMaxChunks - 1) / kMaxChunks));
+  const bool whole = opts.shard_count == 1;
+  const std::uint64_t mine = opts.shard_count > 1 ? z.part_bytes / static_cast<std::uint64_t>(opts.shard_count) + 1 : z.part_bytes;
+  const std::uint64_t need = mine + (whole ? z.output_bytes : 0);
+  if (opts.log)
+    *opts.log << "vsing: map '" << spec.name << "': " << z.samples << " samples in " << z.chunks << " chunks; about "
+              << human_bytes(static_cast<double>(need)) << " on disk while it runs ("
+              << human_bytes(static_cast<double>(mine)) << " of chunk files"
+              << (whole ? ", " + human_bytes(static_cast<double>(z.output_bytes)) + " of outputs" : std::string()) << ")\n";
+  std::error_code ec;
+  const fs::space_info sp = fs::space(out_dir, ec);
+  // Chunks already on disk from an interrupted run are part of `need` but not of what is still to write:
+  // the check is conservative by at most the map's own chunk files.
+  if (!ec && need > sp.available)
+    throw Error("map '" + spec.name + "' needs about " + human_bytes(static_cast<double>(need)) + " of disk, '" +
+                out_dir.string() + "' has " + human_bytes(static_cast<double>(sp.available)) +
+                " free: free space, write fewer formats (--formats), lower the resolution, or shard it "
+                "(--shard i/N into one directory per machine, then vsing merge)");
+}
+}  // namespace
+
 MapRun run_map(const MapSpec& spec, const EvalContext& ctx, const std::optional<Intrinsics>& camera,
                const fs::path& out_dir, const SweepOptions& opts) {
   if (opts.shard_count < 1 || opts.shard_index < 0 || opts.shard_index >= opts.shard_count)
@@ -293,18 +355,19 @@ MapRun run_map(const MapSpec& spec, const EvalContext& ctx, const std::optional<
                 " is out of range: expected i/N with 0 <= i < N");
   if (spec.fov && !camera) throw Error("map '" + spec.name + "': a field-of-view check needs camera intrinsics");
   ensure_writable_dir(out_dir);
-  remove_stale_outputs(out_dir, spec.name);
+  check_map_size(spec, out_dir, opts);
   const nlohmann::json pspec = parts_spec(spec, ctx, camera);
   const fs::path parts = out_dir / (spec.name + ".parts");
-  fs::create_directories(parts);
   const fs::path spec_file = parts / "spec.json";
-  if (fs::exists(spec_file)) {
-    if (read_json(spec_file) != pspec)
-      throw Error("'" + parts.string() + "' holds chunks of a different sweep of map '" + spec.name +
-                  "' (other grid, fields, scene or chunk size): remove that directory to start over");
-  } else {
-    write_json_atomic(spec_file, pspec);
-  }
+  // The fingerprint of a resumed sweep is checked before anything is removed: a refused rerun leaves the
+  // directory as it was.
+  const bool resuming = fs::exists(spec_file);
+  if (resuming && read_json(spec_file) != pspec)
+    throw Error("'" + parts.string() + "' holds chunks of a different sweep of map '" + spec.name +
+                "' (other grid, fields, scene or chunk size): remove that directory to start over");
+  remove_stale_outputs(out_dir, spec.name);
+  fs::create_directories(parts);
+  if (!resuming) write_json_atomic(spec_file, pspec);
   const std::uint64_t m = pspec.at("chunks");
   MapRun run;
   run.name = spec.name, run.samples = spec.grid.size(), run.chunks_total = m;
@@ -320,7 +383,8 @@ MapRun run_map(const MapSpec& spec, const EvalContext& ctx, const std::optional<
   SampleEvaluator ev(spec, ctx, camera);
   {
     Progress progress("sweep " + spec.name, pending_samples, opts.progress && progress_enabled());
-    tbb::task_arena arena(opts.threads > 0 ? opts.threads : tbb::task_arena::automatic);
+    const int threads = clamp_threads(opts.threads);  // a library caller may ask for any count
+    tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
     try {
       arena.execute([&] {
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pending.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {

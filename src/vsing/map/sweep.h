@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <iosfwd>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -22,7 +23,20 @@ struct SweepOptions {
   bool keep_parts = false;      ///< keep <name>.parts/ after the outputs are assembled
   bool pcd = true, ply = true, csv = true;
   bool progress = true;
+  std::ostream* log = nullptr;  ///< when set, one line states a map's size (samples, chunks, bytes) before it starts
 };
+
+/// The most chunks one map may have (each is two files in <name>.parts/): beyond it, raise chunk_size.
+inline constexpr std::uint64_t kMaxChunks = 1000000;
+
+/// What a map will write: its samples, chunks, and bytes of chunk files and of final outputs (CSV
+/// estimated at 12 bytes a value).
+struct MapSize {
+  std::uint64_t samples = 0, chunks = 0, part_bytes = 0, output_bytes = 0;
+};
+MapSize map_size(const MapSpec& spec, const SweepOptions& opts);
+/// "12.3 MB", "4.0 TB": a size for messages.
+std::string human_bytes(double bytes);
 
 struct MapRun {
   std::string name;
