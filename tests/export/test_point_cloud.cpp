@@ -70,3 +70,68 @@ TEST(PointCloud, MissingFilesAreInputErrors) {
   EXPECT_THROW(read_pcd("/nonexistent/x.pcd"), InputError);
   EXPECT_THROW(read_ply("/nonexistent/x.ply"), InputError);
 }
+
+namespace {
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+const std::string kPcdHead =
+    "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n"
+    "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\nDATA binary\n";
+}  // namespace
+
+// Text, random bytes and lying headers: a message each, never a crash (PCL trusts WIDTH/POINTS).
+TEST(PointCloud, PcdReaderRefusesWhatIsNotAPcdFile) {
+  test::TempDir d;
+  auto pcd = [&](const std::string& bytes) {
+    test::write_text(d / "x.pcd", bytes);
+    return error_of([&] { read_pcd(d / "x.pcd"); });
+  };
+  EXPECT_NE(pcd("hello world\nthis is text\n").find("unknown header line 'hello'"), std::string::npos);
+  std::string junk;
+  for (int i = 0; i < 4096; ++i) junk += static_cast<char>((i * 2654435761u) >> 13);
+  EXPECT_NE(pcd(junk), "");
+  EXPECT_NE(pcd("").find("no DATA line"), std::string::npos);
+  // Two points of 12 bytes announced, 12 bytes present.
+  EXPECT_NE(pcd(kPcdHead + std::string(12, '\0')).find("2 points of 12 bytes need 24 bytes of data, the file has 12"),
+            std::string::npos);
+  std::string wide = kPcdHead;
+  wide.replace(wide.find("WIDTH 2"), 7, "WIDTH 4294967295");
+  EXPECT_NE(pcd(wide + std::string(24, '\0')).find("differs from POINTS = 2"), std::string::npos);
+  std::string neg = kPcdHead;
+  neg.replace(neg.find("POINTS 2"), 8, "POINTS -1");
+  EXPECT_NE(pcd(neg).find("'POINTS': expected an integer in [0, 2^40], found '-1'"), std::string::npos);
+  std::string dbl = kPcdHead;
+  dbl.replace(dbl.find("TYPE F F F"), 10, "TYPE F F U");
+  EXPECT_NE(pcd(dbl + std::string(24, '\0')).find("'TYPE': expected F for every field"), std::string::npos);
+  // The well-formed file of the same header reads back.
+  EXPECT_EQ(pcd(kPcdHead + std::string(24, '\0')), "");
+  std::filesystem::create_directory(d / "dir.pcd");
+  EXPECT_NE(error_of([&] { read_pcd(d / "dir.pcd"); }).find("is a directory"), std::string::npos);
+}
+
+TEST(PointCloud, PlyReaderChecksTheVertexCountAgainstTheFile) {
+  test::TempDir d;
+  auto ply = [&](const std::string& bytes) {
+    test::write_text(d / "x.ply", bytes);
+    return error_of([&] { read_ply(d / "x.ply"); });
+  };
+  const std::string head = "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000000\nproperty float x\n"
+                           "property float y\nproperty float z\nend_header\n";
+  EXPECT_NE(ply(head + std::string(12, '\0')).find("1000000000000 vertices of 3 properties need 12000000000000 bytes"),
+            std::string::npos);
+  EXPECT_NE(ply("ply\nformat ascii 1.0\nelement vertex -1\n").find("expected a vertex count in [0, 2^40], found '-1'"),
+            std::string::npos);
+  EXPECT_NE(ply("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n").find("no end_header"), std::string::npos);
+  EXPECT_NE(ply("solid cube\n").find("not a PLY file"), std::string::npos);
+  // CRLF headers read; "nan" values are accepted as the writer writes them.
+  EXPECT_EQ(ply("ply\r\nformat ascii 1.0\r\nelement vertex 1\r\nproperty float x\r\nproperty float y\r\n"
+                "property float z\r\nend_header\r\n1 2 nan\r\n"),
+            "");
+}

@@ -1,6 +1,8 @@
 // PLY and CSV writers and the PLY reader (PCD, through PCL, is in pcd.cpp).
 #include "vsing/export/point_cloud.h"
 
+#include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -9,6 +11,7 @@
 
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/input_error.h"
+#include "vsing/io/input_file.h"
 
 namespace vsing {
 
@@ -64,15 +67,20 @@ void write_ply(const std::filesystem::path& file, const PointCloud& cloud, bool 
 }
 
 PointCloud read_ply(const std::filesystem::path& file) {
+  const std::uintmax_t file_size = check_regular_input(file);
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), 0, "", "no such file");
+  if (!in) throw InputError(file.string(), 0, "", "cannot read the file");
   std::string line;
-  bool binary = false;
+  bool binary = false, ended = false;
   std::size_t n = 0;
+  std::uintmax_t header_bytes = 0;
   std::vector<std::string> props;
   int lineno = 0;
   while (std::getline(in, line)) {
     ++lineno;
+    header_bytes += line.size() + 1;
+    if (lineno > 4096) throw InputError(file.string(), lineno, "", "no end_header in the first 4096 lines");
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     std::istringstream ss(line);
     std::string w;
     ss >> w;
@@ -84,20 +92,40 @@ PointCloud read_ply(const std::filesystem::path& file) {
       if (!binary && fmt != "ascii") throw InputError(file.string(), lineno, "format", "unsupported PLY format " + fmt);
     } else if (w == "element") {
       std::string what;
-      ss >> what >> n;
+      std::string count;
+      ss >> what >> count;
       if (what != "vertex") throw InputError(file.string(), lineno, "element", "expected only a vertex element");
+      char* e = nullptr;
+      errno = 0;
+      const unsigned long long v = std::strtoull(count.c_str(), &e, 10);
+      if (count.empty() || *e || count[0] == '-' || errno == ERANGE || v > (1ull << 40))
+        throw InputError(file.string(), lineno, "element vertex", "expected a vertex count in [0, 2^40], found '" + count + "'");
+      n = static_cast<std::size_t>(v);
     } else if (w == "property") {
       std::string type, name;
       ss >> type >> name;
       if (type != "float") throw InputError(file.string(), lineno, name, "expected float properties");
       props.push_back(name);
     } else if (w == "end_header") {
+      ended = true;
       break;
     }
   }
+  if (!ended) throw InputError(file.string(), lineno, "", "no end_header line, expected a PLY header");
+  if (props.size() > 4096) throw InputError(file.string(), 0, "property", "more than 4096 properties");
   if (props.size() < 3 || props[0] != "x" || props[1] != "y" || props[2] != "z")
     throw InputError(file.string(), 0, "", "expected float x, y, z as the first vertex properties");
+  // The vertex count against the bytes that follow the header: a lying header must not make us allocate
+  // or loop for data that is not there.
+  const std::uintmax_t body = file_size - std::min(file_size, header_bytes);
+  const std::uintmax_t need = static_cast<std::uintmax_t>(n) * props.size() * (binary ? 4 : 2);
+  if (need > body + (binary ? 0 : 1))
+    throw InputError(file.string(), 0, "element vertex",
+                     std::to_string(n) + " vertices of " + std::to_string(props.size()) + " properties need " +
+                         (binary ? "" : "at least ") + std::to_string(need) + " bytes, the file has " + std::to_string(body) +
+                         " after its header (truncated?)");
   PointCloud c;
+  c.field_names.reserve(props.size());
   for (std::size_t i = 3; i < props.size(); ++i)
     c.field_names.push_back(props[i].rfind("scalar_", 0) == 0 ? props[i].substr(7) : props[i]);
   std::vector<float> row(props.size());
