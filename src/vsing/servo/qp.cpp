@@ -5,6 +5,7 @@
 #include <Eigen/QR>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace vsing::servo {
 
@@ -30,9 +31,8 @@ using SmallVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
 QpResult solve_qp(const QpProblem& p, const QpOptions& opt) {
   QpResult res;
   const int m = p.constraints();
-  if (m > kMaxConstraints || p.b.size() != m || !p.H.allFinite() || !p.g.allFinite() || !p.A.allFinite() ||
-      !p.b.allFinite()) {
-    res.multipliers.setZero(std::min(m, kMaxConstraints));
+  if (p.b.size() != m || !p.H.allFinite() || !p.g.allFinite() || !p.A.allFinite() || !p.b.allFinite()) {
+    res.multipliers.setZero(m);
     return res;
   }
   res.multipliers.setZero(m);
@@ -44,7 +44,7 @@ QpResult solve_qp(const QpProblem& p, const QpOptions& opt) {
     return res;  // InvalidInput: H must be positive definite
   }
   const Vec6 gt = llt.matrixL().solve(p.g);
-  const Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxConstraints> At =
+  const Eigen::Matrix<double, 6, Eigen::Dynamic> At =
       llt.matrixL().solve(p.A.transpose());  // column i = ã_i
   auto to_v = [&](const Vec6& y) { return Vec6(llt.matrixU().solve(y)); };
   Vec6 y = -gt;
@@ -55,7 +55,7 @@ QpResult solve_qp(const QpProblem& p, const QpOptions& opt) {
   int act[6];
   double u[6];
   int k = 0;
-  bool is_active[kMaxConstraints] = {};
+  std::vector<char> is_active(static_cast<std::size_t>(m), 0);
   auto remove_active = [&](int j) {
     is_active[act[j]] = false;
     for (int q = j; q + 1 < k; ++q) {

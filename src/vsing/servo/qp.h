@@ -1,5 +1,5 @@
-// A dense dual active-set QP solver (Goldfarb–Idnani) sized for the servo problems: 6 unknowns, a few dozen
-// inequalities, a positive-definite Hessian.
+// A dense dual active-set QP solver (Goldfarb–Idnani) sized for the servo problems: 6 unknowns, any number of
+// inequalities (a few dozen in practice), a positive-definite Hessian.
 #pragma once
 
 #include <string>
@@ -8,9 +8,10 @@
 
 namespace vsing::servo {
 
-inline constexpr int kMaxConstraints = 64;
-using ConstraintMat = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxConstraints, 6>;
-using ConstraintVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxConstraints, 1>;
+// The rows grow with the scene (four field-of-view rows per point, twelve velocity bounds, ...): heap
+// storage, so no user-chosen point count can exceed a fixed capacity.
+using ConstraintMat = Eigen::Matrix<double, Eigen::Dynamic, 6>;
+using ConstraintVec = Eigen::VectorXd;
 
 /// min ½ vᵀ H v + gᵀ v  subject to  A v ≤ b.
 struct QpProblem {
@@ -25,7 +26,7 @@ enum class QpStatus {
   Optimal,        ///< KKT conditions hold to the tolerances
   Infeasible,     ///< a violated constraint depends linearly on active ones with no multiplier to release
   MaxIterations,  ///< the iteration cap was hit (cycling): v is the last iterate
-  InvalidInput,   ///< H not positive definite, non-finite data, or too many constraints
+  InvalidInput,   ///< H not positive definite, non-finite data, or b's size differs from A's rows
   Inaccurate,     ///< finished, but a constraint is violated beyond 1e3·tol (accuracy lost): v not trusted
 };
 std::string to_string(QpStatus s);

@@ -21,7 +21,6 @@ std::string to_string(SolveStatus s) {
 
 void TaskStack::add_constraint(const Row6& a, double bi) {
   const int m = constraints();
-  assert(m < kMaxConstraints);
   A.conservativeResize(m + 1, 6);
   b.conservativeResize(m + 1);
   A.row(m) = a;

@@ -29,7 +29,7 @@ struct TaskStack {
     b.resize(0);
   }
   int constraints() const { return static_cast<int>(A.rows()); }
-  /// Appends the rows a v ≤ bi (capacity kMaxConstraints; asserts).
+  /// Appends the row a v ≤ bi (the storage grows).
   void add_constraint(const Row6& a, double bi);
 };
 
