@@ -7,6 +7,7 @@
 
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/csv.h"
+#include "vsing/io/input_file.h"
 
 namespace vsing::temporal {
 
@@ -87,11 +88,7 @@ Trajectory read_tum_trajectory(const std::filesystem::path& path, const std::str
 }  // namespace
 
 Trajectory read_trajectory(const std::filesystem::path& path, double default_dt) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), 0, "", "cannot open the trajectory file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  const std::string text = read_input_file(path);  // refuses FIFOs, devices and directories
   // The first meaningful line decides the format.
   std::istringstream ls(text);
   std::string line;

@@ -9,6 +9,7 @@
 #include <limits>
 #include <sstream>
 
+#include "vsing/io/input_file.h"
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/csv.h"
 #include "vsing/io/progress.h"
@@ -209,11 +210,9 @@ EngineResult run_campaign(const Campaign& c, const EngineOptions& o) {
     const std::string want = std::string(hex) + " runs=" + std::to_string(c.runs()) + " block_size=" +
                              std::to_string(c.block_size) + "\n";
     if (fs::exists(fp)) {
-      std::ifstream in(fp);
-      std::stringstream ss;
-      ss << in.rdbuf();
-      if (ss.str() != want)
-        throw Error(blocks.string() + " holds blocks of another campaign (fingerprint " + ss.str().substr(0, 16) +
+      const std::string have = read_input_file(fp, 4096);  // a FIFO or a huge file here is not a fingerprint
+      if (have != want)
+        throw Error(blocks.string() + " holds blocks of another campaign (fingerprint " + have.substr(0, 16) +
                     ", this campaign " + hex + "): use a fresh output directory");
     } else {
       write_file_atomic(fp, want);
@@ -266,10 +265,7 @@ EngineResult run_campaign(const Campaign& c, const EngineOptions& o) {
       ++res.computed_blocks;
     } else {
       const fs::path f = blocks / block_name(b, ".csv");
-      std::ifstream in(f);
-      std::stringstream ss;
-      ss << in.rdbuf();
-      recs = parse_records_csv(c, ss.str(), f.string());
+      recs = parse_records_csv(c, read_input_file(f), f.string());
       if (static_cast<long>(recs.size()) != hi - lo)
         throw Error(f.string() + ": " + std::to_string(recs.size()) + " records, expected " + std::to_string(hi - lo) +
                     " (delete it to recompute the block)");
