@@ -53,7 +53,12 @@ void parse_region(const YamlSection& r, const Scenario& sc, Campaign& c) {
     if (c.region.d_lo < -c.cylinder.radius)
       r.fail("distance", "a signed distance below -radius (" + std::to_string(-c.cylinder.radius) + ") is not a place");
     std::tie(c.region.h_lo, c.region.h_hi) = range(r, "height");
-    if (r.has("azimuth_deg")) std::tie(c.region.az_lo, c.region.az_hi) = range(r, "azimuth_deg", kDeg);
+    if (r.has("azimuth_deg")) {
+      std::tie(c.region.az_lo, c.region.az_hi) = range(r, "azimuth_deg", kDeg);
+      if (!(c.region.az_hi - c.region.az_lo <= 2 * M_PI * (1 + 1e-12)))
+        r.fail("azimuth_deg", "expected a span of at most 360 degrees, found [" + std::to_string(c.region.az_lo / kDeg) + ", " +
+                                  std::to_string(c.region.az_hi / kDeg) + "]");
+    }
   } else if (kind == "list") {
     r.allow_only({"kind", "poses"});
     c.region.kind = RegionKind::List;
