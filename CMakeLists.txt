@@ -13,6 +13,7 @@ endif()
 option(VSING_BUILD_TESTS "Build the test suite" ON)
 option(VSING_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(VSING_WITH_MPI "Build MPI support into vsing sweep" ON)
+option(VSING_BUILD_FUZZ "Build the libFuzzer targets (clang; see the fuzz preset and docs/robustness.md)" OFF)
 
 # ccache, where installed, makes rebuilds and parallel checkouts cheap; it changes no output.
 find_program(VSING_CCACHE ccache)
@@ -31,6 +32,8 @@ add_subdirectory(apps)
 if(VSING_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(VSING_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 include(VsingPackage)

@@ -1,0 +1,36 @@
+# Fuzz targets, one per parser of user input. With VSING_BUILD_FUZZ (the `fuzz` preset: clang, libFuzzer,
+# ASan + UBSan) they are libFuzzer programs fuzz_<name>; in every other build they are replay programs that
+# ctest runs over the committed seed corpus (corpus/<name>/) and the inputs that once crashed
+# (regressions/<name>/), so those stay tests wherever the suite runs.
+# A target compiles the few source files of its parser instead of linking their libraries where that is
+# enough (CSV, PLY, PCD, trajectories need neither the metrics nor the sweep engine), so the fuzz build is
+# small; the scenario targets need the core model and link vsing::io.
+set(VSING_FUZZ_TARGETS csv pose_csv scenario ply pcd trajectory)
+set(_io ${PROJECT_SOURCE_DIR}/src/vsing/io)
+set(_base ${_io}/csv.cpp ${_io}/input_error.cpp ${_io}/input_file.cpp)
+set(_srcs_csv ${_base})
+set(_libs_csv Eigen3::Eigen)
+set(_libs_pose_csv vsing::io)
+set(_srcs_scenario ${PROJECT_SOURCE_DIR}/src/vsing/map/map_spec.cpp)
+set(_libs_scenario vsing::io)
+set(_srcs_ply ${_base} ${_io}/atomic_file.cpp ${PROJECT_SOURCE_DIR}/src/vsing/export/point_cloud.cpp)
+set(_libs_ply Eigen3::Eigen)
+set(_srcs_pcd ${_srcs_ply} ${PROJECT_SOURCE_DIR}/src/vsing/export/pcd.cpp)
+set(_libs_pcd Eigen3::Eigen vsing_pcl::io)
+set(_srcs_trajectory ${_base} ${_io}/atomic_file.cpp ${PROJECT_SOURCE_DIR}/src/vsing/temporal/trajectory.cpp
+                     ${PROJECT_SOURCE_DIR}/src/vsing/core/pose.cpp)
+set(_libs_trajectory Eigen3::Eigen)
+
+foreach(t ${VSING_FUZZ_TARGETS})
+  if(VSING_BUILD_FUZZ)
+    add_executable(fuzz_${t} fuzz_${t}.cpp ${_srcs_${t}})
+    target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(fuzz_${t} fuzz_${t}.cpp replay_main.cpp ${_srcs_${t}})
+    add_test(NAME fuzz_replay_${t}
+             COMMAND fuzz_${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t})
+    set_tests_properties(fuzz_replay_${t} PROPERTIES ENVIRONMENT "VSING_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+  endif()
+  target_include_directories(fuzz_${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(fuzz_${t} PRIVATE ${_libs_${t}})
+endforeach()
