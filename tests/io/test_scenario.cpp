@@ -90,3 +90,11 @@ TEST(Scenario, EmptyNameAndMissingOrNonRegularPointFilesAreRefused) {
   EXPECT_NE(error_of("points_file: /tmp\n").find("/tmp: is a directory, expected a regular file"), std::string::npos);
   EXPECT_NE(error_of("points_file: /dev/zero\n").find("/dev/zero: is a character device"), std::string::npos);
 }
+
+TEST(Scenario, ProbeCountsAreBounded) {
+  const std::string probe = kPts + "eval:\n  cylinder_probe: {height: 0.4, distances: [0, 0.01], azimuths: ";
+  EXPECT_NE(error_of(probe + "1000000000000}\n").find("'eval.cylinder_probe.azimuths': expected an integer in [1, 100000]"),
+            std::string::npos);
+  EXPECT_NE(error_of(probe + "100000}\n").find("make more than 1e6 probe poses"), std::string::npos);
+  EXPECT_EQ(error_of(probe + "4}\n"), "");
+}

@@ -33,7 +33,10 @@ void parse_eval(const YamlSection& e, Scenario& sc) {
     const double h = cp->number("height");
     const auto dists = cp->numbers("distances");
     const long naz = cp->integer("azimuths", 4);
-    if (naz < 1) cp->fail("azimuths", "expected an integer >= 1");
+    if (naz < 1 || naz > 100000) cp->fail("azimuths", "expected an integer in [1, 100000]");
+    if (static_cast<double>(naz) * static_cast<double>(dists.size()) > 1e6)
+      cp->fail("distances", std::to_string(naz) + " azimuths × " + std::to_string(dists.size()) +
+                                " distances make more than 1e6 probe poses, expected at most 1e6 (use a sweep for dense sampling)");
     const Vec3 target = parse_look_target(*cp, "look_at", sc);
     // An in-plane basis (e1, e2) of the triangle: e1 towards the first point.
     Vec3 e1 = sc.points[0] - cyl.center;
