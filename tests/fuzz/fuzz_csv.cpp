@@ -5,8 +5,11 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
     const vsing::CsvTable t = vsing::CsvTable::parse(vsing::fuzz::text(data, size), "fuzz.csv");
-    for (std::size_t r = 0; r < t.rows(); ++r)
-      for (std::size_t c = 0; c < t.header().size(); ++c) {
+    // The first cells only: each bad cell costs an exception, and thousands of them per input would spend
+    // the fuzzer's time unwinding instead of exploring.
+    std::size_t budget = 256;
+    for (std::size_t r = 0; r < t.rows() && budget; ++r)
+      for (std::size_t c = 0; c < t.header().size() && budget; ++c, --budget) {
         try {
           (void)t.number(r, static_cast<int>(c));
         } catch (const vsing::InputError&) {

@@ -17,8 +17,9 @@ for t in $targets; do
   findings=$build/../../findings/$t
   mkdir -p "$findings"
   log=$work.log
-  # -rss_limit_mb guards against a parser allocating on a header's word; -max_len covers every seed.
-  if "$build/fuzz_$t" "$work" -max_total_time="$seconds" -rss_limit_mb=2048 -max_len=65536 -timeout=10 \
+  # -rss_limit_mb guards against a parser allocating on a header's word; -max_len covers every seed (the
+  # very long lines of real files are unit tests: here short inputs explore more per second).
+  if "$build/fuzz_$t" "$work" -max_total_time="$seconds" -rss_limit_mb=2048 -max_len=4096 -timeout=10 \
       -artifact_prefix="$findings/" -print_final_stats=1 >"$log" 2>&1; then
     execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
     echo "fuzz: $t: $execs executions in ${seconds} s, no finding"

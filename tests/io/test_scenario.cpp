@@ -77,8 +77,8 @@ TEST(Scenario, PointScalesAreCheckedAndNamed) {
   EXPECT_EQ(error_of("points: [[1e-9, 0, 0], [-0.5e-9, 0.8e-9, 0], [-0.7e-9, -0.6e-9, 0]]\n"), "");
   EXPECT_EQ(error_of("points: [[1e9, 0, 0], [-0.5e9, 0.8e9, 0], [-0.7e9, -0.6e9, 0]]\n"), "");
   EXPECT_EQ(error_of("points: [[1e308, 0, 0], [-1e308, 1e308, 0], [0, -1e308, 0]]\n"),
-            "s.yaml:1: 'points': point 1 has coordinate X = 1e+308, out of the supported scale: expected |value| <= "
-            "1000000000000 (rescale the scene)");
+            "s.yaml:1: 'points': point 1 has coordinate X = 1e+308, out of the supported scale: expected |value| <= 1e12 "
+            "(rescale the scene)");
   EXPECT_NE(error_of("points: [[1e-20, 0, 0], [0, 1e-20, 0], [0, 0, 1e-20]]\n").find("out of the supported scale: expected an extent >= 1e-12"),
             std::string::npos);
   EXPECT_NE(error_of("points: [[4e-320, 0, 0], [0, 4e-320, 0], [0, 0, 0]]\n").find("out of the supported scale"), std::string::npos);
@@ -95,6 +95,7 @@ TEST(Scenario, ProbeCountsAreBounded) {
   const std::string probe = kPts + "eval:\n  cylinder_probe: {height: 0.4, distances: [0, 0.01], azimuths: ";
   EXPECT_NE(error_of(probe + "1000000000000}\n").find("'eval.cylinder_probe.azimuths': expected an integer in [1, 100000]"),
             std::string::npos);
-  EXPECT_NE(error_of(probe + "100000}\n").find("make more than 1e6 probe poses"), std::string::npos);
+  const std::string many = kPts + "eval:\n  cylinder_probe: {height: 0.4, distances: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10], azimuths: 100000}\n";
+  EXPECT_NE(error_of(many).find("100000 azimuths × 11 distances make more than 1e6 probe poses"), std::string::npos);
   EXPECT_EQ(error_of(probe + "4}\n"), "");
 }

@@ -81,7 +81,7 @@ TEST(MapSpec, SampleCountsAreOverflowCheckedAndBounded) {
 TEST(MapSpec, ScalesNamesAndAngleSpansAreChecked) {
   const std::string h = "  maps:\n    - {type: horizontal, height: 0.5, ";
   const std::string huge = error_of(h + "extent: [-1e308, 1e308, -0.3, 0.3]}\n");
-  EXPECT_NE(huge.find("out of the supported scale: expected bounds within ±1e+12"), std::string::npos) << huge;
+  EXPECT_NE(huge.find("out of the supported scale: expected bounds within ±1e12"), std::string::npos) << huge;
   EXPECT_NE(error_of("  maps:\n    - {type: horizontal, height: 1e300, extent: [-1, 1, -1, 1]}\n").find("'sweep.maps[0].height': out of the supported scale"),
             std::string::npos);
   EXPECT_NE(error_of(h + "name: \"\", extent: [-1, 1, -1, 1]}\n").find("expected a non-empty name"), std::string::npos);

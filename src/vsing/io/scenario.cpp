@@ -148,7 +148,7 @@ void validate_points(const Points3& points, const std::string& file, int line, c
         std::ostringstream msg;
         msg.precision(17);
         msg << "point " << i + 1 << " has coordinate " << "XYZ"[k] << " = " << points[i][k]
-            << ", out of the supported scale: expected |value| <= " << kMaxCoordinate << " (rescale the scene)";
+            << ", out of the supported scale: expected |value| <= 1e12 (rescale the scene)";
         throw InputError(file, line, where, msg.str());
       }
   if (points.size() >= 2) {

@@ -74,7 +74,7 @@ Range make_range(double lo, double hi, long n, const std::string& file, int line
   if (!(std::abs(lo) <= kMaxCoordinate) || !(std::abs(hi) <= kMaxCoordinate)) {
     std::ostringstream msg;
     msg.precision(17);
-    msg << "range [" << lo << ", " << hi << "] is out of the supported scale: expected bounds within ±" << kMaxCoordinate;
+    msg << "range [" << lo << ", " << hi << "] is out of the supported scale: expected bounds within ±1e12";
     throw InputError(file, line, where, msg.str());
   }
   if (hi < lo)
