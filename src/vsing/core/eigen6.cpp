@@ -28,8 +28,13 @@ const detail::Eigen6Kernels& pick_kernels() {
   const bool v4 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
                   __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl") &&
                   __builtin_cpu_supports("avx512cd");
+#if defined(__clang__) && __clang_major__ < 15
+  const bool f16c = true;  // clang 14's __builtin_cpu_supports knows no "f16c"; every AVX2 CPU has it
+#else
+  const bool f16c = __builtin_cpu_supports("f16c");
+#endif
   const bool v3 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi") &&
-                  __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("f16c");
+                  __builtin_cpu_supports("bmi2") && f16c;
   // VSING_ISA is a ceiling: the best set at or below it that the CPU has.
   if (v4 && v3 && (want.empty() || want == "avx512")) return detail::kEigen6Avx512;
   if (v3 && want != "generic") return detail::kEigen6Avx2;
