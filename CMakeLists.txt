@@ -14,6 +14,7 @@ option(VSING_BUILD_TESTS "Build the test suite" ON)
 option(VSING_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(VSING_WITH_MPI "Build MPI support into vsing sweep" ON)
 option(VSING_BUILD_PYTHON "Build the Python package vsing (pybind11)" ON)
+option(VSING_BUILD_FUZZ "Build the libFuzzer targets (clang; see the fuzz preset and docs/robustness.md)" OFF)
 
 # ccache, where installed, makes rebuilds and parallel checkouts cheap; it changes no output.
 find_program(VSING_CCACHE ccache)
@@ -32,6 +33,8 @@ add_subdirectory(apps)
 if(VSING_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(VSING_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(VSING_BUILD_PYTHON)
   add_subdirectory(python)  # after enable_testing(): it registers the pytest suite
