@@ -286,25 +286,31 @@ nlohmann::json scene_json(const EvalContext& ctx, const std::optional<Intrinsics
   return j;
 }
 
+void check_resumable(const MapSpec& spec, const EvalContext& ctx, const std::optional<Intrinsics>& camera,
+                     const fs::path& out_dir) {
+  const fs::path parts = out_dir / (spec.name + ".parts");
+  const fs::path spec_file = parts / "spec.json";
+  if (fs::exists(spec_file) && read_json(spec_file) != parts_spec(spec, ctx, camera))
+    throw Error("'" + parts.string() + "' holds chunks of a different sweep of map '" + spec.name +
+                "' (other grid, fields, scene or chunk size): remove that directory to start over");
+}
+
 MapRun run_map(const MapSpec& spec, const EvalContext& ctx, const std::optional<Intrinsics>& camera,
                const fs::path& out_dir, const SweepOptions& opts) {
   if (opts.shard_count < 1 || opts.shard_index < 0 || opts.shard_index >= opts.shard_count)
     throw Error("shard " + std::to_string(opts.shard_index) + "/" + std::to_string(opts.shard_count) +
                 " is out of range: expected i/N with 0 <= i < N");
   if (spec.fov && !camera) throw Error("map '" + spec.name + "': a field-of-view check needs camera intrinsics");
+  // The refusal of another sweep's chunks comes before anything is removed: a refused rerun leaves the
+  // previous map untouched.
+  check_resumable(spec, ctx, camera, out_dir);
   ensure_writable_dir(out_dir);
   remove_stale_outputs(out_dir, spec.name);
   const nlohmann::json pspec = parts_spec(spec, ctx, camera);
   const fs::path parts = out_dir / (spec.name + ".parts");
   fs::create_directories(parts);
   const fs::path spec_file = parts / "spec.json";
-  if (fs::exists(spec_file)) {
-    if (read_json(spec_file) != pspec)
-      throw Error("'" + parts.string() + "' holds chunks of a different sweep of map '" + spec.name +
-                  "' (other grid, fields, scene or chunk size): remove that directory to start over");
-  } else {
-    write_json_atomic(spec_file, pspec);
-  }
+  if (!fs::exists(spec_file)) write_json_atomic(spec_file, pspec);
   const std::uint64_t m = pspec.at("chunks");
   MapRun run;
   run.name = spec.name, run.samples = spec.grid.size(), run.chunks_total = m;

@@ -41,6 +41,12 @@ nlohmann::json scene_json(const EvalContext& ctx, const std::optional<Intrinsics
 MapRun run_map(const MapSpec& spec, const EvalContext& ctx, const std::optional<Intrinsics>& camera,
                const std::filesystem::path& out_dir, const SweepOptions& opts);
 
+/// Throws vsing::Error when out_dir/<name>.parts holds chunks of a different sweep of this map (another
+/// grid, fields, scene or chunk size): the check run_map makes before it removes or writes anything, for
+/// callers that check every map before running the first.
+void check_resumable(const MapSpec& spec, const EvalContext& ctx, const std::optional<Intrinsics>& camera,
+                     const std::filesystem::path& out_dir);
+
 /// Names of the maps with parts in `dir` (sub-directories <name>.parts).
 std::vector<std::string> maps_with_parts(const std::filesystem::path& dir);
 
