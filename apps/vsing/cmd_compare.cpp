@@ -17,7 +17,6 @@ struct CompareCli {
 };
 
 void run_compare(const CompareCli& o) {
-  if (!(o.rtol >= 0) || !(o.atol >= 0)) throw InputError("command line", 0, "--rtol/--atol", "tolerances must be >= 0");
   const auto results = map::compare_paths(o.ref, o.test, o.rtol, o.atol, o.fields, o.worst);
   bool ok = true;
   for (const auto& r : results) {
@@ -45,10 +44,10 @@ CommandRegistrar reg(21, [](CLI::App& root) {
   auto* sub = root.add_subcommand("compare", "compare two maps or eval CSVs field by field (exit 1 beyond tolerance)");
   sub->add_option("ref", o->ref, "reference: .pcd, .ply, .csv or a directory of maps")->required();
   sub->add_option("new", o->test, "the same kind of file or directory to check")->required();
-  sub->add_option("--rtol", o->rtol, "relative tolerance (default 1e-9)");
-  sub->add_option("--atol", o->atol, "absolute tolerance (default 1e-12)");
+  sub->add_option("--rtol", o->rtol, "relative tolerance")->check(non_negative_number());
+  sub->add_option("--atol", o->atol, "absolute tolerance")->check(non_negative_number());
   sub->add_option("--fields", o->fields, "compare only these columns")->delimiter(',');
-  sub->add_option("--worst", o->worst, "how many of the worst samples to print (default 10)");
+  sub->add_option("--worst", o->worst, "how many of the worst samples to print")->check(integer_in(0, 1000000));
   sub->callback([o] { run_compare(*o); });
 });
 

@@ -21,8 +21,9 @@ namespace rec = vsing::reconstruct;
 struct CylinderOptions {
   std::string points, samples, out, field, frame = "plane";
   rec::ReconstructOptions r;
-  bool plots = true;
+  bool no_figures = false;
   int threads = 0;
+  nlohmann::json options;  ///< as given and defaulted (saved in the manifest)
 };
 
 rec::BoxFrame parse_frame(const std::string& s, const std::function<void(const std::string&)>& fail) {
@@ -30,6 +31,40 @@ rec::BoxFrame parse_frame(const std::string& s, const std::function<void(const s
   if (s == "world") return rec::BoxFrame::World;
   fail("expected 'plane' or 'world', found '" + s + "'");
   return rec::BoxFrame::Plane;
+}
+
+/// Refuses an automatic box whose grid does not fit in memory (8 bytes per node for the sampled field),
+/// before any work: `--cells 2000` asks for billions of nodes.
+void check_box_memory(const Points3& pts, const rec::ReconstructOptions& o, const std::string& where, const std::string& field) {
+  const rec::SweepBox box = pts.size() >= 4 ? rec::auto_box_any(pts, o.box) : rec::auto_box(pts, o.box);
+  const double nodes = static_cast<double>(box.n[0]) * box.n[1] * box.n[2];
+  const double bytes = 8.0 * nodes;
+  const double fit = std::floor(o.box.cells * std::cbrt(memory_limit() / bytes));
+  char what[96];
+  std::snprintf(what, sizeof what, "%.3g grid nodes of %d x %d x %d", nodes, box.n[0], box.n[1], box.n[2]);
+  check_memory(where, field, bytes, what, field + " <= " + std::to_string(static_cast<long>(std::max(4.0, fit))));
+}
+
+// The scenario's `reconstruct:` section for the cylinder stage of `vsing run` (a 32-cell box by default).
+rec::ReconstructOptions stage_options(const Scenario& sc, bool& plots) {
+  rec::ReconstructOptions o;
+  o.box.cells = 32;
+  plots = true;
+  if (auto s = sc.section("reconstruct")) {
+    s->allow_only({"cells", "half_width", "h_min", "h_max", "box_frame", "cgal", "pcl", "seed", "plots"});
+    o.box.cells = static_cast<int>(s->integer("cells", o.box.cells));
+    if (o.box.cells < 4 || o.box.cells > 2000) s->fail("cells", "expected an integer in [4, 2000]");
+    o.box.half_width = s->positive("half_width", o.box.half_width);
+    o.box.h_min = s->number("h_min", o.box.h_min);
+    o.box.h_max = s->number("h_max", o.box.h_max);
+    if (!(o.box.h_max > o.box.h_min)) s->fail("h_max", "must exceed h_min");
+    o.box.frame = parse_frame(s->string("box_frame", "plane"), [&](const std::string& m) { s->fail("box_frame", m); });
+    o.cgal = s->boolean("cgal", true);
+    o.pcl = s->boolean("pcl", true);
+    o.seed = static_cast<unsigned>(s->integer("seed", 1));
+    plots = s->boolean("plots", true);
+  }
+  return o;
 }
 
 /// Runs the reconstruction (or, for n >= 4 points, the isolated-singularity search) and writes every output
@@ -82,7 +117,9 @@ std::string summary_line(const nlohmann::json& rep) {
 }
 
 void run_cylinder(CylinderOptions o) {
-  if (o.points.empty() && o.samples.empty()) throw InputError("", 0, "--points", "give --points P.csv and/or --samples FILE");
+  if (o.points.empty() && o.samples.empty()) throw InputError("command line", 0, "--points", "missing, expected --points P.csv and/or --samples FILE");
+  protect_input(o.points);
+  protect_input(o.samples);
   std::optional<Points3> pts;
   if (!o.points.empty()) {
     pts = read_points_csv(o.points);
@@ -91,28 +128,28 @@ void run_cylinder(CylinderOptions o) {
   }
   o.r.field = o.field;
   o.r.box.frame = parse_frame(o.frame, [](const std::string& m) { throw InputError("", 0, "--box-frame", m); });
-  if (!(o.r.box.h_max > o.r.box.h_min)) throw InputError("", 0, "--h-max", "must exceed --h-min");
+  if (!(o.r.box.h_max > o.r.box.h_min))
+    throw InputError("command line", 0, "--h-max", "found " + default_text(o.r.box.h_max) + ", expected a number > --h-min (" + default_text(o.r.box.h_min) + ")");
+  if (pts && o.samples.empty()) check_box_memory(*pts, o.r, "command line", "--cells");
   const std::filesystem::path dir(o.out);
-  std::optional<tbb::global_control> limit;
-  if (o.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(o.threads));
+  check_output_dir(dir);
+  ThreadLimit limit(o.threads);
   Manifest manifest("cylinder");
   const auto t0 = std::chrono::steady_clock::now();
-  const nlohmann::json rep = reconstruct_into(pts, o.samples, o.r, dir, "", manifest, o.plots);
+  const nlohmann::json rep = reconstruct_into(pts, o.samples, o.r, dir, "", manifest, !o.no_figures);
   manifest.set_timing("total", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  manifest.json()["options"] = {{"points", o.points}, {"samples", o.samples}, {"field", o.field},
-                                {"cells", o.r.box.cells}, {"half_width", o.r.box.half_width},
-                                {"h_min", o.r.box.h_min}, {"h_max", o.r.box.h_max}, {"box_frame", o.frame},
-                                {"cgal", o.r.cgal}, {"pcl", o.r.pcl}, {"seed", o.r.seed}};
+  manifest.json()["options"] = o.options;
   manifest.write(dir / "manifest.json");
   std::cout << "vsing cylinder: " << summary_line(rep) << "\nresults in "
             << std::filesystem::absolute(dir).lexically_normal().string() << "\n";
 }
 
 void add_box_options(CLI::App* sub, rec::ReconstructOptions& r) {
-  sub->add_option("--cells", r.box.cells, "grid cells along the longest side of the automatic box")->capture_default_str()->check(CLI::Range(4, 2000));
-  sub->add_option("--half-width", r.box.half_width, "in-plane half-width of the box, in circumradii")->capture_default_str()->check(CLI::PositiveNumber);
-  sub->add_option("--h-min", r.box.h_min, "lowest height above the plane, in circumradii")->capture_default_str();
-  sub->add_option("--h-max", r.box.h_max, "highest height above the plane, in circumradii")->capture_default_str();
+  sub->add_option("--cells", r.box.cells, "grid cells along the longest side of the automatic box (memory grows as cells³)")
+      ->check(integer_in(4, 2000));
+  sub->add_option("--half-width", r.box.half_width, "in-plane half-width of the box, in circumradii")->check(positive_number());
+  sub->add_option("--h-min", r.box.h_min, "lowest height above the plane, in circumradii")->check(finite_number());
+  sub->add_option("--h-max", r.box.h_max, "highest height above the plane, in circumradii (> --h-min)")->check(finite_number());
 }
 
 CommandRegistrar reg(30, [](CLI::App& root) {
@@ -121,43 +158,36 @@ CommandRegistrar reg(30, [](CLI::App& root) {
   sub->add_option("--points", o->points, "object points CSV (X,Y,Z); alone: samples a box around them");
   sub->add_option("--samples", o->samples, "map samples (.pcd/.ply/.csv with x,y,z and a signed field or sigma_min), or a map directory holding one");
   sub->add_option("--field", o->field, "field of --samples to use (default: g, signed_field, det_signed, det_identity, det_L, else sigma_min)");
-  sub->add_option("-o,--output", o->out, "output directory")->required();
+  sub->add_option("-o,--output", o->out, "output DIRECTORY")->required();
   add_box_options(sub, o->r);
-  sub->add_option("--box-frame", o->frame, "axes of the automatic box: plane (triangle frame) or world")->capture_default_str();
-  sub->add_option("--sigma-threshold", o->r.sigma_threshold, "scattered sigma_min samples: threshold (default: 2 % quantile)");
-  sub->add_option("--seed", o->r.seed, "seed of CGAL's RANSAC")->capture_default_str();
+  sub->add_option("--box-frame", o->frame, "axes of the automatic box: plane (triangle frame) or world")
+      ->check(one_of({"plane", "world"}));
+  sub->add_option("--sigma-threshold", o->r.sigma_threshold, "scattered sigma_min samples: threshold")
+      ->check(positive_number())->default_str("the 2 % quantile");
+  sub->add_option("--seed", o->r.seed, "seed of CGAL's RANSAC")->check(integer_in(0, 4294967295LL));
   sub->add_flag("!--no-cgal", o->r.cgal, "skip CGAL's Efficient_RANSAC");
   sub->add_flag("!--no-pcl", o->r.pcl, "skip PCL's SAC segmentation");
-  sub->add_flag("!--no-plots", o->plots, "do not draw the PNGs");
+  add_no_figures_flag(sub, o->no_figures);
   add_threads_option(sub, o->threads);
-  sub->callback([o] { run_cylinder(*o); });
+  sub->callback([o, sub] {
+    o->options = options_json(*sub);
+    run_cylinder(*o);
+  });
 });
 
 // Stage of `vsing run`: the default scenario's cylinder (a 32-cell box: a fraction of a second).
 RunStageRegistrar stage(30, "cylinder", [](RunContext& rc) {
   const Scenario& sc = rc.scenario;
-  std::optional<tbb::global_control> limit;
-  if (rc.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(rc.threads));
-  rec::ReconstructOptions o;
-  o.box.cells = 32;
+  ThreadLimit limit(rc.threads);
   bool plots = true;
-  if (auto s = sc.section("reconstruct")) {
-    s->allow_only({"cells", "half_width", "h_min", "h_max", "box_frame", "cgal", "pcl", "seed", "plots"});
-    o.box.cells = static_cast<int>(s->integer("cells", o.box.cells));
-    if (o.box.cells < 4 || o.box.cells > 2000) s->fail("cells", "expected an integer in [4, 2000]");
-    o.box.half_width = s->positive("half_width", o.box.half_width);
-    o.box.h_min = s->number("h_min", o.box.h_min);
-    o.box.h_max = s->number("h_max", o.box.h_max);
-    if (!(o.box.h_max > o.box.h_min)) s->fail("h_max", "must exceed h_min");
-    o.box.frame = parse_frame(s->string("box_frame", "plane"), [&](const std::string& m) { s->fail("box_frame", m); });
-    o.cgal = s->boolean("cgal", true);
-    o.pcl = s->boolean("pcl", true);
-    o.seed = static_cast<unsigned>(s->integer("seed", 1));
-    plots = s->boolean("plots", true);
-  }
-  const nlohmann::json rep = reconstruct_into(sc.points, "", o, rc.out_dir / "cylinder", "cylinder/", rc.manifest, plots);
+  const rec::ReconstructOptions o = stage_options(sc, plots);
+  const nlohmann::json rep = reconstruct_into(sc.points, "", o, rc.out_dir / "cylinder", "cylinder/", rc.manifest, plots && rc.figures);
   rc.summary["cylinder"] = rep.contains("result") ? rep["result"] : rep;
   rc.log << "  cylinder: " << summary_line(rep) << "\n";
+}, [](const Scenario& sc) {
+  bool plots = true;
+  const rec::ReconstructOptions o = stage_options(sc, plots);
+  check_box_memory(sc.points, o, sc.file.string(), "reconstruct.cells");
 });
 
 }  // namespace

@@ -13,9 +13,14 @@ struct EvalOptions {
   std::string points, poses, out;
   double sigma = 1.0;
   double rank_rtol = kDefaultRankRtol;
+  int threads = 0;
 };
 
 void run_eval(const EvalOptions& o) {
+  // The output must not be one of the inputs, nor anything but a regular file: checked before reading.
+  protect_input(o.points);
+  protect_input(o.poses);
+  check_output_file(o.out);
   const Points3 pts = read_points_csv(o.points);
   validate_points(pts, o.points, 0, "points");
   bool has_id = false;
@@ -43,9 +48,10 @@ CommandRegistrar reg(10, [](CLI::App& root) {
   auto* sub = root.add_subcommand("eval", "metrics of L and F at each pose of a pose CSV");
   sub->add_option("--points", opts->points, "object points CSV (X,Y,Z)")->required();
   sub->add_option("--poses", opts->poses, "camera poses CSV ([id,]cx,cy,cz,qw,qx,qy,qz)")->required();
-  sub->add_option("-o,--output", opts->out, "output CSV")->required();
-  sub->add_option("--sigma", opts->sigma, "image noise σx = σy in normalized units")->check(CLI::PositiveNumber);
-  sub->add_option("--rank-rtol", opts->rank_rtol, "relative tolerance of the numerical rank")->check(CLI::PositiveNumber);
+  sub->add_option("-o,--output", opts->out, "output CSV FILE (a file, not a directory)")->required();
+  sub->add_option("--sigma", opts->sigma, "image noise σx = σy in normalized units")->check(positive_number());
+  sub->add_option("--rank-rtol", opts->rank_rtol, "relative tolerance of the numerical rank")->check(positive_number());
+  add_threads_option(sub, opts->threads, true);
   sub->callback([opts] { run_eval(*opts); });
 });
 

@@ -47,13 +47,14 @@ inline map::SweepOptions sweep_options(int threads, const std::string& shard, lo
 }
 
 inline void add_map_engine_options(CLI::App* sub, int& threads, std::string& shard, long& max_chunks, bool& keep_parts,
-                                   std::string& formats, bool& no_pictures) {
+                                   std::string& formats, bool& no_figures) {
   add_threads_option(sub, threads);
   sub->add_option("--shard", shard, "compute only shard i of N (i/N, 0-based); join with vsing merge");
-  sub->add_option("--max-chunks", max_chunks, "compute at most this many chunks, then stop (rerun to continue)");
+  sub->add_option("--max-chunks", max_chunks, "compute at most this many chunks, then stop with exit code 2 (rerun to continue)")
+      ->check(integer_at_least(0))->default_str("all");
   sub->add_flag("--keep-parts", keep_parts, "keep <map>.parts/ (the chunk files) after assembling the outputs");
-  sub->add_option("--formats", formats, "outputs: any of pcd,ply,csv (default all)");
-  sub->add_flag("--no-pictures", no_pictures, "no PNG heat maps for planar maps");
+  sub->add_option("--formats", formats, "outputs: any of pcd,ply,csv");
+  add_no_figures_flag(sub, no_figures, "no PNG heat maps for planar maps");
 }
 
 /// Heat maps of a planar map (analysis/map_heatmaps.py) and the manifest entries; returns every file.

@@ -15,25 +15,39 @@ struct RunOptions {
   std::string out;
   int threads = 0;
   std::vector<std::string> only;
+  bool no_figures = false;
+  nlohmann::json options;  ///< as given and defaulted (saved in the manifest)
 };
 
 void run_main(const RunOptions& o) {
   const std::filesystem::path file = o.scenario.empty() ? default_scenario_path() : std::filesystem::path(o.scenario);
+  const auto stages = run_stages();
+  std::string names;
+  for (const auto& st : stages) names += (names.empty() ? "" : ", ") + st.name;
+  for (const auto& name : o.only)
+    if (std::none_of(stages.begin(), stages.end(), [&](const RunStage& st) { return st.name == name; }))
+      throw InputError("command line", 0, "--only", "no stage named '" + name + "', expected some of " + names);
+  protect_input(file);
   const Scenario sc = load_scenario(file);
+  // Every selected stage checks its part of the scenario before anything is written.
+  auto selected = [&](const RunStage& st) { return o.only.empty() || std::find(o.only.begin(), o.only.end(), st.name) != o.only.end(); };
+  for (const auto& st : stages)
+    if (selected(st) && st.check) st.check(sc);
   const std::filesystem::path out = o.out.empty() ? std::filesystem::path("vsing-out") / sc.name : std::filesystem::path(o.out);
   ensure_writable_dir(out);
+  clean_stale_temporaries(out);
   const auto t0 = std::chrono::steady_clock::now();
   Manifest manifest("run");
   manifest.json()["scenario"] = {{"name", sc.name}, {"file", std::filesystem::absolute(file).string()}};
+  manifest.json()["options"] = o.options;
   nlohmann::json summary;
   summary["scenario"] = sc.name;
   write_file_atomic(out / "scenario.resolved.yaml", sc.resolved_yaml());
   manifest.add_output("scenario.resolved.yaml", "yaml", "the scenario with every default filled in");
   std::ostringstream log;
-  RunContext rc{sc, out, manifest, summary, o.threads, log};
-  const auto stages = run_stages();
+  RunContext rc{sc, out, manifest, summary, o.threads, log, !o.no_figures};
   for (const auto& st : stages) {
-    if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), st.name) == o.only.end()) continue;
+    if (!selected(st)) continue;
     const auto s0 = std::chrono::steady_clock::now();
     std::cerr << "vsing run: " << st.name << " ...\n";
     st.run(rc);
@@ -52,10 +66,16 @@ CommandRegistrar reg(0, [](CLI::App& root) {
   auto opts = std::make_shared<RunOptions>();
   auto* sub = root.add_subcommand("run", "the main job: every stage on a scenario (default: the bundled one)");
   sub->add_option("scenario", opts->scenario, "scenario YAML (default: data/scenarios/default.yaml)");
-  sub->add_option("-o,--output", opts->out, "output directory (default: ./vsing-out/<scenario name>)");
-  sub->add_option("--only", opts->only, "run only these stages");
+  sub->add_option("-o,--output", opts->out, "output DIRECTORY")->default_str("./vsing-out/<scenario name>");
+  std::string names;
+  for (const auto& st : run_stages()) names += (names.empty() ? "" : ", ") + st.name;
+  sub->add_option("--only", opts->only, "run only these stages (" + names + ")")->delimiter(',');
   add_threads_option(sub, opts->threads);
-  sub->callback([opts] { run_main(*opts); });
+  add_no_figures_flag(sub, opts->no_figures);
+  sub->callback([opts, sub] {
+    opts->options = options_json(*sub);
+    run_main(*opts);
+  });
 });
 
 }  // namespace

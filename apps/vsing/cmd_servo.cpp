@@ -1,6 +1,8 @@
 // `vsing servo`: runs a scenario's servo experiments (the paper's Sec. V) and writes per experiment the
 // per-step CSV, the trajectory (PLY, PCD, TUM), a JSON summary and the figures; and the servo stage of
 // `vsing run`.
+#include <tbb/parallel_for.h>
+
 #include <chrono>
 #include <iostream>
 #include <sstream>
@@ -18,7 +20,27 @@ struct ServoOptions {
   std::string scenario, out;
   std::vector<std::string> only;
   bool no_figures = false, no_variants = false, no_clouds = false;
+  int threads = 0;
+  nlohmann::json options;  ///< as given and defaulted (saved in the manifest)
 };
+
+// Every experiment (and variant) checked before anything is written: a bad dt, too few points or a start
+// behind the camera is refused up front, naming the experiment.
+void check_plan(const Scenario& sc, const ServoPlan& plan) {
+  for (const auto& ex : plan.experiments) {
+    try {
+      ex.sim.validate();
+      (void)make_scene(ex.sim);
+      (void)observe(ex.w_T_start, sc.points);
+      if (ex.variants)
+        for (const auto& vc : active_vision_variants(ex.sim.controller)) vc.validate();
+    } catch (const InputError&) {
+      throw;
+    } catch (const Error& e) {
+      throw InputError(sc.file.string(), 0, "servo.experiments." + ex.name, e.what());
+    }
+  }
+}
 
 nlohmann::json scene_json(const Scenario& sc, const Experiment& ex) {
   nlohmann::json j;
@@ -81,10 +103,17 @@ nlohmann::json run_plan(const Scenario& sc, const ServoPlan& plan, const std::fi
     if (ex.variants && !o.no_variants) {
       nlohmann::json table = nlohmann::json::array();
       int avoid = 0;
-      for (const auto& vc : active_vision_variants(ex.sim.controller)) {
+      // The variants are independent simulations: run in parallel, tabulated in their order.
+      const auto configs = active_vision_variants(ex.sim.controller);
+      std::vector<Summary> sums(configs.size());
+      tbb::parallel_for(std::size_t(0), configs.size(), [&](std::size_t k) {
         SimConfig sim = ex.sim;
-        sim.controller = vc;
-        const Summary s = simulate(sim, ex.w_T_start).summary;
+        sim.controller = configs[k];
+        sums[k] = simulate(sim, ex.w_T_start).summary;
+      });
+      for (std::size_t k = 0; k < configs.size(); ++k) {
+        const ControllerConfig& vc = configs[k];
+        const Summary& s = sums[k];
         const bool ok = s.crossings == 0 && s.converged && !s.behind_camera;
         avoid += ok;
         table.push_back({{"variant", vc.name},
@@ -137,20 +166,27 @@ nlohmann::json run_plan(const Scenario& sc, const ServoPlan& plan, const std::fi
 void run_servo(const ServoOptions& o) {
   const std::filesystem::path file =
       o.scenario.empty() ? data_dir() / "scenarios" / "paper_servo.yaml" : std::filesystem::path(o.scenario);
+  protect_input(file);
   const Scenario sc = load_scenario(file);
   const ServoPlan plan = parse_servo_plan(sc);
   if (plan.experiments.empty())
     throw InputError(file.string(), 0, "servo", "the scenario has no servo section with experiments");
+  std::string names;
+  for (const auto& ex : plan.experiments) names += (names.empty() ? "" : ", ") + ex.name;
   for (const auto& name : o.only) {
     bool found = false;
     for (const auto& ex : plan.experiments) found = found || ex.name == name;
-    if (!found) throw Error("--only: no experiment named '" + name + "' in " + file.string());
+    if (!found) throw InputError("command line", 0, "--only", "no experiment named '" + name + "' in " + file.string() + ", expected some of " + names);
   }
+  check_plan(sc, plan);
   const std::filesystem::path out(o.out);
   ensure_writable_dir(out);
+  clean_stale_temporaries(out);
+  ThreadLimit limit(o.threads);
   const auto t0 = std::chrono::steady_clock::now();
   Manifest manifest("servo");
   manifest.json()["scenario"] = {{"name", sc.name}, {"file", std::filesystem::absolute(file).string()}};
+  manifest.json()["options"] = o.options;
   write_file_atomic(out / "scenario.resolved.yaml", sc.resolved_yaml());
   manifest.add_output("scenario.resolved.yaml", "yaml", "the scenario with every default filled in");
   std::ostringstream log;
@@ -166,12 +202,16 @@ CommandRegistrar reg(40, [](CLI::App& root) {
   auto opts = std::make_shared<ServoOptions>();
   auto* sub = root.add_subcommand("servo", "closed-loop servo experiments of the paper (eq. 7, 19) and variants");
   sub->add_option("scenario", opts->scenario, "scenario YAML with a servo section (default: data/scenarios/paper_servo.yaml)");
-  sub->add_option("-o,--output", opts->out, "output directory")->required();
+  sub->add_option("-o,--output", opts->out, "output DIRECTORY")->required();
   sub->add_option("--only", opts->only, "run only these experiments");
-  sub->add_flag("--no-figures", opts->no_figures, "skip the PNG figures");
+  add_no_figures_flag(sub, opts->no_figures);
   sub->add_flag("--no-variants", opts->no_variants, "skip the metric x derivative x normalization table");
   sub->add_flag("--no-clouds", opts->no_clouds, "skip the PLY/PCD trajectory clouds");
-  sub->callback([opts] { run_servo(*opts); });
+  add_threads_option(sub, opts->threads);
+  sub->callback([opts, sub] {
+    opts->options = options_json(*sub);
+    run_servo(*opts);
+  });
 });
 
 // Stage of `vsing run`: the scenario's servo experiments (skipped when it has no servo section).
@@ -182,10 +222,12 @@ RunStageRegistrar stage(40, "servo", [](RunContext& rc) {
     return;
   }
   ServoOptions o;
+  o.no_figures = !rc.figures;
   const auto out = rc.out_dir / "servo";
   ensure_writable_dir(out);
+  ThreadLimit limit(rc.threads);
   rc.summary["servo"] = run_plan(rc.scenario, plan, out, o, rc.manifest, "servo/", rc.log);
-});
+}, [](const Scenario& sc) { check_plan(sc, parse_servo_plan(sc)); });
 
 }  // namespace
 }  // namespace vsing::app

@@ -22,7 +22,8 @@ struct SweepCli {
   long seed = 1, chunk_size = -1, max_chunks = -1;  // chunk_size -1: not given
   int threads = 0;
   std::string shard, formats = "pcd,ply,csv";
-  bool keep_parts = false, no_pictures = false;
+  bool keep_parts = false, no_figures = false, mpi = false;
+  nlohmann::json options;  ///< as given and defaulted (saved in the manifest)
 };
 
 std::string yaml_list(const std::vector<double>& v) {
@@ -104,6 +105,9 @@ std::string quick_map_yaml(const SweepCli& o) {
 }
 
 void run_sweep(const SweepCli& o) {
+  protect_input(o.scenario);
+  protect_input(o.points);
+  protect_input(o.poses);
   Scenario sc;
   if (!o.scenario.empty()) {
     if (!o.points.empty()) throw InputError("command line", 0, "--points", "give a scenario or --points, not both");
@@ -131,31 +135,39 @@ void run_sweep(const SweepCli& o) {
       maps = sel;
     }
   }
-  if (o.chunk_size != -1 && (o.chunk_size < 1 || o.chunk_size > (1L << 22)))
-    throw InputError("command line", 0, "--chunk-size", "expected an integer in [1, 4194304]");
   for (auto& m : maps)
     if (o.chunk_size > 0) m.chunk_size = static_cast<std::uint64_t>(o.chunk_size);
   map::SweepOptions so = sweep_options(o.threads, o.shard, o.max_chunks, o.keep_parts, o.formats);
   const std::filesystem::path out(o.out);
-  // Under mpirun: rank r of K computes shard r/K into the shared directory, rank 0 assembles.
+  // Under MPI: rank r of K computes shard r/K into the shared directory, rank 0 assembles.
   std::unique_ptr<map::MpiWorld> mpi;
-  if (map::MpiWorld::launched()) {
+  if (use_mpi(o.mpi)) {
+    if (!o.shard.empty()) throw InputError("command line", 0, "--shard", "under MPI the ranks are the shards, expected no --shard");
+    if (o.max_chunks >= 0) throw InputError("command line", 0, "--max-chunks", "not supported under MPI, expected no --max-chunks");
     mpi = std::make_unique<map::MpiWorld>();
     if (mpi->size() == 1) {
       mpi.reset();
     } else {
-      if (!o.shard.empty()) throw InputError("command line", 0, "--shard", "under mpirun the ranks are the shards: drop --shard");
-      if (o.max_chunks >= 0) throw InputError("command line", 0, "--max-chunks", "not supported under mpirun");
       so.shard_index = mpi->rank(), so.shard_count = mpi->size();
       so.progress = mpi->rank() == 0;
     }
   }
+  // Everything is checked before the first write: the output directory, and that no map's resumable
+  // state belongs to another sweep (a refused rerun leaves the previous maps untouched).
+  check_output_dir(out);
+  const EvalContext ctx = make_eval_context(sc);
+  for (const auto& m : maps) map::check_resumable(m, ctx, sc.camera, out);
   ensure_writable_dir(out);
+  if (!mpi) {
+    clean_stale_temporaries(out);
+    for (const auto& m : maps) clean_stale_temporaries(out / (m.name + ".parts"));
+  }
   Manifest manifest("sweep");
   nlohmann::json specs = nlohmann::json::array();
   for (const auto& m : maps) specs.push_back(m.to_json());
   manifest.json()["maps"] = specs;
   manifest.json()["scenario"] = sc.file.empty() ? std::string(o.points) : sc.file.string();
+  manifest.json()["options"] = o.options;
   if (mpi) {
     std::string err;
     try {
@@ -174,7 +186,7 @@ void run_sweep(const SweepCli& o) {
       map::MapRun r = map::merge_map(m.name, {out}, out, whole);
       r.chunks_computed = r.chunks_total;  // by all ranks
       if (!o.keep_parts) std::filesystem::remove_all(out / (m.name + ".parts"));
-      finish_map(r, out, manifest, !o.no_pictures && so.pcd);
+      finish_map(r, out, manifest, !o.no_figures && so.pcd);
       print_map_summary(std::cerr, r);
     }
     manifest.write(out / "manifest.json");
@@ -191,10 +203,10 @@ void run_sweep(const SweepCli& o) {
                 << "\n";
       continue;
     }
-    finish_map(r, out, manifest, !o.no_pictures && so.pcd);
+    finish_map(r, out, manifest, !o.no_figures && so.pcd);
     print_map_summary(std::cerr, r);
   }
-  if (incomplete) throw CLI::RuntimeError(2);  // no manifest: nothing of an unfinished sweep looks complete
+  if (incomplete) throw CLI::RuntimeError(2);  // exit 2: resumable, not finished  // no manifest: nothing of an unfinished sweep looks complete
   manifest.write(out / "manifest.json");
 }
 
@@ -203,32 +215,40 @@ CommandRegistrar reg(20, [](CLI::App& root) {
   auto* sub = root.add_subcommand("sweep", "singularity maps: metrics of L and F over a grid of camera poses");
   sub->add_option("scenario", o->scenario, "scenario YAML with a 'sweep:' section");
   sub->add_option("--points", o->points, "object points CSV (X,Y,Z), instead of a scenario");
-  sub->add_option("-o,--output", o->out, "output directory")->required();
+  sub->add_option("-o,--output", o->out, "output DIRECTORY")->required();
   sub->add_option("--map", o->map, "run only this map of the scenario");
-  sub->add_option("--name", o->name, "name of the quick map (default: slice)");
+  sub->add_option("--name", o->name, "name of the quick map");
   sub->add_option("--slice", o->slice, "planar slice: z=H (horizontal), x=C or y=C (vertical planes)");
   sub->add_flag("--vertical", o->vertical, "vertical slice through the cylinder's axis (extent: radial lo,hi, height lo,hi)");
-  sub->add_option("--azimuth", o->azimuth, "azimuth of the vertical slice from the first point, degrees");
+  sub->add_option("--azimuth", o->azimuth, "azimuth of the vertical slice from the first point, degrees")->check(finite_number());
   sub->add_flag("--box", o->box, "3D box (extent: x_lo,x_hi,y_lo,y_hi,z_lo,z_hi)");
   sub->add_flag("--cylindrical", o->cylindrical, "cylindrical grid (r, θ, z) around the cylinder's axis");
-  sub->add_option("--r", o->r, "cylindrical: r lo,hi")->delimiter(',');
-  sub->add_option("--theta", o->theta, "cylindrical: θ lo,hi in degrees (default 0,360)")->delimiter(',');
-  sub->add_option("--z", o->z, "cylindrical: height lo,hi along the axis")->delimiter(',');
+  sub->add_option("--r", o->r, "cylindrical: r lo,hi")->delimiter(',')->check(finite_number());
+  sub->add_option("--theta", o->theta, "cylindrical: θ lo,hi in degrees (default 0,360)")->delimiter(',')->check(finite_number());
+  sub->add_option("--z", o->z, "cylindrical: height lo,hi along the axis")->delimiter(',')->check(finite_number());
   sub->add_option("--poses", o->poses, "pose list CSV ([id,]cx,cy,cz,qw,qx,qy,qz)");
-  sub->add_option("--extent", o->extent, "ranges lo,hi per axis (write --extent=-0.3,0.3,... for negative numbers)")->delimiter(',');
-  sub->add_option("--resolution", o->resolution, "samples per axis: N or N,M[,K]")->delimiter(',');
+  sub->add_option("--extent", o->extent, "ranges lo,hi per axis (write --extent=-0.3,0.3,... for negative numbers)")
+      ->delimiter(',')->check(finite_number());
+  sub->add_option("--resolution", o->resolution, "samples per axis: N or N,M[,K]")->delimiter(',')->check(integer_at_least(1));
   sub->add_option("--look-at", o->look_at, "look-at target: centroid (default), circumcentre or x,y,z");
-  sub->add_option("--roll", o->roll, "roll about the optical axis, degrees");
-  sub->add_option("--cone", o->cone, "K,HALF_ANGLE_DEG: K seeded orientations in a cone around the look-at (min/max/mean)")->delimiter(',');
-  sub->add_option("--seed", o->seed, "seed of the cone orientations");
+  sub->add_option("--roll", o->roll, "roll about the optical axis, degrees")->check(finite_number());
+  sub->add_option("--cone", o->cone, "K,HALF_ANGLE_DEG: K seeded orientations in a cone around the look-at (min/max/mean)")
+      ->delimiter(',')->check(finite_number());
+  sub->add_option("--seed", o->seed, "seed of the cone orientations")->check(integer_at_least(0));
   sub->add_option("--fixed", o->fixed, "fixed orientation qw,qx,qy,qz (w_R_c)");
-  sub->add_option("--fields", o->fields, "fields to record (default: all; see README-map.md)")->delimiter(',');
-  sub->add_option("--singular-threshold", o->singular_threshold, "singular = σ_min/σ_max below this (default 1e-3)");
+  sub->add_option("--fields", o->fields, "fields to record (default: all; docs/commands.md lists them)")->delimiter(',');
+  sub->add_option("--singular-threshold", o->singular_threshold, "singular = σ_min/σ_max below this")
+      ->check(fraction())->default_str(default_text(map::MapSpec{}.singular_threshold));
   sub->add_flag("--fov", o->fov, "valid also requires the points inside the scenario camera's image");
-  sub->add_option("--sigma", o->sigma, "image noise σ with --points (normalized units)")->check(CLI::PositiveNumber);
-  add_map_engine_options(sub, o->threads, o->shard, o->max_chunks, o->keep_parts, o->formats, o->no_pictures);
-  sub->add_option("--chunk-size", o->chunk_size, "samples per chunk (default 16384; part of the sweep's identity)");
-  sub->callback([o] { run_sweep(*o); });
+  sub->add_option("--sigma", o->sigma, "image noise σ with --points (normalized units)")->check(positive_number());
+  add_map_engine_options(sub, o->threads, o->shard, o->max_chunks, o->keep_parts, o->formats, o->no_figures);
+  sub->add_option("--chunk-size", o->chunk_size, "samples per chunk (part of the sweep's identity)")
+      ->check(integer_in(1, 1L << 22))->default_str(std::to_string(map::MapSpec{}.chunk_size));
+  sub->add_flag("--mpi", o->mpi, "run as MPI ranks (automatic under mpirun): rank r computes shard r/N, rank 0 assembles");
+  sub->callback([o, sub] {
+    o->options = options_json(*sub);
+    run_sweep(*o);
+  });
 });
 
 // Stage of `vsing run`: the scenario's maps (a horizontal slice, a vertical slice, a coarse volume).
@@ -247,7 +267,7 @@ RunStageRegistrar stage(20, "sweep", [](RunContext& rc) {
   for (const auto& m : maps) {
     const map::MapRun r = map::run_map(m, make_eval_context(sc), sc.camera, dir, so);
     Manifest local("sweep");
-    const auto files = finish_map(r, dir, local, true);
+    const auto files = finish_map(r, dir, local, rc.figures);
     for (const auto& f : files) rc.manifest.add_output("maps/" + f.first, f.second, "map '" + m.name + "'");
     s[m.name] = {{"samples", r.samples}, {"valid", r.summary["valid"]}, {"singular", r.summary["singular"]},
                  {"min_sigma_min", r.summary["min_sigma_min"]}};
@@ -255,6 +275,8 @@ RunStageRegistrar stage(20, "sweep", [](RunContext& rc) {
            << " singular\n";
   }
   rc.summary["sweep"] = s;
+}, [](const Scenario& sc) {
+  if (const auto sw = sc.section("sweep")) (void)map::parse_sweep_section(*sw, sc);
 });
 
 }  // namespace

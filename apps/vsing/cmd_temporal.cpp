@@ -22,12 +22,17 @@ struct TemporalCliOptions {
   double q = 1e-4, q_rot = -1, sigma = -1, dt = 1.0, exclusion = -1;
   int window = 10, monte_carlo = 0;
   std::uint64_t seed = 1;
-  bool no_plot = false;
+  bool no_figures = false;
+  int threads = 0;
+  nlohmann::json options;  ///< as given and defaulted (saved in the manifest)
 };
 
-// Loads the scene: --scenario, --points, or the bundled default scenario.
+// Loads the scene: the scenario argument, --points, or the bundled default scenario.
 Scenario load_scene(const std::string& points, const std::string& scenario) {
-  if (!points.empty() && !scenario.empty()) throw Error("give either --points or --scenario, not both");
+  protect_input(points);
+  protect_input(scenario);
+  if (!points.empty() && !scenario.empty())
+    throw InputError("command line", 0, "--points", "given with a scenario, expected either a scenario or --points");
   if (!points.empty()) {
     const Points3 pts = read_points_csv(points);
     validate_points(pts, points, 0, "points");
@@ -48,7 +53,7 @@ struct NamedSpec {
   TrajectorySpec spec;
 };
 
-// The scenario's `temporal` section (README-temporal.md): options, σ override (−1: none), trajectories.
+// The scenario's `temporal` section (docs/commands.md): options, σ override (−1: none), trajectories.
 struct TemporalSection {
   TemporalOptions opt;
   double sigma = -1;
@@ -124,6 +129,15 @@ nlohmann::json analyze_to_dir(const Trajectory& traj, const EvalContext& ctx, co
   return s;
 }
 
+// The Monte Carlo check keeps every run's error along the trajectory (a Vec6 per step): refused up front
+// when that does not fit in memory.
+void check_monte_carlo_memory(int runs, std::size_t steps, const std::string& where, const std::string& field) {
+  const double bytes = static_cast<double>(runs) * (48.0 * static_cast<double>(steps) + 64.0);
+  const double fit = std::floor(memory_limit() / (48.0 * static_cast<double>(steps) + 64.0));
+  check_memory(where, field, bytes, std::to_string(runs) + " runs x " + std::to_string(steps) + " steps",
+               field + " <= " + std::to_string(static_cast<long long>(fit)));
+}
+
 void run_temporal(const TemporalCliOptions& o) {
   const Scenario sc = load_scene(o.points, o.scenario);
   // Defaults: the scenario's temporal section (none with --points), then the command line.
@@ -140,15 +154,22 @@ void run_temporal(const TemporalCliOptions& o) {
   if (o.has_seed) opt.seed = o.seed;
   const double sigma_in = o.has_sigma ? o.sigma : ts.sigma;
   const EvalContext ctx = scene_context(sc, sigma_in);
+  protect_input(o.trajectory);
   const Trajectory traj = read_trajectory(o.trajectory, o.dt);
+  check_monte_carlo_memory(opt.monte_carlo, traj.size(), "command line", "--monte-carlo");
+  check_output_dir(o.out);
+  for (const char* f : {"temporal.csv", "trajectory.tum", "temporal_summary.json", "temporal.png", "manifest.json"})
+    check_output_file(std::filesystem::path(o.out) / f);  // e.g. the input trajectory is DIR/trajectory.tum
+  ThreadLimit limit(o.threads);
   const double sigma = sigma_in > 0 ? sigma_in : 1.0 / std::sqrt(ctx.s[0]);
   const double excl = o.exclusion > 0 ? o.exclusion : 0.1 * ctx.cylinder->radius;
   Manifest manifest("temporal");
-  manifest.json()["options"] = {{"trajectory", o.trajectory}, {"prior", to_string(opt.prior.kind)}, {"process_noise", opt.prior.q_trans},
-                                {"process_noise_rot", opt.prior.q_rot}, {"sigma", sigma}, {"window", opt.window},
-                                {"monte_carlo", opt.monte_carlo}, {"seed", opt.seed}};
+  manifest.json()["options"] = o.options;
+  manifest.json()["resolved"] = {{"trajectory", o.trajectory}, {"prior", to_string(opt.prior.kind)}, {"process_noise", opt.prior.q_trans},
+                                 {"process_noise_rot", opt.prior.q_rot}, {"sigma", sigma}, {"window", opt.window},
+                                 {"monte_carlo", opt.monte_carlo}, {"seed", opt.seed}};
   const std::filesystem::path dir(o.out);
-  const auto s = analyze_to_dir(traj, ctx, opt, sigma, excl, dir, !o.no_plot, &manifest, "");
+  const auto s = analyze_to_dir(traj, ctx, opt, sigma, excl, dir, !o.no_figures, &manifest, "");
   manifest.write(dir / "manifest.json");
   std::cerr << "vsing temporal: " << traj.size() << " steps, " << s["crossings"].size() << " cylinder crossings -> "
             << o.out << "\n";
@@ -161,11 +182,13 @@ struct GenOptions {
 
 void run_generate(const GenOptions& o) {
   const Scenario sc = load_scene(o.points, o.scenario);
-  if (sc.points.size() != 3) throw Error("a generated trajectory needs exactly three points");
+  check_output_file(o.out);
+  if (sc.points.size() != 3)
+    throw InputError(o.points.empty() ? sc.file.string() : o.points, 0, "points",
+                     std::to_string(sc.points.size()) + " points, expected exactly three for a generated trajectory");
   TrajectorySpec spec = o.spec;
   if (o.kind == "line") spec.kind = TrajectorySpec::Kind::Line;
-  else if (o.kind == "circle") spec.kind = TrajectorySpec::Kind::Circle;
-  else throw Error("unknown trajectory kind '" + o.kind + "': expected line or circle");
+  else spec.kind = TrajectorySpec::Kind::Circle;
   const Trajectory tr = generate_trajectory(spec, sc.cylinder(), sc.points[0], sc.centroid());
   const std::filesystem::path out(o.out);
   if (out.has_parent_path()) ensure_writable_dir(out.parent_path());
@@ -177,20 +200,24 @@ CommandRegistrar reg(50, [](CLI::App& root) {
   auto o = std::make_shared<TemporalCliOptions>();
   auto* sub = root.add_subcommand("temporal", "single-image vs temporal pose uncertainty along a trajectory (batch "
                                               "information with a motion prior, CHOLMOD)");
-  sub->add_option("trajectory", o->trajectory, "TUM (t tx ty tz qx qy qz qw) or pose CSV ([id,][t,]cx,cy,cz,qw,qx,qy,qz)")->required();
-  sub->add_option("--points", o->points, "object points CSV (X,Y,Z); exactly three");
-  sub->add_option("--scenario", o->scenario, "scenario YAML (default: the bundled one); its temporal section gives the defaults");
-  sub->add_option("--prior", o->prior, "motion prior: random_walk or constant_velocity");
-  sub->add_option("--process-noise", o->q, "process-noise density q (translation; random walk m²/s, constant velocity m²/s³)")->check(CLI::PositiveNumber);
-  sub->add_option("--process-noise-rot", o->q_rot, "rotation process-noise density (default: = --process-noise)")->check(CLI::PositiveNumber);
-  sub->add_option("--sigma", o->sigma, "image noise σ in normalized units (default: the scenario's)")->check(CLI::PositiveNumber);
-  sub->add_option("--window", o->window, "steps of the finite-memory causal tracker")->check(CLI::PositiveNumber);
-  sub->add_option("--dt", o->dt, "time step of a pose CSV without a t column")->check(CLI::PositiveNumber);
-  sub->add_option("--monte-carlo", o->monte_carlo, "Gauss-Newton smoother runs for the empirical check (0: none)")->check(CLI::NonNegativeNumber);
-  sub->add_option("--seed", o->seed, "Monte Carlo seed (run i uses seed + i)");
-  sub->add_option("--exclusion", o->exclusion, "|signed distance| below which a step counts as near the cylinder (default 0.1 r)")->check(CLI::PositiveNumber);
-  sub->add_flag("--no-plot", o->no_plot, "skip the PNG");
-  sub->add_option("-o,--output", o->out, "output directory")->required();
+  sub->add_option("scenario", o->scenario, "scenario YAML (default: the bundled one); its temporal section gives the defaults");
+  sub->add_option("--trajectory", o->trajectory, "TUM (t tx ty tz qx qy qz qw) or pose CSV ([id,][t,]cx,cy,cz,qw,qx,qy,qz)")->required();
+  sub->add_option("--points", o->points, "object points CSV (X,Y,Z), exactly three, instead of a scenario");
+  reject_option(sub, "--scenario", "the scenario as the first argument (vsing temporal SCENARIO --trajectory FILE)", true);
+  sub->add_option("--prior", o->prior, "motion prior")->check(one_of({"random_walk", "constant_velocity"}));
+  sub->add_option("--process-noise", o->q, "process-noise density q (translation; random walk m²/s, constant velocity m²/s³)")->check(positive_number());
+  sub->add_option("--process-noise-rot", o->q_rot, "rotation process-noise density")->check(positive_number())->default_str("= --process-noise");
+  sub->add_option("--sigma", o->sigma, "image noise σ in normalized units")->check(positive_number())->default_str("the scenario's");
+  sub->add_option("--window", o->window, "steps of the finite-memory causal tracker")->check(integer_in(1, 1000000));
+  sub->add_option("--dt", o->dt, "time step of a pose CSV without a t column")->check(positive_number());
+  sub->add_option("--monte-carlo", o->monte_carlo, "Gauss-Newton smoother runs for the empirical check (0: none)")
+      ->check(integer_in(0, std::numeric_limits<int>::max()));
+  sub->add_option("--seed", o->seed, "Monte Carlo seed (run i uses seed + i)")->check(integer_at_least(0));
+  sub->add_option("--exclusion", o->exclusion, "|signed distance| below which a step counts as near the cylinder")
+      ->check(positive_number())->default_str("0.1 r");
+  add_no_figures_flag(sub, o->no_figures, "skip the PNG");
+  add_threads_option(sub, o->threads);
+  sub->add_option("-o,--output", o->out, "output DIRECTORY")->required();
   sub->callback([o, sub] {
     o->has_prior = sub->count("--prior") > 0;
     o->has_q = sub->count("--process-noise") > 0;
@@ -199,23 +226,25 @@ CommandRegistrar reg(50, [](CLI::App& root) {
     o->has_window = sub->count("--window") > 0;
     o->has_mc = sub->count("--monte-carlo") > 0;
     o->has_seed = sub->count("--seed") > 0;
+    o->options = options_json(*sub);
     run_temporal(*o);
   });
 
   auto g = std::make_shared<GenOptions>();
   auto* gen = root.add_subcommand("temporal-trajectory", "generate a TUM trajectory: a line crossing the singularity "
                                                          "cylinder twice, or a circle around it");
-  gen->add_option("--kind", g->kind, "line or circle");
-  gen->add_option("--points", g->points, "object points CSV (X,Y,Z)");
-  gen->add_option("--scenario", g->scenario, "scenario YAML (default: the bundled one)");
-  gen->add_option("--n", g->spec.n, "poses")->check(CLI::Range(2, 100000000));
-  gen->add_option("--duration", g->spec.duration, "seconds")->check(CLI::PositiveNumber);
-  gen->add_option("--height", g->spec.height, "height above the points' plane along the cylinder axis");
-  gen->add_option("--offset", g->spec.offset, "line: distance from the axis in radii (|offset| < 1 crosses twice)");
-  gen->add_option("--half-length", g->spec.half_length, "line: half length in radii")->check(CLI::PositiveNumber);
-  gen->add_option("--radius", g->spec.radius, "circle: radius in radii (> 1 stays outside)")->check(CLI::PositiveNumber);
-  gen->add_option("--turns", g->spec.turns, "circle: turns")->check(CLI::PositiveNumber);
-  gen->add_option("-o,--output", g->out, "output TUM file")->required();
+  gen->add_option("scenario", g->scenario, "scenario YAML (default: the bundled one)");
+  gen->add_option("--kind", g->kind, "line or circle")->check(one_of({"line", "circle"}));
+  gen->add_option("--points", g->points, "object points CSV (X,Y,Z), instead of a scenario");
+  reject_option(gen, "--scenario", "the scenario as the first argument (vsing temporal-trajectory SCENARIO -o FILE)", true);
+  gen->add_option("--n", g->spec.n, "poses")->check(integer_in(2, 100000000));
+  gen->add_option("--duration", g->spec.duration, "seconds")->check(positive_number());
+  gen->add_option("--height", g->spec.height, "height above the points' plane along the cylinder axis")->check(finite_number());
+  gen->add_option("--offset", g->spec.offset, "line: distance from the axis in radii (|offset| < 1 crosses twice)")->check(finite_number());
+  gen->add_option("--half-length", g->spec.half_length, "line: half length in radii")->check(positive_number());
+  gen->add_option("--radius", g->spec.radius, "circle: radius in radii (> 1 stays outside)")->check(positive_number());
+  gen->add_option("--turns", g->spec.turns, "circle: turns")->check(positive_number());
+  gen->add_option("-o,--output", g->out, "output TUM FILE (a file, not a directory)")->required();
   gen->callback([g] { run_generate(*g); });
 });
 
@@ -238,11 +267,12 @@ RunStageRegistrar stage(50, "temporal", [](RunContext& rc) {
   }
   const EvalContext ctx = scene_context(sc, sigma);
   const double sig = sigma > 0 ? sigma : 1.0 / std::sqrt(ctx.s[0]);
+  ThreadLimit limit(rc.threads);
   nlohmann::json all;
   for (const auto& nt : trajs) {
     const Trajectory tr = generate_trajectory(nt.spec, sc.cylinder(), sc.points[0], sc.centroid());
     const std::string rel = "temporal/" + nt.name + "/";
-    const auto s = analyze_to_dir(tr, ctx, opt, sig, 0.1 * ctx.cylinder->radius, rc.out_dir / rel, true, &rc.manifest, rel);
+    const auto s = analyze_to_dir(tr, ctx, opt, sig, 0.1 * ctx.cylinder->radius, rc.out_dir / rel, rc.figures, &rc.manifest, rel);
     all[nt.name] = s;
     rc.log << "  temporal " << nt.name << ": " << tr.size() << " steps, " << s["crossings"].size()
            << " crossings, max tr(F^-1) finite " << s["single"].value("max_trace", 0.0) << " ("
@@ -252,6 +282,12 @@ RunStageRegistrar stage(50, "temporal", [](RunContext& rc) {
     rc.log << "\n";
   }
   rc.summary["temporal"] = all;
+}, [](const Scenario& sc) {
+  if (sc.points.size() != 3) return;  // the stage is skipped
+  const TemporalSection ts = parse_temporal_section(sc);
+  (void)scene_context(sc, ts.sigma);
+  for (const auto& nt : ts.trajs) check_monte_carlo_memory(ts.opt.monte_carlo, static_cast<std::size_t>(nt.spec.n), sc.file.string(), "temporal.monte_carlo");
+  if (ts.trajs.empty()) check_monte_carlo_memory(ts.opt.monte_carlo, static_cast<std::size_t>(TrajectorySpec{}.n), sc.file.string(), "temporal.monte_carlo");
 });
 
 }  // namespace

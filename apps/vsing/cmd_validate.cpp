@@ -22,6 +22,7 @@ struct ValidateOptions {
   bool merge = false, no_figures = false, no_pose_check = false, mpi = false;
   long count = 0;
   int threads = 0;
+  nlohmann::json options;  ///< as given and defaulted (saved in the manifest)
 };
 
 std::pair<int, int> parse_shard(const std::string& s) {
@@ -33,7 +34,7 @@ std::pair<int, int> parse_shard(const std::string& s) {
     if (a != slash || b != s.size() - slash - 1 || n < 1 || i < 0 || i >= n) throw std::invalid_argument("");
     return {i, n};
   } catch (const std::exception&) {
-    throw Error("--shard: expected i/N with 0 <= i < N, found '" + s + "'");
+    throw InputError("command line", 0, "--shard", "found '" + s + "', expected i/N with 0 <= i < N");
   }
 }
 
@@ -84,21 +85,32 @@ void log_summary(std::ostream& os, const std::string& prefix, const nlohmann::js
 
 void run_validate(const ValidateOptions& o) {
   const std::filesystem::path file = o.scenario.empty() ? default_scenario_path() : std::filesystem::path(o.scenario);
+  protect_input(file);
   const Scenario sc = load_scenario(file);
   Campaign c = parse_campaign(sc);
-  if (c.count == 0) throw InputError(file.string(), 0, "validate", "the scenario has no validate section");
+  if (c.count == 0) throw InputError(file.string(), 0, "validate", "the scenario has no validate section, expected one");
   if (o.count > 0) {
-    if (c.region.kind == RegionKind::List) throw Error("--count: a list region has a fixed number of starts");
+    if (c.region.kind == RegionKind::List)
+      throw InputError("command line", 0, "--count", "the scenario's start region is a list with a fixed number of starts, expected no --count");
     c.count = o.count;
   }
+  const bool mpi = use_mpi(o.mpi);
+  if (mpi && (o.merge || !o.shard.empty()))
+    throw InputError("command line", 0, o.merge ? "--merge" : "--shard", "under MPI the ranks are the shards, expected neither --shard nor --merge");
+  if (!o.shard.empty() && o.merge)
+    throw InputError("command line", 0, "--merge", "given with --shard, expected the shards first, then --merge alone");
+  if (!o.shard.empty()) (void)parse_shard(o.shard);
   const std::filesystem::path out(o.out);
   ensure_writable_dir(out);
+  if (!mpi) {
+    clean_stale_temporaries(out);
+    clean_stale_temporaries(out / "blocks");
+  }
   EngineOptions eo;
   eo.threads = o.threads;
   eo.state_dir = out;
-  if (o.mpi) {
-    if (!mpi_available()) throw Error("--mpi: this vsing was built without MPI (configure with -DVSING_WITH_MPI=ON)");
-    if (o.merge || !o.shard.empty()) throw Error("--mpi sets the shards itself: no --shard or --merge with it");
+  if (mpi) {
+    if (!mpi_available()) throw InputError("command line", 0, "--mpi", "this vsing was built without MPI, expected a build configured with -DVSING_WITH_MPI=ON");
     const MpiShard m = mpi_begin();
     eo.shard = m.rank;
     eo.shards = m.size;
@@ -120,7 +132,6 @@ void run_validate(const ValidateOptions& o) {
     eo.shard = 0;
     eo.compute = false;  // rank 0 merges what every rank wrote
   } else if (!o.shard.empty()) {
-    if (o.merge) throw Error("--shard and --merge exclude each other: run the shards, then --merge");
     std::tie(eo.shard, eo.shards) = parse_shard(o.shard);
     const auto t0 = std::chrono::steady_clock::now();
     const EngineResult r = run_campaign(c, eo);
@@ -134,6 +145,7 @@ void run_validate(const ValidateOptions& o) {
   eo.compute = !o.merge;
   Manifest manifest("validate");
   manifest.json()["scenario"] = {{"name", sc.name}, {"file", std::filesystem::absolute(file).string()}};
+  manifest.json()["options"] = o.options;
   const CampaignRun cr = run_and_write(c, out, eo, !o.no_pose_check, !o.no_figures);
   for (const auto& f : cr.outputs.files) manifest.add_output(f.relative_path, f.kind, f.description);
   write_json_atomic(out / "validate_summary.json", cr.outputs.summary);
@@ -145,22 +157,25 @@ void run_validate(const ValidateOptions& o) {
             << " controllers), " << cr.engine.computed_blocks << " blocks computed, " << cr.engine.reused_blocks
             << " reused, " << cr.seconds << " s\n";
   log_summary(std::cout, "  ", cr.outputs.summary);
-  if (o.mpi) mpi_end();
+  if (mpi) mpi_end();
 }
 
 CommandRegistrar reg(60, [](CLI::App& root) {
   auto o = std::make_shared<ValidateOptions>();
   auto* sub = root.add_subcommand("validate", "validation campaign: many starts x many controllers, one report");
   sub->add_option("scenario", o->scenario, "scenario YAML with a validate section (default: the bundled one)");
-  sub->add_option("-o,--output", o->out, "output directory (also the resume state: blocks/)")->required();
+  sub->add_option("-o,--output", o->out, "output DIRECTORY (also the resume state: blocks/)")->required();
   sub->add_option("--shard", o->shard, "compute only shard i of N (i/N) into DIR/blocks; then --merge");
   sub->add_flag("--merge", o->merge, "write the outputs from the blocks already in DIR (every block must exist)");
-  sub->add_option("--count", o->count, "override the number of starts");
-  sub->add_flag("--mpi", o->mpi, "under mpirun: rank i computes shard i/N, rank 0 merges (needs an MPI build)");
-  sub->add_flag("--no-figures", o->no_figures, "skip the PNG figures");
+  sub->add_option("--count", o->count, "override the number of starts")->check(integer_at_least(1))->default_str("the scenario's");
+  sub->add_flag("--mpi", o->mpi, "run as MPI ranks (automatic under mpirun): rank i computes shard i/N, rank 0 merges");
+  add_no_figures_flag(sub, o->no_figures);
   sub->add_flag("--no-pose-check", o->no_pose_check, "skip the Monte Carlo pose-estimation check");
   add_threads_option(sub, o->threads);
-  sub->callback([o] { run_validate(*o); });
+  sub->callback([o, sub] {
+    o->options = options_json(*sub);
+    run_validate(*o);
+  });
 });
 
 // --- report.md of `vsing run` ---------------------------------------------------------------------------
@@ -243,7 +258,7 @@ RunStageRegistrar stage(60, "validate", [](RunContext& rc) {
     EngineOptions eo;
     eo.threads = rc.threads;
     eo.state_dir = dir;
-    const CampaignRun cr = run_and_write(c, dir, eo, true, true);
+    const CampaignRun cr = run_and_write(c, dir, eo, true, rc.figures);
     for (const auto& f : cr.outputs.files) rc.manifest.add_output("validate/" + f.relative_path, f.kind, f.description);
     nlohmann::json s = cr.outputs.summary;
     rc.summary["validate"] = s;
@@ -256,7 +271,7 @@ RunStageRegistrar stage(60, "validate", [](RunContext& rc) {
   write_file_atomic(rc.out_dir / "report.md", run_report(rc));
   rc.manifest.add_output("report.md", "md", "the run's report: every output so far and the key numbers");
   rc.log << "  report: " << (rc.out_dir / "report.md").string() << "\n";
-});
+}, [](const Scenario& sc) { (void)parse_campaign(sc); });
 
 }  // namespace
 }  // namespace vsing::app

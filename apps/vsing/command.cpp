@@ -2,10 +2,20 @@
 #include "command.h"
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
+
+#include "vsing/io/atomic_file.h"
+#include "vsing/io/input_error.h"
+#ifdef VSING_HAVE_map
+#include "vsing/map/mpi_world.h"
+#endif
 
 namespace vsing::app {
 
@@ -35,8 +45,9 @@ void setup_commands(CLI::App& root) {
   for (auto& [order, setup] : c) setup(root);
 }
 
-RunStageRegistrar::RunStageRegistrar(int order, std::string name, std::function<void(RunContext&)> run) {
-  stages().push_back({order, std::move(name), std::move(run)});
+RunStageRegistrar::RunStageRegistrar(int order, std::string name, std::function<void(RunContext&)> run,
+                                     RunStageCheck check) {
+  stages().push_back({order, std::move(name), std::move(run), std::move(check)});
 }
 
 std::vector<RunStage> run_stages() {
@@ -74,8 +85,194 @@ bool run_analysis_script(const std::string& script, const std::vector<std::strin
   return true;
 }
 
-void add_threads_option(CLI::App* sub, int& threads) {
-  sub->add_option("--threads", threads, "worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
+void add_threads_option(CLI::App* sub, int& threads, bool serial) {
+  sub->add_option("--threads", threads,
+                  serial ? "worker threads (accepted for a uniform command line: this command runs on one thread)"
+                         : "worker threads (0: all cores; the results do not depend on it)")
+      ->check(integer_in(0, 4096));
+}
+
+void reject_option(CLI::App* sub, const std::string& old_name, const std::string& use_instead, bool takes_value) {
+  auto fail = [old_name, use_instead] {
+    throw InputError("command line", 0, old_name, "renamed, expected " + use_instead);
+  };
+  CLI::Option* o = takes_value ? sub->add_option(old_name, [fail](const CLI::results_t&) { fail(); return true; })
+                               : sub->add_flag_callback(old_name, fail);
+  o->group("");  // hidden from --help
+}
+
+void add_no_figures_flag(CLI::App* sub, bool& no_figures, const std::string& what) {
+  sub->add_flag("--no-figures", no_figures, what);
+  for (const char* old : {"--no-pictures", "--no-plots", "--no-plot"}) reject_option(sub, old, "--no-figures", false);
+}
+
+namespace {
+
+// The text of a number option as a finite double (nullopt when it is not one).
+std::optional<double> as_number(const std::string& s) {
+  if (s.empty()) return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end != s.c_str() + s.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::optional<long long> as_integer(const std::string& s) {
+  if (s.empty()) return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(s.c_str(), &end, 10);
+  if (end != s.c_str() + s.size() || errno == ERANGE) return std::nullopt;
+  return v;
+}
+
+std::string num_text(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+CLI::Validator number_check(std::function<bool(double)> ok, const std::string& expected, const std::string& desc) {
+  return CLI::Validator(
+      [ok, expected](std::string& s) -> std::string {
+        const auto v = as_number(s);
+        if (v && ok(*v)) return "";
+        return "found '" + s + "', expected " + expected;
+      },
+      desc);
+}
+
+CLI::Validator integer_check(long long lo, long long hi, const std::string& expected, const std::string& desc) {
+  return CLI::Validator(
+      [lo, hi, expected](std::string& s) -> std::string {
+        const auto v = as_integer(s);
+        if (v && *v >= lo && *v <= hi) return "";
+        return "found '" + s + "', expected " + expected;
+      },
+      desc);
+}
+
+}  // namespace
+
+CLI::Validator positive_number() { return number_check([](double v) { return v > 0; }, "a number > 0", "NUMBER > 0"); }
+CLI::Validator non_negative_number() {
+  return number_check([](double v) { return v >= 0; }, "a number >= 0", "NUMBER >= 0");
+}
+CLI::Validator finite_number() { return number_check([](double) { return true; }, "a finite number", "NUMBER"); }
+CLI::Validator number_in(double lo, double hi) {
+  const std::string r = "[" + num_text(lo) + ", " + num_text(hi) + "]";
+  return number_check([lo, hi](double v) { return v >= lo && v <= hi; }, "a number in " + r, "NUMBER in " + r);
+}
+CLI::Validator fraction() {
+  return number_check([](double v) { return v > 0 && v <= 1; }, "a number in (0, 1]", "NUMBER in (0, 1]");
+}
+CLI::Validator integer_at_least(long long lo) {
+  return integer_check(lo, std::numeric_limits<long long>::max(), "an integer >= " + std::to_string(lo),
+                       "INTEGER >= " + std::to_string(lo));
+}
+CLI::Validator integer_in(long long lo, long long hi) {
+  const std::string r = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return integer_check(lo, hi, "an integer in " + r, "INTEGER in " + r);
+}
+
+CLI::Validator one_of(std::vector<std::string> names) {
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  return CLI::Validator(
+      [names, list](std::string& s) -> std::string {
+        if (std::find(names.begin(), names.end(), s) != names.end()) return "";
+        return "found '" + s + "', expected one of " + list;
+      },
+      "{" + list + "}");
+}
+
+std::string default_text(double v) {
+  for (int prec = 1; prec <= 17; ++prec) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%.*g", prec, v);
+    if (std::strtod(b, nullptr) == v) return b;
+  }
+  return std::to_string(v);
+}
+
+std::string human_bytes(double b) {
+  const char* unit[] = {"B", "KB", "MB", "GB", "TB", "PB", "EB"};
+  int u = 0;
+  while (b >= 1000 && u < 6) b /= 1000, ++u;
+  char s[64];
+  std::snprintf(s, sizeof s, u ? "%.1f %s" : "%.0f %s", b, unit[u]);
+  return s;
+}
+
+double memory_limit() {
+  double limit = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
+  if (const char* e = std::getenv("VSING_MEMORY_LIMIT")) {
+    char* end = nullptr;
+    double v = std::strtod(e, &end);
+    const std::string suffix = end ? std::string(end) : std::string();
+    if (suffix == "K" || suffix == "k") v *= 1e3;
+    else if (suffix == "M" || suffix == "m") v *= 1e6;
+    else if (suffix == "G" || suffix == "g") v *= 1e9;
+    else if (!suffix.empty()) v = -1;
+    if (!(v > 0)) throw InputError("environment", 0, "VSING_MEMORY_LIMIT", std::string("found '") + e + "', expected a size such as 2G, 500M or 1000000");
+    limit = std::min(limit > 0 ? limit : v, v);
+  }
+  return limit;
+}
+
+void check_memory(const std::string& where, const std::string& field, double bytes, const std::string& what, const std::string& expected) {
+  const double limit = memory_limit();
+  if (limit > 0 && bytes > limit)
+    throw InputError(where, 0, field,
+                     "needs about " + human_bytes(bytes) + " of memory (" + what + ") but " + human_bytes(limit) +
+                         " are available, expected " + expected);
+}
+
+nlohmann::json options_json(const CLI::App& sub) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const CLI::Option* o : sub.get_options()) {
+    const std::string name = o->get_name(false, true);
+    if (name == "--help" || name == "-h" || o->get_group().empty()) continue;
+    const std::string key = name.rfind("--", 0) == 0 ? name.substr(2) : name;
+    if (o->get_type_size() == 0) {  // a flag
+      j[key] = o->count() > 0;
+      continue;
+    }
+    if (o->count() > 0) {
+      const auto& r = o->results();
+      if (r.size() == 1 && o->get_expected_max() <= 1) j[key] = r.front();
+      else j[key] = r;
+    } else {
+      j[key] = o->get_default_str();
+    }
+  }
+  return j;
+}
+
+bool use_mpi(bool mpi_flag) {
+  int ranks = 0;
+  bool launched = false;
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"})
+    if (const char* e = std::getenv(v)) {
+      launched = true;
+      if (std::string(v) != "PMIX_RANK") ranks = std::max(ranks, std::atoi(e));
+    }
+#ifdef VSING_HAVE_map
+  const bool available = map::MpiWorld::available();
+#else
+  const bool available = false;
+#endif
+  if (available) return mpi_flag || launched;
+  if (mpi_flag) throw InputError("command line", 0, "--mpi", "this vsing was built without MPI, expected a build configured with -DVSING_WITH_MPI=ON");
+  if (launched && ranks != 1)
+    throw InputError("command line", 0, "mpirun", "this vsing was built without MPI and would run every rank as the whole job, "
+                                                  "expected a single process or a build configured with -DVSING_WITH_MPI=ON");
+  return false;
+}
+
+void clean_stale_temporaries(const std::filesystem::path& dir) {
+  if (std::filesystem::is_directory(dir)) remove_stale_temporaries(dir);
 }
 
 }  // namespace vsing::app

@@ -2,11 +2,14 @@
 // stage of the main job touches no other file.
 #pragma once
 
+#include <tbb/global_control.h>
+
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <functional>
 #include <iosfwd>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,16 +32,23 @@ struct RunContext {
   nlohmann::json& summary;  ///< key numbers of the run, one object per stage
   int threads = 0;          ///< 0: all cores
   std::ostream& log;        ///< the terminal summary
+  bool figures = true;      ///< false: --no-figures
 };
+
+/// Checks everything a stage needs from the scenario (its section, sizes, ...) and throws vsing::Error
+/// (InputError naming the field) on bad input; `vsing run` calls every selected stage's check before it
+/// writes anything.
+using RunStageCheck = std::function<void(const Scenario&)>;
 
 /// Registers a stage of `vsing run`; stages run in ascending order.
 struct RunStageRegistrar {
-  RunStageRegistrar(int order, std::string name, std::function<void(RunContext&)> run);
+  RunStageRegistrar(int order, std::string name, std::function<void(RunContext&)> run, RunStageCheck check = {});
 };
 struct RunStage {
   int order;
   std::string name;
   std::function<void(RunContext&)> run;
+  RunStageCheck check;  ///< may be empty: nothing to check beyond the scenario itself
 };
 std::vector<RunStage> run_stages();
 
@@ -49,7 +59,59 @@ bool run_analysis_script(const std::string& script, const std::vector<std::strin
 /// Directory of the analysis scripts ($VSING_ANALYSIS_DIR, else the source tree's).
 std::filesystem::path analysis_dir();
 
-/// Thread count option shared by the commands ("--threads N", 0 = all cores).
-void add_threads_option(CLI::App* sub, int& threads);
+/// Thread count option shared by the commands ("--threads N", 0 = all cores). `serial`: the command's work
+/// runs on one thread; the option is accepted so that every command takes the same flags, and says so.
+void add_threads_option(CLI::App* sub, int& threads, bool serial = false);
+
+/// The shared "--no-figures" flag; the old spellings (--no-pictures, --no-plots, --no-plot) are refused
+/// with a message naming it.
+void add_no_figures_flag(CLI::App* sub, bool& no_figures, const std::string& what = "skip the PNG figures");
+
+/// A hidden option `old_name` that is refused with "renamed, expected <use_instead>".
+void reject_option(CLI::App* sub, const std::string& old_name, const std::string& use_instead, bool takes_value);
+
+/// Limits TBB's parallelism to `threads` (0: all cores) while alive.
+class ThreadLimit {
+ public:
+  explicit ThreadLimit(int threads) {
+    if (threads > 0) c_.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+  }
+
+ private:
+  std::optional<tbb::global_control> c_;
+};
+
+// Validators with readable messages: "found 'X', expected a number > 0" (CLI11 prefixes the option name).
+CLI::Validator positive_number();      ///< finite and > 0
+CLI::Validator non_negative_number();  ///< finite and >= 0
+CLI::Validator finite_number();        ///< any finite number
+CLI::Validator number_in(double lo, double hi);      ///< finite, lo <= x <= hi
+CLI::Validator fraction();                           ///< 0 < x <= 1
+CLI::Validator integer_at_least(long long lo);      ///< an integer >= lo
+CLI::Validator integer_in(long long lo, long long hi);  ///< an integer in [lo, hi]
+CLI::Validator one_of(std::vector<std::string> names);  ///< one of these words
+
+/// Refuses a request whose estimated memory `bytes` exceeds the machine's (physical memory, or
+/// $VSING_MEMORY_LIMIT, e.g. "2G"): throws InputError(where, field, ...) with the estimate,
+/// `what` (e.g. "3.6e9 grid nodes") and `expected` (e.g. "--cells <= 1200").
+void check_memory(const std::string& where, const std::string& field, double bytes, const std::string& what, const std::string& expected);
+/// The memory limit check_memory() applies, in bytes.
+double memory_limit();
+/// A default for --help: the shortest text that reads back as `v` ("1e-3", "0.5").
+std::string default_text(double v);
+/// "29.1 GB".
+std::string human_bytes(double bytes);
+
+/// The options of a parsed subcommand, given or defaulted, as JSON (saved in each output's manifest).
+nlohmann::json options_json(const CLI::App& sub);
+
+/// MPI: a command runs as MPI ranks when an MPI launcher started it (mpirun/mpiexec/srun) or --mpi is
+/// given; --mpi on a build without MPI, or a launch of several ranks of such a build, is refused.
+/// Returns true for MPI mode (the build has MPI).
+bool use_mpi(bool mpi_flag);
+
+/// Paths of an output directory's own temporaries left by a killed run: removed before writing (not under
+/// MPI, whose ranks may run on other machines).
+void clean_stale_temporaries(const std::filesystem::path& dir);
 
 }  // namespace vsing::app

@@ -1,4 +1,5 @@
-// Files that appear whole or not at all: written to a temporary beside the target, renamed on commit().
+// Files that appear whole or not at all: written to a temporary beside the target, renamed on commit();
+// and the output-safety rules every writer goes through (never replace what is not ours).
 #pragma once
 
 #include <filesystem>
@@ -9,6 +10,7 @@ namespace vsing {
 
 /// Writes to "<path>.tmp-<pid>" and renames it over `path` in commit(); the destructor removes an
 /// uncommitted temporary, so an interrupted or failed writer leaves no half-written file.
+/// The constructor refuses (vsing::Error) a target that check_output_file() refuses.
 class AtomicFile {
  public:
   explicit AtomicFile(std::filesystem::path path, std::ios::openmode mode = std::ios::out);
@@ -19,7 +21,7 @@ class AtomicFile {
   std::ofstream& stream() { return out_; }
   const std::filesystem::path& path() const { return path_; }
   const std::filesystem::path& temp_path() const { return tmp_; }
-  /// Flushes, checks the stream, renames. Throws vsing::Error on any I/O failure.
+  /// Flushes, checks the stream, renames. Throws vsing::Error (with the system's reason) on any failure.
   void commit();
 
  private:
@@ -31,8 +33,27 @@ class AtomicFile {
 /// Writes `text` to `path` atomically.
 void write_file_atomic(const std::filesystem::path& path, const std::string& text);
 
+/// Throws vsing::Error unless `path` may be replaced by an output: it must be absent or a regular file
+/// (not a symbolic link, directory, FIFO, device or socket), and not a file registered with
+/// protect_input(). The rename of an atomic write would otherwise replace a device node or a link, or
+/// destroy one of the command's own inputs.
+void check_output_file(const std::filesystem::path& path);
+
+/// Registers an input file of the running command: check_output_file() (hence every AtomicFile) refuses
+/// to replace it, whatever name reaches it (same device and inode). Absent paths are ignored.
+void protect_input(const std::filesystem::path& path);
+
 /// Creates `dir` (and parents) and checks that a file can be created in it; throws vsing::Error naming
-/// the directory otherwise.
+/// the directory and the system's reason otherwise (an existing non-directory is refused, not replaced).
 void ensure_writable_dir(const std::filesystem::path& dir);
+
+/// Throws vsing::Error unless `dir` is absent or a directory (a symbolic link to one counts as one):
+/// the check of an output directory before any work, without creating it.
+void check_output_dir(const std::filesystem::path& dir);
+
+/// Removes the temporaries "<name>.tmp-<pid>" that an interrupted writer (a killed process) left in
+/// `dir`, i.e. those whose process no longer runs on this machine. Returns how many were removed.
+/// Not for directories that processes on other machines write to (MPI ranks).
+int remove_stale_temporaries(const std::filesystem::path& dir);
 
 }  // namespace vsing
