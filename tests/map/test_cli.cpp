@@ -88,7 +88,7 @@ TEST(MapCli, BadInputGetsAMessageANonZeroExitAndNoCompleteLookingOutput) {
 TEST(MapCli, SameBytesOnEveryInstructionSet) {
   TempDir t;
   const fs::path P = points_file(t);
-  const std::string base = "sweep --points " + q(P) + " --slice z=0.3 --extent=-0.2,0.2,-0.2,0.2 --resolution 41 --no-pictures ";
+  const std::string base = "sweep --points " + q(P) + " --slice z=0.3 --extent=-0.2,0.2,-0.2,0.2 --resolution 41 --no-figures ";
   ASSERT_EQ(run_vsing(base + "-o " + q(t / "best")).exit_code, 0);
   const std::string isa = nlohmann::json::parse(slurp(t / "best" / "manifest.json"))["versions"]["kernels"];
   EXPECT_TRUE(isa == "avx512" || isa == "avx2" || isa == "generic") << isa;
@@ -109,11 +109,11 @@ TEST(MapCli, ShardsMergeAndInterruptedRunsContinue) {
   TempDir t;
   const fs::path P = points_file(t);
   const std::string base = "sweep --points " + q(P) + " --box --extent=-0.2,0.2,-0.2,0.2,0.3,0.6 --resolution 9,8,5 "
-                           "--chunk-size 50 --no-pictures --fields sigma_min,det_F,sign_det_L,valid ";
+                           "--chunk-size 50 --no-figures --fields sigma_min,det_F,sign_det_L,valid ";
   ASSERT_EQ(run_vsing(base + "-o " + q(t / "whole")).exit_code, 0);
   ASSERT_EQ(run_vsing(base + "--shard 0/2 -o " + q(t / "s0")).exit_code, 0);
   ASSERT_EQ(run_vsing(base + "--shard 1/2 -o " + q(t / "s1")).exit_code, 0);
-  const auto m = run_vsing("merge " + q(t / "s0") + " " + q(t / "s1") + " --no-pictures -o " + q(t / "merged"));
+  const auto m = run_vsing("merge " + q(t / "s0") + " " + q(t / "s1") + " --no-figures -o " + q(t / "merged"));
   ASSERT_EQ(m.exit_code, 0) << m.err;
   for (const char* f : {"slice.pcd", "slice.csv", "slice.ply", "slice.summary.json"})
     EXPECT_TRUE(slurp(t / "whole" / f) == slurp(t / "merged" / f)) << f;
@@ -138,7 +138,7 @@ TEST(MapCli, GoldenMapMatchesAndCompareCatchesADifference) {
   TempDir t;
   const fs::path P = points_file(t), golden = fs::path(VSING_TEST_DATA_DIR) / "golden" / "map_slice_golden.csv";
   const auto r = run_vsing("sweep --points " + q(P) + " --slice z=0.4 --extent=-0.15,0.15,-0.15,0.15 --resolution 11 "
-                           "--roll 20 --formats csv --no-pictures -o " + q(t / "new"));
+                           "--roll 20 --formats csv --no-figures -o " + q(t / "new"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // Float32 storage: 9 significant digits, hence rtol 1e-6 (well above one float ulp, 6e-8).
   const auto c = run_vsing("compare " + q(golden) + " " + q(t / "new" / "slice.csv") + " --rtol 1e-6 --atol 1e-12");
@@ -199,7 +199,7 @@ TEST(MapCli, MpiTwoRanksEqualOneProcess) {
   TempDir t;
   const fs::path P = points_file(t);
   const std::string args = "sweep --points " + q(P) + " --box --extent=-0.2,0.2,-0.2,0.2,0.3,0.6 --resolution 12,10,6 "
-                           "--chunk-size 64 --no-pictures ";
+                           "--chunk-size 64 --no-figures ";
   ASSERT_EQ(run_vsing(args + "-o " + q(t / "one")).exit_code, 0);
   const auto r = vsing::test::run_shell(std::string(VSING_TEST_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2 '" +
                                         VSING_BINARY + "' " + args + "-o " + q(t / "mpi"));

@@ -53,7 +53,7 @@ TEST(CmdCylinder, FromAMapFile) {
   std::filesystem::create_directories(tmp / "map");
   write_text(tmp / "map" / "samples.csv", csv);
   write_text(tmp / "map" / "notes.txt", "not a sample file\n");
-  const auto r = run_vsing("cylinder --samples '" + (tmp / "map").string() + "' -o '" + (tmp / "out").string() + "' --no-plots");
+  const auto r = run_vsing("cylinder --samples '" + (tmp / "map").string() + "' -o '" + (tmp / "out").string() + "' --no-figures");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = read_json(tmp / "out" / "report.json");
   EXPECT_EQ(j["samples"]["method"], "zero_crossing_cubic");

@@ -14,8 +14,8 @@ TEST(TemporalCommand, CrossingLineEndToEnd) {
   const auto traj = dir / "line.tum";
   auto r = run_vsing("temporal-trajectory --kind line --n 81 --duration 0.8 -o '" + traj.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = run_vsing("temporal '" + traj.string() + "' --sigma 1e-3 --process-noise 1e-4 --window 5 --monte-carlo 40 "
-                "--no-plot -o '" + (dir / "out").string() + "'");
+  r = run_vsing("temporal --trajectory '" + traj.string() + "' --sigma 1e-3 --process-noise 1e-4 --window 5 --monte-carlo 40 "
+                "--no-figures -o '" + (dir / "out").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const CsvTable t = CsvTable::read(dir / "out" / "temporal.csv");
   ASSERT_EQ(t.rows(), 81u);
@@ -44,12 +44,14 @@ TEST(TemporalCommand, CrossingLineEndToEnd) {
 TEST(TemporalCommand, BadTrajectoryFailsCleanlyWithoutOutput) {
   TempDir dir;
   write_text(dir / "bad.tum", "0 0 0 0.5 0 0 0 1\n0.1 0 0 0.5 0 0 0 1.5\n");
-  const auto r = run_vsing("temporal '" + (dir / "bad.tum").string() + "' --no-plot -o '" + (dir / "out").string() + "'");
+  const auto r = run_vsing("temporal --trajectory '" + (dir / "bad.tum").string() + "' --no-figures -o '" + (dir / "out").string() + "'");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("bad.tum:2: 'qw'"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
-  const auto r2 = run_vsing("temporal '" + (dir / "bad.tum").string() + "' --prior brownian -o '" + (dir / "o2").string() + "'");
-  EXPECT_NE(r2.exit_code, 0);
+  const auto r2 = run_vsing("temporal --trajectory '" + (dir / "bad.tum").string() + "' --prior brownian -o '" + (dir / "o2").string() + "'");
+  EXPECT_EQ(r2.exit_code, 1);
+  EXPECT_NE(r2.err.find("--prior: found 'brownian', expected one of random_walk, constant_velocity"), std::string::npos) << r2.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "o2"));
 }
 
 namespace {
