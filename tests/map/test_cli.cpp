@@ -61,7 +61,7 @@ TEST(MapCli, BadInputGetsAMessageANonZeroExitAndNoCompleteLookingOutput) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"--extent=0.3,-0.3,-0.3,0.3 --resolution 5", "inverted range"},
       {"--extent=0.3,0.3,-0.3,0.3 --resolution 5", "empty range"},
-      {"--extent=-0.3,0.3,-0.3,0.3 --resolution 0", "resolutions >= 1"},
+      {"--extent=-0.3,0.3,-0.3,0.3 --resolution 0", "--resolution: found '0', expected an integer >= 1"},
       {"--extent=-0.3,0.3,-0.3,0.3 --resolution 3 --look-at 0,0,0.5", "coincides with the look-at target"},
       {"--extent=-0.3,0.3,-0.3,0.3 --resolution 3 --fields sigma_min,bogus", "unknown metric 'bogus'"},
       {"--extent=-0.3,0.3 --resolution 3", "expected 4 numbers"},
