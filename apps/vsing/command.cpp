@@ -232,17 +232,15 @@ void check_memory(const std::string& where, const std::string& field, double byt
 nlohmann::json options_json(const CLI::App& sub) {
   nlohmann::json j = nlohmann::json::object();
   for (const CLI::Option* o : sub.get_options()) {
-    const std::string name = o->get_name(false, true);
-    if (name == "--help" || name == "-h" || o->get_group().empty()) continue;
-    const std::string key = name.rfind("--", 0) == 0 ? name.substr(2) : name;
-    if (o->get_type_size() == 0) {  // a flag
-      j[key] = o->count() > 0;
-      continue;
-    }
+    const std::string name = o->get_name();  // the long name, or the positional's
+    if (name == "--help" || o->get_group().empty()) continue;
+    const std::string key = name.substr(name.find_first_not_of('-'));
     if (o->count() > 0) {
       const auto& r = o->results();
       if (r.size() == 1 && o->get_expected_max() <= 1) j[key] = r.front();
       else j[key] = r;
+    } else if (o->get_expected_max() == 0) {
+      j[key] = "false";  // a flag not given
     } else {
       j[key] = o->get_default_str();
     }

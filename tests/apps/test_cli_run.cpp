@@ -16,6 +16,10 @@ TEST(CliRun, DefaultScenarioWritesEveryListedOutput) {
   EXPECT_NE(r.out.find("results in"), std::string::npos);
   const auto manifest = nlohmann::json::parse(test::slurp(d / "out" / "manifest.json"));
   ASSERT_GE(manifest["outputs"].size(), 3u);
+  // The resolved options of the command line: given (--only) and defaulted (--threads 0).
+  EXPECT_EQ(manifest["options"]["only"], nlohmann::json::array({"eval"}));
+  EXPECT_EQ(manifest["options"]["threads"], "0");
+  EXPECT_EQ(manifest["options"]["no-figures"], "false");
   for (const auto& o : manifest["outputs"])
     EXPECT_TRUE(std::filesystem::exists(d / "out" / o["path"].get<std::string>())) << o["path"];
   const CsvTable t = CsvTable::read(d / "out" / "eval.csv");
