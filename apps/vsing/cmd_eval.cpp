@@ -14,9 +14,14 @@ struct EvalOptions {
   std::string points, poses, out, pose_format;
   double sigma = 1.0;
   double rank_rtol = kDefaultRankRtol;
+  int threads = 0;
 };
 
 void run_eval(const EvalOptions& o) {
+  // The output must not be one of the inputs, nor anything but a regular file: checked before reading.
+  protect_input(o.points);
+  protect_input(o.poses);
+  check_output_file(o.out);
   const Points3 pts = read_points_csv(o.points);
   validate_points(pts, o.points, 0, "points");
   const PoseList list = read_pose_list(o.poses, resolve_pose_format(o.pose_format, o.poses, "command line", "--pose-format"));
@@ -46,9 +51,10 @@ CommandRegistrar reg(10, [](CLI::App& root) {
   sub->add_option("--points", opts->points, "object points CSV (X,Y,Z)")->required();
   sub->add_option("--poses", opts->poses, "camera poses CSV ([id,]cx,cy,cz,qw,qx,qy,qz), or another format (--pose-format)")->required();
   sub->add_option("--pose-format", opts->pose_format, "format of --poses: " + pose_format_choices() + " (default auto: by extension, see docs/conventions.md)");
-  sub->add_option("-o,--output", opts->out, "output CSV")->required();
-  sub->add_option("--sigma", opts->sigma, "image noise σx = σy in normalized units")->check(CLI::PositiveNumber);
-  sub->add_option("--rank-rtol", opts->rank_rtol, "relative tolerance of the numerical rank")->check(CLI::PositiveNumber);
+  sub->add_option("-o,--output", opts->out, "output CSV FILE (a file, not a directory)")->required();
+  sub->add_option("--sigma", opts->sigma, "image noise σx = σy in normalized units")->check(positive_number());
+  sub->add_option("--rank-rtol", opts->rank_rtol, "relative tolerance of the numerical rank")->check(positive_number());
+  add_threads_option(sub, opts->threads, true);
   sub->callback([opts] { run_eval(*opts); });
 });
 
