@@ -166,7 +166,7 @@ TEST(CliSafety, BadOptionsAreRefusedBeforeAnyWrite) {
       {sweep + "--singular-threshold nan", "sweep --singular-threshold: found 'nan', expected a number in"},
       {sweep + "--resolution 0", "sweep --resolution: found '0', expected an integer >= 1"},
       {sweep + "--extent=-0.2,inf,-0.2,0.2", "sweep --extent: found 'inf', expected a finite number"},
-      {sweep + "--threads=-2", "sweep --threads: found '-2', expected an integer in [0, 4096]"},
+      {sweep + "--threads=-2", "sweep --threads: found '-2', expected an integer >= 0"},
       {cyl + "--h-max inf", "cylinder --h-max: found 'inf', expected a finite number"},
       {cyl + "--cells 3", "cylinder --cells: found '3', expected an integer in [4, 2000]"},
       {cyl + "--h-min 1 --h-max 0.5", "'--h-max': found 0.5, expected a number > --h-min (1)"},

@@ -64,7 +64,7 @@ bool looks_complete(const fs::path& dir) {
 std::string slow_sweep(const fs::path& P, const fs::path& out) {
   return kVsing + " sweep --points " + q(P) +
          " --slice z=0.5 --extent=-0.3,0.3,-0.3,0.3 --resolution 161 --cone 64,10 --fields sigma_min_min,trace_F_mean"
-         " --chunk-size 256 --threads 1 --no-pictures -o " + q(out);
+         " --chunk-size 256 --threads 1 --no-figures -o " + q(out);
 }
 
 // Runs `cmd` in the background, waits until `marker_glob` matches at least `count` files, then SIGKILLs it.
@@ -84,7 +84,7 @@ std::string kill_midway(const std::string& cmd, const std::string& marker_glob, 
 TEST(Faults, ThreadCountsBeyondTheMachineAreClampedWithANote) {
   TempDir t;
   const auto r = run_vsing("sweep --points " + q(points_file(t)) +
-                           " --slice z=0.5 --extent=-0.3,0.3,-0.3,0.3 --resolution 11 --threads 65537 --no-pictures -o " +
+                           " --slice z=0.5 --extent=-0.3,0.3,-0.3,0.3 --resolution 11 --threads 65537 --no-figures -o " +
                            q(t / "D"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("vsing: --threads 65537 is more than this machine's"), std::string::npos) << r.err;
@@ -94,7 +94,7 @@ TEST(Faults, ThreadCountsBeyondTheMachineAreClampedWithANote) {
 TEST(Faults, ASweepStatesItsSizeAndRefusesAbsurdOnes) {
   TempDir t;
   const fs::path P = points_file(t);
-  const auto ok = run_vsing("sweep --points " + q(P) + " --slice z=0.5 --extent=-0.3,0.3,-0.3,0.3 --resolution 11 --no-pictures -o " +
+  const auto ok = run_vsing("sweep --points " + q(P) + " --slice z=0.5 --extent=-0.3,0.3,-0.3,0.3 --resolution 11 --no-figures -o " +
                             q(t / "D"));
   ASSERT_EQ(ok.exit_code, 0) << ok.err;
   EXPECT_NE(ok.err.find("vsing: map 'slice': 121 samples in 1 chunks; about"), std::string::npos) << ok.err;
@@ -191,7 +191,7 @@ TEST(Faults, AFileSizeLimitFailsTheSweepWithAMessageAndNothingComplete) {
   const fs::path P = points_file(t);
   // 200 × 200 samples of every field: chunk files of ~100 kB each, far beyond a 64 kB limit.
   const auto r = run_shell("sh -c " + q("ulimit -f 128; exec " + kVsing + " sweep --points " + P.string() +
-                                        " --slice z=0.5 --extent=-0.3,0.3,-0.3,0.3 --resolution 200 --no-pictures -o " +
+                                        " --slice z=0.5 --extent=-0.3,0.3,-0.3,0.3 --resolution 200 --no-figures -o " +
                                         (t / "D").string()));
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("vsing: error: "), std::string::npos) << r.err;
@@ -208,7 +208,7 @@ TEST(Faults, ASweepLargerThanTheFreeDiskIsRefusedBeforeItStarts) {
     GTEST_SKIP() << "cannot mount a small tmpfs here (not root, or no mount namespace); the ulimit -f test covers writes";
   const fs::path P = points_file(t);
   // The map needs far more than 256 kB: refused before its first chunk, with the way out.
-  const auto big = run_vsing("sweep --points " + q(P) + " --slice z=0.5 --extent=-0.3,0.3,-0.3,0.3 --resolution 400 --no-pictures -o " +
+  const auto big = run_vsing("sweep --points " + q(P) + " --slice z=0.5 --extent=-0.3,0.3,-0.3,0.3 --resolution 400 --no-figures -o " +
                              q(mnt / "D"));
   EXPECT_EQ(big.exit_code, 1) << big.err;
   EXPECT_NE(big.err.find("of disk, '" + (mnt / "D").string() + "' has"), std::string::npos) << big.err;

@@ -275,7 +275,7 @@ TEST(PoseIoCli, EvalAndSweepReadEveryFormat) {
     if (f != PoseFormat::Kitti) continue;
     const auto dir = d / "sweep-kitti";
     const auto s = test::run_vsing("sweep --points '" + points + "' --poses '" + poses.string() +
-                                   "' --pose-format kitti --formats csv --no-pictures -o '" + dir.string() + "'");
+                                   "' --pose-format kitti --formats csv --no-figures -o '" + dir.string() + "'");
     ASSERT_EQ(s.exit_code, 0) << s.err;
     const CsvTable map = CsvTable::read(dir / "slice.csv");
     ASSERT_EQ(map.rows(), golden.poses.size());
@@ -294,7 +294,7 @@ TEST(PoseIoCli, EvalAndSweepReadEveryFormat) {
   EXPECT_FALSE(std::filesystem::exists(d / "bad.csv"));
   // Without --pose-format a .txt that is not a CSV is refused with the list of formats.
   const auto amb = test::run_vsing("sweep --points '" + points + "' --poses '" + (d / "poses-tum.txt").string() +
-                                   "' --formats csv --no-pictures -o '" + (d / "amb").string() + "'");
+                                   "' --formats csv --no-figures -o '" + (d / "amb").string() + "'");
   EXPECT_EQ(amb.exit_code, 1);
   EXPECT_NE(amb.err.find("cannot tell the pose format"), std::string::npos) << amb.err;
 }

@@ -20,7 +20,7 @@ def read_pcd(path):
 def test_quick_slice_equals_cli(tmp_path, vsing_bin):
     write_points_csv(tmp_path / "p.csv", POINTS)
     run_cli(vsing_bin, "sweep", "--points", tmp_path / "p.csv", "--slice", "z=0.45", "--extent=-0.3,0.3,-0.25,0.25",
-            "--resolution", "41,31", "-o", tmp_path / "out", "--formats", "pcd,csv", "--no-pictures", "--sigma", "0.5")
+            "--resolution", "41,31", "-o", tmp_path / "out", "--formats", "pcd,csv", "--no-figures", "--sigma", "0.5")
     m = vsing.sweep(POINTS, slice="z=0.45", extent=(-0.3, 0.3, -0.25, 0.25), resolution=(41, 31), sigma=0.5)
     assert m.shape == (31, 41) and m.centres.shape == (41 * 31, 3)
     names, data = read_pcd(tmp_path / "out" / "slice.pcd")
@@ -47,7 +47,7 @@ def test_field_selection_and_vertical_slice(tmp_path, vsing_bin):
     write_points_csv(tmp_path / "p.csv", POINTS)
     run_cli(vsing_bin, "sweep", "--points", tmp_path / "p.csv", "--slice", "x=0.05", "--extent=-0.3,0.3,0.1,0.6",
             "--resolution", "25", "--fields", "sigma_min,lambda_min_F", "--look-at", "circumcentre", "-o",
-            tmp_path / "out", "--formats", "pcd", "--no-pictures")
+            tmp_path / "out", "--formats", "pcd", "--no-figures")
     m = vsing.sweep(POINTS, slice="x=0.05", extent=(-0.3, 0.3, 0.1, 0.6), resolution=25,
                     fields=["sigma_min", "lambda_min_F"], look_at="circumcentre")
     names, data = read_pcd(tmp_path / "out" / "slice.pcd")
@@ -60,7 +60,7 @@ def test_scenario_sweep_equals_cli(tmp_path, vsing_bin, data_dir):
     sc = vsing.Scenario.load(sc_file)
     name = sc.maps[0]
     m = sc.sweep(name)
-    run_cli(vsing_bin, "sweep", sc_file, "--map", name, "-o", tmp_path / "out", "--formats", "pcd", "--no-pictures")
+    run_cli(vsing_bin, "sweep", sc_file, "--map", name, "-o", tmp_path / "out", "--formats", "pcd", "--no-figures")
     names, data = read_pcd(tmp_path / "out" / f"{name}.pcd")
     assert names[3:] == list(m.fields)
     for i, f in enumerate(m.fields):

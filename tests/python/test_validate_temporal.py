@@ -54,8 +54,8 @@ def test_temporal_equals_cli(tmp_path, vsing_bin, prior):
     t, poses = crossing_line()
     write_tum(tmp_path / "traj.tum", t, poses)
     write_points_csv(tmp_path / "p.csv", POINTS)
-    run_cli(vsing_bin, "temporal", tmp_path / "traj.tum", "--points", tmp_path / "p.csv", "--prior", prior,
-            "--process-noise", "1e-3", "--sigma", "0.002", "--window", "8", "--no-plot", "-o", tmp_path / "out")
+    run_cli(vsing_bin, "temporal", "--trajectory", tmp_path / "traj.tum", "--points", tmp_path / "p.csv", "--prior", prior,
+            "--process-noise", "1e-3", "--sigma", "0.002", "--window", "8", "--no-figures", "-o", tmp_path / "out")
     cli = read_csv(tmp_path / "out" / "temporal.csv")
     r = vsing.temporal((t, poses), POINTS, prior=prior, process_noise=1e-3, sigma=0.002, window=8)
     assert list(r.to_dict()) == list(cli)
