@@ -43,9 +43,13 @@ PLOTS = [  # (file tag, candidate fields, transform, label)
 ]
 
 
-def main():
-    pcd, summary_path, prefix = sys.argv[1:4]
-    s = json.load(open(summary_path))
+def main(argv):
+    if len(argv) != 3:
+        sys.stderr.write(__doc__)
+        return 2
+    pcd, summary_path, prefix = argv
+    with open(summary_path) as fh:
+        s = json.load(fh)
     g = s["grid"]
     nu, nv = g["u"]["n"], g["v"]["n"]
     f = read_pcd(pcd)
@@ -55,7 +59,7 @@ def main():
     if cyl:
         o, eu, ev = (np.array(g[k]) for k in ("origin", "u_axis", "v_axis"))
         c, a, r = np.array(cyl["centre"]), np.array(cyl["axis"]), cyl["radius"]
-        uu, vv = np.meshgrid(np.linspace(u0, u1, 1200), np.linspace(v0, v1, 1200))
+        uu, vv = np.meshgrid(np.linspace(u0, u1, 600), np.linspace(v0, v1, 600))
         p = o[None, None, :] + uu[..., None] * eu + vv[..., None] * ev - c
         rho2 = (p ** 2).sum(-1) - (p @ a) ** 2
         conic = (uu, vv, rho2 - r * r)
@@ -85,12 +89,14 @@ def main():
         ax.set_xlabel("u")
         ax.set_ylabel("v")
         ax.set_title(f"map '{s['map']}' ({g['shape']}): {name}")
-        fig.tight_layout()
+        # fixed margins: tight_layout() would draw the figure once more just to measure it
+        fig.subplots_adjust(left=0.1, right=0.96, bottom=0.1, top=0.93)
         fig.savefig(f"{prefix}.heat_{tag}.png")
         plt.close(fig)
         written += 1
     print(f"map_heatmaps: {written} pictures for {s['map']}", file=sys.stderr)
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main(sys.argv[1:]))

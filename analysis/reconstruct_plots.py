@@ -26,8 +26,13 @@ def frame(axis):
     return a, u, np.cross(a, u)
 
 
-def main(d):
-    rep = json.load(open(os.path.join(d, "report.json")))
+def main(argv):
+    if len(argv) != 1:
+        sys.stderr.write(__doc__)
+        return 2
+    d = argv[0]
+    with open(os.path.join(d, "report.json")) as fh:
+        rep = json.load(fh)
     data = np.genfromtxt(os.path.join(d, "samples.csv"), delimiter=",", names=True)
     data = np.atleast_1d(data)
     xyz = np.stack([data["x"], data["y"], data["z"]], axis=1) if data.size else np.zeros((0, 3))
@@ -92,6 +97,4 @@ def main(d):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    sys.exit(main(sys.argv[1]))
+    sys.exit(main(sys.argv[1:]))

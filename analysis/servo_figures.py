@@ -23,13 +23,19 @@ def load_csv(path):
     return {h: data[:, i] for i, h in enumerate(header)}
 
 
-def save(fig, d, name):
-    fig.tight_layout()
+def save(fig, d, name, right=0.97):
+    # Fixed margins instead of tight_layout(): the figures have fixed sizes and labels, and tight_layout
+    # draws each figure once more just to measure it (a third of the drawing time).
+    fig.subplots_adjust(left=0.13, right=right, bottom=0.13, top=0.91)
     fig.savefig(os.path.join(d, name + ".png"), dpi=110)
     plt.close(fig)
 
 
-def main(d):
+def main(argv):
+    if len(argv) != 1:
+        sys.stderr.write(__doc__)
+        return 2
+    d = argv[0]
     s = load_csv(os.path.join(d, "steps.csv"))
     with open(os.path.join(d, "scene.json")) as f:
         sc = json.load(f)
@@ -111,10 +117,9 @@ def main(d):
     ax2.plot(t, s["sigma_min"], "b-", lw=0.8, label="sigma_min(L)")
     ax2.set_ylabel("sigma_min(L)", color="b")
     ax.grid(alpha=0.3)
-    save(fig, d, "metric")
+    save(fig, d, "metric", right=0.87)
+    return 0
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        sys.exit("usage: servo_figures.py DIR")
-    main(sys.argv[1])
+    sys.exit(main(sys.argv[1:]))

@@ -20,12 +20,12 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 
 def main(argv):
-    if len(argv) != 4:
+    if len(argv) != 3:
         sys.stderr.write(__doc__)
         return 2
-    with open(argv[1], newline="") as f:
+    with open(argv[0], newline="") as f:
         rows = list(csv.DictReader(f))
-    with open(argv[2]) as f:
+    with open(argv[1]) as f:
         summary = json.load(f)
     if not rows:
         sys.stderr.write("temporal_plots.py: empty CSV\n")
@@ -67,10 +67,12 @@ def main(argv):
     axes[0].set_title("%s prior, q = %g, sigma = %g: %d crossings (dashed)" % (
         summary.get("prior", "?"), summary.get("process_noise", {}).get("translation", float("nan")),
         summary.get("sigma", float("nan")), len(summary.get("crossings", []))))
-    fig.tight_layout()
-    fig.savefig(argv[3], dpi=110)
+    # fixed margins: tight_layout() would draw the figure once more just to measure it
+    fig.subplots_adjust(left=0.1, right=0.98, bottom=0.07, top=0.95, hspace=0.08)
+    fig.savefig(argv[2], dpi=110)
+    plt.close(fig)
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    sys.exit(main(sys.argv[1:]))

@@ -57,7 +57,8 @@ def outcomes_by_start(d, camp, runs):
     for k in range(n, rows * cols):
         axes[k // cols][k % cols].axis("off")
     fig.suptitle("start positions (top view, x-y) by outcome", fontsize=10)
-    fig.tight_layout()
+    # fixed margins: tight_layout() would draw the figure once more just to measure it
+    fig.subplots_adjust(left=0.05, right=0.98, bottom=0.06, top=0.9, wspace=0.25, hspace=0.25)
     fig.savefig(os.path.join(d, "outcomes_by_start.png"), dpi=110)
     plt.close(fig)
 
@@ -83,7 +84,8 @@ def distributions(d, camp, runs):
         ax.tick_params(labelsize=7)
     axes[0].set_ylabel("runs", fontsize=8)
     axes[0].legend(fontsize=6)
-    fig.tight_layout()
+    # fixed margins: tight_layout() would draw the figure once more just to measure it
+    fig.subplots_adjust(left=0.04, right=0.99, bottom=0.16, top=0.95, wspace=0.2)
     fig.savefig(os.path.join(d, "distributions.png"), dpi=110)
     plt.close(fig)
 
@@ -109,22 +111,25 @@ def pose_check(d):
     fig.colorbar(sc, ax=ax, label="fraction of Gauss-Newton estimates converged")
     ax.legend(fontsize=7)
     ax.set_title("pose estimation vs the Cramer-Rao bound", fontsize=9)
-    fig.tight_layout()
+    # fixed margins: tight_layout() would draw the figure once more just to measure it
+    fig.subplots_adjust(left=0.14, right=0.97, bottom=0.13, top=0.91)
     fig.savefig(os.path.join(d, "pose_check.png"), dpi=110)
     plt.close(fig)
 
 
-def main():
-    if len(sys.argv) != 2:
-        sys.exit("usage: validate_plots.py DIR")
-    d = sys.argv[1]
+def main(argv):
+    if len(argv) != 1:
+        sys.stderr.write(__doc__ + "\n")
+        return 2
+    d = argv[0]
     with open(os.path.join(d, "campaign.json")) as f:
         camp = json.load(f)
     runs = read_csv(os.path.join(d, "runs.csv"))
     outcomes_by_start(d, camp, runs)
     distributions(d, camp, runs)
     pose_check(d)
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main(sys.argv[1:]))
