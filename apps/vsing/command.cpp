@@ -1,7 +1,5 @@
-// Command and stage registries, and the bridge to the Python analysis scripts.
+// Command and stage registries.
 #include "command.h"
-
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -17,11 +15,6 @@ std::vector<std::pair<int, std::function<void(CLI::App&)>>>& commands() {
 std::vector<RunStage>& stages() {
   static std::vector<RunStage> s;
   return s;
-}
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
 }
 }  // namespace
 
@@ -43,35 +36,6 @@ std::vector<RunStage> run_stages() {
   auto s = stages();
   std::stable_sort(s.begin(), s.end(), [](const auto& a, const auto& b) { return a.order < b.order; });
   return s;
-}
-
-std::filesystem::path analysis_dir() {
-  if (const char* d = std::getenv("VSING_ANALYSIS_DIR")) return d;
-  return VSING_ANALYSIS_DIR;
-}
-
-bool run_analysis_script(const std::string& script, const std::vector<std::string>& args) {
-  static int have = -1;
-  static std::string python;
-  if (have < 0) {
-    have = 0;
-    for (std::string cand : {std::string(VSING_PYTHON), std::string("/usr/bin/python3"), std::string("python3")}) {
-      if (cand.empty()) continue;
-      const std::string probe = shell_quote(cand) + " -c 'import matplotlib, numpy' >/dev/null 2>&1";
-      if (std::system(probe.c_str()) == 0) {
-        python = cand;
-        have = 1;
-        break;
-      }
-    }
-    if (!have) std::cerr << "vsing: no python3 with matplotlib and numpy found: pictures are skipped\n";
-  }
-  if (!have) return false;
-  std::string cmd = shell_quote(python) + " " + shell_quote((analysis_dir() / script).string());
-  for (const auto& a : args) cmd += " " + shell_quote(a);
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) throw Error("analysis script " + script + " failed (exit " + std::to_string(WEXITSTATUS(rc)) + ")");
-  return true;
 }
 
 void add_threads_option(CLI::App* sub, int& threads) {

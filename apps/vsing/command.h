@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "figures.h"  // run_analysis_script(), the bridge to analysis/
 #include "vsing/io/manifest.h"
 #include "vsing/io/scenario.h"
 
@@ -41,13 +42,6 @@ struct RunStage {
   std::function<void(RunContext&)> run;
 };
 std::vector<RunStage> run_stages();
-
-/// Runs an analysis script (analysis/NAME) with an interpreter that imports matplotlib.
-/// Returns false (and explains on stderr) when no such interpreter exists; throws on a failing script.
-bool run_analysis_script(const std::string& script, const std::vector<std::string>& args);
-
-/// Directory of the analysis scripts ($VSING_ANALYSIS_DIR, else the source tree's).
-std::filesystem::path analysis_dir();
 
 /// Thread count option shared by the commands ("--threads N", 0 = all cores).
 void add_threads_option(CLI::App* sub, int& threads);
