@@ -55,10 +55,11 @@ nlohmann::json reconstruct_into(const std::optional<Points3>& pts, const std::st
   ensure_writable_dir(dir);  // only once there is something to write: bad input leaves no directory
   for (const auto& f : rec::write_reconstruction(r, dir)) manifest.add_output(prefix + f.path, f.kind, f.description);
   report = r.report();
-  if (plots && run_analysis_script("reconstruct_plots.py", {dir.string()})) {
-    manifest.add_output(prefix + "cylinder_top.png", "png", "top view: samples, fitted circle, analytic circumcircle");
-    manifest.add_output(prefix + "cylinder_3d.png", "png", "3D view of the samples and the fitted cylinder");
-  }
+  if (plots)
+    run_analysis_script("reconstruct_plots.py", {dir.string()}, [&manifest, prefix] {
+      manifest.add_output(prefix + "cylinder_top.png", "png", "top view: samples, fitted circle, analytic circumcircle");
+      manifest.add_output(prefix + "cylinder_3d.png", "png", "3D view of the samples and the fitted cylinder");
+    });
   return report;
 }
 

@@ -56,22 +56,29 @@ inline void add_map_engine_options(CLI::App* sub, int& threads, std::string& sha
   sub->add_flag("--no-pictures", no_pictures, "no PNG heat maps for planar maps");
 }
 
-/// Heat maps of a planar map (analysis/map_heatmaps.py) and the manifest entries; returns every file.
+/// Heat maps of a planar map (analysis/map_heatmaps.py) and the manifest entries (paths prefixed by
+/// `prefix`); returns the map's data files. The PNGs enter the manifest once drawn (inside a FigureBatch:
+/// when it is waited for), so `manifest` must outlive the batch.
 inline std::vector<std::pair<std::string, std::string>> finish_map(const map::MapRun& r, const std::filesystem::path& dir,
-                                                                    Manifest& manifest, bool pictures) {
+                                                                    Manifest& manifest, bool pictures,
+                                                                    const std::string& prefix = "") {
   auto files = r.outputs;
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) manifest.add_output(prefix + f.first, f.second, "map '" + r.name + "'");
   const bool planar = r.summary.contains("grid") && r.summary["grid"].contains("u");
   if (pictures && planar && std::filesystem::exists(dir / (r.name + ".pcd"))) {
-    if (run_analysis_script("map_heatmaps.py", {(dir / (r.name + ".pcd")).string(), (dir / (r.name + ".summary.json")).string(),
-                                                (dir / r.name).string()})) {
-      for (const auto& e : std::filesystem::directory_iterator(dir)) {
-        const std::string fn = e.path().filename().string();
-        if (fn.rfind(r.name + ".heat_", 0) == 0 && e.path().extension() == ".png") files.push_back({fn, "png"});
-      }
-    }
+    run_analysis_script("map_heatmaps.py", {(dir / (r.name + ".pcd")).string(), (dir / (r.name + ".summary.json")).string(),
+                                            (dir / r.name).string()},
+                        [&manifest, dir, prefix, name = r.name] {
+                          std::vector<std::string> pngs;
+                          for (const auto& e : std::filesystem::directory_iterator(dir)) {
+                            const std::string fn = e.path().filename().string();
+                            if (fn.rfind(name + ".heat_", 0) == 0 && e.path().extension() == ".png") pngs.push_back(fn);
+                          }
+                          std::sort(pngs.begin(), pngs.end());
+                          for (const auto& fn : pngs) manifest.add_output(prefix + fn, "png", "map '" + name + "'");
+                        });
   }
-  std::sort(files.begin(), files.end());
-  for (const auto& f : files) manifest.add_output(f.first, f.second, "map '" + r.name + "'");
   return files;
 }
 

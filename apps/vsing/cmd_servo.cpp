@@ -111,10 +111,10 @@ nlohmann::json run_plan(const Scenario& sc, const ServoPlan& plan, const std::fi
     manifest.add_output(rel + "summary.json", "json", ex.name + ": summary, events, variants");
     manifest.add_output(rel + "scene.json", "json", ex.name + ": points, cylinder, references (for the figures)");
     if (!o.no_figures) {
-      if (run_analysis_script("servo_figures.py", {dir.string()})) {
+      run_analysis_script("servo_figures.py", {dir.string()}, [&manifest, rel, name = ex.name] {
         for (const char* fig : {"top_view", "image", "errors", "v_classical", "metric"})
-          manifest.add_output(rel + fig + std::string(".png"), "png", ex.name + ": " + fig);
-      }
+          manifest.add_output(rel + fig + std::string(".png"), "png", name + ": " + fig);
+      });
     }
     const Summary& s = r.summary;
     log << "  servo " << ex.name << ": " << (s.converged ? "converged" : "not converged") << " (|e| "

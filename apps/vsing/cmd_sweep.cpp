@@ -246,9 +246,7 @@ RunStageRegistrar stage(20, "sweep", [](RunContext& rc) {
   nlohmann::json s = nlohmann::json::object();
   for (const auto& m : maps) {
     const map::MapRun r = map::run_map(m, make_eval_context(sc), sc.camera, dir, so);
-    Manifest local("sweep");
-    const auto files = finish_map(r, dir, local, true);
-    for (const auto& f : files) rc.manifest.add_output("maps/" + f.first, f.second, "map '" + m.name + "'");
+    finish_map(r, dir, rc.manifest, true, "maps/");
     s[m.name] = {{"samples", r.samples}, {"valid", r.summary["valid"]}, {"singular", r.summary["singular"]},
                  {"min_sigma_min", r.summary["min_sigma_min"]}};
     rc.log << "  sweep: map '" << m.name << "': " << r.samples << " samples, " << r.summary["singular"].get<std::uint64_t>()

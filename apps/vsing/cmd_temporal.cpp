@@ -113,14 +113,16 @@ nlohmann::json analyze_to_dir(const Trajectory& traj, const EvalContext& ctx, co
   write_temporal_csv(dir / "temporal.csv", r);
   write_tum(dir / "trajectory.tum", traj);
   write_json_atomic(dir / "temporal_summary.json", s);
-  bool png = false;
-  if (plot) png = run_analysis_script("temporal_plots.py", {(dir / "temporal.csv").string(), (dir / "temporal_summary.json").string(), (dir / "temporal.png").string()});
   if (manifest) {
     manifest->add_output(rel + "temporal.csv", "csv", "per-step single-image, batch, filter and window covariance metrics");
     manifest->add_output(rel + "trajectory.tum", "tum", "the analysed trajectory (t tx ty tz qx qy qz qw)");
     manifest->add_output(rel + "temporal_summary.json", "json", "crossings, extremes, Monte Carlo agreement, timings");
-    if (png) manifest->add_output(rel + "temporal.png", "png", "single-image vs temporal uncertainty, cylinder crossings marked");
   }
+  if (plot)
+    run_analysis_script("temporal_plots.py", {(dir / "temporal.csv").string(), (dir / "temporal_summary.json").string(), (dir / "temporal.png").string()},
+                        [manifest, rel] {
+                          if (manifest) manifest->add_output(rel + "temporal.png", "png", "single-image vs temporal uncertainty, cylinder crossings marked");
+                        });
   return s;
 }
 

@@ -1,7 +1,6 @@
 // `vsing validate`: a validation campaign (the scenario's validate section): many starts × many controllers,
 // run in parallel, resumable, shardable; writes the per-run records, the aggregate table, the trajectory
-// cloud, the pose-estimation check and the figures. Also the validate stage of `vsing run`, which ends the
-// run with report.md indexing every output.
+// cloud, the pose-estimation check and the figures. Also the validate stage of `vsing run`.
 #include <chrono>
 #include <fstream>
 #include <iostream>
@@ -37,17 +36,16 @@ std::pair<int, int> parse_shard(const std::string& s) {
   }
 }
 
-// Runs the campaign's figures script; returns the PNGs it wrote (relative to dir).
-std::vector<OutputFile> figures(const std::filesystem::path& dir) {
-  std::vector<OutputFile> out;
-  if (!run_analysis_script("validate_plots.py", {dir.string()})) return out;
-  const std::pair<const char*, const char*> figs[] = {
-      {"outcomes_by_start.png", "validate: start positions over the circumcircle, coloured by outcome, per controller"},
-      {"distributions.png", "validate: distributions of peak |v_classical|, peak |v|, min |d| and min sigma_min"},
-      {"pose_check.png", "validate: empirical pose-estimation MSE / Cramer-Rao bound against the distance to the cylinder"}};
-  for (const auto& [f, d] : figs)
-    if (std::filesystem::exists(dir / f)) out.push_back({f, "png", d});
-  return out;
+// Runs the campaign's figures script; `add` receives each PNG it wrote (relative to dir) once drawn.
+void figures(const std::filesystem::path& dir, std::function<void(const OutputFile&)> add) {
+  run_analysis_script("validate_plots.py", {dir.string()}, [dir, add] {
+    const std::pair<const char*, const char*> figs[] = {
+        {"outcomes_by_start.png", "validate: start positions over the circumcircle, coloured by outcome, per controller"},
+        {"distributions.png", "validate: distributions of peak |v_classical|, peak |v|, min |d| and min sigma_min"},
+        {"pose_check.png", "validate: empirical pose-estimation MSE / Cramer-Rao bound against the distance to the cylinder"}};
+    for (const auto& [f, d] : figs)
+      if (std::filesystem::exists(dir / f)) add({f, "png", d});
+  });
 }
 
 struct CampaignRun {
@@ -57,7 +55,7 @@ struct CampaignRun {
 };
 
 CampaignRun run_and_write(const Campaign& c, const std::filesystem::path& dir, const EngineOptions& eo,
-                          bool pose_check, bool figs) {
+                          bool pose_check) {
   CampaignRun cr;
   const auto t0 = std::chrono::steady_clock::now();
   cr.engine = run_campaign(c, eo);
@@ -66,8 +64,6 @@ CampaignRun run_and_write(const Campaign& c, const std::filesystem::path& dir, c
   if (!pose_check) cc.pose_check.enabled = false;
   const auto pc = run_pose_check(cc, eo.threads);
   cr.outputs = write_campaign_outputs(cc, cr.engine, pc, dir);
-  if (figs)
-    for (auto& f : figures(dir)) cr.outputs.files.push_back(f);
   cr.outputs.summary["seconds"] = cr.seconds;
   return cr;
 }
@@ -134,8 +130,9 @@ void run_validate(const ValidateOptions& o) {
   eo.compute = !o.merge;
   Manifest manifest("validate");
   manifest.json()["scenario"] = {{"name", sc.name}, {"file", std::filesystem::absolute(file).string()}};
-  const CampaignRun cr = run_and_write(c, out, eo, !o.no_pose_check, !o.no_figures);
+  const CampaignRun cr = run_and_write(c, out, eo, !o.no_pose_check);
   for (const auto& f : cr.outputs.files) manifest.add_output(f.relative_path, f.kind, f.description);
+  if (!o.no_figures) figures(out, [&manifest](const OutputFile& f) { manifest.add_output(f.relative_path, f.kind, f.description); });
   write_json_atomic(out / "validate_summary.json", cr.outputs.summary);
   manifest.add_output("validate_summary.json", "json", "validate: key numbers");
   manifest.set_timing("validate", cr.seconds);
@@ -163,79 +160,7 @@ CommandRegistrar reg(60, [](CLI::App& root) {
   sub->callback([o] { run_validate(*o); });
 });
 
-// --- report.md of `vsing run` ---------------------------------------------------------------------------
-
-// A Markdown table cell: '|' escaped.
-std::string cell(std::string s) {
-  for (std::size_t p = 0; (p = s.find('|', p)) != std::string::npos; p += 2) s.replace(p, 1, "\\|");
-  return s;
-}
-
-std::string scalar_text(const nlohmann::json& v) {
-  if (v.is_number_float()) {
-    std::ostringstream os;
-    os.precision(4);
-    os << v.get<double>();
-    return os.str();
-  }
-  if (v.is_string()) return v.get<std::string>();
-  return v.dump();
-}
-
-// Key numbers: the scalars of each stage's object (nested objects flattened with dotted names, arrays of
-// up to 4 scalars inline), at most `limit` lines per stage.
-void key_numbers(std::ostream& os, const nlohmann::json& j, const std::string& prefix, int& budget) {
-  for (const auto& [k, v] : j.items()) {
-    if (budget <= 0) return;
-    const std::string name = prefix.empty() ? k : prefix + "." + k;
-    if (v.is_object()) {
-      key_numbers(os, v, name, budget);
-    } else if (v.is_array()) {
-      if (v.size() <= 4 && std::all_of(v.begin(), v.end(), [](const nlohmann::json& e) { return e.is_primitive(); })) {
-        std::string s;
-        for (const auto& e : v) s += (s.empty() ? "" : ", ") + scalar_text(e);
-        os << "| " << cell(name) << " | [" << cell(s) << "] |\n";
-        --budget;
-      }
-    } else {
-      os << "| " << cell(name) << " | " << cell(scalar_text(v)) << " |\n";
-      --budget;
-    }
-  }
-}
-
-std::string run_report(const RunContext& rc) {
-  std::ostringstream os;
-  os << "# vsing run: " << rc.scenario.name << "\n\n";
-  if (!rc.scenario.description.empty()) os << rc.scenario.description << "\n\n";
-  os << "Scenario file: `" << rc.scenario.file.string() << "`. Every output below is listed in `manifest.json`; "
-        "the numbers come from `summary.json` (each stage writes its own).\n\n";
-  os << "## Key numbers\n\n";
-  for (const auto& [stage, v] : rc.summary.items()) {
-    if (!v.is_object()) continue;
-    os << "### " << stage << "\n\n| quantity | value |\n|---|---|\n";
-    int budget = 60;
-    key_numbers(os, v, "", budget);
-    if (budget <= 0) os << "| ... | (more in summary.json) |\n";
-    os << "\n";
-  }
-  const nlohmann::json outputs = rc.manifest.json().value("outputs", nlohmann::json::array());
-  os << "## Outputs\n\n| file | kind | what |\n|---|---|---|\n";
-  std::vector<std::pair<std::string, std::string>> pngs;
-  for (const auto& e : outputs) {
-    const std::string path = e.value("path", e.value("file", std::string("?")));
-    const std::string kind = e.value("kind", std::string(""));
-    const std::string desc = e.value("description", std::string(""));
-    os << "| [" << path << "](" << path << ") | " << kind << " | " << cell(desc) << " |\n";
-    if (kind == "png") pngs.emplace_back(path, desc);
-  }
-  os << "\n## Figures\n\n";
-  if (pngs.empty()) os << "(no figures: no python with matplotlib was found)\n";
-  for (const auto& [p, d] : pngs) os << "### " << p << "\n\n" << d << "\n\n![" << d << "](" << p << ")\n\n";
-  return os.str();
-}
-
-// Stage of `vsing run`: the scenario's campaign (skipped without a validate section), then report.md.
+// Stage of `vsing run`: the scenario's campaign (skipped without a validate section).
 RunStageRegistrar stage(60, "validate", [](RunContext& rc) {
   const Campaign c = parse_campaign(rc.scenario);
   if (c.count > 0) {
@@ -243,8 +168,9 @@ RunStageRegistrar stage(60, "validate", [](RunContext& rc) {
     EngineOptions eo;
     eo.threads = rc.threads;
     eo.state_dir = dir;
-    const CampaignRun cr = run_and_write(c, dir, eo, true, true);
+    const CampaignRun cr = run_and_write(c, dir, eo, true);
     for (const auto& f : cr.outputs.files) rc.manifest.add_output("validate/" + f.relative_path, f.kind, f.description);
+    figures(dir, [&m = rc.manifest](const OutputFile& f) { m.add_output("validate/" + f.relative_path, f.kind, f.description); });
     nlohmann::json s = cr.outputs.summary;
     rc.summary["validate"] = s;
     rc.log << "  validate: " << c.runs() << " runs (" << c.count << " starts x " << c.controllers.size()
@@ -253,9 +179,6 @@ RunStageRegistrar stage(60, "validate", [](RunContext& rc) {
   } else {
     rc.log << "  validate: no validate section in the scenario (campaign skipped)\n";
   }
-  write_file_atomic(rc.out_dir / "report.md", run_report(rc));
-  rc.manifest.add_output("report.md", "md", "the run's report: every output so far and the key numbers");
-  rc.log << "  report: " << (rc.out_dir / "report.md").string() << "\n";
 });
 
 }  // namespace
