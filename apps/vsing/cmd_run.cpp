@@ -1,10 +1,12 @@
 // `vsing run`: the main job. Runs every registered stage on a scenario (the bundled default one when none
-// is given) and writes the resolved scenario, a manifest and a summary beside the outputs.
+// is given) and writes the resolved scenario, a manifest, a summary, report.md and report.html beside the
+// outputs. The figures are drawn by the figure server while the stages go on.
 #include <chrono>
 #include <iostream>
 #include <sstream>
 
 #include "command.h"
+#include "run_report.h"
 #include "vsing/io/atomic_file.h"
 
 namespace vsing::app {
@@ -15,6 +17,7 @@ struct RunOptions {
   std::string out;
   int threads = 0;
   std::vector<std::string> only;
+  bool no_figures = false;
 };
 
 void run_main(const RunOptions& o) {
@@ -24,26 +27,50 @@ void run_main(const RunOptions& o) {
   ensure_writable_dir(out);
   const auto t0 = std::chrono::steady_clock::now();
   Manifest manifest("run");
-  manifest.json()["scenario"] = {{"name", sc.name}, {"file", std::filesystem::absolute(file).string()}};
+  manifest.json()["scenario"] = {{"name", sc.name}, {"file", std::filesystem::absolute(file).string()}, {"description", sc.description}};
   nlohmann::json summary;
   summary["scenario"] = sc.name;
   write_file_atomic(out / "scenario.resolved.yaml", sc.resolved_yaml());
   manifest.add_output("scenario.resolved.yaml", "yaml", "the scenario with every default filled in");
   std::ostringstream log;
   RunContext rc{sc, out, manifest, summary, o.threads, log};
-  const auto stages = run_stages();
-  for (const auto& st : stages) {
-    if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), st.name) == o.only.end()) continue;
-    const auto s0 = std::chrono::steady_clock::now();
-    std::cerr << "vsing run: " << st.name << " ...\n";
-    st.run(rc);
-    manifest.set_timing(st.name, std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count());
+  set_figures_enabled(!o.no_figures);
+  {
+    FigureBatch figures;  // pictures are queued and drawn while the next stages compute
+    const auto stages = run_stages();
+    for (const auto& st : stages) {
+      if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), st.name) == o.only.end()) continue;
+      const auto s0 = std::chrono::steady_clock::now();
+      std::cerr << "vsing run: " << st.name << " ...\n";
+      st.run(rc);
+      manifest.set_timing(st.name, std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count());
+    }
+    write_json_atomic(out / "summary.json", summary);
+    manifest.add_output("summary.json", "json", "key numbers of every stage");
+    // report.html reads what the stages wrote, so it is queued last; it draws beside the pictures.
+    run_analysis_script("report_html.py", {out.string(), "--allow-empty"}, [&] {
+      if (std::filesystem::exists(out / "report.html"))  // not without plotly
+        manifest.add_output("report.html", "html", "the interactive report: 3-D scene, maps, servo, validation, temporal (opens offline)");
+    });
+    const auto w0 = std::chrono::steady_clock::now();
+    const int jobs = figures.wait();
+    manifest.set_timing("figures_wait", std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count());
+    double wall = 0, cpu = 0;
+    nlohmann::json per_job = nlohmann::json::array();
+    for (const auto& t : figures.timings()) {
+      wall += t.seconds, cpu += t.cpu_seconds;
+      per_job.push_back({{"job", t.job}, {"seconds", t.seconds}, {"cpu_seconds", t.cpu_seconds}});
+    }
+    manifest.json()["figures"] = {{"jobs", jobs}, {"seconds", wall}, {"cpu_seconds", cpu}, {"per_job", per_job}};
   }
+  manifest.add_output("report.md", "md", "the run's report: key numbers as tables, figures with captions");
+  write_file_atomic(out / "report.md", run_report_markdown(out, summary, manifest.json()));
   manifest.set_timing("total", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  write_json_atomic(out / "summary.json", summary);
-  manifest.add_output("summary.json", "json", "key numbers of every stage");
   manifest.write(out / "manifest.json");
   std::cout << "vsing run: scenario '" << sc.name << "' (" << sc.points.size() << " points)\n" << log.str();
+  std::cout << "  report: " << (out / "report.md").string();
+  if (std::filesystem::exists(out / "report.html") && !o.no_figures) std::cout << ", " << (out / "report.html").string();
+  std::cout << "\n";
   std::cout << "results in " << std::filesystem::absolute(out).lexically_normal().string()
             << " (manifest.json lists every output)\n";
 }
@@ -54,6 +81,7 @@ CommandRegistrar reg(0, [](CLI::App& root) {
   sub->add_option("scenario", opts->scenario, "scenario YAML (default: data/scenarios/default.yaml)");
   sub->add_option("-o,--output", opts->out, "output directory (default: ./vsing-out/<scenario name>)");
   sub->add_option("--only", opts->only, "run only these stages");
+  sub->add_flag("--no-figures", opts->no_figures, "skip every picture and report.html (report.md is still written)");
   add_threads_option(sub, opts->threads);
   sub->callback([opts] { run_main(*opts); });
 });

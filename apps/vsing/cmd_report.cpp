@@ -1,0 +1,73 @@
+// `vsing report DIR`: (re)writes report.html for any output directory (a run, or the output of sweep,
+// cylinder, servo, validate or temporal) from the files in it, and report.md when DIR holds a run.
+#include <fstream>
+#include <iostream>
+
+#include "command.h"
+#include "run_report.h"
+#include "vsing/io/atomic_file.h"
+
+namespace vsing::app {
+namespace {
+
+struct ReportOptions {
+  std::string dir;
+  bool html = true, markdown = true;
+};
+
+nlohmann::json read_json_file(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  if (!in) throw InputError(p.string(), 0, "", "cannot be read");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(p.string(), 0, "", std::string("expected JSON (") + e.what() + ")");
+  }
+}
+
+void add_once(nlohmann::json& manifest, const std::string& path, const std::string& kind, const std::string& desc) {
+  for (const auto& e : manifest.value("outputs", nlohmann::json::array()))
+    if (e.value("path", std::string()) == path) return;
+  manifest["outputs"].push_back({{"path", path}, {"kind", kind}, {"description", desc}});
+}
+
+void run_report_command(const ReportOptions& o) {
+  const std::filesystem::path dir(o.dir);
+  if (!std::filesystem::is_directory(dir))
+    throw InputError(o.dir, 0, "DIR", "expected an output directory of vsing (run, sweep, cylinder, servo, validate or temporal)");
+  ensure_writable_dir(dir);
+  const bool is_run = std::filesystem::exists(dir / "summary.json");
+  nlohmann::json manifest = std::filesystem::exists(dir / "manifest.json") ? read_json_file(dir / "manifest.json") : nlohmann::json();
+  if (manifest.is_object() && !manifest.contains("outputs")) manifest["outputs"] = nlohmann::json::array();
+  bool html = false;
+  if (o.html) {
+    if (!run_analysis_script("report_html.py", {dir.string()}))
+      throw Error("report.html: no python3 with matplotlib, numpy and plotly was found (Debian: python3-matplotlib "
+                  "python3-plotly), or pictures are off");
+    html = std::filesystem::exists(dir / "report.html");
+    if (html && manifest.is_object())
+      add_once(manifest, "report.html", "html", "the interactive report: 3-D scene, maps, servo, validation, temporal (opens offline)");
+  }
+  if (o.markdown && is_run && manifest.is_object()) {
+    add_once(manifest, "report.md", "md", "the run's report: key numbers as tables, figures with captions");
+    write_file_atomic(dir / "report.md", run_report_markdown(dir, read_json_file(dir / "summary.json"), manifest));
+  }
+  if (manifest.is_object() && std::filesystem::exists(dir / "manifest.json")) write_json_atomic(dir / "manifest.json", manifest);
+  std::cout << "vsing report: ";
+  if (html) std::cout << (dir / "report.html").string();
+  if (o.markdown && is_run) std::cout << (html ? ", " : "") << (dir / "report.md").string();
+  else if (o.markdown) std::cout << (html ? " " : "") << "(no summary.json: report.md is written for `vsing run` directories only)";
+  std::cout << "\n";
+}
+
+CommandRegistrar reg(70, [](CLI::App& root) {
+  auto o = std::make_shared<ReportOptions>();
+  auto* sub = root.add_subcommand("report", "write report.html (and report.md for a run) from an output directory");
+  sub->add_option("dir", o->dir, "output directory of vsing run, sweep, cylinder, servo, validate or temporal")->required();
+  sub->add_flag("!--no-html", o->html, "skip report.html");
+  sub->add_flag("!--no-markdown", o->markdown, "skip report.md");
+  sub->callback([o] { run_report_command(*o); });
+});
+
+}  // namespace
+}  // namespace vsing::app
