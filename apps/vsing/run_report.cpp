@@ -172,7 +172,7 @@ void validate_section(std::ostream& os, const json& v) {
     }
   }
   os << "\nSuccess: converged to the desired pose; avoidance: no crossing of the cylinder. Per-run records: "
-        "`validate/runs.csv`.\n\n";
+        "`validate/runs.csv`; every trajectory's camera centres: `validate/trajectories.ply` (and `.pcd`).\n\n";
 }
 
 void temporal_section(std::ostream& os, const json& t, const std::vector<std::string>& order) {

@@ -51,10 +51,17 @@ def main(argv):
     if size >= 20e6:
         fail("report.html is %.1f MB, expected < 20 MB for the default run" % (size / 1e6))
     text = open(page, encoding="utf-8").read()
+    # The inlined plotly.js (the largest script) names URLs in its comments and in map attributions that a
+    # page without maps never fetches; the page's own markup and scripts are checked here, and the browser
+    # run below checks that nothing at all is fetched.
+    scripts = re.findall(r"<script>(.*?)</script>", text, re.S)
+    if not scripts or "plotly.js" not in max(scripts, key=len)[:2000].lower():
+        fail("report.html does not inline plotly.js")
+    own = text.replace(max(scripts, key=len), "")
     # Nothing the browser would load from outside: attributes, CSS url() and @import. (plotly.js's own
     # comments and the SVG namespace string contain URLs that are never fetched; the browser run below
     # checks that nothing is.)
-    external = re.findall(r"""(?:\bsrc|\bhref)\s*=\s*["']?\s*(?:https?:)?//[^"' >]+|url\(\s*["']?(?:https?:)?//[^)]+\)|@import\s+["']?(?:url\()?(?:https?:)?//""", text, re.I)
+    external = re.findall(r"""(?:\bsrc|\bhref)\s*=\s*["']?\s*(?:https?:)?//[^"' >]+|url\(\s*["']?(?:https?:)?//[^)]+\)|@import\s+["']?(?:url\()?(?:https?:)?//""", own, re.I)
     if external:
         fail("report.html references external resources: %s" % external[:5])
     planned = len(re.findall(r'class="vsing-plot"', text))
