@@ -82,7 +82,8 @@ TEST(ValidateCli, RunStageWritesTheReport) {
   const std::string report = slurp(out / "report.md");
   EXPECT_NE(report.find("validate/runs.csv"), std::string::npos);
   EXPECT_NE(report.find("validate/trajectories.ply"), std::string::npos);
-  EXPECT_NE(report.find("per_controller.classical.success_rate"), std::string::npos) << report;
+  // report.md is curated (issue: raw key/value listings stay in summary.json): a controller row of the table.
+  EXPECT_NE(report.find("| classical | "), std::string::npos) << report;
   const auto m = nlohmann::json::parse(slurp(out / "manifest.json"));
   bool listed = false;
   for (const auto& o : m["outputs"]) listed = listed || o["path"] == "report.md";
