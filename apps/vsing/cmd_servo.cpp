@@ -80,13 +80,13 @@ nlohmann::json run_plan(const Scenario& sc, const ServoPlan& plan, const std::fi
     js["events"] = events_json(r.trajectory);
     if (ex.variants && !o.no_variants) {
       nlohmann::json table = nlohmann::json::array();
-      int avoid = 0;
+      int avoid = 0, success = 0;
       for (const auto& vc : active_vision_variants(ex.sim.controller)) {
         SimConfig sim = ex.sim;
         sim.controller = vc;
         const Summary s = simulate(sim, ex.w_T_start).summary;
-        const bool ok = s.crossings == 0 && s.converged && !s.behind_camera;
-        avoid += ok;
+        avoid += s.avoids_cylinder();
+        success += s.success();
         table.push_back({{"variant", vc.name},
                          {"metric", to_string(vc.av.metric.kind)},
                          {"derivative", to_string(vc.av.derivative)},
@@ -95,7 +95,8 @@ nlohmann::json run_plan(const Scenario& sc, const ServoPlan& plan, const std::fi
                          {"converged", s.converged},
                          {"at_desired_pose", s.at_desired_pose},
                          {"behind_camera", s.behind_camera},
-                         {"avoids_cylinder", ok},
+                         {"avoids_cylinder", s.avoids_cylinder()},
+                         {"success", s.success()},
                          {"min_abs_distance", s.min_abs_distance},
                          {"min_sigma_min", s.min_sigma_min},
                          {"peak_v_classical", s.peak_v_classical},
@@ -105,6 +106,7 @@ nlohmann::json run_plan(const Scenario& sc, const ServoPlan& plan, const std::fi
       }
       js["variants"] = table;
       js["variants_avoiding"] = avoid;
+      js["variants_succeeding"] = success;
     }
     write_file_atomic(dir / "scene.json", scene_json(sc, ex).dump(2));
     write_json_atomic(dir / "summary.json", js);
@@ -122,12 +124,14 @@ nlohmann::json run_plan(const Scenario& sc, const ServoPlan& plan, const std::fi
         << ", peak |v_classical| " << s.peak_v_classical << ", peak |v| " << s.peak_v
         << (s.at_desired_pose ? ", at the desired pose" : s.converged ? ", at another P3P solution" : "");
     if (js.contains("variants_avoiding"))
-      log << "; " << js["variants_avoiding"].get<int>() << "/20 active-vision variants avoid the cylinder";
+      log << "; " << js["variants_avoiding"].get<int>() << "/20 active-vision variants avoid the cylinder (0 crossings), "
+          << js["variants_succeeding"].get<int>() << "/20 also reach the desired pose";
     log << "\n";
     nlohmann::json brief = js["summary"];
     if (js.contains("variants")) {
       brief["variants"] = js["variants"];
       brief["variants_avoiding"] = js["variants_avoiding"];
+      brief["variants_succeeding"] = js["variants_succeeding"];
     }
     all[ex.name] = brief;
   }

@@ -47,6 +47,13 @@ std::vector<OutputFile> figures(const std::filesystem::path& dir) {
       {"pose_check.png", "validate: empirical pose-estimation MSE / Cramer-Rao bound against the distance to the cylinder"}};
   for (const auto& [f, d] : figs)
     if (std::filesystem::exists(dir / f)) out.push_back({f, "png", d});
+  if (std::filesystem::exists(dir / "grid.csv") && run_analysis_script("grid_plots.py", {dir.string()})) {
+    const std::pair<const char*, const char*> gfigs[] = {
+        {"grid_avoidance.png", "validate: heat maps of the avoidance rate over the grid's axes"},
+        {"grid_success.png", "validate: heat maps of the success rate over the grid's axes"}};
+    for (const auto& [f, d] : gfigs)
+      if (std::filesystem::exists(dir / f)) out.push_back({f, "png", d});
+  }
   return out;
 }
 
@@ -65,18 +72,30 @@ CampaignRun run_and_write(const Campaign& c, const std::filesystem::path& dir, c
   Campaign cc = c;
   if (!pose_check) cc.pose_check.enabled = false;
   const auto pc = run_pose_check(cc, eo.threads);
-  cr.outputs = write_campaign_outputs(cc, cr.engine, pc, dir);
+  cr.outputs = write_campaign_outputs(cc, cr.engine, pc, dir, eo.threads);
   if (figs)
     for (auto& f : figures(dir)) cr.outputs.files.push_back(f);
   cr.outputs.summary["seconds"] = cr.seconds;
   return cr;
 }
 
+std::string scalar_text(const nlohmann::json& v);
+
 void log_summary(std::ostream& os, const std::string& prefix, const nlohmann::json& s) {
-  for (const auto& [name, v] : s["per_controller"].items())
+  for (const auto& [name, v] : s.value("per_controller", nlohmann::json::object()).items())
     os << prefix << name << ": success " << 100 * v["success_rate"].get<double>() << "%, avoidance "
        << 100 * v["avoidance_rate"].get<double>() << "%, other P3P solution " << 100 * v["other_solution_rate"].get<double>()
        << "%, median peak |v_classical| " << v["median_peak_v_classical"].get<double>() << "\n";
+  if (s.contains("frontier")) {
+    const auto& f = s["frontier"];
+    os << prefix << "frontier (smallest " << f["axis"].get<std::string>() << " with avoidance >= "
+       << 100 * f["min_avoidance"].get<double>() << "% and success >= " << 100 * f["min_success"].get<double>() << "%):\n";
+    for (const auto& r : f["rows"])
+      os << prefix << "  " << r["grid"].get<std::string>() << " " << r["combination"].get<std::string>() << ": "
+         << (r["found"].get<bool>() ? scalar_text(r["smallest"]) : std::string("none in the grid")) << " (success "
+         << 100 * r["success"].get<double>() << "%, avoidance " << 100 * r["avoidance"].get<double>() << "%, "
+         << r["cell"].get<std::string>() << ")\n";
+  }
   if (s.contains("pose_check"))
     os << prefix << "pose check: the Cramer-Rao bound holds at " << s["pose_check"]["holds"] << " of "
        << s["pose_check"]["points"] << " trajectory points\n";

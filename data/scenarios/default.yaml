@@ -171,6 +171,7 @@ validate:                         # a small validation campaign (vsing validate;
   cloud_stride: 10
   bootstrap: 500
   pose_check: {controllers: [eq19_wF0], runs: 2, samples: 200, stride: 5, sigma: 1.0e-3}  # run 1 crosses the cylinder
+  frontier: {axis: active_vision.weight, min_avoidance: 0.95, min_success: 0.95}  # frontier.csv, the report's table
   controllers:
     - name: classical             # v = -lambda L+ e
       controller: {kind: classical, visual: {gain: 1.0}}
@@ -182,6 +183,15 @@ validate:                         # a small validation campaign (vsing validate;
         position: {weight: 1.0, gain: 1.0, goal: desired}
         regularization: 1.0e-4
     - name: eq19_lmin             # the same with active vision on lambda_min(F)
+      controller:
+        visual: {weight: 1.0, gain: 1.0}
+        active_vision: {weight: 0.01, gain: 0.1, metric: lambda_min, derivative: full, normalization: log_rate}
+        position: {weight: 1.0, gain: 1.0, goal: desired}
+        regularization: 1.0e-4
+    - name: av                    # the grid: every metric x derivative x normalization x w_F on the same starts;
+      variants: true              # frontier.csv answers: from which w_F on does each task avoid and still succeed?
+      grid:
+        active_vision.weight: [0.001, 0.01, 0.1]
       controller:
         visual: {weight: 1.0, gain: 1.0}
         active_vision: {weight: 0.01, gain: 0.1, metric: lambda_min, derivative: full, normalization: log_rate}

@@ -1,10 +1,16 @@
 // One servo control step (all tasks + solve) at the paper scenario's start pose: closed form (eq. 19), with
-// velocity bounds (active-set QP), and the classical law's SVD for reference.
+// velocity bounds (active-set QP), and the classical law's SVD for reference. The λ_min steps also run along
+// a real trajectory (the warm start then sees what a run sees), next to their baseline: the bare Eigen LDLT
+// solve of the same stacked problem (H = Jᵀ W J, g = Jᵀ W r, solve), measured in the same run. steps/s counters.
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Cholesky>
+
 #include "vsing/core/interaction.h"
+#include "vsing/core/metric_gradient.h"
 #include "vsing/servo/controller.h"
 #include "vsing/servo/qp.h"
+#include "vsing/servo/simulate.h"
 
 using namespace vsing;
 using namespace vsing::servo;
@@ -41,6 +47,71 @@ void run(benchmark::State& st, const ControllerConfig& c) {
   Controller ctl(c, std::nullopt);
   MatX6 L;
   for (auto _ : st) benchmark::DoNotOptimize(ctl.step(s.scene, s.w_T_c, s.f, L).v);
+  st.counters["steps/s"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+// Poses and features of the eq. (19) λ_min run of the paper scenario (1,500 steps, around the cylinder).
+struct Trajectory {
+  Setup s;
+  std::vector<Pose, Eigen::aligned_allocator<Pose>> poses;
+  std::vector<Features> f;
+  explicit Trajectory(const ControllerConfig& c) {
+    SimConfig sim;
+    sim.points = s.scene.points;
+    sim.s = s.scene.s;
+    sim.w_T_desired = s.scene.w_T_desired;
+    sim.controller = c;
+    sim.dt = 0.01;
+    sim.duration = 15.0;
+    sim.stop_at_convergence = false;
+    for (const auto& step : simulate(sim, s.w_T_c).trajectory.steps) {
+      poses.push_back(step.w_T_c);
+      f.push_back(observe(step.w_T_c, s.scene.points));
+    }
+  }
+};
+void along(benchmark::State& st, const ControllerConfig& c) {
+  const Trajectory tr(c);
+  Controller ctl(c, std::nullopt);
+  MatX6 L;
+  std::size_t k = 0;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(ctl.step(tr.s.scene, tr.poses[k], tr.f[k], L).v);
+    if (++k == tr.f.size()) k = 0;
+  }
+  st.counters["steps/s"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+// The baseline: the stacked rows of the same eq. (19) problem (visual 6, active vision 1, position 3,
+// regularization 6) at every pose of the trajectory, then per iteration only H, g and the LDLT solve.
+void ldlt_along(benchmark::State& st, const ControllerConfig& c) {
+  const Trajectory tr(c);
+  Controller ctl(c, std::nullopt);
+  MatX6 L;
+  using Stacked = Eigen::Matrix<double, 16, 6>;
+  std::vector<Stacked, Eigen::aligned_allocator<Stacked>> J(tr.f.size());
+  std::vector<Eigen::Matrix<double, 16, 1>, Eigen::aligned_allocator<Eigen::Matrix<double, 16, 1>>> r(tr.f.size()),
+      w(tr.f.size());
+  for (std::size_t k = 0; k < tr.f.size(); ++k) {
+    (void)ctl.step(tr.s.scene, tr.poses[k], tr.f[k], L);
+    int at = 0;
+    for (std::size_t t = 0; t < ctl.tasks().size(); ++t) {
+      TaskRows rows;
+      TaskInput in{tr.s.scene, tr.poses[k], tr.f[k], L};
+      ctl.tasks()[t]->update(in, rows);
+      const int m = static_cast<int>(rows.J.rows());
+      J[k].middleRows(at, m) = rows.J;
+      r[k].segment(at, m) = rows.r;
+      w[k].segment(at, m).setConstant(cost_weight(*ctl.tasks()[t]));
+      at += m;
+    }
+  }
+  std::size_t k = 0;
+  for (auto _ : st) {
+    const Mat6 H = J[k].transpose() * w[k].asDiagonal() * J[k];
+    const Vec6 g = J[k].transpose() * w[k].cwiseProduct(r[k]);
+    benchmark::DoNotOptimize(Eigen::LDLT<Mat6>(H).solve(g).eval());
+    if (++k == tr.f.size()) k = 0;
+  }
+  st.counters["steps/s"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
 }
 void BM_StepEq7(benchmark::State& st) {
   const ControllerConfig c;
@@ -48,6 +119,42 @@ void BM_StepEq7(benchmark::State& st) {
 }
 void BM_StepEq19Trace(benchmark::State& st) { run(st, eq19(MetricKind::Trace)); }
 void BM_StepEq19LambdaMin(benchmark::State& st) { run(st, eq19(MetricKind::LambdaMin)); }
+void BM_StepEq19LambdaMinAlong(benchmark::State& st) { along(st, eq19(MetricKind::LambdaMin)); }
+void BM_StepEq19TraceAlong(benchmark::State& st) { along(st, eq19(MetricKind::Trace)); }
+void BM_LdltStackedBaselineAlong(benchmark::State& st) { ldlt_along(st, eq19(MetricKind::LambdaMin)); }
+// λ_min's gradient alone along the trajectory: warm-started inverse iteration vs the full eigen-solver.
+void lmin_gradient(benchmark::State& st, bool warm_start) {
+  const Trajectory tr(eq19(MetricKind::LambdaMin));
+  MetricGradient g;
+  EigenWarmStart warm;
+  std::size_t k = 0;
+  for (auto _ : st) {
+    metric_gradient(tr.f[k], tr.s.scene.s, {MetricKind::LambdaMin}, g, warm_start ? &warm : nullptr);
+    benchmark::DoNotOptimize(g.d_v_full);
+    if (++k == tr.f.size()) k = 0;
+  }
+  st.counters["warm_share"] = warm_start ? static_cast<double>(warm.warm_solves) /
+                                               static_cast<double>(std::max(1L, warm.warm_solves + warm.full_solves))
+                                         : 0.0;
+}
+void BM_LambdaMinGradientWarm(benchmark::State& st) { lmin_gradient(st, true); }
+void BM_LambdaMinGradientFullEigen(benchmark::State& st) { lmin_gradient(st, false); }
+// A whole simulated run (measurement, metrics, classical reference, control step, events; no per-step log).
+void BM_SimulateRunEq19LambdaMin(benchmark::State& st) {
+  Setup s;
+  SimConfig sim;
+  sim.points = s.scene.points;
+  sim.s = s.scene.s;
+  sim.w_T_desired = s.scene.w_T_desired;
+  sim.controller = eq19(MetricKind::LambdaMin);
+  sim.dt = 0.01;
+  sim.duration = 9.99;
+  sim.stop_at_convergence = false;
+  sim.log_stride = 0;
+  long steps = 0;
+  for (auto _ : st) steps += simulate(sim, s.w_T_c).summary.steps;
+  st.counters["steps/s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
 void BM_StepEq19LambdaMinBounded(benchmark::State& st) {
   ControllerConfig c = eq19(MetricKind::LambdaMin);
   c.v_max_linear = 0.05;
@@ -86,6 +193,12 @@ void BM_ClassicalSvd(benchmark::State& st) {
 BENCHMARK(BM_StepEq7);
 BENCHMARK(BM_StepEq19Trace);
 BENCHMARK(BM_StepEq19LambdaMin);
+BENCHMARK(BM_StepEq19TraceAlong);
+BENCHMARK(BM_StepEq19LambdaMinAlong);
+BENCHMARK(BM_LdltStackedBaselineAlong);
+BENCHMARK(BM_LambdaMinGradientWarm);
+BENCHMARK(BM_LambdaMinGradientFullEigen);
+BENCHMARK(BM_SimulateRunEq19LambdaMin)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StepEq7Bounded);
 BENCHMARK(BM_StepEq19LambdaMinBounded);
 BENCHMARK(BM_QpBounds);

@@ -136,3 +136,87 @@ TEST(MetricGradient, ParseMetricNames) {
     EXPECT_NE(std::string(e.what()).find("expected one of"), std::string::npos);
   }
 }
+
+// The warm-started smallest eigenpair (shifted inverse iteration) against the full SelfAdjointEigenSolver, along
+// a path of poses that approaches the cylinder and crosses it (λ_min → 0), plus near-double spectra. Tolerances:
+// both are backward stable, so λ agrees to a few ε·‖F‖ absolutely (64 ε‖F‖ stated), and G = u uᵀ to
+// ~ε‖F‖/gap (1e-9 stated, gaps here ≥ 1e-5 ‖F‖).
+TEST(MetricGradient, WarmStartedLambdaMinMatchesTheFullEigenSolver) {
+  std::mt19937 rng(5);
+  const Points3 pts = test::random_triangle(rng);
+  const Cylinder cyl = singularity_cylinder(pts);
+  const Vec3 target = (pts[0] + pts[1] + pts[2]) / 3.0;
+  Vec6 s;
+  s << 1, 2, 0.5, 1, 3, 1;
+  EigenWarmStart warm;
+  MetricGradient gw;
+  double worst_value = 0, worst_G = 0, worst_dv = 0, max_dv = 0;
+  for (int k = 0; k <= 400; ++k) {
+    // Signed distance from +0.5 r to -0.5 r across the surface, the centre height and azimuth drifting.
+    const double d = cyl.radius * (0.5 - k / 400.0);
+    const Pose p = look_at(test::centre_at_distance(pts, d, 0.5 + 0.001 * k, 0.3 + 0.002 * k), target);
+    const Features f = observe(p, pts);
+    metric_gradient(f, VecX(s), {MetricKind::LambdaMin}, gw, &warm);
+    const MetricGradient gc = metric_gradient(f, VecX(s), {MetricKind::LambdaMin});
+    const Mat6 F = fisher_information(interaction_matrix(f), VecX(s));
+    Eigen::SelfAdjointEigenSolver<Mat6> es(F);
+    const double scale = F.cwiseAbs().maxCoeff();
+    worst_value = std::max(worst_value, std::abs(gw.value - gc.value) / scale);
+    const Vec6 u = es.eigenvectors().col(0);
+    Vec6 uw;
+    double lw;
+    EigenWarmStart probe = warm;  // the eigenvector the warm path used at this pose
+    smallest_eigenpair(F, probe, lw, uw);
+    worst_G = std::max(worst_G, (uw * uw.transpose() - u * u.transpose()).norm());
+    // d_v_full vanishes on the cylinder (λ_min ~ d²): compare to its largest size along the path.
+    worst_dv = std::max(worst_dv, (gw.d_v_full - gc.d_v_full).norm());
+    max_dv = std::max(max_dv, gc.d_v_full.norm());
+  }
+  EXPECT_LT(worst_value, 64 * std::numeric_limits<double>::epsilon());
+  EXPECT_LT(worst_G, 1e-9);
+  EXPECT_LT(worst_dv, 1e-9 * max_dv);
+  // Along a smooth path almost every call is answered warm (the first is always a full solve).
+  EXPECT_GE(warm.full_solves, 1);
+  EXPECT_GT(warm.warm_solves, 390);
+}
+
+TEST(MetricGradient, WarmStartFallsBackOnNearDoubleAndWrongStarts) {
+  // A near-double smallest eigenvalue (gap 1e-12 relative): the inverse iteration cannot separate the pair
+  // within 8 steps, or its check catches the pair; either way λ is right and u lies in the pair's plane.
+  Mat6 Q = Mat6::Identity();
+  {
+    std::mt19937 rng(3);
+    std::normal_distribution<double> g;
+    Mat6 M;
+    for (int i = 0; i < 36; ++i) M(i) = g(rng);
+    Q = Eigen::HouseholderQR<Mat6>(M).householderQ();
+  }
+  Vec6 lam;
+  lam << 1.0, 1.0 + 1e-12, 3, 4, 5, 6;
+  const Mat6 F = Q * lam.asDiagonal() * Q.transpose();
+  EigenWarmStart w;
+  w.valid = true;
+  w.u = (Q.col(0) + Q.col(1) + Q.col(3)).normalized();
+  double l;
+  Vec6 u;
+  smallest_eigenpair(F, w, l, u);
+  EXPECT_NEAR(l, 1.0, 64 * std::numeric_limits<double>::epsilon() * 6);
+  EXPECT_NEAR(u.dot(Q.col(0)) * u.dot(Q.col(0)) + u.dot(Q.col(1)) * u.dot(Q.col(1)), 1.0, 1e-9);
+  // A start along the largest eigenvector (an eigenvalue crossing): still the smallest pair, not the start's.
+  lam << 0.5, 2, 3, 4, 5, 6;
+  const Mat6 F2 = Q * lam.asDiagonal() * Q.transpose();
+  w.valid = true;
+  w.u = Q.col(5);
+  smallest_eigenpair(F2, w, l, u);
+  EXPECT_NEAR(l, 0.5, 1e-13);
+  EXPECT_NEAR(std::abs(u.dot(Q.col(0))), 1.0, 1e-12);
+  // A singular F (on the cylinder λ_min = 0): finite, clamped at 0 like the full path.
+  lam << 0.0, 2, 3, 4, 5, 6;
+  const Mat6 F3 = Q * lam.asDiagonal() * Q.transpose();
+  w.valid = true;
+  w.u = (Q.col(0) + 1e-3 * Q.col(2)).normalized();
+  smallest_eigenpair(F3, w, l, u);
+  EXPECT_GE(l, 0.0);
+  EXPECT_LT(l, 1e-14);
+  EXPECT_NEAR(std::abs(u.dot(Q.col(0))), 1.0, 1e-12);
+}

@@ -162,7 +162,10 @@ TEST(ServoConfig, BadInputGetsAClearMessage) {
   EXPECT_NE(bad_input_message(base + "        visual: {weight: -1}\n").find("servo.experiments[0].controller.visual.weight"), std::string::npos);
   EXPECT_NE(bad_input_message(base + "        visual: {gain: -2}\n").find(">= 0"), std::string::npos);
   EXPECT_NE(bad_input_message(base + "        active_vision: {metric: entropy}\n").find("unknown metric 'entropy'"), std::string::npos);
-  EXPECT_NE(bad_input_message(base + "        active_vision: {derivative: half}\n").find("expected one of paper, full"), std::string::npos);
+  // The choices are named after what they do; the old spelling "paper" is still accepted (and said so).
+  EXPECT_NE(bad_input_message(base + "        active_vision: {derivative: half}\n").find("expected one of depth_held, full (old spelling: paper)"), std::string::npos);
+  EXPECT_NE(bad_input_message(base + "        active_vision: {normalization: unit}\n").find("expected one of proportional, log_rate"), std::string::npos);
+  EXPECT_EQ(bad_input_message(base + "        active_vision: {derivative: paper, normalization: paper}\n"), "(no error)");
   EXPECT_NE(bad_input_message(base + "        kind: magic\n").find("unknown controller kind"), std::string::npos);
   EXPECT_NE(bad_input_message(base + "        visul: {}\n").find("unknown field"), std::string::npos);
   EXPECT_NE(bad_input_message(base + "        priorities: [visual, dance]\n").find("unknown task 'dance'"), std::string::npos);

@@ -3,7 +3,9 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "vsing/core/fisher.h"
 #include "vsing/core/interaction.h"
@@ -89,43 +91,134 @@ MetricValue stable_metric(const MatX6& L, const VecX& s, const MetricSpec& spec)
   }
   return mv;
 }
-}  // namespace
 
-MetricGradient metric_gradient(const Features& f, const VecX& s, const MetricSpec& spec) {
+void full_smallest(const Mat6& F, double& lambda, Vec6& u) {
+  Eigen::SelfAdjointEigenSolver<Mat6> es(F);
+  lambda = std::max(0.0, es.eigenvalues()[0]);
+  u = es.eigenvectors().col(0);
+}
+
+// Up to 16 points the stacked L and B = 2 S L G live in fixed-capacity storage: no heap per call.
+constexpr int kFastRows = 32;
+using LFast = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kFastRows, 6>;
+
+template <class LType>
+void gradient_impl(const Features& f, const VecX& s, const MetricSpec& spec, MetricGradient& g, EigenWarmStart* warm,
+                   LType& L, LType& B) {
   const int n = f.size();
-  const MatX6 L = interaction_matrix(f);
-  const MetricValue mv = stable_metric(L, s, spec);
-  // B = 2 S L G: ∂m/∂q = Σ_rows B_r · ∂L_r/∂q.
-  MatX6 B;
-  if (L.rows() == 6 && spec.kind == MetricKind::LogDet) {
-    // d log det F = 2 tr(L⁻¹ dL) for square L: B = 2 L⁻ᵀ, accurate to ε·cond(L) where F⁻¹ from the
-    // eigenvalues of F would only be accurate to ε·cond(L)².
-    B = 2.0 * Mat6(L).partialPivLu().inverse().transpose();
+  L.resize(2 * n, 6);
+  for (int i = 0; i < n; ++i) L.template middleRows<2>(2 * i) = interaction_point(f.xy[2 * i], f.xy[2 * i + 1], f.Z[i]);
+  // F = Lᵀ S L as a sum of rank-one terms (fixed-size, no temporary of dynamic size).
+  Mat6 F = Mat6::Zero();
+  for (int r = 0; r < 2 * n; ++r) F.noalias() += s[r] * (L.row(r).transpose() * L.row(r));
+  B.resize(2 * n, 6);
+  if (spec.kind == MetricKind::LambdaMin && warm) {
+    // G = u uᵀ: B = 2 S (L u) uᵀ, rank one.
+    Vec6 u;
+    smallest_eigenpair(F, *warm, g.value, u);
+    for (int r = 0; r < 2 * n; ++r) B.row(r) = (2.0 * s[r] * L.row(r).dot(u)) * u.transpose();
+  } else if (spec.kind == MetricKind::Trace) {
+    g.value = F.trace();
+    for (int r = 0; r < 2 * n; ++r) B.row(r) = 2.0 * s[r] * L.row(r);
   } else {
-    B = 2.0 * s.asDiagonal() * L * mv.G;
+    MetricValue mv = metric_of_fisher(F, spec);
+    if (n == 3 && (spec.kind == MetricKind::Det || spec.kind == MetricKind::LogDet)) {
+      const Mat6 Ls = L.template topRows<6>();
+      const Eigen::PartialPivLU<Mat6> lu(Ls);
+      const double logdet = 2.0 * std::log(std::abs(lu.determinant())) + s.array().log().sum();
+      mv.value = spec.kind == MetricKind::LogDet ? logdet : std::exp(logdet);
+      if (spec.kind == MetricKind::LogDet) {
+        // d log det F = 2 tr(L⁻¹ dL) for square L: B = 2 L⁻ᵀ, accurate to ε·cond(L) where F⁻¹ from the
+        // eigenvalues of F would only be accurate to ε·cond(L)².
+        B = 2.0 * lu.inverse().transpose();
+      }
+    }
+    g.value = mv.value;
+    if (!(n == 3 && spec.kind == MetricKind::LogDet))
+      for (int r = 0; r < 2 * n; ++r) B.row(r) = 2.0 * s[r] * (L.row(r) * mv.G);
   }
-  MetricGradient g;
-  g.value = mv.value;
   g.d_image.resize(2 * n);
   g.d_depth.resize(n);
   g.d_v_full.setZero();
+  g.d_v_paper.setZero();
   for (int i = 0; i < n; ++i) {
     const double x = f.xy[2 * i], y = f.xy[2 * i + 1], Z = f.Z[i], iz = 1.0 / Z;
     const Row6 bx = B.row(2 * i), by = B.row(2 * i + 1);
-    Row6 dLx_dx, dLy_dx, dLx_dy, dLy_dy, dLx_dZ, dLy_dZ;
-    dLx_dx << 0, 0, iz, y, -2 * x, 0;
-    dLy_dx << 0, 0, 0, 0, -y, -1;
-    dLx_dy << 0, 0, 0, x, 0, 1;
-    dLy_dy << 0, 0, iz, 2 * y, -x, 0;
-    dLx_dZ << iz * iz, 0, -x * iz * iz, 0, 0, 0;
-    dLy_dZ << 0, iz * iz, -y * iz * iz, 0, 0, 0;
-    g.d_image[2 * i] = bx.dot(dLx_dx) + by.dot(dLy_dx);
-    g.d_image[2 * i + 1] = bx.dot(dLx_dy) + by.dot(dLy_dy);
-    g.d_depth[i] = bx.dot(dLx_dZ) + by.dot(dLy_dZ);
+    // ∂L_x/∂x = [0 0 1/Z y −2x 0], ∂L_y/∂x = [0 0 0 0 −y −1], ∂L_x/∂y = [0 0 0 x 0 1],
+    // ∂L_y/∂y = [0 0 1/Z 2y −x 0], ∂L_x/∂Z = [1/Z² 0 −x/Z² 0 0 0], ∂L_y/∂Z = [0 1/Z² −y/Z² 0 0 0].
+    g.d_image[2 * i] = bx[2] * iz + bx[3] * y - 2 * bx[4] * x - by[4] * y - by[5];
+    g.d_image[2 * i + 1] = bx[3] * x + bx[5] + by[2] * iz + 2 * by[3] * y - by[4] * x;
+    g.d_depth[i] = iz * iz * (bx[0] - x * bx[2] + by[1] - y * by[2]);
     g.d_v_full += g.d_depth[i] * depth_interaction(x, y, Z);
+    g.d_v_paper += g.d_image[2 * i] * L.row(2 * i) + g.d_image[2 * i + 1] * L.row(2 * i + 1);
   }
-  g.d_v_paper = g.d_image * L;
   g.d_v_full += g.d_v_paper;
+}
+}  // namespace
+
+void smallest_eigenpair(const Mat6& F, EigenWarmStart& w, double& lambda, Vec6& u) {
+  const double scale = F.cwiseAbs().maxCoeff();
+  if (w.valid && scale > 0 && F.allFinite()) {
+    const double tol = 64 * std::numeric_limits<double>::epsilon() * scale;
+    const Mat6 I = Mat6::Identity();
+    Vec6 x = w.u;
+    Vec6 Fx = F * x;
+    double rho = x.dot(Fx), res = (Fx - rho * x).norm();
+    bool converged = res <= tol;
+    Eigen::LLT<Mat6> llt;
+    // Shifted inverse iteration with the shift renewed every step (Rayleigh-quotient-like, quadratic from a
+    // good start): σ = ρ − res is below λ_min when the start is closer to u₁ than the gap; each σ is proven
+    // below λ_min by a successful Cholesky factorization of F − σI (Sylvester's inertia), else σ = −tol
+    // (F ⪰ 0), so the iteration can only converge to the smallest eigenpair.
+    for (int it = 0; it < 8 && !converged; ++it) {
+      llt.compute(F - (rho - res - tol) * I);
+      if (llt.info() != Eigen::Success) {
+        llt.compute(F + tol * I);
+        if (llt.info() != Eigen::Success) break;
+      }
+      const Vec6 y = llt.solve(x);
+      const double ny = y.norm();
+      if (!(ny > 0) || !std::isfinite(ny)) break;
+      x = y / ny;
+      Fx.noalias() = F * x;
+      rho = x.dot(Fx);
+      res = (Fx - rho * x).norm();
+      converged = res <= tol;
+    }
+    if (converged) {
+      // rho is an eigenvalue (within res); it is the smallest when F − (rho − m)I is positive definite. A
+      // near-double λ_min (m covers it) leaves u anywhere in the pair's plane, as the full solver would.
+      const double m = 2 * res + tol + 1e-9 * std::abs(rho);
+      llt.compute(F - (rho - m) * I);
+      if (llt.info() == Eigen::Success) {
+        lambda = std::max(0.0, rho);
+        u = x;
+        w.u = x;
+        ++w.warm_solves;
+        return;
+      }
+    }
+  }
+  full_smallest(F, lambda, u);
+  w.u = u;
+  w.valid = std::isfinite(lambda) && u.allFinite();
+  ++w.full_solves;
+}
+
+void metric_gradient(const Features& f, const VecX& s, const MetricSpec& spec, MetricGradient& out,
+                     EigenWarmStart* warm) {
+  if (f.size() <= kFastRows / 2) {
+    LFast L, B;
+    gradient_impl(f, s, spec, out, warm, L, B);
+  } else {
+    MatX6 L, B;
+    gradient_impl(f, s, spec, out, warm, L, B);
+  }
+}
+
+MetricGradient metric_gradient(const Features& f, const VecX& s, const MetricSpec& spec) {
+  MetricGradient g;
+  metric_gradient(f, s, spec, g, nullptr);
   return g;
 }
 

@@ -42,6 +42,29 @@ struct MetricGradient {
 /// s: diagonal of S (size 2n). dm = ⟨G, dF⟩, dF = dLᵀ S L + Lᵀ S dL, hence ∂m/∂q = 2 ⟨S L G, ∂L/∂q⟩.
 MetricGradient metric_gradient(const Features& f, const VecX& s, const MetricSpec& spec);
 
+/// The smallest eigenpair of F carried from one call to the next (one per servo run): λ_min needs only it,
+/// and along a trajectory the previous eigenvector is an excellent start.
+struct EigenWarmStart {
+  bool valid = false;
+  Vec6 u = Vec6::Zero();
+  long warm_solves = 0, full_solves = 0;  ///< how each call was answered (tests, benchmarks)
+};
+
+/// Smallest eigenpair (λ, u) of a symmetric positive semi-definite F by shifted inverse iteration from
+/// `warm.u`, the shift renewed every step at σ = ρ − ‖r‖ (ρ the Rayleigh quotient, r the residual): quadratic
+/// convergence from a good start. Every shift is proven below λ_min by a successful Cholesky factorization of
+/// F − σI (Sylvester's inertia; else σ = −64 ε‖F‖), so the iteration converges to the smallest eigenpair; the
+/// result is accepted when ‖r‖ ≤ 64 ε‖F‖_max and F − (ρ − m)I is positive definite (m = 2‖r‖ + 64 ε‖F‖ +
+/// 1e-9 ρ: nothing below). Otherwise — no valid warm start, 8 steps without convergence (a near-double
+/// λ_min), non-finite input — the full SelfAdjointEigenSolver (metric_of_fisher's numbers). Updates warm;
+/// λ is clamped at 0 like metric_of_fisher's.
+void smallest_eigenpair(const Mat6& F, EigenWarmStart& warm, double& lambda, Vec6& u);
+
+/// metric_gradient into `out`, allocation-free once `out` has held n points (up to 16; beyond, as above).
+/// With `warm`, λ_min uses smallest_eigenpair (results within ~1e-12 relative of the cold path).
+void metric_gradient(const Features& f, const VecX& s, const MetricSpec& spec, MetricGradient& out,
+                     EigenWarmStart* warm = nullptr);
+
 /// m at one set of features (value only; same numbers as metric_gradient().value).
 double metric_value(const Features& f, const VecX& s, const MetricSpec& spec);
 

@@ -70,9 +70,9 @@ ControllerConfig parse_controller(const YamlSection& s, const Scenario& sc, cons
     c.av_gain = a->positive("gain", c.av_gain, true);
     c.av.metric.kind = with_field(*a, "metric", [&] { return parse_metric(a->string("metric", "trace")); });
     c.av.metric.softmin_tau = a->positive("softmin_tau", c.av.metric.softmin_tau);
-    c.av.derivative = with_field(*a, "derivative", [&] { return parse_metric_derivative(a->string("derivative", "paper")); });
+    c.av.derivative = with_field(*a, "derivative", [&] { return parse_metric_derivative(a->string("derivative", "depth_held")); });
     c.av.normalization =
-        with_field(*a, "normalization", [&] { return parse_metric_normalization(a->string("normalization", "paper")); });
+        with_field(*a, "normalization", [&] { return parse_metric_normalization(a->string("normalization", "proportional")); });
     if (auto ad = a->optional_child("adaptive")) {
       ad->allow_only({"on", "threshold", "power", "max_factor"});
       c.av_adaptive.enabled = true;
@@ -179,8 +179,8 @@ ServoPlan parse_servo_plan(const Scenario& sc) {
 std::vector<ControllerConfig> active_vision_variants(const ControllerConfig& base) {
   std::vector<ControllerConfig> out;
   for (MetricKind m : {MetricKind::Trace, MetricKind::Det, MetricKind::LogDet, MetricKind::LambdaMin, MetricKind::SoftMin})
-    for (MetricDerivative d : {MetricDerivative::Paper, MetricDerivative::Full})
-      for (MetricNormalization nz : {MetricNormalization::Paper, MetricNormalization::LogRate}) {
+    for (MetricDerivative d : {MetricDerivative::DepthHeld, MetricDerivative::Full})
+      for (MetricNormalization nz : {MetricNormalization::Proportional, MetricNormalization::LogRate}) {
         ControllerConfig c = base;
         c.active_vision = true;
         c.av.metric.kind = m;

@@ -100,7 +100,8 @@ Controller::Controller(ControllerConfig cfg, std::optional<Intrinsics> camera)
 }
 
 ControlStep Controller::step(const ServoScene& scene, const Pose& w_T_c, const Features& f, MatX6& L) {
-  L = interaction_matrix(f);
+  L.resize(2 * f.size(), 6);  // in place: no allocation once L has this size
+  for (int i = 0; i < f.size(); ++i) L.middleRows<2>(2 * i) = interaction_point(f.xy[2 * i], f.xy[2 * i + 1], f.Z[i]);
   ControlStep out;
   if (cfg_.kind == ControllerKind::Classical) {
     out.v = classical_velocity(L, f.xy - scene.desired.xy, cfg_.vs_gain);
@@ -155,7 +156,8 @@ ControlStep Controller::step(const ServoScene& scene, const Pose& w_T_c, const F
     }
   }
   if (cfg_.lambda_min_constraint) {
-    const MetricGradient g = metric_gradient(f, scene.s, {MetricKind::LambdaMin, 0.05});
+    metric_gradient(f, scene.s, {MetricKind::LambdaMin, 0.05}, lmin_grad_, &lmin_warm_);
+    const MetricGradient& g = lmin_grad_;
     if (g.d_v_full.allFinite() && std::isfinite(g.value))
       stack_.add_constraint(-g.d_v_full, cfg_.lambda_min_gain * (g.value - cfg_.lambda_min_eps));
   }

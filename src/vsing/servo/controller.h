@@ -80,7 +80,8 @@ class Controller {
   Controller(ControllerConfig cfg, std::optional<Intrinsics> camera);
   const ControllerConfig& config() const { return cfg_; }
   /// One control step at w_T_c with the measured features f (image points, depth estimates).
-  /// `scratch_L` receives L at f. No heap allocation beyond the core's metric_gradient.
+  /// `scratch_L` receives L at f. No heap allocation once scratch_L has held L (a weighted or bounded
+  /// controller on up to 16 points); λ_min is warm-started from the previous step.
   ControlStep step(const ServoScene& scene, const Pose& w_T_c, const Features& f, MatX6& scratch_L);
   /// The tasks, in configuration order (for tests).
   const std::vector<std::unique_ptr<Task>>& tasks() const { return tasks_; }
@@ -94,6 +95,8 @@ class Controller {
   TaskStack stack_;
   std::unique_ptr<Solver> solver_;
   int av_index_ = -1;
+  MetricGradient lmin_grad_;      ///< the λ_min inequality's gradient (scratch)
+  EigenWarmStart lmin_warm_;
 };
 
 }  // namespace vsing::servo

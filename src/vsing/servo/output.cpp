@@ -90,6 +90,8 @@ nlohmann::json summary_json(const Summary& s) {
   j["desired_solution"] = s.desired_solution;
   j["at_desired_pose"] = s.at_desired_pose;
   j["final_position_error"] = s.final_position_error;
+  j["avoids_cylinder"] = s.avoids_cylinder();
+  j["success"] = s.success();
   j["final_pose"] = pose_json(s.final_pose);
   return j;
 }

@@ -2,8 +2,8 @@
 #include "vsing/servo/simulate.h"
 
 #include <cmath>
+#include <algorithm>
 #include <random>
-#include <sstream>
 
 #include "vsing/core/cylinder.h"
 #include "vsing/core/interaction.h"
@@ -11,6 +11,28 @@
 #include "vsing/servo/p3p.h"
 
 namespace vsing::servo {
+
+namespace {
+// The P3P solutions depend only on the points and the desired image: a campaign's runs share them, and the
+// 4,000-sample scan costs more than hundreds of control steps. Cached per thread, keyed on the exact inputs
+// (so the results are those of a fresh solve).
+const std::vector<Pose>& p3p_cached(const Points3& points, const VecX& xy) {
+  thread_local bool have = false;
+  thread_local Points3 key_points;
+  thread_local VecX key_xy;
+  thread_local std::vector<Pose> sols;
+  const bool same = have && key_points.size() == points.size() && key_xy.size() == xy.size() && key_xy == xy &&
+                    std::equal(points.begin(), points.end(), key_points.begin(),
+                               [](const Vec3& a, const Vec3& b) { return a == b; });
+  if (!same) {
+    sols = p3p_solutions(points, xy);
+    key_points = points;
+    key_xy = xy;
+    have = true;
+  }
+  return sols;
+}
+}  // namespace
 
 void SimConfig::validate() const {
   if (points.size() < 3) throw Error("the servo needs at least three object points");
@@ -20,6 +42,7 @@ void SimConfig::validate() const {
   if (!(duration > 0) || !std::isfinite(duration)) throw Error("duration must be > 0, found " + std::to_string(duration));
   if (duration / dt > 1e7) throw Error("duration / dt exceeds 1e7 steps");
   if (!(convergence_threshold > 0)) throw Error("convergence_threshold must be > 0");
+  if (log_stride < 0) throw Error("log_stride must be >= 0, found " + std::to_string(log_stride));
   if (noise.image_sigma < 0 || noise.depth_sigma < 0 || !(noise.depth_bias > -1))
     throw Error("noise: image_sigma and depth_sigma must be >= 0 and depth_bias > -1");
   controller.validate();
@@ -52,8 +75,12 @@ SimResult simulate(const SimConfig& cfg, const Pose& w_T_start) {
   (void)observe(T, cfg.points);  // BehindCameraError for a bad start
   const long max_steps = static_cast<long>(std::ceil(cfg.duration / cfg.dt - 1e-9));
   std::vector<char> inside(n, 1);
-  MatX6 L_meas;
+  MatX6 L_meas, L(2 * n, 6);
   Features f, fm;
+  // One record reused every step (its vectors keep their storage); copied into the log at the stride.
+  StepRecord rec;
+  bool have_prev = false, last_logged = false;
+  double prev_t = 0, prev_d = 0;
   sm.min_abs_distance = std::numeric_limits<double>::infinity();
   sm.min_sigma_min = std::numeric_limits<double>::infinity();
   for (long k = 0; k <= max_steps; ++k) {
@@ -63,14 +90,13 @@ SimResult simulate(const SimConfig& cfg, const Pose& w_T_start) {
       tr.events.push_back({t, "behind_camera", "a point went behind the camera: run stopped"});
       break;
     }
-    StepRecord rec;
     rec.t = t;
     rec.w_T_c = T;
     rec.xy = f.xy;
     rec.e = f.xy - scene.desired.xy;
     rec.e_norm = rec.e.norm();
     rec.e_max = rec.e.cwiseAbs().maxCoeff();
-    const MatX6 L = interaction_matrix(f);
+    for (int i = 0; i < n; ++i) L.middleRows<2>(2 * i) = interaction_point(f.xy[2 * i], f.xy[2 * i + 1], f.Z[i]);
     const Metrics mt = compute_metrics(L, scene.s);
     rec.sigma_min = mt.sigma_min();
     rec.det_L = mt.det_L;
@@ -129,27 +155,29 @@ SimResult simulate(const SimConfig& cfg, const Pose& w_T_start) {
     sm.min_sigma_min = std::min(sm.min_sigma_min, rec.sigma_min);
     sm.peak_v_classical = std::max(sm.peak_v_classical, rec.v_classical.norm());
     sm.peak_v = std::max(sm.peak_v, rec.v.norm());
-    if (cyl && !tr.steps.empty()) {
-      const double d0 = tr.steps.back().cyl_distance, d1 = rec.cyl_distance;
+    if (cyl && have_prev) {
+      const double d0 = prev_d, d1 = rec.cyl_distance;
       if ((d0 < 0 && d1 >= 0) || (d0 >= 0 && d1 < 0)) {
-        const double tc = tr.steps.back().t + cfg.dt * d0 / (d0 - d1);
+        const double tc = prev_t + cfg.dt * d0 / (d0 - d1);
         ++sm.crossings;
         sm.crossing_times.push_back(tc);
-        std::ostringstream os;
-        os << (d0 < 0 ? "inside -> outside" : "outside -> inside");
-        tr.events.push_back({tc, "cylinder_crossing", os.str()});
+        tr.events.push_back({tc, "cylinder_crossing", d0 < 0 ? "inside -> outside" : "outside -> inside"});
       }
     }
-    tr.steps.push_back(std::move(rec));
+    have_prev = true;
+    prev_t = rec.t;
+    prev_d = rec.cyl_distance;
+    ++sm.steps;
+    last_logged = cfg.log_stride > 0 && k % cfg.log_stride == 0;
+    if (last_logged) tr.steps.push_back(rec);
     if (converged_now && cfg.stop_at_convergence) break;
     if (k < max_steps) T = T.moved(st.v, cfg.dt);
   }
-  sm.steps = static_cast<int>(tr.steps.size());
-  if (!tr.steps.empty()) {
-    const StepRecord& last = tr.steps.back();
-    sm.final_error = last.e_norm;
-    sm.final_error_max = last.e_max;
-    sm.final_pose = last.w_T_c;
+  if (sm.steps > 0) {
+    if (!last_logged) tr.steps.push_back(rec);
+    sm.final_error = rec.e_norm;
+    sm.final_error_max = rec.e_max;
+    sm.final_pose = rec.w_T_c;
   } else {
     sm.final_pose = T;
   }
@@ -157,7 +185,7 @@ SimResult simulate(const SimConfig& cfg, const Pose& w_T_start) {
   if (!std::isfinite(sm.min_sigma_min)) sm.min_sigma_min = 0;
   sm.final_position_error = (sm.final_pose.w_c - cfg.w_T_desired.w_c).norm();
   if (n == 3) {
-    const auto sols = p3p_solutions(cfg.points, scene.desired.xy);
+    const std::vector<Pose>& sols = p3p_cached(cfg.points, scene.desired.xy);
     sm.p3p_solutions = static_cast<int>(sols.size());
     auto nearest = [&](const Vec3& c) {
       int best = -1;

@@ -31,6 +31,9 @@ struct SimConfig {
   bool stop_at_convergence = true;
   SimNoise noise;
   double classical_gain = -1;     ///< gain of the logged v = −λ L⁺ e; < 0: the visual task's gain
+  /// Per-step log: every log_stride-th step (k % log_stride == 0) and the last one; 0: only the last.
+  /// Events and the summary see every step whatever the stride (campaigns keep only what they store).
+  int log_stride = 1;
   /// Throws vsing::Error (dt ≤ 0, duration ≤ 0, too few points, a desired pose with a point behind the camera).
   void validate() const;
 };
@@ -79,6 +82,10 @@ struct Summary {
   bool at_desired_pose = false; ///< converged and the nearest solution is the desired pose
   double final_position_error = 0;  ///< ‖c_final − c_desired‖
   Pose final_pose;
+  /// No cylinder crossing during the run.
+  bool avoids_cylinder() const { return crossings == 0; }
+  /// Avoided the cylinder and reached the desired pose (not another P3P solution).
+  bool success() const { return avoids_cylinder() && at_desired_pose; }
 };
 
 struct Trajectory {

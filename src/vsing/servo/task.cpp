@@ -22,17 +22,17 @@ std::string to_string(InteractionAt a) {
   return "?";
 }
 MetricDerivative parse_metric_derivative(const std::string& name) {
-  if (name == "paper") return MetricDerivative::Paper;
+  if (name == "depth_held" || name == "paper") return MetricDerivative::DepthHeld;
   if (name == "full") return MetricDerivative::Full;
-  throw Error("unknown derivative '" + name + "': expected one of paper, full");
+  throw Error("unknown derivative '" + name + "': expected one of depth_held, full (old spelling: paper)");
 }
 MetricNormalization parse_metric_normalization(const std::string& name) {
-  if (name == "paper") return MetricNormalization::Paper;
+  if (name == "proportional" || name == "paper") return MetricNormalization::Proportional;
   if (name == "log_rate") return MetricNormalization::LogRate;
-  throw Error("unknown normalization '" + name + "': expected one of paper, log_rate");
+  throw Error("unknown normalization '" + name + "': expected one of proportional, log_rate (old spelling: paper)");
 }
-std::string to_string(MetricDerivative d) { return d == MetricDerivative::Paper ? "paper" : "full"; }
-std::string to_string(MetricNormalization n) { return n == MetricNormalization::Paper ? "paper" : "log_rate"; }
+std::string to_string(MetricDerivative d) { return d == MetricDerivative::DepthHeld ? "depth_held" : "full"; }
+std::string to_string(MetricNormalization n) { return n == MetricNormalization::Proportional ? "proportional" : "log_rate"; }
 
 double cost_weight(const Task& t) {
   if (auto* r = dynamic_cast<const RegularizationTask*>(&t)) return r->quadratic_weight();
@@ -64,8 +64,9 @@ bool uses_log_value(const ActiveVisionSpec& s) {
 }  // namespace
 
 void ActiveVisionTask::update(const TaskInput& in, TaskRows& out) const {
-  const MetricGradient g = metric_gradient(in.f, in.scene.s, spec_.metric);
-  Row6 d = spec_.derivative == MetricDerivative::Paper ? g.d_v_paper : g.d_v_full;
+  metric_gradient(in.f, in.scene.s, spec_.metric, grad_, &warm_);
+  const MetricGradient& g = grad_;
+  Row6 d = spec_.derivative == MetricDerivative::DepthHeld ? g.d_v_paper : g.d_v_full;
   const double m = g.value;
   const double am = std::abs(m);
   out.metric = m;
@@ -74,7 +75,7 @@ void ActiveVisionTask::update(const TaskInput& in, TaskRows& out) const {
   out.J.resize(1, 6);
   out.r.resize(1);
   double rate;
-  if (spec_.normalization == MetricNormalization::Paper) {
+  if (spec_.normalization == MetricNormalization::Proportional) {
     rate = gain() * am;
   } else if (spec_.metric.kind == MetricKind::LogDet) {
     rate = gain();
@@ -94,7 +95,7 @@ void ActiveVisionTask::update(const TaskInput& in, TaskRows& out) const {
 
 std::optional<VecX> ActiveVisionTask::quantity(const ServoScene& scene, const Pose& w_T_c, const Pose& w_T_lin) const {
   Features f = observe(w_T_c, scene.points);
-  if (spec_.derivative == MetricDerivative::Paper) f.Z = observe(w_T_lin, scene.points).Z;  // eq. (15): Z held
+  if (spec_.derivative == MetricDerivative::DepthHeld) f.Z = observe(w_T_lin, scene.points).Z;  // eq. (15): Z held
   const double m = metric_value(f, scene.s, spec_.metric);
   VecX q(1);
   if (uses_log_value(spec_)) {

@@ -81,10 +81,13 @@ class VisualTask : public Task {
   InteractionAt at_;
 };
 
-/// The derivative of m(F) in v: eq. (15) (depths held, L_F L) or the full one (with the depth change).
-enum class MetricDerivative { Paper, Full };
-/// ṁ = λ m (eq. 16 with e_F = 1/m) or d(log m)/dt = λ (scale-free: (ṁ/m) = λ).
-enum class MetricNormalization { Paper, LogRate };
+/// The derivative of m(F) in v: eq. (15) with the depths held ("depth_held", the paper's L_F L; old spelling
+/// "paper") or the full one with the depth change ("full").
+enum class MetricDerivative { DepthHeld, Full, Paper = DepthHeld };
+/// ṁ = λ m ("proportional": eq. 16 with e_F = 1/m; old spelling "paper") or d(log m)/dt = λ ("log_rate":
+/// scale-free, ṁ/m = λ).
+enum class MetricNormalization { Proportional, LogRate, Paper = Proportional };
+/// Names: "depth_held" / "full", "proportional" / "log_rate"; the old "paper" is accepted for either.
 MetricDerivative parse_metric_derivative(const std::string& name);
 MetricNormalization parse_metric_normalization(const std::string& name);
 std::string to_string(MetricDerivative d);
@@ -92,11 +95,11 @@ std::string to_string(MetricNormalization n);
 
 struct ActiveVisionSpec {
   MetricSpec metric;
-  MetricDerivative derivative = MetricDerivative::Paper;
-  MetricNormalization normalization = MetricNormalization::Paper;
+  MetricDerivative derivative = MetricDerivative::DepthHeld;
+  MetricNormalization normalization = MetricNormalization::Proportional;
 };
 
-/// Eq. (16): one row. Paper normalization: J = dm/dv, r = λ|m| (|m| so log det < 0 still asks for growth);
+/// Eq. (16): one row. Proportional normalization: J = dm/dv, r = λ|m| (|m| so log det < 0 still asks for growth);
 /// log rate: J = (dm/dv)/|m|, r = λ; for metric logdet, already a logarithm, log rate means J = dm/dv,
 /// r = λ. e = 1/m. Non-finite derivatives (log det on the cylinder) make the row inactive (degenerate).
 class ActiveVisionTask : public Task {
@@ -107,9 +110,15 @@ class ActiveVisionTask : public Task {
   void update(const TaskInput& in, TaskRows& out) const override;
   std::optional<VecX> quantity(const ServoScene& scene, const Pose& w_T_c, const Pose& w_T_lin) const override;
   const ActiveVisionSpec& spec() const { return spec_; }
+  /// How λ_min was computed so far (warm-started inverse iteration or the full eigen-solver).
+  const EigenWarmStart& eigen_warm_start() const { return warm_; }
 
  private:
   ActiveVisionSpec spec_;
+  // Scratch and the previous smallest eigenvector: a task belongs to one controller, i.e. to one run on one
+  // thread, so update() may carry them from step to step.
+  mutable MetricGradient grad_;
+  mutable EigenWarmStart warm_;
 };
 
 /// Eq. (18): e_pos = c_R_w (c_goal − c), J = [I₃ 0], r = λ e_pos (moves the centre toward the goal).

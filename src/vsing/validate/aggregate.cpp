@@ -6,6 +6,9 @@
 #include <functional>
 #include <sstream>
 
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 namespace vsing::validate {
 
 namespace {
@@ -69,20 +72,35 @@ std::string fmt_est(const Estimate& e, bool percent = false) {
   if (percent) return fmt(100 * e.value, 3) + "% [" + fmt(100 * e.lo, 3) + ", " + fmt(100 * e.hi, 3) + "]";
   return fmt(e.value) + " [" + fmt(e.lo) + ", " + fmt(e.hi) + "]";
 }
+
+std::uint64_t name_hash(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a
+  for (unsigned char ch : s) {
+    h ^= ch;
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
 }  // namespace
 
-std::vector<ControllerStats> aggregate(const Campaign& c, const std::vector<RunRecord>& records) {
-  std::vector<ControllerStats> out;
+std::vector<ControllerStats> aggregate(const Campaign& c, const std::vector<RunRecord>& records, int threads) {
+  std::vector<ControllerStats> out(c.controllers.size());
+  // Records of each controller, in record order.
+  std::vector<std::vector<const RunRecord*>> by(c.controllers.size());
+  for (const auto& r : records)
+    if (r.controller >= 0 && r.controller < static_cast<int>(by.size())) by[static_cast<std::size_t>(r.controller)].push_back(&r);
   const Stat med = [](const std::vector<double>& v) { return quantile_sorted(v, 0.5); };
   const Stat p95 = [](const std::vector<double>& v) { return quantile_sorted(v, 0.95); };
   const Stat avg = [](const std::vector<double>& v) { return mean(v); };
-  for (std::size_t k = 0; k < c.controllers.size(); ++k) {
+  auto one = [&](std::size_t k) {
     ControllerStats s;
     s.name = c.controllers[k].name;
-    std::vector<double> succ, avoid, pvc, pv, dmin, smin, tconv;
-    for (const auto& r : records) {
-      if (r.controller != static_cast<int>(k)) continue;
+    std::vector<double> succ, avoid, other, notconv, pvc, pv, dmin, smin, tconv;
+    for (const RunRecord* rp : by[k]) {
+      const RunRecord& r = *rp;
       ++s.runs;
+      other.push_back(r.outcome == Outcome::OtherSolution);
+      notconv.push_back(r.outcome == Outcome::NotConverged || r.outcome == Outcome::BehindCamera);
       succ.push_back(r.outcome == Outcome::Desired);
       avoid.push_back(r.crossings == 0);
       s.converged += r.converged;
@@ -103,7 +121,7 @@ std::vector<ControllerStats> aggregate(const Campaign& c, const std::vector<RunR
       s.not_converged /= n;
       s.behind_camera /= n;
       s.left_fov /= n;
-      const std::uint64_t base = 1000003ULL * (k + 1);
+      const std::uint64_t base = name_hash(s.name);
       const int B = c.bootstrap;
       s.success = bootstrap(succ, avg, B, c.seed, base + 1);
       s.avoidance = bootstrap(avoid, avg, B, c.seed, base + 2);
@@ -116,10 +134,16 @@ std::vector<ControllerStats> aggregate(const Campaign& c, const std::vector<RunR
       s.p95_min_distance = bootstrap(dmin, [](const std::vector<double>& v) { return quantile_sorted(v, 0.05); }, B, c.seed, base + 8);
       s.median_min_sigma = bootstrap(smin, med, B, c.seed, base + 9);
       s.p95_min_sigma = bootstrap(smin, [](const std::vector<double>& v) { return quantile_sorted(v, 0.05); }, B, c.seed, base + 10);
+      s.other_solution_ci = bootstrap(other, avg, B, c.seed, base + 11);
+      s.not_converged_ci = bootstrap(notconv, avg, B, c.seed, base + 12);
       if (!tconv.empty()) s.median_time_to_converge = quantile(tconv, 0.5);
     }
-    out.push_back(s);
-  }
+    out[k] = s;
+  };
+  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t(0), c.controllers.size(), [&](std::size_t k) { one(k); });
+  });
   return out;
 }
 

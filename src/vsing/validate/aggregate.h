@@ -21,6 +21,8 @@ struct ControllerStats {
   Estimate success;        ///< fraction converged to the desired pose
   Estimate avoidance;      ///< fraction with no cylinder crossing
   double converged = 0, other_solution = 0, not_converged = 0, behind_camera = 0, left_fov = 0;
+  Estimate other_solution_ci;  ///< other_solution with its interval
+  Estimate not_converged_ci;   ///< not converged or a point behind the camera, with its interval
   Estimate median_peak_v_classical, p95_peak_v_classical, median_peak_v, p95_peak_v;
   Estimate median_min_distance, p95_min_distance, median_min_sigma, p95_min_sigma;
   double median_time_to_converge = -1;  ///< over converged runs (-1: none)
@@ -29,8 +31,10 @@ struct ControllerStats {
 /// Linear-interpolation quantile (type 7) of `v` (sorted or not), q in [0, 1]. Precondition: v non-empty.
 double quantile(std::vector<double> v, double q);
 
-/// Per controller, in campaign order; `bootstrap` resamples drawn from (seed, controller) counters.
-std::vector<ControllerStats> aggregate(const Campaign& c, const std::vector<RunRecord>& records);
+/// Per controller, in campaign order; `bootstrap` resamples drawn from (seed, hash of the controller's name)
+/// counters, so a controller's intervals do not depend on its position (grid cells in any order agree).
+/// Controllers are aggregated in parallel (`threads`, 0: all cores); the result does not depend on it.
+std::vector<ControllerStats> aggregate(const Campaign& c, const std::vector<RunRecord>& records, int threads = 0);
 
 nlohmann::json aggregate_json(const Campaign& c, const std::vector<ControllerStats>& stats);
 std::string aggregate_markdown(const std::vector<ControllerStats>& stats);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "vsing/servo/config.h"
 #include "vsing/servo/output.h"
@@ -72,7 +73,7 @@ Campaign parse_campaign(const Scenario& sc) {
   const auto sec = sc.section("validate");
   if (!sec) return c;
   sec->allow_only({"seed", "count", "region", "orientation", "desired", "dt", "duration", "convergence_threshold",
-                   "controllers", "block_size", "cloud_stride", "bootstrap", "pose_check"});
+                   "controllers", "block_size", "cloud_stride", "bootstrap", "pose_check", "frontier"});
   if (sc.points.size() != 3) sec->fail("a validation campaign needs exactly three object points (the cylinder)");
   c.cylinder = sc.cylinder();
   const long seed = sec->integer("seed", 1);
@@ -110,33 +111,69 @@ Campaign parse_campaign(const Scenario& sc) {
 
   const auto items = sec->child("controllers").items();
   if (items.empty()) sec->fail("controllers", "expected at least one controller");
+  std::set<std::string> names;
   for (const auto& it : items) {
-    it.allow_only({"name", "controller", "variants"});
+    it.allow_only({"name", "controller", "variants", "grid"});
     const std::string name = it.string("name");
     if (name.empty()) it.fail("name", "expected a non-empty name");
     for (char ch : name)
       if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'))
         it.fail("name", "expected letters, digits, '_' or '-', found '" + name + "'");
-    servo::ControllerConfig cfg = servo::parse_controller(it.child("controller"), sc, c.sim.w_T_desired.w_c);
+    const YamlSection ctl = it.child("controller");
+    servo::ControllerConfig cfg = servo::parse_controller(ctl, sc, c.sim.w_T_desired.w_c);
     cfg.name = name;
     std::vector<NamedController> add;
-    if (it.boolean("variants", false)) {
-      if (!cfg.active_vision) it.fail("variants", "variants vary the active-vision task: the controller has none");
-      for (auto v : servo::active_vision_variants(cfg)) {
-        std::string vn = name + ":" + v.name;
-        v.name = vn;
-        add.push_back({vn, v});
+    const bool variants = it.boolean("variants", false);
+    if (variants && !cfg.active_vision) it.fail("variants", "variants vary the active-vision task: the controller has none");
+    if (variants || it.has("grid")) {
+      // variants: true is the grid of every metric x derivative x normalization; cells are parsed from the
+      // controller mapping with the cell's values written in, so every value meets the same checks.
+      ControllerGrid g;
+      g.name = name;
+      if (it.has("grid")) g.axes = parse_grid_axes(it.child("grid"), ctl);
+      if (variants)
+        for (auto& a : variant_axes()) g.axes.push_back(a);
+      canonicalize_axes(g.axes, it);
+      g.cells = 1;
+      for (const auto& a : g.axes) {
+        g.cells *= a.size();
+        if (g.cells > 10000) it.fail("grid", "more than 10000 cells");
       }
+      g.first = static_cast<int>(c.controllers.size());
+      const int gi = static_cast<int>(c.grids.size());
+      for (long k = 0; k < g.cells; ++k) {
+        const auto idx = g.cell_index(k);
+        const std::string cn = cell_name(name, g.axes, idx);
+        servo::ControllerConfig cc;
+        try {
+          cc = servo::parse_controller(YamlSection(cell_controller_node(ctl, g.axes, idx), ctl.file(), ctl.path()), sc,
+                                       c.sim.w_T_desired.w_c);
+        } catch (const InputError& e) {
+          it.fail(it.has("grid") ? "grid" : "variants", "cell " + cn + ": " + e.field() + ": " + e.message());
+        }
+        cc.name = cn;
+        add.push_back({cn, cc, gi});
+      }
+      c.grids.push_back(std::move(g));
     } else {
       add.push_back({name, cfg});
     }
     for (auto& a : add) {
-      for (const auto& o : c.controllers)
-        if (o.name == a.name) it.fail("name", "duplicate controller name '" + a.name + "'");
+      if (!names.insert(a.name).second) it.fail("name", "duplicate controller name '" + a.name + "'");
       c.controllers.push_back(std::move(a));
     }
   }
-  if (c.controllers.size() > 10000) sec->fail("controllers", "at most 10000 controllers");
+  if (c.controllers.size() > 10000) sec->fail("controllers", "at most 10000 controllers (grid cells included)");
+  if (auto f = sec->optional_child("frontier")) {
+    f->allow_only({"axis", "min_avoidance", "min_success"});
+    c.frontier.axis = f->string("axis", c.frontier.axis);
+    if (!is_numeric_grid_key(c.frontier.axis))
+      f->fail("axis", "expected a numeric grid key (e.g. active_vision.weight), found '" + c.frontier.axis + "'");
+    c.frontier.min_avoidance = f->number("min_avoidance", c.frontier.min_avoidance);
+    c.frontier.min_success = f->number("min_success", c.frontier.min_success);
+    if (!(c.frontier.min_avoidance >= 0 && c.frontier.min_avoidance <= 1)) f->fail("min_avoidance", "expected a rate in [0, 1]");
+    if (!(c.frontier.min_success >= 0 && c.frontier.min_success <= 1)) f->fail("min_success", "expected a rate in [0, 1]");
+  }
 
   if (auto p = sec->optional_child("pose_check")) {
     p->allow_only({"enabled", "runs", "controllers", "samples", "stride", "sigma", "iterations"});

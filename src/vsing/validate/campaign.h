@@ -9,6 +9,7 @@
 
 #include "vsing/io/scenario.h"
 #include "vsing/servo/simulate.h"
+#include "vsing/validate/grid.h"
 
 namespace vsing::validate {
 
@@ -41,6 +42,7 @@ struct OrientationPolicy {
 struct NamedController {
   std::string name;
   servo::ControllerConfig config;
+  int grid = -1;  ///< index in Campaign::grids when this controller is a grid cell
 };
 
 struct PoseCheckSpec {
@@ -66,6 +68,8 @@ struct Campaign {
   int bootstrap = 1000;  ///< bootstrap resamples of the aggregate table
   PoseCheckSpec pose_check;
   Cylinder cylinder;
+  std::vector<ControllerGrid> grids;  ///< controllers with `grid:` or `variants: true` (their cells are controllers)
+  FrontierSpec frontier;
 
   long runs() const { return count * static_cast<long>(controllers.size()); }
 };

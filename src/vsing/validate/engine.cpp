@@ -63,6 +63,8 @@ RunRecord run_one(const Campaign& c, long task, PointCloud* cloud) {
   r.run = task % c.count;
   servo::SimConfig sim = c.sim;
   sim.controller = c.controllers.at(static_cast<std::size_t>(r.controller)).config;
+  // Store only the steps the cloud takes (every cloud_stride-th and the last): the summary sees them all.
+  sim.log_stride = cloud && c.cloud_stride > 0 ? c.cloud_stride : 0;
   const Pose start = start_pose(c, r.run);
   r.start_centre = start.w_c;
   const auto q = start.quaternion();
@@ -88,12 +90,10 @@ RunRecord run_one(const Campaign& c, long task, PointCloud* cloud) {
   r.steps = s.steps;
   r.nonfinite = s.nonfinite;
   if (cloud && c.cloud_stride > 0) {
-    const auto& st = res.trajectory.steps;
-    for (std::size_t k = 0; k < st.size(); ++k) {
-      if (k % static_cast<std::size_t>(c.cloud_stride) != 0 && k + 1 != st.size()) continue;
-      const double v[5] = {static_cast<double>(r.run), static_cast<double>(r.controller), st[k].t, st[k].sigma_min,
-                           st[k].cyl_distance};
-      cloud->add(st[k].w_T_c.w_c, v);
+    for (const auto& step : res.trajectory.steps) {
+      const double v[5] = {static_cast<double>(r.run), static_cast<double>(r.controller), step.t, step.sigma_min,
+                           step.cyl_distance};
+      cloud->add(step.w_T_c.w_c, v);
     }
   }
   return r;

@@ -1,0 +1,431 @@
+// Campaign grids: axes, cells, grid.csv and the frontier.
+#include "vsing/validate/grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "vsing/core/metric_gradient.h"
+#include "vsing/io/csv.h"
+#include "vsing/servo/task.h"
+#include "vsing/validate/aggregate.h"
+
+namespace vsing::validate {
+
+namespace {
+
+struct KeyInfo {
+  std::string path;
+  AxisKind kind;
+  std::vector<std::string> choices;  ///< categorical: the canonical values
+};
+
+// Canonical order: categorical keys first (their values name a cell), then the numeric ones.
+const std::vector<KeyInfo>& key_table() {
+  static const std::vector<KeyInfo> t = {
+      {"active_vision.metric", AxisKind::Categorical, {"trace", "det", "logdet", "lambda_min", "softmin"}},
+      {"active_vision.derivative", AxisKind::Categorical, {"depth_held", "full"}},
+      {"active_vision.normalization", AxisKind::Categorical, {"proportional", "log_rate"}},
+      {"visual.interaction", AxisKind::Categorical, {"current", "desired", "mean"}},
+      {"active_vision.weight", AxisKind::Numeric, {}},
+      {"active_vision.gain", AxisKind::Numeric, {}},
+      {"active_vision.softmin_tau", AxisKind::Numeric, {}},
+      {"active_vision.adaptive.threshold", AxisKind::Numeric, {}},
+      {"active_vision.adaptive.power", AxisKind::Numeric, {}},
+      {"active_vision.adaptive.max_factor", AxisKind::Numeric, {}},
+      {"visual.weight", AxisKind::Numeric, {}},
+      {"visual.gain", AxisKind::Numeric, {}},
+      {"position.weight", AxisKind::Numeric, {}},
+      {"position.gain", AxisKind::Numeric, {}},
+      {"regularization", AxisKind::Numeric, {}},
+      {"velocity_bounds.linear", AxisKind::Numeric, {}},
+      {"velocity_bounds.angular", AxisKind::Numeric, {}},
+      {"fov.margin_px", AxisKind::Numeric, {}},
+      {"fov.gain", AxisKind::Numeric, {}},
+      {"lambda_min.epsilon", AxisKind::Numeric, {}},
+      {"lambda_min.gain", AxisKind::Numeric, {}},
+  };
+  return t;
+}
+
+int key_rank(const std::string& path) {
+  const auto& t = key_table();
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i].path == path) return static_cast<int>(i);
+  return -1;
+}
+
+std::vector<std::string> split_path(const std::string& p) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char ch : p) {
+    if (ch == '.') {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += ch;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+// The canonical spelling of a categorical value (old spellings accepted), or "" when unknown.
+std::string canonical_value(const std::string& path, const std::string& v) {
+  try {
+    if (path == "active_vision.metric") return to_string(parse_metric(v));
+    if (path == "active_vision.derivative") return servo::to_string(servo::parse_metric_derivative(v));
+    if (path == "active_vision.normalization") return servo::to_string(servo::parse_metric_normalization(v));
+    if (path == "visual.interaction") return servo::to_string(servo::parse_interaction_at(v));
+  } catch (const Error&) {
+    return "";
+  }
+  return "";
+}
+
+std::string join(const std::vector<std::string>& v, const std::string& sep) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
+  return s;
+}
+
+std::string short_number(double v, int prec) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", prec, v);
+  return buf;
+}
+
+// Labels of numeric values for names: the fewest significant digits (>= 4) that tell every value apart.
+std::vector<std::string> number_labels(const std::vector<double>& v) {
+  for (int prec = 4; prec <= 17; ++prec) {
+    std::vector<std::string> l;
+    for (double x : v) l.push_back(short_number(x, prec));
+    if (std::set<std::string>(l.begin(), l.end()).size() == l.size()) return l;
+  }
+  std::vector<std::string> l;
+  for (double x : v) l.push_back(format_double(x));
+  return l;
+}
+
+GridAxis parse_axis(const YamlSection& grid, const std::string& path, const YamlSection& base) {
+  const int rank = key_rank(path);
+  if (rank < 0)
+    grid.fail(path, "unknown grid key '" + path + "': expected one of " + join(grid_keys(), ", "));
+  const KeyInfo& info = key_table()[static_cast<std::size_t>(rank)];
+  // The key's section must exist in the controller: a grid varies a task or constraint, it does not add one.
+  const auto parts = split_path(path);
+  YAML::Node sec = YAML::Clone(base.node());  // operator[] on a non-const node may insert: work on a copy
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    if (!sec.IsMap() || !sec[parts[i]] || !sec[parts[i]].IsMap())
+      grid.fail(path, "the controller has no '" + join(std::vector<std::string>(parts.begin(), parts.begin() + static_cast<long>(i) + 1), ".") +
+                          "' section to vary");
+    sec.reset(sec[parts[i]]);  // reset, not '=': assigning a Node overwrites the node it refers to
+  }
+  GridAxis ax;
+  ax.path = path;
+  ax.kind = info.kind;
+  const YamlSection v = grid.child(path);
+  if (info.kind == AxisKind::Categorical) {
+    std::vector<std::string> raw;
+    if (v.is_scalar()) {
+      if (v.as_string() == "all") raw = info.choices;
+      else raw.push_back(v.as_string());
+    } else if (v.is_sequence()) {
+      for (const auto& it : v.items()) raw.push_back(it.as_string());
+    } else {
+      v.fail("expected a list of values or 'all' (one of " + join(info.choices, ", ") + ")");
+    }
+    if (raw.empty()) v.fail("empty axis: expected at least one value (" + join(info.choices, ", ") + ")");
+    for (const auto& r : raw) {
+      const std::string c = canonical_value(path, r);
+      if (c.empty()) v.fail("unknown value '" + r + "': expected one of " + join(info.choices, ", ") + " (or 'all')");
+      if (std::find(ax.labels.begin(), ax.labels.end(), c) != ax.labels.end()) v.fail("value '" + r + "' twice");
+      ax.labels.push_back(c);
+    }
+    return ax;
+  }
+  if (v.is_map()) {
+    v.allow_only({"log", "linear", "n"});
+    const bool lg = v.has("log");
+    if (lg == v.has("linear")) v.fail("expected exactly one of log: [lo, hi] or linear: [lo, hi] (with n)");
+    const std::string kind = lg ? "log" : "linear";
+    const auto r = v.numbers(kind);
+    if (r.size() != 2 || !std::isfinite(r[0]) || !std::isfinite(r[1])) v.fail(kind, "expected a range [lo, hi] of finite numbers");
+    if (lg && !(r[0] > 0 && r[1] > 0)) v.fail(kind, "a log axis needs bounds > 0, found [" + short_number(r[0], 6) + ", " + short_number(r[1], 6) + "]");
+    if (!(r[0] <= r[1])) v.fail(kind, "expected lo <= hi");
+    const long n = v.integer("n");
+    if (n < 1 || n > 10000) v.fail("n", "expected an integer in [1, 10000]");
+    if (n > 1 && r[0] == r[1]) v.fail(kind, "lo == hi with n > 1: every value would be the same");
+    for (long i = 0; i < n; ++i) {
+      double x;
+      if (n == 1) x = r[0];
+      else if (i == n - 1) x = r[1];  // the endpoint exactly, not lo·(hi/lo)^1 with rounding
+      else if (lg) x = r[0] * std::pow(r[1] / r[0], static_cast<double>(i) / static_cast<double>(n - 1));
+      else x = r[0] + (r[1] - r[0]) * static_cast<double>(i) / static_cast<double>(n - 1);
+      ax.numbers.push_back(x);
+    }
+  } else if (v.is_sequence()) {
+    for (const auto& it : v.items()) {
+      const double x = it.as_number();
+      if (!std::isfinite(x)) it.fail("expected a finite number");
+      ax.numbers.push_back(x);
+    }
+    if (ax.numbers.empty()) v.fail("empty axis: expected at least one value");
+  } else {
+    ax.numbers.push_back(v.as_number());
+  }
+  for (std::size_t i = 0; i < ax.numbers.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (ax.numbers[i] == ax.numbers[j]) v.fail("value " + short_number(ax.numbers[i], 17) + " twice");
+  ax.labels = number_labels(ax.numbers);
+  return ax;
+}
+}  // namespace
+
+std::vector<std::string> grid_keys() {
+  std::vector<std::string> k;
+  for (const auto& e : key_table()) k.push_back(e.path);
+  return k;
+}
+
+bool is_numeric_grid_key(const std::string& path) {
+  const int r = key_rank(path);
+  return r >= 0 && key_table()[static_cast<std::size_t>(r)].kind == AxisKind::Numeric;
+}
+
+std::vector<int> ControllerGrid::cell_index(long k) const {
+  std::vector<int> idx(axes.size());
+  for (std::size_t a = axes.size(); a-- > 0;) {
+    idx[a] = static_cast<int>(k % axes[a].size());
+    k /= axes[a].size();
+  }
+  return idx;
+}
+
+std::vector<GridAxis> parse_grid_axes(const YamlSection& grid, const YamlSection& base) {
+  if (!grid.is_map()) grid.fail("expected a map of axes (dotted controller key: values)");
+  std::vector<GridAxis> axes;
+  for (const auto& kv : grid.node()) axes.push_back(parse_axis(grid, kv.first.as<std::string>(), base));
+  if (axes.empty()) grid.fail("expected at least one axis");
+  return axes;
+}
+
+std::vector<GridAxis> variant_axes() {
+  std::vector<GridAxis> out;
+  for (const auto& e : key_table())
+    if (e.path == "active_vision.metric" || e.path == "active_vision.derivative" || e.path == "active_vision.normalization")
+      out.push_back({e.path, AxisKind::Categorical, {}, e.choices});
+  return out;
+}
+
+void canonicalize_axes(std::vector<GridAxis>& axes, const YamlSection& where) {
+  std::stable_sort(axes.begin(), axes.end(),
+                   [](const GridAxis& a, const GridAxis& b) { return key_rank(a.path) < key_rank(b.path); });
+  for (std::size_t i = 1; i < axes.size(); ++i)
+    if (axes[i].path == axes[i - 1].path)
+      where.fail("grid", "the key '" + axes[i].path + "' is varied twice (variants: true already varies the metric, "
+                         "derivative and normalization)");
+}
+
+std::string cell_name(const std::string& base, const std::vector<GridAxis>& axes, const std::vector<int>& idx) {
+  std::vector<std::string> parts;
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    if (axes[a].size() < 2) continue;
+    const std::string& l = axes[a].labels[static_cast<std::size_t>(idx[a])];
+    parts.push_back(axes[a].kind == AxisKind::Categorical ? l : axes[a].path + "=" + l);
+  }
+  return parts.empty() ? base : base + ":" + join(parts, "/");
+}
+
+YAML::Node cell_controller_node(const YamlSection& base, const std::vector<GridAxis>& axes, const std::vector<int>& idx) {
+  YAML::Node root = YAML::Clone(base.node());
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    const auto parts = split_path(axes[a].path);
+    YAML::Node n;
+    n.reset(root);
+    for (std::size_t i = 0; i + 1 < parts.size(); ++i) n.reset(n[parts[i]]);  // reset: '=' would overwrite
+    const auto k = static_cast<std::size_t>(idx[a]);
+    // Numbers with 17 significant digits: they read back as the same double.
+    n[parts.back()] = axes[a].kind == AxisKind::Numeric ? format_double(axes[a].numbers[k]) : axes[a].labels[k];
+  }
+  return root;
+}
+
+namespace {
+std::vector<std::string> axis_union(const std::vector<ControllerGrid>& grids) {
+  std::vector<std::string> u;
+  for (const auto& g : grids)
+    for (const auto& a : g.axes)
+      if (std::find(u.begin(), u.end(), a.path) == u.end()) u.push_back(a.path);
+  std::stable_sort(u.begin(), u.end(), [](const std::string& a, const std::string& b) { return key_rank(a) < key_rank(b); });
+  return u;
+}
+std::string axis_value(const ControllerGrid& g, const std::vector<int>& idx, const std::string& path) {
+  for (std::size_t a = 0; a < g.axes.size(); ++a) {
+    if (g.axes[a].path != path) continue;
+    const auto k = static_cast<std::size_t>(idx[a]);
+    return g.axes[a].kind == AxisKind::Numeric ? format_double(g.axes[a].numbers[k]) : g.axes[a].labels[k];
+  }
+  return "";
+}
+}  // namespace
+
+std::string grid_csv(const std::vector<ControllerGrid>& grids, const std::vector<ControllerStats>& stats) {
+  const auto cols = axis_union(grids);
+  std::ostringstream os;
+  os << "grid,cell";
+  for (const auto& c : cols) os << ',' << c;
+  os << ",runs,success,success_lo,success_hi,avoidance,avoidance_lo,avoidance_hi,other_solution,other_solution_lo,"
+        "other_solution_hi,not_converged,not_converged_lo,not_converged_hi,median_peak_v_classical,"
+        "p95_peak_v_classical,median_convergence_time\n";
+  auto d = [](double v) { return format_double(v); };
+  for (const auto& g : grids) {
+    for (long k = 0; k < g.cells; ++k) {
+      const auto idx = g.cell_index(k);
+      const ControllerStats& s = stats.at(static_cast<std::size_t>(g.first + k));
+      os << g.name << ',' << s.name;
+      for (const auto& c : cols) os << ',' << axis_value(g, idx, c);
+      os << ',' << s.runs << ',' << d(s.success.value) << ',' << d(s.success.lo) << ',' << d(s.success.hi) << ','
+         << d(s.avoidance.value) << ',' << d(s.avoidance.lo) << ',' << d(s.avoidance.hi) << ','
+         << d(s.other_solution_ci.value) << ',' << d(s.other_solution_ci.lo) << ',' << d(s.other_solution_ci.hi) << ','
+         << d(s.not_converged_ci.value) << ',' << d(s.not_converged_ci.lo) << ',' << d(s.not_converged_ci.hi) << ','
+         << d(s.median_peak_v_classical.value) << ',' << d(s.p95_peak_v_classical.value) << ','
+         << d(s.median_time_to_converge) << "\n";
+    }
+  }
+  return os.str();
+}
+
+std::vector<FrontierRow> frontier(const std::vector<ControllerGrid>& grids, const std::vector<ControllerStats>& stats,
+                                  const FrontierSpec& spec) {
+  std::vector<FrontierRow> out;
+  for (const auto& g : grids) {
+    int fa = -1;
+    for (std::size_t a = 0; a < g.axes.size(); ++a)
+      if (g.axes[a].path == spec.axis) fa = static_cast<int>(a);
+    if (fa < 0) continue;
+    // Combinations in order of first appearance (row-major: the grid's own order).
+    std::vector<std::string> combos;
+    std::map<std::string, std::vector<long>> members;
+    for (long k = 0; k < g.cells; ++k) {
+      const auto idx = g.cell_index(k);
+      std::vector<std::string> cv;
+      for (std::size_t a = 0; a < g.axes.size(); ++a)
+        if (g.axes[a].kind == AxisKind::Categorical) cv.push_back(g.axes[a].labels[static_cast<std::size_t>(idx[a])]);
+      const std::string key = cv.empty() ? "all" : join(cv, "/");
+      if (!members.count(key)) combos.push_back(key);
+      members[key].push_back(k);
+    }
+    for (const auto& key : combos) {
+      FrontierRow row;
+      row.grid = g.name;
+      row.combination = key;
+      long pick = -1;
+      for (long k : members[key]) {
+        const ControllerStats& s = stats.at(static_cast<std::size_t>(g.first + k));
+        const double x = g.axes[static_cast<std::size_t>(fa)].numbers[static_cast<std::size_t>(g.cell_index(k)[static_cast<std::size_t>(fa)])];
+        const bool ok = s.avoidance.value >= spec.min_avoidance && s.success.value >= spec.min_success;
+        if (!ok) continue;
+        if (pick < 0) {
+          pick = k;
+          row.value = x;
+          continue;
+        }
+        const ControllerStats& p = stats.at(static_cast<std::size_t>(g.first + pick));
+        if (x < row.value || (x == row.value && (s.success.value > p.success.value ||
+                                                 (s.success.value == p.success.value && s.avoidance.value > p.avoidance.value)))) {
+          pick = k;
+          row.value = x;
+        }
+      }
+      row.found = pick >= 0;
+      if (!row.found) {
+        double best = -1;
+        for (long k : members[key]) {
+          const ControllerStats& s = stats.at(static_cast<std::size_t>(g.first + k));
+          const double score = std::min(s.avoidance.value, s.success.value);
+          const ControllerStats* p = pick >= 0 ? &stats.at(static_cast<std::size_t>(g.first + pick)) : nullptr;
+          if (pick < 0 || score > best ||
+              (score == best && (s.avoidance.value > p->avoidance.value ||
+                                 (s.avoidance.value == p->avoidance.value && s.success.value > p->success.value)))) {
+            pick = k;
+            best = score;
+          }
+        }
+        row.value = g.axes[static_cast<std::size_t>(fa)].numbers[static_cast<std::size_t>(g.cell_index(pick)[static_cast<std::size_t>(fa)])];
+      }
+      const ControllerStats& s = stats.at(static_cast<std::size_t>(g.first + pick));
+      row.cell = s.name;
+      row.success = s.success.value;
+      row.avoidance = s.avoidance.value;
+      const auto idx = g.cell_index(pick);
+      for (std::size_t a = 0; a < g.axes.size(); ++a)
+        if (g.axes[a].kind == AxisKind::Numeric && static_cast<int>(a) != fa && g.axes[a].size() > 1)
+          row.other.emplace_back(g.axes[a].path, g.axes[a].labels[static_cast<std::size_t>(idx[a])]);
+      out.push_back(row);
+    }
+  }
+  return out;
+}
+
+namespace {
+std::string others_text(const FrontierRow& r) {
+  std::vector<std::string> p;
+  for (const auto& [k, v] : r.other) p.push_back(k + "=" + v);
+  return join(p, " ");
+}
+std::string pct(double v) {
+  std::ostringstream os;
+  os.precision(3);
+  os << 100 * v << "%";
+  return os.str();
+}
+}  // namespace
+
+std::string frontier_csv(const std::vector<FrontierRow>& rows, const FrontierSpec& spec) {
+  std::ostringstream os;
+  os << "grid,combination,status," << spec.axis << ",cell,success,avoidance,other_axes\n";
+  for (const auto& r : rows)
+    os << r.grid << ',' << r.combination << ',' << (r.found ? "found" : "none in the grid") << ','
+       << (r.found ? format_double(r.value) : "") << ',' << r.cell << ',' << format_double(r.success) << ','
+       << format_double(r.avoidance) << ',' << others_text(r) << "\n";
+  return os.str();
+}
+
+nlohmann::json frontier_json(const std::vector<FrontierRow>& rows, const FrontierSpec& spec) {
+  nlohmann::json j;
+  j["axis"] = spec.axis;
+  j["min_avoidance"] = spec.min_avoidance;
+  j["min_success"] = spec.min_success;
+  j["rows"] = nlohmann::json::array();
+  for (const auto& r : rows) {
+    nlohmann::json o = {{"grid", r.grid}, {"combination", r.combination}, {"found", r.found},
+                        {"status", r.found ? "found" : "none in the grid"}, {"cell", r.cell},
+                        {"success", r.success}, {"avoidance", r.avoidance}};
+    o[r.found ? "smallest" : "best_cell_value"] = r.value;
+    for (const auto& [k, v] : r.other) o["other_axes"][k] = v;
+    j["rows"].push_back(o);
+  }
+  return j;
+}
+
+std::string frontier_markdown(const std::vector<FrontierRow>& rows, const FrontierSpec& spec) {
+  std::ostringstream os;
+  os << "| grid | categorical values | smallest " << spec.axis << " with avoidance >= " << pct(spec.min_avoidance)
+     << " and success >= " << pct(spec.min_success) << " | success | avoidance | cell |\n|---|---|---|---:|---:|---|\n";
+  for (const auto& r : rows) {
+    std::ostringstream v;
+    v.precision(4);
+    v << r.value;
+    const std::string o = others_text(r);
+    os << "| " << r.grid << " | " << r.combination << " | "
+       << (r.found ? v.str() + (o.empty() ? "" : " (" + o + ")") : "none in the grid (best: " + spec.axis + "=" + v.str() + (o.empty() ? "" : " " + o) + ")")
+       << " | " << pct(r.success) << " | " << pct(r.avoidance) << " | " << r.cell << " |\n";
+  }
+  return os.str();
+}
+
+}  // namespace vsing::validate

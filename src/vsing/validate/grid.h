@@ -1,0 +1,88 @@
+// Parameter grids of a campaign (a controller's `grid:` axes over dotted controller keys): the axes, the
+// Cartesian product of cells (each cell one controller of the campaign, run on the same starts), the table of
+// per-cell rates (grid.csv) and the frontier (smallest w_F that avoids the cylinder and still succeeds).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "vsing/io/yaml_section.h"
+
+namespace vsing::validate {
+
+struct ControllerStats;
+
+enum class AxisKind { Numeric, Categorical };
+
+/// One axis: a controller key by its dotted path (e.g. "active_vision.weight") and its values.
+struct GridAxis {
+  std::string path;
+  AxisKind kind = AxisKind::Numeric;
+  std::vector<double> numbers;      ///< numeric axes
+  std::vector<std::string> labels;  ///< every axis: the values as written into the controller (canonical spelling)
+  int size() const { return static_cast<int>(labels.size()); }
+};
+
+/// A controller with a grid: its axes (in canonical key order, categorical first) and the campaign
+/// controllers its cells became, `first` .. `first + cells - 1`, in row-major order of the axes.
+struct ControllerGrid {
+  std::string name;  ///< the base controller's name
+  std::vector<GridAxis> axes;
+  int first = 0;
+  long cells = 0;
+  /// Axis value indices of cell k (0 ≤ k < cells).
+  std::vector<int> cell_index(long k) const;
+};
+
+/// The frontier question: along `axis`, the smallest value whose cell reaches both rates.
+struct FrontierSpec {
+  std::string axis = "active_vision.weight";
+  double min_avoidance = 0.95;
+  double min_success = 0.95;
+};
+
+/// The dotted keys a grid may vary, numeric and categorical, in canonical order.
+std::vector<std::string> grid_keys();
+bool is_numeric_grid_key(const std::string& path);
+
+/// Reads the `grid:` map of one controller entry. `base` is the controller mapping it varies (the axes'
+/// sections must exist in it); `extra` holds axes added by `variants: true` (categorical, already resolved).
+/// InputError at the axis (file, line, field): unknown key, unknown categorical value, empty axis, a log
+/// axis with a bound <= 0, a value that does not parse, duplicate values.
+std::vector<GridAxis> parse_grid_axes(const YamlSection& grid, const YamlSection& base);
+/// The three categorical axes of `variants: true` (every metric × derivative × normalization).
+std::vector<GridAxis> variant_axes();
+/// Sorts axes into canonical key order; InputError (at `where`) when a key appears twice.
+void canonicalize_axes(std::vector<GridAxis>& axes, const YamlSection& where);
+
+/// The cell's name: base, then ':' and the values of the axes with more than one value ('/'-separated;
+/// categorical values alone, numeric ones as path=value). A grid of one cell keeps the base name.
+std::string cell_name(const std::string& base, const std::vector<GridAxis>& axes, const std::vector<int>& idx);
+/// The base controller mapping with the cell's values written at their dotted paths (a deep copy).
+YAML::Node cell_controller_node(const YamlSection& base, const std::vector<GridAxis>& axes, const std::vector<int>& idx);
+
+/// grid.csv: one row per cell: grid, cell, one column per axis (the union over grids, empty where a grid
+/// lacks it), the rates with their 95 % intervals, peak |v_classical| median/p95, median convergence time.
+std::string grid_csv(const std::vector<ControllerGrid>& grids, const std::vector<ControllerStats>& stats);
+
+struct FrontierRow {
+  std::string grid, combination;  ///< combination: the categorical values joined by '/' ("all" when none)
+  bool found = false;             ///< a cell reaches both rates
+  double value = 0;               ///< the smallest axis value that does (found), else the best cell's value
+  std::string cell;               ///< that cell (found), else the best cell of the combination
+  double success = 0, avoidance = 0;
+  std::vector<std::pair<std::string, std::string>> other;  ///< the cell's other numeric axis values
+};
+
+/// Per grid that has `spec.axis`, per categorical combination: the smallest axis value among cells with
+/// avoidance >= min_avoidance and success >= min_success (ties at that value: the higher success, then
+/// avoidance, then the first cell); when none: "none in the grid" and the best cell, by the higher of
+/// min(avoidance, success), then avoidance, then success.
+std::vector<FrontierRow> frontier(const std::vector<ControllerGrid>& grids, const std::vector<ControllerStats>& stats,
+                                  const FrontierSpec& spec);
+std::string frontier_csv(const std::vector<FrontierRow>& rows, const FrontierSpec& spec);
+nlohmann::json frontier_json(const std::vector<FrontierRow>& rows, const FrontierSpec& spec);
+std::string frontier_markdown(const std::vector<FrontierRow>& rows, const FrontierSpec& spec);
+
+}  // namespace vsing::validate
