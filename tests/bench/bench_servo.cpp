@@ -136,6 +136,7 @@ void lmin_gradient(benchmark::State& st, bool warm_start) {
   st.counters["warm_share"] = warm_start ? static_cast<double>(warm.warm_solves) /
                                                static_cast<double>(std::max(1L, warm.warm_solves + warm.full_solves))
                                          : 0.0;
+  st.counters["iterations"] = static_cast<double>(warm.iterations) / static_cast<double>(std::max(1L, warm.warm_solves));
 }
 void BM_LambdaMinGradientWarm(benchmark::State& st) { lmin_gradient(st, true); }
 void BM_LambdaMinGradientFullEigen(benchmark::State& st) { lmin_gradient(st, false); }

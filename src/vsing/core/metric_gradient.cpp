@@ -156,32 +156,77 @@ void gradient_impl(const Features& f, const VecX& s, const MetricSpec& spec, Met
 }
 }  // namespace
 
+namespace {
+// LDLᵀ factorization of F − σI for 6×6 without pivoting, unrolled at compile time (no square roots; Eigen's
+// generic LLT costs several times more at this size). All pivots > 0 ⇔ F − σI positive definite
+// (Sylvester's inertia): factor() returning true proves σ < λ_min.
+struct Ldlt6 {
+  double l[6][6];
+  double inv_d[6];
+  bool factor(const Mat6& A, double sigma) {
+    double ld[6][6];  // ld[i][k] = l[i][k] d[k]
+    for (int j = 0; j < 6; ++j) {
+      double d = A(j, j) - sigma;
+      for (int k = 0; k < j; ++k) d -= ld[j][k] * l[j][k];
+      if (!(d > 0)) return false;
+      inv_d[j] = 1.0 / d;
+      for (int i = j + 1; i < 6; ++i) {
+        double v = A(i, j);
+        for (int k = 0; k < j; ++k) v -= ld[i][k] * l[j][k];
+        ld[i][j] = v;
+        l[i][j] = v * inv_d[j];
+      }
+    }
+    return true;
+  }
+  Vec6 solve(const Vec6& b) const {
+    double y[6];
+    for (int i = 0; i < 6; ++i) {
+      double v = b[i];
+      for (int k = 0; k < i; ++k) v -= l[i][k] * y[k];
+      y[i] = v;
+    }
+    Vec6 x;
+    for (int i = 5; i >= 0; --i) {
+      double v = y[i] * inv_d[i];
+      for (int k = i + 1; k < 6; ++k) v -= l[k][i] * x[k];
+      x[i] = v;
+    }
+    return x;
+  }
+};
+}  // namespace
+
 void smallest_eigenpair(const Mat6& F, EigenWarmStart& w, double& lambda, Vec6& u) {
   const double scale = F.cwiseAbs().maxCoeff();
   if (w.valid && scale > 0 && F.allFinite()) {
     const double tol = 64 * std::numeric_limits<double>::epsilon() * scale;
-    const Mat6 I = Mat6::Identity();
     Vec6 x = w.u;
     Vec6 Fx = F * x;
     double rho = x.dot(Fx), res = (Fx - rho * x).norm();
     bool converged = res <= tol;
-    Eigen::LLT<Mat6> llt;
-    // Shifted inverse iteration with the shift renewed every step (Rayleigh-quotient-like, quadratic from a
-    // good start): σ = ρ − res is below λ_min when the start is closer to u₁ than the gap; each σ is proven
-    // below λ_min by a successful Cholesky factorization of F − σI (Sylvester's inertia), else σ = −tol
-    // (F ⪰ 0), so the iteration can only converge to the smallest eigenpair.
+    Ldlt6 facs[2];
+    int cur = -1;  // the factorization in use (-1: none yet)
+    double prev_res = res;
+    // Shifted inverse iteration: σ = ρ − res is below λ_min when the start is closer to u₁ than the gap;
+    // every σ is proven below λ_min by a successful factorization of F − σI, else σ = −tol (F ⪰ 0), so the
+    // iteration can only converge to the smallest eigenpair. The shift is renewed (a new factorization)
+    // only while the residual falls slower than 20× per step: along a trajectory one factorization serves.
     for (int it = 0; it < 8 && !converged; ++it) {
-      llt.compute(F - (rho - res - tol) * I);
-      if (llt.info() != Eigen::Success) {
-        llt.compute(F + tol * I);
-        if (llt.info() != Eigen::Success) break;
+      if (cur < 0 || res > 0.05 * prev_res) {
+        const int next = cur == 0 ? 1 : 0;
+        if (facs[next].factor(F, rho - res - tol)) cur = next;
+        else if (cur < 0 && facs[next].factor(F, -tol)) cur = next;
+        else if (cur < 0) break;  // an earlier proven shift stays in use when a renewed one is not proven
       }
-      const Vec6 y = llt.solve(x);
+      const Vec6 y = facs[cur].solve(x);
+      ++w.iterations;
       const double ny = y.norm();
       if (!(ny > 0) || !std::isfinite(ny)) break;
       x = y / ny;
       Fx.noalias() = F * x;
       rho = x.dot(Fx);
+      prev_res = res;
       res = (Fx - rho * x).norm();
       converged = res <= tol;
     }
@@ -189,8 +234,7 @@ void smallest_eigenpair(const Mat6& F, EigenWarmStart& w, double& lambda, Vec6& 
       // rho is an eigenvalue (within res); it is the smallest when F − (rho − m)I is positive definite. A
       // near-double λ_min (m covers it) leaves u anywhere in the pair's plane, as the full solver would.
       const double m = 2 * res + tol + 1e-9 * std::abs(rho);
-      llt.compute(F - (rho - m) * I);
-      if (llt.info() == Eigen::Success) {
+      if (facs[0].factor(F, rho - m)) {
         lambda = std::max(0.0, rho);
         u = x;
         w.u = x;

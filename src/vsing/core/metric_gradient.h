@@ -48,6 +48,7 @@ struct EigenWarmStart {
   bool valid = false;
   Vec6 u = Vec6::Zero();
   long warm_solves = 0, full_solves = 0;  ///< how each call was answered (tests, benchmarks)
+  long iterations = 0;                    ///< inverse-iteration steps over all warm calls
 };
 
 /// Smallest eigenpair (λ, u) of a symmetric positive semi-definite F by shifted inverse iteration from

@@ -31,10 +31,15 @@ void TaskStack::add_constraint(const Row6& a, double bi) {
 void normal_equations(const TaskStack& stack, Mat6& H, Vec6& g) {
   H.setZero();
   g.setZero();
+  // Row by row: fixed-size rank-one updates (the dynamic-row products cost several times more here).
   for (const auto& t : stack.tasks) {
     const TaskRows& r = *t.rows;
-    H.noalias() += t.weight * (r.J.transpose() * r.J);
-    g.noalias() -= t.weight * (r.J.transpose() * r.r);
+    for (int i = 0; i < r.J.rows(); ++i) {
+      const Row6 j = r.J.row(i);
+      const Row6 wj = t.weight * j;
+      H.noalias() += wj.transpose() * j;
+      g.noalias() -= r.r[i] * wj.transpose();
+    }
   }
 }
 

@@ -34,10 +34,7 @@ MetricNormalization parse_metric_normalization(const std::string& name) {
 std::string to_string(MetricDerivative d) { return d == MetricDerivative::DepthHeld ? "depth_held" : "full"; }
 std::string to_string(MetricNormalization n) { return n == MetricNormalization::Proportional ? "proportional" : "log_rate"; }
 
-double cost_weight(const Task& t) {
-  if (auto* r = dynamic_cast<const RegularizationTask*>(&t)) return r->quadratic_weight();
-  return t.weight();
-}
+double cost_weight(const Task& t) { return t.cost_weight(); }
 
 // ---- visual servoing (eq. 6) ----
 void VisualTask::update(const TaskInput& in, TaskRows& out) const {

@@ -56,6 +56,8 @@ class Task {
   virtual std::optional<VecX> quantity(const ServoScene& scene, const Pose& w_T_c, const Pose& w_T_lin) const = 0;
   double weight() const { return weight_; }
   double gain() const { return gain_; }
+  /// The weight of ½‖J v − r‖² in the cost (the regularization's 2w, the weight otherwise).
+  virtual double cost_weight() const { return weight_; }
   void set_weight(double w) { weight_ = w; }
 
  private:
