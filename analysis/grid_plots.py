@@ -47,7 +47,7 @@ def heat_maps(d, axes, rows, x_axis=None, y_axis=None):
     written = []
     grids = distinct([r["grid"] for r in rows], False)
     for key, title in (("avoidance", "avoidance (no cylinder crossing)"),
-                       ("success", "success (no crossing, desired pose reached)")):
+                       ("success", "success (desired pose reached)")):
         panels = []
         for g in grids:
             sel = [r for r in rows if r["grid"] == g]

@@ -82,7 +82,8 @@ CampaignRun run_and_write(const Campaign& c, const std::filesystem::path& dir, c
 std::string scalar_text(const nlohmann::json& v);
 
 void log_summary(std::ostream& os, const std::string& prefix, const nlohmann::json& s) {
-  for (const auto& [name, v] : s.value("per_controller", nlohmann::json::object()).items())
+  const nlohmann::json per = s.value("per_controller", nlohmann::json::object());  // a named copy: items() refers to it
+  for (const auto& [name, v] : per.items())
     os << prefix << name << ": success " << 100 * v["success_rate"].get<double>() << "%, avoidance "
        << 100 * v["avoidance_rate"].get<double>() << "%, other P3P solution " << 100 * v["other_solution_rate"].get<double>()
        << "%, median peak |v_classical| " << v["median_peak_v_classical"].get<double>() << "\n";

@@ -191,7 +191,7 @@ validate:                         # a small validation campaign (vsing validate;
     - name: av                    # the grid: every metric x derivative x normalization x w_F on the same starts;
       variants: true              # frontier.csv answers: from which w_F on does each task avoid and still succeed?
       grid:
-        active_vision.weight: [0.001, 0.01, 0.1]
+        active_vision.weight: [0.001, 0.01]
       controller:
         visual: {weight: 1.0, gain: 1.0}
         active_vision: {weight: 0.01, gain: 0.1, metric: lambda_min, derivative: full, normalization: log_rate}
