@@ -37,13 +37,21 @@ std::pair<int, int> parse_shard(const std::string& s) {
   }
 }
 
-// Runs the campaign's figures script; `add` receives each PNG it wrote (relative to dir) once drawn.
+// Runs the campaign's figures scripts; `add` receives each PNG they wrote (relative to dir) once drawn.
 void figures(const std::filesystem::path& dir, std::function<void(const OutputFile&)> add) {
   run_analysis_script("validate_plots.py", {dir.string()}, [dir, add] {
     const std::pair<const char*, const char*> figs[] = {
         {"outcomes_by_start.png", "validate: start positions over the circumcircle, coloured by outcome, per controller"},
         {"distributions.png", "validate: distributions of peak |v_classical|, peak |v|, min |d| and min sigma_min"},
         {"pose_check.png", "validate: empirical pose-estimation MSE / Cramer-Rao bound against the distance to the cylinder"}};
+    for (const auto& [f, d] : figs)
+      if (std::filesystem::exists(dir / f)) add({f, "png", d});
+  });
+  if (!std::filesystem::exists(dir / "grid.csv")) return;
+  run_analysis_script("grid_plots.py", {dir.string()}, [dir, add] {
+    const std::pair<const char*, const char*> figs[] = {
+        {"grid_avoidance.png", "validate: heat maps of the avoidance rate over the grid's axes"},
+        {"grid_success.png", "validate: heat maps of the success rate over the grid's axes"}};
     for (const auto& [f, d] : figs)
       if (std::filesystem::exists(dir / f)) add({f, "png", d});
   });
@@ -64,16 +72,29 @@ CampaignRun run_and_write(const Campaign& c, const std::filesystem::path& dir, c
   Campaign cc = c;
   if (!pose_check) cc.pose_check.enabled = false;
   const auto pc = run_pose_check(cc, eo.threads);
-  cr.outputs = write_campaign_outputs(cc, cr.engine, pc, dir);
+  cr.outputs = write_campaign_outputs(cc, cr.engine, pc, dir, eo.threads);
   cr.outputs.summary["seconds"] = cr.seconds;
   return cr;
 }
 
+std::string scalar_text(const nlohmann::json& v);
+
 void log_summary(std::ostream& os, const std::string& prefix, const nlohmann::json& s) {
-  for (const auto& [name, v] : s["per_controller"].items())
+  const nlohmann::json per = s.value("per_controller", nlohmann::json::object());  // a named copy: items() refers to it
+  for (const auto& [name, v] : per.items())
     os << prefix << name << ": success " << 100 * v["success_rate"].get<double>() << "%, avoidance "
        << 100 * v["avoidance_rate"].get<double>() << "%, other P3P solution " << 100 * v["other_solution_rate"].get<double>()
        << "%, median peak |v_classical| " << v["median_peak_v_classical"].get<double>() << "\n";
+  if (s.contains("frontier")) {
+    const auto& f = s["frontier"];
+    os << prefix << "frontier (smallest " << f["axis"].get<std::string>() << " with avoidance >= "
+       << 100 * f["min_avoidance"].get<double>() << "% and success >= " << 100 * f["min_success"].get<double>() << "%):\n";
+    for (const auto& r : f["rows"])
+      os << prefix << "  " << r["grid"].get<std::string>() << " " << r["combination"].get<std::string>() << ": "
+         << (r["found"].get<bool>() ? scalar_text(r["smallest"]) : std::string("none in the grid")) << " (success "
+         << 100 * r["success"].get<double>() << "%, avoidance " << 100 * r["avoidance"].get<double>() << "%, "
+         << r["cell"].get<std::string>() << ")\n";
+  }
   if (s.contains("pose_check"))
     os << prefix << "pose check: the Cramer-Rao bound holds at " << s["pose_check"]["holds"] << " of "
        << s["pose_check"]["points"] << " trajectory points\n";
