@@ -10,22 +10,10 @@
 
 #include "vsing/export/point_cloud.h"
 #include "vsing/reconstruct/cylinder_fit.h"
+#include "vsing/reconstruct/options.h"
 #include "vsing/reconstruct/refine.h"
 
 namespace vsing::reconstruct {
-
-struct ReconstructOptions {
-  AutoBoxOptions box;             ///< the sweep when samples are made on the fly
-  double epsilon_steps = 0.25;    ///< RANSAC inlier threshold, in grid steps (smallest step)
-  double cluster_steps = 3.0;     ///< CGAL cluster_epsilon, in grid steps
-  double polish_steps = 1.0;      ///< polish uses samples within this many steps of the RANSAC guess
-  std::size_t max_ransac_samples = 4000;  ///< RANSACs see a deterministic stride subsample of this size
-  unsigned seed = 1;
-  bool cgal = true, pcl = true;
-  double valley_zero_tol = 0.1;   ///< sigma_min_valleys
-  double sigma_threshold = 0;     ///< scattered σ_min clouds: threshold (0: the 2 % quantile)
-  std::string field;              ///< cloud field to use ("" = automatic)
-};
 
 struct Reconstruction {
   SweepBox box;
@@ -41,6 +29,8 @@ struct Reconstruction {
   const CylinderFit* best() const;
   nlohmann::json report() const;
 };
+
+// Every entry point runs o.validate() first (InputError naming the bad option).
 
 /// Fits and compares, from given samples. `box` bounds the samples (for the mesh and the comparison point).
 Reconstruction reconstruct_from_samples(SingularSamples samples, const SweepBox& box,
