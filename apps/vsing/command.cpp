@@ -78,4 +78,15 @@ void add_threads_option(CLI::App* sub, int& threads) {
   sub->add_option("--threads", threads, "worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
 }
 
+void validate_flags(const std::function<void()>& validate) {
+  try {
+    validate();
+  } catch (const InputError& e) {
+    if (!e.file().empty() || e.field().empty()) throw;
+    std::string flag = "--" + e.field();
+    for (char& c : flag) c = c == '_' ? '-' : c;
+    throw InputError("", 0, flag, e.message());
+  }
+}
+
 }  // namespace vsing::app

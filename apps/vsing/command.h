@@ -52,4 +52,8 @@ std::filesystem::path analysis_dir();
 /// Thread count option shared by the commands ("--threads N", 0 = all cores).
 void add_threads_option(CLI::App* sub, int& threads);
 
+/// Runs a library's validate() on options filled from flags and re-throws its InputError under the flag's
+/// name: field "h_max" becomes "--h-max" (the flags are the scenario keys with '-' for '_').
+void validate_flags(const std::function<void()>& validate);
+
 }  // namespace vsing::app
