@@ -11,6 +11,7 @@
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/pose_csv.h"
 #include "vsing/reconstruct/isolated.h"
+#include "vsing/reconstruct/options.h"
 #include "vsing/reconstruct/reconstruct.h"
 
 namespace vsing::app {
@@ -24,13 +25,6 @@ struct CylinderOptions {
   bool plots = true;
   int threads = 0;
 };
-
-rec::BoxFrame parse_frame(const std::string& s, const std::function<void(const std::string&)>& fail) {
-  if (s == "plane") return rec::BoxFrame::Plane;
-  if (s == "world") return rec::BoxFrame::World;
-  fail("expected 'plane' or 'world', found '" + s + "'");
-  return rec::BoxFrame::Plane;
-}
 
 /// Runs the reconstruction (or, for n >= 4 points, the isolated-singularity search) and writes every output
 /// into `dir`, registering it in `manifest`. Returns the report.
@@ -90,8 +84,9 @@ void run_cylinder(CylinderOptions o) {
     if (pts->size() < 3) throw InputError(o.points, 0, "points", "need at least three points, got " + std::to_string(pts->size()));
   }
   o.r.field = o.field;
-  o.r.box.frame = parse_frame(o.frame, [](const std::string& m) { throw InputError("", 0, "--box-frame", m); });
-  if (!(o.r.box.h_max > o.r.box.h_min)) throw InputError("", 0, "--h-max", "must exceed --h-min");
+  if (auto f = rec::parse_box_frame(o.frame)) o.r.box.frame = *f;
+  else throw InputError("", 0, "--box-frame", "expected 'plane' or 'world', found '" + o.frame + "'");
+  validate_flags([&] { o.r.validate(); });  // the checks of the scenario's reconstruct section
   const std::filesystem::path dir(o.out);
   std::optional<tbb::global_control> limit;
   if (o.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(o.threads));
@@ -138,23 +133,10 @@ RunStageRegistrar stage(30, "cylinder", [](RunContext& rc) {
   const Scenario& sc = rc.scenario;
   std::optional<tbb::global_control> limit;
   if (rc.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(rc.threads));
-  rec::ReconstructOptions o;
-  o.box.cells = 32;
-  bool plots = true;
-  if (auto s = sc.section("reconstruct")) {
-    s->allow_only({"cells", "half_width", "h_min", "h_max", "box_frame", "cgal", "pcl", "seed", "plots"});
-    o.box.cells = static_cast<int>(s->integer("cells", o.box.cells));
-    if (o.box.cells < 4 || o.box.cells > 2000) s->fail("cells", "expected an integer in [4, 2000]");
-    o.box.half_width = s->positive("half_width", o.box.half_width);
-    o.box.h_min = s->number("h_min", o.box.h_min);
-    o.box.h_max = s->number("h_max", o.box.h_max);
-    if (!(o.box.h_max > o.box.h_min)) s->fail("h_max", "must exceed h_min");
-    o.box.frame = parse_frame(s->string("box_frame", "plane"), [&](const std::string& m) { s->fail("box_frame", m); });
-    o.cgal = s->boolean("cgal", true);
-    o.pcl = s->boolean("pcl", true);
-    o.seed = static_cast<unsigned>(s->integer("seed", 1));
-    plots = s->boolean("plots", true);
-  }
+  rec::ReconstructSection rs;
+  if (auto s = sc.section("reconstruct")) rs = rec::parse_reconstruct_section(*s);
+  const rec::ReconstructOptions& o = rs.options;
+  const bool plots = rs.plots;
   const nlohmann::json rep = reconstruct_into(sc.points, "", o, rc.out_dir / "cylinder", "cylinder/", rc.manifest, plots);
   rc.summary["cylinder"] = rep.contains("result") ? rep["result"] : rep;
   rc.log << "  cylinder: " << summary_line(rep) << "\n";
