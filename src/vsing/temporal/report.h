@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "vsing/core/evaluate.h"
+#include "vsing/temporal/options.h"
 #include "vsing/temporal/smoother.h"
 #include "vsing/temporal/trajectory.h"
 
@@ -24,13 +25,6 @@ CovMetrics covariance_metrics(const Mat6& C);
 /// trace Σ 1/λ_i, det 1/det F, λ_max 1/λ_min(F) with λ_min(F) from compute_metrics (accurate near the
 /// cylinder).
 CovMetrics single_image_metrics(const PoseEvaluation& ev, const Mat6& F);
-
-struct TemporalOptions {
-  PriorOptions prior;
-  int window = 10;          ///< steps of the finite-memory causal tracker
-  int monte_carlo = 0;      ///< smoother runs for the empirical check (0: none)
-  std::uint64_t seed = 1;
-};
 
 struct TemporalResult {
   int N = 0;

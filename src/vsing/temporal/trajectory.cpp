@@ -118,10 +118,21 @@ void write_tum(const std::filesystem::path& path, const Trajectory& traj) {
   f.commit();
 }
 
+void TrajectorySpec::validate() const {
+  auto bad = [](const std::string& field, const std::string& message) { throw InputError("", 0, field, message); };
+  if (n < 2) bad("n", "expected an integer >= 2");
+  // The same wording as YamlSection::positive, so YAML and flags are refused alike.
+  const std::pair<const char*, double> positive[] = {
+      {"duration", duration}, {"half_length", half_length}, {"radius", radius}, {"turns", turns}};
+  for (const auto& [field, v] : positive)
+    if (!(v > 0) || !std::isfinite(v)) bad(field, "expected a number > 0, found " + std::to_string(v));
+  if (!std::isfinite(height)) bad("height", "expected a finite number, found " + std::to_string(height));
+  if (!std::isfinite(offset)) bad("offset", "expected a finite number, found " + std::to_string(offset));
+}
+
 Trajectory generate_trajectory(const TrajectorySpec& s, const Cylinder& cyl, const Vec3& first_point,
                                const Vec3& target) {
-  if (s.n < 2) throw Error("a trajectory needs n >= 2 poses");
-  if (!(s.duration > 0)) throw Error("a trajectory needs a duration > 0");
+  s.validate();
   Vec3 e1 = first_point - cyl.center;
   e1 = (e1 - cyl.axis * cyl.axis.dot(e1)).normalized();
   const Vec3 e2 = cyl.axis.cross(e1);

@@ -43,8 +43,12 @@ struct TrajectorySpec {
   double half_length = 2.0;  ///< line: half length, in radii
   double radius = 1.5;       ///< circle: radius in radii
   double turns = 1.0;        ///< circle
+
+  /// Throws InputError("", 0, field, message) for the first bad value, `field` being its scenario key:
+  /// n >= 2, duration, half_length, radius, turns finite and > 0, height and offset finite.
+  void validate() const;
 };
-/// Throws vsing::Error on n < 2, duration ≤ 0, or a pose looking at its own centre.
+/// Throws InputError from spec.validate(), or vsing::Error for a pose looking at its own centre.
 Trajectory generate_trajectory(const TrajectorySpec& spec, const Cylinder& cyl, const Vec3& first_point,
                                const Vec3& target);
 

@@ -1,0 +1,57 @@
+// The options of the temporal analysis and the scenario's `temporal` section (prior, noise, window, Monte
+// Carlo, generated trajectories): plain structs, validate() naming the bad field, and the section's one parser.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vsing/temporal/batch_information.h"
+#include "vsing/temporal/trajectory.h"
+
+namespace vsing {
+class YamlSection;  // vsing/io/yaml_section.h: only the parser needs it, not this header's users
+}
+
+namespace vsing::temporal {
+
+struct TemporalOptions {
+  PriorOptions prior;
+  int window = 10;          ///< steps of the finite-memory causal tracker
+  int monte_carlo = 0;      ///< smoother runs for the empirical check (0: none)
+  std::uint64_t seed = 1;
+
+  /// Throws InputError("", 0, field, message) for the first bad option, `field` being its scenario key:
+  /// process_noise, process_noise_rot (finite, > 0), window (>= 1), monte_carlo (>= 0).
+  void validate() const;
+};
+
+/// A generated trajectory of the section, under its name (the output sub-directory).
+struct NamedTrajectory {
+  std::string name;
+  TrajectorySpec spec;
+};
+
+/// The `temporal` section: the analysis options, the image noise of this stage, the trajectories.
+struct TemporalSection {
+  TemporalOptions options;
+  std::optional<double> sigma;                ///< σ overriding the scenario's noise, normalized units
+  std::vector<NamedTrajectory> trajectories;  ///< empty: the stage runs default_trajectories()
+
+  /// The stage's trajectories when the section lists none: "crossing" (a default line, crossing the
+  /// cylinder twice) and "around" (a default circle outside it).
+  static std::vector<NamedTrajectory> default_trajectories();
+  /// options.validate(), sigma > 0, and every trajectory (field "trajectories[i].KEY"): a name of letters,
+  /// digits, '_', '-', '.' (not "." or ".."), unique, and TrajectorySpec::validate().
+  void validate() const;
+};
+
+/// Parses a `temporal` section (keys prior, process_noise, process_noise_rot, sigma, window, monte_carlo,
+/// seed, trajectories; all optional; process_noise_rot defaults to process_noise). Throws InputError with
+/// the file, the line and the dotted path of the bad field (`s.yaml:5: 'temporal.window': expected an
+/// integer >= 1`), an unknown key included. A section built from text works too:
+/// YamlSection::parse("window: 4", "cli").
+TemporalSection parse_temporal_section(const YamlSection& section);
+
+}  // namespace vsing::temporal
