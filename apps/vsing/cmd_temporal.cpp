@@ -6,6 +6,7 @@
 #include "command.h"
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/pose_csv.h"
+#include "vsing/temporal/options.h"
 #include "vsing/temporal/report.h"
 #include "vsing/temporal/trajectory.h"
 
@@ -43,66 +44,6 @@ EvalContext scene_context(const Scenario& sc, double sigma) {
   return ctx;
 }
 
-struct NamedSpec {
-  std::string name;
-  TrajectorySpec spec;
-};
-
-// The scenario's `temporal` section (README-temporal.md): options, σ override (−1: none), trajectories.
-struct TemporalSection {
-  TemporalOptions opt;
-  double sigma = -1;
-  std::vector<NamedSpec> trajs;
-};
-
-TemporalSection parse_temporal_section(const Scenario& sc) {
-  TemporalSection ts;
-  TemporalOptions& opt = ts.opt;
-  double& sigma = ts.sigma;
-  std::vector<NamedSpec>& trajs = ts.trajs;
-  const auto sec = sc.section("temporal");
-  if (sec) {
-    sec->allow_only({"prior", "process_noise", "process_noise_rot", "sigma", "window", "monte_carlo", "seed", "trajectories"});
-    try {
-      opt.prior.kind = parse_motion_prior(sec->string("prior", "random_walk"));
-    } catch (const InputError&) {
-      throw;
-    } catch (const Error& e) {
-      sec->fail("prior", e.what());
-    }
-    opt.prior.q_trans = sec->positive("process_noise", opt.prior.q_trans);
-    opt.prior.q_rot = sec->positive("process_noise_rot", opt.prior.q_trans);
-    if (sec->has("sigma")) sigma = sec->positive("sigma", 1.0);
-    opt.window = static_cast<int>(sec->integer("window", opt.window));
-    if (opt.window < 1) sec->fail("window", "expected an integer >= 1");
-    opt.monte_carlo = static_cast<int>(sec->integer("monte_carlo", 0));
-    if (opt.monte_carlo < 0) sec->fail("monte_carlo", "expected an integer >= 0");
-    opt.seed = static_cast<std::uint64_t>(sec->integer("seed", 1));
-    if (auto tl = sec->optional_child("trajectories")) {
-      for (const auto& t : tl->items()) {
-        t.allow_only({"name", "kind", "n", "duration", "height", "offset", "half_length", "radius", "turns"});
-        NamedSpec nt;
-        nt.name = t.string("name", "trajectory" + std::to_string(trajs.size() + 1));
-        const std::string kind = t.string("kind", "line");
-        if (kind == "line") nt.spec.kind = TrajectorySpec::Kind::Line;
-        else if (kind == "circle") nt.spec.kind = TrajectorySpec::Kind::Circle;
-        else t.fail("kind", "expected line or circle, found '" + kind + "'");
-        const long n = t.integer("n", nt.spec.n);
-        if (n < 2) t.fail("n", "expected an integer >= 2");
-        nt.spec.n = static_cast<int>(n);
-        nt.spec.duration = t.positive("duration", nt.spec.duration);
-        nt.spec.height = t.number("height", nt.spec.height);
-        nt.spec.offset = t.number("offset", nt.spec.offset);
-        nt.spec.half_length = t.positive("half_length", nt.spec.half_length);
-        nt.spec.radius = t.positive("radius", nt.spec.radius);
-        nt.spec.turns = t.positive("turns", nt.spec.turns);
-        trajs.push_back(nt);
-      }
-    }
-  }
-  return ts;
-}
-
 // Analysis + CSV + JSON + PNG in `dir` (created only once the analysis has succeeded). Returns the summary.
 nlohmann::json analyze_to_dir(const Trajectory& traj, const EvalContext& ctx, const TemporalOptions& opt,
                               double sigma, double exclusion, const std::filesystem::path& dir, bool plot,
@@ -128,9 +69,9 @@ void run_temporal(const TemporalCliOptions& o) {
   const Scenario sc = load_scene(o.points, o.scenario);
   // Defaults: the scenario's temporal section (none with --points), then the command line.
   TemporalSection ts;
-  if (o.points.empty()) ts = parse_temporal_section(sc);
-  else ts.opt.prior.q_trans = ts.opt.prior.q_rot = o.q;
-  TemporalOptions opt = ts.opt;
+  if (!o.points.empty()) ts.options.prior.q_trans = ts.options.prior.q_rot = o.q;
+  else if (auto sec = sc.section("temporal")) ts = parse_temporal_section(*sec);
+  TemporalOptions opt = ts.options;
   if (o.has_prior) opt.prior.kind = parse_motion_prior(o.prior);
   if (o.has_q) opt.prior.q_trans = o.q;
   if (o.has_q_rot) opt.prior.q_rot = o.q_rot;
@@ -138,7 +79,8 @@ void run_temporal(const TemporalCliOptions& o) {
   if (o.has_window) opt.window = o.window;
   if (o.has_mc) opt.monte_carlo = o.monte_carlo;
   if (o.has_seed) opt.seed = o.seed;
-  const double sigma_in = o.has_sigma ? o.sigma : ts.sigma;
+  validate_flags([&] { opt.validate(); });  // the section's values passed it already: a bad one is a flag
+  const double sigma_in = o.has_sigma ? o.sigma : ts.sigma.value_or(-1);
   const EvalContext ctx = scene_context(sc, sigma_in);
   const Trajectory traj = read_trajectory(o.trajectory, o.dt);
   const double sigma = sigma_in > 0 ? sigma_in : 1.0 / std::sqrt(ctx.s[0]);
@@ -166,6 +108,7 @@ void run_generate(const GenOptions& o) {
   if (o.kind == "line") spec.kind = TrajectorySpec::Kind::Line;
   else if (o.kind == "circle") spec.kind = TrajectorySpec::Kind::Circle;
   else throw Error("unknown trajectory kind '" + o.kind + "': expected line or circle");
+  validate_flags([&] { spec.validate(); });  // the checks of the scenario's temporal.trajectories
   const Trajectory tr = generate_trajectory(spec, sc.cylinder(), sc.points[0], sc.centroid());
   const std::filesystem::path out(o.out);
   if (out.has_parent_path()) ensure_writable_dir(out.parent_path());
@@ -226,16 +169,11 @@ RunStageRegistrar stage(50, "temporal", [](RunContext& rc) {
     rc.log << "  temporal: skipped (needs three points)\n";
     return;
   }
-  const TemporalSection ts = parse_temporal_section(sc);
-  TemporalOptions opt = ts.opt;
-  const double sigma = ts.sigma;
-  std::vector<NamedSpec> trajs = ts.trajs;
-  if (trajs.empty()) {
-    trajs.push_back({"crossing", TrajectorySpec{}});
-    TrajectorySpec c;
-    c.kind = TrajectorySpec::Kind::Circle;
-    trajs.push_back({"around", c});
-  }
+  TemporalSection ts;
+  if (auto sec = sc.section("temporal")) ts = parse_temporal_section(*sec);
+  const TemporalOptions& opt = ts.options;
+  const double sigma = ts.sigma.value_or(-1);
+  const std::vector<NamedTrajectory> trajs = ts.trajectories.empty() ? TemporalSection::default_trajectories() : ts.trajectories;
   const EvalContext ctx = scene_context(sc, sigma);
   const double sig = sigma > 0 ? sigma : 1.0 / std::sqrt(ctx.s[0]);
   nlohmann::json all;
