@@ -9,17 +9,21 @@
 
 namespace vsing {
 
-Points3 read_points_csv(const std::filesystem::path& path) {
-  const CsvTable t = CsvTable::read(path);
+Points3 read_points_csv(const std::filesystem::path& path) { return points_from_table(CsvTable::read(path)); }
+
+Points3 points_from_table(const CsvTable& t) {
   const int cx = t.require("X"), cy = t.require("Y"), cz = t.require("Z");
   Points3 pts;
   for (std::size_t r = 0; r < t.rows(); ++r) pts.emplace_back(t.number(r, cx), t.number(r, cy), t.number(r, cz));
-  if (pts.empty()) throw InputError(path.string(), 0, "", "no points: expected at least one row after the header");
+  if (pts.empty()) throw InputError(t.source(), 0, "", "no points: expected at least one row after the header");
   return pts;
 }
 
 std::vector<PoseRecord> read_poses_csv(const std::filesystem::path& path, bool* has_id) {
-  const CsvTable t = CsvTable::read(path);
+  return poses_from_table(CsvTable::read(path), has_id);
+}
+
+std::vector<PoseRecord> poses_from_table(const CsvTable& t, bool* has_id) {
   const int id = t.find("id");
   const char* names[] = {"cx", "cy", "cz", "qw", "qx", "qy", "qz"};
   int col[7];
@@ -35,7 +39,7 @@ std::vector<PoseRecord> read_poses_csv(const std::filesystem::path& path, bool* 
       std::ostringstream msg;
       msg.precision(17);
       msg << "quaternion (qw,qx,qy,qz) has norm " << qn << ", expected a unit quaternion (|norm - 1| <= 1e-6)";
-      throw InputError(path.string(), t.line_of(r), "qw", msg.str());
+      throw InputError(t.source(), t.line_of(r), "qw", msg.str());
     }
     PoseRecord rec;
     if (id >= 0) rec.id = t.cell(r, id);
