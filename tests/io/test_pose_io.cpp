@@ -298,3 +298,33 @@ TEST(PoseIoCli, EvalAndSweepReadEveryFormat) {
   EXPECT_EQ(amb.exit_code, 1);
   EXPECT_NE(amb.err.find("cannot tell the pose format"), std::string::npos) << amb.err;
 }
+
+TEST(PoseIo, LinesOfEveryPoseAndTheCsvTimeColumn) {
+  // Each pose's first line, counted by hand in the texts below (comments and blank lines count).
+  test::TempDir d;
+  test::write_text(d / "a.csv", "# c\nt,cx,cy,cz,qw,qx,qy,qz\n0.5,0,0,1,1,0,0,0\n\n1.5,0,0,2,1,0,0,0\n");
+  test::write_text(d / "a.tum", "# t tx ty tz qx qy qz qw\n0 0 0 1 0 0 0 1\n# gap\n1 0 0 2 0 0 0 1\n");
+  test::write_text(d / "a.kitti", "1 0 0 0 0 1 0 0 0 0 1 1\n\n1 0 0 0 0 1 0 0 0 0 1 2\n");
+  test::write_text(d / "a.vpm", "1 0 0 0\n0 1 0 0\n0 0 1 1\n0 0 0 1\n\n1 0 0 0\n0 1 0 0\n0 0 1 2\n0 0 0 1\n");
+  test::write_text(d / "a.vpp", "0\n0\n1\n0\n0\n0\n0 0 2 0 0 0\n");
+  const std::vector<std::pair<const char*, std::vector<int>>> expected = {
+      {"a.csv", {3, 5}}, {"a.tum", {2, 4}}, {"a.kitti", {1, 3}}, {"a.vpm", {1, 6}}, {"a.vpp", {1, 7}}};
+  for (const auto& [f, lines] : expected) {
+    SCOPED_TRACE(f);
+    EXPECT_EQ(read_pose_list(d / f).lines, lines);
+  }
+  const PoseList csv = read_pose_list(d / "a.csv");
+  EXPECT_EQ(csv.t, (std::vector<double>{0.5, 1.5}));
+  EXPECT_TRUE(read_pose_list(d / "a.kitti").t.empty());
+  test::write_text(d / "b.csv", "t,cx,cy,cz,qw,qx,qy,qz\nsoon,0,0,1,1,0,0,0\n");
+  EXPECT_NE(std::string(read_error(d / "b.csv").what()).find("b.csv:2: 't'"), std::string::npos);
+}
+
+TEST(PoseIo, DetectionFallsBackToAGivenFormat) {
+  test::TempDir d;
+  test::write_text(d / "traj.txt", "0 1 2 3 0 0 0 1\n");
+  test::write_text(d / "poses.txt", "cx,cy,cz,qw,qx,qy,qz\n0,0,1,1,0,0,0\n");
+  EXPECT_EQ(detect_pose_format(d / "traj.txt", PoseFormat::Tum), PoseFormat::Tum);
+  EXPECT_EQ(detect_pose_format(d / "poses.txt", PoseFormat::Tum), PoseFormat::Csv);  // the header still wins
+  EXPECT_EQ(detect_pose_format(d / "x.kitti", PoseFormat::Tum), PoseFormat::Kitti);  // and the extension
+}

@@ -106,6 +106,7 @@ PoseList read_tum(const std::filesystem::path& path) {
     for (int i = 0; i < 8; ++i) v[i] = number(file, tok[i], fields[i]);
     l.t.push_back(v[0]);
     l.poses.push_back({"", checked_quaternion_pose(file, tok[0].line, Vec3(v[1], v[2], v[3]), v[7], v[4], v[5], v[6])});
+    l.lines.push_back(tok[0].line);
   }
   need_poses(file, l);
   return l;
@@ -125,6 +126,7 @@ PoseList read_kitti(const std::filesystem::path& path) {
       t(r) = number(file, tok[4 * r + 3], matrix_field(r, 3));
     }
     l.poses.push_back({"", Pose(checked_rotation(R, file, tok[0].line, "m00"), t)});
+    l.lines.push_back(tok[0].line);
   }
   need_poses(file, l);
   return l;
@@ -171,6 +173,7 @@ PoseList read_visp_matrix(const std::filesystem::path& path) {
                              "' (a file of several save() calls needs a newline after each)");
     const Mat3 c_R_o = checked_rotation(M.topLeftCorner<3, 3>(), file, b[0].line, "m00");
     l.poses.push_back({"", from_c_T_o(c_R_o, M.topRightCorner<3, 1>())});
+    l.lines.push_back(b[0].line);
   }
   need_poses(file, l);
   return l;
@@ -185,6 +188,7 @@ PoseList read_visp_pose_vector(const std::filesystem::path& path) {
     double v[6];
     for (int i = 0; i < 6; ++i) v[i] = number(file, b[i], fields[i]);
     l.poses.push_back({"", from_c_T_o(rotation_from_theta_u(Vec3(v[3], v[4], v[5])), Vec3(v[0], v[1], v[2]))});
+    l.lines.push_back(b[0].line);
   }
   need_poses(file, l);
   return l;
@@ -235,13 +239,14 @@ std::optional<PoseFormat> format_of_extension(const std::filesystem::path& file)
 }
 }  // namespace
 
-PoseFormat detect_pose_format(const std::filesystem::path& file) {
+PoseFormat detect_pose_format(const std::filesystem::path& file, std::optional<PoseFormat> otherwise) {
   if (auto f = format_of_extension(file)) return *f;
   // A CSV under another name (vsing has always read any name as CSV): its header line has commas.
   const auto lines = token_lines(read_text(file));
   if (!lines.empty())
     for (const auto& t : lines[0])
       if (t.text.find(',') != std::string::npos) return PoseFormat::Csv;
+  if (otherwise) return *otherwise;
   unknown_format(file, "extension '" + file.extension().string() + "' and no CSV header");
 }
 
@@ -255,8 +260,14 @@ PoseFormat resolve_pose_format(const std::string& name, const std::filesystem::p
 PoseList read_pose_list(const std::filesystem::path& file, std::optional<PoseFormat> format) {
   switch (format ? *format : detect_pose_format(file)) {
     case PoseFormat::Csv: {
+      const CsvTable table = CsvTable::read(file);
       PoseList l;
-      l.poses = read_poses_csv(file, &l.has_id);
+      l.poses = poses_from_table(table, &l.has_id);
+      const int tc = table.find("t");
+      for (std::size_t r = 0; r < table.rows(); ++r) {
+        l.lines.push_back(table.line_of(r));
+        if (tc >= 0) l.t.push_back(table.number(r, tc));
+      }
       need_poses(file.string(), l);
       return l;
     }

@@ -15,7 +15,7 @@ namespace vsing {
 /// The pose list formats. Every one stores a sequence of rigid transforms; they differ in which transform,
 /// how the rotation is written and whether there is a time or an id.
 enum class PoseFormat {
-  Csv,             ///< vsing's pose CSV: header `[id,]cx,cy,cz,qw,qx,qy,qz` (w_T_c, quaternion of w_R_c)
+  Csv,             ///< vsing's pose CSV: header `[id,]cx,cy,cz,qw,qx,qy,qz` (w_T_c, quaternion of w_R_c), optional `t`
   Tum,             ///< TUM RGB-D / evo: `t tx ty tz qx qy qz qw` per line (w_T_c, qw last)
   Kitti,           ///< KITTI odometry: 12 numbers per line, the 3×4 [w_R_c | w_c] row-major, no time
   VispMatrix,      ///< ViSP vpHomogeneousMatrix::save: 16 numbers per pose (4×4 rows of c_T_o)
@@ -31,9 +31,10 @@ std::string pose_format_choices();
 
 /// The format of a file: by its extension, .csv, .tum, .kitti, .vpm (ViSP matrices), .vpp (ViSP pose
 /// vectors); any other extension (.txt is used by TUM, KITTI and ViSP alike) is read as a pose CSV when its
-/// first line that is not blank or a '#' comment has a comma (a CSV header), else it is an InputError that
-/// names the file and asks for the format.
-PoseFormat detect_pose_format(const std::filesystem::path& file);
+/// first line that is not blank or a '#' comment has a comma (a CSV header), else as `otherwise` when given
+/// (a reader whose files are nearly always one format), else it is an InputError that names the file and
+/// asks for the format.
+PoseFormat detect_pose_format(const std::filesystem::path& file, std::optional<PoseFormat> otherwise = std::nullopt);
 
 /// `name` ("", "auto" or a format name) resolved for `file`: a bad name is an InputError at
 /// (where, 0, field), e.g. ("command line", "--pose-format"); "" and "auto" are detect_pose_format(file).
@@ -44,7 +45,8 @@ PoseFormat resolve_pose_format(const std::string& name, const std::filesystem::p
 struct PoseList {
   std::vector<PoseRecord> poses;  ///< camera poses w_T_c, in file order; ids only from a CSV id column
   bool has_id = false;            ///< the CSV had an id column
-  std::vector<double> t;          ///< one time per pose (TUM); empty for formats without times
+  std::vector<double> t;          ///< one time per pose (TUM, a CSV with a `t` column); else empty
+  std::vector<int> lines;         ///< the file line (from 1) where each pose starts, for later errors
 };
 
 /// Reads a pose list (detect_pose_format when `format` is empty). Errors are InputErrors naming the file,
