@@ -67,6 +67,37 @@ TEST(TemporalTrajectory, BadFilesNameTheLineAndField) {
   EXPECT_THROW(read_trajectory(dir / "missing.tum"), InputError);
 }
 
+TEST(TemporalTrajectory, TimeOrderErrorsNameTheLaterPosesLine) {
+  TempDir dir;
+  auto message = [&](const std::string& name, const std::string& text) {
+    write_text(dir / name, text);
+    try {
+      read_trajectory(dir / name);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  // Line 4 (after a comment and a blank line) repeats the time of line 2.
+  EXPECT_EQ(message("g.tum", "# t tx ty tz qx qy qz qw\n0 0 0 1 0 0 0 1\n\n0 0 0 2 0 0 0 1\n"),
+            (dir / "g.tum").string() + ":4: 't': times must increase strictly: 0 after 0");
+  EXPECT_EQ(message("h.csv", "t,cx,cy,cz,qw,qx,qy,qz\n1,0,0,1,1,0,0,0\n0.5,0,0,2,1,0,0,0\n"),
+            (dir / "h.csv").string() + ":3: 't': times must increase strictly: 0.5 after 1");
+}
+
+TEST(TemporalTrajectory, FormatsWithoutTimesGetTheDefaultStep) {
+  // KITTI rows (3×4 [R | c], identity rotation) carry no time: t_k = k·default_dt.
+  TempDir dir;
+  write_text(dir / "k.kitti", "1 0 0 0 0 1 0 0 0 0 1 1\n1 0 0 0 0 1 0 0 0 0 1 2\n1 0 0 0 0 1 0 0 0 0 1 3\n");
+  const auto tr = read_trajectory(dir / "k.kitti", 0.5);
+  ASSERT_EQ(tr.size(), 3);
+  EXPECT_DOUBLE_EQ(tr.t[2], 1.0);
+  EXPECT_EQ(tr.w_T_c[2].w_c, Vec3(0, 0, 3));
+  // An explicit format reads a file whatever its name.
+  write_text(dir / "k.txt", "1 0 0 0 0 1 0 0 0 0 1 1\n1 0 0 0 0 1 0 0 0 0 1 2\n");
+  EXPECT_EQ(read_trajectory(dir / "k.txt", 1.0, PoseFormat::Kitti).size(), 2);
+}
+
 TEST(TemporalTrajectory, LineCrossesTheCylinderTwiceCircleNever) {
   const Points3 pts = vsing::test::default_points();
   const Cylinder cyl = singularity_cylinder(pts);

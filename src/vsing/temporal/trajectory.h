@@ -1,13 +1,15 @@
-// Camera trajectories for the temporal analysis: timed pose sequences read from TUM or pose-CSV files, written
-// as TUM, and generated (a straight line that crosses the singularity cylinder twice, a circle around it).
+// Camera trajectories for the temporal analysis: timed pose sequences read from pose lists (TUM, pose CSV,
+// ...), written as TUM, and generated (a line that crosses the singularity cylinder twice, a circle around it).
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "vsing/core/cylinder.h"
 #include "vsing/core/pose.h"
+#include "vsing/io/pose_io.h"
 
 namespace vsing::temporal {
 
@@ -17,11 +19,13 @@ struct Trajectory {
   int size() const { return static_cast<int>(w_T_c.size()); }
 };
 
-/// Reads a trajectory file. Format by content: a line with commas is a pose CSV with header
-/// `[id,]cx,cy,cz,qw,qx,qy,qz` and an optional `t` column (without it t_k = k·default_dt); otherwise TUM,
-/// `t tx ty tz qx qy qz qw` per line ('#' comments). Throws InputError (file, line, field) on a bad number,
-/// a non-unit quaternion (|‖q‖ − 1| > 1e-6), times that do not increase strictly, or fewer than 2 poses.
-Trajectory read_trajectory(const std::filesystem::path& path, double default_dt = 1.0);
+/// Reads a trajectory file with read_pose_list (vsing/io/pose_io.h): `format`, else by extension (.csv,
+/// .tum, .kitti, .vpm, .vpp), else a pose CSV when the first line has commas, else TUM `t tx ty tz qx qy qz
+/// qw` ('#' comments). Times: TUM's, a CSV's optional `t` column, else t_k = k·default_dt. Throws
+/// InputError (file, line, field) on a bad number, a non-unit quaternion (|‖q‖ − 1| > 1e-6), times that do
+/// not increase strictly (at the line of the later pose), or fewer than 2 poses.
+Trajectory read_trajectory(const std::filesystem::path& path, double default_dt = 1.0,
+                           std::optional<PoseFormat> format = std::nullopt);
 
 /// Writes TUM `t tx ty tz qx qy qz qw` (17 significant digits), atomically.
 void write_tum(const std::filesystem::path& path, const Trajectory& traj);
