@@ -85,7 +85,7 @@ void validate_flags(const std::function<void()>& validate) {
     if (!e.file().empty() || e.field().empty()) throw;
     std::string flag = "--" + e.field();
     for (char& c : flag) c = c == '_' ? '-' : c;
-    throw InputError("", 0, flag, e.message());
+    throw InputError("command line", 0, flag, e.message());
   }
 }
 
