@@ -11,6 +11,7 @@
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/pose_csv.h"
 #include "vsing/reconstruct/isolated.h"
+#include "vsing/reconstruct/options.h"
 #include "vsing/reconstruct/reconstruct.h"
 
 namespace vsing::app {
@@ -26,13 +27,6 @@ struct CylinderOptions {
   nlohmann::json options;  ///< as given and defaulted (saved in the manifest)
 };
 
-rec::BoxFrame parse_frame(const std::string& s, const std::function<void(const std::string&)>& fail) {
-  if (s == "plane") return rec::BoxFrame::Plane;
-  if (s == "world") return rec::BoxFrame::World;
-  fail("expected 'plane' or 'world', found '" + s + "'");
-  return rec::BoxFrame::Plane;
-}
-
 /// Refuses an automatic box whose grid does not fit in memory (8 bytes per node for the sampled field),
 /// before any work: `--cells 2000` asks for billions of nodes.
 void check_box_memory(const Points3& pts, const rec::ReconstructOptions& o, const std::string& where, const std::string& field) {
@@ -46,25 +40,10 @@ void check_box_memory(const Points3& pts, const rec::ReconstructOptions& o, cons
 }
 
 // The scenario's `reconstruct:` section for the cylinder stage of `vsing run` (a 32-cell box by default).
-rec::ReconstructOptions stage_options(const Scenario& sc, bool& plots) {
-  rec::ReconstructOptions o;
-  o.box.cells = 32;
-  plots = true;
-  if (auto s = sc.section("reconstruct")) {
-    s->allow_only({"cells", "half_width", "h_min", "h_max", "box_frame", "cgal", "pcl", "seed", "plots"});
-    o.box.cells = static_cast<int>(s->integer("cells", o.box.cells));
-    if (o.box.cells < 4 || o.box.cells > 2000) s->fail("cells", "expected an integer in [4, 2000]");
-    o.box.half_width = s->positive("half_width", o.box.half_width);
-    o.box.h_min = s->number("h_min", o.box.h_min);
-    o.box.h_max = s->number("h_max", o.box.h_max);
-    if (!(o.box.h_max > o.box.h_min)) s->fail("h_max", "must exceed h_min");
-    o.box.frame = parse_frame(s->string("box_frame", "plane"), [&](const std::string& m) { s->fail("box_frame", m); });
-    o.cgal = s->boolean("cgal", true);
-    o.pcl = s->boolean("pcl", true);
-    o.seed = static_cast<unsigned>(s->integer("seed", 1));
-    plots = s->boolean("plots", true);
-  }
-  return o;
+rec::ReconstructSection stage_section(const Scenario& sc) {
+  rec::ReconstructSection rs;
+  if (auto s = sc.section("reconstruct")) rs = rec::parse_reconstruct_section(*s);
+  return rs;
 }
 
 /// Runs the reconstruction (or, for n >= 4 points, the isolated-singularity search) and writes every output
@@ -128,9 +107,11 @@ void run_cylinder(CylinderOptions o) {
     if (pts->size() < 3) throw InputError(o.points, 0, "points", "need at least three points, got " + std::to_string(pts->size()));
   }
   o.r.field = o.field;
-  o.r.box.frame = parse_frame(o.frame, [](const std::string& m) { throw InputError("", 0, "--box-frame", m); });
+  if (auto f = rec::parse_box_frame(o.frame)) o.r.box.frame = *f;
+  else throw InputError("", 0, "--box-frame", "expected 'plane' or 'world', found '" + o.frame + "'");
   if (!(o.r.box.h_max > o.r.box.h_min))
     throw InputError("command line", 0, "--h-max", "found " + default_text(o.r.box.h_max) + ", expected a number > --h-min (" + default_text(o.r.box.h_min) + ")");
+  validate_flags([&] { o.r.validate(); });  // the checks of the scenario's reconstruct section
   if (pts && o.samples.empty()) check_box_memory(*pts, o.r, "command line", "--cells");
   const std::filesystem::path dir(o.out);
   check_output_dir(dir);
@@ -180,15 +161,12 @@ CommandRegistrar reg(30, [](CLI::App& root) {
 RunStageRegistrar stage(30, "cylinder", [](RunContext& rc) {
   const Scenario& sc = rc.scenario;
   ThreadLimit limit(rc.threads);
-  bool plots = true;
-  const rec::ReconstructOptions o = stage_options(sc, plots);
-  const nlohmann::json rep = reconstruct_into(sc.points, "", o, rc.out_dir / "cylinder", "cylinder/", rc.manifest, plots && rc.figures);
+  const rec::ReconstructSection rs = stage_section(sc);
+  const nlohmann::json rep = reconstruct_into(sc.points, "", rs.options, rc.out_dir / "cylinder", "cylinder/", rc.manifest, rs.plots && rc.figures);
   rc.summary["cylinder"] = rep.contains("result") ? rep["result"] : rep;
   rc.log << "  cylinder: " << summary_line(rep) << "\n";
 }, [](const Scenario& sc) {
-  bool plots = true;
-  const rec::ReconstructOptions o = stage_options(sc, plots);
-  check_box_memory(sc.points, o, sc.file.string(), "reconstruct.cells");
+  check_box_memory(sc.points, stage_section(sc).options, sc.file.string(), "reconstruct.cells");
 });
 
 }  // namespace

@@ -242,4 +242,15 @@ void clean_stale_temporaries(const std::filesystem::path& dir) {
   if (std::filesystem::is_directory(dir)) remove_stale_temporaries(dir);
 }
 
+void validate_flags(const std::function<void()>& validate) {
+  try {
+    validate();
+  } catch (const InputError& e) {
+    if (!e.file().empty() || e.field().empty()) throw;
+    std::string flag = "--" + e.field();
+    for (char& c : flag) c = c == '_' ? '-' : c;
+    throw InputError("command line", 0, flag, e.message());
+  }
+}
+
 }  // namespace vsing::app

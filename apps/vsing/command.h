@@ -108,4 +108,8 @@ bool use_mpi(bool mpi_flag);
 /// MPI, whose ranks may run on other machines).
 void clean_stale_temporaries(const std::filesystem::path& dir);
 
+/// Runs a library's validate() on options filled from flags and re-throws its InputError under the flag's
+/// name: field "h_max" becomes "--h-max" (the flags are the scenario keys with '-' for '_').
+void validate_flags(const std::function<void()>& validate);
+
 }  // namespace vsing::app

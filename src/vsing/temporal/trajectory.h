@@ -1,13 +1,15 @@
-// Camera trajectories for the temporal analysis: timed pose sequences read from TUM or pose-CSV files, written
-// as TUM, and generated (a straight line that crosses the singularity cylinder twice, a circle around it).
+// Camera trajectories for the temporal analysis: timed pose sequences read from pose lists (TUM, pose CSV,
+// ...), written as TUM, and generated (a line that crosses the singularity cylinder twice, a circle around it).
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "vsing/core/cylinder.h"
 #include "vsing/core/pose.h"
+#include "vsing/io/pose_io.h"
 
 namespace vsing::temporal {
 
@@ -17,11 +19,13 @@ struct Trajectory {
   int size() const { return static_cast<int>(w_T_c.size()); }
 };
 
-/// Reads a trajectory file. Format by content: a line with commas is a pose CSV with header
-/// `[id,]cx,cy,cz,qw,qx,qy,qz` and an optional `t` column (without it t_k = k·default_dt); otherwise TUM,
-/// `t tx ty tz qx qy qz qw` per line ('#' comments). Throws InputError (file, line, field) on a bad number,
-/// a non-unit quaternion (|‖q‖ − 1| > 1e-6), times that do not increase strictly, or fewer than 2 poses.
-Trajectory read_trajectory(const std::filesystem::path& path, double default_dt = 1.0);
+/// Reads a trajectory file with read_pose_list (vsing/io/pose_io.h): `format`, else by extension (.csv,
+/// .tum, .kitti, .vpm, .vpp), else a pose CSV when the first line has commas, else TUM `t tx ty tz qx qy qz
+/// qw` ('#' comments). Times: TUM's, a CSV's optional `t` column, else t_k = k·default_dt. Throws
+/// InputError (file, line, field) on a bad number, a non-unit quaternion (|‖q‖ − 1| > 1e-6), times that do
+/// not increase strictly (at the line of the later pose), or fewer than 2 poses.
+Trajectory read_trajectory(const std::filesystem::path& path, double default_dt = 1.0,
+                           std::optional<PoseFormat> format = std::nullopt);
 
 /// Writes TUM `t tx ty tz qx qy qz qw` (17 significant digits), atomically.
 void write_tum(const std::filesystem::path& path, const Trajectory& traj);
@@ -43,8 +47,12 @@ struct TrajectorySpec {
   double half_length = 2.0;  ///< line: half length, in radii
   double radius = 1.5;       ///< circle: radius in radii
   double turns = 1.0;        ///< circle
+
+  /// Throws InputError("", 0, field, message) for the first bad value, `field` being its scenario key:
+  /// n >= 2, duration, half_length, radius, turns finite and > 0, height and offset finite.
+  void validate() const;
 };
-/// Throws vsing::Error on n < 2, duration ≤ 0, or a pose looking at its own centre.
+/// Throws InputError from spec.validate(), or vsing::Error for a pose looking at its own centre.
 Trajectory generate_trajectory(const TrajectorySpec& spec, const Cylinder& cyl, const Vec3& first_point,
                                const Vec3& target);
 
