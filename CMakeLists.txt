@@ -32,12 +32,14 @@ add_subdirectory(apps)
 
 if(VSING_BUILD_TESTS)
   enable_testing()
+endif()
+if(VSING_BUILD_PYTHON)
+  add_subdirectory(python)  # after enable_testing(): it registers the pytest suite; before tests/, which test it
+endif()
+if(VSING_BUILD_TESTS)
   add_subdirectory(tests)
 elseif(VSING_BUILD_FUZZ)
   add_subdirectory(tests/fuzz)
-endif()
-if(VSING_BUILD_PYTHON)
-  add_subdirectory(python)  # after enable_testing(): it registers the pytest suite
 endif()
 
 include(VsingPackage)

@@ -229,7 +229,7 @@ RunStageRegistrar stage(50, "temporal", [](RunContext& rc) {
   if (auto sec = sc.section("temporal")) ts = parse_temporal_section(*sec);
   (void)scene_context(sc, ts.sigma.value_or(-1));
   for (const auto& nt : ts.trajectories) check_monte_carlo_memory(ts.options.monte_carlo, static_cast<std::size_t>(nt.spec.n), sc.file.string(), "temporal.monte_carlo");
-  if (ts.trajectories.empty()) check_monte_carlo_memory(ts.options.monte_carlo, static_cast<std::size_t>(TrajectorySpec{}.nTrajectorySpec{}.n), sc.file.string(), "temporal.monte_carlo");
+  if (ts.trajectories.empty()) check_monte_carlo_memory(ts.options.monte_carlo, static_cast<std::size_t>(TrajectorySpec{}.n), sc.file.string(), "temporal.monte_carlo");
 });
 
 }  // namespace

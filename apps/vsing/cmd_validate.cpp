@@ -77,7 +77,17 @@ CampaignRun run_and_write(const Campaign& c, const std::filesystem::path& dir, c
   return cr;
 }
 
-std::string scalar_text(const nlohmann::json& v);
+// A number of a summary as short text (4 significant digits), a string as itself.
+std::string scalar_text(const nlohmann::json& v) {
+  if (v.is_number_float()) {
+    std::ostringstream os;
+    os.precision(4);
+    os << v.get<double>();
+    return os.str();
+  }
+  if (v.is_string()) return v.get<std::string>();
+  return v.dump();
+}
 
 void log_summary(std::ostream& os, const std::string& prefix, const nlohmann::json& s) {
   const nlohmann::json per = s.value("per_controller", nlohmann::json::object());  // a named copy: items() refers to it

@@ -4,6 +4,12 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/examples/cpp ${CMAKE_CURRENT_BINARY_DIR}/
 add_test(NAME Docs.CppExampleMatchesNumpy
   COMMAND ${VSING_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_example.py $<TARGET_FILE:vsing_example_minimal>)
 # Files the README links to that are written on other branches of the same change; checked once they exist.
-set(VSING_DOCS_PENDING docs/commands.md docs/results.md docs/python.md docs/report.md docs/robustness.md)
+set(VSING_DOCS_PENDING)  # every linked file exists
 add_test(NAME Docs.ReadmeLinksLengthAndExample
   COMMAND ${VSING_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_readme.py ${PROJECT_SOURCE_DIR} ${VSING_DOCS_PENDING})
+# README's Python example, run as written against the package in the build tree.
+if(TARGET vsing_python)
+  add_test(NAME Docs.ReadmePythonExampleRuns
+    COMMAND ${VSING_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_readme_python.py ${PROJECT_SOURCE_DIR}/README.md)
+  set_tests_properties(Docs.ReadmePythonExampleRuns PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+endif()

@@ -17,9 +17,8 @@ set(_srcs_ply ${_base} ${_io}/atomic_file.cpp ${PROJECT_SOURCE_DIR}/src/vsing/ex
 set(_libs_ply Eigen3::Eigen)
 set(_srcs_pcd ${_srcs_ply} ${PROJECT_SOURCE_DIR}/src/vsing/export/pcd.cpp)
 set(_libs_pcd Eigen3::Eigen vsing_pcl::io)
-set(_srcs_trajectory ${_base} ${_io}/atomic_file.cpp ${PROJECT_SOURCE_DIR}/src/vsing/temporal/trajectory.cpp
-                     ${PROJECT_SOURCE_DIR}/src/vsing/core/pose.cpp)
-set(_libs_trajectory Eigen3::Eigen)
+set(_srcs_trajectory ${PROJECT_SOURCE_DIR}/src/vsing/temporal/trajectory.cpp)  # pose lists: vsing::io's pose_io
+set(_libs_trajectory vsing::io)
 
 foreach(t ${VSING_FUZZ_TARGETS})
   if(VSING_BUILD_FUZZ)
