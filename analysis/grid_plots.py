@@ -122,7 +122,10 @@ def main(argv):
     p.add_argument("dir")
     p.add_argument("--x", default=None, help="axis along x (a grid.csv column)")
     p.add_argument("--y", default=None, help="axis along y (a grid.csv column, or 'categorical values')")
-    a = p.parse_args(argv)
+    try:
+        a = p.parse_args(argv)
+    except SystemExit as e:  # usage errors are returned, not raised: the figure server calls main() in-process
+        return e.code if isinstance(e.code, int) and e.code else 2
     path = os.path.join(a.dir, "grid.csv")
     if not os.path.exists(path):
         print("grid_plots.py: no grid.csv in %s (the campaign has no grid)" % a.dir)

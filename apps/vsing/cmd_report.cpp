@@ -62,10 +62,10 @@ void run_report_command(const ReportOptions& o) {
 
 CommandRegistrar reg(70, [](CLI::App& root) {
   auto o = std::make_shared<ReportOptions>();
-  auto* sub = root.add_subcommand("report", "write report.html (and report.md for a run) from an output directory");
+  auto* sub = root.add_subcommand("report", "write the interactive HTML report (and, for a run, the Markdown report) of an output directory (docs/report.md)");
   sub->add_option("dir", o->dir, "output directory of vsing run, sweep, cylinder, servo, validate or temporal")->required();
-  sub->add_flag("!--no-html", o->html, "skip report.html");
-  sub->add_flag("!--no-markdown", o->markdown, "skip report.md");
+  sub->add_flag("!--no-html", o->html, "skip the HTML page");
+  sub->add_flag("!--no-markdown", o->markdown, "skip the Markdown report");
   sub->callback([o] { run_report_command(*o); });
 });
 

@@ -97,7 +97,7 @@ CommandRegistrar reg(0, [](CLI::App& root) {
   for (const auto& st : run_stages()) names += (names.empty() ? "" : ", ") + st.name;
   sub->add_option("--only", opts->only, "run only these stages (" + names + ")")->delimiter(',');
   add_threads_option(sub, opts->threads);
-  add_no_figures_flag(sub, opts->no_figures, "skip every picture and report.html (report.md is still written)");
+  add_no_figures_flag(sub, opts->no_figures, "skip every picture and the HTML report (the Markdown report is still written)");
   sub->callback([opts, sub] {
     opts->options = options_json(*sub);
     run_main(*opts);

@@ -36,9 +36,11 @@ py::dict evaluate_ctx(const EvalContext& ctx, const PoseArray& poses, int thread
   auto cond = empty<double>({N}), det_L = empty<double>({N}), trace_F = empty<double>({N}), det_F = empty<double>({N}),
        logdet_F = empty<double>({N}), lmin = empty<double>({N}), lmax = empty<double>({N}), cyl = empty<double>({N});
   auto valid = empty<bool>({N});
+  auto reason = empty<std::uint8_t>({N});
   EvalColumns cols{xy.mutable_data(), Z.mutable_data(), sig.mutable_data(), rank.mutable_data(), cond.mutable_data(),
                    det_L.mutable_data(), trace_F.mutable_data(), det_F.mutable_data(), logdet_F.mutable_data(),
-                   lmin.mutable_data(), lmax.mutable_data(), cyl.mutable_data(), valid.mutable_data()};
+                   lmin.mutable_data(), lmax.mutable_data(), cyl.mutable_data(), valid.mutable_data(),
+                   reason.mutable_data()};
   // Blocks of poses, each converted and evaluated by one task into its own rows: the bytes do not depend on
   // the thread count. The first bad pose (lowest row) is reported, whichever task met it.
   constexpr std::size_t kBlock = 2048;
@@ -63,7 +65,7 @@ py::dict evaluate_ctx(const EvalContext& ctx, const PoseArray& poses, int thread
           EvalColumns c = cols;
           const auto o2 = static_cast<std::ptrdiff_t>(lo);
           c.xy += o2 * 2 * n, c.Z += o2 * n, c.sigma += o2 * 6;
-          c.rank += o2, c.valid += o2;
+          c.rank += o2, c.valid += o2, c.reason += o2;
           for (double** p : {&c.cond, &c.det_L, &c.trace_F, &c.det_F, &c.logdet_F, &c.lambda_min_F, &c.lambda_max_F, &c.cyl_distance})
             *p += o2;
           evaluate_poses(local.data(), local.size(), ctx, c);
@@ -77,6 +79,7 @@ py::dict evaluate_ctx(const EvalContext& ctx, const PoseArray& poses, int thread
   d["x"] = xy, d["Z"] = Z, d["sigma"] = sig, d["rank"] = rank, d["cond"] = cond, d["det_L"] = det_L;
   d["trace_F"] = trace_F, d["det_F"] = det_F, d["logdet_F"] = logdet_F, d["lambda_min_F"] = lmin;
   d["lambda_max_F"] = lmax, d["cyl_distance"] = cyl, d["valid"] = valid;
+  d["reason_code"] = reason;
   d["single"] = poses.single;
   return d;
 }

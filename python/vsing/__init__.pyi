@@ -30,6 +30,7 @@ class Evaluation:
     lambda_max_F: NDArray[np.float64]
     cyl_distance: NDArray[np.float64]
     valid: NDArray[np.bool_]
+    reason: NDArray[np.str_]
     @property
     def sigma_min(self) -> NDArray[np.float64]: ...
     def to_dict(self) -> Dict[str, NDArray[Any]]: ...

@@ -18,8 +18,12 @@ class Evaluation:
     ``Z`` (N, n) depths in the camera frame; ``sigma`` (N, 6) singular values of L, descending; ``rank`` (int32,
     -1 where invalid); ``cond``, ``det_L``, ``trace_F``, ``det_F``, ``logdet_F``, ``lambda_min_F``, ``lambda_max_F``
     (float64); ``cyl_distance`` signed distance of the camera centre to the analytic cylinder (metres, NaN unless
-    n = 3); ``valid`` (bool): False when a point is behind the camera, then every number but cyl_distance is NaN.
+    n = 3); ``valid`` (bool): False when a point is behind the camera or the numbers overflow, then every number
+    but cyl_distance is NaN; ``reason`` (str): why a pose is invalid, ``behind_camera`` or ``non_finite`` ('' when
+    valid), as the eval table's column.
     """
+
+    _REASONS = np.array(["", "behind_camera", "non_finite"])
 
     def __init__(self, d: Dict[str, Any]):
         self.x = d["x"]
@@ -29,6 +33,7 @@ class Evaluation:
             setattr(self, k, d[k])
         self.cyl_distance = d["cyl_distance"]
         self.valid = d["valid"]
+        self.reason = self._REASONS[d["reason_code"]]
 
     def __len__(self) -> int:
         return len(self.valid)
@@ -55,6 +60,7 @@ class Evaluation:
         if n == 3:
             out["cyl_distance"] = self.cyl_distance
         out["valid"] = self.valid
+        out["reason"] = self.reason
         return out
 
     def __repr__(self) -> str:

@@ -35,9 +35,13 @@ def test_evaluate_equals_vsing_eval_bit_for_bit(tmp_path, vsing_bin):
     d = ev.to_dict()
     assert list(d) == list(cli), "to_dict() has the columns of vsing eval, in order"
     assert not ev.valid[5] and not ev.valid[77] and ev.valid.sum() == 298
+    assert ev.reason[5] == "behind_camera" and ev.reason[0] == ""
     for name, cells in cli.items():
         if name == "valid":
             assert [int(v) for v in d[name]] == [int(c) for c in cells]
+            continue
+        if name == "reason":
+            assert list(d[name]) == list(cells)
             continue
         got = d[name]
         for k, c in enumerate(cells):
@@ -222,3 +226,12 @@ def test_four_points():
     assert "cyl_distance" not in ev.to_dict()
     L = vsing.interaction_matrix(pts, poses[0])
     np.testing.assert_allclose(ev.sigma[0], np.linalg.svd(L, compute_uv=False), rtol=1e-10)
+
+
+def test_a_camera_too_far_for_the_numbers_is_invalid_non_finite():
+    # Finite input whose metrics overflow (1e150 m away): invalid with reason non_finite, as in `vsing eval`.
+    poses = np.array([[0.0, 0.0, 1e150, 0.0, 1.0, 0.0, 0.0], [0.02, 0.01, 0.5, 0.0, 1.0, 0.0, 0.0]])
+    ev = vsing.evaluate(POINTS, poses)
+    assert list(ev.valid) == [False, True]
+    assert list(ev.reason) == ["non_finite", ""]
+    assert np.isnan(ev.sigma[0]).all() and ev.rank[0] == -1

@@ -1,6 +1,7 @@
 // One-pose evaluation.
 #include "vsing/core/evaluate.h"
 
+#include <cstdint>
 #include <limits>
 
 #include "vsing/core/interaction.h"
@@ -16,6 +17,13 @@ const char* to_string(InvalidReason r) {
     case InvalidReason::NonFinite: return "non_finite";
   }
   return "?";
+}
+
+bool metrics_finite(const Metrics& m, int n_points) {
+  return m.sigma.allFinite() && std::isfinite(m.trace_F) && std::isfinite(m.lambda_min_F) &&
+         std::isfinite(m.lambda_max_F) &&
+         (n_points != 3 || !std::isnan(m.det_L)) &&  // det L is NaN by definition for a non-square L
+         !std::isnan(m.det_F) && !std::isnan(m.cond) && !std::isnan(m.logdet_F);
 }
 
 PoseEvaluation evaluate_pose(const Pose& w_T_c, const EvalContext& ctx) {
@@ -38,10 +46,7 @@ PoseEvaluation evaluate_pose(const Pose& w_T_c, const EvalContext& ctx) {
     ev.metrics = compute_metrics3(interaction_matrix3(ev.features), Vec6(ctx.s), ctx.rank_rtol);
   else
     ev.metrics = compute_metrics(interaction_matrix(ev.features), ctx.s, ctx.rank_rtol);
-  const Metrics& m = ev.metrics;
-  const bool finite = ev.features.xy.allFinite() && ev.features.Z.allFinite() && m.sigma.allFinite() &&
-                      std::isfinite(m.trace_F) && std::isfinite(m.lambda_min_F) && std::isfinite(m.lambda_max_F) &&
-                      !std::isnan(m.det_L) && !std::isnan(m.det_F) && !std::isnan(m.cond) && !std::isnan(m.logdet_F);
+  const bool finite = ev.features.xy.allFinite() && ev.features.Z.allFinite() && metrics_finite(ev.metrics, n);
   ev.valid = finite;
   ev.reason = finite ? InvalidReason::None : InvalidReason::NonFinite;
   return ev;
@@ -49,14 +54,27 @@ PoseEvaluation evaluate_pose(const Pose& w_T_c, const EvalContext& ctx) {
 
 namespace {
 
-void store(const Metrics& m, std::size_t k, const EvalColumns& o) {
+void store_invalid(std::size_t k, int n, const EvalColumns& o, InvalidReason why);
+
+// The metrics of pose k, whose features are already in o; a pose whose numbers overflow (finite input, e.g.
+// a camera 1e150 away) is invalid as in evaluate_pose.
+void store(const Metrics& m, std::size_t k, int n, const EvalColumns& o) {
+  bool finite = metrics_finite(m, n);
+  for (int i = 0; i < 2 * n && finite; ++i) finite = std::isfinite(o.xy[2 * n * k + i]);
+  for (int i = 0; i < n && finite; ++i) finite = std::isfinite(o.Z[n * k + i]);
+  if (!finite) {
+    store_invalid(k, n, o, InvalidReason::NonFinite);
+    return;
+  }
+  o.valid[k] = true;
+  if (o.reason) o.reason[k] = static_cast<std::uint8_t>(InvalidReason::None);
   for (int i = 0; i < 6; ++i) o.sigma[6 * k + i] = m.sigma[i];
   o.rank[k] = m.rank;
   o.cond[k] = m.cond, o.det_L[k] = m.det_L, o.trace_F[k] = m.trace_F, o.det_F[k] = m.det_F;
   o.logdet_F[k] = m.logdet_F, o.lambda_min_F[k] = m.lambda_min_F, o.lambda_max_F[k] = m.lambda_max_F;
 }
 
-void store_invalid(std::size_t k, int n, const EvalColumns& o) {
+void store_invalid(std::size_t k, int n, const EvalColumns& o, InvalidReason why) {
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   for (int i = 0; i < 2 * n; ++i) o.xy[2 * n * k + i] = nan;
   for (int i = 0; i < n; ++i) o.Z[n * k + i] = nan;
@@ -64,6 +82,7 @@ void store_invalid(std::size_t k, int n, const EvalColumns& o) {
   o.rank[k] = -1;
   for (double* c : {o.cond, o.det_L, o.trace_F, o.det_F, o.logdet_F, o.lambda_min_F, o.lambda_max_F}) c[k] = nan;
   o.valid[k] = false;
+  if (o.reason) o.reason[k] = static_cast<std::uint8_t>(why);
 }
 
 }  // namespace
@@ -75,14 +94,13 @@ void evaluate_poses(const Pose* poses, std::size_t count, const EvalContext& ctx
   if (n != 3) {
     for (std::size_t k = 0; k < count; ++k) {
       const PoseEvaluation ev = evaluate_pose(poses[k], ctx);
-      if (!ev.valid) {
-        store_invalid(k, n, out);
+      if (ev.behind_point >= 0) {
+        store_invalid(k, n, out, InvalidReason::BehindCamera);
         continue;
       }
       for (int i = 0; i < 2 * n; ++i) out.xy[2 * n * k + i] = ev.features.xy[i];
       for (int i = 0; i < n; ++i) out.Z[n * k + i] = ev.features.Z[i];
-      store(ev.metrics, k, out);
-      out.valid[k] = true;
+      store(ev.metrics, k, n, out);
     }
     return;
   }
@@ -98,7 +116,7 @@ void evaluate_poses(const Pose* poses, std::size_t count, const EvalContext& ctx
       Mat6 L0;
       for (int i = 0; i < 6; ++i)
         for (int j = 0; j < 6; ++j) L0(i, j) = batch.a[i][j][0];
-      store(compute_metrics3(L0, s, ctx.rank_rtol), pending[0], out);
+      store(compute_metrics3(L0, s, ctx.rank_rtol), pending[0], 3, out);
       lanes = 0;
       return;
     }
@@ -106,7 +124,7 @@ void evaluate_poses(const Pose* poses, std::size_t count, const EvalContext& ctx
       for (int i = 0; i < 6; ++i)
         for (int j = 0; j < 6; ++j) batch.a[i][j][l] = batch.a[i][j][0];
     compute_metrics3(batch, s, ctx.rank_rtol, m, lanes);
-    for (int l = 0; l < lanes; ++l) store(m[l], pending[l], out);
+    for (int l = 0; l < lanes; ++l) store(m[l], pending[l], 3, out);
     lanes = 0;
   };
   for (std::size_t k = 0; k < count; ++k) {
@@ -123,10 +141,9 @@ void evaluate_poses(const Pose* poses, std::size_t count, const EvalContext& ctx
       L.middleRows<2>(2 * i) = interaction_point(x, y, c_p.z());
     }
     if (!ok) {
-      store_invalid(k, 3, out);
+      store_invalid(k, 3, out, InvalidReason::BehindCamera);
       continue;
     }
-    out.valid[k] = true;
     batch.set(lanes, L);
     pending[lanes++] = k;
     if (lanes == kLanes6) flush();

@@ -1,6 +1,8 @@
 // Everything vsing reports at one camera pose: features, metrics of L and F, distance to the cylinder.
 #pragma once
 
+#include <cstdint>
+
 #include <cstddef>
 #include <optional>
 
@@ -18,6 +20,10 @@ enum class InvalidReason {
 };
 /// "" for None, "behind_camera", "non_finite" (the `reason` column of eval tables).
 const char* to_string(InvalidReason r);
+
+/// True when every metric of m is a number (σ, tr F, λ's finite; det L, det F, cond, log det F not NaN; det L
+/// only for three points, where L is square): what a valid pose needs besides its points in front.
+bool metrics_finite(const Metrics& m, int n_points);
 
 struct PoseEvaluation {
   bool valid = false;     ///< false when a point is at Z <= z_min or a metric is NaN: nothing else is then meaningful
@@ -50,6 +56,7 @@ struct EvalColumns {
   double *cond = nullptr, *det_L = nullptr, *trace_F = nullptr, *det_F = nullptr, *logdet_F = nullptr,
          *lambda_min_F = nullptr, *lambda_max_F = nullptr, *cyl_distance = nullptr;
   bool* valid = nullptr;
+  std::uint8_t* reason = nullptr;  ///< optional: the InvalidReason of each pose (0 valid, 1 behind_camera, 2 non_finite)
 };
 
 /// evaluate_pose of poses[0..count) into columns, the same bits, with no allocation per pose: three points go
