@@ -41,6 +41,7 @@ std::vector<std::vector<Token>> token_lines(const std::string& text) {
     std::istringstream ls(line);
     std::vector<Token> tok;
     for (std::string s; ls >> s;) tok.push_back({s, ln});
+    if (tok.empty()) continue;  // white space the blank test above does not know (\v, \f): a blank line
     out.push_back(std::move(tok));
   }
   return out;
