@@ -24,17 +24,6 @@ void require_finite(double v, const std::string& field) {
   if (!std::isfinite(v)) bad(field, "expected a finite number, found " + std::to_string(v));
 }
 
-// Runs `check` (a validate()) and moves its InputError to the section's file, the key's line and path.
-template <class F>
-void at_section(const YamlSection& s, F&& check) {
-  try {
-    check();
-  } catch (const InputError& e) {
-    if (!e.file().empty()) throw;
-    s.fail(e.field(), e.message());
-  }
-}
-
 }  // namespace
 
 void ReconstructOptions::validate() const {
@@ -87,7 +76,7 @@ ReconstructSection parse_reconstruct_section(const YamlSection& s) {
     s.fail("seed", "expected an integer in [0, " + std::to_string(std::numeric_limits<unsigned>::max()) + "]");
   o.seed = static_cast<unsigned>(seed);
   rs.plots = s.boolean("plots", rs.plots);
-  at_section(s, [&] { o.validate(); });
+  s.check([&] { o.validate(); });
   return rs;
 }
 

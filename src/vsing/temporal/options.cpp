@@ -15,17 +15,6 @@ namespace {
 
 [[noreturn]] void bad(const std::string& field, const std::string& message) { throw InputError("", 0, field, message); }
 
-// Runs `check` (a validate()) and moves its InputError to the section's file, the key's line and path.
-template <class F>
-void at_section(const YamlSection& s, F&& check) {
-  try {
-    check();
-  } catch (const InputError& e) {
-    if (!e.file().empty()) throw;
-    s.fail(e.field(), e.message());
-  }
-}
-
 // An integer key narrowed to int; the range that matters is validate()'s.
 int int_key(const YamlSection& s, const std::string& key, int fallback) {
   const long v = s.integer(key, fallback);
@@ -96,7 +85,7 @@ TemporalSection parse_temporal_section(const YamlSection& s) {
   const long seed = s.integer("seed", static_cast<long>(opt.seed));
   if (seed < 0) s.fail("seed", "expected an integer >= 0");
   opt.seed = static_cast<std::uint64_t>(seed);
-  at_section(s, [&] { opt.validate(); });
+  s.check([&] { opt.validate(); });
   if (auto list = s.optional_child("trajectories")) {
     std::set<std::string> names;
     for (const auto& t : list->items()) {
@@ -116,7 +105,7 @@ TemporalSection parse_temporal_section(const YamlSection& s) {
       sp.half_length = t.positive("half_length", sp.half_length);
       sp.radius = t.positive("radius", sp.radius);
       sp.turns = t.positive("turns", sp.turns);
-      at_section(t, [&] { sp.validate(); });
+      t.check([&] { sp.validate(); });
       ts.trajectories.push_back(nt);
     }
   }
