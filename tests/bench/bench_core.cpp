@@ -5,8 +5,14 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdint>
+#include <cstdlib>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "vsing/core/eigen6.h"
@@ -138,7 +144,31 @@ BENCHMARK(BM_MetricGradient)->DenseRange(0, 4);
 
 // The C++ side of tests/bench/bench_python.py: 10⁶ look-at poses given as [cx, cy, cz, qw, qx, qy, qz] rows
 // (what vsing.evaluate receives), converted and evaluated in blocks through evaluate_poses on one thread.
-void BM_EvaluatePosesBatched(benchmark::State& st) {
+// BM_EvaluatePosesBatched writes into the same output arrays every iteration (vsing.evaluate(..., out=ev));
+// BM_EvaluatePosesBatchedFresh allocates them per iteration as numpy does for a new result (malloc, not
+// zero-filled, huge pages requested above 4 MB), so the kernel's first touch of fresh pages is in both.
+namespace {
+struct FreshBuffer {
+  double* p = nullptr;
+  explicit FreshBuffer(std::size_t n) {
+    const std::size_t bytes = n * sizeof(double);
+    p = static_cast<double*>(std::malloc(bytes));
+#ifdef MADV_HUGEPAGE
+    if (bytes >= (4u << 20)) {  // numpy's rule: madvise(MADV_HUGEPAGE) on the pages of allocations >= 4 MB
+      const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+      const auto lo = (reinterpret_cast<std::uintptr_t>(p) + page - 1) / page * page;
+      const auto hi = (reinterpret_cast<std::uintptr_t>(p) + bytes) / page * page;
+      if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+    }
+#endif
+  }
+  ~FreshBuffer() { std::free(p); }
+  FreshBuffer(const FreshBuffer&) = delete;
+  FreshBuffer& operator=(const FreshBuffer&) = delete;
+};
+
+template <bool kFresh>
+void evaluate_poses_batched(benchmark::State& st) {
   const std::size_t N = static_cast<std::size_t>(st.range(0));
   EvalContext ctx = grid().ctx;
   std::vector<double> rows(7 * N);
@@ -156,6 +186,20 @@ void BM_EvaluatePosesBatched(benchmark::State& st) {
   std::vector<Pose> local;
   local.reserve(kBlock);
   for (auto _ : st) {
+    // Fresh: 14 arrays of numpy's sizes (rank and valid as int / bool, the rest double), written once.
+    std::optional<FreshBuffer> f[11];
+    std::unique_ptr<int[]> frank;
+    std::unique_ptr<bool[]> fvalid;
+    double* d[11] = {xy.data(), Z.data(), sigma.data(), c.data(), dl.data(), tf.data(), df.data(), ld.data(),
+                     lmin.data(), lmax.data(), cyl.data()};
+    int* rk = rank.data();
+    bool* vd = valid.get();
+    if constexpr (kFresh) {
+      const std::size_t widths[11] = {6, 3, 6, 1, 1, 1, 1, 1, 1, 1, 1};
+      for (int i = 0; i < 11; ++i) d[i] = f[i].emplace(widths[i] * N).p;
+      frank.reset(new int[N]), fvalid.reset(new bool[N]);
+      rk = frank.get(), vd = fvalid.get();
+    }
     for (std::size_t lo = 0; lo < N; lo += kBlock) {
       const std::size_t hi = std::min(N, lo + kBlock);
       local.clear();
@@ -163,12 +207,18 @@ void BM_EvaluatePosesBatched(benchmark::State& st) {
         const double* r = &rows[7 * k];
         local.push_back(Pose::from_quaternion(Vec3(r[0], r[1], r[2]), r[3], r[4], r[5], r[6]));
       }
-      EvalColumns o{&xy[6 * lo], &Z[3 * lo], &sigma[6 * lo], &rank[lo], &c[lo], &dl[lo], &tf[lo], &df[lo], &ld[lo],
-                    &lmin[lo], &lmax[lo], &cyl[lo], &valid[lo]};
+      EvalColumns o{d[0] + 6 * lo, d[1] + 3 * lo, d[2] + 6 * lo, rk + lo, d[3] + lo, d[4] + lo, d[5] + lo, d[6] + lo,
+                    d[7] + lo, d[8] + lo, d[9] + lo, d[10] + lo, vd + lo};
       evaluate_poses(local.data(), local.size(), ctx, o);
     }
-    benchmark::DoNotOptimize(sigma.data());
+    benchmark::DoNotOptimize(d[2]);
+    benchmark::ClobberMemory();
   }
   st.counters["poses/s"] = benchmark::Counter(static_cast<double>(st.iterations() * N), benchmark::Counter::kIsRate);
 }
+}  // namespace
+
+void BM_EvaluatePosesBatched(benchmark::State& st) { evaluate_poses_batched<false>(st); }
+void BM_EvaluatePosesBatchedFresh(benchmark::State& st) { evaluate_poses_batched<true>(st); }
 BENCHMARK(BM_EvaluatePosesBatched)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EvaluatePosesBatchedFresh)->Arg(1000000)->Unit(benchmark::kMillisecond);
