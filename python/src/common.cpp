@@ -60,7 +60,7 @@ Points3 points_arg(const py::handle& obj, const std::string& name) {
   return p;
 }
 
-PoseArray poses_arg(const py::handle& obj, const std::string& name) {
+PoseArray poses_arg(const py::handle& obj, const std::string& name, bool check_finite) {
   PoseArray p;
   p.a = as_array(obj, name);
   const auto& a = p.a;
@@ -76,6 +76,7 @@ PoseArray poses_arg(const py::handle& obj, const std::string& name) {
     throw ArgumentError(name + ": expected poses of shape (N, 7) [cx, cy, cz, qw, qx, qy, qz] or (N, 4, 4) w_T_c, got " +
                         shape_str(a));
   }
+  if (!check_finite) return p;
   if (p.single) {
     require_finite(a, name);
   } else {
@@ -87,14 +88,25 @@ PoseArray poses_arg(const py::handle& obj, const std::string& name) {
   return p;
 }
 
+std::string PoseArray::where(std::size_t k, const std::string& name) const {
+  return single ? name : name + "[" + std::to_string(k) + "]";
+}
+
+Pose PoseArray::checked_at(std::size_t k, const std::string& name) const {
+  const std::size_t row = matrix ? 16 : 7;
+  const double* d = a.data() + row * k;
+  for (std::size_t i = 0; i < row; ++i)
+    if (!std::isfinite(d[i])) throw ArgumentError(where(k, name) + ": expected finite numbers, found " + num(d[i]));
+  return at(k, name);
+}
+
 Pose PoseArray::at(std::size_t k, const std::string& name) const {
-  const std::string where = single ? name : name + "[" + std::to_string(k) + "]";
   if (!matrix) {
     const double* r = a.data() + 7 * k;
     try {
       return Pose::from_quaternion(Vec3(r[0], r[1], r[2]), r[3], r[4], r[5], r[6]);
     } catch (const Error& e) {
-      throw ArgumentError(where + ": " + e.what() + " (columns cx, cy, cz, qw, qx, qy, qz)");
+      throw ArgumentError(where(k, name) + ": " + e.what() + " (columns cx, cy, cz, qw, qx, qy, qz)");
     }
   }
   const double* m = a.data() + 16 * k;
@@ -102,10 +114,10 @@ Pose PoseArray::at(std::size_t k, const std::string& name) const {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) R(i, j) = m[4 * i + j];
   if (m[12] != 0 || m[13] != 0 || m[14] != 0 || m[15] != 1)
-    throw ArgumentError(where + ": expected a homogeneous matrix w_T_c with last row [0, 0, 0, 1]");
+    throw ArgumentError(where(k, name) + ": expected a homogeneous matrix w_T_c with last row [0, 0, 0, 1]");
   const double err = (R.transpose() * R - Mat3::Identity()).cwiseAbs().maxCoeff();
   if (!(err <= 1e-6) || !(R.determinant() > 0))
-    throw ArgumentError(where + ": the rotation block is not a rotation (max |RᵀR − I| = " + num(err) + ", det = " +
+    throw ArgumentError(where(k, name) + ": the rotation block is not a rotation (max |RᵀR − I| = " + num(err) + ", det = " +
                         num(R.determinant()) + "), expected orthonormal within 1e-6 with det +1");
   return Pose(R, Vec3(m[3], m[7], m[11]));
 }

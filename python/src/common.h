@@ -39,8 +39,13 @@ struct PoseArray {
   std::size_t size = 0;
   /// Pose k; throws ArgumentError "name[k]: …" on a non-unit quaternion or a non-rigid matrix.
   Pose at(std::size_t k, const std::string& name) const;
+  /// at(k) after checking that row k is finite (for poses_arg(…, check_finite = false)); needs no GIL.
+  Pose checked_at(std::size_t k, const std::string& name) const;
+  /// "name[k]" (or "name" for one pose): built only for an error message.
+  std::string where(std::size_t k, const std::string& name) const;
 };
-PoseArray poses_arg(const py::handle& obj, const std::string& name);
+/// check_finite = false leaves the finiteness of the rows to checked_at (done in parallel by the caller).
+PoseArray poses_arg(const py::handle& obj, const std::string& name, bool check_finite = true);
 /// One pose (7,) or (4, 4).
 Pose pose_arg(const py::handle& obj, const std::string& name);
 

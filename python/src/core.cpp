@@ -28,21 +28,53 @@ py::array_t<T> empty(std::vector<py::ssize_t> shape) {
   return py::array_t<T>(shape);
 }
 
-py::dict evaluate_ctx(const EvalContext& ctx, const PoseArray& poses, int threads) {
+// An output array of `vsing.evaluate`: a new one (numpy's allocation, not zero-filled: every element is
+// written once below), or the array `name` of `out` (an earlier result's arrays, reused: no allocation and no
+// first touch of fresh pages, which costs as much as a fifth of the evaluation at 10⁶ poses).
+template <class T>
+py::array_t<T> output(const py::object& out, const char* name, const std::vector<py::ssize_t>& shape, const char* dtype) {
+  if (out.is_none()) return py::array_t<T>(shape);
+  const py::dict d = out.cast<py::dict>();
+  auto expected = [&] {
+    std::string s = "(";
+    for (std::size_t i = 0; i < shape.size(); ++i) s += (i ? ", " : "") + std::to_string(shape[i]);
+    return s + (shape.size() == 1 ? ",)" : ")");
+  };
+  const std::string where = std::string("out.") + name;
+  if (!d.contains(name)) throw ArgumentError(where + ": missing, expected an Evaluation of an earlier call");
+  const py::object o = d[name];
+  py::array a = py::array::ensure(o);
+  if (!a || !py::isinstance<py::array_t<T>>(o) || a.dtype().kind() != py::dtype::of<T>().kind() ||
+      a.itemsize() != static_cast<py::ssize_t>(sizeof(T)))
+    throw ArgumentError(where + ": expected a numpy array of dtype " + dtype);
+  bool same = a.ndim() == static_cast<py::ssize_t>(shape.size());
+  for (std::size_t i = 0; same && i < shape.size(); ++i) same = a.shape(static_cast<py::ssize_t>(i)) == shape[i];
+  if (!same) throw ArgumentError(where + ": has another shape than this call's result, expected " + expected() +
+                                 " (an Evaluation of as many poses and points)");
+  if (!(a.flags() & py::array::c_style) || !a.writeable())
+    throw ArgumentError(where + ": expected a writeable C-contiguous array");
+  return py::reinterpret_borrow<py::array_t<T>>(o);
+}
+
+py::dict evaluate_ctx(const EvalContext& ctx, const PoseArray& poses, int threads, const py::object& out) {
   threads_arg(threads);
+  if (!out.is_none() && !py::isinstance<py::dict>(out)) throw ArgumentError("out: expected a vsing.Evaluation");
   const py::ssize_t N = static_cast<py::ssize_t>(poses.size), n = static_cast<py::ssize_t>(ctx.points.size());
-  auto xy = empty<double>({N, 2 * n}), Z = empty<double>({N, n}), sig = empty<double>({N, 6});
-  auto rank = empty<int>({N});
-  auto cond = empty<double>({N}), det_L = empty<double>({N}), trace_F = empty<double>({N}), det_F = empty<double>({N}),
-       logdet_F = empty<double>({N}), lmin = empty<double>({N}), lmax = empty<double>({N}), cyl = empty<double>({N});
-  auto valid = empty<bool>({N});
-  auto reason = empty<std::uint8_t>({N});
-  EvalColumns cols{xy.mutable_data(), Z.mutable_data(), sig.mutable_data(), rank.mutable_data(), cond.mutable_data(),
+  auto xy = output<double>(out, "x", {N, 2 * n}, "float64"), Z = output<double>(out, "Z", {N, n}, "float64"),
+       sig = output<double>(out, "sigma", {N, 6}, "float64");
+  auto rank = output<double>(out, "rank", {N}, "float64");
+  auto f = [&](const char* name) { return output<double>(out, name, {N}, "float64"); };
+  auto cond = f("cond"), det_L = f("det_L"), trace_F = f("trace_F"), det_F = f("det_F"), logdet_F = f("logdet_F"),
+       lmin = f("lambda_min_F"), lmax = f("lambda_max_F"), cyl = f("cyl_distance");
+  auto valid = output<bool>(out, "valid", {N}, "bool");
+  auto reason = output<std::uint8_t>(out, "reason_code", {N}, "uint8");
+  EvalColumns cols{xy.mutable_data(), Z.mutable_data(), sig.mutable_data(), nullptr, cond.mutable_data(),
                    det_L.mutable_data(), trace_F.mutable_data(), det_F.mutable_data(), logdet_F.mutable_data(),
                    lmin.mutable_data(), lmax.mutable_data(), cyl.mutable_data(), valid.mutable_data(),
                    reason.mutable_data()};
-  // Blocks of poses, each converted and evaluated by one task into its own rows: the bytes do not depend on
-  // the thread count. The first bad pose (lowest row) is reported, whichever task met it.
+  double* rank_out = rank.mutable_data();
+  // Blocks of poses, each checked, converted and evaluated by one task into its own rows: the bytes do not
+  // depend on the thread count. The first bad pose of the lowest block is reported, whichever task met it.
   constexpr std::size_t kBlock = 2048;
   const std::size_t blocks = (poses.size + kBlock - 1) / kBlock;
   std::vector<std::string> errors(blocks);
@@ -53,11 +85,13 @@ py::dict evaluate_ctx(const EvalContext& ctx, const PoseArray& poses, int thread
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
         std::vector<Pose> local;
         local.reserve(kBlock);
+        std::vector<int> rank_block(kBlock);
+        const std::string name = "poses";
         for (std::size_t b = r.begin(); b != r.end(); ++b) {
           const std::size_t lo = b * kBlock, hi = std::min(poses.size, lo + kBlock);
           local.clear();
           try {
-            for (std::size_t k = lo; k < hi; ++k) local.push_back(poses.at(k, "poses"));
+            for (std::size_t k = lo; k < hi; ++k) local.push_back(poses.checked_at(k, name));
           } catch (const ArgumentError& e) {
             errors[b] = e.what();
             continue;
@@ -65,10 +99,13 @@ py::dict evaluate_ctx(const EvalContext& ctx, const PoseArray& poses, int thread
           EvalColumns c = cols;
           const auto o2 = static_cast<std::ptrdiff_t>(lo);
           c.xy += o2 * 2 * n, c.Z += o2 * n, c.sigma += o2 * 6;
-          c.rank += o2, c.valid += o2, c.reason += o2;
+          c.rank = rank_block.data(), c.valid += o2, c.reason += o2;
           for (double** p : {&c.cond, &c.det_L, &c.trace_F, &c.det_F, &c.logdet_F, &c.lambda_min_F, &c.lambda_max_F, &c.cyl_distance})
             *p += o2;
           evaluate_poses(local.data(), local.size(), ctx, c);
+          // The rank as the eval table writes it: NaN where the pose is invalid, like every other metric.
+          for (std::size_t k = lo; k < hi; ++k)
+            rank_out[k] = c.valid[k - lo] ? static_cast<double>(rank_block[k - lo]) : std::numeric_limits<double>::quiet_NaN();
         }
       });
     });
@@ -84,20 +121,21 @@ py::dict evaluate_ctx(const EvalContext& ctx, const PoseArray& poses, int thread
   return d;
 }
 
-py::dict evaluate(const py::object& points_obj, const py::object& poses_obj, double sigma, double rank_rtol, int threads) {
+py::dict evaluate(const py::object& points_obj, const py::object& poses_obj, double sigma, double rank_rtol, int threads,
+                  const py::object& out) {
   const Points3 pts = points_arg(points_obj);
-  const PoseArray poses = poses_arg(poses_obj, "poses");
+  const PoseArray poses = poses_arg(poses_obj, "poses", /*check_finite=*/false);  // checked per block, in parallel
   sigma_arg(sigma);
   if (!(rank_rtol > 0) || !std::isfinite(rank_rtol))
     throw ArgumentError("rank_rtol: expected a finite number > 0, got " + std::to_string(rank_rtol));
   // The context exactly as `vsing eval` makes it.
   Scenario sc = scenario_from_points(pts, "eval", sigma);
   sc.rank_rtol = rank_rtol;
-  return evaluate_ctx(make_eval_context(sc), poses, threads);
+  return evaluate_ctx(make_eval_context(sc), poses, threads, out);
 }
 
-py::dict evaluate_scenario(const std::shared_ptr<Scenario>& sc, const py::object& poses_obj, int threads) {
-  return evaluate_ctx(make_eval_context(*sc), poses_arg(poses_obj, "poses"), threads);
+py::dict evaluate_scenario(const std::shared_ptr<Scenario>& sc, const py::object& poses_obj, int threads, const py::object& out) {
+  return evaluate_ctx(make_eval_context(*sc), poses_arg(poses_obj, "poses", false), threads, out);
 }
 
 Features features_at(const Pose& p, const Points3& pts, const PoseArray& poses, std::size_t k) {
@@ -224,9 +262,10 @@ py::array look_at_poses(const py::object& centres, const py::object& target, dou
 
 void bind_core(py::module_& m) {
   m.def("evaluate", &evaluate, py::arg("points"), py::arg("poses"), py::arg("sigma") = 1.0,
-        py::arg("rank_rtol") = kDefaultRankRtol, py::arg("threads") = 0,
+        py::arg("rank_rtol") = kDefaultRankRtol, py::arg("threads") = 0, py::arg("out") = py::none(),
         "The columns of `vsing eval` as arrays (dict); see vsing.evaluate.");
   m.def("evaluate_scenario", &evaluate_scenario, py::arg("scenario"), py::arg("poses"), py::arg("threads") = 0,
+        py::arg("out") = py::none(),
         "evaluate with a scenario's points, S and tolerances (the eval stage of vsing run).");
   m.def("interaction_matrix", &interaction, py::arg("points"), py::arg("pose"), "Stacked L, (2n, 6) or (N, 2n, 6).");
   m.def("fisher", &fisher, py::arg("points"), py::arg("pose"), py::arg("sigma") = 1.0, "F = Lᵀ S L, (6, 6) or (N, 6, 6).");

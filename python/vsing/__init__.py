@@ -29,18 +29,28 @@ __all__ = [
 __version__ = "0.1.0"
 
 
-def evaluate(points, poses, sigma: float = 1.0, rank_rtol: float = 1e-10, threads: int = 0) -> Evaluation:
+def evaluate(points, poses, sigma: float = 1.0, rank_rtol: float = 1e-10, threads: int = 0,
+             out: Optional[Evaluation] = None) -> Evaluation:
     """Metrics of L and F at every pose: the numbers of ``vsing eval``, bit for bit.
 
-    points: (n, 3) object points (world frame). poses: (N, 7) or (N, 4, 4) (see the module doc).
+    points: (n, 3) object points (world frame, metres). poses: (N, 7) or (N, 4, 4) (see the module doc).
     sigma: image noise σx = σy in normalized units (S = I / σ²). rank_rtol: σ_i counts in the rank when
     σ_i > rank_rtol·σ_1. threads: worker threads (0: all cores); the result does not depend on it.
-    Runs without the GIL, through the batched 6×6 kernels.
+    out: an Evaluation of an earlier call with as many poses and points, overwritten in place and returned
+    (no new arrays: the fastest way to evaluate batch after batch). Runs without the GIL, through the
+    batched 6×6 kernels. Invalid poses (a point behind the camera) get ``valid = False`` and NaN metrics,
+    ``rank`` included.
 
     >>> ev = vsing.evaluate(points, poses); ev.sigma[:, 5]   # σ_min of L at each pose
+    >>> vsing.evaluate(points, next_poses, out=ev)          # same N: reuses ev's arrays
     """
-    d = _vsing.evaluate(points, poses, sigma, rank_rtol, threads)
-    return Evaluation(d)
+    if out is not None and not isinstance(out, Evaluation):
+        raise ValueError(f"out: expected a vsing.Evaluation, got {type(out).__name__}")
+    d = _vsing.evaluate(points, poses, sigma, rank_rtol, threads, None if out is None else out._arrays())
+    if out is None:
+        return Evaluation(d)
+    out._fill(d)
+    return out
 
 
 def interaction_matrix(points, pose) -> np.ndarray:
@@ -236,11 +246,18 @@ class Scenario:
         """Names of the experiments of the ``servo:`` section."""
         return _vsing.experiment_names(self._sc)
 
-    def evaluate(self, poses=None, threads: int = 0) -> Evaluation:
-        """evaluate() with the scenario's points, S and rank tolerance; poses default to the eval section's."""
+    def evaluate(self, poses=None, threads: int = 0, out: Optional[Evaluation] = None) -> Evaluation:
+        """evaluate() with the scenario's points, S and rank tolerance; poses default to the eval section's;
+        ``out`` as in vsing.evaluate."""
         if poses is None:
             poses = self.eval_poses
-        return Evaluation(_vsing.evaluate_scenario(self._sc, poses, threads))
+        if out is not None and not isinstance(out, Evaluation):
+            raise ValueError(f"out: expected a vsing.Evaluation, got {type(out).__name__}")
+        d = _vsing.evaluate_scenario(self._sc, poses, threads, None if out is None else out._arrays())
+        if out is None:
+            return Evaluation(d)
+        out._fill(d)
+        return out
 
     def sweep(self, name: Optional[str] = None, section: Optional[Dict[str, Any]] = None, threads: int = 0) -> Map:
         """Map ``name`` of the scenario's ``sweep:`` section (the first one when None), or of ``section`` (a dict

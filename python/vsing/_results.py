@@ -15,25 +15,38 @@ class Evaluation:
     """Metrics of L and F at N poses (the columns of ``vsing eval``), one row per pose, in input order.
 
     Attributes (numpy arrays, N rows): ``x`` (N, 2n) image points (x1, y1, x2, y2, ...) in normalized units;
-    ``Z`` (N, n) depths in the camera frame; ``sigma`` (N, 6) singular values of L, descending; ``rank`` (int32,
-    -1 where invalid); ``cond``, ``det_L``, ``trace_F``, ``det_F``, ``logdet_F``, ``lambda_min_F``, ``lambda_max_F``
-    (float64); ``cyl_distance`` signed distance of the camera centre to the analytic cylinder (metres, NaN unless
-    n = 3); ``valid`` (bool): False when a point is behind the camera or the numbers overflow, then every number
-    but cyl_distance is NaN; ``reason`` (str): why a pose is invalid, ``behind_camera`` or ``non_finite`` ('' when
-    valid), as the eval table's column.
+    ``Z`` (N, n) depths in the camera frame (metres); ``sigma`` (N, 6) singular values of L, descending;
+    ``rank`` (N,) float64: the number of σ_i above rank_rtol·σ_1, a whole number where valid and NaN where
+    invalid (as the eval table writes it; ``ev.rank[ev.valid].astype(int)`` for integers); ``cond``, ``det_L``,
+    ``trace_F``, ``det_F``, ``logdet_F``, ``lambda_min_F``, ``lambda_max_F`` (float64); ``cyl_distance`` signed
+    distance of the camera centre to the analytic cylinder (metres, NaN unless n = 3); ``valid`` (bool): False
+    when a point is behind the camera or the numbers overflow, then every number but cyl_distance is NaN
+    (``rank`` included); ``reason`` (str): why a pose is invalid, ``behind_camera`` or ``non_finite`` ('' when
+    valid), as the eval table's column (made on first access from ``reason_code``, uint8: 0 valid,
+    1 behind_camera, 2 non_finite).
     """
 
     _REASONS = np.array(["", "behind_camera", "non_finite"])
+    ARRAYS = ("x", "Z", "sigma") + EVAL_SCALARS + ("cyl_distance", "valid", "reason_code")
 
     def __init__(self, d: Dict[str, Any]):
-        self.x = d["x"]
-        self.Z = d["Z"]
-        self.sigma = d["sigma"]
-        for k in EVAL_SCALARS:
+        self._fill(d)
+
+    def _fill(self, d: Dict[str, Any]) -> None:
+        for k in self.ARRAYS:
             setattr(self, k, d[k])
-        self.cyl_distance = d["cyl_distance"]
-        self.valid = d["valid"]
-        self.reason = self._REASONS[d["reason_code"]]
+        self._reason = None
+
+    def _arrays(self) -> Dict[str, np.ndarray]:
+        """The arrays an ``out=`` call writes into."""
+        return {k: getattr(self, k) for k in self.ARRAYS}
+
+    @property
+    def reason(self) -> np.ndarray:
+        """(N,) str: '' where valid, else ``behind_camera`` or ``non_finite``."""
+        if self._reason is None:
+            self._reason = self._REASONS[self.reason_code]
+        return self._reason
 
     def __len__(self) -> int:
         return len(self.valid)
@@ -45,7 +58,7 @@ class Evaluation:
 
     def to_dict(self) -> Dict[str, np.ndarray]:
         """The 1-D columns of ``vsing eval`` (x1, y1, ..., Z1, ..., sigma_1..sigma_6, rank, ..., cyl_distance,
-        valid), so that ``pandas.DataFrame(ev.to_dict())`` is the eval table."""
+        valid, reason), so that ``pandas.DataFrame(ev.to_dict())`` is the eval table (views, no copies)."""
         out: Dict[str, np.ndarray] = {}
         n = self.Z.shape[1]
         for i in range(n):

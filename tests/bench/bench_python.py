@@ -2,8 +2,11 @@
 """The Python package against the C++ it wraps, in the same run (run by hand, not by ctest):
 
 1. vsing.evaluate on 10⁶ look-at poses, one thread, against the C++ batched throughput per core
-   (bench_core's BM_EvaluatePosesBatched: the same rows converted and evaluated by evaluate_poses), and
-   against the numpy reference a user would write (L stacked as (N, 6, 6), np.linalg.svd).
+   (bench_core: the same rows converted and evaluated by evaluate_poses), like for like: into arrays of an
+   earlier result (``out=ev``) against BM_EvaluatePosesBatched (arrays reused), and a new result per call
+   against BM_EvaluatePosesBatchedFresh (arrays allocated per call, first touch of fresh pages included);
+   and against the numpy reference a user would write (L stacked as (N, 6, 6), np.linalg.svd). Also the
+   wall-time speedup of threads=2 over threads=1 (the GIL released, TBB's workers).
 2. vsing.simulate of 1000 steps against the C++ simulate (bench_servo's BM_Simulate1000Steps).
 
 Runs alternate, medians of --repeats of CPU time (the machine may be loaded: compare ratios).
@@ -71,6 +74,12 @@ def timed(f):
     return time.process_time() - t0
 
 
+def wall(f):
+    t0 = time.perf_counter()
+    f()
+    return time.perf_counter() - t0
+
+
 def main(argv):
     ap = argparse.ArgumentParser()
     ap.add_argument("--build", default="build/release")
@@ -79,19 +88,31 @@ def main(argv):
     a = ap.parse_args(argv)
     bench = Path(a.build) / "tests" / "bench"
     poses = grid_poses(a.n)
-    vsing.evaluate(POINTS, poses[:10000], threads=1)
-    py_t, cpp_t, np_t = [], [], []
+    ev = vsing.evaluate(POINTS, poses, threads=1)
+    py_new, py_out, cpp_out, cpp_new, np_t = [], [], [], [], []
     for _ in range(a.repeats):
-        py_t.append(timed(lambda: vsing.evaluate(POINTS, poses, threads=1)))
-        cpp_t.append(cpp_bench(str(bench / "bench_core"), "BM_EvaluatePosesBatched"))
+        py_new.append(timed(lambda: vsing.evaluate(POINTS, poses, threads=1)))
+        py_out.append(timed(lambda: vsing.evaluate(POINTS, poses, threads=1, out=ev)))
+        cpp_out.append(cpp_bench(str(bench / "bench_core"), "BM_EvaluatePosesBatched/"))
+        cpp_new.append(cpp_bench(str(bench / "bench_core"), "BM_EvaluatePosesBatchedFresh/"))
         np_t.append(timed(lambda: numpy_reference(POINTS, poses)))
-    ev = vsing.evaluate(POINTS, poses[:1000])
+    small = vsing.evaluate(POINTS, poses[:1000])
     s_ref = numpy_reference(POINTS, poses[:1000])[0]
-    assert np.allclose(ev.sigma, s_ref, rtol=1e-6, atol=1e-12), "the numpy reference computes the same σ's"
-    mp, mc, mn = (statistics.median(t) for t in (py_t, cpp_t, np_t))
-    print(f"evaluate {a.n} poses, 1 thread: python {mp:.3f} s ({a.n / mp / 1e6:.2f} M poses/s), "
-          f"C++ {mc:.3f} s ({a.n / mc / 1e6:.2f} M/s), numpy svd {mn:.3f} s")
-    print(f"  python / C++ throughput = {mc / mp:.3f} (target >= 0.90); python / numpy = {mn / mp:.1f}x (target >= 10)")
+    assert np.allclose(small.sigma, s_ref, rtol=1e-6, atol=1e-12), "the numpy reference computes the same σ's"
+    m_new, m_out, c_out, c_new, m_np = (statistics.median(t) for t in (py_new, py_out, cpp_out, cpp_new, np_t))
+    rate = lambda t: f"{a.n / t / 1e6:.2f} M/s"
+    print(f"evaluate {a.n} poses, 1 thread, CPU time, medians of {a.repeats}:")
+    print(f"  into earlier arrays: python out=ev {m_out:.3f} s ({rate(m_out)}), C++ {c_out:.3f} s ({rate(c_out)}): "
+          f"python / C++ throughput = {c_out / m_out:.3f} (target >= 0.90)")
+    print(f"  new arrays per call: python {m_new:.3f} s ({rate(m_new)}), C++ {c_new:.3f} s ({rate(c_new)}): "
+          f"python / C++ throughput = {c_new / m_new:.3f}")
+    print(f"  numpy svd reference {m_np:.3f} s: python (new arrays) / numpy = {m_np / m_new:.1f}x (target >= 10)")
+    w1, w2 = [], []
+    for _ in range(a.repeats):
+        w1.append(wall(lambda: vsing.evaluate(POINTS, poses, threads=1, out=ev)))
+        w2.append(wall(lambda: vsing.evaluate(POINTS, poses, threads=2, out=ev)))
+    print(f"  wall time threads=1 {statistics.median(w1):.3f} s, threads=2 {statistics.median(w2):.3f} s: "
+          f"speedup {statistics.median(w1) / statistics.median(w2):.2f}x (2 cores, shared)")
 
     c = POINTS.mean(axis=0)
     start = vsing.look_at(np.array([[0.30, 0.04, 0.5]]), c)[0]

@@ -46,7 +46,7 @@ def test_evaluate_equals_vsing_eval_bit_for_bit(tmp_path, vsing_bin):
         got = d[name]
         for k, c in enumerate(cells):
             if c == "nan":
-                assert not ev.valid[k] and (math.isnan(got[k]) or got[k] == -1), (name, k)
+                assert not ev.valid[k] and math.isnan(got[k]), (name, k)  # rank included: NaN, as the table
             else:
                 assert float(c) == float(got[k]), (name, k, c, got[k])  # 17 digits: the same double
 
@@ -55,7 +55,8 @@ def test_shapes_dtypes_and_both_layouts():
     poses = random_poses(50)
     ev = vsing.evaluate(POINTS, poses)
     assert ev.sigma.shape == (50, 6) and ev.x.shape == (50, 6) and ev.Z.shape == (50, 3)
-    assert ev.rank.dtype == np.int32 and ev.valid.dtype == np.bool_ and ev.cond.dtype == np.float64
+    assert ev.rank.dtype == np.float64 and ev.valid.dtype == np.bool_ and ev.cond.dtype == np.float64
+    assert ev.valid.all() and set(np.unique(ev.rank)) <= {5.0, 6.0}  # whole numbers where valid (some on the cylinder)
     for k in ("cond", "det_L", "trace_F", "det_F", "logdet_F", "lambda_min_F", "lambda_max_F", "cyl_distance"):
         assert getattr(ev, k).shape == (50,)
     # (N, 4, 4) w_T_c built by numpy from the same quaternions: equal up to the rounding of R.
@@ -210,7 +211,7 @@ def test_bad_points_and_options():
 def test_point_behind_camera():
     up = np.array([[0.0, 0.0, 0.5, 1.0, 0.0, 0.0, 0.0]])  # optical axis +z, the points are below: behind
     ev = vsing.evaluate(POINTS, up)
-    assert not ev.valid[0] and ev.rank[0] == -1 and np.isnan(ev.sigma[0]).all() and np.isfinite(ev.cyl_distance[0])
+    assert not ev.valid[0] and np.isnan(ev.rank[0]) and np.isnan(ev.sigma[0]).all() and np.isfinite(ev.cyl_distance[0])
     with pytest.raises(ValueError, match=r"pose: point 1 is behind the camera"):
         vsing.interaction_matrix(POINTS, up[0])
     with pytest.raises(ValueError, match=r"pose\[1\]: point 1 is behind"):
@@ -234,4 +235,40 @@ def test_a_camera_too_far_for_the_numbers_is_invalid_non_finite():
     ev = vsing.evaluate(POINTS, poses)
     assert list(ev.valid) == [False, True]
     assert list(ev.reason) == ["non_finite", ""]
-    assert np.isnan(ev.sigma[0]).all() and ev.rank[0] == -1
+    assert np.isnan(ev.sigma[0]).all() and np.isnan(ev.rank[0]) and ev.rank[1] == 6
+
+
+def test_out_reuses_the_arrays_of_an_earlier_result():
+    poses = random_poses(120)
+    poses[9] = [0.1, 0.0, 0.5, 1.0, 0.0, 0.0, 0.0]  # behind: invalid
+    ev = vsing.evaluate(POINTS, poses[::-1].copy())
+    arrays = {k: getattr(ev, k) for k in vsing.Evaluation.ARRAYS}
+    assert ev.reason[110] == "behind_camera"
+    got = vsing.evaluate(POINTS, poses, out=ev)
+    assert got is ev
+    for k, a in arrays.items():
+        assert getattr(ev, k) is a, f"{k}: a new array, expected the earlier one overwritten"
+    fresh = vsing.evaluate(POINTS, poses)
+    for k in vsing.Evaluation.ARRAYS:
+        np.testing.assert_array_equal(getattr(ev, k), getattr(fresh, k), err_msg=k)
+    assert ev.reason[9] == "behind_camera" and ev.reason[110] == ""  # the reasons follow the new values
+    sc = vsing.Scenario.from_points(POINTS)
+    assert sc.evaluate(poses[::-1].copy(), out=ev) is ev
+    np.testing.assert_array_equal(ev.sigma[::-1], fresh.sigma)
+    # Bad out: another size, a foreign object, an array of another dtype or read-only.
+    with pytest.raises(ValueError, match=r"out.x: has another shape than this call's result, expected \(119, 6\)"):
+        vsing.evaluate(POINTS, poses[1:], out=ev)
+    with pytest.raises(ValueError, match=r"out: expected a vsing.Evaluation, got dict"):
+        vsing.evaluate(POINTS, poses, out={})
+    bad = vsing.evaluate(POINTS, poses)
+    bad.sigma = bad.sigma.astype(np.float32)
+    with pytest.raises(ValueError, match=r"out.sigma: expected a numpy array of dtype float64"):
+        vsing.evaluate(POINTS, poses, out=bad)
+    bad = vsing.evaluate(POINTS, poses)
+    bad.cond.flags.writeable = False
+    with pytest.raises(ValueError, match=r"out.cond: expected a writeable C-contiguous array"):
+        vsing.evaluate(POINTS, poses, out=bad)
+    bad = vsing.evaluate(POINTS, poses)
+    bad.Z = np.asfortranarray(bad.Z)
+    with pytest.raises(ValueError, match=r"out.Z: expected a writeable C-contiguous array"):
+        vsing.evaluate(POINTS, poses, out=bad)
