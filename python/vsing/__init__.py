@@ -93,45 +93,109 @@ def _target(look_at_: Any) -> Any:
     return t.tolist()
 
 
-def _quick_map(slice: str, extent, resolution, fields, look_at_, roll_deg: float, name: str) -> Dict[str, Any]:
-    """The quick map of ``vsing sweep --slice`` as a ``sweep:`` section (the same parser validates both)."""
-    m: Dict[str, Any] = {"name": name}
-    ax, eq, val = str(slice).partition("=")
-    try:
-        v = float(val)
-    except ValueError:
-        v = None
-    if not eq or ax not in ("x", "y", "z") or v is None:
-        raise ValueError(f"slice: expected 'x=VALUE', 'y=VALUE' or 'z=VALUE', found {slice!r}")
-    if ax == "z":
-        m.update(type="horizontal", height=v)
-    else:
-        m.update(type="plane", origin=[v, 0.0, 0.0] if ax == "x" else [0.0, v, 0.0],
-                 u_axis=[0, 1, 0] if ax == "x" else [1, 0, 0], v_axis=[0, 0, 1])
+def _pair(v: Any, name: str) -> list:
+    a = np.asarray(v, dtype=float).ravel()
+    if a.shape != (2,) or not np.isfinite(a).all():
+        raise ValueError(f"{name}: expected two finite numbers (lo, hi), got {v!r}")
+    return a.tolist()
+
+
+def _extent(extent: Any, k: int, what: str, kind: str) -> list:
     ext = np.asarray(extent, dtype=float).ravel()
-    if ext.shape != (4,):
-        raise ValueError(f"extent: expected 4 numbers (u_lo, u_hi, v_lo, v_hi), got {extent!r}")
-    m["extent"] = ext.tolist()
-    m["resolution"] = [int(r) for r in np.atleast_1d(resolution)]
-    m["orientation"] = {"policy": "look_at", "target": _target(look_at_), "roll_deg": float(roll_deg)}
+    if ext.shape != (k,):
+        raise ValueError(f"extent: expected {k} numbers ({what}) for slice={kind!r}, got {extent!r}")
+    return ext.tolist()
+
+
+def _quick_map(slice: str, extent, resolution, fields, look_at_, roll_deg: float, name: str, azimuth_deg: float,
+               r, theta_deg, z, cone, seed: int, fixed, singular_threshold, fov: bool) -> Dict[str, Any]:
+    """The quick map of ``vsing sweep --slice/--vertical/--box/--cylindrical`` as a ``sweep:`` section (the same
+    parser validates both, so the two give the same samples)."""
+    m: Dict[str, Any] = {"name": name}
+    kind = str(slice)
+    if kind == "vertical":
+        m.update(type="vertical", azimuth_deg=float(azimuth_deg))
+        m["extent"] = _extent(extent, 4, "radial lo, hi, height lo, hi", kind)
+    elif kind == "box":
+        m["type"] = "box"
+        m["extent"] = _extent(extent, 6, "x_lo, x_hi, y_lo, y_hi, z_lo, z_hi", kind)
+    elif kind == "cylindrical":
+        if r is None or z is None:
+            raise ValueError("r, z: slice='cylindrical' needs r=(lo, hi) and z=(lo, hi) (radius and height along the axis)")
+        m.update(type="cylindrical", r=_pair(r, "r"), z=_pair(z, "z"))
+        if theta_deg is not None:
+            m["theta_deg"] = _pair(theta_deg, "theta_deg")
+    else:
+        ax, eq, val = kind.partition("=")
+        try:
+            v = float(val)
+        except ValueError:
+            v = None
+        if not eq or ax not in ("x", "y", "z") or v is None:
+            raise ValueError("slice: expected 'x=VALUE', 'y=VALUE', 'z=VALUE', 'vertical', 'box' or 'cylindrical', "
+                             f"found {slice!r}")
+        if ax == "z":
+            m.update(type="horizontal", height=v)
+        else:
+            m.update(type="plane", origin=[v, 0.0, 0.0] if ax == "x" else [0.0, v, 0.0],
+                     u_axis=[0, 1, 0] if ax == "x" else [1, 0, 0], v_axis=[0, 0, 1])
+        m["extent"] = _extent(extent, 4, "u_lo, u_hi, v_lo, v_hi", kind)
+    m["resolution"] = [int(k) for k in np.atleast_1d(resolution)]
+    if fixed is not None:
+        q = np.asarray(fixed, dtype=float).ravel()
+        if q.shape != (4,):
+            raise ValueError(f"fixed: expected a quaternion (qw, qx, qy, qz) of w_R_c, got {fixed!r}")
+        m["orientation"] = {"policy": "fixed", "quaternion": q.tolist()}
+    elif cone is not None:
+        c = np.asarray(cone, dtype=float).ravel()
+        if c.shape != (2,) or c[0] != int(c[0]):
+            raise ValueError(f"cone: expected (K, half_angle_deg), K orientations per centre, got {cone!r}")
+        m["orientation"] = {"policy": "cone", "target": _target(look_at_), "roll_deg": float(roll_deg),
+                            "count": int(c[0]), "half_angle_deg": float(c[1]), "seed": int(seed)}
+    else:
+        m["orientation"] = {"policy": "look_at", "target": _target(look_at_), "roll_deg": float(roll_deg)}
     if fields is not None:
         m["fields"] = [fields] if isinstance(fields, str) else list(fields)
+    if singular_threshold is not None:
+        m["singular_threshold"] = float(singular_threshold)
+    if fov:
+        m["fov"] = True
     return {"maps": [m]}
 
 
 def sweep(points, slice: str = "z=0.5", extent=(-0.3, 0.3, -0.3, 0.3), resolution: Union[int, Sequence[int]] = 301,
           fields: Optional[Sequence[str]] = None, look_at: Any = "centroid", sigma: float = 1.0, roll_deg: float = 0.0,
-          name: str = "slice", threads: int = 0) -> Map:
-    """A planar singularity map, the quick map of ``vsing sweep --points P --slice ...`` (same samples, same
-    fields; the map files hold them as float32, here they are float64).
+          name: str = "slice", threads: int = 0, azimuth_deg: float = 0.0, r: Optional[Sequence[float]] = None,
+          theta_deg: Optional[Sequence[float]] = None, z: Optional[Sequence[float]] = None,
+          cone: Optional[Sequence[float]] = None, seed: int = 1, fixed: Optional[Sequence[float]] = None,
+          singular_threshold: Optional[float] = None, fov: bool = False) -> Map:
+    """A quick singularity map, that of ``vsing sweep --points P --slice ... | --vertical | --box | --cylindrical``
+    (same samples, same fields, same summary; the map files hold them as float32, here they are float64).
 
-    slice: "z=H" (a horizontal plane at height H), "x=C" or "y=C" (vertical planes); extent: (u_lo, u_hi, v_lo,
-    v_hi) in metres (x, y for z=H; y, z for x=C; x, z for y=C); resolution: samples per axis, N or (N_u, N_v);
-    fields: names to record (None: all; aliases sigma_min, sigma_max); look_at: "centroid", "circumcentre" or
-    [x, y, z]; roll_deg about the optical axis. Returns a Map; ``m.grid("sigma_6")`` is an (N_v, N_u) image.
+    points: (n, 3) object points, or a vsing.Scenario (its points, noise and camera, as ``vsing sweep
+    SCENARIO --box ...``; then ``sigma`` is not used). slice (the grid):
+      - "z=H": the horizontal plane at height H; "x=C", "y=C": vertical planes; extent (u_lo, u_hi, v_lo, v_hi)
+        in metres (x, y for z=H; y, z for x=C; x, z for y=C);
+      - "vertical": the vertical plane through the cylinder's axis at ``azimuth_deg`` from the first point;
+        extent (radial lo, hi, height lo, hi);
+      - "box": a 3-D box, extent (x_lo, x_hi, y_lo, y_hi, z_lo, z_hi);
+      - "cylindrical": (r, θ, z) around the cylinder's axis: ``r`` (lo, hi) metres, ``z`` (lo, hi) height along
+        the axis, ``theta_deg`` (lo, hi) (default 0, 360); extent is not used.
+    resolution: samples per axis, N or (N_u, N_v[, N_w]); fields: names to record (None: all; aliases sigma_min,
+    sigma_max); orientation: look_at ("centroid", "circumcentre" or [x, y, z]) rolled by ``roll_deg`` about the
+    optical axis, or ``cone`` = (K, half_angle_deg) K seeded orientations around the look-at (``seed``; fields
+    gain min/max/mean), or ``fixed`` = (qw, qx, qy, qz) one w_R_c everywhere. singular_threshold: a sample is
+    singular when σ_min/σ_max is below it (default 1e-3); fov: valid also needs the points inside the camera's
+    image. Returns a Map; ``m.grid("sigma_6")`` is an array of shape ``m.shape`` (plane (N_v, N_u); box and
+    cylindrical (N_w, N_v, N_u), first axis fastest in ``centres``).
     """
-    sc = _vsing.Scenario.from_points(points, sigma)
-    return Map(_vsing.sweep(sc, _quick_map(slice, extent, resolution, fields, look_at, roll_deg, name), "", threads))
+    if isinstance(points, Scenario):
+        sc = points._sc
+    else:
+        sc = _vsing.Scenario.from_points(points, sigma)
+    section = _quick_map(slice, extent, resolution, fields, look_at, roll_deg, name, azimuth_deg, r, theta_deg, z,
+                         cone, seed, fixed, singular_threshold, fov)
+    return Map(_vsing.sweep(sc, section, "", threads))
 
 
 def reconstruct_cylinder(points=None, samples: Optional[Map] = None, seed: int = 1, field: str = "") -> Reconstruction:

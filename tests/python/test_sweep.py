@@ -67,11 +67,99 @@ def test_scenario_sweep_equals_cli(tmp_path, vsing_bin, data_dir):
         np.testing.assert_array_equal(np.float32(m.fields[f]), data[:, 3 + i], err_msg=f)
 
 
+def assert_same_as_cli(m, out, name="slice"):
+    """Every sample and field of map m equals the CLI's PCD (float32 of ours = theirs), and the summary's numbers."""
+    names, data = read_pcd(out / f"{name}.pcd")
+    assert names == ["x", "y", "z"] + list(m.fields)
+    assert len(data) == len(m.centres) == int(np.prod(m.shape))
+    np.testing.assert_array_equal(m.centres.astype(np.float32), data[:, :3])
+    for i, f in enumerate(m.fields):
+        assert m.fields[f].dtype == np.float64
+        np.testing.assert_array_equal(m.fields[f].astype(np.float32), data[:, 3 + i], err_msg=f)
+    s = json.loads((out / f"{name}.summary.json").read_text())
+    for k in ("samples", "valid", "singular", "singular_threshold", "min_sigma_min", "ranges", "fields", "grid",
+              "orientation", "scene"):
+        assert m.summary[k] == s[k], k
+
+
+# The CLI's quick-map options and the keyword arguments that mean the same (vsing sweep --help).
+QUICK = {
+    "box": (["--box", "--extent=-0.2,0.2,-0.15,0.15,0.3,0.6", "--resolution", "9,7,4"],
+            dict(slice="box", extent=(-0.2, 0.2, -0.15, 0.15, 0.3, 0.6), resolution=(9, 7, 4)), (4, 7, 9)),
+    "cylindrical": (["--cylindrical", "--r", "0.05,0.2", "--z", "0.2,0.5", "--theta", "10,300", "--resolution", "5,12,3"],
+                    dict(slice="cylindrical", r=(0.05, 0.2), z=(0.2, 0.5), theta_deg=(10, 300), resolution=(5, 12, 3)),
+                    (3, 12, 5)),
+    "vertical": (["--vertical", "--azimuth", "30", "--extent=-0.3,0.3,0.1,0.6", "--resolution", "13,9",
+                  "--look-at", "0.01,0.02,0", "--roll", "15"],
+                 dict(slice="vertical", azimuth_deg=30, extent=(-0.3, 0.3, 0.1, 0.6), resolution=(13, 9),
+                      look_at=[0.01, 0.02, 0], roll_deg=15), (9, 13)),
+    "cone": (["--slice", "z=0.4", "--extent=-0.2,0.2,-0.2,0.2", "--resolution", "6", "--cone", "5,20", "--seed", "7",
+              "--singular-threshold", "0.01"],
+             dict(slice="z=0.4", extent=(-0.2, 0.2, -0.2, 0.2), resolution=6, cone=(5, 20), seed=7,
+                  singular_threshold=0.01), (6, 6)),
+    "fixed": (["--slice", "y=0.02", "--extent=-0.2,0.2,0.3,0.6", "--resolution", "7,5", "--fixed", "0,1,0,0",
+               "--fields", "sigma_min,rank,valid"],
+              dict(slice="y=0.02", extent=(-0.2, 0.2, 0.3, 0.6), resolution=(7, 5), fixed=(0, 1, 0, 0),
+                   fields=["sigma_min", "rank", "valid"]), (5, 7)),
+}
+
+
+@pytest.mark.parametrize("kind", sorted(QUICK))
+def test_quick_maps_equal_cli(tmp_path, vsing_bin, kind):
+    cli_args, kwargs, shape = QUICK[kind]
+    write_points_csv(tmp_path / "p.csv", POINTS)
+    run_cli(vsing_bin, "sweep", "--points", tmp_path / "p.csv", *cli_args, "--sigma", "0.25", "-o", tmp_path / "out",
+            "--formats", "pcd", "--no-figures")
+    m = vsing.sweep(POINTS, sigma=0.25, **kwargs)
+    assert m.shape == shape
+    assert_same_as_cli(m, tmp_path / "out")
+    if kind == "cone":
+        assert any(f.endswith("_min") for f in m.fields), list(m.fields)  # per-centre min/max/mean over the cone
+    if kind == "cylindrical":
+        # (r, θ, z) around the axis: the radial distance of every centre is on the r grid.
+        cyl = vsing.singularity_cylinder(POINTS)
+        rho = cyl.distance(m.centres) + cyl.radius
+        np.testing.assert_allclose(np.unique(np.round(rho, 12)), np.linspace(0.05, 0.2, 5), rtol=1e-9)
+
+
+def test_quick_map_of_a_scenario_equals_cli(tmp_path, vsing_bin, data_dir):
+    """A Scenario for points: its points, noise and camera (fov), as `vsing sweep SCENARIO --box ...`."""
+    f = data_dir / "scenarios" / "default.yaml"
+    run_cli(vsing_bin, "sweep", f, "--box", "--extent=-0.25,0.25,-0.25,0.25,0.2,0.5", "--resolution", "6,6,3", "--fov",
+            "--name", "vol", "-o", tmp_path / "out", "--formats", "pcd", "--no-figures")
+    m = vsing.sweep(vsing.Scenario.load(f), slice="box", extent=(-0.25, 0.25, -0.25, 0.25, 0.2, 0.5),
+                    resolution=(6, 6, 3), fov=True, name="vol")
+    assert m.name == "vol" and m.summary["map"] == "vol"
+    assert_same_as_cli(m, tmp_path / "out", "vol")
+
+
 def test_bad_sweep_arguments():
-    with pytest.raises(ValueError, match=r"slice: expected 'x=VALUE'"):
+    with pytest.raises(ValueError, match=r"slice: expected 'x=VALUE', 'y=VALUE', 'z=VALUE', 'vertical', 'box' or"):
         vsing.sweep(POINTS, slice="w=1")
     with pytest.raises(ValueError, match=r"extent: expected 4 numbers"):
         vsing.sweep(POINTS, extent=(0, 1))
+    with pytest.raises(ValueError, match=r"extent: expected 6 numbers \(x_lo, x_hi, y_lo, y_hi, z_lo, z_hi\) for slice='box'"):
+        vsing.sweep(POINTS, slice="box")  # the default extent is a plane's
+    with pytest.raises(ValueError, match=r"r, z: slice='cylindrical' needs r=\(lo, hi\)"):
+        vsing.sweep(POINTS, slice="cylindrical", z=(0, 1))
+    with pytest.raises(ValueError, match=r"theta_deg: expected two finite numbers"):
+        vsing.sweep(POINTS, slice="cylindrical", r=(0.1, 0.2), z=(0, 1), theta_deg=(0, np.inf))
+    with pytest.raises(vsing.InputError) as e:
+        vsing.sweep(POINTS, slice="cylindrical", r=(0.2, 0.1), z=(0, 1), resolution=3)
+    assert e.value.field.startswith("sweep.maps[0]"), e.value.field
+    with pytest.raises(ValueError, match=r"cone: expected \(K, half_angle_deg\)"):
+        vsing.sweep(POINTS, cone=(2.5, 10), resolution=3)
+    with pytest.raises(vsing.InputError) as e:
+        vsing.sweep(POINTS, cone=(0, 10), resolution=3)
+    assert e.value.field == "sweep.maps[0].orientation.count", e.value.field
+    with pytest.raises(ValueError, match=r"fixed: expected a quaternion"):
+        vsing.sweep(POINTS, fixed=(1, 0, 0), resolution=3)
+    with pytest.raises(vsing.InputError) as e:
+        vsing.sweep(POINTS, fixed=(2, 0, 0, 0), resolution=3)
+    assert "quaternion" in e.value.field, e.value.field
+    with pytest.raises(vsing.InputError) as e:
+        vsing.sweep(POINTS, singular_threshold=0, resolution=3)
+    assert e.value.field == "sweep.maps[0].singular_threshold", e.value.field
     with pytest.raises(vsing.InputError) as e:
         vsing.sweep(POINTS, fields=["sigma_7"], resolution=5)
     assert "sigma_7" in str(e.value) and e.value.field.startswith("sweep.maps[0].fields")
