@@ -6,6 +6,8 @@
 #include "common.h"
 #include "vsing/validate/aggregate.h"
 #include "vsing/validate/engine.h"
+#include "vsing/validate/grid.h"
+#include "vsing/validate/pose_check.h"
 
 namespace vsing::py {
 namespace {
@@ -59,25 +61,42 @@ py::dict columns(const std::string& csv) {
   return d;
 }
 
-py::dict run_validate(const std::shared_ptr<Scenario>& sc, int threads) {
+py::dict run_validate(const std::shared_ptr<Scenario>& sc, int threads, bool pose_check) {
   threads_arg(threads);
-  const Campaign c = parse_campaign(*sc);
+  Campaign c = parse_campaign(*sc);
   if (c.count == 0) throw InputError(sc->file.string(), 0, "validate", "the scenario has no 'validate:' section");
+  if (!pose_check) c.pose_check.enabled = false;  // as `vsing validate --no-pose-check`
   EngineOptions o;
   o.threads = threads;
   o.progress = false;
   EngineResult r;
-  std::string csv;
+  std::string csv, pc_csv, grid;
   std::vector<ControllerStats> stats;
+  std::vector<PoseCheckPoint> pc;
+  nlohmann::json front;
   {
     py::gil_scoped_release nogil;
     r = run_campaign(c, o);
     csv = records_csv(c, r.records);
-    stats = aggregate(c, r.records);
+    stats = aggregate(c, r.records, threads);
+    // What `vsing validate` writes besides runs.csv and aggregate.json (validate/outputs.cpp): the pose check
+    // (pose_check.csv, pose_check.json) and, for campaign grids, grid.csv and frontier.json.
+    if (c.pose_check.enabled) {
+      pc = run_pose_check(c, threads);
+      pc_csv = pose_check_csv(c, pc);
+    }
+    if (!c.grids.empty()) {
+      grid = grid_csv(c.grids, stats);
+      front = frontier_json(frontier(c.grids, stats, c.frontier), c.frontier);
+    }
   }
   py::dict d;
   d["records"] = columns(csv);
   d["aggregate"] = from_json(aggregate_json(c, stats));
+  d["pose_check"] = c.pose_check.enabled ? py::object(columns(pc_csv)) : py::object(py::none());
+  d["pose_check_summary"] = c.pose_check.enabled ? from_json(pose_check_summary(pc)) : py::object(py::none());
+  d["grid"] = grid.empty() ? py::object(py::none()) : py::object(columns(grid));
+  d["frontier"] = grid.empty() ? py::object(py::none()) : from_json(front);
   d["runs"] = static_cast<long>(r.records.size());
   d["total_steps"] = r.total_steps;
   return d;
@@ -86,7 +105,8 @@ py::dict run_validate(const std::shared_ptr<Scenario>& sc, int threads) {
 }  // namespace
 
 void bind_validate(py::module_& m) {
-  m.def("validate", &run_validate, py::arg("scenario"), py::arg("threads") = 0, "The scenario's campaign, in memory.");
+  m.def("validate", &run_validate, py::arg("scenario"), py::arg("threads") = 0, py::arg("pose_check") = true,
+        "The scenario's campaign, in memory (records, aggregate, pose check, grid and frontier).");
 }
 
 }  // namespace vsing::py

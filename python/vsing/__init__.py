@@ -233,10 +233,14 @@ def simulate(points, start, desired, controller: Optional[Dict[str, Any]] = None
                                       stop_at_convergence))
 
 
-def validate(scenario: "Scenario", threads: int = 0) -> Validation:
-    """Runs the scenario's ``validate:`` campaign in memory (every controller from every start): the records
-    of runs.csv as a dict of arrays and the aggregate (aggregate.json). Deterministic for any thread count."""
-    return Validation(_vsing.validate(_scenario(scenario), threads))
+def validate(scenario: "Scenario", threads: int = 0, pose_check: bool = True) -> Validation:
+    """Runs the scenario's ``validate:`` campaign in memory (every controller from every start), with what
+    ``vsing validate`` writes: the records of runs.csv as a dict of arrays, the aggregate (aggregate.json),
+    the Monte Carlo pose-estimation check along the trajectories (pose_check.csv as a dict of arrays and
+    pose_check.json; None when the section disables it or ``pose_check=False``, as ``--no-pose-check``)
+    and, for campaign grids, grid.csv and frontier.json (None without grids). Deterministic for any thread
+    count (0: all cores)."""
+    return Validation(_vsing.validate(_scenario(scenario), threads, pose_check))
 
 
 def temporal(trajectory, points, prior: str = "random_walk", process_noise: float = 1e-4,
@@ -332,9 +336,9 @@ class Scenario:
         """vsing.servo(self, experiment)."""
         return servo(self, experiment)
 
-    def validate(self, threads: int = 0) -> Validation:
-        """vsing.validate(self, threads)."""
-        return validate(self, threads)
+    def validate(self, threads: int = 0, pose_check: bool = True) -> Validation:
+        """vsing.validate(self, threads, pose_check)."""
+        return validate(self, threads, pose_check)
 
     def resolved_yaml(self) -> str:
         """The scenario with every default filled and every pose explicit, as YAML."""

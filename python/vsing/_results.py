@@ -176,17 +176,28 @@ class Trajectory:
 
 
 class Validation:
-    """A validation campaign: ``records`` the columns of runs.csv (dict of arrays, one row per run),
-    ``aggregate`` the dict of aggregate.json, ``runs`` and ``total_steps``."""
+    """A validation campaign, what ``vsing validate`` writes: ``records`` the columns of runs.csv (dict of arrays,
+    one row per run), ``aggregate`` the dict of aggregate.json, ``pose_check`` the columns of pose_check.csv
+    (Monte Carlo Gauss–Newton pose estimates against the Cramér–Rao bound along trajectories: controller, run,
+    step, t (s), distance (m, signed, to the cylinder), sigma_min, samples, converged, other_solution, crb_trace,
+    empirical_trace, trace_ratio, holds) and ``pose_check_summary`` the dict of pose_check.json (both None when
+    not run), ``grid`` the columns of grid.csv and ``frontier`` the dict of frontier.json (None without a
+    campaign grid), ``runs`` and ``total_steps``."""
 
     def __init__(self, d: Dict[str, Any]):
         self.records = d["records"]
         self.aggregate = d["aggregate"]
+        self.pose_check = d["pose_check"]
+        self.pose_check_summary = d["pose_check_summary"]
+        self.grid = d["grid"]
+        self.frontier = d["frontier"]
         self.runs = d["runs"]
         self.total_steps = d["total_steps"]
 
     def __repr__(self) -> str:
-        return f"Validation({self.runs} runs)"
+        pc = "" if self.pose_check_summary is None else \
+            f", pose check holds at {self.pose_check_summary['holds']} of {self.pose_check_summary['points']} points"
+        return f"Validation({self.runs} runs{pc})"
 
 
 class Temporal:

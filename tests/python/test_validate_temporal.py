@@ -9,25 +9,72 @@ import vsing
 from conftest import POINTS, read_csv, run_cli, write_points_csv
 
 
+def assert_columns_equal(got, cli, what):
+    """Columns of a CSV the CLI wrote against a dict of arrays: the same names in order, the same numbers."""
+    assert list(got) == list(cli), what
+    for k, cells in cli.items():
+        g = got[k]
+        if g.dtype.kind in "iuf":
+            np.testing.assert_array_equal(g, np.array(cells, dtype=float), err_msg=f"{what}: {k}")
+        else:
+            assert g.tolist() == cells, f"{what}: {k}"
+
+
 def test_validate_equals_cli(tmp_path, vsing_bin, data_dir):
     f = data_dir / "scenarios" / "validate_small.yaml"
-    run_cli(vsing_bin, "validate", f, "-o", tmp_path, "--no-figures", "--no-pose-check")
-    cli = read_csv(tmp_path / "runs.csv")
+    run_cli(vsing_bin, "validate", f, "-o", tmp_path, "--no-figures")
     v = vsing.validate(vsing.Scenario.load(f), threads=2)
-    assert list(v.records) == list(cli)
+    cli = read_csv(tmp_path / "runs.csv")
+    assert_columns_equal(v.records, cli, "runs.csv")
     assert v.runs == len(next(iter(cli.values())))
-    for k, cells in cli.items():
-        got = v.records[k]
-        if got.dtype.kind in "iuf":
-            np.testing.assert_array_equal(got, np.array(cells, dtype=float), err_msg=k)
-        else:
-            assert got.tolist() == cells, k
-    agg = json.loads((tmp_path / "aggregate.json").read_text())
-    assert v.aggregate == agg
-    # Another thread count: the same records.
-    v1 = vsing.validate(vsing.Scenario.load(f), threads=1)
+    assert v.aggregate == json.loads((tmp_path / "aggregate.json").read_text())
+    # The pose check the campaign does (section pose_check: eq19_wF0, 2 runs, stride 5).
+    assert_columns_equal(v.pose_check, read_csv(tmp_path / "pose_check.csv"), "pose_check.csv")
+    assert v.pose_check_summary == json.loads((tmp_path / "pose_check.json").read_text())
+    assert set(v.pose_check["controller"]) == {"eq19_wF0"} and set(v.pose_check["run"]) == {0, 1}
+    assert v.pose_check["holds"].sum() == v.pose_check_summary["holds"] > 0
+    assert v.grid is None and v.frontier is None  # no campaign grid in this scenario
+    # Another thread count, without the pose check (as --no-pose-check): the same records.
+    v1 = vsing.validate(vsing.Scenario.load(f), threads=1, pose_check=False)
+    assert v1.pose_check is None and v1.pose_check_summary is None
     for k in cli:
         np.testing.assert_array_equal(v1.records[k], v.records[k])
+
+
+GRID_CAMPAIGN = """name: grid_small
+points: [[0.10, 0.00, 0.0], [-0.05, 0.08, 0.0], [-0.07, -0.06, 0.0]]
+validate:
+  seed: 3
+  count: 6
+  region: {kind: shell, distance: [0.03, 0.2], height: [0.4, 0.5], azimuth_deg: [0, 360]}
+  desired: {centre: [-0.28, -0.04, 0.50], look_at: centroid}
+  dt: 0.05
+  duration: 4.0
+  bootstrap: 50
+  pose_check: {enabled: false}
+  frontier: {axis: active_vision.weight, min_avoidance: 0.5, min_success: 0.5}
+  controllers:
+    - name: av
+      controller:
+        visual: {weight: 1.0, gain: 1.0}
+        active_vision: {weight: 0.01, gain: 0.1, metric: lambda_min}
+        position: {weight: 1.0, gain: 1.0, goal: desired}
+      grid:
+        active_vision.weight: [0.0, 0.05]
+        active_vision.metric: [lambda_min, det]
+"""
+
+
+def test_validate_grid_and_frontier_equal_cli(tmp_path, vsing_bin):
+    f = tmp_path / "grid.yaml"
+    f.write_text(GRID_CAMPAIGN)
+    run_cli(vsing_bin, "validate", f, "-o", tmp_path / "out", "--no-figures")
+    v = vsing.validate(f)
+    assert v.pose_check is None  # the section disables it
+    assert_columns_equal(v.records, read_csv(tmp_path / "out" / "runs.csv"), "runs.csv")
+    assert_columns_equal(v.grid, read_csv(tmp_path / "out" / "grid.csv"), "grid.csv")
+    assert len(v.grid["cell"]) == 4
+    assert v.frontier == json.loads((tmp_path / "out" / "frontier.json").read_text())
 
 
 def test_validate_without_section(data_dir):
