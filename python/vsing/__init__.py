@@ -25,6 +25,7 @@ __all__ = [
     "InputError", "Evaluation", "MetricGradient", "Cylinder", "Map", "Trajectory", "Validation", "Temporal",
     "Reconstruction", "Scenario", "evaluate", "interaction_matrix", "fisher", "metric_gradient",
     "singularity_cylinder", "look_at", "sweep", "reconstruct_cylinder", "servo", "simulate", "validate", "temporal",
+    "temporal_trajectories",
 ]
 __version__ = "0.1.0"
 
@@ -243,27 +244,50 @@ def validate(scenario: "Scenario", threads: int = 0, pose_check: bool = True) ->
     return Validation(_vsing.validate(_scenario(scenario), threads, pose_check))
 
 
-def temporal(trajectory, points, prior: str = "random_walk", process_noise: float = 1e-4,
-             process_noise_rot: Optional[float] = None, sigma: float = 1.0, window: int = 10, monte_carlo: int = 0,
-             seed: int = 1, exclusion: Optional[float] = None) -> Temporal:
+def temporal(trajectory, points, prior: Optional[str] = None, process_noise: Optional[float] = None,
+             process_noise_rot: Optional[float] = None, sigma: Optional[float] = None, window: Optional[int] = None,
+             monte_carlo: Optional[int] = None, seed: Optional[int] = None, exclusion: Optional[float] = None,
+             options: Optional[Dict[str, Any]] = None) -> Temporal:
     """Single-image versus temporal (batch smoother, filter, finite window) pose uncertainty along a trajectory,
-    as ``vsing temporal --points`` computes it.
+    as ``vsing temporal`` computes it: the columns of temporal.csv and temporal_summary.json.
 
-    trajectory: a vsing.Trajectory (its ``t`` and ``pose``) or a pair (t (N,), poses (N, 7) | (N, 4, 4)).
-    prior: "random_walk" or "constant_velocity"; process_noise: density q of the translation (random walk m²/s,
-    constant velocity m²/s³); process_noise_rot: of the rotation (default: = process_noise); sigma: image noise
-    (normalized units); window: steps of the causal tracker; monte_carlo: smoother runs for the empirical check.
+    trajectory: a vsing.Trajectory (its ``t`` and ``pose``), a pair (t (N,) seconds, poses (N, 7) | (N, 4, 4)),
+    or the name of a generated trajectory of the temporal section (its ``trajectories``; without any, the
+    ``crossing`` line and the ``around`` circle of ``vsing run``), see ``temporal_trajectories``.
+    points: three object points (3, 3), or a vsing.Scenario: its points and noise, and its ``temporal:``
+    section as the defaults (as ``vsing temporal SCENARIO``). options: a dict with the layout of a
+    ``temporal:`` section (prior, process_noise, process_noise_rot, sigma, window, monte_carlo, seed,
+    trajectories), read by the same parser (InputError with ``.field`` such as ``"temporal.window"``); it
+    replaces the scenario's section.
+    The other arguments override the section, as the command's flags do (None: the section's value, else the
+    default): prior "random_walk" (default) or "constant_velocity"; process_noise: density q of the
+    translation (random walk m²/s, constant velocity m²/s³; default 1e-4); process_noise_rot: of the rotation
+    (default: = process_noise); sigma: image noise (normalized units; default the section's, else the
+    scenario's noise); window: steps of the causal tracker (default 10); monte_carlo: smoother runs for the
+    empirical check (default 0); seed (default 1); exclusion: |signed distance| (metres) below which a step
+    counts as near the cylinder (default 0.1 r). ``result.options`` holds the values used.
     """
-    if isinstance(trajectory, Trajectory):
+    sc = points._sc if isinstance(points, Scenario) else points
+    if isinstance(trajectory, str):
+        t, poses = trajectory, None  # generated in the compiled module, from the section's spec
+    elif isinstance(trajectory, Trajectory):
         t, poses = trajectory.t, trajectory.pose
     else:
         try:
             t, poses = trajectory
         except (TypeError, ValueError):
-            raise ValueError("trajectory: expected a vsing.Trajectory or a pair (t, poses)") from None
-    return Temporal(_vsing.temporal(t, poses, points, prior, process_noise,
-                                    -1.0 if process_noise_rot is None else process_noise_rot, sigma, window,
-                                    monte_carlo, seed, -1.0 if exclusion is None else exclusion))
+            raise ValueError("trajectory: expected a vsing.Trajectory, a pair (t, poses) or the name of a generated "
+                             "trajectory") from None
+    return Temporal(_vsing.temporal(t, poses, sc, options, prior, process_noise, process_noise_rot, sigma, window,
+                                    monte_carlo, seed, exclusion))
+
+
+def temporal_trajectories(points, options: Optional[Dict[str, Any]] = None) -> Dict[str, Tuple[np.ndarray, np.ndarray]]:
+    """The generated trajectories of a temporal section by name, each (t (N,) seconds, poses (N, 7)): the
+    section's ``trajectories`` (of ``options`` or of the Scenario ``points``), else the ``crossing`` line
+    (crosses the cylinder twice) and the ``around`` circle that ``vsing run`` analyses."""
+    sc = points._sc if isinstance(points, Scenario) else points
+    return {k: (v["t"], v["pose"]) for k, v in _vsing.temporal_trajectories(sc, options).items()}
 
 
 def _scenario(s: Any) -> Any:
@@ -339,6 +363,11 @@ class Scenario:
     def validate(self, threads: int = 0, pose_check: bool = True) -> Validation:
         """vsing.validate(self, threads, pose_check)."""
         return validate(self, threads, pose_check)
+
+    def temporal(self, trajectory: Any = "crossing", **overrides: Any) -> Temporal:
+        """vsing.temporal(trajectory, self, **overrides): the scenario's temporal section as the defaults;
+        ``trajectory`` a name of its generated trajectories, a Trajectory or a pair (t, poses)."""
+        return temporal(trajectory, self, **overrides)
 
     def resolved_yaml(self) -> str:
         """The scenario with every default filled and every pose explicit, as YAML."""

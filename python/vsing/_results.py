@@ -204,7 +204,8 @@ class Temporal:
     """Single-image versus temporal pose uncertainty along a trajectory: every column of temporal.csv as an
     attribute (``step``, ``t``, ``cx``, ``cy``, ``cz``, ``cyl_distance``, ``observed``, ``single_trace``, ...,
     ``window_lambda_max``, and ``mc_trace``, ``mc_ratio`` with Monte Carlo), ``crossings`` (steps where the
-    signed distance changes sign), ``summary`` (temporal_summary.json)."""
+    signed distance changes sign), ``summary`` (temporal_summary.json), ``options`` (the prior, noise, σ,
+    window, Monte Carlo runs, seed and exclusion distance used)."""
 
     def __init__(self, d: Dict[str, Any]):
         self.columns = d["columns"]
@@ -212,6 +213,7 @@ class Temporal:
             setattr(self, k, v)
         self.crossings = d["crossings"]
         self.summary = d["summary"]
+        self.options = d["options"]
 
     def to_dict(self) -> Dict[str, np.ndarray]:
         """The columns of temporal.csv, in its order."""

@@ -113,6 +113,75 @@ def test_temporal_equals_cli(tmp_path, vsing_bin, prior):
     assert len(r.crossings) == 2  # the line crosses the cylinder twice
 
 
+TEMPORAL_SCENARIO = """name: temporal_small
+points: [[0.10, 0.00, 0.0], [-0.05, 0.08, 0.0], [-0.07, -0.06, 0.0]]
+noise: {sigma: 0.01}
+temporal:
+  prior: constant_velocity
+  process_noise: 2.0e-3
+  process_noise_rot: 5.0e-4
+  sigma: 1.5e-3
+  window: 6
+  monte_carlo: 4
+  seed: 3
+  trajectories:
+    - {name: line, kind: line, n: 50, duration: 2.0, height: 0.45, offset: 0.3, half_length: 2.0}
+    - {name: ring, kind: circle, n: 40, duration: 2.0, height: 0.5, radius: 1.4, turns: 0.5}
+"""
+SECTION = {"prior": "constant_velocity", "process_noise": 2.0e-3, "process_noise_rot": 5.0e-4, "sigma": 1.5e-3,
+           "window": 6, "monte_carlo": 4, "seed": 3}
+
+
+def assert_temporal_equal(r, out):
+    cli = read_csv(out / "temporal.csv")
+    assert list(r.to_dict()) == list(cli)
+    for k, cells in cli.items():
+        np.testing.assert_array_equal(np.asarray(r.to_dict()[k], dtype=float), np.array(cells, dtype=float), err_msg=k)
+    s = json.loads((out / "temporal_summary.json").read_text())
+    del s["seconds"], r.summary["seconds"]  # timings
+    assert r.summary == s
+
+
+def test_temporal_of_a_scenario_section_equals_cli(tmp_path, vsing_bin):
+    """The scenario's temporal section as the defaults, flags over it, and the same section as a dict."""
+    f = tmp_path / "s.yaml"
+    f.write_text(TEMPORAL_SCENARIO)
+    t, poses = crossing_line(60)
+    write_tum(tmp_path / "traj.tum", t, poses)
+    run_cli(vsing_bin, "temporal", f, "--trajectory", tmp_path / "traj.tum", "--no-figures", "-o", tmp_path / "a")
+    sc = vsing.Scenario.load(f)
+    r = vsing.temporal((t, poses), sc)
+    assert r.options == {"prior": "constant_velocity", "process_noise": 2e-3, "process_noise_rot": 5e-4, "sigma": 1.5e-3,
+                         "window": 6, "monte_carlo": 4, "seed": 3, "exclusion": 0.1 * vsing.singularity_cylinder(POINTS).radius}
+    assert "mc_trace" in r.to_dict()  # the section's Monte Carlo runs
+    assert_temporal_equal(r, tmp_path / "a")
+    # The same section as a dict, with three points (no scenario): the same numbers.
+    assert_temporal_equal(vsing.temporal((t, poses), POINTS, options=SECTION), tmp_path / "a")
+    # Flags override the section; --process-noise sets the rotation's too unless given.
+    run_cli(vsing_bin, "temporal", f, "--trajectory", tmp_path / "traj.tum", "--no-figures", "-o", tmp_path / "b",
+            "--window", "3", "--process-noise", "1e-3", "--prior", "random_walk", "--monte-carlo", "0", "--sigma", "0.002")
+    r = sc.temporal((t, poses), window=3, process_noise=1e-3, prior="random_walk", monte_carlo=0, sigma=0.002)
+    assert r.options["process_noise_rot"] == 1e-3 and "mc_trace" not in r.to_dict()
+    assert_temporal_equal(r, tmp_path / "b")
+
+
+def test_generated_trajectories_equal_vsing_run(tmp_path, vsing_bin):
+    """A name picks a generated trajectory of the section: the numbers of vsing run's temporal stage."""
+    f = tmp_path / "s.yaml"
+    f.write_text(TEMPORAL_SCENARIO)
+    run_cli(vsing_bin, "run", f, "--only", "temporal", "--no-figures", "-o", tmp_path / "run")
+    sc = vsing.Scenario.load(f)
+    gen = vsing.temporal_trajectories(sc)
+    assert list(gen) == ["line", "ring"] and gen["line"][1].shape == (50, 7) and gen["ring"][0].shape == (40,)
+    for name in gen:
+        assert_temporal_equal(sc.temporal(name), tmp_path / "run" / "temporal" / name)
+    # Without trajectories in the section: vsing run's two (a line crossing twice, a circle around).
+    d = vsing.temporal_trajectories(POINTS)
+    assert list(d) == ["crossing", "around"]
+    assert len(vsing.temporal("crossing", POINTS, sigma=1e-3).crossings) == 2
+    assert len(vsing.temporal("around", POINTS, sigma=1e-3).crossings) == 0
+
+
 def test_temporal_of_a_trajectory_and_bad_arguments():
     c = POINTS.mean(axis=0)
     tr = vsing.simulate(POINTS, vsing.look_at(np.array([[0.3, 0.04, 0.5]]), c)[0],
@@ -129,6 +198,27 @@ def test_temporal_of_a_trajectory_and_bad_arguments():
         vsing.temporal((t[:5], poses), POINTS)
     with pytest.raises(ValueError, match=r"trajectory: expected"):
         vsing.temporal(42, POINTS)
+    with pytest.raises(ValueError, match=r"trajectory: no generated trajectory named 'loop' \(the section has: crossing, around\)"):
+        vsing.temporal("loop", POINTS)
+    with pytest.raises(ValueError, match=r"window: expected an integer >= 1"):
+        vsing.temporal((t, poses), POINTS, window=0)
+    with pytest.raises(ValueError, match=r"window: expected an integer, got 2.5"):
+        vsing.temporal((t, poses), POINTS, window=2.5)
+    with pytest.raises(ValueError, match=r"process_noise: "):
+        vsing.temporal((t, poses), POINTS, process_noise=-1)
+    with pytest.raises(ValueError, match=r"sigma: expected a finite number > 0"):
+        vsing.temporal((t, poses), POINTS, sigma=0)
+    with pytest.raises(ValueError, match=r"points: the temporal analysis needs exactly three points, got 4"):
+        vsing.temporal((t, poses), vsing.Scenario.from_points(np.vstack([POINTS, [[0, 0, 0.1]]])))
+    with pytest.raises(vsing.InputError) as e:
+        vsing.temporal((t, poses), POINTS, options={"window": 0})
+    assert e.value.field == "temporal.window" and e.value.line is None
+    with pytest.raises(vsing.InputError) as e:
+        vsing.temporal((t, poses), POINTS, options={"windows": 3})
+    assert e.value.field == "temporal.windows"
+    with pytest.raises(vsing.InputError) as e:
+        vsing.temporal_trajectories(POINTS, options={"trajectories": [{"name": "a", "kind": "line", "n": 1}]})
+    assert e.value.field == "temporal.trajectories[0].n"
 
 
 def test_reconstruct_cylinder_from_points_and_from_a_map():
