@@ -4,4 +4,4 @@
 add_test(NAME Package.FindPackageConsumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DCONSUMER_SRC=${CMAKE_CURRENT_SOURCE_DIR}/consumer
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package-test -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
-set_tests_properties(Package.FindPackageConsumer PROPERTIES TIMEOUT 300)
+set_tests_properties(Package.FindPackageConsumer PROPERTIES TIMEOUT 300 RESOURCE_LOCK vsing_install)
