@@ -4,12 +4,15 @@ if(vsing_no_pytest)
   message(STATUS "vsing: pytest not found for ${Python3_EXECUTABLE}: the Python tests are not registered")
   return()
 endif()
-foreach(t evaluate scenario sweep servo validate_temporal runtime stubs examples)
+foreach(t evaluate scenario sweep servo validate_temporal runtime stubs examples install)
   add_test(NAME python_${t}
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.py)
   set_tests_properties(python_${t} PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;VSING_BINARY=$<TARGET_FILE:vsing>;VSING_DATA_DIR=${PROJECT_SOURCE_DIR}/data;CI=1"
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;VSING_BINARY=$<TARGET_FILE:vsing>;VSING_DATA_DIR=${PROJECT_SOURCE_DIR}/data;CI=1;VSING_BUILD_DIR=${PROJECT_BINARY_DIR};VSING_CMAKE=${CMAKE_COMMAND}"
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
 # Timing-sensitive (two threads against one): alone on the machine.
 set_tests_properties(python_runtime PROPERTIES RUN_SERIAL TRUE)
+# Installs the whole build (as Package.FindPackageConsumer does): the two must not write the build's
+# install_manifest.txt at once.
+set_tests_properties(python_install PROPERTIES RESOURCE_LOCK vsing_install)
