@@ -152,10 +152,13 @@ py::array interaction(const py::object& points_obj, const py::object& pose_obj) 
   const py::ssize_t n = static_cast<py::ssize_t>(pts.size()), N = static_cast<py::ssize_t>(poses.size);
   auto out = poses.single ? empty<double>({2 * n, 6}) : empty<double>({N, 2 * n, 6});
   double* o = out.mutable_data();
-  for (std::size_t k = 0; k < poses.size; ++k) {
-    const MatX6 L = interaction_matrix(features_at(poses.at(k, "pose"), pts, poses, k));
-    for (py::ssize_t r = 0; r < 2 * n; ++r)
-      for (int c = 0; c < 6; ++c) o[(static_cast<py::ssize_t>(k) * 2 * n + r) * 6 + c] = L(r, c);
+  {
+    py::gil_scoped_release nogil;  // pure C++ below (the errors are C++ exceptions until the GIL is back)
+    for (std::size_t k = 0; k < poses.size; ++k) {
+      const MatX6 L = interaction_matrix(features_at(poses.at(k, "pose"), pts, poses, k));
+      for (py::ssize_t r = 0; r < 2 * n; ++r)
+        for (int c = 0; c < 6; ++c) o[(static_cast<py::ssize_t>(k) * 2 * n + r) * 6 + c] = L(r, c);
+    }
   }
   return std::move(out);
 }
@@ -167,10 +170,13 @@ py::array fisher(const py::object& points_obj, const py::object& pose_obj, doubl
   const VecX s = NoiseModel::uniform(static_cast<int>(pts.size()), sigma).information_diagonal();
   auto out = poses.single ? empty<double>({6, 6}) : empty<double>({static_cast<py::ssize_t>(poses.size), 6, 6});
   double* o = out.mutable_data();
-  for (std::size_t k = 0; k < poses.size; ++k) {
-    const Mat6 F = fisher_information(interaction_matrix(features_at(poses.at(k, "pose"), pts, poses, k)), s);
-    for (int r = 0; r < 6; ++r)
-      for (int c = 0; c < 6; ++c) o[k * 36 + r * 6 + c] = F(r, c);
+  {
+    py::gil_scoped_release nogil;
+    for (std::size_t k = 0; k < poses.size; ++k) {
+      const Mat6 F = fisher_information(interaction_matrix(features_at(poses.at(k, "pose"), pts, poses, k)), s);
+      for (int r = 0; r < 6; ++r)
+        for (int c = 0; c < 6; ++c) o[k * 36 + r * 6 + c] = F(r, c);
+    }
   }
   return std::move(out);
 }
@@ -196,12 +202,17 @@ py::dict gradient(const py::object& points_obj, const py::object& pose_obj, cons
   };
   auto value = empty<double>(shape({})), image = empty<double>(shape({2 * n})), depth = empty<double>(shape({n})),
        held = empty<double>(shape({6})), full = empty<double>(shape({6}));
-  for (std::size_t k = 0; k < poses.size; ++k) {
-    const MetricGradient g = metric_gradient(features_at(poses.at(k, "pose"), pts, poses, k), s, spec);
-    value.mutable_data()[k] = g.value;
-    for (py::ssize_t i = 0; i < 2 * n; ++i) image.mutable_data()[k * 2 * n + i] = g.d_image[i];
-    for (py::ssize_t i = 0; i < n; ++i) depth.mutable_data()[k * n + i] = g.d_depth[i];
-    for (int i = 0; i < 6; ++i) held.mutable_data()[k * 6 + i] = g.d_v_paper[i], full.mutable_data()[k * 6 + i] = g.d_v_full[i];
+  double *pv = value.mutable_data(), *pi = image.mutable_data(), *pd = depth.mutable_data(), *ph = held.mutable_data(),
+         *pf = full.mutable_data();
+  {
+    py::gil_scoped_release nogil;
+    for (std::size_t k = 0; k < poses.size; ++k) {
+      const MetricGradient g = metric_gradient(features_at(poses.at(k, "pose"), pts, poses, k), s, spec);
+      pv[k] = g.value;
+      for (py::ssize_t i = 0; i < 2 * n; ++i) pi[k * 2 * n + i] = g.d_image[i];
+      for (py::ssize_t i = 0; i < n; ++i) pd[k * n + i] = g.d_depth[i];
+      for (int i = 0; i < 6; ++i) ph[k * 6 + i] = g.d_v_paper[i], pf[k * 6 + i] = g.d_v_full[i];
+    }
   }
   py::dict d;
   d["value"] = poses.single ? py::object(py::float_(value.data()[0])) : py::object(value);

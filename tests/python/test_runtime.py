@@ -27,11 +27,15 @@ def count_for(seconds, flag=None):
     return n
 
 
-def test_a_python_thread_runs_during_evaluate():
+@pytest.mark.parametrize("call", ["evaluate", "fisher", "metric_gradient"])
+def test_a_python_thread_runs_during_the_call(call):
     """While the call holds the GIL a pure-Python thread cannot advance, except for a switch interval (5 ms) at
     its edges; released, it runs at a good fraction of its rate alone (measured just before, under the same
     load). The call lasts ~1 s, so the two cases differ by ~100x; the threshold sits at 10 %."""
-    poses = many_poses(400_000)
+    n = {"evaluate": 400_000, "fisher": 200_000, "metric_gradient": 100_000}[call]
+    poses = many_poses(n)
+    work = {"evaluate": lambda: vsing.evaluate(POINTS, poses, threads=1), "fisher": lambda: vsing.fisher(POINTS, poses),
+            "metric_gradient": lambda: vsing.metric_gradient(POINTS, poses)}[call]
     solo_rate = count_for(0.3) / 0.3
     running = threading.Event()
     result = {}
@@ -44,7 +48,7 @@ def test_a_python_thread_runs_during_evaluate():
     th.start()
     running.set()
     t0 = time.perf_counter()
-    vsing.evaluate(POINTS, poses, threads=1)
+    work()
     wall = time.perf_counter() - t0
     running.clear()
     th.join()
@@ -96,13 +100,19 @@ def rss_bytes():
 def test_no_leak_over_ten_thousand_calls():
     poses = many_poses(64)
     sc = vsing.Scenario.from_points(POINTS)
+    ev = vsing.evaluate(POINTS, poses)
 
     def calls():
         vsing.evaluate(POINTS, poses)
+        vsing.evaluate(POINTS, poses, out=ev)
         vsing.fisher(POINTS, poses[:4])
         vsing.metric_gradient(POINTS, poses[0])
         try:
             vsing.evaluate(POINTS, poses[:, :6])
+        except ValueError:
+            pass
+        try:
+            vsing.fisher(POINTS, np.vstack([poses[:2], [[0, 0, 0.5, 1, 0, 0, 0]]]))  # behind: raised without the GIL
         except ValueError:
             pass
         try:
