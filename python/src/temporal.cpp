@@ -2,6 +2,7 @@
 // of temporal.csv and the numbers of temporal_summary.json.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 #include "common.h"
@@ -129,8 +130,13 @@ py::dict run_temporal(const py::object& t_obj, const py::object& poses_obj, cons
   if (has_q) opt.prior.q_trans = q;
   if (given(q_rot_obj, q_rot, "process_noise_rot")) opt.prior.q_rot = q_rot;
   else if (has_q) opt.prior.q_rot = q;
-  if (given(window_obj, window, "window")) opt.window = static_cast<int>(std::clamp<long>(window, -1, 1L << 30));
-  if (given(mc_obj, mc, "monte_carlo")) opt.monte_carlo = static_cast<int>(std::clamp<long>(mc, -1, 1L << 30));
+  auto as_int = [](long v, const char* name) {
+    if (v > std::numeric_limits<int>::max()) throw ArgumentError(std::string(name) + ": expected an integer <= 2147483647, got " + std::to_string(v));
+    if (v < std::numeric_limits<int>::min()) v = std::numeric_limits<int>::min();  // still below 1: validate() names it
+    return static_cast<int>(v);
+  };
+  if (given(window_obj, window, "window")) opt.window = as_int(window, "window");
+  if (given(mc_obj, mc, "monte_carlo")) opt.monte_carlo = as_int(mc, "monte_carlo");
   if (given(seed_obj, seed, "seed")) opt.seed = seed;
   try {
     opt.validate();

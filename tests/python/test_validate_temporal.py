@@ -202,6 +202,12 @@ def test_temporal_of_a_trajectory_and_bad_arguments():
         vsing.temporal("loop", POINTS)
     with pytest.raises(ValueError, match=r"window: expected an integer >= 1"):
         vsing.temporal((t, poses), POINTS, window=0)
+    with pytest.raises(ValueError, match=r"window: expected an integer >= 1$"):
+        vsing.temporal((t, poses), POINTS, window=-5)
+    with pytest.raises(ValueError, match=r"window: expected an integer <= 2147483647"):
+        vsing.temporal((t, poses), POINTS, window=2**40)
+    with pytest.raises(ValueError, match=r"seed: expected an integer >= 0, got -1"):
+        vsing.temporal((t, poses), POINTS, seed=-1)
     with pytest.raises(ValueError, match=r"window: expected an integer, got 2.5"):
         vsing.temporal((t, poses), POINTS, window=2.5)
     with pytest.raises(ValueError, match=r"process_noise: "):
