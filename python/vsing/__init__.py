@@ -47,6 +47,8 @@ def evaluate(points, poses, sigma: float = 1.0, rank_rtol: float = 1e-10, thread
     """
     if out is not None and not isinstance(out, Evaluation):
         raise ValueError(f"out: expected a vsing.Evaluation, got {type(out).__name__}")
+    if out is not None:
+        out._reason = None  # its reason codes are about to change, even if the call raises midway
     d = _vsing.evaluate(points, poses, sigma, rank_rtol, threads, None if out is None else out._arrays())
     if out is None:
         return Evaluation(d)
@@ -345,6 +347,8 @@ class Scenario:
             poses = self.eval_poses
         if out is not None and not isinstance(out, Evaluation):
             raise ValueError(f"out: expected a vsing.Evaluation, got {type(out).__name__}")
+        if out is not None:
+            out._reason = None
         d = _vsing.evaluate_scenario(self._sc, poses, threads, None if out is None else out._arrays())
         if out is None:
             return Evaluation(d)

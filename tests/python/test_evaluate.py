@@ -260,6 +260,16 @@ def test_out_reuses_the_arrays_of_an_earlier_result():
         vsing.evaluate(POINTS, poses[1:], out=ev)
     with pytest.raises(ValueError, match=r"out: expected a vsing.Evaluation, got dict"):
         vsing.evaluate(POINTS, poses, out={})
+    # A bad pose raises after some blocks were written: the reasons follow what the arrays now hold.
+    many = random_poses(5000)
+    ev = vsing.evaluate(POINTS, many)
+    many[:, 3] = 1.0
+    many[:, 4:] = 0.0  # looking up (+z): every point behind the camera
+    many[4500, 3] = 2.0  # the last block: a non-unit quaternion
+    assert ev.reason[0] == ""
+    with pytest.raises(ValueError, match=r"poses\[4500\]: quaternion norm is 2"):
+        vsing.evaluate(POINTS, many, out=ev, threads=1)
+    assert ev.reason[0] == "behind_camera" and not ev.valid[0]
     bad = vsing.evaluate(POINTS, poses)
     bad.sigma = bad.sigma.astype(np.float32)
     with pytest.raises(ValueError, match=r"out.sigma: expected a numpy array of dtype float64"):
