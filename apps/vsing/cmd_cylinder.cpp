@@ -13,6 +13,7 @@
 #include "vsing/reconstruct/isolated.h"
 #include "vsing/reconstruct/options.h"
 #include "vsing/reconstruct/reconstruct.h"
+#include "vsing/reconstruct/reconstruct_json.h"
 
 namespace vsing::app {
 namespace {
@@ -46,29 +47,33 @@ rec::ReconstructSection stage_section(const Scenario& sc) {
   return rs;
 }
 
+/// What the cylinder step found: a reconstruction, or (n >= 4 points) the isolated-singularity search.
+struct CylinderReport {
+  std::optional<rec::Reconstruction> reconstruction;
+  std::optional<rec::IsolatedReport> isolated;
+};
+
 /// Runs the reconstruction (or, for n >= 4 points, the isolated-singularity search) and writes every output
 /// into `dir`, registering it in `manifest`. Returns the report.
-nlohmann::json reconstruct_into(const std::optional<Points3>& pts, const std::string& samples,
+CylinderReport reconstruct_into(const std::optional<Points3>& pts, const std::string& samples,
                                 const rec::ReconstructOptions& o, const std::filesystem::path& dir,
                                 const std::string& prefix, Manifest& manifest, bool plots) {
-  nlohmann::json report;
+  CylinderReport report;
   if (samples.empty() && pts && pts->size() >= 4) {
     // No cylinder is expected: say what there is.
     const rec::SweepBox box = rec::auto_box_any(*pts, o.box);
-    const rec::IsolatedReport iso = rec::find_isolated_singularities(*pts, box);
+    report.isolated = rec::find_isolated_singularities(*pts, box);
     ensure_writable_dir(dir);
-    report = iso.json();
-    report["points"] = pts->size();
-    write_json_atomic(dir / "report.json", report);
+    write_json_atomic(dir / "report.json", rec::to_json(*report.isolated));
     manifest.add_output(prefix + "report.json", "json", "local minima of sigma_min/sigma_max and singular positions (n >= 4: no cylinder expected)");
     return report;
   }
   const std::filesystem::path file = samples.empty() ? std::filesystem::path() : rec::find_map_samples(samples, o.field);
-  const rec::Reconstruction r = samples.empty() ? rec::reconstruct_from_points(*pts, o)
-                                                : rec::reconstruct_from_cloud(rec::read_sample_cloud(file), file.string(), pts, o);
+  report.reconstruction = samples.empty() ? rec::reconstruct_from_points(*pts, o)
+                                          : rec::reconstruct_from_cloud(rec::read_sample_cloud(file), file.string(), pts, o);
+  const rec::Reconstruction& r = *report.reconstruction;
   ensure_writable_dir(dir);  // only once there is something to write: bad input leaves no directory
   for (const auto& f : rec::write_reconstruction(r, dir)) manifest.add_output(prefix + f.path, f.kind, f.description);
-  report = r.report();
   if (plots)
     run_analysis_script("reconstruct_plots.py", {dir.string()}, [&manifest, prefix] {
       manifest.add_output(prefix + "cylinder_top.png", "png", "top view: samples, fitted circle, analytic circumcircle");
@@ -77,21 +82,20 @@ nlohmann::json reconstruct_into(const std::optional<Points3>& pts, const std::st
   return report;
 }
 
-std::string summary_line(const nlohmann::json& rep) {
+std::string summary_line(const CylinderReport& rep) {
   std::ostringstream s;
-  if (rep.contains("cylinder_expected")) {
-    s << rep["singular_positions"].get<std::size_t>() << " singular position(s) among "
-      << rep["local_minima"].size() << " local minima of σ_min/σ_max (min " << rep["grid_min_ratio"].get<double>() << ")";
+  if (const auto& iso = rep.isolated) {
+    s << iso->singular_count() << " singular position(s) among " << iso->minima.size()
+      << " local minima of σ_min/σ_max (min " << iso->grid_min_ratio << ")";
     return s.str();
   }
-  s << rep["samples"]["count"].get<std::size_t>() << " singular samples (" << rep["samples"]["method"].get<std::string>()
-    << "), fit " << rep["result"]["fit"].get<std::string>();
-  if (rep["result"].contains("vs_analytic")) {
-    const auto& v = rep["result"]["vs_analytic"];
-    s << ": radius error " << v["radius_error_rel"].get<double>() << " (rel), axis angle " << v["axis_angle_deg"].get<double>()
-      << "°, axis offset " << v["axis_offset"].get<double>();
-  } else if (rep["result"].contains("cylinder")) {
-    s << ": radius " << rep["result"]["cylinder"]["radius"].get<double>();
+  const rec::Reconstruction& r = *rep.reconstruction;
+  const rec::CylinderFit* b = r.best();
+  s << r.samples.size() << " singular samples (" << r.samples.method << "), fit " << (b ? b->method : std::string("none"));
+  if (const auto v = r.best_vs_analytic()) {
+    s << ": radius error " << v->radius_rel << " (rel), axis angle " << v->axis_angle_deg << "°, axis offset " << v->axis_offset;
+  } else if (b) {
+    s << ": radius " << b->cylinder.radius;
   }
   return s.str();
 }
@@ -118,7 +122,7 @@ void run_cylinder(CylinderOptions o) {
   ThreadLimit limit(o.threads);
   Manifest manifest("cylinder");
   const auto t0 = std::chrono::steady_clock::now();
-  const nlohmann::json rep = reconstruct_into(pts, o.samples, o.r, dir, "", manifest, !o.no_figures);
+  const CylinderReport rep = reconstruct_into(pts, o.samples, o.r, dir, "", manifest, !o.no_figures);
   manifest.set_timing("total", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   manifest.json()["options"] = o.options;
   manifest.write(dir / "manifest.json");
@@ -162,8 +166,8 @@ RunStageRegistrar stage(30, "cylinder", [](RunContext& rc) {
   const Scenario& sc = rc.scenario;
   ThreadLimit limit(rc.threads);
   const rec::ReconstructSection rs = stage_section(sc);
-  const nlohmann::json rep = reconstruct_into(sc.points, "", rs.options, rc.out_dir / "cylinder", "cylinder/", rc.manifest, rs.plots && rc.figures);
-  rc.summary["cylinder"] = rep.contains("result") ? rep["result"] : rep;
+  const CylinderReport rep = reconstruct_into(sc.points, "", rs.options, rc.out_dir / "cylinder", "cylinder/", rc.manifest, rs.plots && rc.figures);
+  rc.summary["cylinder"] = rep.reconstruction ? rec::result_json(*rep.reconstruction) : rec::to_json(*rep.isolated);
   rc.log << "  cylinder: " << summary_line(rep) << "\n";
 }, [](const Scenario& sc) {
   check_box_memory(sc.points, stage_section(sc).options, sc.file.string(), "reconstruct.cells");

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <random>
+#include <nlohmann/json.hpp>
 
 #include "support/run_command.h"
 #include "vsing/core/interaction.h"
@@ -15,6 +16,7 @@
 
 #include "vsing/io/scenario.h"
 #include "vsing/reconstruct/compare.h"
+#include "vsing/reconstruct/reconstruct_json.h"
 
 namespace vsing::reconstruct {
 namespace {
@@ -264,7 +266,7 @@ TEST(Isolated, FourPointsReportWhatIsThere) {
   o.cells = 12;
   const IsolatedReport rep = find_isolated_singularities(p, auto_box_any(p, o));
   ASSERT_FALSE(rep.minima.empty());
-  const nlohmann::json j = rep.json();
+  const nlohmann::json j = to_json(rep);
   EXPECT_FALSE(j["cylinder_expected"].get<bool>());
   // Each reported value is σ_min/σ_max of the 8×6 L at the reported look-at pose (independent SVD).
   const Vec3 c = (p[0] + p[1] + p[2] + p[3]) / 4.0;
@@ -282,10 +284,10 @@ TEST(Reconstruct, SameReportForAnyThreadCount) {
   ReconstructOptions o;
   o.box.cells = 20;
   const Points3 p = {Vec3(1.1, 0.2, 3.0), Vec3(0.7, 0.5, 3.1), Vec3(0.8, -0.1, 2.7)};
-  nlohmann::json many = reconstruct_from_points(p, o).report(), one;
+  nlohmann::json many = to_json(reconstruct_from_points(p, o)), one;
   {
     tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 1);
-    one = reconstruct_from_points(p, o).report();
+    one = to_json(reconstruct_from_points(p, o));
   }
   // Timings differ; everything else is bit for bit the same.
   auto strip = [](nlohmann::json j) {

@@ -31,17 +31,4 @@ std::size_t count_inliers(const Points3& pts, const Cylinder& c, double eps) {
   return n;
 }
 
-nlohmann::json to_json(const Cylinder& c) {
-  return {{"axis_point", {c.center.x(), c.center.y(), c.center.z()}},
-          {"axis_direction", {c.axis.x(), c.axis.y(), c.axis.z()}},
-          {"radius", c.radius}};
-}
-
-nlohmann::json to_json(const CylinderComparison& c) {
-  return {{"axis_angle_deg", c.axis_angle_deg},
-          {"axis_offset", c.axis_offset},
-          {"radius_error_abs", c.radius_abs},
-          {"radius_error_rel", c.radius_rel}};
-}
-
 }  // namespace vsing::reconstruct

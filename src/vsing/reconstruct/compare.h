@@ -1,8 +1,6 @@
 // Agreement between two cylinders, and distances of samples to a cylinder.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include "vsing/core/cylinder.h"
 
 namespace vsing::reconstruct {
@@ -21,8 +19,5 @@ CylinderComparison compare_cylinders(const Cylinder& c, const Cylinder& ref, con
 double rms_distance(const Points3& pts, const Cylinder& c);
 /// Number of points with |distance| <= eps.
 std::size_t count_inliers(const Points3& pts, const Cylinder& c, double eps);
-
-nlohmann::json to_json(const Cylinder& c);
-nlohmann::json to_json(const CylinderComparison& c);
 
 }  // namespace vsing::reconstruct

@@ -79,28 +79,15 @@ std::size_t IsolatedReport::singular_count() const {
   return static_cast<std::size_t>(std::count_if(minima.begin(), minima.end(), [](const auto& m) { return m.singular; }));
 }
 
-nlohmann::json IsolatedReport::json() const {
-  nlohmann::json j;
-  j["cylinder_expected"] = false;
-  j["nodes"] = nodes;
-  j["grid_min_ratio"] = grid_min_ratio;
-  j["grid_argmin"] = {grid_argmin.x(), grid_argmin.y(), grid_argmin.z()};
-  j["singular_positions"] = singular_count();
-  nlohmann::json ms = nlohmann::json::array();
-  for (const auto& m : minima)
-    ms.push_back({{"position", {m.position.x(), m.position.y(), m.position.z()}},
-                  {"sigma_min_over_sigma_max", m.ratio},
-                  {"sigma_min", m.sigma_min},
-                  {"singular", m.singular}});
-  j["local_minima"] = ms;
-  j["verdict"] = singular_count() ? "isolated singular positions found" : "no singular position in the box";
-  return j;
+std::string IsolatedReport::verdict() const {
+  return singular_count() ? "isolated singular positions found" : "no singular position in the box";
 }
 
 IsolatedReport find_isolated_singularities(const Points3& pts, const SweepBox& box, double singular_ratio,
                                            int max_minima) {
   IsolatedReport rep;
   rep.box = box;
+  rep.points = pts.size();
   rep.nodes = box.size();
   std::vector<double> v(box.size(), kNaN);
   tbb::parallel_for(tbb::blocked_range<int>(0, box.n[2]), [&](const tbb::blocked_range<int>& rk) {

@@ -2,7 +2,7 @@
 // σ_min(L)/σ_max(L) over a box of camera centres, refined, and whether any of them is singular.
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "vsing/reconstruct/signed_field.h"
@@ -27,12 +27,14 @@ struct SingularCandidate {
 
 struct IsolatedReport {
   SweepBox box;
-  std::size_t nodes = 0;
-  double grid_min_ratio = 0;
-  Vec3 grid_argmin = Vec3::Zero();
+  std::size_t points = 0;          ///< object points searched
+  std::size_t nodes = 0;           ///< grid nodes evaluated
+  double grid_min_ratio = 0;       ///< smallest σ_min/σ_max on the grid
+  Vec3 grid_argmin = Vec3::Zero(); ///< where (world)
   std::vector<SingularCandidate> minima;  ///< refined local minima, ascending ratio
   std::size_t singular_count() const;
-  nlohmann::json json() const;
+  /// "isolated singular positions found" or "no singular position in the box".
+  std::string verdict() const;
 };
 
 /// Grid local minima (26-neighbourhood) of σ_min/σ_max, the `max_minima` deepest refined by NLopt BOBYQA

@@ -10,7 +10,7 @@
 #include "vsing/io/csv.h"
 #include "vsing/io/input_error.h"
 #include "vsing/io/manifest.h"
-#include "vsing/reconstruct/compare.h"
+#include "vsing/reconstruct/reconstruct_json.h"
 
 namespace vsing::reconstruct {
 
@@ -33,24 +33,6 @@ SingularSamples stride_subsample(const SingularSamples& s, std::size_t max_n) {
 
 Vec3 box_centre(const SweepBox& b) { return b.origin + b.w_R_b * (0.5 * b.extent()); }
 
-nlohmann::json fit_json(const CylinderFit& f, const Points3& pts, const std::optional<Cylinder>& analytic,
-                        const Vec3& at, double eps) {
-  nlohmann::json j;
-  j["method"] = f.method;
-  j["found"] = f.found;
-  j["seconds"] = f.seconds;
-  if (!f.note.empty()) j["note"] = f.note;
-  if (f.method == "cgal_efficient_ransac") j["cylinders_detected"] = f.shapes;
-  if (f.method == "nlopt_polish") j["evaluations"] = f.evaluations;
-  if (!f.found) return j;
-  j["cylinder"] = to_json(f.cylinder);
-  j["inliers_own"] = f.inliers;
-  j["rms_own_inliers"] = f.rms;
-  j["inliers"] = count_inliers(pts, f.cylinder, eps);
-  j["rms_all_samples"] = rms_distance(pts, f.cylinder);
-  if (analytic) j["vs_analytic"] = to_json(compare_cylinders(f.cylinder, *analytic, at));
-  return j;
-}
 }  // namespace
 
 const CylinderFit* Reconstruction::best() const {
@@ -368,45 +350,14 @@ Reconstruction reconstruct_from_cloud(const PointCloud& cloud, const std::string
   return r;
 }
 
-nlohmann::json Reconstruction::report() const {
-  nlohmann::json j;
-  j["input"] = input;
-  j["field"] = field;
-  j["object_points"] = nlohmann::json::array();
-  for (const Vec3& p : object_points) j["object_points"].push_back({p.x(), p.y(), p.z()});
-  const Vec3 at = box_centre(box);
-  j["box"] = {{"origin", {box.origin.x(), box.origin.y(), box.origin.z()}},
-              {"axes_columns", {{box.w_R_b(0, 0), box.w_R_b(1, 0), box.w_R_b(2, 0)},
-                                {box.w_R_b(0, 1), box.w_R_b(1, 1), box.w_R_b(2, 1)},
-                                {box.w_R_b(0, 2), box.w_R_b(1, 2), box.w_R_b(2, 2)}}},
-              {"step", {box.step.x(), box.step.y(), box.step.z()}},
-              {"nodes", {box.n.x(), box.n.y(), box.n.z()}},
-              {"centre", {at.x(), at.y(), at.z()}}};
-  j["samples"] = {{"method", samples.method}, {"count", samples.size()}, {"edges_examined", samples.edges}};
-  const double eps = 0.25 * box.step.minCoeff();
-  j["inlier_threshold"] = eps;
-  j["fits"] = {{"cgal", fit_json(cgal, samples.points, analytic, at, eps)},
-               {"pcl", fit_json(pcl, samples.points, analytic, at, eps)},
-               {"polished", fit_json(polished, samples.points, analytic, at, eps)}};
-  nlohmann::json agree;
-  if (cgal.found && pcl.found) agree["cgal_vs_pcl"] = to_json(compare_cylinders(cgal.cylinder, pcl.cylinder, at));
-  if (polished.found && cgal.found) agree["cgal_vs_polished"] = to_json(compare_cylinders(cgal.cylinder, polished.cylinder, at));
-  if (polished.found && pcl.found) agree["pcl_vs_polished"] = to_json(compare_cylinders(pcl.cylinder, polished.cylinder, at));
-  j["agreement"] = agree;
-  if (analytic) {
-    j["analytic"] = to_json(*analytic);
-    j["analytic"]["rms_all_samples"] = rms_distance(samples.points, *analytic);
-    j["analytic"]["inliers"] = count_inliers(samples.points, *analytic, eps);
-  }
-  if (const CylinderFit* b = best()) {
-    j["result"] = {{"fit", b->method}, {"cylinder", to_json(b->cylinder)}};
-    if (analytic) j["result"]["vs_analytic"] = to_json(compare_cylinders(b->cylinder, *analytic, at));
-  } else {
-    j["result"] = {{"fit", "none"}};
-  }
-  j["seconds"] = {{"sampling_or_reading", seconds_sampling}, {"singular_samples", seconds_samples},
-                  {"total", seconds_total}};
-  return j;
+Vec3 Reconstruction::comparison_point() const { return box_centre(box); }
+
+double Reconstruction::inlier_threshold() const { return 0.25 * box.step.minCoeff(); }
+
+std::optional<CylinderComparison> Reconstruction::best_vs_analytic() const {
+  const CylinderFit* b = best();
+  if (!b || !analytic) return std::nullopt;
+  return compare_cylinders(b->cylinder, *analytic, comparison_point());
 }
 
 std::vector<OutputFile> write_reconstruction(const Reconstruction& r, const std::filesystem::path& dir) {
@@ -435,7 +386,7 @@ std::vector<OutputFile> write_reconstruction(const Reconstruction& r, const std:
     out.push_back({"cylinder_mesh.ply", "ply", "triangle mesh of the fitted cylinder clipped to the swept box"});
     out.push_back({"cylinder_mesh.off", "off", "the same mesh as OFF"});
   }
-  write_json_atomic(dir / "report.json", r.report());
+  write_json_atomic(dir / "report.json", to_json(r));
   out.push_back({"report.json", "json", "fits (CGAL, PCL, polished), their agreement and the comparison with the analytic cylinder"});
   return out;
 }

@@ -3,12 +3,12 @@
 #pragma once
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "vsing/export/point_cloud.h"
+#include "vsing/reconstruct/compare.h"
 #include "vsing/reconstruct/cylinder_fit.h"
 #include "vsing/reconstruct/options.h"
 #include "vsing/reconstruct/refine.h"
@@ -27,7 +27,12 @@ struct Reconstruction {
   double seconds_sampling = 0, seconds_samples = 0, seconds_total = 0;
   /// The best available fit: the polished one, else PCL's, else CGAL's (nullptr when none was found).
   const CylinderFit* best() const;
-  nlohmann::json report() const;
+  /// Where the fits are compared with each other and with the analytic cylinder: the box centre (world).
+  Vec3 comparison_point() const;
+  /// Inlier threshold of the counts in the report: ¼ of the smallest grid step (scene units).
+  double inlier_threshold() const;
+  /// The best fit against the analytic cylinder, when both exist.
+  std::optional<CylinderComparison> best_vs_analytic() const;
 };
 
 // Every entry point runs o.validate() first (InputError naming the bad option).
@@ -58,7 +63,7 @@ std::filesystem::path find_map_samples(const std::filesystem::path& dir_or_file,
 struct OutputFile {
   std::string path, kind, description;
 };
-/// Writes report.json, samples.{pcd,ply,csv} (fields nx, ny, nz, dist_fitted, dist_analytic) and, when a
+/// Writes report.json (reconstruct_json.h), samples.{pcd,ply,csv} (fields nx, ny, nz, dist_fitted, dist_analytic) and, when a
 /// cylinder was found, cylinder_mesh.{ply,off}. Returns what was written (relative to dir).
 std::vector<OutputFile> write_reconstruction(const Reconstruction& r, const std::filesystem::path& dir);
 
