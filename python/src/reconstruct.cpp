@@ -2,6 +2,7 @@
 // map's samples, returned as report.json holds them.
 #include "common.h"
 #include "vsing/reconstruct/reconstruct.h"
+#include "vsing/reconstruct/reconstruct_json.h"
 
 namespace vsing::py {
 namespace {
@@ -21,7 +22,7 @@ py::object from_points(const py::object& points, unsigned seed) {
   nlohmann::json j;
   {
     py::gil_scoped_release nogil;
-    j = rec::reconstruct_from_points(pts, options(seed, "")).report();
+    j = rec::to_json(rec::reconstruct_from_points(pts, options(seed, "")));
   }
   return from_json(j);
 }
@@ -51,7 +52,7 @@ py::object from_samples(const py::object& centres_obj, const py::dict& fields, c
   nlohmann::json j;
   {
     py::gil_scoped_release nogil;
-    j = rec::reconstruct_from_cloud(cloud, "map", pts, options(seed, field)).report();
+    j = rec::to_json(rec::reconstruct_from_cloud(cloud, "map", pts, options(seed, field)));
   }
   return from_json(j);
 }
