@@ -8,6 +8,7 @@
 #include "vsing/io/pose_csv.h"
 #include "vsing/temporal/options.h"
 #include "vsing/temporal/report.h"
+#include "vsing/temporal/report_json.h"
 #include "vsing/temporal/trajectory.h"
 
 namespace vsing::app {
@@ -50,15 +51,15 @@ EvalContext scene_context(const Scenario& sc, double sigma) {
 }
 
 // Analysis + CSV + JSON + PNG in `dir` (created only once the analysis has succeeded). Returns the summary.
-nlohmann::json analyze_to_dir(const Trajectory& traj, const EvalContext& ctx, const TemporalOptions& opt,
-                              double sigma, double exclusion, const std::filesystem::path& dir, bool plot,
-                              Manifest* manifest, const std::string& rel) {
+TemporalSummary analyze_to_dir(const Trajectory& traj, const EvalContext& ctx, const TemporalOptions& opt,
+                               double sigma, double exclusion, const std::filesystem::path& dir, bool plot,
+                               Manifest* manifest, const std::string& rel) {
   const TemporalResult r = analyze_trajectory(traj, ctx, opt);
-  nlohmann::json s = temporal_summary(r, opt, sigma, exclusion);
+  TemporalSummary s = temporal_summary(r, opt, sigma, exclusion);
   ensure_writable_dir(dir);
   write_temporal_csv(dir / "temporal.csv", r);
   write_tum(dir / "trajectory.tum", traj);
-  write_json_atomic(dir / "temporal_summary.json", s);
+  write_json_atomic(dir / "temporal_summary.json", to_json(s));
   if (manifest) {
     manifest->add_output(rel + "temporal.csv", "csv", "per-step single-image, batch, filter and window covariance metrics");
     manifest->add_output(rel + "trajectory.tum", "tum", "the analysed trajectory (t tx ty tz qx qy qz qw)");
@@ -115,7 +116,7 @@ void run_temporal(const TemporalCliOptions& o) {
   const std::filesystem::path dir(o.out);
   const auto s = analyze_to_dir(traj, ctx, opt, sigma, excl, dir, !o.no_figures, &manifest, "");
   manifest.write(dir / "manifest.json");
-  std::cerr << "vsing temporal: " << traj.size() << " steps, " << s["crossings"].size() << " cylinder crossings -> "
+  std::cerr << "vsing temporal: " << traj.size() << " steps, " << s.crossings.size() << " cylinder crossings -> "
             << o.out << "\n";
 }
 
@@ -214,12 +215,12 @@ RunStageRegistrar stage(50, "temporal", [](RunContext& rc) {
     const Trajectory tr = generate_trajectory(nt.spec, sc.cylinder(), sc.points[0], sc.centroid());
     const std::string rel = "temporal/" + nt.name + "/";
     const auto s = analyze_to_dir(tr, ctx, opt, sig, 0.1 * ctx.cylinder->radius, rc.out_dir / rel, rc.figures, &rc.manifest, rel);
-    all[nt.name] = s;
-    rc.log << "  temporal " << nt.name << ": " << tr.size() << " steps, " << s["crossings"].size()
-           << " crossings, max tr(F^-1) finite " << s["single"].value("max_trace", 0.0) << " ("
-           << s["single"]["infinite_steps"] << " infinite), max tr(batch) " << s["batch"].value("max_trace", 0.0);
-    if (s.contains("monte_carlo") && s["monte_carlo"].contains("mean_trace_ratio_away"))
-      rc.log << ", MC trace ratio away " << s["monte_carlo"]["mean_trace_ratio_away"].get<double>();
+    all[nt.name] = to_json(s);
+    rc.log << "  temporal " << nt.name << ": " << tr.size() << " steps, " << s.crossings.size()
+           << " crossings, max tr(F^-1) finite " << s.single.max_trace.value_or(0.0) << " ("
+           << s.single.infinite_steps << " infinite), max tr(batch) " << s.batch.max_trace.value_or(0.0);
+    if (s.monte_carlo && s.monte_carlo->mean_trace_ratio_away)
+      rc.log << ", MC trace ratio away " << *s.monte_carlo->mean_trace_ratio_away;
     rc.log << "\n";
   }
   rc.summary["temporal"] = all;

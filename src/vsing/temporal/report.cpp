@@ -104,62 +104,53 @@ void write_temporal_csv(const std::filesystem::path& path, const TemporalResult&
 }
 
 namespace {
-nlohmann::json extremes(const std::vector<CovMetrics>& v, const std::vector<double>& t) {
-  nlohmann::json j;
+CovExtremes extremes(const std::vector<CovMetrics>& v, const std::vector<double>& t) {
+  CovExtremes e;
   std::size_t imax = 0, ninf = 0;
   for (std::size_t k = 0; k < v.size(); ++k) {
     if (!std::isfinite(v[k].trace)) ++ninf;
     else if (!std::isfinite(v[imax].trace) || v[k].trace > v[imax].trace) imax = k;
   }
-  j["infinite_steps"] = ninf;
+  e.infinite_steps = ninf;
   if (ninf < v.size()) {
-    j["max_trace"] = v[imax].trace;
-    j["max_trace_t"] = t[imax];
+    e.max_trace = v[imax].trace;
+    e.max_trace_t = t[imax];
   }
   double mx = 0;
   for (const auto& c : v)
     if (std::isfinite(c.lambda_max)) mx = std::max(mx, c.lambda_max);
-  j["max_lambda_max_finite"] = mx;
-  return j;
+  e.max_lambda_max_finite = mx;
+  return e;
 }
 }  // namespace
 
-nlohmann::json temporal_summary(const TemporalResult& r, const TemporalOptions& opt, double sigma_hint,
-                                double exclusion) {
-  nlohmann::json j;
-  j["steps"] = r.N;
-  j["prior"] = to_string(opt.prior.kind);
-  j["process_noise"] = {{"translation", opt.prior.q_trans}, {"rotation", opt.prior.q_rot}};
-  j["sigma"] = sigma_hint;
-  j["window_steps"] = opt.window;
-  j["factor_nonzeros"] = r.factor_nonzeros;
-  nlohmann::json cr = nlohmann::json::array();
-  for (int k : r.crossings) {
-    nlohmann::json c;
-    c["step"] = k;
-    c["t"] = r.t[k];
-    c["single_trace"] = r.single[k].trace;
-    c["batch_trace"] = r.batch[k].trace;
-    c["filter_trace"] = r.filter[k].trace;
-    c["window_trace"] = r.window[k].trace;
-    cr.push_back(c);
-  }
-  j["crossings"] = cr;
-  j["single"] = extremes(r.single, r.t);
-  j["batch"] = extremes(r.batch, r.t);
-  j["filter"] = extremes(r.filter, r.t);
-  j["window"] = extremes(r.window, r.t);
+TemporalSummary temporal_summary(const TemporalResult& r, const TemporalOptions& opt, double sigma_hint,
+                                 double exclusion) {
+  TemporalSummary s;
+  s.steps = r.N;
+  s.prior = opt.prior.kind;
+  s.q_trans = opt.prior.q_trans;
+  s.q_rot = opt.prior.q_rot;
+  s.sigma = sigma_hint;
+  s.window_steps = opt.window;
+  s.factor_nonzeros = r.factor_nonzeros;
+  for (int k : r.crossings)
+    s.crossings.push_back({k, r.t[k], r.single[k].trace, r.batch[k].trace, r.filter[k].trace, r.window[k].trace});
+  s.single = extremes(r.single, r.t);
+  s.batch = extremes(r.batch, r.t);
+  s.filter = extremes(r.filter, r.t);
+  s.window = extremes(r.window, r.t);
   // How much the temporal information helps: the largest ratio single / batch trace over finite steps.
   double gain = 0;
   for (int k = 0; k < r.N; ++k)
     if (std::isfinite(r.single[k].trace)) gain = std::max(gain, r.single[k].trace / r.batch[k].trace);
-  j["max_single_over_batch_trace_finite"] = gain;
+  s.max_single_over_batch_trace_finite = gain;
   if (!r.mc.empty()) {
-    nlohmann::json m;
-    m["runs"] = opt.monte_carlo;
-    m["failed"] = r.mc_failed;
-    m["seed"] = opt.seed;
-    m["exclusion_distance"] = exclusion;
+    MonteCarloSummary m;
+    m.runs = opt.monte_carlo;
+    m.failed = r.mc_failed;
+    m.seed = opt.seed;
+    m.exclusion_distance = exclusion;
     // Mean trace ratio over the steps away from the cylinder, and near it.
     double far = 0, near = 0;
     int nfar = 0, nnear = 0;
@@ -168,15 +159,18 @@ nlohmann::json temporal_summary(const TemporalResult& r, const TemporalOptions& 
       if (std::abs(r.cyl_distance[k]) > exclusion) far += ratio, ++nfar;
       else near += ratio, ++nnear;
     }
-    if (nfar) m["mean_trace_ratio_away"] = far / nfar;
-    if (nnear) m["mean_trace_ratio_near"] = near / nnear;
-    m["steps_away"] = nfar;
-    m["steps_near"] = nnear;
-    j["monte_carlo"] = m;
+    if (nfar) m.mean_trace_ratio_away = far / nfar;
+    if (nnear) m.mean_trace_ratio_near = near / nnear;
+    m.steps_away = nfar;
+    m.steps_near = nnear;
+    s.monte_carlo = m;
   }
-  j["seconds"] = {{"assemble", r.seconds_assemble}, {"factorize", r.seconds_factor},
-                  {"marginals", r.seconds_marginals}, {"causal", r.seconds_causal}, {"monte_carlo", r.seconds_mc}};
-  return j;
+  s.seconds_assemble = r.seconds_assemble;
+  s.seconds_factor = r.seconds_factor;
+  s.seconds_marginals = r.seconds_marginals;
+  s.seconds_causal = r.seconds_causal;
+  s.seconds_mc = r.seconds_mc;
+  return s;
 }
 
 }  // namespace vsing::temporal

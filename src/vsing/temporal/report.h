@@ -1,9 +1,9 @@
 // The temporal analysis of one trajectory: per-step single-image, batch (smoother), filter and window
-// covariance metrics, the cylinder crossings, and the CSV / JSON they are written to.
+// covariance metrics, the cylinder crossings, the typed summary of their key numbers, and the CSV they are
+// written to (the summary's JSON: report_json.h).
 #pragma once
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,9 +46,50 @@ TemporalResult analyze_trajectory(const Trajectory& traj, const EvalContext& ctx
 /// (* = trace, det, lambda_max) and, with Monte Carlo, mc_trace, mc_ratio (= mc_trace / batch_trace).
 void write_temporal_csv(const std::filesystem::path& path, const TemporalResult& r);
 
-/// Key numbers: sizes, options, crossings, extremes of every metric, Monte Carlo agreement away from the
-/// cylinder (|d| > exclusion) and at the crossings, timings.
-nlohmann::json temporal_summary(const TemporalResult& r, const TemporalOptions& opt, double sigma_hint,
-                                double exclusion);
+/// The extremes of one covariance column over the trajectory.
+struct CovExtremes {
+  std::size_t infinite_steps = 0;     ///< steps whose covariance is infinite (no information)
+  std::optional<double> max_trace;    ///< the largest finite trace (m² + rad², the 6×6 twist covariance); none if all infinite
+  std::optional<double> max_trace_t;  ///< its time, s
+  double max_lambda_max_finite = 0;   ///< the largest finite λ_max (0 when none)
+};
+
+/// One cylinder crossing (see TemporalResult::crossings): the traces at step k.
+struct CrossingSummary {
+  int step = 0;
+  double t = 0;  ///< s
+  double single_trace = 0, batch_trace = 0, filter_trace = 0, window_trace = 0;
+};
+
+/// Monte Carlo agreement: mean of mc_trace / batch_trace away from the cylinder (|d| > exclusion) and near it.
+struct MonteCarloSummary {
+  int runs = 0, failed = 0;
+  std::uint64_t seed = 1;
+  double exclusion_distance = 0;                ///< scene units
+  std::optional<double> mean_trace_ratio_away;  ///< none when no step is away
+  std::optional<double> mean_trace_ratio_near;  ///< none when no step is near
+  int steps_away = 0, steps_near = 0;
+};
+
+/// Key numbers of an analysis: sizes, options, crossings, extremes of every metric, Monte Carlo agreement,
+/// timings (temporal_summary.json).
+struct TemporalSummary {
+  int steps = 0;
+  MotionPrior prior = MotionPrior::RandomWalk;
+  double q_trans = 0, q_rot = 0;       ///< process-noise densities (units of the prior, see PriorOptions)
+  double sigma = 0;                    ///< image noise standard deviation (normalized image units)
+  int window_steps = 0;
+  long factor_nonzeros = 0;            ///< non-zeros of the CHOLMOD factor
+  std::vector<CrossingSummary> crossings;
+  CovExtremes single, batch, filter, window;
+  double max_single_over_batch_trace_finite = 0;  ///< how much time helps: largest single / batch trace ratio
+  std::optional<MonteCarloSummary> monte_carlo;   ///< when Monte Carlo runs were made
+  double seconds_assemble = 0, seconds_factor = 0, seconds_marginals = 0, seconds_causal = 0, seconds_mc = 0;
+};
+
+/// The summary of `r` (run with `opt`); `sigma_hint` is reported as sigma, `exclusion` separates the
+/// Monte Carlo steps away from the cylinder (|d| > exclusion) from those near it.
+TemporalSummary temporal_summary(const TemporalResult& r, const TemporalOptions& opt, double sigma_hint,
+                                 double exclusion);
 
 }  // namespace vsing::temporal
