@@ -2,6 +2,7 @@
 // of temporal.csv and the numbers of temporal_summary.json.
 #include "common.h"
 #include "vsing/temporal/report.h"
+#include "vsing/temporal/report_json.h"
 
 namespace vsing::py {
 namespace {
@@ -76,7 +77,7 @@ py::dict run_temporal(const py::object& t_obj, const py::object& poses_obj, cons
   py::dict out;
   out["columns"] = d;
   out["crossings"] = crossings;
-  out["summary"] = from_json(temporal_summary(r, opt, sigma, excl));
+  out["summary"] = from_json(temporal::to_json(temporal_summary(r, opt, sigma, excl)));
   return out;
 }
 
