@@ -6,7 +6,9 @@
 
 #include "command.h"
 #include "vsing/io/atomic_file.h"
+#include "vsing/map/map_spec_json.h"
 #include "vsing/map/sweep.h"
+#include "vsing/map/sweep_json.h"
 
 #include <sstream>
 
@@ -66,8 +68,7 @@ inline std::vector<std::pair<std::string, std::string>> finish_map(const map::Ma
   auto files = r.outputs;
   std::sort(files.begin(), files.end());
   for (const auto& f : files) manifest.add_output(prefix + f.first, f.second, "map '" + r.name + "'");
-  const bool planar = r.summary.contains("grid") && r.summary["grid"].contains("u");
-  if (pictures && planar && std::filesystem::exists(dir / (r.name + ".pcd"))) {
+  if (pictures && r.summary.planar && std::filesystem::exists(dir / (r.name + ".pcd"))) {
     run_analysis_script("map_heatmaps.py", {(dir / (r.name + ".pcd")).string(), (dir / (r.name + ".summary.json")).string(),
                                             (dir / r.name).string()},
                         [&manifest, dir, prefix, name = r.name] {
@@ -85,10 +86,9 @@ inline std::vector<std::pair<std::string, std::string>> finish_map(const map::Ma
 
 inline void print_map_summary(std::ostream& os, const map::MapRun& r) {
   os << "vsing: map '" << r.name << "': " << r.samples << " samples (" << r.chunks_computed << "/" << r.chunks_total
-     << " chunks computed now), " << r.summary["valid"].get<std::uint64_t>() << " valid, "
-     << r.summary["singular"].get<std::uint64_t>() << " singular";
-  if (!r.summary["min_sigma_min"].is_null())
-    os << ", min σ_min " << r.summary["min_sigma_min"]["value"].get<double>() << " at " << r.summary["min_sigma_min"]["position"].dump();
+     << " chunks computed now), " << r.summary.valid << " valid, " << r.summary.singular << " singular";
+  if (const auto& m = r.summary.min_sigma_min)
+    os << ", min σ_min " << m->value << " at " << nlohmann::json{m->position.x(), m->position.y(), m->position.z()}.dump();
   os << "\n";
 }
 

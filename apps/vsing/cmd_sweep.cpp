@@ -173,7 +173,7 @@ void run_sweep(const SweepCli& o) {
   }
   Manifest manifest("sweep");
   nlohmann::json specs = nlohmann::json::array();
-  for (const auto& m : maps) specs.push_back(m.to_json());
+  for (const auto& m : maps) specs.push_back(map::to_json(m));
   manifest.json()["maps"] = specs;
   manifest.json()["scenario"] = sc.file.empty() ? std::string(o.points) : sc.file.string();
   manifest.json()["options"] = o.options;
@@ -277,9 +277,9 @@ RunStageRegistrar stage(20, "sweep", [](RunContext& rc) {
   for (const auto& m : maps) {
     const map::MapRun r = map::run_map(m, make_eval_context(sc), sc.camera, dir, so);
     finish_map(r, dir, rc.manifest, rc.figures, "maps/");
-    s[m.name] = {{"samples", r.samples}, {"valid", r.summary["valid"]}, {"singular", r.summary["singular"]},
-                 {"min_sigma_min", r.summary["min_sigma_min"]}};
-    rc.log << "  sweep: map '" << m.name << "': " << r.samples << " samples, " << r.summary["singular"].get<std::uint64_t>()
+    s[m.name] = {{"samples", r.samples}, {"valid", r.summary.valid}, {"singular", r.summary.singular},
+                 {"min_sigma_min", map::to_json(r.summary).at("min_sigma_min")}};
+    rc.log << "  sweep: map '" << m.name << "': " << r.samples << " samples, " << r.summary.singular
            << " singular\n";
   }
   rc.summary["sweep"] = s;

@@ -89,5 +89,46 @@ TEST(MapSpec, ScalesNamesAndAngleSpansAreChecked) {
   EXPECT_NE(th.find("'sweep.maps[0].theta_deg': expected a span of at most 360 degrees"), std::string::npos) << th;
 }
 
+// A spec built in code (a library or Python user) gets the parser's checks from validate(), naming the
+// member by its scenario key; every parsed spec passes it.
+TEST(MapSpec, ValidateNamesTheBadMember) {
+  const auto field_of = [](const MapSpec& m) -> std::string {
+    try {
+      m.validate();
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    return "";
+  };
+  const std::vector<MapSpec> parsed = maps_of(map_scenario(
+      "  maps:\n    - {name: h, type: horizontal, height: 0.5, extent: [-0.3, 0.3, -0.3, 0.3], resolution: [5, 5]}\n"
+      "    - {name: c, type: box, extent: [-1, 1, -1, 1, 0.2, 1], resolution: 3,"
+      " orientation: {policy: cone, count: 3, half_angle_deg: 5}}\n"));
+  for (const MapSpec& m : parsed) EXPECT_EQ(field_of(m), "") << m.name;
+  MapSpec m = parsed[0];
+  m.name = "a b";
+  EXPECT_EQ(field_of(m), "name");
+  m = parsed[0], m.grid.a.hi = -1;  // inverted u range
+  EXPECT_EQ(field_of(m), "u");
+  m = parsed[0], m.grid.b.n = 0;
+  EXPECT_EQ(field_of(m), "v");
+  m = parsed[0], m.grid.e_v = m.grid.e_u;
+  EXPECT_EQ(field_of(m), "v_axis");
+  m = parsed[0], m.grid.a.n = m.grid.b.n = 2000000;  // 4e12 samples > kMaxSamples (1e12)
+  EXPECT_EQ(field_of(m), "resolution");
+  m = parsed[0], m.chunk_size = 0;
+  EXPECT_EQ(field_of(m), "chunk_size");
+  m = parsed[0], m.singular_threshold = 0;
+  EXPECT_EQ(field_of(m), "singular_threshold");
+  m = parsed[0], m.fields.clear();
+  EXPECT_EQ(field_of(m), "fields");
+  m = parsed[1], m.orientation.count = 0;
+  EXPECT_EQ(field_of(m), "orientation.count");
+  m = parsed[1], m.orientation.half_angle = M_PI / 2;
+  EXPECT_EQ(field_of(m), "orientation.half_angle_deg");
+  m = parsed[0], m.orientation.kind = OrientationKind::Fixed, m.orientation.w_R_c = 2 * Mat3::Identity();
+  EXPECT_EQ(field_of(m), "orientation.quaternion");
+}
+
 }  // namespace
 }  // namespace vsing::map

@@ -143,8 +143,9 @@ TEST(MapSweep, StreamedFilesEqualTheExportWritersAndReloadWithTheirFields) {
   const int s6 = c.field_index("sigma_6");
   float mn = 1e30f;
   for (std::size_t k = 0; k < c.size(); ++k) mn = std::min(mn, c.field(k, static_cast<std::size_t>(s6)));
-  EXPECT_NEAR(r.summary["min_sigma_min"]["value"].get<double>(), mn, 1e-7 * mn);
-  EXPECT_EQ(r.summary["samples"], 41 * 37);
+  ASSERT_TRUE(r.summary.min_sigma_min.has_value());
+  EXPECT_NEAR(r.summary.min_sigma_min->value, mn, 1e-7 * mn);
+  EXPECT_EQ(r.summary.samples, 41u * 37u);
 }
 
 }  // namespace

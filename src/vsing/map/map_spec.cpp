@@ -7,20 +7,13 @@
 
 #include "vsing/io/pose_csv.h"
 #include "vsing/io/pose_io.h"
+#include "vsing/io/scenario.h"
 
 namespace vsing::map {
 
 namespace {
 constexpr double kDeg = M_PI / 180.0;
 
-nlohmann::json vec_json(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
-nlohmann::json range_json(const Range& r) { return {{"lo", r.lo}, {"hi", r.hi}, {"n", r.n}}; }
-
-std::uint64_t fnv1a(const void* data, std::size_t n, std::uint64_t h = 1469598103934665603ull) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
-  return h;
-}
 
 std::vector<long> parse_resolution(const YamlSection& m, std::size_t axes, long fallback) {
   std::vector<long> res(axes, fallback);
@@ -121,49 +114,43 @@ Vec3 PositionGrid::position(std::uint64_t index) const {
   return Vec3::Zero();
 }
 
-nlohmann::json MapSpec::to_json() const {
-  nlohmann::json g;
-  g["shape"] = grid.shape;
-  g["samples"] = grid.size();
-  switch (grid.kind) {
+void MapSpec::validate() const {
+  auto bad = [](const std::string& field, const std::string& message) { throw InputError("", 0, field, message); };
+  if (name.empty()) bad("name", "expected a non-empty name of letters, digits, '_' or '-'");
+  for (char ch : name)
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'))
+      bad("name", "expected letters, digits, '_' or '-', found '" + name + "'");
+  auto range = [](const Range& r, const char* key) { (void)make_range(r.lo, r.hi, r.n, "", 0, key); };
+  const PositionGrid& g = grid;
+  switch (g.kind) {
     case GridKind::Plane:
-      g["origin"] = vec_json(grid.origin), g["u_axis"] = vec_json(grid.e_u), g["v_axis"] = vec_json(grid.e_v);
-      g["u"] = range_json(grid.a), g["v"] = range_json(grid.b);
+      range(g.a, "u"), range(g.b, "v");
+      if (!(std::abs(g.e_u.norm() - 1) <= 1e-9)) bad("u_axis", "expected a unit vector");
+      if (!(std::abs(g.e_v.norm() - 1) <= 1e-9)) bad("v_axis", "expected a unit vector");
+      if (g.e_u.cross(g.e_v).norm() < 1e-9) bad("v_axis", "plane axes must not be parallel");
       break;
-    case GridKind::Box: g["x"] = range_json(grid.a), g["y"] = range_json(grid.b), g["z"] = range_json(grid.c); break;
+    case GridKind::Box: range(g.a, "x"), range(g.b, "y"), range(g.c, "z"); break;
     case GridKind::Cylindrical:
-      g["centre"] = vec_json(grid.origin), g["axis"] = vec_json(grid.axis), g["e1"] = vec_json(grid.e1);
-      g["r"] = range_json(grid.a), g["theta_rad"] = range_json(grid.b), g["z"] = range_json(grid.c);
+      range(g.a, "r"), range(g.b, "theta_deg"), range(g.c, "z");
+      if (g.a.lo < 0) bad("r", "radii must be >= 0");
+      if (!(g.b.hi - g.b.lo <= 2 * M_PI + 1e-12)) bad("theta_deg", "expected a span of at most 360 degrees");
       break;
-    case GridKind::List: {
-      g["poses_file"] = grid.list_file;
-      std::uint64_t h = 1469598103934665603ull;
-      for (const auto& p : grid.list) {
-        h = fnv1a(p.w_c.data(), sizeof(double) * 3, h);
-        h = fnv1a(p.w_R_c.data(), sizeof(double) * 9, h);
-      }
-      g["poses_hash"] = std::to_string(h);
+    case GridKind::List:
+      if (g.list.empty()) bad("poses_file", "expected a list of at least one pose");
       break;
-    }
   }
-  nlohmann::json o;
-  const char* kinds[] = {"look_at", "fixed", "cone", "file"};
-  o["policy"] = kinds[static_cast<int>(orientation.kind)];
-  if (orientation.kind == OrientationKind::LookAt || orientation.kind == OrientationKind::Cone) {
-    o["target"] = vec_json(orientation.target);
-    o["roll_rad"] = orientation.roll;
+  (void)checked_sample_count(g, "", 0, "resolution");
+  const OrientationPolicy& o = orientation;
+  if (o.kind == OrientationKind::Cone) {
+    if (o.count < 1 || o.count > 100000) bad("orientation.count", "expected an integer in [1, 100000]");
+    if (!(o.half_angle >= 0 && o.half_angle < 0.5 * M_PI)) bad("orientation.half_angle_deg", "expected an angle in [0, 90) degrees");
   }
-  if (orientation.kind == OrientationKind::Fixed) {
-    const Eigen::Quaterniond q(orientation.w_R_c);
-    o["quaternion"] = {q.w(), q.x(), q.y(), q.z()};
-  }
-  if (orientation.kind == OrientationKind::Cone) {
-    o["count"] = orientation.count;
-    o["half_angle_rad"] = orientation.half_angle;
-    o["seed"] = orientation.seed;
-  }
-  return {{"name", name},           {"grid", g},     {"orientation", o},         {"fields", fields},
-          {"singular_threshold", singular_threshold}, {"fov", fov}, {"chunk_size", chunk_size}};
+  if (o.kind == OrientationKind::Fixed &&
+      !((o.w_R_c.transpose() * o.w_R_c - Mat3::Identity()).norm() <= 1e-9 && o.w_R_c.determinant() > 0))
+    bad("orientation.quaternion", "expected a rotation (w_R_c orthonormal, det +1)");
+  if (!(singular_threshold > 0) || !std::isfinite(singular_threshold)) bad("singular_threshold", "expected a number > 0");
+  if (fields.empty()) bad("fields", "expected at least one field");
+  if (chunk_size < 1 || chunk_size > (1u << 22)) bad("chunk_size", "expected an integer in [1, 4194304]");
 }
 
 std::vector<std::string> select_fields(const std::vector<std::string>& requested, const std::vector<std::string>& available,
@@ -374,6 +361,7 @@ MapSpec parse_map(const YamlSection& m, const Scenario& sc, const YamlSection& s
   }
   const auto avail = available_fields(g, spec.orientation, spec.fov, static_cast<int>(sc.points.size()), sc.points.size() == 3);
   spec.fields = select_fields(req, avail, f, fline, m.path() + ".fields");
+  m.check([&] { spec.validate(); });  // every check above was made at its key; this one guards the struct
   return spec;
 }
 }  // namespace

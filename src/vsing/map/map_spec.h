@@ -1,15 +1,20 @@
 // What a singularity map samples: a set of camera centres (planar slices, 3D boxes, cylindrical grids, pose
 // lists), an orientation policy at each centre, the fields to record, and their parsing from a scenario's
-// `sweep:` section with field-level errors.
+// `sweep:` section with field-level errors (its JSON: map_spec_json.h).
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "vsing/core/pose.h"
-#include "vsing/io/scenario.h"
+
+namespace vsing {
+// vsing/io/yaml_section.h and vsing/io/scenario.h: only the section parser needs them, not this header's users.
+class YamlSection;
+struct Scenario;
+}  // namespace vsing
 
 namespace vsing::map {
 
@@ -63,8 +68,16 @@ struct MapSpec {
   bool fov = false;                 ///< `valid` also requires every point inside the image
   std::uint64_t chunk_size = 16384;
 
-  /// Everything that determines the bytes of the outputs, for resume/merge checks and provenance.
-  nlohmann::json to_json() const;
+  /// Throws InputError("", 0, field, message) for the first bad member, `field` being its scenario key:
+  /// name (letters, digits, '_', '-'), the grid's ranges (u, v | x, y, z | r, theta_deg, z: finite, lo <= hi,
+  /// n >= 1; r >= 0; a span of at most 360°), u_axis / v_axis (unit, not parallel), poses_file (a list with
+  /// poses), resolution (at most kMaxSamples samples), orientation.count ([1, 100000]),
+  /// orientation.half_angle_deg ([0, 90)), orientation.quaternion (a rotation), singular_threshold (> 0),
+  /// fields (at least one), chunk_size ([1, 4194304]). parse_sweep_section re-throws it at the map's line;
+  /// run_map runs it first.
+  void validate() const;
+  // Its JSON (everything that determines the bytes of the outputs, for resume/merge checks and
+  // provenance): map_spec_json.h.
 };
 
 /// Every field a map of this policy can record for n points, in output order (see docs/conventions.md).

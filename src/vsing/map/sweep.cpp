@@ -17,7 +17,9 @@
 #include "vsing/io/manifest.h"
 #include "vsing/io/progress.h"
 #include "vsing/io/thread_count.h"
+#include "vsing/map/map_spec_json.h"
 #include "vsing/map/sample.h"
+#include "vsing/map/sweep_json.h"
 
 namespace vsing::map {
 
@@ -100,7 +102,7 @@ struct Stats {
 
 nlohmann::json parts_spec(const MapSpec& spec, const EvalContext& ctx, const std::optional<Intrinsics>& camera) {
   const std::uint64_t n = spec.grid.size();
-  return {{"format", kPartsFormat}, {"map", spec.to_json()}, {"scene", scene_json(ctx, camera)}, {"samples", n},
+  return {{"format", kPartsFormat}, {"map", to_json(spec)}, {"scene", scene_json(ctx, camera)}, {"samples", n},
           {"chunks", (n + spec.chunk_size - 1) / spec.chunk_size}};
 }
 
@@ -231,30 +233,24 @@ MapRun assemble(const nlohmann::json& pspec, const std::function<fs::path(std::u
   if (pcd) pcd->commit(), run.outputs.push_back({name + ".pcd", "pcd"});
   if (ply) ply->commit(), run.outputs.push_back({name + ".ply", "ply"});
   if (csv) csv->commit(), run.outputs.push_back({name + ".csv", "csv"});
-  nlohmann::json s;
-  s["map"] = name;
-  s["samples"] = n;
-  s["valid"] = total.valid;
-  s["singular"] = total.singular;
-  s["singular_threshold"] = mj.at("singular_threshold");
-  if (std::isfinite(total.min_sigma))
-    s["min_sigma_min"] = {{"value", total.min_sigma}, {"index", total.min_index},
-                          {"position", {total.min_pos.x(), total.min_pos.y(), total.min_pos.z()}}};
-  else
-    s["min_sigma_min"] = nullptr;
-  nlohmann::json ranges = nlohmann::json::object();
-  for (std::size_t f = 0; f < nf; ++f) ranges[fields[f]] = {num(total.fmin[f]), num(total.fmax[f])};
-  s["ranges"] = ranges;
-  s["fields"] = fields;
+  MapSummary& sm = run.summary;
+  sm.map = name;
+  sm.samples = n;
+  sm.valid = total.valid;
+  sm.singular = total.singular;
+  sm.singular_threshold = mj.at("singular_threshold").get<double>();
+  sm.planar = mj.at("grid").contains("u");
+  if (std::isfinite(total.min_sigma)) sm.min_sigma_min = SigmaMinimum{total.min_sigma, total.min_index, total.min_pos};
+  sm.fields = fields;
+  for (std::size_t f = 0; f < nf; ++f) sm.ranges.emplace_back(total.fmin[f], total.fmax[f]);
+  for (const auto& o : run.outputs) sm.outputs.push_back(o.first);
+  // The file also records what the map was (from the spec the chunks were made with) for its readers.
+  nlohmann::json s = to_json(sm);
   s["grid"] = mj.at("grid");
   s["orientation"] = mj.at("orientation");
   s["scene"] = pspec.at("scene");
-  nlohmann::json outs = nlohmann::json::array();
-  for (const auto& o : run.outputs) outs.push_back(o.first);
-  s["outputs"] = outs;
   write_json_atomic(out_dir / (name + ".summary.json"), s);
   run.outputs.push_back({name + ".summary.json", "json"});
-  run.summary = s;
   run.complete = true;
   return run;
 }
@@ -281,21 +277,6 @@ std::string ply_header(std::uint64_t n, const std::vector<std::string>& fields) 
   for (const auto& f : fields) o << "property float scalar_" << f << "\n";
   o << "end_header\n";
   return o.str();
-}
-
-nlohmann::json scene_json(const EvalContext& ctx, const std::optional<Intrinsics>& camera) {
-  nlohmann::json pts = nlohmann::json::array(), s = nlohmann::json::array();
-  for (const auto& p : ctx.points) pts.push_back({p.x(), p.y(), p.z()});
-  for (int i = 0; i < ctx.s.size(); ++i) s.push_back(ctx.s[i]);
-  nlohmann::json j = {{"points", pts}, {"information_diagonal", s}, {"rank_rtol", ctx.rank_rtol}, {"z_min", ctx.z_min}};
-  if (ctx.cylinder)
-    j["cylinder"] = {{"centre", {ctx.cylinder->center.x(), ctx.cylinder->center.y(), ctx.cylinder->center.z()}},
-                     {"axis", {ctx.cylinder->axis.x(), ctx.cylinder->axis.y(), ctx.cylinder->axis.z()}},
-                     {"radius", ctx.cylinder->radius}};
-  if (camera)
-    j["camera"] = {{"fx", camera->fx}, {"fy", camera->fy}, {"u0", camera->u0}, {"v0", camera->v0},
-                   {"width", camera->width}, {"height", camera->height}};
-  return j;
 }
 
 MapSize map_size(const MapSpec& spec, const SweepOptions& opts) {
@@ -359,6 +340,7 @@ void check_resumable(const MapSpec& spec, const EvalContext& ctx, const std::opt
 
 MapRun run_map(const MapSpec& spec, const EvalContext& ctx, const std::optional<Intrinsics>& camera,
                const fs::path& out_dir, const SweepOptions& opts) {
+  spec.validate();  // a spec built in code gets the parser's checks (InputError naming the member)
   if (opts.shard_count < 1 || opts.shard_index < 0 || opts.shard_index >= opts.shard_count)
     throw Error("shard " + std::to_string(opts.shard_index) + "/" + std::to_string(opts.shard_count) +
                 " is out of range: expected i/N with 0 <= i < N");

@@ -1,16 +1,16 @@
 // The sweep engine: a map's samples in fixed-size chunks, evaluated in parallel (oneTBB), each chunk
 // persisted as its own file so that an interrupted sweep resumes and shards (--shard i/N) merge; the final
 // PCD / PLY / CSV are assembled by streaming the chunks in order, so memory stays bounded and the bytes do
-// not depend on the thread count.
+// not depend on the thread count. The summary's and the scene's JSON: sweep_json.h.
 #pragma once
 
 #include <filesystem>
 #include <iosfwd>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "vsing/io/scenario.h"
 #include "vsing/map/map_spec.h"
 
 namespace vsing::map {
@@ -38,16 +38,34 @@ MapSize map_size(const MapSpec& spec, const SweepOptions& opts);
 /// "12.3 MB", "4.0 TB": a size for messages.
 std::string human_bytes(double bytes);
 
+/// The sample of smallest σ_min among the valid ones (ties: the first).
+struct SigmaMinimum {
+  double value = 0;            ///< σ_min(L)
+  std::uint64_t index = 0;     ///< sample index (first grid axis fastest)
+  Vec3 position = Vec3::Zero();  ///< its camera centre, world frame
+};
+
+/// The key numbers of a complete map (<name>.summary.json, which also records the spec's grid and
+/// orientation and the scene).
+struct MapSummary {
+  std::string map;                      ///< the map's name
+  std::uint64_t samples = 0, valid = 0, singular = 0;
+  double singular_threshold = 0;        ///< σ_min/σ_max below it counts as singular
+  bool planar = false;                  ///< a planar grid (heat maps can be drawn)
+  std::optional<SigmaMinimum> min_sigma_min;  ///< none when no sample is valid
+  std::vector<std::string> fields;      ///< in output order
+  /// Per field (same order): the smallest and largest finite value; NaN when the field has none.
+  std::vector<std::pair<double, double>> ranges;
+  std::vector<std::string> outputs;     ///< data files written (pcd, ply, csv), not the summary itself
+};
+
 struct MapRun {
   std::string name;
   bool complete = false;              ///< final outputs and summary written
   std::uint64_t samples = 0, chunks_total = 0, chunks_present = 0, chunks_computed = 0;
-  nlohmann::json summary;             ///< when complete
+  MapSummary summary;                 ///< when complete
   std::vector<std::pair<std::string, std::string>> outputs;  ///< (file name in out_dir, kind) when complete
 };
-
-/// The scene numbers that, with the spec, determine a map's bytes.
-nlohmann::json scene_json(const EvalContext& ctx, const std::optional<Intrinsics>& camera);
 
 /// Runs (or resumes) one map into out_dir: <name>.parts/ while in progress; then <name>.pcd/.ply/.csv and
 /// <name>.summary.json. Stale final outputs of the map are removed first, so a failed run never leaves
