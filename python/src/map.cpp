@@ -9,8 +9,10 @@
 
 #include "common.h"
 #include "vsing/map/map_spec.h"
+#include "vsing/map/map_spec_json.h"
 #include "vsing/map/sample.h"
 #include "vsing/map/sweep.h"
+#include "vsing/map/sweep_json.h"
 
 namespace vsing::py {
 namespace {
@@ -45,7 +47,7 @@ py::dict run_spec(const map::MapSpec& spec, const Scenario& sc, int threads) {
     });
   }
   // The summary the engine writes, from the same doubles (the files hold floats, the ranges doubles).
-  const nlohmann::json mj = spec.to_json();
+  const nlohmann::json mj = map::to_json(spec);
   const std::vector<std::string> names = mj.at("fields");
   std::uint64_t valid = 0, singular = 0, min_index = 0;
   double min_sigma = std::numeric_limits<double>::quiet_NaN();
