@@ -4,12 +4,14 @@
 #include <chrono>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "command.h"
 #include "vsing/io/atomic_file.h"
 #include "vsing/validate/mpi_shard.h"
 #include "vsing/validate/outputs.h"
+#include "vsing/validate/outputs_json.h"
 
 namespace vsing::app {
 namespace {
@@ -73,41 +75,37 @@ CampaignRun run_and_write(const Campaign& c, const std::filesystem::path& dir, c
   if (!pose_check) cc.pose_check.enabled = false;
   const auto pc = run_pose_check(cc, eo.threads);
   cr.outputs = write_campaign_outputs(cc, cr.engine, pc, dir, eo.threads);
-  cr.outputs.summary["seconds"] = cr.seconds;
+  cr.outputs.summary.seconds = cr.seconds;
   return cr;
 }
 
-// A number of a summary as short text (4 significant digits), a string as itself.
-std::string scalar_text(const nlohmann::json& v) {
-  if (v.is_number_float()) {
-    std::ostringstream os;
-    os.precision(4);
-    os << v.get<double>();
-    return os.str();
-  }
-  if (v.is_string()) return v.get<std::string>();
-  return v.dump();
+// A frontier value as short text (4 significant digits).
+std::string scalar_text(double v) {
+  std::ostringstream os;
+  os.precision(4);
+  os << v;
+  return os.str();
 }
 
-void log_summary(std::ostream& os, const std::string& prefix, const nlohmann::json& s) {
-  const nlohmann::json per = s.value("per_controller", nlohmann::json::object());  // a named copy: items() refers to it
-  for (const auto& [name, v] : per.items())
-    os << prefix << name << ": success " << 100 * v["success_rate"].get<double>() << "%, avoidance "
-       << 100 * v["avoidance_rate"].get<double>() << "%, other P3P solution " << 100 * v["other_solution_rate"].get<double>()
-       << "%, median peak |v_classical| " << v["median_peak_v_classical"].get<double>() << "\n";
-  if (s.contains("frontier")) {
-    const auto& f = s["frontier"];
-    os << prefix << "frontier (smallest " << f["axis"].get<std::string>() << " with avoidance >= "
-       << 100 * f["min_avoidance"].get<double>() << "% and success >= " << 100 * f["min_success"].get<double>() << "%):\n";
-    for (const auto& r : f["rows"])
-      os << prefix << "  " << r["grid"].get<std::string>() << " " << r["combination"].get<std::string>() << ": "
-         << (r["found"].get<bool>() ? scalar_text(r["smallest"]) : std::string("none in the grid")) << " (success "
-         << 100 * r["success"].get<double>() << "%, avoidance " << 100 * r["avoidance"].get<double>() << "%, "
-         << r["cell"].get<std::string>() << ")\n";
+void log_summary(std::ostream& os, const std::string& prefix, const CampaignSummary& s) {
+  std::map<std::string, const ControllerStats*> per;  // by name, as validate_summary.json lists them
+  for (const auto& st : s.per_controller) per[st.name] = &st;
+  for (const auto& [name, v] : per)
+    os << prefix << name << ": success " << 100 * v->success.value << "%, avoidance " << 100 * v->avoidance.value
+       << "%, other P3P solution " << 100 * v->other_solution << "%, median peak |v_classical| "
+       << v->median_peak_v_classical.value << "\n";
+  if (s.grid_cells) {
+    const FrontierSpec& f = s.frontier_spec;
+    os << prefix << "frontier (smallest " << f.axis << " with avoidance >= " << 100 * f.min_avoidance
+       << "% and success >= " << 100 * f.min_success << "%):\n";
+    for (const auto& r : s.frontier)
+      os << prefix << "  " << r.grid << " " << r.combination << ": "
+         << (r.found ? scalar_text(r.value) : std::string("none in the grid")) << " (success " << 100 * r.success
+         << "%, avoidance " << 100 * r.avoidance << "%, " << r.cell << ")\n";
   }
-  if (s.contains("pose_check"))
-    os << prefix << "pose check: the Cramer-Rao bound holds at " << s["pose_check"]["holds"] << " of "
-       << s["pose_check"]["points"] << " trajectory points\n";
+  if (s.pose_check)
+    os << prefix << "pose check: the Cramer-Rao bound holds at " << s.pose_check->holds << " of " << s.pose_check->points
+       << " trajectory points\n";
 }
 
 void run_validate(const ValidateOptions& o) {
@@ -176,7 +174,7 @@ void run_validate(const ValidateOptions& o) {
   const CampaignRun cr = run_and_write(c, out, eo, !o.no_pose_check);
   for (const auto& f : cr.outputs.files) manifest.add_output(f.relative_path, f.kind, f.description);
   if (!o.no_figures) figures(out, [&manifest](const OutputFile& f) { manifest.add_output(f.relative_path, f.kind, f.description); });
-  write_json_atomic(out / "validate_summary.json", cr.outputs.summary);
+  write_json_atomic(out / "validate_summary.json", to_json(cr.outputs.summary));
   manifest.add_output("validate_summary.json", "json", "validate: key numbers");
   manifest.set_timing("validate", cr.seconds);
   manifest.json()["resume"] = {{"computed_blocks", cr.engine.computed_blocks}, {"reused_blocks", cr.engine.reused_blocks}};
@@ -217,11 +215,10 @@ RunStageRegistrar stage(60, "validate", [](RunContext& rc) {
     const CampaignRun cr = run_and_write(c, dir, eo, true);
     for (const auto& f : cr.outputs.files) rc.manifest.add_output("validate/" + f.relative_path, f.kind, f.description);
     if (rc.figures) figures(dir, [&m = rc.manifest](const OutputFile& f) { m.add_output("validate/" + f.relative_path, f.kind, f.description); });
-    nlohmann::json s = cr.outputs.summary;
-    rc.summary["validate"] = s;
+    rc.summary["validate"] = to_json(cr.outputs.summary);
     rc.log << "  validate: " << c.runs() << " runs (" << c.count << " starts x " << c.controllers.size()
            << " controllers) in " << cr.seconds << " s\n";
-    log_summary(rc.log, "    ", s);
+    log_summary(rc.log, "    ", cr.outputs.summary);
   } else {
     rc.log << "  validate: no validate section in the scenario (campaign skipped)\n";
   }

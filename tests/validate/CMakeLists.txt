@@ -7,3 +7,4 @@ vsing_add_test(test_validate_pose_check SOURCES test_pose_check.cpp LIBS vsing::
 vsing_add_test(test_validate_cli SOURCES test_cli.cpp LIBS vsing::validate)
 add_dependencies(test_validate_cli vsing)
 vsing_add_test(test_validate_grid SOURCES test_grid.cpp LIBS vsing::validate)
+vsing_add_test(test_validate_outputs_json SOURCES test_outputs_json.cpp LIBS vsing::validate)

@@ -6,10 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <nlohmann/json.hpp>
 
 #include "vsing/validate/aggregate.h"
 #include "vsing/validate/engine.h"
 #include "vsing/validate/outputs.h"
+#include "vsing/validate/outputs_json.h"
 
 using namespace vsing;
 using namespace vsing::validate;

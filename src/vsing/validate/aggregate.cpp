@@ -60,7 +60,6 @@ double mean(const std::vector<double>& v) {
   return v.empty() ? 0 : s / static_cast<double>(v.size());
 }
 
-nlohmann::json est(const Estimate& e) { return {{"value", e.value}, {"ci95", {e.lo, e.hi}}}; }
 
 std::string fmt(double v, int prec = 3) {
   std::ostringstream os;
@@ -145,31 +144,6 @@ std::vector<ControllerStats> aggregate(const Campaign& c, const std::vector<RunR
     tbb::parallel_for(std::size_t(0), c.controllers.size(), [&](std::size_t k) { one(k); });
   });
   return out;
-}
-
-nlohmann::json aggregate_json(const Campaign& c, const std::vector<ControllerStats>& stats) {
-  nlohmann::json j;
-  j["count"] = c.count;
-  j["seed"] = c.seed;
-  j["bootstrap_resamples"] = c.bootstrap;
-  j["note"] = "ci95: percentile bootstrap; p05 of the minima is the 95th percentile of closeness";
-  for (const auto& s : stats) {
-    j["controllers"].push_back({{"name", s.name},
-                                {"runs", s.runs},
-                                {"success_rate", est(s.success)},
-                                {"avoidance_rate", est(s.avoidance)},
-                                {"converged_rate", s.converged},
-                                {"other_solution_rate", s.other_solution},
-                                {"not_converged_rate", s.not_converged},
-                                {"behind_camera_rate", s.behind_camera},
-                                {"left_fov_rate", s.left_fov},
-                                {"median_time_to_converge", s.median_time_to_converge},
-                                {"peak_v_classical", {{"median", est(s.median_peak_v_classical)}, {"p95", est(s.p95_peak_v_classical)}}},
-                                {"peak_v", {{"median", est(s.median_peak_v)}, {"p95", est(s.p95_peak_v)}}},
-                                {"min_abs_distance", {{"median", est(s.median_min_distance)}, {"p05", est(s.p95_min_distance)}}},
-                                {"min_sigma_min", {{"median", est(s.median_min_sigma)}, {"p05", est(s.p95_min_sigma)}}}});
-  }
-  return j;
 }
 
 std::string aggregate_markdown(const std::vector<ControllerStats>& stats) {

@@ -2,7 +2,6 @@
 // percentile of the peaks and minima, each with a seeded percentile-bootstrap 95 % confidence interval.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -36,7 +35,6 @@ double quantile(std::vector<double> v, double q);
 /// Controllers are aggregated in parallel (`threads`, 0: all cores); the result does not depend on it.
 std::vector<ControllerStats> aggregate(const Campaign& c, const std::vector<RunRecord>& records, int threads = 0);
 
-nlohmann::json aggregate_json(const Campaign& c, const std::vector<ControllerStats>& stats);
 std::string aggregate_markdown(const std::vector<ControllerStats>& stats);
 
 }  // namespace vsing::validate

@@ -151,7 +151,7 @@ Campaign parse_campaign(const Scenario& sc) {
         const std::string cn = cell_name(name, g.axes, idx);
         servo::ControllerConfig cc;
         try {
-          cc = servo::parse_controller(YamlSection(cell_controller_node(ctl, g.axes, idx), ctl.file(), ctl.path()), sc,
+          cc = servo::parse_controller(cell_controller_section(ctl, g.axes, idx), sc,
                                        c.sim.w_T_desired.w_c);
         } catch (const InputError& e) {
           it.fail(it.has("grid") ? "grid" : "variants", "cell " + cn + ": " + e.field() + ": " + e.message());

@@ -240,7 +240,7 @@ std::string cell_name(const std::string& base, const std::vector<GridAxis>& axes
   return parts.empty() ? base : base + ":" + join(parts, "/");
 }
 
-YAML::Node cell_controller_node(const YamlSection& base, const std::vector<GridAxis>& axes, const std::vector<int>& idx) {
+YamlSection cell_controller_section(const YamlSection& base, const std::vector<GridAxis>& axes, const std::vector<int>& idx) {
   YAML::Node root = YAML::Clone(base.node());
   for (std::size_t a = 0; a < axes.size(); ++a) {
     const auto parts = split_path(axes[a].path);
@@ -251,7 +251,7 @@ YAML::Node cell_controller_node(const YamlSection& base, const std::vector<GridA
     // Numbers with 17 significant digits: they read back as the same double.
     n[parts.back()] = axes[a].kind == AxisKind::Numeric ? format_double(axes[a].numbers[k]) : axes[a].labels[k];
   }
-  return root;
+  return YamlSection(root, base.file(), base.path());
 }
 
 namespace {
@@ -393,23 +393,6 @@ std::string frontier_csv(const std::vector<FrontierRow>& rows, const FrontierSpe
        << (r.found ? format_double(r.value) : "") << ',' << r.cell << ',' << format_double(r.success) << ','
        << format_double(r.avoidance) << ',' << others_text(r) << "\n";
   return os.str();
-}
-
-nlohmann::json frontier_json(const std::vector<FrontierRow>& rows, const FrontierSpec& spec) {
-  nlohmann::json j;
-  j["axis"] = spec.axis;
-  j["min_avoidance"] = spec.min_avoidance;
-  j["min_success"] = spec.min_success;
-  j["rows"] = nlohmann::json::array();
-  for (const auto& r : rows) {
-    nlohmann::json o = {{"grid", r.grid}, {"combination", r.combination}, {"found", r.found},
-                        {"status", r.found ? "found" : "none in the grid"}, {"cell", r.cell},
-                        {"success", r.success}, {"avoidance", r.avoidance}};
-    o[r.found ? "smallest" : "best_cell_value"] = r.value;
-    for (const auto& [k, v] : r.other) o["other_axes"][k] = v;
-    j["rows"].push_back(o);
-  }
-  return j;
 }
 
 std::string frontier_markdown(const std::vector<FrontierRow>& rows, const FrontierSpec& spec) {

@@ -3,7 +3,6 @@
 // per-cell rates (grid.csv) and the frontier (smallest w_F that avoids the cylinder and still succeeds).
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -59,8 +58,9 @@ void canonicalize_axes(std::vector<GridAxis>& axes, const YamlSection& where);
 /// The cell's name: base, then ':' and the values of the axes with more than one value ('/'-separated;
 /// categorical values alone, numeric ones as path=value). A grid of one cell keeps the base name.
 std::string cell_name(const std::string& base, const std::vector<GridAxis>& axes, const std::vector<int>& idx);
-/// The base controller mapping with the cell's values written at their dotted paths (a deep copy).
-YAML::Node cell_controller_node(const YamlSection& base, const std::vector<GridAxis>& axes, const std::vector<int>& idx);
+/// The base controller mapping with the cell's values written at their dotted paths (a deep copy), with
+/// the base's file and path (errors in it point at the base controller).
+YamlSection cell_controller_section(const YamlSection& base, const std::vector<GridAxis>& axes, const std::vector<int>& idx);
 
 /// grid.csv: one row per cell: grid, cell, one column per axis (the union over grids, empty where a grid
 /// lacks it), the rates with their 95 % intervals, peak |v_classical| median/p95, median convergence time.
@@ -82,7 +82,6 @@ struct FrontierRow {
 std::vector<FrontierRow> frontier(const std::vector<ControllerGrid>& grids, const std::vector<ControllerStats>& stats,
                                   const FrontierSpec& spec);
 std::string frontier_csv(const std::vector<FrontierRow>& rows, const FrontierSpec& spec);
-nlohmann::json frontier_json(const std::vector<FrontierRow>& rows, const FrontierSpec& spec);
 std::string frontier_markdown(const std::vector<FrontierRow>& rows, const FrontierSpec& spec);
 
 }  // namespace vsing::validate

@@ -1,13 +1,15 @@
 // The files of a campaign: runs.csv, aggregate.{md,json}, trajectories.{pcd,ply}, pose_check.{csv,json},
-// campaign.json (the resolved spec), and for grids grid.csv and frontier.{csv,json,md}. All atomic; the list comes back for the manifest.
+// campaign.json (the resolved spec), and for grids grid.csv and frontier.{csv,json,md}. All atomic; the list comes back for the manifest,
+// with the typed key numbers (their JSON and every other JSON file's: outputs_json.h).
 #pragma once
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "vsing/validate/aggregate.h"
+#include "vsing/validate/grid.h"
 #include "vsing/validate/pose_check.h"
 
 namespace vsing::validate {
@@ -16,17 +18,29 @@ struct OutputFile {
   std::string relative_path, kind, description;
 };
 
+/// The key numbers of a campaign (validate_summary.json; the `validate` entry of a run's summary.json).
+struct CampaignSummary {
+  long runs = 0, starts = 0;
+  std::size_t controllers = 0;   ///< grid cells included
+  long steps = 0;                ///< simulated steps over every run
+  std::size_t cloud_points = 0;  ///< trajectory cloud points written
+  /// The controllers that are not grid cells, in campaign order (cells: grid.csv and the frontier).
+  std::vector<ControllerStats> per_controller;
+  std::optional<long> grid_cells;    ///< with grids: their cells
+  FrontierSpec frontier_spec;        ///< with grids: the frontier question and its rows
+  std::vector<FrontierRow> frontier;
+  std::optional<PoseCheckSummary> pose_check;  ///< when the pose check ran
+  std::optional<double> seconds;     ///< wall time of the campaign, when the caller measured it
+};
+
 struct CampaignOutputs {
   std::vector<OutputFile> files;
-  nlohmann::json summary;  ///< key numbers (per controller success/avoidance, pose check bands, sizes)
+  CampaignSummary summary;
 };
 
 /// Writes every output of a complete campaign under `dir`; with grids also grid.csv and frontier.{csv,json,md}.
 /// `threads` parallelizes the aggregate (0: all cores; the bytes do not depend on it).
 CampaignOutputs write_campaign_outputs(const Campaign& c, const EngineResult& r, const std::vector<PoseCheckPoint>& pc,
                                        const std::filesystem::path& dir, int threads = 0);
-
-/// The resolved campaign as JSON (region, orientation, count, seed, desired pose, controllers, settings).
-nlohmann::json campaign_json(const Campaign& c);
 
 }  // namespace vsing::validate

@@ -159,42 +159,38 @@ std::string pose_check_csv(const Campaign& c, const std::vector<PoseCheckPoint>&
   return os.str();
 }
 
-nlohmann::json pose_check_summary(const std::vector<PoseCheckPoint>& pts) {
+PoseCheckSummary pose_check_summary(const std::vector<PoseCheckPoint>& pts) {
   struct Band {
     const char* name;
     double lo, hi;
   };
   const Band bands[] = {{"|d| < 0.01", 0, 0.01}, {"0.01 <= |d| < 0.05", 0.01, 0.05}, {"|d| >= 0.05", 0.05, 1e300}};
-  nlohmann::json j;
-  j["points"] = pts.size();
-  long holds = 0;
-  for (const auto& p : pts) holds += p.holds;
-  j["holds"] = holds;
-  j["criterion"] =
-      "holds: >= 95% of the Gauss-Newton estimates converge near the true pose and 0.8 <= tr(MSE)/tr(F^-1) <= 1.25; "
-      "estimates with |xi|^2 > 25 tr(F^-1) count as other P3P solutions (a tracker that jumped branch at the fold)";
+  PoseCheckSummary s;
+  s.points = pts.size();
+  for (const auto& p : pts) s.holds += p.holds;
   for (const auto& b : bands) {
     std::vector<double> ratios, conv, other;
-    long h = 0;
+    PoseCheckBand pb;
+    pb.band = b.name, pb.lo = b.lo, pb.hi = b.hi;
     for (const auto& p : pts) {
       const double d = std::abs(p.distance);
       if (d < b.lo || d >= b.hi) continue;
       ratios.push_back(p.trace_ratio);
       conv.push_back(static_cast<double>(p.converged) / std::max(1, p.samples));
       other.push_back(static_cast<double>(p.other_solution) / std::max(1, p.samples));
-      h += p.holds;
+      pb.holds += p.holds;
     }
-    nlohmann::json jb = {{"band", b.name}, {"points", ratios.size()}, {"holds", h}};
+    pb.points = ratios.size();
     if (!ratios.empty()) {
-      jb["median_trace_ratio"] = quantile(ratios, 0.5);
-      jb["min_trace_ratio"] = quantile(ratios, 0.0);
-      jb["max_trace_ratio"] = quantile(ratios, 1.0);
-      jb["median_converged_fraction"] = quantile(conv, 0.5);
-      jb["max_other_solution_fraction"] = quantile(other, 1.0);
+      pb.median_trace_ratio = quantile(ratios, 0.5);
+      pb.min_trace_ratio = quantile(ratios, 0.0);
+      pb.max_trace_ratio = quantile(ratios, 1.0);
+      pb.median_converged_fraction = quantile(conv, 0.5);
+      pb.max_other_solution_fraction = quantile(other, 1.0);
     }
-    j["bands"].push_back(jb);
+    s.bands.push_back(pb);
   }
-  return j;
+  return s;
 }
 
 }  // namespace vsing::validate

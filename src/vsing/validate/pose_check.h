@@ -1,9 +1,9 @@
 // Pose estimation along campaign trajectories: Monte Carlo Gauss–Newton pose estimates from noisy image
 // points, each started from that sample's previous estimate (a tracker), compared with the Cramér–Rao
-// bound F⁻¹ = σ² (LᵀL)⁻¹ of the right-perturbation twist ξ (T_est = T_true · exp(ξ)).
+// bound F⁻¹ = σ² (LᵀL)⁻¹ of the right-perturbation twist ξ (T_est = T_true · exp(ξ)). JSON: outputs_json.h.
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,7 +52,26 @@ std::vector<PoseCheckPoint> pose_check_run(const Campaign& c, int controller, lo
 std::vector<PoseCheckPoint> run_pose_check(const Campaign& c, int threads);
 
 std::string pose_check_csv(const Campaign& c, const std::vector<PoseCheckPoint>& pts);
+/// The check's points within one band of |distance to the cylinder|, lo <= |d| < hi.
+struct PoseCheckBand {
+  std::string band;         ///< its label, e.g. "|d| < 0.01"
+  double lo = 0, hi = 0;    ///< scene units
+  std::size_t points = 0;
+  long holds = 0;           ///< points where the bound holds
+  /// Over the band's points (none when it has none): quantiles of the trace ratio, the median converged
+  /// fraction and the largest other-solution fraction.
+  std::optional<double> median_trace_ratio, min_trace_ratio, max_trace_ratio, median_converged_fraction,
+      max_other_solution_fraction;
+};
+
+/// Where the Cramér–Rao bound holds (pose_check.json).
+struct PoseCheckSummary {
+  std::size_t points = 0;
+  long holds = 0;
+  std::vector<PoseCheckBand> bands;  ///< |d| < 0.01, 0.01 <= |d| < 0.05, |d| >= 0.05
+};
+
 /// Counts and median ratios by distance band (|d| < 0.01, 0.01–0.05, ≥ 0.05), and where the bound holds.
-nlohmann::json pose_check_summary(const std::vector<PoseCheckPoint>& pts);
+PoseCheckSummary pose_check_summary(const std::vector<PoseCheckPoint>& pts);
 
 }  // namespace vsing::validate

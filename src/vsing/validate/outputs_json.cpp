@@ -1,0 +1,156 @@
+// The JSON files of a campaign.
+#include "vsing/validate/outputs_json.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "vsing/servo/output.h"
+
+namespace vsing::validate {
+
+namespace {
+nlohmann::json est(const Estimate& e) { return {{"value", e.value}, {"ci95", {e.lo, e.hi}}}; }
+}  // namespace
+
+nlohmann::json campaign_json(const Campaign& c) {
+  nlohmann::json j;
+  j["count"] = c.count;
+  j["seed"] = c.seed;
+  j["runs"] = c.runs();
+  const auto& r = c.region;
+  if (r.kind == RegionKind::Box) {
+    j["region"] = {{"kind", "box"}, {"min", {r.lo.x(), r.lo.y(), r.lo.z()}}, {"max", {r.hi.x(), r.hi.y(), r.hi.z()}}};
+  } else if (r.kind == RegionKind::Shell) {
+    j["region"] = {{"kind", "shell"},
+                   {"distance", {r.d_lo, r.d_hi}},
+                   {"height", {r.h_lo, r.h_hi}},
+                   {"azimuth_deg", {r.az_lo * 180 / M_PI, r.az_hi * 180 / M_PI}}};
+  } else {
+    j["region"] = {{"kind", "list"}, {"poses", r.poses.size()}};
+  }
+  j["orientation"] = {{"look_at", {c.orientation.target.x(), c.orientation.target.y(), c.orientation.target.z()}},
+                      {"jitter_deg", c.orientation.jitter_rad * 180 / M_PI}};
+  const Pose& D = c.sim.w_T_desired;
+  j["desired_centre"] = {D.w_c.x(), D.w_c.y(), D.w_c.z()};
+  j["cylinder"] = {{"center", {c.cylinder.center.x(), c.cylinder.center.y(), c.cylinder.center.z()}},
+                   {"axis", {c.cylinder.axis.x(), c.cylinder.axis.y(), c.cylinder.axis.z()}},
+                   {"radius", c.cylinder.radius}};
+  for (const auto& p : c.sim.points) j["points"].push_back({p.x(), p.y(), p.z()});
+  j["dt"] = c.sim.dt;
+  j["duration"] = c.sim.duration;
+  j["convergence_threshold"] = c.sim.convergence_threshold;
+  j["block_size"] = c.block_size;
+  j["cloud_stride"] = c.cloud_stride;
+  j["bootstrap"] = c.bootstrap;
+  j["pose_check"] = {{"enabled", c.pose_check.enabled}, {"runs", c.pose_check.runs},
+                     {"controllers", c.pose_check.controllers}, {"samples", c.pose_check.samples},
+                     {"stride", c.pose_check.stride}, {"sigma", c.pose_check.sigma},
+                     {"iterations", c.pose_check.iterations}};
+  // Grid cells are listed under their grid (the per-controller figures draw the other controllers).
+  for (const auto& nc : c.controllers)
+    if (nc.grid < 0) j["controllers"].push_back({{"name", nc.name}, {"config", servo::controller_json(nc.config)}});
+  if (!j.contains("controllers")) j["controllers"] = nlohmann::json::array();
+  for (const auto& g : c.grids) {
+    nlohmann::json jg = {{"name", g.name}, {"cells", g.cells}};
+    for (const auto& a : g.axes) {
+      nlohmann::json ja = {{"path", a.path}, {"kind", a.kind == AxisKind::Numeric ? "numeric" : "categorical"}};
+      if (a.kind == AxisKind::Numeric) ja["values"] = a.numbers;
+      else ja["values"] = a.labels;
+      jg["axes"].push_back(ja);
+    }
+    for (long k = 0; k < g.cells; ++k) {
+      const auto& nc = c.controllers[static_cast<std::size_t>(g.first + k)];
+      jg["cell_controllers"].push_back({{"name", nc.name}, {"config", servo::controller_json(nc.config)}});
+    }
+    j["grids"].push_back(jg);
+  }
+  j["frontier"] = {{"axis", c.frontier.axis}, {"min_avoidance", c.frontier.min_avoidance}, {"min_success", c.frontier.min_success}};
+  return j;
+}
+
+nlohmann::json aggregate_json(const Campaign& c, const std::vector<ControllerStats>& stats) {
+  nlohmann::json j;
+  j["count"] = c.count;
+  j["seed"] = c.seed;
+  j["bootstrap_resamples"] = c.bootstrap;
+  j["note"] = "ci95: percentile bootstrap; p05 of the minima is the 95th percentile of closeness";
+  for (const auto& s : stats) {
+    j["controllers"].push_back({{"name", s.name},
+                                {"runs", s.runs},
+                                {"success_rate", est(s.success)},
+                                {"avoidance_rate", est(s.avoidance)},
+                                {"converged_rate", s.converged},
+                                {"other_solution_rate", s.other_solution},
+                                {"not_converged_rate", s.not_converged},
+                                {"behind_camera_rate", s.behind_camera},
+                                {"left_fov_rate", s.left_fov},
+                                {"median_time_to_converge", s.median_time_to_converge},
+                                {"peak_v_classical", {{"median", est(s.median_peak_v_classical)}, {"p95", est(s.p95_peak_v_classical)}}},
+                                {"peak_v", {{"median", est(s.median_peak_v)}, {"p95", est(s.p95_peak_v)}}},
+                                {"min_abs_distance", {{"median", est(s.median_min_distance)}, {"p05", est(s.p95_min_distance)}}},
+                                {"min_sigma_min", {{"median", est(s.median_min_sigma)}, {"p05", est(s.p95_min_sigma)}}}});
+  }
+  return j;
+}
+
+nlohmann::json frontier_json(const std::vector<FrontierRow>& rows, const FrontierSpec& spec) {
+  nlohmann::json j;
+  j["axis"] = spec.axis;
+  j["min_avoidance"] = spec.min_avoidance;
+  j["min_success"] = spec.min_success;
+  j["rows"] = nlohmann::json::array();
+  for (const auto& r : rows) {
+    nlohmann::json o = {{"grid", r.grid}, {"combination", r.combination}, {"found", r.found},
+                        {"status", r.found ? "found" : "none in the grid"}, {"cell", r.cell},
+                        {"success", r.success}, {"avoidance", r.avoidance}};
+    o[r.found ? "smallest" : "best_cell_value"] = r.value;
+    for (const auto& [k, v] : r.other) o["other_axes"][k] = v;
+    j["rows"].push_back(o);
+  }
+  return j;
+}
+
+nlohmann::json to_json(const PoseCheckSummary& s) {
+  nlohmann::json j;
+  j["points"] = s.points;
+  j["holds"] = s.holds;
+  j["criterion"] =
+      "holds: >= 95% of the Gauss-Newton estimates converge near the true pose and 0.8 <= tr(MSE)/tr(F^-1) <= 1.25; "
+      "estimates with |xi|^2 > 25 tr(F^-1) count as other P3P solutions (a tracker that jumped branch at the fold)";
+  for (const auto& b : s.bands) {
+    nlohmann::json jb = {{"band", b.band}, {"points", b.points}, {"holds", b.holds}};
+    if (b.median_trace_ratio) jb["median_trace_ratio"] = *b.median_trace_ratio;
+    if (b.min_trace_ratio) jb["min_trace_ratio"] = *b.min_trace_ratio;
+    if (b.max_trace_ratio) jb["max_trace_ratio"] = *b.max_trace_ratio;
+    if (b.median_converged_fraction) jb["median_converged_fraction"] = *b.median_converged_fraction;
+    if (b.max_other_solution_fraction) jb["max_other_solution_fraction"] = *b.max_other_solution_fraction;
+    j["bands"].push_back(jb);
+  }
+  return j;
+}
+
+nlohmann::json to_json(const CampaignSummary& s) {
+  nlohmann::json j;
+  j["runs"] = s.runs;
+  j["starts"] = s.starts;
+  j["controllers"] = s.controllers;
+  j["steps"] = s.steps;
+  j["cloud_points"] = s.cloud_points;
+  for (const auto& st : s.per_controller)
+    j["per_controller"][st.name] = {{"success_rate", st.success.value},
+                                    {"success_ci95", {st.success.lo, st.success.hi}},
+                                    {"avoidance_rate", st.avoidance.value},
+                                    {"avoidance_ci95", {st.avoidance.lo, st.avoidance.hi}},
+                                    {"other_solution_rate", st.other_solution},
+                                    {"median_peak_v_classical", st.median_peak_v_classical.value},
+                                    {"p95_peak_v_classical", st.p95_peak_v_classical.value}};
+  if (s.grid_cells) {
+    j["grid_cells"] = *s.grid_cells;
+    j["frontier"] = frontier_json(s.frontier, s.frontier_spec);
+  }
+  if (s.pose_check) j["pose_check"] = to_json(*s.pose_check);
+  if (s.seconds) j["seconds"] = *s.seconds;
+  return j;
+}
+
+}  // namespace vsing::validate

@@ -1,0 +1,29 @@
+// The JSON files of a campaign (campaign.json, aggregate.json, frontier.json, pose_check.json,
+// validate_summary.json), written from the typed campaign and results at the edge; only this validate
+// header names nlohmann (its forward declaration).
+#pragma once
+
+#include <nlohmann/json_fwd.hpp>
+#include <vector>
+
+#include "vsing/validate/outputs.h"
+
+namespace vsing::validate {
+
+/// campaign.json: the resolved campaign (count, seed, runs, region, orientation, desired pose, cylinder,
+/// points, simulation settings, pose-check settings, controllers with their configs, grids, frontier spec).
+nlohmann::json campaign_json(const Campaign& c);
+/// aggregate.json: count, seed, bootstrap_resamples, note, controllers [per ControllerStats: rates, and
+/// {value, ci95: [lo, hi]} for every estimate].
+nlohmann::json aggregate_json(const Campaign& c, const std::vector<ControllerStats>& stats);
+/// frontier.json: axis, min_avoidance, min_success, rows [{grid, combination, found, status, cell, success,
+/// avoidance, smallest | best_cell_value, other_axes}].
+nlohmann::json frontier_json(const std::vector<FrontierRow>& rows, const FrontierSpec& spec);
+/// pose_check.json: points, holds, criterion, bands [{band, points, holds, median/min/max_trace_ratio,
+/// median_converged_fraction, max_other_solution_fraction}].
+nlohmann::json to_json(const PoseCheckSummary& s);
+/// validate_summary.json: runs, starts, controllers, steps, cloud_points, per_controller {name: {rates,
+/// ci95s, median/p95 peak |v_classical|}}, grid_cells, frontier, pose_check, seconds (each when present).
+nlohmann::json to_json(const CampaignSummary& s);
+
+}  // namespace vsing::validate
