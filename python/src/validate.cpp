@@ -5,6 +5,7 @@
 
 #include "common.h"
 #include "vsing/validate/aggregate.h"
+#include "vsing/validate/outputs_json.h"
 #include "vsing/validate/engine.h"
 
 namespace vsing::py {
