@@ -9,6 +9,7 @@
 #include "vsing/io/input_error.h"
 #include "vsing/temporal/options.h"
 #include "vsing/temporal/report.h"
+#include "vsing/temporal/report_json.h"
 #include "vsing/temporal/trajectory.h"
 
 namespace vsing::py {
@@ -186,7 +187,7 @@ py::dict run_temporal(const py::object& t_obj, const py::object& poses_obj, cons
   py::dict out;
   out["columns"] = d;
   out["crossings"] = crossings;
-  out["summary"] = from_json(temporal_summary(r, opt, sigma, excl));
+  out["summary"] = from_json(temporal::to_json(temporal_summary(r, opt, sigma, excl)));
   out["options"] = from_json({{"prior", to_string(opt.prior.kind)}, {"process_noise", opt.prior.q_trans},
                               {"process_noise_rot", opt.prior.q_rot}, {"sigma", sigma}, {"window", opt.window},
                               {"monte_carlo", opt.monte_carlo}, {"seed", opt.seed}, {"exclusion", excl}});

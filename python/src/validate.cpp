@@ -5,6 +5,7 @@
 
 #include "common.h"
 #include "vsing/validate/aggregate.h"
+#include "vsing/validate/outputs_json.h"
 #include "vsing/validate/engine.h"
 #include "vsing/validate/grid.h"
 #include "vsing/validate/pose_check.h"
@@ -94,7 +95,7 @@ py::dict run_validate(const std::shared_ptr<Scenario>& sc, int threads, bool pos
   d["records"] = columns(csv);
   d["aggregate"] = from_json(aggregate_json(c, stats));
   d["pose_check"] = c.pose_check.enabled ? py::object(columns(pc_csv)) : py::object(py::none());
-  d["pose_check_summary"] = c.pose_check.enabled ? from_json(pose_check_summary(pc)) : py::object(py::none());
+  d["pose_check_summary"] = c.pose_check.enabled ? from_json(to_json(pose_check_summary(pc))) : py::object(py::none());
   d["grid"] = grid.empty() ? py::object(py::none()) : py::object(columns(grid));
   d["frontier"] = grid.empty() ? py::object(py::none()) : from_json(front);
   d["runs"] = static_cast<long>(r.records.size());
