@@ -1,10 +1,17 @@
 # Map tests: per-sample fields, pose sets and their validation, the sweep engine (determinism, resume,
-# shards, formats), and the command line (quick form, bad inputs, golden map, compare).
+# shards, formats), map comparison, MPI ranks, and the command line (quick form, bad inputs, golden map).
 vsing_add_test(test_map_sample SOURCES test_sample.cpp LIBS vsing::map)
 vsing_add_test(test_map_spec SOURCES test_map_spec.cpp LIBS vsing::map)
 vsing_add_test(test_map_sweep SOURCES test_sweep.cpp LIBS vsing::map)
 vsing_add_test(test_map_cli SOURCES test_cli.cpp LIBS vsing::map)
 add_dependencies(test_map_cli vsing)
+vsing_add_test(test_map_compare SOURCES test_compare.cpp LIBS vsing::map)
+add_dependencies(test_map_compare vsing)  # its last case runs vsing eval and compare
+vsing_add_test(test_map_mpi_world SOURCES test_mpi_world.cpp LIBS vsing::map)
+add_dependencies(test_map_mpi_world vsing)
+if(VSING_WITH_MPI)
+  target_compile_definitions(test_map_mpi_world PRIVATE VSING_TEST_WITH_MPI=1)
+endif()
 if(VSING_WITH_MPI AND MPIEXEC_EXECUTABLE)
-  target_compile_definitions(test_map_cli PRIVATE VSING_TEST_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  target_compile_definitions(test_map_mpi_world PRIVATE VSING_TEST_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()

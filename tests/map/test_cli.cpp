@@ -130,7 +130,6 @@ TEST(MapCli, ShardsMergeAndInterruptedRunsContinue) {
   ASSERT_EQ(run_vsing(base + "--threads 2 -o " + q(t / "res")).exit_code, 0);
   EXPECT_TRUE(slurp(t / "whole" / "slice.pcd") == slurp(t / "res" / "slice.pcd"));
   EXPECT_TRUE(slurp(t / "whole" / "slice.csv") == slurp(t / "res" / "slice.csv"));
-  EXPECT_NE(run_vsing(base + "--shard 2/2 -o " + q(t / "bad")).exit_code, 0);
 }
 
 // The golden map (data/golden/map_slice_golden.csv, provenance in data/golden/README.md).
@@ -176,41 +175,7 @@ TEST(MapCli, GoldenMapMatchesAndCompareCatchesADifference) {
   EXPECT_NE(d.out.find("1 beyond"), std::string::npos) << d.out;
 }
 
-TEST(MapCli, CompareTakesEvalCsvs) {
-  TempDir t;
-  const fs::path P = points_file(t);
-  write_text(t / "poses.csv", "id,cx,cy,cz,qw,qx,qy,qz\na,0,0,0.5,0,1,0,0\nb,0.02,0.01,0.6,0,1,0,0\n");
-  ASSERT_EQ(run_vsing("eval --points " + q(P) + " --poses " + q(t / "poses.csv") + " -o " + q(t / "e1.csv")).exit_code, 0);
-  ASSERT_EQ(run_vsing("eval --points " + q(P) + " --poses " + q(t / "poses.csv") + " --sigma 2 -o " + q(t / "e2.csv")).exit_code, 0);
-  EXPECT_EQ(run_vsing("compare " + q(t / "e1.csv") + " " + q(t / "e1.csv")).exit_code, 0);
-  // σ = 2 scales F by 1/4: the σ's of L agree, trace_F does not.
-  EXPECT_EQ(run_vsing("compare " + q(t / "e1.csv") + " " + q(t / "e2.csv") + " --fields sigma_1,sigma_6,rank").exit_code, 0);
-  const auto d = run_vsing("compare " + q(t / "e1.csv") + " " + q(t / "e2.csv"));
-  EXPECT_EQ(d.exit_code, 1);
-  EXPECT_NE(d.out.find("trace_F"), std::string::npos) << d.out;
-}
-
 }  // namespace
-
-#ifdef VSING_TEST_MPIEXEC
-namespace {
-// mpirun -np 2 on localhost: each rank computes half of the chunks, rank 0 assembles; same bytes as one process.
-TEST(MapCli, MpiTwoRanksEqualOneProcess) {
-  TempDir t;
-  const fs::path P = points_file(t);
-  const std::string args = "sweep --points " + q(P) + " --box --extent=-0.2,0.2,-0.2,0.2,0.3,0.6 --resolution 12,10,6 "
-                           "--chunk-size 64 --no-figures ";
-  ASSERT_EQ(run_vsing(args + "-o " + q(t / "one")).exit_code, 0);
-  const auto r = vsing::test::run_shell(std::string(VSING_TEST_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2 '" +
-                                        VSING_BINARY + "' " + args + "-o " + q(t / "mpi"));
-  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_EQ(nlohmann::json::parse(slurp(t / "mpi" / "manifest.json"))["mpi_ranks"], 2);
-  for (const char* f : {"slice.pcd", "slice.ply", "slice.csv", "slice.summary.json"})
-    EXPECT_TRUE(slurp(t / "one" / f) == slurp(t / "mpi" / f)) << f;
-  EXPECT_FALSE(fs::exists(t / "mpi" / "slice.parts"));
-}
-}  // namespace
-#endif
 
 namespace {
 // The sweep stage of `vsing run` on the bundled default scenario: its three maps, registered in the manifest.

@@ -64,9 +64,6 @@ TEST(ValidateCli, BadInputFailsClearlyWithoutOutput) {
   EXPECT_NE(r.err.find("validate.count"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "o" / "runs.csv"));
   write_text(dir / "s.yaml", kScenario);
-  r = run_vsing("validate '" + (dir / "s.yaml").string() + "' -o '" + (dir / "o2").string() + "' --shard 3/2");
-  EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.err.find("i/N"), std::string::npos) << r.err;
   r = run_vsing("validate '" + (dir / "s.yaml").string() + "' -o '" + (dir / "o3").string() + "' --merge");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("blocks missing"), std::string::npos) << r.err;
@@ -88,22 +85,4 @@ TEST(ValidateCli, RunStageWritesTheReport) {
   bool listed = false;
   for (const auto& o : m["outputs"]) listed = listed || o["path"] == "report.md";
   EXPECT_TRUE(listed);
-}
-
-// Two MPI ranks (shards 0/2 and 1/2, rank 0 merges) give the bytes of one process. Skipped when mpirun is
-// absent; OpenMPI refuses root without --allow-run-as-root, and 2 ranks need --oversubscribe on a small box.
-TEST(ValidateCli, MpiRanksMergeToTheSameBytes) {
-  if (run_shell("command -v mpirun").exit_code != 0) GTEST_SKIP() << "no mpirun";
-  TempDir dir;
-  write_text(dir / "s.yaml", kScenario);
-  auto r = run_vsing("validate '" + (dir / "s.yaml").string() + "' -o '" + (dir / "one").string() +
-                     "' --no-figures --no-pose-check");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  if (r = run_vsing("validate '" + (dir / "s.yaml").string() + "' -o '" + (dir / "x").string() + "' --mpi --count 1");
-      r.exit_code != 0 && r.err.find("built without MPI") != std::string::npos)
-    GTEST_SKIP() << "vsing built without MPI";
-  r = run_shell("mpirun --allow-run-as-root --oversubscribe -np 2 '" + std::string(VSING_BINARY) + "' validate '" +
-                (dir / "s.yaml").string() + "' -o '" + (dir / "mpi").string() + "' --mpi --threads 1 --no-figures --no-pose-check");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(slurp(dir / "mpi" / "runs.csv"), slurp(dir / "one" / "runs.csv"));
 }

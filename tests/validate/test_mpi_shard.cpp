@@ -1,0 +1,118 @@
+// Tests of vsing/validate/mpi_shard: whether this build has MPI, the one-process world (rank 0 of 1), the
+// shard partition (shard i of N computes blocks b with b % N == i: every block exactly once), bad --shard and
+// --mpi combinations of `vsing validate`, and two ranks under mpirun giving the bytes of one process.
+#include "vsing/validate/mpi_shard.h"
+
+#include <gtest/gtest.h>
+
+#include "support/run_command.h"
+#include "vsing/io/scenario.h"
+#include "vsing/validate/campaign.h"
+#include "vsing/validate/engine.h"
+
+using namespace vsing::test;
+using namespace vsing::validate;
+
+namespace {
+
+const char* kScenario =
+    "name: cli\npoints:\n  - [0.10, 0.00, 0.0]\n  - [-0.05, 0.08, 0.0]\n  - [-0.07, -0.06, 0.0]\n"
+    "validate:\n  seed: 2\n  count: 10\n  region: {kind: shell, distance: [0.03, 0.25], height: [0.35, 0.6]}\n"
+    "  desired: {centre: [-0.28, -0.04, 0.5]}\n  duration: 1.0\n  block_size: 4\n  cloud_stride: 25\n"
+    "  bootstrap: 200\n  pose_check: {runs: 1, samples: 20, stride: 50}\n"
+    "  controllers:\n    - {name: classical, controller: {kind: classical}}\n"
+    "    - {name: eq7, controller: {visual: {weight: 1.0, gain: 1.0}}}\n";
+
+TEST(MpiShard, AvailableFollowsTheBuild) {
+#ifdef VSING_TEST_WITH_MPI
+  EXPECT_TRUE(mpi_available());
+#else
+  EXPECT_FALSE(mpi_available());
+#endif
+}
+
+// Without a launcher MPI starts as a singleton (or not at all without MPI): rank 0 of 1; the barrier returns,
+// and a second mpi_end is a no-op. Only this case initialises MPI (ctest runs each case in its own process).
+TEST(MpiShard, OneProcessIsShardZeroOfOne) {
+  const MpiShard s = mpi_begin();
+  EXPECT_EQ(s.rank, 0);
+  EXPECT_EQ(s.size, 1);
+  mpi_barrier();
+  mpi_end();
+  mpi_end();
+}
+
+// 10 runs × 2 controllers in blocks of 4 tasks: 5 blocks. For N = 1..6 shards (6 > 5: one shard gets none),
+// shard i computes ceil((5 − i) / N) blocks, the shards together compute each block once (nothing is
+// reused, nothing computed twice), and a merge then finds the campaign complete.
+TEST(MpiShard, ShardsPartitionTheBlocks) {
+  const Campaign c = parse_campaign(vsing::parse_scenario(kScenario, "s.yaml"));
+  const long blocks = block_count(c);
+  ASSERT_EQ(blocks, 5);
+  for (int n : {1, 2, 3, 6}) {
+    TempDir dir;
+    long computed = 0;
+    std::size_t runs = 0;
+    for (int i = 0; i < n; ++i) {
+      EngineOptions o;
+      o.threads = 1, o.shard = i, o.shards = n, o.state_dir = dir.path, o.progress = false;
+      const EngineResult r = run_campaign(c, o);
+      long mine = 0;
+      for (long b = 0; b < blocks; ++b) mine += b % n == i;
+      EXPECT_EQ(r.computed_blocks, mine) << i << "/" << n;
+      EXPECT_EQ(r.reused_blocks, 0) << i << "/" << n;
+      EXPECT_EQ(r.missing_blocks, blocks - computed - mine) << i << "/" << n;
+      computed += r.computed_blocks;
+      runs += r.records.size();
+    }
+    EXPECT_EQ(computed, blocks) << n;
+    EXPECT_EQ(runs, std::size_t(c.runs())) << n;
+    EngineOptions m;
+    m.threads = 1, m.state_dir = dir.path, m.compute = false, m.progress = false;
+    const EngineResult all = run_campaign(c, m);
+    EXPECT_TRUE(all.complete) << n;
+    EXPECT_EQ(all.computed_blocks, 0) << n;
+    EXPECT_EQ(all.reused_blocks, blocks) << n;
+    EXPECT_EQ(all.records.size(), std::size_t(c.runs())) << n;
+  }
+}
+
+// A --shard spec is i/N with 0 <= i < N; --shard and --merge exclude each other and MPI; each is one line
+// naming the option, exit 1, and no runs.csv.
+TEST(MpiShard, BadShardSpecsAndCombinationsAreErrors) {
+  TempDir dir;
+  write_text(dir / "s.yaml", kScenario);
+  const std::string base = "validate '" + (dir / "s.yaml").string() + "' -o '" + (dir / "o").string() + "' ";
+  for (const std::string s : {"3/2", "-1/2", "1", "a/b", "0/2x"}) {
+    const auto r = run_vsing(base + "--shard=" + s);
+    EXPECT_EQ(r.exit_code, 1) << s << "\n" << r.err;
+    EXPECT_NE(r.err.find("'--shard': found '" + s + "', expected i/N with 0 <= i < N"), std::string::npos) << r.err;
+  }
+  auto r = run_vsing(base + "--shard 0/2 --merge");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("'--merge': given with --shard, expected the shards first"), std::string::npos) << r.err;
+  r = run_vsing(base + "--mpi --shard 0/2");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("'--shard': under MPI the ranks are the shards"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "o" / "runs.csv"));
+}
+
+// Two MPI ranks (shards 0/2 and 1/2, rank 0 merges) give the bytes of one process. Skipped when mpirun is
+// absent; OpenMPI refuses root without --allow-run-as-root, and 2 ranks need --oversubscribe on a small box.
+TEST(MpiShard, MpiRanksMergeToTheSameBytes) {
+  if (run_shell("command -v mpirun").exit_code != 0) GTEST_SKIP() << "no mpirun";
+  TempDir dir;
+  write_text(dir / "s.yaml", kScenario);
+  auto r = run_vsing("validate '" + (dir / "s.yaml").string() + "' -o '" + (dir / "one").string() +
+                     "' --no-figures --no-pose-check");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  if (r = run_vsing("validate '" + (dir / "s.yaml").string() + "' -o '" + (dir / "x").string() + "' --mpi --count 1");
+      r.exit_code != 0 && r.err.find("built without MPI") != std::string::npos)
+    GTEST_SKIP() << "vsing built without MPI";
+  r = run_shell("mpirun --allow-run-as-root --oversubscribe -np 2 '" + std::string(VSING_BINARY) + "' validate '" +
+                (dir / "s.yaml").string() + "' -o '" + (dir / "mpi").string() + "' --mpi --threads 1 --no-figures --no-pose-check");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(slurp(dir / "mpi" / "runs.csv"), slurp(dir / "one" / "runs.csv"));
+}
+
+}  // namespace
