@@ -7,7 +7,7 @@
 
 namespace vsing {
 
-/// Bad user input. what() reads "FILE:LINE: column 'COL': MESSAGE" (parts omitted when unknown).
+/// Bad user input. what() reads "FILE:LINE: 'FIELD': MESSAGE" (no file: "<input>"; line <= 0, no field: omitted).
 class InputError : public Error {
  public:
   InputError(std::string file, int line, std::string field, std::string message);
