@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "vsing/io/scenario.h"
-#include "vsing/servo/p3p.h"
+#include "vsing/core/p3p.h"
 #include "vsing/validate/engine.h"
 
 using namespace vsing;
@@ -56,7 +56,7 @@ BENCHMARK(BM_CampaignEq19Cloud)->Args({200, 2})->Unit(benchmark::kMillisecond)->
 void BM_P3PPerRun(benchmark::State& state) {
   const Points3 pts = {Vec3(0.1, 0, 0), Vec3(-0.05, 0.08, 0), Vec3(-0.07, -0.06, 0)};
   const VecX xy = observe(look_at(Vec3(-0.28, -0.04, 0.5), (pts[0] + pts[1] + pts[2]) / 3.0), pts).xy;
-  for (auto _ : state) benchmark::DoNotOptimize(servo::p3p_solutions(pts, xy));
+  for (auto _ : state) benchmark::DoNotOptimize(p3p_solutions(pts, xy));
 }
 BENCHMARK(BM_P3PPerRun)->Unit(benchmark::kMicrosecond);
 }  // namespace

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "vsing/core/camera.h"
 #include "vsing/core/cylinder.h"
 #include "vsing/core/evaluate.h"
 #include "vsing/core/fisher.h"
@@ -16,17 +17,6 @@
 #include "vsing/io/yaml_section.h"
 
 namespace vsing {
-
-/// Pinhole intrinsics in pixels and the image size.
-struct Intrinsics {
-  double fx = 800, fy = 800, u0 = 320, v0 = 240;
-  int width = 640, height = 480;
-  /// True when the normalized point (x, y) falls inside the image.
-  bool contains(double x, double y) const {
-    const double u = u0 + fx * x, v = v0 + fy * y;
-    return u >= 0 && u <= width && v >= 0 && v <= height;
-  }
-};
 
 struct NamedPose {
   std::string name;

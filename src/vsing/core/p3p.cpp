@@ -1,11 +1,11 @@
 // P3P by scanning the depth of the first point; absolute orientation by SVD.
-#include "vsing/servo/p3p.h"
+#include "vsing/core/p3p.h"
 
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 
-namespace vsing::servo {
+namespace vsing {
 
 Pose absolute_orientation(const Points3& c_points, const Points3& w_points) {
   const int n = static_cast<int>(c_points.size());
@@ -110,4 +110,4 @@ std::vector<Pose> p3p_solutions(const Points3& w_points, const Eigen::VectorXd& 
   return out;
 }
 
-}  // namespace vsing::servo
+}  // namespace vsing

@@ -6,7 +6,7 @@
 
 #include "vsing/core/pose.h"
 
-namespace vsing::servo {
+namespace vsing {
 
 /// All poses w_T_c with observe(w_T_c, w_points).xy == xy (normalized image coordinates of three points).
 /// Depth d1 of the first point is scanned on (0, d_max] for sign changes of the four branches of the
@@ -17,4 +17,4 @@ std::vector<Pose> p3p_solutions(const Points3& w_points, const Eigen::VectorXd& 
 /// Rigid transform mapping camera-frame points onto world points (Kabsch/Horn): w_p = w_R_c c_p + w_c.
 Pose absolute_orientation(const Points3& c_points, const Points3& w_points);
 
-}  // namespace vsing::servo
+}  // namespace vsing
