@@ -1,7 +1,14 @@
-# Servo tests: tasks (generic finite differences), the QP against NLopt and CGAL (CGAL in test_qp.cpp only),
-# the simulator and the paper's experiments, the command line.
-vsing_add_test(test_servo_task SOURCES test_task.cpp LIBS vsing::servo)
+# Servo tests: one file per task and constraint (each through the generic finite-difference tester of
+# tests/support/check_servo_rows.h), the controller, events and summary, the QP against NLopt and CGAL
+# (CGAL in test_qp.cpp only), the simulator and the paper's experiments, the command line.
+vsing_add_test(test_servo_tasks
+  SOURCES test_visual_task.cpp test_active_vision_task.cpp test_position_task.cpp test_regularization_task.cpp
+          test_velocity_bounds.cpp test_fov_constraint.cpp test_lambda_min_constraint.cpp
+          test_controller.cpp test_events.cpp test_summary.cpp
+  LIBS vsing::servo)
 vsing_add_test(test_servo_qp SOURCES test_qp.cpp LIBS vsing::servo NLopt::nlopt CGAL::CGAL)
 vsing_add_test(test_servo_simulate SOURCES test_simulate.cpp LIBS vsing::servo)
 vsing_add_test(test_servo_cmd SOURCES test_cmd_servo.cpp LIBS vsing::servo nlohmann_json::nlohmann_json)
 add_dependencies(test_servo_cmd vsing)
+# Its own binary: it replaces the global operator new to count allocations.
+vsing_add_test(test_servo_step_allocation SOURCES test_step_allocation.cpp LIBS vsing::servo)

@@ -86,12 +86,12 @@ TEST(ServoPaper, TraceTaskOfThePaperDoesNotAvoidTheCylinderHere) {
   ASSERT_NE(ex, nullptr);
   int trace_crossing = 0, avoiding = 0;
   for (const auto& c : active_vision_variants(ex->sim.controller)) {
-    if (c.av.metric.kind != MetricKind::Trace && c.av.metric.kind != MetricKind::LambdaMin) continue;
+    if (c.active_vision.spec.metric.kind != MetricKind::Trace && c.active_vision.spec.metric.kind != MetricKind::LambdaMin) continue;
     SimConfig sim = ex->sim;
     sim.controller = c;
     const Summary s = simulate(sim, ex->w_T_start).summary;
     EXPECT_FALSE(s.nonfinite) << c.name;
-    if (c.av.metric.kind == MetricKind::Trace) trace_crossing += s.crossings > 0;
+    if (c.active_vision.spec.metric.kind == MetricKind::Trace) trace_crossing += s.crossings > 0;
     if (c.name == "lambda_min/full/log_rate") avoiding += s.crossings == 0;
   }
   EXPECT_EQ(trace_crossing, 4);
@@ -133,9 +133,9 @@ TEST(ServoSimulate, BoundedQpOnTheCylinderStaysFiniteAndBounded) {
   const Points3& pts = base.sim.points;
   const Pose start = look_at(test::centre_at_distance(pts, 0.0, 0.5, 0.3), (pts[0] + pts[1] + pts[2]) / 3);
   SimConfig sim = base.sim;
-  sim.controller.v_max_linear = 0.5;
-  sim.controller.v_max_angular = 1.0;
-  sim.controller.lambda_min_constraint = true;
+  sim.controller.velocity_bounds.linear = 0.5;
+  sim.controller.velocity_bounds.angular = 1.0;
+  sim.controller.lambda_min.enabled = true;
   sim.duration = 0.3;
   const SimResult r = simulate(sim, start);
   EXPECT_FALSE(r.summary.nonfinite);
@@ -197,7 +197,7 @@ TEST(ServoSimulate, ClassicalLawDecaysTheErrorExponentially) {
   // motions: the max error after k steps is e0 (1 − λ dt)^k to first order in the step.
   SimConfig sim = simple_config();
   sim.controller.kind = ControllerKind::Classical;
-  sim.controller.vs_gain = 2.0;
+  sim.controller.visual.gain = 2.0;
   const Pose start = look_at(Vec3(0.252, 0.049, 0.501), Vec3(0.001, 0, 0));
   const SimResult r = simulate(sim, start);
   ASSERT_TRUE(r.summary.converged);
@@ -214,9 +214,9 @@ TEST(ServoSimulate, StrictPriorityOfTheVisualTaskReproducesTheClassicalLaw) {
   sim.controller.kind = ControllerKind::Classical;
   const SimResult a = simulate(sim, start);
   sim.controller.kind = ControllerKind::Hierarchical;
-  sim.controller.position = true;
-  sim.controller.pos_weight = 100;
-  sim.controller.pos_goal = Vec3(0.0, 0.3, 0.4);
+  sim.controller.position.enabled = true;
+  sim.controller.position.weight = 100;
+  sim.controller.position.goal = Vec3(0.0, 0.3, 0.4);
   sim.controller.priorities = {"visual", "position", "regularization"};
   const SimResult b = simulate(sim, start);
   ASSERT_EQ(a.trajectory.steps.size(), b.trajectory.steps.size());
@@ -232,14 +232,14 @@ TEST(ServoSimulate, FieldOfViewConstraintKeepsThePointsInTheImage) {
   sim.w_T_desired = look_at(Vec3(0, 0, 0.5), Vec3(-0.0067, 0.0067, 0));
   sim.stop_at_convergence = false;
   sim.duration = 2.0;
-  sim.controller.vs_weight = 0.0;
-  sim.controller.position = true;
-  sim.controller.pos_weight = 100;
-  sim.controller.pos_goal = Vec3(0.6, 0.0, 0.5);
+  sim.controller.visual.weight = 0.0;
+  sim.controller.position.enabled = true;
+  sim.controller.position.weight = 100;
+  sim.controller.position.goal = Vec3(0.6, 0.0, 0.5);
   const Pose start = sim.w_T_desired;
   const Summary free = simulate(sim, start).summary;
-  sim.controller.fov = true;
-  sim.controller.fov_margin_px = 20;
+  sim.controller.fov.enabled = true;
+  sim.controller.fov.margin_px = 20;
   const SimResult r = simulate(sim, start);
   EXPECT_EQ(free.fov_exits, 3);
   EXPECT_EQ(r.summary.fov_exits, 0);
@@ -259,13 +259,13 @@ TEST(ServoSimulate, FieldOfViewConstraintKeepsThePointsInTheImage) {
 TEST(ServoController, AdaptiveWeightRisesAsSigmaMinFalls) {
   // w_eff = w · clamp((q0 / σ_min)², 1, max): compare with σ_min from compute_metrics at two poses.
   ControllerConfig c;
-  c.active_vision = true;
-  c.av_weight = 0.01;
-  c.av_adaptive.enabled = true;
-  c.av_adaptive.on = "sigma_min";
-  c.av_adaptive.threshold = 0.05;
-  c.av_adaptive.power = 2;
-  c.av_adaptive.max_factor = 1e3;
+  c.active_vision.enabled = true;
+  c.active_vision.weight = 0.01;
+  c.active_vision.adaptive.enabled = true;
+  c.active_vision.adaptive.on = AdaptiveQuantity::SigmaMin;
+  c.active_vision.adaptive.threshold = 0.05;
+  c.active_vision.adaptive.power = 2;
+  c.active_vision.adaptive.max_factor = 1e3;
   Controller ctl(c, std::nullopt);
   SimConfig sim = simple_config();
   const ServoScene scene = make_scene(sim);

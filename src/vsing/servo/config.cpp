@@ -59,64 +59,64 @@ ControllerConfig parse_controller(const YamlSection& s, const Scenario& sc, cons
   c.kind = with_field(s, "kind", [&] { return parse_controller_kind(s.string("kind", "weighted")); });
   if (auto v = s.optional_child("visual")) {
     v->allow_only({"weight", "gain", "interaction"});
-    c.vs_weight = v->positive("weight", c.vs_weight, true);
-    c.vs_gain = v->positive("gain", c.vs_gain, true);
-    c.vs_interaction = with_field(*v, "interaction", [&] { return parse_interaction_at(v->string("interaction", "current")); });
+    c.visual.weight = v->positive("weight", c.visual.weight, true);
+    c.visual.gain = v->positive("gain", c.visual.gain, true);
+    c.visual.interaction = with_field(*v, "interaction", [&] { return parse_interaction_at(v->string("interaction", "current")); });
   }
   if (auto a = s.optional_child("active_vision")) {
     a->allow_only({"enabled", "weight", "gain", "metric", "derivative", "normalization", "softmin_tau", "adaptive"});
-    c.active_vision = a->boolean("enabled", true);
-    c.av_weight = a->positive("weight", c.av_weight, true);
-    c.av_gain = a->positive("gain", c.av_gain, true);
-    c.av.metric.kind = with_field(*a, "metric", [&] { return parse_metric(a->string("metric", "trace")); });
-    c.av.metric.softmin_tau = a->positive("softmin_tau", c.av.metric.softmin_tau);
-    c.av.derivative = with_field(*a, "derivative", [&] { return parse_metric_derivative(a->string("derivative", "depth_held")); });
-    c.av.normalization =
+    c.active_vision.enabled = a->boolean("enabled", true);
+    c.active_vision.weight = a->positive("weight", c.active_vision.weight, true);
+    c.active_vision.gain = a->positive("gain", c.active_vision.gain, true);
+    c.active_vision.spec.metric.kind = with_field(*a, "metric", [&] { return parse_metric(a->string("metric", "trace")); });
+    c.active_vision.spec.metric.softmin_tau = a->positive("softmin_tau", c.active_vision.spec.metric.softmin_tau);
+    c.active_vision.spec.derivative = with_field(*a, "derivative", [&] { return parse_metric_derivative(a->string("derivative", "depth_held")); });
+    c.active_vision.spec.normalization =
         with_field(*a, "normalization", [&] { return parse_metric_normalization(a->string("normalization", "proportional")); });
     if (auto ad = a->optional_child("adaptive")) {
       ad->allow_only({"on", "threshold", "power", "max_factor"});
-      c.av_adaptive.enabled = true;
-      c.av_adaptive.on = ad->string("on", c.av_adaptive.on);
-      if (c.av_adaptive.on != "sigma_min" && c.av_adaptive.on != "lambda_min")
-        ad->fail("on", "expected sigma_min or lambda_min, found '" + c.av_adaptive.on + "'");
-      c.av_adaptive.threshold = ad->positive("threshold", c.av_adaptive.threshold);
-      c.av_adaptive.power = ad->positive("power", c.av_adaptive.power);
-      c.av_adaptive.max_factor = ad->positive("max_factor", c.av_adaptive.max_factor);
-      if (c.av_adaptive.max_factor < 1) ad->fail("max_factor", "expected a number >= 1");
+      c.active_vision.adaptive.enabled = true;
+      c.active_vision.adaptive.on = with_field(*ad, "on", [&] {
+        return parse_adaptive_quantity(ad->string("on", to_string(c.active_vision.adaptive.on)));
+      });
+      c.active_vision.adaptive.threshold = ad->positive("threshold", c.active_vision.adaptive.threshold);
+      c.active_vision.adaptive.power = ad->positive("power", c.active_vision.adaptive.power);
+      c.active_vision.adaptive.max_factor = ad->positive("max_factor", c.active_vision.adaptive.max_factor);
+      if (c.active_vision.adaptive.max_factor < 1) ad->fail("max_factor", "expected a number >= 1");
     }
   }
   if (auto p = s.optional_child("position")) {
     p->allow_only({"enabled", "weight", "gain", "goal"});
-    c.position = p->boolean("enabled", true);
-    c.pos_weight = p->positive("weight", c.pos_weight, true);
-    c.pos_gain = p->positive("gain", c.pos_gain, true);
+    c.position.enabled = p->boolean("enabled", true);
+    c.position.weight = p->positive("weight", c.position.weight, true);
+    c.position.gain = p->positive("gain", c.position.gain, true);
     if (!p->has("goal")) p->fail("goal", "missing field (a point [x, y, z] or 'desired')");
     const YamlSection g = p->child("goal");
     if (g.is_scalar()) {
       if (g.as_string() != "desired") g.fail("expected a point [x, y, z] or 'desired', found '" + g.as_string() + "'");
-      c.pos_goal = w_desired_centre;
+      c.position.goal = w_desired_centre;
     } else {
-      c.pos_goal = g.as_vec3();
+      c.position.goal = g.as_vec3();
     }
   }
   c.regularization = s.positive("regularization", c.regularization, true);
   if (auto b = s.optional_child("velocity_bounds")) {
     b->allow_only({"linear", "angular"});
-    if (b->has("linear")) c.v_max_linear = b->positive("linear", 1.0);
-    if (b->has("angular")) c.v_max_angular = b->positive("angular", 1.0);
+    if (b->has("linear")) c.velocity_bounds.linear = b->positive("linear", 1.0);
+    if (b->has("angular")) c.velocity_bounds.angular = b->positive("angular", 1.0);
   }
   if (auto f = s.optional_child("fov")) {
     f->allow_only({"margin_px", "gain"});
     if (!sc.camera) f->fail("the fov constraint needs the scenario's camera intrinsics (camera:)");
-    c.fov = true;
-    c.fov_margin_px = f->positive("margin_px", c.fov_margin_px, true);
-    c.fov_gain = f->positive("gain", c.fov_gain);
+    c.fov.enabled = true;
+    c.fov.margin_px = f->positive("margin_px", c.fov.margin_px, true);
+    c.fov.gain = f->positive("gain", c.fov.gain);
   }
   if (auto l = s.optional_child("lambda_min")) {
     l->allow_only({"epsilon", "gain"});
-    c.lambda_min_constraint = true;
-    c.lambda_min_eps = l->positive("epsilon", c.lambda_min_eps, true);
-    c.lambda_min_gain = l->positive("gain", c.lambda_min_gain);
+    c.lambda_min.enabled = true;
+    c.lambda_min.epsilon = l->positive("epsilon", c.lambda_min.epsilon, true);
+    c.lambda_min.gain = l->positive("gain", c.lambda_min.gain);
   }
   if (auto pr = s.optional_child("priorities")) {
     c.priorities.clear();
@@ -169,7 +169,7 @@ ServoPlan parse_servo_plan(const Scenario& sc) {
     ex.sim.controller = parse_controller(e.child("controller"), sc, ex.sim.w_T_desired.w_c);
     ex.sim.controller.name = ex.name;
     ex.variants = e.boolean("variants", false);
-    if (ex.variants && !ex.sim.controller.active_vision)
+    if (ex.variants && !ex.sim.controller.active_vision.enabled)
       e.fail("variants", "variants vary the active-vision task: the controller has none");
     plan.experiments.push_back(std::move(ex));
   }
@@ -182,10 +182,10 @@ std::vector<ControllerConfig> active_vision_variants(const ControllerConfig& bas
     for (MetricDerivative d : {MetricDerivative::DepthHeld, MetricDerivative::Full})
       for (MetricNormalization nz : {MetricNormalization::Proportional, MetricNormalization::LogRate}) {
         ControllerConfig c = base;
-        c.active_vision = true;
-        c.av.metric.kind = m;
-        c.av.derivative = d;
-        c.av.normalization = nz;
+        c.active_vision.enabled = true;
+        c.active_vision.spec.metric.kind = m;
+        c.active_vision.spec.derivative = d;
+        c.active_vision.spec.normalization = nz;
         c.name = to_string(m) + "/" + to_string(d) + "/" + to_string(nz);
         out.push_back(c);
       }

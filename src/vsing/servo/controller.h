@@ -1,5 +1,6 @@
 // A servo controller configured by one named struct (parseable from YAML, see config.h): which tasks of
-// eq. (19), their weights and gains, inequalities, the solver, and the adaptive active-vision weight.
+// eq. (19) with their weights and gains (the stack entries), the inequalities, and the law that solves the
+// stack: eq. (19) (Eq19Controller), strict priorities, or the classical v = −λ L⁺ e.
 #pragma once
 
 #include <memory>
@@ -7,9 +8,16 @@
 #include <string>
 #include <vector>
 
-#include "vsing/io/scenario.h"
-#include "vsing/servo/solver.h"
-#include "vsing/servo/task.h"
+#include "vsing/core/camera.h"
+#include "vsing/servo/active_vision_task.h"
+#include "vsing/servo/constraint.h"
+#include "vsing/servo/eq19_controller.h"
+#include "vsing/servo/fov_constraint.h"
+#include "vsing/servo/lambda_min_constraint.h"
+#include "vsing/servo/position_task.h"
+#include "vsing/servo/regularization_task.h"
+#include "vsing/servo/velocity_bounds.h"
+#include "vsing/servo/visual_task.h"
 
 namespace vsing::servo {
 
@@ -21,47 +29,24 @@ enum class ControllerKind {
 ControllerKind parse_controller_kind(const std::string& name);
 std::string to_string(ControllerKind k);
 
-/// Adaptive active-vision weight (the paper's Sec. V discussion): w_F,eff = w_F · clamp((q0 / q)^power, 1,
-/// max_factor), q = σ_min(L) or λ_min(F) at the current features; w_F,eff = w_F while q ≥ q0, and it rises
-/// as the camera nears the cylinder (q → 0) until max_factor.
-struct AdaptiveWeight {
-  bool enabled = false;
-  std::string on = "sigma_min";  ///< "sigma_min" or "lambda_min"
-  double threshold = 0.1;        ///< q0
-  double power = 2.0;
-  double max_factor = 1e3;
-};
-
+/// Every option of a controller, one struct per task and per constraint (the scenario's keys: `visual`,
+/// `active_vision`, `position`, `regularization`, `velocity_bounds`, `fov`, `lambda_min`, `priorities`).
 struct ControllerConfig {
   std::string name = "controller";
   ControllerKind kind = ControllerKind::Weighted;
-  // Visual servoing (eq. 6).
-  double vs_weight = 1.0, vs_gain = 1.0;
-  InteractionAt vs_interaction = InteractionAt::Current;
-  // Active vision (eq. 16).
-  bool active_vision = false;
-  double av_weight = 1.0, av_gain = 1.0;
-  ActiveVisionSpec av;
-  AdaptiveWeight av_adaptive;
-  // Position (eq. 18); the goal is the camera centre in the world frame.
-  bool position = false;
-  double pos_weight = 1.0, pos_gain = 1.0;
-  Vec3 pos_goal = Vec3::Zero();
-  // Regularization w‖v‖² (eq. 7).
-  double regularization = 1e-3;
+  VisualOptions visual;               ///< eq. (6)
+  ActiveVisionOptions active_vision;  ///< eq. (16), off unless enabled
+  PositionOptions position;           ///< eq. (18), off unless enabled
+  double regularization = 1e-3;       ///< w of the regularization term w·½‖v‖² (eq. 7)
   // Inequalities (they switch the weighted controller to the active-set QP).
-  std::optional<double> v_max_linear, v_max_angular;  ///< |v_i| bounds (m/s, rad/s)
-  bool fov = false;             ///< keep the image points inside the camera's image (needs intrinsics)
-  double fov_margin_px = 0.0;
-  double fov_gain = 5.0;        ///< ẋ ≤ γ (x_max − x): the linearized visibility inequality
-  bool lambda_min_constraint = false;  ///< λ̇_min ≥ −γ (λ_min − ε): the paper's suggested E-optimality inequality
-  double lambda_min_eps = 1e-3;
-  double lambda_min_gain = 5.0;
+  VelocityBoundsOptions velocity_bounds;
+  FovOptions fov;                ///< keep the image points inside the camera's image (needs intrinsics)
+  LambdaMinOptions lambda_min;   ///< λ̇_min ≥ −γ (λ_min − ε): the paper's suggested E-optimality inequality
   // Strict priorities: task names from the highest level down.
   std::vector<std::string> priorities = {"visual", "active_vision", "position", "regularization"};
 
-  bool has_constraints() const { return v_max_linear || v_max_angular || fov || lambda_min_constraint; }
-  /// Throws vsing::Error naming the first bad option (negative weights or gains, ...).
+  bool has_constraints() const { return velocity_bounds.enabled() || fov.enabled || lambda_min.enabled; }
+  /// Throws vsing::Error naming the first bad option by its scenario key ("active_vision.gain", ...).
   void validate() const;
 };
 
@@ -74,29 +59,47 @@ struct ControlStep {
   Vec6 v = Vec6::Zero();
 };
 
+/// One task of the stack: the task, and what the controller gives it (weight of ½‖J v − r‖², gain, level).
+struct TaskEntry {
+  std::unique_ptr<Task> task;
+  double weight = 1.0;  ///< the weight of ½‖J v − r‖² in the cost
+  double gain = 0.0;
+  int level = 0;        ///< priority level for the hierarchical law (0 = highest)
+  TaskRows rows;        ///< this step's rows
+};
+
 class Controller {
  public:
-  /// `camera` is required when cfg.fov (vsing::Error otherwise).
+  /// `camera` is required when cfg.fov.enabled (vsing::Error otherwise).
   Controller(ControllerConfig cfg, std::optional<Intrinsics> camera);
   const ControllerConfig& config() const { return cfg_; }
   /// One control step at w_T_c with the measured features f (image points, depth estimates).
-  /// `scratch_L` receives L at f. No heap allocation once scratch_L has held L (a weighted or bounded
-  /// controller on up to 16 points); λ_min is warm-started from the previous step.
+  /// `scratch_L` receives L at f. No heap allocation once scratch_L has held L and the first step has sized
+  /// the stack (a weighted controller on up to 16 points); λ_min is warm-started from the previous step.
+  /// Throws vsing::Error when the scene has more points than the tasks' fixed capacity (kMaxPoints).
   ControlStep step(const ServoScene& scene, const Pose& w_T_c, const Features& f, MatX6& scratch_L);
-  /// The tasks, in configuration order (for tests).
-  const std::vector<std::unique_ptr<Task>>& tasks() const { return tasks_; }
+  /// The stack's tasks, in configuration order (visual, active vision, position, regularization).
+  const std::vector<TaskEntry>& tasks() const { return tasks_; }
+  const std::vector<std::unique_ptr<Constraint>>& constraints() const { return constraints_; }
+  /// Rows the stack holds for `scene`: task rows and (at most) constraint rows.
+  int task_rows(const ServoScene& scene) const;
+  int constraint_rows(const ServoScene& scene) const;
 
  private:
+  void size_for(const ServoScene& scene);
+
   ControllerConfig cfg_;
-  std::optional<Intrinsics> camera_;
-  std::vector<std::unique_ptr<Task>> tasks_;
-  std::vector<TaskRows> rows_;
-  std::vector<int> levels_;
+  std::vector<TaskEntry> tasks_;
+  std::vector<std::unique_ptr<Constraint>> constraints_;
   TaskStack stack_;
-  std::unique_ptr<Solver> solver_;
+  std::optional<Eq19Controller> eq19_;
+  std::optional<HierarchicalSolver> hierarchical_;
   int av_index_ = -1;
-  MetricGradient lmin_grad_;      ///< the λ_min inequality's gradient (scratch)
-  EigenWarmStart lmin_warm_;
+  int sized_for_points_ = -1;
 };
+
+/// Throws vsing::Error when a scene of n points does not fit the servo's fixed capacities, naming the
+/// option (`points`).
+void check_point_count(int n);
 
 }  // namespace vsing::servo

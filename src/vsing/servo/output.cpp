@@ -29,7 +29,7 @@ void write_steps_csv(const std::filesystem::path& file, const Trajectory& tr) {
     o << ',' << format_double(s.v_classical.norm()) << ',' << format_double(s.v.norm()) << ','
       << format_double(s.sigma_min) << ',' << format_double(s.det_L) << ',' << format_double(s.trace_F) << ','
       << format_double(s.det_F) << ',' << format_double(s.lambda_min_F) << ',' << format_double(s.cyl_distance) << ','
-      << format_double(s.av_metric) << ',' << format_double(s.av_weight) << ',' << s.solve_status << '\n';
+      << format_double(s.av_metric) << ',' << format_double(s.av_weight) << ',' << static_cast<int>(s.solve_status) << '\n';
   }
   f.commit();
 }
@@ -100,35 +100,96 @@ nlohmann::json controller_json(const ControllerConfig& c) {
   nlohmann::json j;
   j["name"] = c.name;
   j["kind"] = to_string(c.kind);
-  j["visual"] = {{"weight", c.vs_weight}, {"gain", c.vs_gain}, {"interaction", to_string(c.vs_interaction)}};
-  if (c.active_vision) {
-    j["active_vision"] = {{"weight", c.av_weight},
-                          {"gain", c.av_gain},
-                          {"metric", to_string(c.av.metric.kind)},
-                          {"softmin_tau", c.av.metric.softmin_tau},
-                          {"derivative", to_string(c.av.derivative)},
-                          {"normalization", to_string(c.av.normalization)}};
-    if (c.av_adaptive.enabled)
-      j["active_vision"]["adaptive"] = {{"on", c.av_adaptive.on},
-                                        {"threshold", c.av_adaptive.threshold},
-                                        {"power", c.av_adaptive.power},
-                                        {"max_factor", c.av_adaptive.max_factor}};
+  j["visual"] = {{"weight", c.visual.weight}, {"gain", c.visual.gain}, {"interaction", to_string(c.visual.interaction)}};
+  if (c.active_vision.enabled) {
+    const ActiveVisionOptions& a = c.active_vision;
+    j["active_vision"] = {{"weight", a.weight},
+                          {"gain", a.gain},
+                          {"metric", to_string(a.spec.metric.kind)},
+                          {"softmin_tau", a.spec.metric.softmin_tau},
+                          {"derivative", to_string(a.spec.derivative)},
+                          {"normalization", to_string(a.spec.normalization)}};
+    if (a.adaptive.enabled)
+      j["active_vision"]["adaptive"] = {{"on", to_string(a.adaptive.on)},
+                                        {"threshold", a.adaptive.threshold},
+                                        {"power", a.adaptive.power},
+                                        {"max_factor", a.adaptive.max_factor}};
   }
-  if (c.position)
-    j["position"] = {{"weight", c.pos_weight}, {"gain", c.pos_gain}, {"goal", {c.pos_goal.x(), c.pos_goal.y(), c.pos_goal.z()}}};
+  if (c.position.enabled)
+    j["position"] = {{"weight", c.position.weight},
+                     {"gain", c.position.gain},
+                     {"goal", {c.position.goal.x(), c.position.goal.y(), c.position.goal.z()}}};
   j["regularization"] = c.regularization;
-  if (c.v_max_linear) j["velocity_bounds"]["linear"] = *c.v_max_linear;
-  if (c.v_max_angular) j["velocity_bounds"]["angular"] = *c.v_max_angular;
-  if (c.fov) j["fov"] = {{"margin_px", c.fov_margin_px}, {"gain", c.fov_gain}};
-  if (c.lambda_min_constraint) j["lambda_min"] = {{"epsilon", c.lambda_min_eps}, {"gain", c.lambda_min_gain}};
+  if (c.velocity_bounds.linear) j["velocity_bounds"]["linear"] = *c.velocity_bounds.linear;
+  if (c.velocity_bounds.angular) j["velocity_bounds"]["angular"] = *c.velocity_bounds.angular;
+  if (c.fov.enabled) j["fov"] = {{"margin_px", c.fov.margin_px}, {"gain", c.fov.gain}};
+  if (c.lambda_min.enabled) j["lambda_min"] = {{"epsilon", c.lambda_min.epsilon}, {"gain", c.lambda_min.gain}};
   if (c.kind == ControllerKind::Hierarchical) j["priorities"] = c.priorities;
   return j;
 }
 
 nlohmann::json events_json(const Trajectory& tr) {
   nlohmann::json a = nlohmann::json::array();
-  for (const auto& e : tr.events) a.push_back({{"t", e.t}, {"kind", e.kind}, {"detail", e.detail}});
+  for (const auto& e : tr.events) a.push_back({{"t", e.t}, {"kind", to_string(e.kind)}, {"detail", e.detail}});
   return a;
+}
+
+int ExperimentReport::variants_avoiding() const {
+  int n = 0;
+  if (variants)
+    for (const auto& v : *variants) n += v.summary.avoids_cylinder();
+  return n;
+}
+
+int ExperimentReport::variants_succeeding() const {
+  int n = 0;
+  if (variants)
+    for (const auto& v : *variants) n += v.summary.success();
+  return n;
+}
+
+nlohmann::json experiment_json(const ExperimentReport& r) {
+  nlohmann::json js;
+  js["experiment"] = r.experiment;
+  js["description"] = r.description;
+  js["controller"] = controller_json(r.controller);
+  js["sim"] = {{"dt", r.sim.dt},
+               {"duration", r.sim.duration},
+               {"convergence_threshold", r.sim.convergence_threshold},
+               {"image_sigma", r.sim.noise.image_sigma},
+               {"depth_bias", r.sim.noise.depth_bias},
+               {"depth_sigma", r.sim.noise.depth_sigma},
+               {"seed", r.sim.noise.seed}};
+  js["summary"] = summary_json(r.summary);
+  nlohmann::json ev = nlohmann::json::array();
+  for (const auto& e : r.events) ev.push_back({{"t", e.t}, {"kind", to_string(e.kind)}, {"detail", e.detail}});
+  js["events"] = ev;
+  if (r.variants) {
+    nlohmann::json table = nlohmann::json::array();
+    for (const VariantRow& v : *r.variants) {
+      const Summary& s = v.summary;
+      table.push_back({{"variant", v.variant},
+                       {"metric", to_string(v.spec.metric.kind)},
+                       {"derivative", to_string(v.spec.derivative)},
+                       {"normalization", to_string(v.spec.normalization)},
+                       {"crossings", s.crossings},
+                       {"converged", s.converged},
+                       {"at_desired_pose", s.at_desired_pose},
+                       {"behind_camera", s.behind_camera},
+                       {"avoids_cylinder", s.avoids_cylinder()},
+                       {"success", s.success()},
+                       {"min_abs_distance", s.min_abs_distance},
+                       {"min_sigma_min", s.min_sigma_min},
+                       {"peak_v_classical", s.peak_v_classical},
+                       {"peak_v", s.peak_v},
+                       {"final_error", s.final_error},
+                       {"nonfinite", s.nonfinite}});
+    }
+    js["variants"] = table;
+    js["variants_avoiding"] = r.variants_avoiding();
+    js["variants_succeeding"] = r.variants_succeeding();
+  }
+  return js;
 }
 
 }  // namespace vsing::servo

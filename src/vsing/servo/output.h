@@ -3,6 +3,9 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "vsing/export/point_cloud.h"
@@ -23,5 +26,29 @@ nlohmann::json summary_json(const Summary& s);
 nlohmann::json controller_json(const ControllerConfig& c);
 /// Events as a JSON array.
 nlohmann::json events_json(const Trajectory& tr);
+
+/// One row of an experiment's active-vision variants table.
+struct VariantRow {
+  std::string variant;  ///< "<metric>/<derivative>/<normalization>"
+  ActiveVisionSpec spec;
+  Summary summary;
+};
+
+/// What `vsing servo` reports for one experiment (its summary.json): the experiment, the resolved
+/// controller and simulation settings, the run's summary and events, and the variants table when run.
+struct ExperimentReport {
+  std::string experiment, description;
+  ControllerConfig controller;
+  SimConfig sim;  ///< dt, duration, convergence threshold, noise (the points and poses are in scene.json)
+  Summary summary;
+  std::vector<Event> events;
+  std::optional<std::vector<VariantRow>> variants;
+  int variants_avoiding() const;    ///< variants with 0 crossings
+  int variants_succeeding() const;  ///< variants that avoid and reach the desired pose
+};
+
+/// The report as summary.json: experiment, description, controller, sim, summary, events and, with the
+/// variants, variants (one object per row), variants_avoiding, variants_succeeding.
+nlohmann::json experiment_json(const ExperimentReport& r);
 
 }  // namespace vsing::servo

@@ -6,6 +6,7 @@
 #include <Eigen/SVD>
 #include <cassert>
 #include <cmath>
+#include <algorithm>
 #include <map>
 
 namespace vsing::servo {
@@ -19,12 +20,18 @@ std::string to_string(SolveStatus s) {
   return "?";
 }
 
+void TaskStack::reserve_constraints(int n) {
+  if (A.rows() < n) {
+    A.conservativeResize(n, 6);
+    b.conservativeResize(n);
+  }
+}
+
 void TaskStack::add_constraint(const Row6& a, double bi) {
-  const int m = constraints();
-  A.conservativeResize(m + 1, 6);
-  b.conservativeResize(m + 1);
-  A.row(m) = a;
-  b[m] = bi;
+  if (rows >= A.rows()) reserve_constraints(std::max(2 * static_cast<int>(A.rows()), rows + 1));
+  A.row(rows) = a;
+  b[rows] = bi;
+  ++rows;
 }
 
 void normal_equations(const TaskStack& stack, Mat6& H, Vec6& g) {
@@ -77,8 +84,8 @@ SolveOutput WeightedLeastSquares::solve(const TaskStack& stack) const {
 SolveOutput ActiveSetSolver::solve(const TaskStack& stack) const {
   QpProblem p;
   normal_equations(stack, p.H, p.g);
-  p.A = stack.A;
-  p.b = stack.b;
+  p.A = stack.A.topRows(stack.rows);
+  p.b = stack.b.head(stack.rows);
   const QpResult r = solve_qp(p, opt_);
   SolveOutput out;
   out.qp = r.status;
@@ -158,14 +165,16 @@ SolveOutput HierarchicalSolver::solve(const TaskStack& stack) const {
   return out;
 }
 
-Vec6 classical_velocity(const MatX6& L, const VecX& e, double gain, double rtol) {
+Vec6 classical_velocity(const MatX6& L, const VecX& e, double gain, double rtol, double rcond_lower_bound) {
   if (L.rows() == 6) {
     // Square L (three points): L⁺ = L⁻¹ unless a singular value falls below rtol·σ₁. κ₂ ≤ 6 κ₁ and the LU
     // estimate of 1/κ₁ is taken with a margin of 100, so the fast path never replaces a truncated
     // pseudo-inverse; the SVD below handles the (rare) rest.
     const Mat6 Ls = L;
     const Eigen::PartialPivLU<Mat6> lu(Ls);
-    if (lu.rcond() > 600.0 * rtol) {
+    // The estimate is a lower bound of ‖L⁻¹‖₁, so the estimated rcond is ≥ the true one ≥ the caller's
+    // bound: a bound twice the threshold (a margin for rounding) decides without the estimate.
+    if (rcond_lower_bound > 2 * 600.0 * rtol || lu.rcond() > 600.0 * rtol) {
       const Vec6 v = -gain * lu.solve(Vec6(e));
       if (v.allFinite()) return v;
     }

@@ -18,18 +18,22 @@ struct StackEntry {
   int level = 0;
 };
 
-/// Tasks plus the inequalities A v ≤ b.
+/// Tasks plus the inequalities A v ≤ b: the first constraints() rows of A and b hold this step's rows. The
+/// controller reserves the rows its constraints can write (counted up front), so a step does not allocate.
 struct TaskStack {
   std::vector<StackEntry> tasks;
   ConstraintMat A;
   ConstraintVec b;
+  int rows = 0;  ///< rows of A and b in use
+  /// Empties the stack, keeping the storage.
   void clear() {
     tasks.clear();
-    A.resize(0, 6);
-    b.resize(0);
+    rows = 0;
   }
-  int constraints() const { return static_cast<int>(A.rows()); }
-  /// Appends the row a v ≤ bi (the storage grows).
+  /// Storage for `n` constraint rows (allocates once).
+  void reserve_constraints(int n);
+  int constraints() const { return rows; }
+  /// Appends the row a v ≤ bi (the storage grows past the reserved rows).
   void add_constraint(const Row6& a, double bi);
 };
 
@@ -94,6 +98,8 @@ class HierarchicalSolver : public Solver {
 
 /// The classical law v = −λ L⁺ e (ViSP's vpServo pseudo-inverse), SVD with singular values below
 /// rtol·σ_max dropped, so it stays finite on the cylinder (L⁺ is then the rank-5 pseudo-inverse).
-Vec6 classical_velocity(const MatX6& L, const VecX& e, double gain, double rtol = 1e-12);
+/// `rcond_lower_bound`: a proven lower bound of 1/(‖L‖₁‖L⁻¹‖₁) for square L (e.g. σ_min/(6σ_max)), when the
+/// caller knows one; the LU's condition estimate is skipped when the bound alone decides (same result).
+Vec6 classical_velocity(const MatX6& L, const VecX& e, double gain, double rtol = 1e-12, double rcond_lower_bound = 0);
 
 }  // namespace vsing::servo

@@ -1,26 +1,13 @@
-// Visual servoing, active vision, position and regularization tasks.
-#include "vsing/servo/task.h"
+// The active-vision task (eq. 16) and the adaptive weight.
+#include "vsing/servo/active_vision_task.h"
 
+#include <algorithm>
 #include <cmath>
 
-#include "vsing/core/interaction.h"
+#include "vsing/servo/options_check.h"
 
 namespace vsing::servo {
 
-InteractionAt parse_interaction_at(const std::string& name) {
-  if (name == "current") return InteractionAt::Current;
-  if (name == "desired") return InteractionAt::Desired;
-  if (name == "mean") return InteractionAt::Mean;
-  throw Error("unknown interaction '" + name + "': expected one of current, desired, mean");
-}
-std::string to_string(InteractionAt a) {
-  switch (a) {
-    case InteractionAt::Current: return "current";
-    case InteractionAt::Desired: return "desired";
-    case InteractionAt::Mean: return "mean";
-  }
-  return "?";
-}
 MetricDerivative parse_metric_derivative(const std::string& name) {
   if (name == "depth_held" || name == "paper") return MetricDerivative::DepthHeld;
   if (name == "full") return MetricDerivative::Full;
@@ -34,33 +21,38 @@ MetricNormalization parse_metric_normalization(const std::string& name) {
 std::string to_string(MetricDerivative d) { return d == MetricDerivative::DepthHeld ? "depth_held" : "full"; }
 std::string to_string(MetricNormalization n) { return n == MetricNormalization::Proportional ? "proportional" : "log_rate"; }
 
-double cost_weight(const Task& t) { return t.cost_weight(); }
+AdaptiveQuantity parse_adaptive_quantity(const std::string& name) {
+  if (name == "sigma_min") return AdaptiveQuantity::SigmaMin;
+  if (name == "lambda_min") return AdaptiveQuantity::LambdaMin;
+  throw Error("expected sigma_min or lambda_min, found '" + name + "'");
+}
+std::string to_string(AdaptiveQuantity q) { return q == AdaptiveQuantity::SigmaMin ? "sigma_min" : "lambda_min"; }
 
-// ---- visual servoing (eq. 6) ----
-void VisualTask::update(const TaskInput& in, TaskRows& out) const {
-  out.e = in.f.xy - in.scene.desired.xy;
-  switch (at_) {
-    case InteractionAt::Current: out.J = in.L; break;
-    case InteractionAt::Desired: out.J = interaction_matrix(in.scene.desired); break;
-    case InteractionAt::Mean: out.J = 0.5 * (in.L + interaction_matrix(in.scene.desired)); break;
+double AdaptiveWeight::factor(double q) const {
+  const double ratio = q > 0 ? threshold / q : max_factor;
+  return std::clamp(std::pow(ratio, power), 1.0, max_factor);
+}
+
+void ActiveVisionOptions::validate() const {
+  require_nonneg(weight, "active_vision.weight");
+  require_nonneg(gain, "active_vision.gain");
+  require_pos(spec.metric.softmin_tau, "active_vision.softmin_tau");
+  if (adaptive.enabled) {
+    require_pos(adaptive.threshold, "active_vision.adaptive.threshold");
+    require_pos(adaptive.power, "active_vision.adaptive.power");
+    if (!(adaptive.max_factor >= 1) || !std::isfinite(adaptive.max_factor))
+      throw Error("active_vision.adaptive.max_factor must be a finite number >= 1, found " +
+                  std::to_string(adaptive.max_factor));
   }
-  out.r = -gain() * out.e;
-  out.degenerate = false;
 }
 
-std::optional<VecX> VisualTask::quantity(const ServoScene& scene, const Pose& w_T_c, const Pose&) const {
-  if (at_ != InteractionAt::Current) return std::nullopt;
-  return observe(w_T_c, scene.points).xy;
-}
-
-// ---- active vision (eq. 16) ----
 namespace {
 bool uses_log_value(const ActiveVisionSpec& s) {
   return s.normalization == MetricNormalization::LogRate && s.metric.kind != MetricKind::LogDet;
 }
 }  // namespace
 
-void ActiveVisionTask::update(const TaskInput& in, TaskRows& out) const {
+void ActiveVisionTask::update(const TaskInput& in, double gain, TaskRows& out) const {
   metric_gradient(in.f, in.scene.s, spec_.metric, grad_, &warm_);
   const MetricGradient& g = grad_;
   Row6 d = spec_.derivative == MetricDerivative::DepthHeld ? g.d_v_paper : g.d_v_full;
@@ -73,12 +65,12 @@ void ActiveVisionTask::update(const TaskInput& in, TaskRows& out) const {
   out.r.resize(1);
   double rate;
   if (spec_.normalization == MetricNormalization::Proportional) {
-    rate = gain() * am;
+    rate = gain * am;
   } else if (spec_.metric.kind == MetricKind::LogDet) {
-    rate = gain();
+    rate = gain;
   } else {
     d /= am;
-    rate = gain();
+    rate = gain;
   }
   out.degenerate = !(d.allFinite() && std::isfinite(rate));
   if (out.degenerate) {
@@ -103,32 +95,6 @@ std::optional<VecX> ActiveVisionTask::quantity(const ServoScene& scene, const Po
     q[0] = m;
   }
   return q;
-}
-
-// ---- position (eq. 18) ----
-void PositionTask::update(const TaskInput& in, TaskRows& out) const {
-  out.e = in.w_T_c.w_R_c.transpose() * (w_goal_ - in.w_T_c.w_c);
-  out.J.setZero(3, 6);
-  out.J.leftCols<3>().setIdentity();
-  out.r = gain() * out.e;
-  out.degenerate = false;
-}
-
-std::optional<VecX> PositionTask::quantity(const ServoScene&, const Pose& w_T_c, const Pose& w_T_lin) const {
-  // The centre's displacement in the linearization frame: its rate is the translational velocity.
-  return VecX(w_T_lin.w_R_c.transpose() * (w_T_c.w_c - w_T_lin.w_c));
-}
-
-// ---- regularization (eq. 7) ----
-void RegularizationTask::update(const TaskInput&, TaskRows& out) const {
-  out.e.setZero(6);
-  out.J.setIdentity(6, 6);
-  out.r.setZero(6);
-  out.degenerate = false;
-}
-
-std::optional<VecX> RegularizationTask::quantity(const ServoScene&, const Pose& w_T_c, const Pose& w_T_lin) const {
-  return VecX(se3_log(w_T_lin.inverse() * w_T_c));
 }
 
 }  // namespace vsing::servo

@@ -1,0 +1,27 @@
+// The positioning task (eq. 18).
+#include "vsing/servo/position_task.h"
+
+#include "vsing/servo/options_check.h"
+
+namespace vsing::servo {
+
+void PositionOptions::validate() const {
+  require_nonneg(weight, "position.weight");
+  require_nonneg(gain, "position.gain");
+  if (!goal.allFinite()) throw Error("position.goal must be a finite point [x, y, z]");
+}
+
+void PositionTask::update(const TaskInput& in, double gain, TaskRows& out) const {
+  out.e = in.w_T_c.w_R_c.transpose() * (w_goal_ - in.w_T_c.w_c);
+  out.J.setZero(3, 6);
+  out.J.leftCols<3>().setIdentity();
+  out.r = gain * out.e;
+  out.degenerate = false;
+}
+
+std::optional<VecX> PositionTask::quantity(const ServoScene&, const Pose& w_T_c, const Pose& w_T_lin) const {
+  // The centre's displacement in the linearization frame: its rate is the translational velocity.
+  return VecX(w_T_lin.w_R_c.transpose() * (w_T_c.w_c - w_T_lin.w_c));
+}
+
+}  // namespace vsing::servo

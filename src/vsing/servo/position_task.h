@@ -1,0 +1,32 @@
+// The positioning task of eq. (18) and its options.
+#pragma once
+
+#include "vsing/servo/task.h"
+
+namespace vsing::servo {
+
+/// The `position` options of a controller: w_pos and λ of eq. (18) and (19), the goal (camera centre in the
+/// world frame).
+struct PositionOptions {
+  bool enabled = false;
+  double weight = 1.0, gain = 1.0;
+  Vec3 goal = Vec3::Zero();
+  /// Throws vsing::Error naming the field ("position.weight", ...).
+  void validate() const;
+};
+
+/// Eq. (18): e_pos = c_R_w (c_goal − c), J = [I₃ 0], r = λ e_pos (moves the centre toward the goal).
+class PositionTask : public Task {
+ public:
+  explicit PositionTask(const Vec3& w_goal) : w_goal_(w_goal) {}
+  std::string name() const override { return "position"; }
+  int dim(const ServoScene&) const override { return 3; }
+  void update(const TaskInput& in, double gain, TaskRows& out) const override;
+  std::optional<VecX> quantity(const ServoScene& scene, const Pose& w_T_c, const Pose& w_T_lin) const override;
+  const Vec3& goal() const { return w_goal_; }
+
+ private:
+  Vec3 w_goal_;
+};
+
+}  // namespace vsing::servo

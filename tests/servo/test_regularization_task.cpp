@@ -1,0 +1,36 @@
+// Tests of vsing/servo/regularization_task: J = I₆ against central differences of the twist, r = 0, and
+// its cost weight (the scenario's w weighs ½‖v‖²).
+#include "vsing/servo/regularization_task.h"
+
+#include <gtest/gtest.h>
+
+#include "support/check_servo_rows.h"
+#include "support/servo_scene.h"
+#include "vsing/core/fisher.h"
+
+using namespace vsing;
+using namespace vsing::servo;
+
+TEST(RegularizationTask, JacobianIsTheDerivativeOfTheTwist) {
+  std::mt19937 rng(10);
+  for (int trial = 0; trial < 4; ++trial) {
+    const ServoScene scene = test::random_servo_scene(rng);
+    const Pose w_T_c = test::random_view(rng, scene.points);
+    test::Checked c = test::Checked::Model;
+    EXPECT_TRUE(test::check_task(RegularizationTask(), scene, w_T_c, &c));
+    EXPECT_EQ(c, test::Checked::Derivative);
+  }
+}
+
+TEST(RegularizationTask, RateIsZeroAndCostWeightIsW) {
+  std::mt19937 rng(11);
+  const ServoScene scene = test::random_servo_scene(rng);
+  const Pose w_T_c = test::random_view(rng, scene.points);
+  const Features f = observe(w_T_c, scene.points);
+  const MatX6 L = interaction_matrix(f);
+  TaskRows r;
+  RegularizationTask().update({scene, w_T_c, f, L}, 0.0, r);
+  EXPECT_EQ(Eigen::VectorXd(r.r).norm(), 0.0);
+  // The cost term is w·½‖v‖² (what every bundled result was computed with).
+  EXPECT_DOUBLE_EQ(RegularizationTask::cost_weight(1e-3), 1e-3);
+}
