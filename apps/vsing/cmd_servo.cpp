@@ -57,10 +57,10 @@ nlohmann::json scene_json(const Scenario& sc, const Experiment& ex) {
   for (int i = 0; i < fs.xy.size(); ++i) j["start_xy"].push_back(fs.xy[i]);
   j["start_centre"] = {ex.w_T_start.w_c.x(), ex.w_T_start.w_c.y(), ex.w_T_start.w_c.z()};
   j["desired_centre"] = {ex.sim.w_T_desired.w_c.x(), ex.sim.w_T_desired.w_c.y(), ex.sim.w_T_desired.w_c.z()};
-  if (ex.sim.controller.position)
-    j["goal"] = {ex.sim.controller.pos_goal.x(), ex.sim.controller.pos_goal.y(), ex.sim.controller.pos_goal.z()};
+  const ControllerConfig& c = ex.sim.controller;
+  if (c.position.enabled) j["goal"] = {c.position.goal.x(), c.position.goal.y(), c.position.goal.z()};
   j["title"] = ex.name + (ex.description.empty() ? "" : ": " + ex.description);
-  if (ex.sim.controller.active_vision) j["metric"] = to_string(ex.sim.controller.av.metric.kind);
+  if (c.active_vision.enabled) j["metric"] = to_string(c.active_vision.spec.metric.kind);
   if (sc.camera) j["camera"] = {{"fx", sc.camera->fx}, {"fy", sc.camera->fy}, {"u0", sc.camera->u0},
                                 {"v0", sc.camera->v0}, {"width", sc.camera->width}, {"height", sc.camera->height}};
   return j;
@@ -87,56 +87,25 @@ nlohmann::json run_plan(const Scenario& sc, const ServoPlan& plan, const std::fi
       manifest.add_output(rel + "trajectory.ply", "ply", ex.name + ": camera centres with t and metrics");
       manifest.add_output(rel + "trajectory.pcd", "pcd", ex.name + ": camera centres with t and metrics");
     }
-    nlohmann::json js;
-    js["experiment"] = ex.name;
-    js["description"] = ex.description;
-    js["controller"] = controller_json(ex.sim.controller);
-    js["sim"] = {{"dt", ex.sim.dt},
-                 {"duration", ex.sim.duration},
-                 {"convergence_threshold", ex.sim.convergence_threshold},
-                 {"image_sigma", ex.sim.noise.image_sigma},
-                 {"depth_bias", ex.sim.noise.depth_bias},
-                 {"depth_sigma", ex.sim.noise.depth_sigma},
-                 {"seed", ex.sim.noise.seed}};
-    js["summary"] = summary_json(r.summary);
-    js["events"] = events_json(r.trajectory);
+    ExperimentReport report;
+    report.experiment = ex.name;
+    report.description = ex.description;
+    report.controller = ex.sim.controller;
+    report.sim = ex.sim;
+    report.summary = r.summary;
+    report.events = r.trajectory.events;
     if (ex.variants && !o.no_variants) {
-      nlohmann::json table = nlohmann::json::array();
-      int avoid = 0, success = 0;
       // The variants are independent simulations: run in parallel, tabulated in their order.
       const auto configs = active_vision_variants(ex.sim.controller);
-      std::vector<Summary> sums(configs.size());
+      std::vector<VariantRow> rows(configs.size());
       tbb::parallel_for(std::size_t(0), configs.size(), [&](std::size_t k) {
         SimConfig sim = ex.sim;
         sim.controller = configs[k];
-        sums[k] = simulate(sim, ex.w_T_start).summary;
+        rows[k] = {configs[k].name, configs[k].active_vision.spec, simulate(sim, ex.w_T_start).summary};
       });
-      for (std::size_t k = 0; k < configs.size(); ++k) {
-        const ControllerConfig& vc = configs[k];
-        const Summary& s = sums[k];
-        avoid += s.avoids_cylinder();
-        success += s.success();
-        table.push_back({{"variant", vc.name},
-                         {"metric", to_string(vc.av.metric.kind)},
-                         {"derivative", to_string(vc.av.derivative)},
-                         {"normalization", to_string(vc.av.normalization)},
-                         {"crossings", s.crossings},
-                         {"converged", s.converged},
-                         {"at_desired_pose", s.at_desired_pose},
-                         {"behind_camera", s.behind_camera},
-                         {"avoids_cylinder", s.avoids_cylinder()},
-                         {"success", s.success()},
-                         {"min_abs_distance", s.min_abs_distance},
-                         {"min_sigma_min", s.min_sigma_min},
-                         {"peak_v_classical", s.peak_v_classical},
-                         {"peak_v", s.peak_v},
-                         {"final_error", s.final_error},
-                         {"nonfinite", s.nonfinite}});
-      }
-      js["variants"] = table;
-      js["variants_avoiding"] = avoid;
-      js["variants_succeeding"] = success;
+      report.variants = std::move(rows);
     }
+    const nlohmann::json js = experiment_json(report);
     write_file_atomic(dir / "scene.json", scene_json(sc, ex).dump(2));
     write_json_atomic(dir / "summary.json", js);
     manifest.add_output(rel + "summary.json", "json", ex.name + ": summary, events, variants");
@@ -152,9 +121,9 @@ nlohmann::json run_plan(const Scenario& sc, const ServoPlan& plan, const std::fi
         << s.final_error << "), " << s.crossings << " cylinder crossings, min |d| " << s.min_abs_distance
         << ", peak |v_classical| " << s.peak_v_classical << ", peak |v| " << s.peak_v
         << (s.at_desired_pose ? ", at the desired pose" : s.converged ? ", at another P3P solution" : "");
-    if (js.contains("variants_avoiding"))
-      log << "; " << js["variants_avoiding"].get<int>() << "/20 active-vision variants avoid the cylinder (0 crossings), "
-          << js["variants_succeeding"].get<int>() << "/20 also reach the desired pose";
+    if (report.variants)
+      log << "; " << report.variants_avoiding() << "/20 active-vision variants avoid the cylinder (0 crossings), "
+          << report.variants_succeeding() << "/20 also reach the desired pose";
     log << "\n";
     nlohmann::json brief = js["summary"];
     if (js.contains("variants")) {

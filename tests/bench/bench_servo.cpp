@@ -32,14 +32,14 @@ struct Setup {
 };
 ControllerConfig eq19(MetricKind m) {
   ControllerConfig c;
-  c.active_vision = true;
-  c.av_weight = 0.01;
-  c.av_gain = 0.1;
-  c.av.metric.kind = m;
-  c.av.derivative = MetricDerivative::Full;
-  c.av.normalization = MetricNormalization::LogRate;
-  c.position = true;
-  c.pos_goal = Vec3(-0.28, -0.04, 0.5);
+  c.active_vision.enabled = true;
+  c.active_vision.weight = 0.01;
+  c.active_vision.gain = 0.1;
+  c.active_vision.spec.metric.kind = m;
+  c.active_vision.spec.derivative = MetricDerivative::Full;
+  c.active_vision.spec.normalization = MetricNormalization::LogRate;
+  c.position.enabled = true;
+  c.position.goal = Vec3(-0.28, -0.04, 0.5);
   c.regularization = 1e-4;
   return c;
 }
@@ -94,14 +94,11 @@ void ldlt_along(benchmark::State& st, const ControllerConfig& c) {
   for (std::size_t k = 0; k < tr.f.size(); ++k) {
     (void)ctl.step(tr.s.scene, tr.poses[k], tr.f[k], L);
     int at = 0;
-    for (std::size_t t = 0; t < ctl.tasks().size(); ++t) {
-      TaskRows rows;
-      TaskInput in{tr.s.scene, tr.poses[k], tr.f[k], L};
-      ctl.tasks()[t]->update(in, rows);
-      const int m = static_cast<int>(rows.J.rows());
-      J[k].middleRows(at, m) = rows.J;
-      r[k].segment(at, m) = rows.r;
-      w[k].segment(at, m).setConstant(cost_weight(*ctl.tasks()[t]));
+    for (const TaskEntry& t : ctl.tasks()) {
+      const int m = static_cast<int>(t.rows.J.rows());
+      J[k].middleRows(at, m) = t.rows.J;
+      r[k].segment(at, m) = t.rows.r;
+      w[k].segment(at, m).setConstant(t.weight);
       at += m;
     }
   }
@@ -159,14 +156,14 @@ void BM_SimulateRunEq19LambdaMin(benchmark::State& st) {
 }
 void BM_StepEq19LambdaMinBounded(benchmark::State& st) {
   ControllerConfig c = eq19(MetricKind::LambdaMin);
-  c.v_max_linear = 0.05;
-  c.v_max_angular = 0.1;
+  c.velocity_bounds.linear = 0.05;
+  c.velocity_bounds.angular = 0.1;
   run(st, c);
 }
 void BM_StepEq7Bounded(benchmark::State& st) {
   ControllerConfig c;
-  c.v_max_linear = 0.05;
-  c.v_max_angular = 0.1;
+  c.velocity_bounds.linear = 0.05;
+  c.velocity_bounds.angular = 0.1;
   run(st, c);
 }
 void BM_QpBounds(benchmark::State& st) {

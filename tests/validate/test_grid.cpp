@@ -163,8 +163,8 @@ TEST(ValidateGrid, LogAxesAndVariantsExpand) {
   EXPECT_NEAR(w[1], 1e-3, 1e-18);  // 1e-4 * 100^(1/2)
   EXPECT_EQ(w[2], 1e-2);           // the endpoint exactly
   EXPECT_EQ(c.controllers[0].name, "av:trace/depth_held/proportional/active_vision.weight=0.0001");
-  EXPECT_DOUBLE_EQ(c.controllers[1].config.av_weight, 1e-3);
-  EXPECT_EQ(c.controllers[59].config.av.metric.kind, MetricKind::SoftMin);
+  EXPECT_DOUBLE_EQ(c.controllers[1].config.active_vision.weight, 1e-3);
+  EXPECT_EQ(c.controllers[59].config.active_vision.spec.metric.kind, MetricKind::SoftMin);
   // Old spellings are accepted and written canonically.
   const Campaign o = parse(std::string(kBase) + "      grid:\n        active_vision.derivative: [paper, full]\n");
   EXPECT_EQ(o.controllers[0].name, "av:depth_held");

@@ -129,7 +129,7 @@ Campaign parse_campaign(const Scenario& sc) {
     cfg.name = name;
     std::vector<NamedController> add;
     const bool variants = it.boolean("variants", false);
-    if (variants && !cfg.active_vision) it.fail("variants", "variants vary the active-vision task: the controller has none");
+    if (variants && !cfg.active_vision.enabled) it.fail("variants", "variants vary the active-vision task: the controller has none");
     if (variants || it.has("grid")) {
       // variants: true is the grid of every metric x derivative x normalization; cells are parsed from the
       // controller mapping with the cell's values written in, so every value meets the same checks.

@@ -10,7 +10,8 @@
 
 #include "vsing/core/metric_gradient.h"
 #include "vsing/io/csv.h"
-#include "vsing/servo/task.h"
+#include "vsing/servo/active_vision_task.h"
+#include "vsing/servo/visual_task.h"
 #include "vsing/validate/aggregate.h"
 
 namespace vsing::validate {
