@@ -25,7 +25,7 @@ py::dict trajectory_dict(const SimResult& r, const SimConfig& cfg) {
     e_norm.mutable_at(k) = s.e_norm, e_max.mutable_at(k) = s.e_max, smin.mutable_at(k) = s.sigma_min;
     det_L.mutable_at(k) = s.det_L, trace_F.mutable_at(k) = s.trace_F, det_F.mutable_at(k) = s.det_F;
     lmin.mutable_at(k) = s.lambda_min_F, cyl.mutable_at(k) = s.cyl_distance, avm.mutable_at(k) = s.av_metric;
-    avw.mutable_at(k) = s.av_weight, status.mutable_at(k) = s.solve_status;
+    avw.mutable_at(k) = s.av_weight, status.mutable_at(k) = static_cast<int>(s.solve_status);
   }
   py::dict d;
   d["t"] = t, d["pose"] = pose, d["v"] = v, d["v_classical"] = vc, d["x"] = xy, d["e"] = e, d["e_norm"] = e_norm;
