@@ -121,7 +121,10 @@ void gradient_impl(const Features& f, const VecX& s, const MetricSpec& spec, Met
     g.value = F.trace();
     for (int r = 0; r < 2 * n; ++r) B.row(r) = 2.0 * s[r] * L.row(r);
   } else {
-    MetricValue mv = metric_of_fisher(F, spec);
+    // Square L with log det: the value and B come from the LU below, so F's eigen-decomposition is skipped.
+    const bool square_logdet = n == 3 && spec.kind == MetricKind::LogDet;
+    MetricValue mv;
+    if (!square_logdet) mv = metric_of_fisher(F, spec);
     if (n == 3 && (spec.kind == MetricKind::Det || spec.kind == MetricKind::LogDet)) {
       const Mat6 Ls = L.template topRows<6>();
       const Eigen::PartialPivLU<Mat6> lu(Ls);
@@ -134,7 +137,7 @@ void gradient_impl(const Features& f, const VecX& s, const MetricSpec& spec, Met
       }
     }
     g.value = mv.value;
-    if (!(n == 3 && spec.kind == MetricKind::LogDet))
+    if (!square_logdet)
       for (int r = 0; r < 2 * n; ++r) B.row(r) = 2.0 * s[r] * (L.row(r) * mv.G);
   }
   g.d_image.resize(2 * n);
