@@ -8,6 +8,6 @@ target_link_libraries(bench_reconstruct PRIVATE vsing::reconstruct benchmark::be
 add_executable(bench_map bench_map.cpp)
 target_link_libraries(bench_map PRIVATE vsing::map benchmark::benchmark_main vsing_warnings)
 add_executable(bench_servo bench_servo.cpp)
-target_link_libraries(bench_servo PRIVATE vsing::servo benchmark::benchmark_main vsing_warnings)
+target_link_libraries(bench_servo PRIVATE vsing::servo NLopt::nlopt benchmark::benchmark_main vsing_warnings)
 add_executable(bench_validate bench_validate.cpp)
 target_link_libraries(bench_validate PRIVATE vsing::validate benchmark::benchmark_main vsing_warnings)

@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Cholesky>
+#include <nlopt.hpp>
 
 #include "vsing/core/interaction.h"
 #include "vsing/core/metric_gradient.h"
@@ -182,6 +183,60 @@ void BM_QpBounds(benchmark::State& st) {
   }
   for (auto _ : st) benchmark::DoNotOptimize(solve_qp(p).v);
 }
+// The active-set alternative on the same 12-row problem: NLopt's SLSQP (a general SQP; the bounds as the
+// 12 inequality rows, tolerances 1e-10), started at 0.
+double slsqp_obj(unsigned, const double* x, double* grad, void* d) {
+  const QpProblem& p = *static_cast<const QpProblem*>(d);
+  const Eigen::Map<const Vec6> v(x);
+  const Vec6 gr = p.H * v + p.g;
+  if (grad) Eigen::Map<Vec6>{grad} = gr;
+  return 0.5 * v.dot(p.H * v) + p.g.dot(v);
+}
+struct SlsqpRow {
+  const QpProblem* p;
+  int row;
+};
+double slsqp_con(unsigned, const double* x, double* grad, void* d) {
+  const SlsqpRow& r = *static_cast<const SlsqpRow*>(d);
+  if (grad) Eigen::Map<Vec6>{grad} = r.p->A.row(r.row).transpose();
+  return r.p->A.row(r.row).dot(Eigen::Map<const Vec6>(x)) - r.p->b[r.row];
+}
+void BM_QpBoundsNloptSlsqp(benchmark::State& st) {
+  QpProblem p;
+  Mat6 M;
+  for (int i = 0; i < 36; ++i) M(i) = std::sin(1.7 * i + 0.3);
+  p.H = M.transpose() * M + 0.1 * Mat6::Identity();
+  for (int i = 0; i < 6; ++i) p.g[i] = 3 * std::cos(2.1 * i);
+  p.A.setZero(12, 6);
+  p.b.resize(12);
+  for (int i = 0; i < 6; ++i) {
+    p.A(2 * i, i) = 1;
+    p.A(2 * i + 1, i) = -1;
+    p.b[2 * i] = p.b[2 * i + 1] = 0.5;
+  }
+  const Vec6 ref = solve_qp(p).v;
+  double err = 0;
+  for (auto _ : st) {
+    nlopt::opt opt(nlopt::LD_SLSQP, 6);
+    opt.set_min_objective(slsqp_obj, &p);
+    std::vector<SlsqpRow> rows(12);
+    for (int i = 0; i < 12; ++i) {
+      rows[i] = {&p, i};
+      opt.add_inequality_constraint(slsqp_con, &rows[i], 1e-12);
+    }
+    opt.set_xtol_rel(1e-10);
+    opt.set_maxeval(500);
+    std::vector<double> x(6, 0.0);
+    double f = 0;
+    try {
+      opt.optimize(x, f);
+    } catch (const std::exception&) {
+    }
+    err = (Eigen::Map<Vec6>(x.data()) - ref).norm();
+    benchmark::DoNotOptimize(x.data());
+  }
+  st.counters["|v - v_qp|"] = err;  // the same solution, to the tolerance
+}
 void BM_ClassicalSvd(benchmark::State& st) {
   Setup s;
   const MatX6 L = interaction_matrix(s.f);
@@ -201,6 +256,7 @@ BENCHMARK(BM_SimulateRunEq19LambdaMin)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StepEq7Bounded);
 BENCHMARK(BM_StepEq19LambdaMinBounded);
 BENCHMARK(BM_QpBounds);
+BENCHMARK(BM_QpBoundsNloptSlsqp);
 BENCHMARK(BM_ClassicalSvd);
 
 // The C++ side of tests/bench/bench_python.py: simulate() of 1000 steps (dt 0.01 s, 10 s, no early stop) with
