@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "support/run_command.h"
 #include "vsing/io/input_error.h"
@@ -114,6 +116,73 @@ TEST(PointCloud, PcdReaderRefusesWhatIsNotAPcdFile) {
   EXPECT_EQ(pcd(kPcdHead + std::string(24, '\0')), "");
   std::filesystem::create_directory(d / "dir.pcd");
   EXPECT_NE(error_of([&] { read_pcd(d / "dir.pcd"); }).find("is a directory"), std::string::npos);
+}
+
+// Headers and data PCL 1.13's reader would crash on (a null pointer, std::out_of_range) or misread (header
+// lines after DATA, cells it reads as 0): each gets a message naming its line and field. The messages are the
+// ones pcd.cpp writes; the byte counts follow from 1 point of 3 FLOAT32 fields = 12 bytes.
+TEST(PointCloud, PcdReaderRefusesWhatPclWouldMisread) {
+  test::TempDir d;
+  auto pcd = [&](const std::string& bytes) {
+    test::write_text(d / "x.pcd", bytes);
+    return error_of([&] { read_pcd(d / "x.pcd"); });
+  };
+  const std::string head = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\nPOINTS 1\n";  // 7 lines
+  auto le32 = [](std::uint32_t v) {
+    std::string b(4, '\0');
+    for (int i = 0; i < 4; ++i) b[i] = static_cast<char>((v >> (8 * i)) & 0xff);
+    return b;
+  };
+  // binary_compressed: compressed size, uncompressed size, then LZF. One literal run of 12 bytes is the
+  // control byte 11 and the bytes: 13 compressed bytes for the point (1, 2, 3).
+  std::string floats(12, '\0');
+  const float xyz[3] = {1.0f, 2.0f, 3.0f};
+  std::memcpy(floats.data(), xyz, 12);
+  const std::string lzf = std::string(1, '\x0b') + floats;
+  const std::string z = head + "DATA binary_compressed\n";
+  EXPECT_EQ(pcd(z + le32(13) + le32(12) + lzf), "");
+  const PointCloud r = read_pcd(d / "x.pcd");
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_FLOAT_EQ(r.xyz[2], 3.0f);
+  // Sizes of 0 bytes: PCL followed a null pointer here.
+  EXPECT_NE(pcd(z + std::string(8, '\0')).find("x.pcd:8: 'DATA': the compressed data unpacks to 0 bytes, expected 1 points × 12 bytes = 12"),
+            std::string::npos);
+  EXPECT_NE(pcd(z + le32(0) + le32(12)).find("0 compressed bytes cannot unpack to 12"), std::string::npos);
+  EXPECT_NE(pcd(z + le32(14) + le32(12) + lzf).find("the compressed data has 14 bytes, the file has 13 after the sizes"),
+            std::string::npos);
+  // A DATA line PCL splits into one word (it splits at spaces, tabs and CRs only): PCL threw std::out_of_range.
+  EXPECT_NE(pcd(head + "DATA\vascii\n1 2 3\n").find("x.pcd:8: byte 0x0b at column 5 of the header, expected printable ASCII"),
+            std::string::npos);
+  // PCL reads on past DATA: a second DATA line turned checked ASCII into compressed data.
+  EXPECT_NE(pcd(head + "DATA ascii\nDATA binary_compressed\n" + std::string(8, '\0')).find("x.pcd:9: 'DATA': a header line after DATA"),
+            std::string::npos);
+  // One line per key, in the format's order (PCL sizes its buffer when it reads POINTS).
+  EXPECT_NE(pcd("POINTS 1\n" + head + "DATA ascii\n1 2 3\n").find("x.pcd:1: 'POINTS': expected FIELDS before POINTS"), std::string::npos);
+  std::string swapped = head;
+  swapped.replace(swapped.find("WIDTH 1\nHEIGHT 1"), 16, "HEIGHT 1\nWIDTH 1");
+  EXPECT_NE(pcd(swapped + "DATA ascii\n1 2 3\n").find("x.pcd:6: 'WIDTH': WIDTH after HEIGHT, expected the PCD v0.7 order"),
+            std::string::npos);
+  EXPECT_NE(pcd("FIELDS x y z\n" + head + "DATA ascii\n1 2 3\n").find("x.pcd:2: 'FIELDS': a second FIELDS line"), std::string::npos);
+  EXPECT_NE(pcd("FIELDS x y z x\nSIZE 4 4 4 4\n").find("'FIELDS': 'x' appears twice"), std::string::npos);
+  EXPECT_NE(pcd("FIELDS x y\n").find("'FIELDS': no field 'z', expected fields x, y and z"), std::string::npos);
+  EXPECT_NE(pcd("FIELDS x y z\r\n\r\nSIZE 4 4 4\n").find("x.pcd:2: a line of only white space in the header"), std::string::npos);
+  std::string vp = head;
+  vp.insert(vp.find("POINTS"), "VIEWPOINT 0 0 0\n");
+  EXPECT_NE(pcd(vp + "DATA ascii\n1 2 3\n").find("x.pcd:7: 'VIEWPOINT': expected 7 numbers (tx ty tz qw qx qy qz), found 3"),
+            std::string::npos);
+  // ASCII rows: PCL read a short row, "inf" or "foo" as zeros.
+  const std::string a = head + "DATA ascii\n";
+  EXPECT_EQ(pcd(a + "1 2 nan\n"), "");
+  EXPECT_NE(pcd(a + "1 2\n\n").find("x.pcd:9: 2 values, expected 3 (one per name of FIELDS)"), std::string::npos);
+  EXPECT_NE(pcd(a + "1 inf 3\n").find("x.pcd:9: 'y': expected a number within the float range or nan, found 'inf'"),
+            std::string::npos);
+  EXPECT_NE(pcd(a + "1 2 1e39\n").find("found '1e39'"), std::string::npos);
+  EXPECT_NE(pcd(a + "1 2 3\n4 5 6\n").find("x.pcd:10: 'POINTS': more rows than POINTS = 1"), std::string::npos);
+  std::string two = a;
+  two.replace(two.find("WIDTH 1"), 7, "WIDTH 2").replace(two.find("POINTS 1"), 8, "POINTS 2");
+  EXPECT_NE(pcd(two + "1 2 3\n#####\n").find("x.pcd:10: 1 values, expected 3"), std::string::npos);
+  EXPECT_NE(pcd(two + "1 2 3 4 5 6\n").find("x.pcd:9: 6 values, expected 3"), std::string::npos);
+  EXPECT_EQ(pcd(two + "1 2 3        \n4 5 6\r\n"), "");
 }
 
 TEST(PointCloud, PlyReaderChecksTheVertexCountAgainstTheFile) {
