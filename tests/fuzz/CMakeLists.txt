@@ -2,9 +2,11 @@
 # ASan + UBSan) they are libFuzzer programs fuzz_<name>; in every other build they are replay programs that
 # ctest runs over the committed seed corpus (corpus/<name>/) and the inputs that once crashed
 # (regressions/<name>/), so those stay tests wherever the suite runs.
-# A target compiles the few source files of its parser instead of linking their libraries where that is
-# enough (CSV, PLY, PCD, trajectories need neither the metrics nor the sweep engine), so the fuzz build is
-# small; the scenario targets need the core model and link vsing::io.
+# In the fuzz build a target compiles the few source files of its parser instead of linking their libraries
+# where that is enough (CSV, PLY, PCD, trajectories need neither the metrics nor the sweep engine), so the
+# fuzz build is small; the scenario targets need the core model and link vsing::io. Every other build has
+# the libraries anyway: there the replay programs link them (_replay_<name>) instead of compiling the same
+# sources a second time.
 set(VSING_FUZZ_TARGETS csv pose_csv scenario ply pcd trajectory)
 set(_io ${PROJECT_SOURCE_DIR}/src/vsing/io)
 set(_base ${_io}/csv.cpp ${_io}/input_error.cpp ${_io}/input_file.cpp)
@@ -20,16 +22,24 @@ set(_libs_pcd Eigen3::Eigen vsing_pcl::io)
 set(_srcs_trajectory ${PROJECT_SOURCE_DIR}/src/vsing/temporal/trajectory.cpp)  # pose lists: vsing::io's pose_io
 set(_libs_trajectory vsing::io)
 
+set(_replay_csv vsing::io)
+set(_replay_pose_csv vsing::io)
+set(_replay_scenario vsing::map)
+set(_replay_ply vsing::export)
+set(_replay_pcd vsing::export vsing_pcl::io)  # fuzz_pcd.cpp quiets PCL
+set(_replay_trajectory vsing::temporal)
+
 foreach(t ${VSING_FUZZ_TARGETS})
   if(VSING_BUILD_FUZZ)
     add_executable(fuzz_${t} fuzz_${t}.cpp ${_srcs_${t}})
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(fuzz_${t} PRIVATE ${_libs_${t}})
   else()
-    add_executable(fuzz_${t} fuzz_${t}.cpp replay_main.cpp ${_srcs_${t}})
+    add_executable(fuzz_${t} fuzz_${t}.cpp replay_main.cpp)
+    target_link_libraries(fuzz_${t} PRIVATE ${_replay_${t}})
     add_test(NAME fuzz_replay_${t}
              COMMAND fuzz_${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t})
     set_tests_properties(fuzz_replay_${t} PROPERTIES ENVIRONMENT "VSING_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
   endif()
   target_include_directories(fuzz_${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(fuzz_${t} PRIVATE ${_libs_${t}})
 endforeach()
