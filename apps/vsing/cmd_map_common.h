@@ -21,20 +21,8 @@ inline map::SweepOptions sweep_options(int threads, const std::string& shard, lo
   so.max_chunks = max_chunks;
   so.keep_parts = keep_parts;
   if (!shard.empty()) {
-    const auto slash = shard.find('/');
-    int i = -1, n = -1;
-    if (slash != std::string::npos) {
-      try {
-        std::size_t a = 0, b = 0;
-        i = std::stoi(shard.substr(0, slash), &a);
-        n = std::stoi(shard.substr(slash + 1), &b);
-        if (a != slash || b != shard.size() - slash - 1) i = -1;
-      } catch (const std::exception&) {
-        i = -1;
-      }
-    }
-    if (i < 0 || n < 1 || i >= n) throw InputError("command line", 0, "--shard", "expected i/N with 0 <= i < N, found '" + shard + "'");
-    so.shard_index = i, so.shard_count = n;
+    const Shard sh = parse_shard(shard);
+    so.shard_index = sh.index, so.shard_count = sh.count;
   }
   so.pcd = so.ply = so.csv = false;
   std::string f;

@@ -26,19 +26,6 @@ struct ValidateOptions {
   nlohmann::json options;  ///< as given and defaulted (saved in the manifest)
 };
 
-std::pair<int, int> parse_shard(const std::string& s) {
-  const auto slash = s.find('/');
-  try {
-    if (slash == std::string::npos) throw std::invalid_argument("");
-    std::size_t a = 0, b = 0;
-    const int i = std::stoi(s.substr(0, slash), &a), n = std::stoi(s.substr(slash + 1), &b);
-    if (a != slash || b != s.size() - slash - 1 || n < 1 || i < 0 || i >= n) throw std::invalid_argument("");
-    return {i, n};
-  } catch (const std::exception&) {
-    throw InputError("command line", 0, "--shard", "found '" + s + "', expected i/N with 0 <= i < N");
-  }
-}
-
 // Runs the campaign's figures scripts; `add` receives each PNG they wrote (relative to dir) once drawn.
 void figures(const std::filesystem::path& dir, std::function<void(const OutputFile&)> add) {
   run_analysis_script("validate_plots.py", {dir.string()}, [dir, add] {
@@ -157,7 +144,8 @@ void run_validate(const ValidateOptions& o) {
     eo.shard = 0;
     eo.compute = false;  // rank 0 merges what every rank wrote
   } else if (!o.shard.empty()) {
-    std::tie(eo.shard, eo.shards) = parse_shard(o.shard);
+    const Shard sh = parse_shard(o.shard);
+    eo.shard = sh.index, eo.shards = sh.count;
     const auto t0 = std::chrono::steady_clock::now();
     const EngineResult r = run_campaign(c, eo);
     std::cout << "vsing validate: shard " << o.shard << ": " << r.computed_blocks << " blocks computed, "

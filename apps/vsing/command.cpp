@@ -217,6 +217,18 @@ nlohmann::json options_json(const CLI::App& sub) {
   return j;
 }
 
+Shard parse_shard(const std::string& text) {
+  const auto bad = [&] { return InputError("command line", 0, "--shard", "found '" + text + "', expected i/N with 0 <= i < N"); };
+  const auto slash = text.find('/');
+  const auto digits = [](const std::string& t) {
+    return !t.empty() && t.size() <= 9 && std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  if (slash == std::string::npos || !digits(text.substr(0, slash)) || !digits(text.substr(slash + 1))) throw bad();
+  Shard s{std::stoi(text.substr(0, slash)), std::stoi(text.substr(slash + 1))};
+  if (s.count < 1 || s.index >= s.count) throw bad();
+  return s;
+}
+
 bool use_mpi(bool mpi_flag) {
   int ranks = 0;
   bool launched = false;

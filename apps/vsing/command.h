@@ -104,6 +104,13 @@ nlohmann::json options_json(const CLI::App& sub);
 /// Returns true for MPI mode (the build has MPI).
 bool use_mpi(bool mpi_flag);
 
+/// `--shard i/N` of sweep and validate: shard i (0-based) of N, both written as decimal digits only;
+/// anything else is an InputError naming --shard.
+struct Shard {
+  int index = 0, count = 1;
+};
+Shard parse_shard(const std::string& text);
+
 /// Paths of an output directory's own temporaries left by a killed run: removed before writing (not under
 /// MPI, whose ranks may run on other machines).
 void clean_stale_temporaries(const std::filesystem::path& dir);

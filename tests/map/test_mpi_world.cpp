@@ -60,16 +60,16 @@ TEST(MpiWorld, OneProcessIsRankZeroOfOne) {
   EXPECT_FALSE(w.all(false));
 }
 
-// A --shard spec is i/N with 0 <= i < N; anything else is one line naming the option and the spec, exit 1,
+// A --shard spec is i/N with 0 <= i < N in decimal digits (sweep and validate share the parser); anything else is one line naming the option and the spec, exit 1,
 // and no output directory.
 TEST(MpiWorld, BadShardSpecsAreErrorsWithTheirText) {
   TempDir t;
   write_text(t / "P.csv", "X,Y,Z\n0.1,0,0\n-0.05,0.08,0\n-0.07,-0.06,0\n");
   const std::string base = "sweep --points " + q(t / "P.csv") + " --slice z=0.5 --extent=-0.3,0.3,-0.3,0.3 --resolution 5 --no-figures ";
-  for (const std::string s : {"2/2", "-1/2", "1/0", "1", "0/2x"}) {
+  for (const std::string s : {"2/2", "-1/2", "1/0", "1", "0/2x", "+1/2", "1/+2", "0/9999999999"}) {
     const auto r = run_vsing(base + "--shard=" + s + " -o " + q(t / "bad"));
     EXPECT_EQ(r.exit_code, 1) << s << "\n" << r.err;
-    EXPECT_NE(r.err.find("'--shard': expected i/N with 0 <= i < N, found '" + s + "'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("'--shard': found '" + s + "', expected i/N with 0 <= i < N"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(t / "bad")) << s;
   }
   EXPECT_EQ(run_vsing(base + "--shard 1/2 -o " + q(t / "good")).exit_code, 0);
