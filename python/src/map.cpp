@@ -17,8 +17,6 @@
 namespace vsing::py {
 namespace {
 
-nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
 py::dict run_spec(const map::MapSpec& spec, const Scenario& sc, int threads) {
   const EvalContext ctx = make_eval_context(sc);
   const map::SampleEvaluator ev(spec, ctx, sc.camera);
@@ -65,20 +63,20 @@ py::dict run_spec(const map::MapSpec& spec, const Scenario& sc, int threads) {
       if (!(v <= fmax[f])) fmax[f] = v;
     }
   }
-  nlohmann::json s;
-  s["map"] = spec.name;
-  s["samples"] = N;
-  s["valid"] = valid;
-  s["singular"] = singular;
-  s["singular_threshold"] = mj.at("singular_threshold");
+  // The engine's typed summary and its writer; only outputs stays empty (nothing is written).
+  map::MapSummary sm;
+  sm.map = spec.name;
+  sm.samples = N;
+  sm.valid = valid;
+  sm.singular = singular;
+  sm.singular_threshold = mj.at("singular_threshold").get<double>();
+  sm.planar = mj.at("grid").contains("u");
   if (std::isfinite(min_sigma))
-    s["min_sigma_min"] = {{"value", min_sigma}, {"index", min_index}, {"position", {cp[3 * min_index], cp[3 * min_index + 1], cp[3 * min_index + 2]}}};
-  else
-    s["min_sigma_min"] = nullptr;
-  nlohmann::json ranges = nlohmann::json::object();
-  for (std::size_t f = 0; f < nf; ++f) ranges[names[f]] = {num(fmin[f]), num(fmax[f])};
-  s["ranges"] = ranges;
-  s["fields"] = names;
+    sm.min_sigma_min = map::SigmaMinimum{min_sigma, min_index, Vec3(cp[3 * min_index], cp[3 * min_index + 1], cp[3 * min_index + 2])};
+  sm.fields = names;
+  for (std::size_t f = 0; f < nf; ++f) sm.ranges.emplace_back(fmin[f], fmax[f]);
+  nlohmann::json s = map::to_json(sm);
+  s.erase("outputs");
   s["grid"] = mj.at("grid");
   s["orientation"] = mj.at("orientation");
   s["scene"] = map::scene_json(ctx, sc.camera);
