@@ -168,13 +168,17 @@ struct Ldlt6 {
   double inv_d[6];
   bool factor(const Mat6& A, double sigma) {
     double ld[6][6];  // ld[i][k] = l[i][k] d[k]
+#pragma GCC unroll 6
     for (int j = 0; j < 6; ++j) {
       double d = A(j, j) - sigma;
+#pragma GCC unroll 6
       for (int k = 0; k < j; ++k) d -= ld[j][k] * l[j][k];
       if (!(d > 0)) return false;
       inv_d[j] = 1.0 / d;
+#pragma GCC unroll 6
       for (int i = j + 1; i < 6; ++i) {
         double v = A(i, j);
+#pragma GCC unroll 6
         for (int k = 0; k < j; ++k) v -= ld[i][k] * l[j][k];
         ld[i][j] = v;
         l[i][j] = v * inv_d[j];
@@ -184,14 +188,18 @@ struct Ldlt6 {
   }
   Vec6 solve(const Vec6& b) const {
     double y[6];
+#pragma GCC unroll 6
     for (int i = 0; i < 6; ++i) {
       double v = b[i];
+#pragma GCC unroll 6
       for (int k = 0; k < i; ++k) v -= l[i][k] * y[k];
       y[i] = v;
     }
     Vec6 x;
+#pragma GCC unroll 6
     for (int i = 5; i >= 0; --i) {
       double v = y[i] * inv_d[i];
+#pragma GCC unroll 6
       for (int k = i + 1; k < 6; ++k) v -= l[k][i] * x[k];
       x[i] = v;
     }
@@ -204,22 +212,32 @@ void smallest_eigenpair(const Mat6& F, EigenWarmStart& w, double& lambda, Vec6& 
   const double scale = F.cwiseAbs().maxCoeff();
   if (w.valid && scale > 0 && F.allFinite()) {
     const double tol = 64 * std::numeric_limits<double>::epsilon() * scale;
+    // Along a trajectory u moves smoothly: the linear extrapolation 2 u_k − u_{k−1} starts O(h²) away
+    // instead of O(h), which saves inverse-iteration steps; the start only speeds up, the checks below decide.
     Vec6 x = w.u;
+    if (w.has_previous) {
+      const Vec6 p = 2.0 * w.u - w.u_previous;
+      const double np = p.norm();
+      if (np > 0.5 && std::isfinite(np)) x = p / np;
+    }
     Vec6 Fx = F * x;
     double rho = x.dot(Fx), res = (Fx - rho * x).norm();
     bool converged = res <= tol;
     Ldlt6 facs[2];
-    int cur = -1;  // the factorization in use (-1: none yet)
+    int cur = -1;          // the factorization in use (-1: none yet)
+    double shift = 0;      // its shift: F − shift·I is proven positive definite
     double prev_res = res;
     // Shifted inverse iteration: σ = ρ − res is below λ_min when the start is closer to u₁ than the gap;
     // every σ is proven below λ_min by a successful factorization of F − σI, else σ = −tol (F ⪰ 0), so the
     // iteration can only converge to the smallest eigenpair. The shift is renewed (a new factorization)
-    // only while the residual falls slower than 20× per step: along a trajectory one factorization serves.
+    // once after the first step (the residual has then fallen by ~res/gap: the new shift converges in one
+    // or two more steps) and afterwards while the residual falls slower than 20× per step.
     for (int it = 0; it < 8 && !converged; ++it) {
-      if (cur < 0 || res > 0.05 * prev_res) {
+      if (cur < 0 || it == 1 || res > 0.05 * prev_res) {
         const int next = cur == 0 ? 1 : 0;
-        if (facs[next].factor(F, rho - res - tol)) cur = next;
-        else if (cur < 0 && facs[next].factor(F, -tol)) cur = next;
+        const double sigma = rho - res - tol;
+        if (facs[next].factor(F, sigma)) cur = next, shift = sigma;
+        else if (cur < 0 && facs[next].factor(F, -tol)) cur = next, shift = -tol;
         else if (cur < 0) break;  // an earlier proven shift stays in use when a renewed one is not proven
       }
       const Vec6 y = facs[cur].solve(x);
@@ -236,10 +254,15 @@ void smallest_eigenpair(const Mat6& F, EigenWarmStart& w, double& lambda, Vec6& 
     if (converged) {
       // rho is an eigenvalue (within res); it is the smallest when F − (rho − m)I is positive definite. A
       // near-double λ_min (m covers it) leaves u anywhere in the pair's plane, as the full solver would.
+      // The factorization in use proves it already when its shift is ≥ rho − m (F − (rho − m)I is then
+      // F − shift·I plus a non-negative multiple of I); else one more factorization.
       const double m = 2 * res + tol + 1e-9 * std::abs(rho);
-      if (facs[0].factor(F, rho - m)) {
+      if ((cur >= 0 && shift >= rho - m) || facs[0].factor(F, rho - m)) {
         lambda = std::max(0.0, rho);
         u = x;
+        w.u_previous = w.u;
+        w.has_previous = true;
+        if (w.u_previous.dot(x) < 0) w.u_previous = -w.u_previous;  // u and −u are the same eigenvector
         w.u = x;
         ++w.warm_solves;
         return;
@@ -248,6 +271,7 @@ void smallest_eigenpair(const Mat6& F, EigenWarmStart& w, double& lambda, Vec6& 
   }
   full_smallest(F, lambda, u);
   w.u = u;
+  w.has_previous = false;  // the full solver's sign and, after a failed warm start, its vector are new
   w.valid = std::isfinite(lambda) && u.allFinite();
   ++w.full_solves;
 }

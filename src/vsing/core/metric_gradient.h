@@ -47,6 +47,8 @@ MetricGradient metric_gradient(const Features& f, const VecX& s, const MetricSpe
 struct EigenWarmStart {
   bool valid = false;
   Vec6 u = Vec6::Zero();
+  bool has_previous = false;       ///< u_previous holds the eigenvector of the call before (start extrapolation)
+  Vec6 u_previous = Vec6::Zero();
   long warm_solves = 0, full_solves = 0;  ///< how each call was answered (tests, benchmarks)
   long iterations = 0;                    ///< inverse-iteration steps over all warm calls
 };
