@@ -17,6 +17,7 @@ void PositionTask::update(const TaskInput& in, double gain, TaskRows& out) const
   out.J.leftCols<3>().setIdentity();
   out.r = gain * out.e;
   out.degenerate = false;
+  out.identity = true;
 }
 
 std::optional<VecX> PositionTask::quantity(const ServoScene&, const Pose& w_T_c, const Pose& w_T_lin) const {

@@ -8,6 +8,7 @@ void RegularizationTask::update(const TaskInput&, double, TaskRows& out) const {
   out.J.setIdentity(6, 6);
   out.r.setZero(6);
   out.degenerate = false;
+  out.identity = true;
 }
 
 std::optional<VecX> RegularizationTask::quantity(const ServoScene&, const Pose& w_T_c, const Pose& w_T_lin) const {

@@ -40,6 +40,15 @@ void normal_equations(const TaskStack& stack, Mat6& H, Vec6& g) {
   // Row by row: fixed-size rank-one updates (the dynamic-row products cost several times more here).
   for (const auto& t : stack.tasks) {
     const TaskRows& r = *t.rows;
+    if (r.identity) {
+      // Row i is e_i: w e_i e_iᵀ and −r_i w e_i, the terms of the dense update below that are not exact zeros.
+      assert(r.J.isApprox(TaskMat::Identity(r.J.rows(), 6), 0.0));
+      for (int i = 0; i < r.J.rows(); ++i) {
+        H(i, i) += t.weight;
+        g[i] -= r.r[i] * t.weight;
+      }
+      continue;
+    }
     for (int i = 0; i < r.J.rows(); ++i) {
       const Row6 j = r.J.row(i);
       const Row6 wj = t.weight * j;

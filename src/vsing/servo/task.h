@@ -44,6 +44,9 @@ struct TaskRows {
   TaskVec r;
   double metric = std::numeric_limits<double>::quiet_NaN();  ///< active vision: m(F) at this step
   bool degenerate = false;  ///< the task could not be linearized (non-finite values): J = 0, r = 0
+  /// J is the leading rows of the identity (position, regularization): the normal equations then add the
+  /// weight to H's diagonal instead of a dense rank-one update per row (the same numbers, exact zeros skipped).
+  bool identity = false;
 };
 
 /// A task: what it measures and how it asks for its rate, nothing about its weight (the stack entry's).
