@@ -19,11 +19,15 @@ ALLOWLIST = {
     # Type aliases and the error base classes, no behaviour of their own; BehindCameraError's text and
     # fields are checked in tests/core/test_projection.cpp where it is thrown.
     "core/types.h": "aliases and error classes: checked where they are used (test_projection.cpp)",
+    # Pure interfaces of the servo (no code of their own): every task and constraint implementing them is run
+    # through the finite-difference tester of tests/support/check_servo_rows.h.
+    "servo/constraint.h": "interface: exercised by tests/servo/test_{velocity_bounds,fov_constraint,"
+                          "lambda_min_constraint}.cpp through tests/support/check_servo_rows.h",
+    "servo/task.h": "interface: exercised by tests/servo/test_{visual,active_vision,position,regularization}_task.cpp "
+                    "through tests/support/check_servo_rows.h",
     # Test files being written on other branches of the same change; delete each entry once its file lands.
     "servo/config.h": "test file pending (servo branch)",
-    "servo/controller.h": "test file pending (servo branch)",
     "servo/output.h": "test file pending (servo branch)",
-    "servo/p3p.h": "test file pending (servo branch)",
     "servo/solver.h": "test file pending (servo branch)",
     "reconstruct/compare.h": "test file pending (results branch)",
     "reconstruct/isolated.h": "test file pending (results branch)",
