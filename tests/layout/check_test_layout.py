@@ -26,9 +26,7 @@ ALLOWLIST = {
     "servo/task.h": "interface: exercised by tests/servo/test_{visual,active_vision,position,regularization}_task.cpp "
                     "through tests/support/check_servo_rows.h",
     # Test files being written on other branches of the same change; delete each entry once its file lands.
-    "servo/config.h": "test file pending (servo branch)",
     "servo/output.h": "test file pending (servo branch)",
-    "servo/solver.h": "test file pending (servo branch)",
     "reconstruct/compare.h": "test file pending (results branch)",
     "reconstruct/isolated.h": "test file pending (results branch)",
     "temporal/report.h": "test file pending (results branch)",

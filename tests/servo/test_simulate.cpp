@@ -29,20 +29,6 @@ Summary run(const std::string& name) {
   ADD_FAILURE() << "no experiment " << name;
   return {};
 }
-std::string paper_yaml_with(const std::string& servo_section) {
-  return "name: t\npoints:\n  - [0.10, 0.00, 0.0]\n  - [-0.05, 0.08, 0.0]\n  - [-0.07, -0.06, 0.0]\n" + servo_section;
-}
-std::string bad_input_message(const std::string& servo_section) {
-  try {
-    parse_servo_plan(parse_scenario(paper_yaml_with(servo_section), "bad.yaml"));
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-const char* kBase =
-    "servo:\n  dt: 0.01\n  start: {centre: [0.3, 0.04, 0.5]}\n  desired: {centre: [-0.28, -0.04, 0.5]}\n"
-    "  experiments:\n    - name: a\n      controller:\n";
 }  // namespace
 
 // Expected numbers: measured with this scenario when it was designed (docs/performance.md, measured results); the tolerances
@@ -155,28 +141,6 @@ TEST(ServoSimulate, SeededNoiseIsDeterministic) {
   const auto a = simulate(sim, start), b = simulate(sim, start);
   ASSERT_EQ(a.trajectory.steps.size(), b.trajectory.steps.size());
   EXPECT_EQ(a.trajectory.steps.back().w_T_c.w_c, b.trajectory.steps.back().w_T_c.w_c);
-}
-
-TEST(ServoConfig, BadInputGetsAClearMessage) {
-  const std::string base = kBase;
-  EXPECT_NE(bad_input_message(base + "        visual: {weight: -1}\n").find("servo.experiments[0].controller.visual.weight"), std::string::npos);
-  EXPECT_NE(bad_input_message(base + "        visual: {gain: -2}\n").find(">= 0"), std::string::npos);
-  EXPECT_NE(bad_input_message(base + "        active_vision: {metric: entropy}\n").find("unknown metric 'entropy'"), std::string::npos);
-  // The choices are named after what they do; the old spelling "paper" is still accepted (and said so).
-  EXPECT_NE(bad_input_message(base + "        active_vision: {derivative: half}\n").find("expected one of depth_held, full (old spelling: paper)"), std::string::npos);
-  EXPECT_NE(bad_input_message(base + "        active_vision: {normalization: unit}\n").find("expected one of proportional, log_rate"), std::string::npos);
-  EXPECT_EQ(bad_input_message(base + "        active_vision: {derivative: paper, normalization: paper}\n"), "(no error)");
-  EXPECT_NE(bad_input_message(base + "        kind: magic\n").find("unknown controller kind"), std::string::npos);
-  EXPECT_NE(bad_input_message(base + "        visul: {}\n").find("unknown field"), std::string::npos);
-  EXPECT_NE(bad_input_message(base + "        priorities: [visual, dance]\n").find("unknown task 'dance'"), std::string::npos);
-  const std::string dt0 = "servo:\n  dt: 0\n  start: {centre: [0.3, 0.04, 0.5]}\n  desired: {centre: [-0.28, -0.04, 0.5]}\n"
-                          "  experiments:\n    - name: a\n      controller: {}\n";
-  EXPECT_NE(bad_input_message(dt0).find("servo.dt"), std::string::npos);
-  const std::string behind = "servo:\n  start: {centre: [0.3, 0.04, 0.5]}\n  desired: {centre: [0.0, 0.0, 0.5], look_at: [0, 0, 1]}\n"
-                             "  experiments:\n    - name: a\n      controller: {}\n";
-  const std::string m = bad_input_message(behind);
-  EXPECT_NE(m.find("behind the camera"), std::string::npos) << m;
-  EXPECT_NE(m.find("servo.desired"), std::string::npos) << m;
 }
 
 namespace {
