@@ -12,7 +12,6 @@
 #include "support/run_command.h"
 #include "vsing/core/interaction.h"
 #include "vsing/core/metrics.h"
-#include "vsing/reconstruct/isolated.h"
 
 #include "vsing/io/scenario.h"
 #include "vsing/reconstruct/compare.h"
@@ -246,38 +245,6 @@ TEST(WriteReconstruction, FilesAndDistanceFields) {
   EXPECT_EQ(j["result"]["fit"], "nlopt_polish");
   EXPECT_LE(j["result"]["vs_analytic"]["radius_error_rel"].get<double>(), 1e-4);
   EXPECT_TRUE(std::filesystem::exists(tmp / "cylinder_mesh.off"));
-}
-
-TEST(Isolated, ThreePointMinimaAreOnTheCylinder) {
-  // The detector on a case with a known answer: with three points every refined minimum is singular and
-  // on the analytic cylinder.
-  AutoBoxOptions o;
-  o.cells = 12;
-  const IsolatedReport rep = find_isolated_singularities(kDefault, auto_box(kDefault, o));
-  const Cylinder cyl = singularity_cylinder(kDefault);
-  ASSERT_FALSE(rep.minima.empty());
-  EXPECT_TRUE(rep.minima.front().singular);
-  EXPECT_LE(std::abs(cyl.signed_distance(rep.minima.front().position)), 1e-6 * cyl.radius);
-}
-
-TEST(Isolated, FourPointsReportWhatIsThere) {
-  const Points3 p = {Vec3(0.1, 0, 0), Vec3(-0.05, 0.08, 0), Vec3(-0.07, -0.06, 0), Vec3(0.02, -0.09, 0.01)};
-  AutoBoxOptions o;
-  o.cells = 12;
-  const IsolatedReport rep = find_isolated_singularities(p, auto_box_any(p, o));
-  ASSERT_FALSE(rep.minima.empty());
-  const nlohmann::json j = to_json(rep);
-  EXPECT_FALSE(j["cylinder_expected"].get<bool>());
-  // Each reported value is σ_min/σ_max of the 8×6 L at the reported look-at pose (independent SVD).
-  const Vec3 c = (p[0] + p[1] + p[2] + p[3]) / 4.0;
-  for (const auto& m : rep.minima) {
-    const Features f = observe(look_at(m.position, c), p, -1e300);
-    Eigen::JacobiSVD<MatX6> svd(interaction_matrix(f));
-    const VecX sv = svd.singularValues();
-    EXPECT_NEAR(m.ratio, sv[5] / sv[0], 1e-12);
-    EXPECT_EQ(m.singular, m.ratio <= 1e-7);
-  }
-  std::cerr << "4 points: " << j.dump() << "\n";
 }
 
 TEST(Reconstruct, SameReportForAnyThreadCount) {
