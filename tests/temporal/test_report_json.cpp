@@ -1,6 +1,5 @@
-// The typed temporal summary and its JSON (temporal_summary.json), from a hand-made four-step result whose
-// extremes, crossings and Monte Carlo means a reader can check: step 1 is on the cylinder (single image
-// infinite), steps 2–3 are near it.
+// The JSON of the typed temporal summary (temporal_summary.json), from the hand-made four-step result of
+// four_step_result.h (the typed fields themselves: test_report.cpp).
 #include "vsing/temporal/report_json.h"
 
 #include <gtest/gtest.h>
@@ -8,68 +7,11 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "four_step_result.h"
+
 using namespace vsing;
 using namespace vsing::temporal;
-
-namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-TemporalResult four_steps(bool with_mc) {
-  TemporalResult r;
-  r.N = 4;
-  r.t = {0, 1, 2, 3};
-  r.cyl_distance = {0.5, 0.0, -0.05, -0.3};
-  r.centre.assign(4, Vec3::Zero());
-  r.observed.assign(4, 1);
-  r.single = {{2, 1, 1.5}, {kInf, kInf, kInf}, {8, 1, 6}, {3, 1, 2}};
-  r.batch = {{1, 1, 0.5}, {2, 1, 1}, {2, 1, 1.5}, {1, 1, 0.75}};
-  r.filter = r.batch;
-  r.window = r.batch;
-  r.crossings = {1};
-  r.factor_nonzeros = 123;
-  if (with_mc) {
-    r.mc = {{1.1, 0, 0}, {2.0, 0, 0}, {2.4, 0, 0}, {0.9, 0, 0}};
-    r.mc_failed = 2;
-  }
-  r.seconds_factor = 0.5;
-  return r;
-}
-
-TemporalOptions options() {
-  TemporalOptions o;
-  o.prior.kind = MotionPrior::ConstantVelocity;
-  o.prior.q_trans = 1e-4, o.prior.q_rot = 2e-4;
-  o.window = 3;
-  o.monte_carlo = 50;
-  o.seed = 7;
-  return o;
-}
-}  // namespace
-
-TEST(TemporalSummary, TypedFieldsFromTheResult) {
-  const TemporalSummary s = temporal_summary(four_steps(true), options(), 1e-3, 0.1);
-  EXPECT_EQ(s.steps, 4);
-  EXPECT_EQ(s.prior, MotionPrior::ConstantVelocity);
-  ASSERT_EQ(s.crossings.size(), 1u);
-  EXPECT_EQ(s.crossings[0].step, 1);
-  EXPECT_EQ(s.crossings[0].single_trace, kInf);
-  EXPECT_DOUBLE_EQ(s.crossings[0].batch_trace, 2.0);
-  // Single image: one infinite step; the largest finite trace is 8 at t = 2, the largest finite λ_max 6.
-  EXPECT_EQ(s.single.infinite_steps, 1u);
-  ASSERT_TRUE(s.single.max_trace.has_value());
-  EXPECT_DOUBLE_EQ(*s.single.max_trace, 8.0);
-  EXPECT_DOUBLE_EQ(*s.single.max_trace_t, 2.0);
-  EXPECT_DOUBLE_EQ(s.single.max_lambda_max_finite, 6.0);
-  // max over finite steps of single / batch: 2/1, 8/2, 3/1 → 4.
-  EXPECT_DOUBLE_EQ(s.max_single_over_batch_trace_finite, 4.0);
-  // Monte Carlo, exclusion 0.1: away = steps 0 and 3 (ratios 1.1, 0.9 → mean 1), near = 1 and 2 (1.0, 1.2 → 1.1).
-  ASSERT_TRUE(s.monte_carlo.has_value());
-  EXPECT_EQ(s.monte_carlo->steps_away, 2);
-  EXPECT_EQ(s.monte_carlo->steps_near, 2);
-  EXPECT_NEAR(*s.monte_carlo->mean_trace_ratio_away, 1.0, 1e-14);
-  EXPECT_NEAR(*s.monte_carlo->mean_trace_ratio_near, 1.1, 1e-14);
-  EXPECT_EQ(s.monte_carlo->failed, 2);
-}
+using namespace vsing::temporal::test;
 
 TEST(TemporalSummary, JsonKeysAndValues) {
   const TemporalSummary s = temporal_summary(four_steps(true), options(), 1e-3, 0.1);
