@@ -25,12 +25,6 @@ ALLOWLIST = {
                           "lambda_min_constraint}.cpp through tests/support/check_servo_rows.h",
     "servo/task.h": "interface: exercised by tests/servo/test_{visual,active_vision,position,regularization}_task.cpp "
                     "through tests/support/check_servo_rows.h",
-    # Test files being written on other branches of the same change; delete each entry once its file lands.
-    "servo/output.h": "test file pending (servo branch)",
-    "reconstruct/compare.h": "test file pending (results branch)",
-    "reconstruct/isolated.h": "test file pending (results branch)",
-    "temporal/report.h": "test file pending (results branch)",
-    "validate/outputs.h": "test file pending (results branch)",
 }
 
 
