@@ -9,7 +9,7 @@
 
 #include "command.h"
 #include "vsing/io/atomic_file.h"
-#include "vsing/servo/output.h"
+#include "vsing/servo/output_json.h"
 
 namespace vsing::app {
 namespace {

@@ -2,7 +2,7 @@
 // (parsed by the `servo` section's controller parser), as per-step arrays and the summary.json numbers.
 #include "common.h"
 #include "vsing/servo/config.h"
-#include "vsing/servo/output.h"
+#include "vsing/servo/output_json.h"
 
 namespace vsing::py {
 namespace {

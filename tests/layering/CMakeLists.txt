@@ -1,8 +1,7 @@
 # Layering: no library header outside io/ includes nlohmann/json or yaml-cpp (check_headers.cmake), and the
 # check itself fails on a fixture tree that breaks the rule.
-# servo/output.h still declares servo's JSON writers; it is the one header not checked.
 add_test(NAME Layering.NoJsonOrYamlInLibraryHeaders
-  COMMAND ${CMAKE_COMMAND} -DSRC_DIR=${PROJECT_SOURCE_DIR}/src/vsing "-DALLOW=servo/output.h"
+  COMMAND ${CMAKE_COMMAND} -DSRC_DIR=${PROJECT_SOURCE_DIR}/src/vsing
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_headers.cmake)
 # The fixture: area/leaks.h includes nlohmann/json.hpp and area/result_json.h yaml-cpp (both refused),
 # area/clean_json.h the forward declaration and io/reader.h yaml-cpp (both allowed).

@@ -13,4 +13,5 @@ vsing_add_test(test_servo_cmd SOURCES test_cmd_servo.cpp LIBS vsing::servo nlohm
 add_dependencies(test_servo_cmd vsing)
 # Its own binary: it replaces the global operator new to count allocations.
 vsing_add_test(test_servo_step_allocation SOURCES test_step_allocation.cpp LIBS vsing::servo)
-vsing_add_test(test_servo_output SOURCES test_output.cpp LIBS vsing::servo nlohmann_json::nlohmann_json)
+vsing_add_test(test_servo_output SOURCES test_output.cpp LIBS vsing::servo)
+vsing_add_test(test_servo_output_json SOURCES test_output_json.cpp LIBS vsing::servo nlohmann_json::nlohmann_json)

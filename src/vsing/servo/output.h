@@ -1,12 +1,11 @@
 // Files of a servo run: the per-step CSV, the trajectory as a point cloud (PLY/PCD) and as a TUM file, and
-// the JSON summary. All atomic.
+// the typed report of an experiment (its JSON is in output_json.h). All atomic.
 #pragma once
 
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
-#include <nlohmann/json.hpp>
 
 #include "vsing/export/point_cloud.h"
 #include "vsing/servo/config.h"
@@ -20,12 +19,6 @@ void write_steps_csv(const std::filesystem::path& file, const Trajectory& tr);
 void write_tum(const std::filesystem::path& file, const Trajectory& tr);
 /// Camera centres with fields t, e_norm, v_norm, vc_norm, sigma_min, trace_F, det_F, lambda_min_F, cyl_distance.
 PointCloud trajectory_cloud(const Trajectory& tr);
-/// The summary's numbers (converged, final error, crossings, min |distance|, min σ_min, peaks, solution, ...).
-nlohmann::json summary_json(const Summary& s);
-/// The controller, resolved (every option).
-nlohmann::json controller_json(const ControllerConfig& c);
-/// Events as a JSON array.
-nlohmann::json events_json(const Trajectory& tr);
 
 /// One row of an experiment's active-vision variants table.
 struct VariantRow {
@@ -34,7 +27,7 @@ struct VariantRow {
   Summary summary;
 };
 
-/// What `vsing servo` reports for one experiment (its summary.json): the experiment, the resolved
+/// What `vsing servo` reports for one experiment (its summary.json, written by output_json.h): the experiment, the resolved
 /// controller and simulation settings, the run's summary and events, and the variants table when run.
 struct ExperimentReport {
   std::string experiment, description;
@@ -47,8 +40,5 @@ struct ExperimentReport {
   int variants_succeeding() const;  ///< variants that avoid and reach the desired pose
 };
 
-/// The report as summary.json: experiment, description, controller, sim, summary, events and, with the
-/// variants, variants (one object per row), variants_avoiding, variants_succeeding.
-nlohmann::json experiment_json(const ExperimentReport& r);
 
 }  // namespace vsing::servo

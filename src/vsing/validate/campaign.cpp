@@ -7,7 +7,7 @@
 #include <set>
 
 #include "vsing/servo/config.h"
-#include "vsing/servo/output.h"
+#include "vsing/servo/output_json.h"
 
 namespace vsing::validate {
 

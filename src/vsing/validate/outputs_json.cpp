@@ -4,7 +4,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "vsing/servo/output.h"
+#include "vsing/servo/output_json.h"
 
 namespace vsing::validate {
 
