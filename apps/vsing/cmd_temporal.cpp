@@ -9,6 +9,7 @@
 #include "vsing/temporal/options.h"
 #include "vsing/temporal/report.h"
 #include "vsing/temporal/report_json.h"
+#include "vsing/temporal/smoother.h"
 #include "vsing/temporal/trajectory.h"
 
 namespace vsing::app {
@@ -71,15 +72,6 @@ TemporalSummary analyze_to_dir(const Trajectory& traj, const EvalContext& ctx, c
                           if (manifest) manifest->add_output(rel + "temporal.png", "png", "single-image vs temporal uncertainty, cylinder crossings marked");
                         });
   return s;
-}
-
-// The Monte Carlo check keeps every run's error along the trajectory (a Vec6 per step): refused up front
-// when that does not fit in memory.
-void check_monte_carlo_memory(int runs, std::size_t steps, const std::string& where, const std::string& field) {
-  const double bytes = static_cast<double>(runs) * (48.0 * static_cast<double>(steps) + 64.0);
-  const double fit = std::floor(memory_limit() / (48.0 * static_cast<double>(steps) + 64.0));
-  check_memory(where, field, bytes, std::to_string(runs) + " runs x " + std::to_string(steps) + " steps",
-               field + " <= " + std::to_string(static_cast<long long>(fit)));
 }
 
 void run_temporal(const TemporalCliOptions& o) {

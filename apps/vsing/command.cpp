@@ -165,39 +165,6 @@ std::string default_text(double v) {
   return std::to_string(v);
 }
 
-std::string human_bytes(double b) {
-  const char* unit[] = {"B", "KB", "MB", "GB", "TB", "PB", "EB"};
-  int u = 0;
-  while (b >= 1000 && u < 6) b /= 1000, ++u;
-  char s[64];
-  std::snprintf(s, sizeof s, u ? "%.1f %s" : "%.0f %s", b, unit[u]);
-  return s;
-}
-
-double memory_limit() {
-  double limit = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
-  if (const char* e = std::getenv("VSING_MEMORY_LIMIT")) {
-    char* end = nullptr;
-    double v = std::strtod(e, &end);
-    const std::string suffix = end ? std::string(end) : std::string();
-    if (suffix == "K" || suffix == "k") v *= 1e3;
-    else if (suffix == "M" || suffix == "m") v *= 1e6;
-    else if (suffix == "G" || suffix == "g") v *= 1e9;
-    else if (!suffix.empty()) v = -1;
-    if (!(v > 0)) throw InputError("environment", 0, "VSING_MEMORY_LIMIT", std::string("found '") + e + "', expected a size such as 2G, 500M or 1000000");
-    limit = std::min(limit > 0 ? limit : v, v);
-  }
-  return limit;
-}
-
-void check_memory(const std::string& where, const std::string& field, double bytes, const std::string& what, const std::string& expected) {
-  const double limit = memory_limit();
-  if (limit > 0 && bytes > limit)
-    throw InputError(where, 0, field,
-                     "needs about " + human_bytes(bytes) + " of memory (" + what + ") but " + human_bytes(limit) +
-                         " are available, expected " + expected);
-}
-
 nlohmann::json options_json(const CLI::App& sub) {
   nlohmann::json j = nlohmann::json::object();
   for (const CLI::Option* o : sub.get_options()) {

@@ -15,6 +15,7 @@
 
 #include "figures.h"  // run_analysis_script(), the bridge to analysis/
 #include "vsing/io/manifest.h"
+#include "vsing/io/memory_budget.h"  // check_memory(), human_bytes() for the commands
 #include "vsing/io/scenario.h"
 
 namespace vsing::app {
@@ -85,16 +86,8 @@ CLI::Validator integer_at_least(long long lo);      ///< an integer >= lo
 CLI::Validator integer_in(long long lo, long long hi);  ///< an integer in [lo, hi]
 CLI::Validator one_of(std::vector<std::string> names);  ///< one of these words
 
-/// Refuses a request whose estimated memory `bytes` exceeds the machine's (physical memory, or
-/// $VSING_MEMORY_LIMIT, e.g. "2G"): throws InputError(where, field, ...) with the estimate,
-/// `what` (e.g. "3.6e9 grid nodes") and `expected` (e.g. "--cells <= 1200").
-void check_memory(const std::string& where, const std::string& field, double bytes, const std::string& what, const std::string& expected);
-/// The memory limit check_memory() applies, in bytes.
-double memory_limit();
 /// A default for --help: the shortest text that reads back as `v` ("1e-3", "0.5").
 std::string default_text(double v);
-/// "29.1 GB".
-std::string human_bytes(double bytes);
 
 /// The options of a parsed subcommand, given or defaulted, as JSON (saved in each output's manifest).
 nlohmann::json options_json(const CLI::App& sub);

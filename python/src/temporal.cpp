@@ -10,6 +10,7 @@
 #include "vsing/temporal/options.h"
 #include "vsing/temporal/report.h"
 #include "vsing/temporal/report_json.h"
+#include "vsing/temporal/smoother.h"
 #include "vsing/temporal/trajectory.h"
 
 namespace vsing::py {
@@ -141,6 +142,8 @@ py::dict run_temporal(const py::object& t_obj, const py::object& poses_obj, cons
   if (given(seed_obj, seed, "seed")) opt.seed = seed;
   try {
     opt.validate();
+    // Every run's error is kept: refused before the first run when that cannot fit (as --monte-carlo).
+    check_monte_carlo_memory(opt.monte_carlo, traj.size(), "arguments", "monte_carlo");
   } catch (const InputError& e) {
     throw ArgumentError(e.field() + ": " + e.message());  // the field is the argument's name
   }

@@ -182,7 +182,7 @@ def test_generated_trajectories_equal_vsing_run(tmp_path, vsing_bin):
     assert len(vsing.temporal("around", POINTS, sigma=1e-3).crossings) == 0
 
 
-def test_temporal_of_a_trajectory_and_bad_arguments():
+def test_temporal_of_a_trajectory_and_bad_arguments(monkeypatch):
     c = POINTS.mean(axis=0)
     tr = vsing.simulate(POINTS, vsing.look_at(np.array([[0.3, 0.04, 0.5]]), c)[0],
                         vsing.look_at(np.array([[0.2, -0.1, 0.5]]), c)[0], duration=1.0)
@@ -216,6 +216,17 @@ def test_temporal_of_a_trajectory_and_bad_arguments():
         vsing.temporal((t, poses), POINTS, sigma=0)
     with pytest.raises(ValueError, match=r"points: the temporal analysis needs exactly three points, got 4"):
         vsing.temporal((t, poses), vsing.Scenario.from_points(np.vstack([POINTS, [[0, 0, 0.1]]])))
+    # The Monte Carlo keeps every run's error (48 bytes a step + 64 a run): refused up front, as --monte-carlo.
+    with pytest.raises(ValueError, match=r"monte_carlo: needs about 1\.1 TB of memory \(2000000000 runs x 10 steps\)"):
+        vsing.temporal((t, poses), POINTS, monte_carlo=2_000_000_000)
+    with monkeypatch.context() as m:
+        m.setenv("VSING_MEMORY_LIMIT", "1M")  # 1e6 / (48 * 10 + 64) = 1838.2 runs fit
+        with pytest.raises(ValueError, match=r"monte_carlo: needs about 5\.4 MB of memory \(10000 runs x 10 steps\) "
+                                             r"but 1\.0 MB are available, expected monte_carlo <= 1838$"):
+            vsing.temporal((t, poses), POINTS, monte_carlo=10000)
+        m.setenv("VSING_MEMORY_LIMIT", "lots")
+        with pytest.raises(ValueError, match=r"VSING_MEMORY_LIMIT: found 'lots', expected a size such as 2G"):
+            vsing.temporal((t, poses), POINTS, monte_carlo=1)
     with pytest.raises(vsing.InputError) as e:
         vsing.temporal((t, poses), POINTS, options={"window": 0})
     assert e.value.field == "temporal.window" and e.value.line is None

@@ -1,12 +1,15 @@
 // The Gauss–Newton smoother: exact data gives the truth back; Monte Carlo covariance against the marginal
-// blocks of J⁻¹ (Cramér–Rao) away from the cylinder; the same numbers for any thread count.
+// blocks of J⁻¹ (Cramér–Rao) away from the cylinder; the same numbers for any thread count; its memory check.
 #include "vsing/temporal/smoother.h"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <cstdlib>
+
 #include "temporal_fixture.h"
 #include "vsing/core/projection.h"
+#include "vsing/io/input_error.h"
 #include "vsing/temporal/selected_inverse.h"
 
 using namespace vsing;
@@ -85,4 +88,21 @@ TEST(TemporalSmoother, MonteCarloIsIndependentOfTheThreadCount) {
     b = monte_carlo_smoother(traj.w_T_c, traj.t, pts, s, PriorOptions{}, 16, 9);
   }
   for (int k = 0; k < traj.size(); ++k) EXPECT_EQ(a.error_moment[k], b.error_moment[k]);  // bitwise
+}
+
+// The Monte Carlo keeps every run's error (a Vec6 of 48 bytes per step, 64 bytes per run): a count that
+// cannot fit is refused before the first run, with the largest that fits (1e6 / 544 = 1838.2).
+TEST(TemporalSmoother, AMonteCarloThatCannotFitIsRefusedUpFront) {
+  EXPECT_DOUBLE_EQ(monte_carlo_bytes(10000, 10), 10000 * (48.0 * 10 + 64));
+  ::setenv("VSING_MEMORY_LIMIT", "1M", 1);
+  EXPECT_NO_THROW(check_monte_carlo_memory(1838, 10, "s.yaml", "temporal.monte_carlo"));
+  try {
+    check_monte_carlo_memory(10000, 10, "s.yaml", "temporal.monte_carlo");
+    ADD_FAILURE() << "10000 runs fitted in 1 MB";
+  } catch (const vsing::InputError& e) {
+    EXPECT_EQ(e.field(), "temporal.monte_carlo");
+    EXPECT_EQ(e.message(), "needs about 5.4 MB of memory (10000 runs x 10 steps) but 1.0 MB are available, "
+                           "expected temporal.monte_carlo <= 1838");
+  }
+  ::unsetenv("VSING_MEMORY_LIMIT");
 }

@@ -15,6 +15,7 @@
 #include "vsing/io/input_error.h"
 #include "vsing/io/input_file.h"
 #include "vsing/io/manifest.h"
+#include "vsing/io/memory_budget.h"
 #include "vsing/io/progress.h"
 #include "vsing/io/thread_count.h"
 #include "vsing/map/map_spec_json.h"
@@ -287,15 +288,6 @@ MapSize map_size(const MapSpec& spec, const SweepOptions& opts) {
   z.part_bytes = 4 * values;
   z.output_bytes = (opts.pcd ? 4 * values : 0) + (opts.ply ? 4 * values : 0) + (opts.csv ? 12 * values : 0);
   return z;
-}
-
-std::string human_bytes(double b) {
-  const char* units[] = {"B", "kB", "MB", "GB", "TB", "PB"};
-  int u = 0;
-  while (b >= 1000 && u < 5) b /= 1000, ++u;
-  char buf[32];
-  std::snprintf(buf, sizeof buf, u ? "%.1f %s" : "%.0f %s", b, units[u]);
-  return buf;
 }
 
 namespace {

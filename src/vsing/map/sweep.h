@@ -35,8 +35,6 @@ struct MapSize {
   std::uint64_t samples = 0, chunks = 0, part_bytes = 0, output_bytes = 0;
 };
 MapSize map_size(const MapSpec& spec, const SweepOptions& opts);
-/// "12.3 MB", "4.0 TB": a size for messages.
-std::string human_bytes(double bytes);
 
 /// The sample of smallest σ_min among the valid ones (ties: the first).
 struct SigmaMinimum {

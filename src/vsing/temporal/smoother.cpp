@@ -3,7 +3,10 @@
 
 #include <tbb/parallel_for.h>
 
+#include <cmath>
+
 #include "vsing/core/interaction.h"
+#include "vsing/io/memory_budget.h"
 #include "vsing/temporal/se3_jacobians.h"
 #include "vsing/temporal/selected_inverse.h"
 
@@ -163,6 +166,16 @@ MonteCarloResult monte_carlo_smoother(const std::vector<Pose>& truth, const std:
   }
   for (auto& M : mc.error_moment) M /= std::max(good, 1);
   return mc;
+}
+
+double monte_carlo_bytes(int runs, std::size_t steps) {
+  return static_cast<double>(runs) * (48.0 * static_cast<double>(steps) + 64.0);  // + a vector header and flag per run
+}
+
+void check_monte_carlo_memory(int runs, std::size_t steps, const std::string& where, const std::string& field) {
+  const double fit = std::floor(memory_limit() / monte_carlo_bytes(1, steps));
+  check_memory(where, field, monte_carlo_bytes(runs, steps), std::to_string(runs) + " runs x " + std::to_string(steps) + " steps",
+               field + " <= " + std::to_string(static_cast<long long>(fit)));
 }
 
 }  // namespace vsing::temporal

@@ -2,8 +2,10 @@
 // through CHOLMOD) and its Monte Carlo check against the marginal blocks of J⁻¹.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "vsing/temporal/batch_information.h"
@@ -52,5 +54,11 @@ struct MonteCarloResult {
 MonteCarloResult monte_carlo_smoother(const std::vector<Pose>& truth, const std::vector<double>& t,
                                       const Points3& w_points, const VecX& s, const PriorOptions& opt, int runs,
                                       std::uint64_t seed, double z_min = 1e-9);
+
+/// The memory monte_carlo_smoother keeps: every run's error along the trajectory (a Vec6 per step), in bytes.
+double monte_carlo_bytes(int runs, std::size_t steps);
+/// Refuses, before any run, `runs` whose monte_carlo_bytes() exceed memory_limit(): an InputError at
+/// (where, field) with the estimate and the largest count that fits (`field <= K`).
+void check_monte_carlo_memory(int runs, std::size_t steps, const std::string& where, const std::string& field);
 
 }  // namespace vsing::temporal
