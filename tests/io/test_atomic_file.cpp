@@ -84,6 +84,6 @@ TEST(AtomicFile, RemovesOnlyStaleTemporaries) {
   EXPECT_EQ(remove_stale_temporaries(d.path), 2);
   EXPECT_FALSE(std::filesystem::exists(d / "a.csv.tmp-99999999"));
   EXPECT_FALSE(std::filesystem::exists(d / "b.pcd.tmp-99999998"));
-  for (const std::string f : {live, std::string("keep.csv"), std::string("notes.tmp-x"), std::string("c.tmp-123abc")})
+  for (const std::string& f : {live, std::string("keep.csv"), std::string("notes.tmp-x"), std::string("c.tmp-123abc")})
     EXPECT_TRUE(std::filesystem::exists(d / f)) << f;
 }
