@@ -2,10 +2,12 @@
 #include "common.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <thread>
 
 #include "vsing/io/input_error.h"
+#include "vsing/io/thread_count.h"
 
 namespace vsing::py {
 
@@ -77,14 +79,10 @@ PoseArray poses_arg(const py::handle& obj, const std::string& name, bool check_f
                         shape_str(a));
   }
   if (!check_finite) return p;
-  if (p.single) {
-    require_finite(a, name);
-  } else {
-    const double* d = a.data();
-    const std::size_t row = p.matrix ? 16 : 7;
-    for (std::size_t i = 0; i < p.size * row; ++i)
-      if (!std::isfinite(d[i])) throw ArgumentError(name + "[" + std::to_string(i / row) + "]: expected finite numbers, found " + num(d[i]));
-  }
+  const double* d = a.data();
+  const std::size_t row = p.matrix ? 16 : 7;
+  for (std::size_t i = 0; i < p.size * row; ++i)
+    if (!std::isfinite(d[i])) throw ArgumentError(p.where(i / row, name) + ": expected finite numbers, found " + num(d[i]));
   return p;
 }
 
@@ -133,7 +131,20 @@ void pose_row(const Pose& p, double* o) {
   o[0] = p.w_c.x(), o[1] = p.w_c.y(), o[2] = p.w_c.z(), o[3] = q.w(), o[4] = q.x(), o[5] = q.y(), o[6] = q.z();
 }
 
-YAML::Node to_yaml(const py::handle& obj) {
+namespace {
+// The path of the value being converted, as a vector (formatted only for an error message).
+std::string path_str(const std::vector<std::string>& path, const std::string& where) {
+  std::string s = where;
+  for (const auto& p : path) s += (p[0] == '[' || s.empty()) ? p : "." + p;
+  return s.empty() ? "value" : s;
+}
+
+YAML::Node to_yaml_at(const py::handle& obj, std::vector<std::string>& path, const std::string& where) {
+  if (path.size() > static_cast<std::size_t>(kMaxYamlDepth)) {
+    path.resize(4);  // enough to find it; a dict that contains itself would give an endless name
+    throw ArgumentError(path_str(path, where) + "...: nested deeper than " + std::to_string(kMaxYamlDepth) +
+                        " levels, expected a YAML-like tree (does a dict or list contain itself?)");
+  }
   if (obj.is_none()) return YAML::Node(YAML::NodeType::Null);
   if (py::isinstance<py::bool_>(obj)) return YAML::Node(obj.cast<bool>() ? "true" : "false");
   if (py::isinstance<py::int_>(obj)) return YAML::Node(std::string(py::str(obj)));
@@ -141,23 +152,39 @@ YAML::Node to_yaml(const py::handle& obj) {
   if (py::isinstance<py::str>(obj)) return YAML::Node(obj.cast<std::string>());
   if (py::isinstance<py::dict>(obj)) {
     YAML::Node n(YAML::NodeType::Map);
-    for (const auto& kv : obj.cast<py::dict>()) n[std::string(py::str(kv.first))] = to_yaml(kv.second);
+    for (const auto& kv : obj.cast<py::dict>()) {
+      const std::string key = py::str(kv.first);
+      path.push_back(key.empty() ? "''" : key);
+      n[key] = to_yaml_at(kv.second, path, where);
+      path.pop_back();
+    }
     return n;
   }
-  if (py::isinstance<py::array>(obj)) return to_yaml(obj.attr("tolist")());
-  if (py::hasattr(obj, "item") && py::hasattr(obj, "dtype")) return to_yaml(obj.attr("item")());  // numpy scalar
+  if (py::isinstance<py::array>(obj)) return to_yaml_at(obj.attr("tolist")(), path, where);
+  if (py::hasattr(obj, "item") && py::hasattr(obj, "dtype")) return to_yaml_at(obj.attr("item")(), path, where);  // numpy scalar
   if (py::isinstance<py::list>(obj) || py::isinstance<py::tuple>(obj)) {
     YAML::Node n(YAML::NodeType::Sequence);
-    for (const auto& v : obj) n.push_back(to_yaml(v));
+    std::size_t i = 0;
+    for (const auto& v : obj) {
+      path.push_back("[" + std::to_string(i++) + "]");
+      n.push_back(to_yaml_at(v, path, where));
+      path.pop_back();
+    }
     return n;
   }
-  throw ArgumentError("cannot express a " + std::string(py::str(py::type::of(obj).attr("__name__"))) +
-                      " in YAML: expected dict, list, str, number, bool or None");
+  throw ArgumentError(path_str(path, where) + ": cannot express a " + std::string(py::str(py::type::of(obj).attr("__name__"))) +
+                      " in YAML, expected dict, list, str, number, bool or None");
+}
+}  // namespace
+
+YAML::Node to_yaml(const py::handle& obj, const std::string& where) {
+  std::vector<std::string> path;
+  return to_yaml_at(obj, path, where);
 }
 
 YamlSection section_from_dict(const py::handle& obj, const std::string& name) {
   if (!py::isinstance<py::dict>(obj)) throw ArgumentError(name + ": expected a dict (the YAML mapping of the section)");
-  return YamlSection(to_yaml(obj), "", name);
+  return YamlSection(to_yaml(obj, name), "", name);
 }
 
 py::object from_json(const nlohmann::json& j) {
@@ -182,9 +209,76 @@ py::object from_json(const nlohmann::json& j) {
   }
 }
 
-int threads_arg(int threads) {
-  if (threads < 0) throw ArgumentError("threads: expected 0 (all cores) or a positive number, got " + std::to_string(threads));
-  return threads;
+namespace {
+std::string type_and_repr(const py::handle& obj) {
+  std::string r = py::repr(obj);
+  if (r.size() > 60) r = r.substr(0, 57) + "...";
+  return std::string(py::str(py::type::of(obj).attr("__name__"))) + " " + r;
+}
+}  // namespace
+
+double real_arg(const py::handle& obj, const std::string& name) {
+  if (!obj || py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj) || obj.is_none() || !PyNumber_Check(obj.ptr()))
+    throw py::type_error(name + ": expected a number, got " + (obj ? type_and_repr(obj) : std::string("nothing")));
+  const double v = PyFloat_AsDouble(obj.ptr());
+  if (v == -1.0 && PyErr_Occurred()) {
+    const bool overflow = PyErr_ExceptionMatches(PyExc_OverflowError);
+    PyErr_Clear();
+    if (overflow) throw ArgumentError(name + ": expected a number within the range of a double, got " + type_and_repr(obj));
+    throw py::type_error(name + ": expected a number, got " + type_and_repr(obj));
+  }
+  return v;
+}
+
+double positive_arg(const py::handle& obj, const std::string& name, const std::string& what) {
+  const double v = real_arg(obj, name);
+  if (!(v > 0) || !std::isfinite(v)) throw ArgumentError(name + ": expected a finite number > 0" + what + ", got " + num(v));
+  return v;
+}
+
+namespace {
+// obj as a Python int (int, numpy integer, bool; a float, str or None is a TypeError naming the argument).
+py::object index_of(const py::handle& obj, const std::string& name) {
+  if (!obj || py::isinstance<py::float_>(obj) || obj.is_none() || py::isinstance<py::str>(obj))
+    throw py::type_error(name + ": expected an integer, got " + (obj ? type_and_repr(obj) : std::string("nothing")));
+  py::object i = py::reinterpret_steal<py::object>(PyNumber_Index(obj.ptr()));
+  if (!i) {
+    PyErr_Clear();
+    throw py::type_error(name + ": expected an integer, got " + type_and_repr(obj));
+  }
+  return i;
+}
+}  // namespace
+
+long long int_arg(const py::handle& obj, const std::string& name, long long lo, long long hi) {
+  const py::object i = index_of(obj, name);
+  int overflow = 0;
+  const long long v = PyLong_AsLongLongAndOverflow(i.ptr(), &overflow);
+  if (overflow || v < lo || v > hi)
+    throw ArgumentError(name + ": expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                        std::string(py::str(i)));
+  return v;
+}
+
+std::string str_arg(const py::handle& obj, const std::string& name) {
+  if (!obj || !py::isinstance<py::str>(obj))
+    throw py::type_error(name + ": expected a string, got " + (obj ? type_and_repr(obj) : std::string("nothing")));
+  return obj.cast<std::string>();
+}
+
+bool bool_arg(const py::handle& obj, const std::string& name) {
+  if (obj && (obj.ptr() == Py_True || obj.ptr() == Py_False)) return obj.ptr() == Py_True;
+  if (obj && std::string(Py_TYPE(obj.ptr())->tp_name) == "numpy.bool_") return obj.cast<bool>();
+  throw py::type_error(name + ": expected a bool (True or False), got " + (obj ? type_and_repr(obj) : std::string("nothing")));
+}
+
+int threads_arg(const py::handle& obj) {
+  const py::object i = index_of(obj, "threads");
+  int overflow = 0;
+  const long long t = PyLong_AsLongLongAndOverflow(i.ptr(), &overflow);
+  if (overflow < 0 || (!overflow && t < 0))
+    throw ArgumentError("threads: expected 0 (all cores) or a positive number, got " + std::string(py::str(i)));
+  return overflow > 0 ? hardware_threads() : clamp_threads(static_cast<long>(std::min<long long>(t, std::numeric_limits<long>::max())));
 }
 
 }  // namespace vsing::py

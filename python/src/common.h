@@ -52,16 +52,32 @@ Pose pose_arg(const py::handle& obj, const std::string& name);
 /// (x, y, z, qw, qx, qy, qz) of a pose (qw >= 0).
 void pose_row(const Pose& p, double* out7);
 
-/// A Python value (dict, list, tuple, numpy array, str, number, bool, None) as a YAML node.
-YAML::Node to_yaml(const py::handle& obj);
+/// A Python value (dict, list, tuple, numpy array, str, number, bool, None) as a YAML node. `where` names it in
+/// errors ("controller.visual.weight: cannot express a object in YAML ..."); nesting deeper than kMaxYamlDepth
+/// (a dict that contains itself, or junk) is an ArgumentError, not a stack overflow.
+YAML::Node to_yaml(const py::handle& obj, const std::string& where = "");
+inline constexpr int kMaxYamlDepth = 64;
 /// The YamlSection a section parser reads for a dict argument `name` (errors say "<name>.<field>").
 YamlSection section_from_dict(const py::handle& obj, const std::string& name);
 
 /// JSON (from the library's summaries and reports) as Python objects (dict, list, float, int, str, None).
 py::object from_json(const nlohmann::json& j);
 
-/// Worker threads: 0 = all cores, else the number given (ValueError below 0).
-int threads_arg(int threads);
+/// Scalar arguments, taken as Python objects so that a wrong type is a TypeError naming the argument
+/// ("sigma: expected a number, got str '1'") rather than pybind11's list of signatures.
+/// A real number: int, float, numpy scalar (anything with __float__ but str/bytes). A too large int is a ValueError.
+double real_arg(const py::handle& obj, const std::string& name);
+/// A finite real number > 0: ValueError "name: expected a finite number > 0<what>, got V" otherwise.
+double positive_arg(const py::handle& obj, const std::string& name, const std::string& what = "");
+/// An integer (int, numpy integer, bool; not float, not str) in [lo, hi]: ValueError outside.
+long long int_arg(const py::handle& obj, const std::string& name, long long lo, long long hi);
+/// A str (TypeError otherwise; None is not a string).
+std::string str_arg(const py::handle& obj, const std::string& name);
+/// True or False (or a numpy bool): TypeError otherwise (a str such as "no" would be true).
+bool bool_arg(const py::handle& obj, const std::string& name);
+/// Worker threads: 0 = all cores, else the number given (ValueError below 0), bounded by the machine's hardware
+/// threads (oneTBB cannot make an arena of tens of thousands of threads; the results do not depend on the count).
+int threads_arg(const py::handle& threads);
 
 void bind_core(py::module_& m);
 void bind_scenario(py::module_& m);

@@ -17,11 +17,7 @@
 namespace vsing::py {
 namespace {
 
-double sigma_arg(double sigma) {
-  if (!(sigma > 0) || !std::isfinite(sigma))
-    throw ArgumentError("sigma: expected a finite number > 0 (image noise, normalized units), got " + std::to_string(sigma));
-  return sigma;
-}
+double sigma_arg(const py::handle& sigma) { return positive_arg(sigma, "sigma", " (image noise, normalized units)"); }
 
 template <class T>
 py::array_t<T> empty(std::vector<py::ssize_t> shape) {
@@ -56,8 +52,8 @@ py::array_t<T> output(const py::object& out, const char* name, const std::vector
   return py::reinterpret_borrow<py::array_t<T>>(o);
 }
 
-py::dict evaluate_ctx(const EvalContext& ctx, const PoseArray& poses, int threads, const py::object& out) {
-  threads_arg(threads);
+py::dict evaluate_ctx(const EvalContext& ctx, const PoseArray& poses, const py::object& threads_obj, const py::object& out) {
+  const int threads = threads_arg(threads_obj);
   if (!out.is_none() && !py::isinstance<py::dict>(out)) throw ArgumentError("out: expected a vsing.Evaluation");
   const py::ssize_t N = static_cast<py::ssize_t>(poses.size), n = static_cast<py::ssize_t>(ctx.points.size());
   auto xy = output<double>(out, "x", {N, 2 * n}, "float64"), Z = output<double>(out, "Z", {N, n}, "float64"),
@@ -121,20 +117,20 @@ py::dict evaluate_ctx(const EvalContext& ctx, const PoseArray& poses, int thread
   return d;
 }
 
-py::dict evaluate(const py::object& points_obj, const py::object& poses_obj, double sigma, double rank_rtol, int threads,
-                  const py::object& out) {
+py::dict evaluate(const py::object& points_obj, const py::object& poses_obj, const py::object& sigma_obj,
+                  const py::object& rank_rtol_obj, const py::object& threads, const py::object& out) {
   const Points3 pts = points_arg(points_obj);
   const PoseArray poses = poses_arg(poses_obj, "poses", /*check_finite=*/false);  // checked per block, in parallel
-  sigma_arg(sigma);
-  if (!(rank_rtol > 0) || !std::isfinite(rank_rtol))
-    throw ArgumentError("rank_rtol: expected a finite number > 0, got " + std::to_string(rank_rtol));
+  const double sigma = sigma_arg(sigma_obj);
+  const double rank_rtol = positive_arg(rank_rtol_obj, "rank_rtol");
   // The context exactly as `vsing eval` makes it.
   Scenario sc = scenario_from_points(pts, "eval", sigma);
   sc.rank_rtol = rank_rtol;
   return evaluate_ctx(make_eval_context(sc), poses, threads, out);
 }
 
-py::dict evaluate_scenario(const std::shared_ptr<Scenario>& sc, const py::object& poses_obj, int threads, const py::object& out) {
+py::dict evaluate_scenario(const std::shared_ptr<Scenario>& sc, const py::object& poses_obj, const py::object& threads,
+                           const py::object& out) {
   return evaluate_ctx(make_eval_context(*sc), poses_arg(poses_obj, "poses", false), threads, out);
 }
 
@@ -163,10 +159,10 @@ py::array interaction(const py::object& points_obj, const py::object& pose_obj) 
   return std::move(out);
 }
 
-py::array fisher(const py::object& points_obj, const py::object& pose_obj, double sigma) {
+py::array fisher(const py::object& points_obj, const py::object& pose_obj, const py::object& sigma_obj) {
   const Points3 pts = points_arg(points_obj);
   const PoseArray poses = poses_arg(pose_obj, "pose");
-  sigma_arg(sigma);
+  const double sigma = sigma_arg(sigma_obj);
   const VecX s = NoiseModel::uniform(static_cast<int>(pts.size()), sigma).information_diagonal();
   auto out = poses.single ? empty<double>({6, 6}) : empty<double>({static_cast<py::ssize_t>(poses.size), 6, 6});
   double* o = out.mutable_data();
@@ -181,19 +177,18 @@ py::array fisher(const py::object& points_obj, const py::object& pose_obj, doubl
   return std::move(out);
 }
 
-py::dict gradient(const py::object& points_obj, const py::object& pose_obj, const std::string& metric, double sigma,
-                  double softmin_tau) {
+py::dict gradient(const py::object& points_obj, const py::object& pose_obj, const py::object& metric,
+                  const py::object& sigma_obj, const py::object& softmin_tau) {
   const Points3 pts = points_arg(points_obj);
   const PoseArray poses = poses_arg(pose_obj, "pose");
-  sigma_arg(sigma);
+  const double sigma = sigma_arg(sigma_obj);
   MetricSpec spec;
   try {
-    spec.kind = parse_metric(metric);
+    spec.kind = parse_metric(str_arg(metric, "metric"));
   } catch (const Error& e) {
     throw ArgumentError(std::string("metric: ") + e.what());
   }
-  if (!(softmin_tau > 0) || !std::isfinite(softmin_tau)) throw ArgumentError("softmin_tau: expected a finite number > 0");
-  spec.softmin_tau = softmin_tau;
+  spec.softmin_tau = positive_arg(softmin_tau, "softmin_tau");
   const VecX s = NoiseModel::uniform(static_cast<int>(pts.size()), sigma).information_diagonal();
   const py::ssize_t n = static_cast<py::ssize_t>(pts.size()), N = static_cast<py::ssize_t>(poses.size);
   auto shape = [&](std::vector<py::ssize_t> tail) {
@@ -234,10 +229,18 @@ py::dict cylinder(const py::object& points_obj) {
   return d;
 }
 
-py::object cylinder_distance(const py::object& centre, const py::object& axis, double radius, const py::object& centres) {
+py::object cylinder_distance(const py::object& centre, const py::object& axis, const py::object& radius, const py::object& centres) {
   const Array c = as_array(centre, "centre"), a = as_array(axis, "axis");
+  for (const auto& [v, name] : {std::pair<const Array&, const char*>{c, "centre"}, {a, "axis"}}) {
+    if (v.ndim() != 1 || v.shape(0) != 3) throw ArgumentError(std::string(name) + ": expected a vector of shape (3,)");
+    require_finite(v, name);
+  }
   Cylinder cyl;
-  cyl.center = Vec3(c.at(0), c.at(1), c.at(2)), cyl.axis = Vec3(a.at(0), a.at(1), a.at(2)), cyl.radius = radius;
+  cyl.center = Vec3(c.at(0), c.at(1), c.at(2)), cyl.axis = Vec3(a.at(0), a.at(1), a.at(2));
+  if (!(cyl.axis.norm() > 0)) throw ArgumentError("axis: expected a non-zero direction");
+  cyl.axis.normalize();
+  cyl.radius = real_arg(radius, "radius");
+  if (!(cyl.radius >= 0) || !std::isfinite(cyl.radius)) throw ArgumentError("radius: expected a finite number >= 0 (metres)");
   const Array p = as_array(centres, "centres");
   const bool one = p.ndim() == 1;
   if (!(one && p.shape(0) == 3) && !(p.ndim() == 2 && p.shape(1) == 3))
@@ -250,7 +253,9 @@ py::object cylinder_distance(const py::object& centre, const py::object& axis, d
   return std::move(out);
 }
 
-py::array look_at_poses(const py::object& centres, const py::object& target, double roll) {
+py::array look_at_poses(const py::object& centres, const py::object& target, const py::object& roll_obj) {
+  const double roll = real_arg(roll_obj, "roll");
+  if (!std::isfinite(roll)) throw ArgumentError("roll: expected a finite angle (radians), got " + std::to_string(roll));
   const Array p = as_array(centres, "centres"), t = as_array(target, "target");
   if (p.ndim() != 2 || p.shape(1) != 3) throw ArgumentError("centres: expected camera centres of shape (M, 3)");
   if (t.ndim() != 1 || t.shape(0) != 3) throw ArgumentError("target: expected a point of shape (3,)");

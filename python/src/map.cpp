@@ -102,8 +102,10 @@ py::dict run_spec(const map::MapSpec& spec, const Scenario& sc, int threads) {
   return d;
 }
 
-py::dict sweep_section(const std::shared_ptr<Scenario>& sc, const py::object& section, const std::string& name, int threads) {
-  threads_arg(threads);
+py::dict sweep_section(const std::shared_ptr<Scenario>& sc, const py::object& section, const py::object& name_obj,
+                       const py::object& threads_obj) {
+  const int threads = threads_arg(threads_obj);
+  const std::string name = str_arg(name_obj, "name");
   std::vector<map::MapSpec> maps;
   if (section.is_none()) {
     const auto sw = sc->section("sweep");

@@ -1,5 +1,7 @@
 // Bindings of vsing/reconstruct: the cylinder fits from three points (samples made on the fly) or from a
 // map's samples, returned as report.json holds them.
+#include <limits>
+
 #include "common.h"
 #include "vsing/reconstruct/reconstruct.h"
 #include "vsing/reconstruct/reconstruct_json.h"
@@ -16,8 +18,13 @@ rec::ReconstructOptions options(unsigned seed, const std::string& field) {
   return o;
 }
 
-py::object from_points(const py::object& points, unsigned seed) {
+unsigned seed_arg(const py::object& seed) {
+  return static_cast<unsigned>(int_arg(seed, "seed", 0, std::numeric_limits<unsigned>::max()));
+}
+
+py::object from_points(const py::object& points, const py::object& seed_obj) {
   const Points3 pts = points_arg(points);
+  const unsigned seed = seed_arg(seed_obj);
   if (pts.size() != 3) throw ArgumentError("points: the cylinder reconstruction needs exactly three points, got " + std::to_string(pts.size()));
   nlohmann::json j;
   {
@@ -27,10 +34,15 @@ py::object from_points(const py::object& points, unsigned seed) {
   return from_json(j);
 }
 
-py::object from_samples(const py::object& centres_obj, const py::dict& fields, const py::object& points, unsigned seed,
-                        const std::string& field) {
+py::object from_samples(const py::object& centres_obj, const py::object& fields_obj, const py::object& points,
+                        const py::object& seed_obj, const py::object& field_obj) {
   const Array c = as_array(centres_obj, "samples.centres");
   if (c.ndim() != 2 || c.shape(1) != 3) throw ArgumentError("samples.centres: expected shape (M, 3)");
+  require_finite(c, "samples.centres");
+  if (!py::isinstance<py::dict>(fields_obj)) throw ArgumentError("samples.fields: expected a dict of arrays (M,) by name");
+  const py::dict fields = fields_obj.cast<py::dict>();
+  const unsigned seed = seed_arg(seed_obj);
+  const std::string field = str_arg(field_obj, "field");
   PointCloud cloud;
   std::vector<Array> cols;
   for (const auto& kv : fields) {

@@ -5,7 +5,14 @@ namespace vsing::py {
 
 void bind_scenario(py::module_& m) {
   py::class_<Scenario, std::shared_ptr<Scenario>>(m, "Scenario", "A validated scenario (see vsing.Scenario).")
-      .def_static("load", [](const std::string& path) { return std::make_shared<Scenario>(load_scenario(path)); }, py::arg("path"))
+      .def_static("load",
+                  [](const py::object& path_obj) {
+                    const std::string path = str_arg(path_obj, "path");
+                    // A NUL would cut the name short: the error would be about another file.
+                    if (path.find('\0') != std::string::npos) throw ArgumentError("path: expected a file name without NUL characters");
+                    return std::make_shared<Scenario>(load_scenario(path));
+                  },
+                  py::arg("path"))
       .def_static("from_dict",
                   [](const py::object& d) {
                     if (!py::isinstance<py::dict>(d)) throw ArgumentError("d: expected a dict (the YAML mapping of a scenario)");
@@ -13,9 +20,10 @@ void bind_scenario(py::module_& m) {
                   },
                   py::arg("d"))
       .def_static("from_points",
-                  [](const py::object& pts, double sigma) {
-                    if (!(sigma > 0)) throw ArgumentError("sigma: expected a number > 0");
-                    return std::make_shared<Scenario>(scenario_from_points(points_arg(pts), "points", sigma));
+                  [](const py::object& pts, const py::object& sigma) {
+                    const Points3 p = points_arg(pts);
+                    return std::make_shared<Scenario>(
+                        scenario_from_points(p, "points", positive_arg(sigma, "sigma", " (image noise, normalized units)")));
                   },
                   py::arg("points"), py::arg("sigma") = 1.0)
       .def_property_readonly("name", [](const Scenario& s) { return s.name; })

@@ -48,7 +48,8 @@ SimResult run(const SimConfig& cfg, const Pose& start, const std::string& where)
   return r;
 }
 
-py::dict servo_experiment(const std::shared_ptr<Scenario>& sc, const std::string& experiment) {
+py::dict servo_experiment(const std::shared_ptr<Scenario>& sc, const py::object& experiment_obj) {
+  const std::string experiment = str_arg(experiment_obj, "experiment");
   const ServoPlan plan = parse_servo_plan(*sc);
   if (plan.experiments.empty()) throw InputError(sc->file.string(), 0, "servo", "the scenario has no servo section with experiments");
   std::string known;
@@ -70,13 +71,18 @@ py::list experiment_names(const std::shared_ptr<Scenario>& sc) {
 }
 
 py::dict simulate_arrays(const py::object& points, const py::object& start, const py::object& desired, const py::object& controller,
-                         double dt, double duration, double sigma, double convergence_threshold, bool stop_at_convergence) {
+                         const py::object& dt_obj, const py::object& duration_obj, const py::object& sigma_obj,
+                         const py::object& convergence_obj, const py::object& stop_obj) {
   const Points3 pts = points_arg(points);
   const Pose w_T_start = pose_arg(start, "start"), w_T_desired = pose_arg(desired, "desired");
-  if (!(sigma > 0) || !std::isfinite(sigma)) throw ArgumentError("sigma: expected a finite number > 0");
-  if (!(dt > 0) || !std::isfinite(dt)) throw ArgumentError("dt: expected a finite number > 0 (seconds)");
-  if (!(duration > 0) || !std::isfinite(duration)) throw ArgumentError("duration: expected a finite number > 0 (seconds)");
-  if (!(convergence_threshold > 0)) throw ArgumentError("convergence_threshold: expected a number > 0");
+  const double sigma = positive_arg(sigma_obj, "sigma", " (image noise, normalized units)");
+  const double dt = positive_arg(dt_obj, "dt", " (seconds)"), duration = positive_arg(duration_obj, "duration", " (seconds)");
+  const double convergence_threshold = real_arg(convergence_obj, "convergence_threshold");
+  if (!(convergence_threshold > 0)) throw ArgumentError("convergence_threshold: expected a number > 0 (normalized units)");
+  const bool stop_at_convergence = bool_arg(stop_obj, "stop_at_convergence");
+  // The simulator's own limit, named after the arguments (it would say "duration / dt exceeds 1e7 steps").
+  if (duration / dt > 1e7) throw ArgumentError("duration: " + std::to_string(duration) + " s at dt = " + std::to_string(dt) +
+                                               " s is more than 1e7 steps, expected duration / dt <= 1e7");
   const Scenario sc = scenario_from_points(pts, "python", sigma);
   for (std::size_t i = 0; i < pts.size(); ++i) {
     if (!(w_T_desired.to_camera(pts[i]).z() > 1e-9))

@@ -83,7 +83,7 @@ py::dict generated(const py::object& scene, const py::object& options) {
 
 // The trajectory: a generated one by name (its poses as generated, as `vsing run` analyses them), or (t, poses).
 Trajectory trajectory_arg(const py::object& t_obj, const py::object& poses_obj, const TemporalSection& ts, const Scenario& sc) {
-  if (!py::isinstance<py::str>(t_obj)) return trajectory_arg(t_obj, poses_obj);
+  if (!py::isinstance<py::str>(t_obj) || !poses_obj.is_none()) return trajectory_arg(t_obj, poses_obj);
   const std::string name = t_obj.cast<std::string>();
   std::string known;
   for (const auto& nt : generated_specs(ts)) {
@@ -157,7 +157,13 @@ py::dict run_temporal(const py::object& t_obj, const py::object& poses_obj, cons
   TemporalResult r;
   {
     py::gil_scoped_release nogil;
-    r = analyze_trajectory(traj, ctx, opt);
+    try {
+      r = analyze_trajectory(traj, ctx, opt);
+    } catch (const InputError&) {
+      throw;
+    } catch (const Error& e) {  // about the poses given (e.g. too large a rotation between two steps): say so
+      throw ArgumentError(std::string("trajectory: ") + e.what());
+    }
   }
   const py::ssize_t N = r.N;
   py::dict d;

@@ -62,8 +62,9 @@ py::dict columns(const std::string& csv) {
   return d;
 }
 
-py::dict run_validate(const std::shared_ptr<Scenario>& sc, int threads, bool pose_check) {
-  threads_arg(threads);
+py::dict run_validate(const std::shared_ptr<Scenario>& sc, const py::object& threads_obj, const py::object& pose_check_obj) {
+  const int threads = threads_arg(threads_obj);
+  const bool pose_check = bool_arg(pose_check_obj, "pose_check");
   Campaign c = parse_campaign(*sc);
   if (c.count == 0) throw InputError(sc->file.string(), 0, "validate", "the scenario has no 'validate:' section");
   if (!pose_check) c.pose_check.enabled = false;  // as `vsing validate --no-pose-check`
