@@ -12,6 +12,7 @@ vsing.InputError (a ValueError) with ``.field`` and ``.line``.
 """
 from __future__ import annotations
 
+import numbers
 import os
 from typing import Any, Dict, Optional, Sequence, Tuple, Union
 
@@ -84,27 +85,47 @@ def singularity_cylinder(points) -> Cylinder:
 def look_at(centres, target, roll: float = 0.0) -> np.ndarray:
     """(M, 7) poses [cx, cy, cz, qw, qx, qy, qz] whose optical axis points from each centre (M, 3) to
     ``target`` (3,), camera x horizontal (world z up), rolled by ``roll`` radians."""
-    return _vsing.look_at(centres, np.asarray(target, dtype=float), roll)
+    return _vsing.look_at(centres, target, roll)
+
+
+def _floats(v: Any, name: str, what: str) -> np.ndarray:
+    """v as a flat float64 array; ValueError naming the argument when it holds no numbers."""
+    try:
+        return np.asarray(v, dtype=float).ravel()
+    except (TypeError, ValueError):
+        raise ValueError(f"{name}: expected {what}, got {v!r}") from None
+
+
+def _number(v: Any, name: str) -> float:
+    if isinstance(v, (str, bytes)) or not isinstance(v, numbers.Real):
+        raise TypeError(f"{name}: expected a number, got {type(v).__name__} {v!r}")
+    return float(v)
+
+
+def _integer(v: Any, name: str) -> int:
+    if isinstance(v, bool) or not isinstance(v, numbers.Integral):
+        raise TypeError(f"{name}: expected an integer, got {type(v).__name__} {v!r}")
+    return int(v)
 
 
 def _target(look_at_: Any) -> Any:
     if isinstance(look_at_, str):
         return look_at_
-    t = np.asarray(look_at_, dtype=float)
+    t = _floats(look_at_, "look_at", "'centroid', 'circumcentre' or a point [x, y, z]")
     if t.shape != (3,) or not np.isfinite(t).all():
         raise ValueError(f"look_at: expected 'centroid', 'circumcentre' or a point [x, y, z], got {look_at_!r}")
     return t.tolist()
 
 
 def _pair(v: Any, name: str) -> list:
-    a = np.asarray(v, dtype=float).ravel()
+    a = _floats(v, name, "two finite numbers (lo, hi)")
     if a.shape != (2,) or not np.isfinite(a).all():
         raise ValueError(f"{name}: expected two finite numbers (lo, hi), got {v!r}")
     return a.tolist()
 
 
 def _extent(extent: Any, k: int, what: str, kind: str) -> list:
-    ext = np.asarray(extent, dtype=float).ravel()
+    ext = _floats(extent, "extent", f"{k} numbers ({what})")
     if ext.shape != (k,):
         raise ValueError(f"extent: expected {k} numbers ({what}) for slice={kind!r}, got {extent!r}")
     return ext.tolist()
@@ -114,10 +135,12 @@ def _quick_map(slice: str, extent, resolution, fields, look_at_, roll_deg: float
                r, theta_deg, z, cone, seed: int, fixed, singular_threshold, fov: bool) -> Dict[str, Any]:
     """The quick map of ``vsing sweep --slice/--vertical/--box/--cylindrical`` as a ``sweep:`` section (the same
     parser validates both, so the two give the same samples)."""
+    if name is not None and not isinstance(name, str):
+        raise TypeError(f"name: expected a string, got {type(name).__name__} {name!r}")
     m: Dict[str, Any] = {"name": name}
     kind = str(slice)
     if kind == "vertical":
-        m.update(type="vertical", azimuth_deg=float(azimuth_deg))
+        m.update(type="vertical", azimuth_deg=_number(azimuth_deg, "azimuth_deg"))
         m["extent"] = _extent(extent, 4, "radial lo, hi, height lo, hi", kind)
     elif kind == "box":
         m["type"] = "box"
@@ -143,24 +166,31 @@ def _quick_map(slice: str, extent, resolution, fields, look_at_, roll_deg: float
             m.update(type="plane", origin=[v, 0.0, 0.0] if ax == "x" else [0.0, v, 0.0],
                      u_axis=[0, 1, 0] if ax == "x" else [1, 0, 0], v_axis=[0, 0, 1])
         m["extent"] = _extent(extent, 4, "u_lo, u_hi, v_lo, v_hi", kind)
-    m["resolution"] = [int(k) for k in np.atleast_1d(resolution)]
+    res = resolution.tolist() if isinstance(resolution, np.ndarray) else resolution
+    res = list(res) if isinstance(res, (list, tuple)) else [res]
+    if not res or any(isinstance(k, bool) or not isinstance(k, numbers.Integral) for k in res):
+        raise ValueError(f"resolution: expected a whole number N or (N_u, N_v[, N_w]), got {resolution!r}")
+    m["resolution"] = [int(k) for k in res]
     if fixed is not None:
-        q = np.asarray(fixed, dtype=float).ravel()
+        q = _floats(fixed, "fixed", "a quaternion (qw, qx, qy, qz) of w_R_c")
         if q.shape != (4,):
             raise ValueError(f"fixed: expected a quaternion (qw, qx, qy, qz) of w_R_c, got {fixed!r}")
         m["orientation"] = {"policy": "fixed", "quaternion": q.tolist()}
     elif cone is not None:
-        c = np.asarray(cone, dtype=float).ravel()
-        if c.shape != (2,) or c[0] != int(c[0]):
+        c = _floats(cone, "cone", "(K, half_angle_deg)")
+        if c.shape != (2,) or not np.isfinite(c).all() or c[0] != int(c[0]):
             raise ValueError(f"cone: expected (K, half_angle_deg), K orientations per centre, got {cone!r}")
-        m["orientation"] = {"policy": "cone", "target": _target(look_at_), "roll_deg": float(roll_deg),
-                            "count": int(c[0]), "half_angle_deg": float(c[1]), "seed": int(seed)}
+        m["orientation"] = {"policy": "cone", "target": _target(look_at_), "roll_deg": _number(roll_deg, "roll_deg"),
+                            "count": int(c[0]), "half_angle_deg": float(c[1]), "seed": _integer(seed, "seed")}
     else:
-        m["orientation"] = {"policy": "look_at", "target": _target(look_at_), "roll_deg": float(roll_deg)}
+        m["orientation"] = {"policy": "look_at", "target": _target(look_at_), "roll_deg": _number(roll_deg, "roll_deg")}
     if fields is not None:
-        m["fields"] = [fields] if isinstance(fields, str) else list(fields)
+        f = [fields] if isinstance(fields, str) else fields
+        if not isinstance(f, (list, tuple)) or not all(isinstance(x, str) for x in f):
+            raise TypeError(f"fields: expected a field name or a list of names, got {fields!r}")
+        m["fields"] = list(f)
     if singular_threshold is not None:
-        m["singular_threshold"] = float(singular_threshold)
+        m["singular_threshold"] = _number(singular_threshold, "singular_threshold")
     if fov:
         m["fov"] = True
     return {"maps": [m]}
@@ -310,7 +340,9 @@ class Scenario:
     @classmethod
     def load(cls, path: Union[str, os.PathLike]) -> "Scenario":
         """Reads a scenario YAML file. InputError (``.file``, ``.line``, ``.field``) on bad input."""
-        return cls(_vsing.Scenario.load(os.fspath(path)))
+        if not isinstance(path, (str, os.PathLike)):
+            raise TypeError(f"path: expected a str or os.PathLike, got {type(path).__name__} {path!r}")
+        return cls(_vsing.Scenario.load(os.fsdecode(path)))
 
     @classmethod
     def from_dict(cls, d: Dict[str, Any]) -> "Scenario":

@@ -2,6 +2,7 @@
 columns and keys the command line writes."""
 from __future__ import annotations
 
+import numbers
 from typing import Any, Dict
 
 import numpy as np
@@ -104,13 +105,30 @@ class MetricGradient:
         return f"MetricGradient(value={self.value!r})"
 
 
+def _vector(v, name: str) -> np.ndarray:
+    """v as a finite (3,) float64 vector; ValueError naming the argument otherwise."""
+    try:
+        a = np.asarray(v, dtype=float)
+    except (TypeError, ValueError):
+        a = None
+    if a is None or a.shape != (3,) or not np.isfinite(a).all():
+        raise ValueError(f"{name}: expected a vector (x, y, z) of three finite numbers, got {v!r}")
+    return a
+
+
 class Cylinder:
     """A cylinder in the world frame: ``centre`` (3,) a point of the axis (metres), ``axis`` (3,) unit
     direction, ``radius`` (metres)."""
 
     def __init__(self, centre, axis, radius: float):
-        self.centre = np.asarray(centre, dtype=float)
-        self.axis = np.asarray(axis, dtype=float)
+        self.centre = _vector(centre, "centre")
+        self.axis = _vector(axis, "axis")
+        if not np.linalg.norm(self.axis) > 0:
+            raise ValueError(f"axis: expected a non-zero direction, got {axis!r}")
+        if isinstance(radius, (str, bytes)) or not isinstance(radius, numbers.Real):
+            raise TypeError(f"radius: expected a number, got {type(radius).__name__} {radius!r}")
+        if not (np.isfinite(radius) and radius >= 0):
+            raise ValueError(f"radius: expected a finite number >= 0 (metres), got {radius!r}")
         self.radius = float(radius)
 
     def distance(self, centres) -> Any:
