@@ -24,7 +24,7 @@ std::vector<long> parse_resolution(const YamlSection& m, std::size_t axes, long 
   if (v.size() != axes) r.fail("expected one resolution or " + std::to_string(axes) + " (one per axis)");
   for (std::size_t i = 0; i < axes; ++i) {
     if (!(v[i] >= 1) || v[i] != std::floor(v[i]) || v[i] > 1e9)
-      r.fail("expected integer resolutions >= 1, found " + std::to_string(v[i]));
+      r.fail("expected integer resolutions in [1, 1e9], found " + std::to_string(v[i]));
     res[i] = static_cast<long>(v[i]);
   }
   return res;
