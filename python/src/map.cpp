@@ -4,8 +4,11 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "common.h"
 #include "vsing/map/map_spec.h"
@@ -23,6 +26,17 @@ py::dict run_spec(const map::MapSpec& spec, const Scenario& sc, int threads) {
   const std::uint64_t N = spec.grid.size();
   const std::size_t nf = ev.field_count();
   if (N > (1ull << 31)) throw ArgumentError("resolution: " + std::to_string(N) + " samples do not fit in memory here");
+  // The rows, the field arrays, the keys and the centres, all doubles: refused before a std::bad_alloc (or the
+  // kernel's OOM killer) does it less kindly.
+  const double bytes = static_cast<double>(N) * static_cast<double>(2 * nf + 6) * sizeof(double);
+  const double ram = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+  if (ram > 0 && bytes > ram) {
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << "resolution: " << N << " samples of " << nf << " fields need " << bytes / 1e9 << " GB in memory, more than this machine's "
+        << ram / 1e9 << " GB, expected fewer samples or fields (vsing sweep writes a large map to disk in chunks)";
+    throw ArgumentError(msg.str());
+  }
   std::vector<double> rows(N * nf), keys(3 * N);
   py::array_t<double> centres({static_cast<py::ssize_t>(N), py::ssize_t(3)});
   double* cp = centres.mutable_data();
