@@ -31,6 +31,12 @@ def bad(cid, thunk, exc, match):
     CASES[cid] = (thunk, (exc, match))
 
 
+def either(cid, thunk):
+    """A case at the edge of the supported range: a result or a documented exception, never a crash or a hang."""
+    assert cid not in CASES, cid
+    CASES[cid] = (thunk, ("any", None))
+
+
 def ok(cid, thunk, check=lambda r: True):
     """A case that is accepted (a conversion the docs promise): `check(result)` must hold."""
     assert cid not in CASES, cid
@@ -701,7 +707,30 @@ def build():
     bad("reconstruct_cylinder-field-unknown", lambda: rc(samples=small_map(), field="nope"), "InputError", "'nope': no such field in the samples (fields: sigma_6)")
     bad("reconstruct_cylinder-field-int", lambda: rc(samples=small_map(), field=5), "TypeError", "field: expected a string")
     bad("reconstruct_cylinder-samples-points-bad", lambda: rc(samples=small_map(), points=np.zeros((3, 2))), "ValueError", "points: expected")
+    # Degenerate samples: no fit ("none"), no crash in CGAL's or PCL's RANSAC.
+    M = 49
+    for label, centres, f in (("same", lambda: np.tile([[0.1, 0.2, 0.5]], (M, 1)), lambda: np.linspace(0, 1, M)),
+                              ("line", lambda: np.c_[np.linspace(0, 1, M), np.zeros(M), np.zeros(M)], lambda: np.linspace(0, 1, M)),
+                              ("one", lambda: small_map().centres[:1], lambda: np.ones(1)),
+                              ("constant", lambda: small_map().centres, lambda: np.zeros(M))):
+        ok(f"reconstruct_cylinder-samples-{label}",
+           (lambda c, f: lambda: rc(samples=map_with(centres=c(), fields={"sigma_6": f()})))(centres, f),
+           lambda r: r.result["fit"] == "none")
+    either("reconstruct_cylinder-samples-inf", lambda: rc(samples=map_with(fields={"sigma_6": np.where(np.arange(M) % 2, np.inf, 1.0)})))
+    either("reconstruct_cylinder-samples-1e300", lambda: rc(samples=map_with(centres=small_map().centres * 1e300)))
     arg_int("reconstruct_cylinder-seed", lambda s: rc(points=POINTS, seed=s), "seed", -1, "seed: expected an integer in [0, 4294967295], got -1")
+
+    # Scenes at the ends of the supported scale (extent >= 1e-12, |coordinate| <= 1e12): results or messages.
+    for scale in (1e-9, 1e9, 1e11):
+        P = POINTS * scale
+        either(f"scale-{scale:g}-evaluate", lambda P=P, k=scale: v().evaluate(P, v().look_at([[0.02 * k, 0.01 * k, 0.5 * k]], P.mean(0))))
+        either(f"scale-{scale:g}-sweep", lambda P=P, k=scale: sw(points=P, slice=f"z={0.5 * k}", extent=np.r_[-0.3, 0.3, -0.3, 0.3] * k))
+        either(f"scale-{scale:g}-reconstruct", lambda P=P: rc(points=P))
+        either(f"scale-{scale:g}-temporal", lambda P=P: v().temporal("crossing", P))
+        either(f"scale-{scale:g}-simulate", lambda P=P, k=scale: v().simulate(
+            P, v().look_at(np.array([[0.3, 0.04, 0.5]]) * k, P.mean(0))[0], v().look_at(np.array([[-0.28, -0.04, 0.5]]) * k, P.mean(0))[0],
+            duration=0.2, dt=0.05))
+    bad("scale-1e14", lambda: v().evaluate(POINTS * 1e14, pose0()), "ValueError", "out of the supported scale")
 
 
 build()
@@ -725,10 +754,14 @@ def run_case(cid):
         msg = str(e)
         if exc == "ok":
             return f"expected the input to be accepted, raised {type(e).__name__}: {msg}"
+        if exc == "any":
+            return None if any(c in mro for c in DOCUMENTED) else f"raised {type(e).__name__}: {msg}"
         if not (exc in mro if exc else any(c in mro for c in DOCUMENTED)):
             return f"expected {exc or '/'.join(DOCUMENTED)}, raised {type(e).__name__}: {msg}"
         if want not in msg:
             return f"{type(e).__name__} message {msg!r} does not contain {want!r}"
+        return None
+    if exc == "any":
         return None
     if exc != "ok":
         return f"expected {exc or 'an exception'} with {want!r}, returned {type(r).__name__}"
