@@ -34,9 +34,6 @@ void parse_sim_keys(const YamlSection& s, const Scenario& sc, SimConfig& sim, Po
                     bool& has_desired) {
   if (s.has("dt")) sim.dt = s.positive("dt", sim.dt);
   if (s.has("duration")) sim.duration = s.positive("duration", sim.duration);
-  // The simulator's limit, named at the key (as the validate section does) rather than by SimConfig::validate.
-  if ((s.has("dt") || s.has("duration")) && sim.duration / sim.dt > 1e7)
-    s.fail(s.has("duration") ? "duration" : "dt", "duration / dt exceeds 1e7 steps");
   if (s.has("convergence_threshold")) sim.convergence_threshold = s.positive("convergence_threshold", 1e-4);
   sim.stop_at_convergence = s.boolean("stop_at_convergence", sim.stop_at_convergence);
   if (s.has("classical_gain")) sim.classical_gain = s.positive("classical_gain", 1.0);
