@@ -55,6 +55,13 @@ py::dict servo_experiment(const std::shared_ptr<Scenario>& sc, const py::object&
   std::string known;
   for (const auto& ex : plan.experiments) {
     if (ex.name == experiment) {
+      try {  // the checks of `vsing servo` before it runs (apps/vsing/cmd_servo.cpp), with its field
+        ex.sim.validate();
+      } catch (const InputError&) {
+        throw;
+      } catch (const Error& e) {
+        throw InputError(sc->file.string(), 0, "servo.experiments." + ex.name, e.what());
+      }
       py::dict d = trajectory_dict(run(ex.sim, ex.w_T_start, "start"), ex.sim);
       d["experiment"] = ex.name;
       return d;
