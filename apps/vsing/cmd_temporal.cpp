@@ -176,7 +176,7 @@ CommandRegistrar reg(50, [](CLI::App& root) {
   gen->add_option("--kind", g->kind, "line or circle")->check(one_of({"line", "circle"}));
   gen->add_option("--points", g->points, "object points CSV (X,Y,Z), instead of a scenario");
   reject_option(gen, "--scenario", "the scenario as the first argument (vsing temporal-trajectory SCENARIO -o FILE)", true);
-  gen->add_option("--n", g->spec.n, "poses")->check(integer_in(2, 100000000));
+  gen->add_option("--n", g->spec.n, "poses")->check(integer_in(2, 10000000));
   gen->add_option("--duration", g->spec.duration, "seconds")->check(positive_number());
   gen->add_option("--height", g->spec.height, "height above the points' plane along the cylinder axis")->check(finite_number());
   gen->add_option("--offset", g->spec.offset, "line: distance from the axis in radii (|offset| < 1 crosses twice)")->check(finite_number());

@@ -4,13 +4,12 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include <unistd.h>
-
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 #include "common.h"
+#include "vsing/io/input_error.h"
+#include "vsing/io/memory_budget.h"
 #include "vsing/map/map_spec.h"
 #include "vsing/map/map_spec_json.h"
 #include "vsing/map/sample.h"
@@ -27,15 +26,13 @@ py::dict run_spec(const map::MapSpec& spec, const Scenario& sc, int threads) {
   const std::size_t nf = ev.field_count();
   if (N > (1ull << 31)) throw ArgumentError("resolution: " + std::to_string(N) + " samples do not fit in memory here");
   // The rows, the field arrays, the keys and the centres, all doubles: refused before a std::bad_alloc (or the
-  // kernel's OOM killer) does it less kindly.
+  // kernel's OOM killer) does it less kindly. The same limit as the commands' ($VSING_MEMORY_LIMIT lowers it).
   const double bytes = static_cast<double>(N) * static_cast<double>(2 * nf + 6) * sizeof(double);
-  const double ram = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
-  if (ram > 0 && bytes > ram) {
-    std::ostringstream msg;
-    msg.precision(3);
-    msg << "resolution: " << N << " samples of " << nf << " fields need " << bytes / 1e9 << " GB in memory, more than this machine's "
-        << ram / 1e9 << " GB, expected fewer samples or fields (vsing sweep writes a large map to disk in chunks)";
-    throw ArgumentError(msg.str());
+  try {
+    check_memory("arguments", "resolution", bytes, std::to_string(N) + " samples of " + std::to_string(nf) + " fields",
+                 "fewer samples or fields (vsing sweep writes a large map to disk in chunks)");
+  } catch (const InputError& e) {
+    throw ArgumentError(e.field() + ": " + e.message());
   }
   std::vector<double> rows(N * nf), keys(3 * N);
   py::array_t<double> centres({static_cast<py::ssize_t>(N), py::ssize_t(3)});

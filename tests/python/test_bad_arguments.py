@@ -415,9 +415,9 @@ def build():
     bad("sweep-resolution-product", lambda: sw(resolution=(2 ** 31 - 1, 2 ** 31 - 1)), "InputError", "expected integer resolutions in [1, 1e9], found 2147483647")
     bad("sweep-resolution-huge-box", lambda: sw(slice="box", extent=(0, 1, 0, 1, 0.3, 1), resolution=(10 ** 6,) * 3), "InputError",
         "= 1000000000000000000 samples, expected at most 1e12")
-    # Within the parser's 1e12 samples, beyond any memory (2.1e9 samples × 34 fields × 2 copies, ~1.2 TB).
+    # Within the parser's 1e12 samples, beyond any memory: 2.116e9 samples × (2 × 34 fields + 6) doubles = 1.25e12 bytes.
     bad("sweep-resolution-memory", lambda: sw(resolution=(46000, 46000)), "ValueError",
-        "resolution: 2116000000 samples of 34 fields need")
+        "resolution: needs about 1.3 TB of memory (2116000000 samples of 34 fields) but")
     bad("sweep-resolution-2**31", lambda: sw(resolution=(2 ** 16, 2 ** 16)), "ValueError",
         "resolution: 4294967296 samples do not fit in memory here")
     bad("sweep-resolution-str", lambda: sw(resolution="abc"), "ValueError", "resolution: expected")

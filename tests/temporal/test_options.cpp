@@ -102,6 +102,8 @@ TEST(TemporalOptions, SectionErrorsNameFileLineAndField) {
   EXPECT_EQ(parse_error(head + "    - {kind: spiral}\n"),
             "s.yaml:5: 'temporal.trajectories[1].kind': expected line or circle, found 'spiral'");
   EXPECT_EQ(parse_error(head + "    - {n: 1}\n"), "s.yaml:5: 'temporal.trajectories[1].n': expected an integer >= 2");
+  EXPECT_EQ(parse_error(head + "    - {n: 2000000000}\n"),
+            "s.yaml:5: 'temporal.trajectories[1].n': expected an integer <= 10000000, found 2000000000");
   EXPECT_EQ(parse_error(head + "    - {duration: -4}\n"),
             "s.yaml:5: 'temporal.trajectories[1].duration': expected a number > 0, found -4.000000");
   EXPECT_EQ(parse_error(head + "    - {turns: 0}\n"),

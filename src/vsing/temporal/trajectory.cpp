@@ -42,7 +42,8 @@ void write_tum(const std::filesystem::path& path, const Trajectory& traj) {
 
 void TrajectorySpec::validate() const {
   auto bad = [](const std::string& field, const std::string& message) { throw InputError("", 0, field, message); };
-  if (n < 2) bad("n", "expected an integer >= 2");
+  // 1e7 poses (the servo's step limit) is a 1.4 GB trajectory before any analysis: more is a mistake.
+  if (n < 2 || n > 10000000) bad("n", n < 2 ? "expected an integer >= 2" : "expected an integer <= 10000000, found " + std::to_string(n));
   // The same wording as YamlSection::positive, so YAML and flags are refused alike.
   const std::pair<const char*, double> positive[] = {
       {"duration", duration}, {"half_length", half_length}, {"radius", radius}, {"turns", turns}};

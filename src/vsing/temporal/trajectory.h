@@ -49,7 +49,7 @@ struct TrajectorySpec {
   double turns = 1.0;        ///< circle
 
   /// Throws InputError("", 0, field, message) for the first bad value, `field` being its scenario key:
-  /// n >= 2, duration, half_length, radius, turns finite and > 0, height and offset finite.
+  /// 2 <= n <= 1e7, duration, half_length, radius, turns finite and > 0, height and offset finite.
   void validate() const;
 };
 /// Throws InputError from spec.validate(), or vsing::Error for a pose looking at its own centre.
