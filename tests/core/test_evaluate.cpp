@@ -1,4 +1,5 @@
-// Tests of vsing/core/evaluate: a pose with a point behind the camera is invalid, others match the metrics.
+// Tests of vsing/core/evaluate: a pose with a point behind the camera is invalid, others match the metrics;
+// a camera at an object point or in the object plane.
 #include "vsing/core/evaluate.h"
 
 #include <gtest/gtest.h>
@@ -78,4 +79,31 @@ TEST(Evaluate, ManyPosesGiveTheBitsOfOnePoseAtATime) {
     EXPECT_EQ(lmax[k], ev.metrics.lambda_max_F);
   }
   EXPECT_EQ(invalid, 7);  // k = 2, 7, ..., 32 look away from the points
+}
+
+// Poses a user may try at the edges: a camera centre exactly at an object point sees it at depth 0 (invalid,
+// reason behind_camera, never a division by zero); a camera centre in the object plane (outside the
+// cylinder) sees three collinear image points, yet L keeps rank 6 there, as the singular set is the cylinder
+// alone: σ_min matches a camera 1e-6 above the plane to 1e-9, with no special case at the plane.
+TEST(Evaluate, ACameraAtAnObjectPointOrInTheObjectPlane) {
+  EvalContext ctx;
+  ctx.points = {Vec3(0.1, 0, 0), Vec3(-0.05, 0.08, 0), Vec3(-0.07, -0.06, 0)};
+  ctx.s = VecX::Ones(6);
+  ctx.cylinder = singularity_cylinder(ctx.points);
+  const Vec3 centroid = (ctx.points[0] + ctx.points[1] + ctx.points[2]) / 3;
+  for (const Vec3& c : {ctx.points[0], ctx.points[2]}) {
+    const PoseEvaluation at = evaluate_pose(look_at(c, centroid), ctx);
+    EXPECT_FALSE(at.valid);
+    EXPECT_EQ(at.reason, InvalidReason::BehindCamera);
+    EXPECT_STREQ(to_string(at.reason), "behind_camera");
+  }
+  const PoseEvaluation in = evaluate_pose(look_at(Vec3(0.5, 0, 0), centroid), ctx);
+  const PoseEvaluation above = evaluate_pose(look_at(Vec3(0.5, 0, 1e-6), centroid), ctx);
+  ASSERT_TRUE(in.valid);
+  ASSERT_TRUE(above.valid);
+  const VecX& xy = in.features.xy;  // collinear: the 2-D cross product of (p1 - p0) and (p2 - p0) vanishes
+  EXPECT_NEAR((xy[2] - xy[0]) * (xy[5] - xy[1]) - (xy[3] - xy[1]) * (xy[4] - xy[0]), 0.0, 1e-15);
+  EXPECT_GT(in.metrics.sigma[5], 0.1);  // 0.1779 (numpy SVD of the same L), far from rank-deficient
+  EXPECT_NEAR(in.metrics.sigma[5], above.metrics.sigma[5], 1e-9);
+  EXPECT_NEAR(in.cyl_distance, 0.4, 1e-5);  // 0.5 from the origin, 0.0041 off the axis, radius 0.0959
 }

@@ -1,7 +1,12 @@
 # The exported package: install the build into a temporary prefix, then configure, build and run a consumer
 # project that uses find_package(vsing). Expected output 0.25: the circumradius of the 3-4-5 right
 # triangle scaled by 0.1 (hypotenuse 0.5 / 2).
+# The consumer is built with this build's compiler and its link flags: the libraries of a sanitizer build
+# (asan preset) need the sanitizer runtimes at link time, as any consumer of them would.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _vsing_cfg)
+string(STRIP "${CMAKE_EXE_LINKER_FLAGS} ${CMAKE_EXE_LINKER_FLAGS_${_vsing_cfg}}" _vsing_consumer_link)
 add_test(NAME Package.FindPackageConsumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DCONSUMER_SRC=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+          -DCONSUMER_CXX=${CMAKE_CXX_COMPILER} "-DCONSUMER_LINK_FLAGS=${_vsing_consumer_link}"
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package-test -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 set_tests_properties(Package.FindPackageConsumer PROPERTIES TIMEOUT 300 RESOURCE_LOCK vsing_install)

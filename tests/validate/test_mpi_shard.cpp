@@ -88,7 +88,12 @@ TEST(MpiShard, BadShardSpecsAndCombinationsAreErrors) {
   EXPECT_NE(r.err.find("'--merge': given with --shard, expected the shards first"), std::string::npos) << r.err;
   r = run_vsing(base + "--mpi --shard 0/2");
   EXPECT_EQ(r.exit_code, 1);
+#ifdef VSING_TEST_WITH_MPI
   EXPECT_NE(r.err.find("'--shard': under MPI the ranks are the shards"), std::string::npos) << r.err;
+#else  // e.g. the sanitizer build: --mpi itself is the error
+  EXPECT_NE(r.err.find("'--mpi': this vsing was built without MPI, expected a build configured with -DVSING_WITH_MPI=ON"),
+            std::string::npos) << r.err;
+#endif
   EXPECT_FALSE(std::filesystem::exists(dir / "o" / "runs.csv"));
 }
 

@@ -44,8 +44,10 @@ QpResult solve_qp(const QpProblem& p, const QpOptions& opt) {
     return res;  // InvalidInput: H must be positive definite
   }
   const Vec6 gt = llt.matrixL().solve(p.g);
-  const Eigen::Matrix<double, 6, Eigen::Dynamic> At =
-      llt.matrixL().solve(p.A.transpose());  // column i = ã_i
+  // Column i = ã_i. No rows, no solve: Eigen's triangular solve binds a reference to the first coefficient
+  // of its right-hand side, a null pointer when it has no columns (UBSan: reference binding to null).
+  Eigen::Matrix<double, 6, Eigen::Dynamic> At(6, m);
+  if (m > 0) At = llt.matrixL().solve(p.A.transpose());
   auto to_v = [&](const Vec6& y) { return Vec6(llt.matrixU().solve(y)); };
   Vec6 y = -gt;
   res.v = to_v(y);
