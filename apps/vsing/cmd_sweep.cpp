@@ -109,6 +109,26 @@ std::string quick_map_yaml(const SweepCli& o) {
   return y.str();
 }
 
+// A quick map's error is the option's, not a line of the section made from it: "'--resolution': the map
+// has 100000 x 100000 x 100000 = ... samples" rather than "command line:5: 'maps[0].resolution': ...".
+InputError as_flag_error(const InputError& e) {
+  static const std::pair<const char*, const char*> flags[] = {
+      {"resolution", "--resolution"}, {"extent", "--extent"}, {"height", "--slice"}, {"origin", "--slice"},
+      {"azimuth_deg", "--azimuth"}, {"r", "--r"}, {"z", "--z"}, {"theta_deg", "--theta"}, {"poses_file", "--poses"},
+      {"pose_format", "--pose-format"}, {"orientation.quaternion", "--fixed"}, {"orientation.count", "--cone"},
+      {"orientation.half_angle_deg", "--cone"}, {"orientation.roll_deg", "--roll"}, {"orientation.target", "--look-at"},
+      {"orientation.seed", "--seed"}, {"fields", "--fields"}, {"singular_threshold", "--singular-threshold"},
+      {"name", "--name"}, {"fov", "--fov"}};
+  const std::string prefix = "maps[0].";
+  std::string key = e.field().rfind(prefix, 0) == 0 ? e.field().substr(prefix.size()) : e.field();
+  for (const auto& [k, flag] : flags) {
+    const std::string kk = k;  // the key itself, an element "extent[1]", a member, or a part "extent (u)"
+    if (key.rfind(kk, 0) == 0 && (key.size() == kk.size() || std::string("[. ").find(key[kk.size()]) != std::string::npos))
+      return InputError("command line", 0, flag, e.message());
+  }
+  return InputError("command line", 0, key, e.message());
+}
+
 void run_sweep(const SweepCli& o) {
   protect_input(o.scenario);
   protect_input(o.points);
@@ -127,7 +147,12 @@ void run_sweep(const SweepCli& o) {
   const bool quick = !o.slice.empty() || o.vertical || o.box || o.cylindrical || !o.poses.empty();
   std::vector<map::MapSpec> maps;
   if (quick) {
-    maps = map::parse_sweep_section(YamlSection::parse(quick_map_yaml(o), "command line"), sc);
+    try {
+      maps = map::parse_sweep_section(YamlSection::parse(quick_map_yaml(o), "command line"), sc);
+    } catch (const InputError& e) {
+      if (e.file() != "command line") throw;  // e.g. the --poses file's own errors keep their file and line
+      throw as_flag_error(e);
+    }
   } else {
     const auto sw = sc.section("sweep");
     if (!sw) throw InputError(sc.file.string(), 0, "sweep", "the scenario has no 'sweep:' section; give a quick map (--slice, --box, ...)");

@@ -101,6 +101,16 @@ TEST(Faults, ASweepStatesItsSizeAndRefusesAbsurdOnes) {
   const auto wrap = run_vsing("sweep --points " + q(P) + " --box --extent=-1,1,-1,1,0.1,1 --resolution 4194304 -o " + q(t / "W"));
   EXPECT_EQ(wrap.exit_code, 1);
   EXPECT_NE(wrap.err.find("more than 2^64 (overflow) samples, expected at most 1e12"), std::string::npos) << wrap.err;
+  // A quick map's errors name the option, not the line of the section made from the flags.
+  EXPECT_EQ(wrap.err.rfind("vsing: error: command line: '--resolution': the map has 4194304 × 4194304 × 4194304", 0), 0u) << wrap.err;
+  const auto cone = run_vsing("sweep --points " + q(P) + " --slice z=0.5 --extent=-0.3,0.3,-0.3,0.3 --cone 0,10 -o " + q(t / "K"));
+  EXPECT_EQ(cone.exit_code, 1);
+  EXPECT_EQ(cone.err.rfind("vsing: error: command line: '--cone': ", 0), 0u) << cone.err;
+  const auto inverted = run_vsing("sweep --points " + q(P) + " --slice z=0.5 --extent=0.3,-0.3,-0.3,0.3 -o " + q(t / "I"));
+  EXPECT_EQ(inverted.err.rfind("vsing: error: command line: '--extent': inverted range", 0), 0u) << inverted.err;
+  const auto theta = run_vsing("sweep --points " + q(P) + " --cylindrical --r 0.05,0.2 --z 0.2,0.6 --theta 0,720 -o " + q(t / "T"));
+  EXPECT_EQ(theta.exit_code, 1);
+  EXPECT_EQ(theta.err.rfind("vsing: error: command line: '--theta': expected a span of at most 360 degrees", 0), 0u) << theta.err;
   EXPECT_FALSE(looks_complete(t / "W"));
   const auto chunks = run_vsing("sweep --points " + q(P) + " --slice z=0.5 --extent=-0.3,0.3,-0.3,0.3 --resolution 2000 --chunk-size 1 -o " +
                                 q(t / "C"));
