@@ -1,5 +1,5 @@
 // Tests of vsing/servo/regularization_task: J = I₆ against central differences of the twist, r = 0, and
-// its cost weight (the scenario's w weighs ½‖v‖²).
+// its cost weight (the scenario's w is the paper's: w‖v‖² = 2w·½‖v‖², eq. 7 of Agravante & Chaumette 2017).
 #include "vsing/servo/regularization_task.h"
 
 #include <gtest/gtest.h>
@@ -22,7 +22,7 @@ TEST(RegularizationTask, JacobianIsTheDerivativeOfTheTwist) {
   }
 }
 
-TEST(RegularizationTask, RateIsZeroAndCostWeightIsW) {
+TEST(RegularizationTask, RateIsZeroAndCostWeightIsTwiceW) {
   std::mt19937 rng(11);
   const ServoScene scene = test::random_servo_scene(rng);
   const Pose w_T_c = test::random_view(rng, scene.points);
@@ -31,6 +31,8 @@ TEST(RegularizationTask, RateIsZeroAndCostWeightIsW) {
   TaskRows r;
   RegularizationTask().update({scene, w_T_c, f, L}, 0.0, r);
   EXPECT_EQ(Eigen::VectorXd(r.r).norm(), 0.0);
-  // The cost term is w·½‖v‖² (what every bundled result was computed with).
-  EXPECT_DOUBLE_EQ(RegularizationTask::cost_weight(1e-3), 1e-3);
+  // Eq. (7): f_vs + w‖v‖², and w‖v‖² = (2w)·½‖v‖², so the stack entry that weighs ½‖Jv − r‖² carries 2w
+  // (normal equations (LᵀL + 2w I) v = −λ Lᵀe). A refactor once made this w and no test noticed.
+  EXPECT_DOUBLE_EQ(RegularizationTask::cost_weight(1e-3), 2e-3);
+  EXPECT_DOUBLE_EQ(RegularizationTask::cost_weight(0.25), 0.5);
 }
