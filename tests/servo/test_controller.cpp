@@ -83,12 +83,15 @@ TEST(Controller, StackEntriesCarryTheWeightsAndGains) {
   EXPECT_EQ(ctl.tasks()[1].task->name(), "position");
   EXPECT_EQ(ctl.tasks()[1].weight, 5);
   EXPECT_EQ(ctl.tasks()[2].task->name(), "regularization");
-  EXPECT_EQ(ctl.tasks()[2].weight, 1e-3);  // the regularization's w weighs ½‖v‖²
+  // Eq. (7)/(19): the cost's regularization term is w‖v‖² = (2w)·½‖v‖², and a stack entry weighs ½‖Jv − r‖².
+  EXPECT_EQ(ctl.tasks()[2].weight, 2e-3);
 }
 
 TEST(Eq19Controller, StepEqualsTheNormalEquationsByHand) {
-  // Three points, eq. (19) with the position task: v = (Σ w_k J_kᵀ J_k)⁻¹ Σ w_k J_kᵀ r_k, assembled here
-  // from the task rows the controller used (weights 1, 4, 1e-3).
+  // Three points, eq. (19) with the position task and regularization w = 1e-3 (the default): the paper's cost
+  // w_vs·½‖J_vs v − r_vs‖² + w_pos·½‖J_pos v − r_pos‖² + w‖v‖² has the normal equations
+  // (w_vs J_vsᵀJ_vs + w_pos J_posᵀJ_pos + 2w I) v = w_vs J_vsᵀ r_vs + w_pos J_posᵀ r_pos. The task rows come
+  // from the controller, the weights from the paper's cost (1, 4 and 2·1e-3 on I), not from its stack.
   SimConfig sim = ring_config(3);
   sim.controller = ControllerConfig{};
   sim.controller.position.enabled = true;
@@ -101,11 +104,21 @@ TEST(Eq19Controller, StepEqualsTheNormalEquationsByHand) {
   const ControlStep st = ctl.step(scene, w_T_c, observe(w_T_c, sim.points), L);
   Mat6 H = Mat6::Zero();
   Vec6 rhs = Vec6::Zero();
+  ASSERT_EQ(ctl.tasks().size(), 3u);
   for (const TaskEntry& t : ctl.tasks()) {
     const Eigen::MatrixXd J = t.rows.J;
-    H += t.weight * J.transpose() * J;
-    rhs += t.weight * J.transpose() * Eigen::VectorXd(t.rows.r);
+    const Eigen::VectorXd r = t.rows.r;
+    if (t.task->name() == "regularization") {
+      ASSERT_LT((J - Eigen::MatrixXd::Identity(6, 6)).norm(), 0.0 + 1e-300);
+      ASSERT_EQ(r.norm(), 0.0);
+      H += 2.0 * sim.controller.regularization * Mat6::Identity();
+      continue;
+    }
+    const double w = t.task->name() == "visual" ? sim.controller.visual.weight : sim.controller.position.weight;
+    H += w * J.transpose() * J;
+    rhs += w * J.transpose() * r;
   }
+  ASSERT_EQ(sim.controller.regularization, 1e-3);
   const Vec6 v = H.fullPivLu().solve(rhs);
   EXPECT_LT((st.v - v).norm(), 1e-10 * v.norm());
   EXPECT_FALSE(Eq19Controller(false).constrained());

@@ -37,7 +37,7 @@ struct ControllerConfig {
   VisualOptions visual;               ///< eq. (6)
   ActiveVisionOptions active_vision;  ///< eq. (16), off unless enabled
   PositionOptions position;           ///< eq. (18), off unless enabled
-  double regularization = 1e-3;       ///< w of the regularization term w·½‖v‖² (eq. 7)
+  double regularization = 1e-3;       ///< w of the regularization term w‖v‖² (eq. 7, 17, 19): 2w·I in H
   // Inequalities (they switch the weighted controller to the active-set QP).
   VelocityBoundsOptions velocity_bounds;
   FovOptions fov;                ///< keep the image points inside the camera's image (needs intrinsics)

@@ -10,7 +10,7 @@ namespace vsing::servo {
 ///     v = argmin_v  w_vs f_vs(v) + w_F f_F(v) + w_pos f_pos(v) + w ‖v‖²    subject to  A v ≤ b,
 ///
 /// with f_k(v) = ½‖J_k v − r_k‖² the stacked tasks (visual eq. 6, active vision eq. 16, position eq. 18;
-/// the regularization entry is w·½‖v‖², see regularization_task.h) and the optional inequalities (velocity bounds, field of
+/// the regularization entry is the paper's w‖v‖² = 2w·½‖v‖², see regularization_task.h) and the optional inequalities (velocity bounds, field of
 /// view, λ_min(F) ≥ ε). The weights are the stack entries'. Without inequalities the minimum is the closed
 /// form H v = −g, H = Σ w_k J_kᵀ J_k, g = −Σ w_k J_kᵀ r_k (WeightedLeastSquares); with them the active-set
 /// QP (ActiveSetSolver). Which of the two is fixed by the configuration, not by the rows of one step, so a
