@@ -20,7 +20,7 @@ if(NOT TARGET SuiteSparse::cholmod)
 endif()
 
 # PCL: find_package(PCL) drags VTK and Qt into every link line and costs seconds of configure time.
-# Imported targets per library keep the link line to what is used (see shared notes, deps.md).
+# Imported targets per library keep the link line to what is used (find_package(PCL) would drag VTK and Qt into every link line).
 find_path(PCL_INCLUDE_DIR pcl/point_types.h PATH_SUFFIXES pcl-1.13 pcl-1.12 REQUIRED)
 find_package(Boost REQUIRED)
 find_path(FLANN_INCLUDE_DIR flann/flann.hpp)

@@ -96,7 +96,7 @@ TEST(Metrics, BatchedMetricsEqualTheOneMatrixMetricsBitForBit) {
 }
 
 TEST(Metrics, DetIdentityHoldsOnRandomTrianglesAndPoses) {
-  // det(L)·(Z1 Z2 Z3)³ = (2A)² (r² − ρ²)  (shared notes, domain.md), checked here over 3000 random cases.
+  // det(L)·(Z1 Z2 Z3)³ = (2A)² (r² − ρ²)  (a closed form found numerically, not a published one), checked here over 3000 random cases.
   std::mt19937 rng(13);
   double worst = 0;
   for (int k = 0; k < 3000; ++k) {

@@ -13,3 +13,6 @@ if(TARGET vsing_python)
     COMMAND ${VSING_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_readme_python.py ${PROJECT_SOURCE_DIR}/README.md)
   set_tests_properties(Docs.ReadmePythonExampleRuns PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
 endif()
+# Every source path, test file, test name and header symbol the docs cite exists (check_doc_references.py).
+add_test(NAME Docs.ReferencesNameCodeThatExists
+  COMMAND ${VSING_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_references.py ${PROJECT_SOURCE_DIR})

@@ -1,4 +1,4 @@
-// Tests of vsing/io/pose_csv: the pose and point formats of DEVELOPERS.md, and their errors.
+// Tests of vsing/io/pose_csv: the pose and point formats of docs/conventions.md, and their errors.
 #include "vsing/io/pose_csv.h"
 
 #include <gtest/gtest.h>

@@ -51,7 +51,7 @@ TEST(RansacFits, CgalAndPclFindTheCylinder) {
   const CylinderFit pc = fit_pcl_sac(s, options_for(box));
   ASSERT_TRUE(pc.found) << pc.note;
   const CylinderComparison b = compare_cylinders(pc.cylinder, ref, at);
-  // PCL refines in float on centred samples: ~1e-7 relative (deps.md measured 4e-6 on noisy data).
+  // PCL refines in float on centred samples: ~1e-7 relative (its float arithmetic: ~1.2e-7 relative per operation).
   EXPECT_LE(b.radius_rel, 1e-5);
   EXPECT_LE(b.axis_angle_deg, 1e-3);
   EXPECT_LE(b.axis_offset, 1e-5 * ref.radius);

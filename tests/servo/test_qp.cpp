@@ -152,7 +152,7 @@ TEST(ServoQp, MatchesNloptSlsqpOnFeasibleProblems) {
     if (r.status != QpStatus::Optimal) continue;
     const Vec6 x = nlopt_solve(p, Vec6::Zero());
     // SLSQP is a local SQP method that sometimes stops early; ours must never be worse than a feasible
-    // SLSQP point, and must agree with it (to SLSQP's ~1e-6, deps.md) on most problems.
+    // SLSQP point, and must agree with it (to the ~1e-6 that SLSQP reaches with the tolerances set here) on most problems.
     const double viol = (p.A * x - p.b).maxCoeff();
     const double f_ours = 0.5 * r.v.dot(p.H * r.v) + p.g.dot(r.v), f_nl = 0.5 * x.dot(p.H * x) + p.g.dot(x);
     if (viol <= 1e-8) {

@@ -64,7 +64,7 @@ TEST_P(SelectedInverseTest, PoseOnTheCylinderHasAFiniteMarginal) {
   opt.q_trans = opt.q_rot = 1e-2;
   const auto bi = build_batch_information(traj.w_T_c, traj.t, pts, vsing::test::information_diag(1e-2), opt);
   Eigen::SelfAdjointEigenSolver<Mat6> es(bi.F[9]);
-  EXPECT_LT(es.eigenvalues()[0], 1e-9 * es.eigenvalues()[5]);  // det L = 0 on the cylinder (domain.md)
+  EXPECT_LT(es.eigenvalues()[0], 1e-9 * es.eigenvalues()[5]);  // det L = 0 on the cylinder (tests/core/test_metrics.cpp: the closed form of det L)
   expect_blocks_match_dense(bi, 1e-9);
 }
 

@@ -45,7 +45,7 @@ TEST(TemporalSmoother, ExactDataRecoversTheTruthFromAPerturbedStart) {
 }
 
 TEST(TemporalSmoother, MonteCarloCovarianceMatchesMarginalsAwayFromAndAtTheCylinder) {
-  // Far from the cylinder the estimator is efficient (domain.md: GN pose ≈ CRB at σ = 1e-3), so
+  // Far from the cylinder the estimator is efficient (Gauss–Newton pose ≈ CRB at σ = 1e-3: tests/validate/test_pose_check.cpp measures the ratio), so
   // tr(E[e eᵀ]) / tr(Σ_k) = 1 within the Monte Carlo error: for e ~ N(0, Σ), sd(eᵀe) = √(2 tr Σ²), hence
   // sd(ratio) = √(2 tr Σ² / M) / tr Σ. We allow 5 sd per step.
   const auto traj = vsing::test::line_trajectory(40);

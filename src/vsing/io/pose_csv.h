@@ -1,4 +1,4 @@
-// Point files (X,Y,Z) and pose files (optional id, then cx,cy,cz,qw,qx,qy,qz) as DEVELOPERS.md fixes them.
+// Point files (X,Y,Z) and pose files (optional id, then cx,cy,cz,qw,qx,qy,qz) as docs/conventions.md fixes them.
 #pragma once
 
 #include <filesystem>
