@@ -16,3 +16,7 @@ endif()
 # Every source path, test file, test name and header symbol the docs cite exists (check_doc_references.py).
 add_test(NAME Docs.ReferencesNameCodeThatExists
   COMMAND ${VSING_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_references.py ${PROJECT_SOURCE_DIR})
+# The check itself fails (exit 1) on a fixture with one stale reference of each kind.
+add_test(NAME Docs.ReferenceCheckFailsOnStaleReferences
+  COMMAND ${VSING_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_references.py ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/stale_refs)
+set_tests_properties(Docs.ReferenceCheckFailsOnStaleReferences PROPERTIES WILL_FAIL TRUE)
