@@ -15,3 +15,6 @@ add_dependencies(test_servo_cmd vsing)
 vsing_add_test(test_servo_step_allocation SOURCES test_step_allocation.cpp LIBS vsing::servo)
 vsing_add_test(test_servo_output SOURCES test_output.cpp LIBS vsing::servo)
 vsing_add_test(test_servo_output_json SOURCES test_output_json.cpp LIBS vsing::servo nlohmann_json::nlohmann_json)
+# Against the independent numpy reference's goldens (tests/reference/, data/golden/servo_*; gzip via zlib).
+find_package(ZLIB REQUIRED)
+vsing_add_test(test_servo_reference SOURCES test_reference_servo.cpp LIBS vsing::servo ZLIB::ZLIB)
