@@ -14,3 +14,5 @@ endif()
 vsing_add_test(test_validate_grid SOURCES test_grid.cpp LIBS vsing::validate)
 vsing_add_test(test_validate_outputs_json SOURCES test_outputs_json.cpp LIBS vsing::validate)
 vsing_add_test(test_validate_outputs SOURCES test_outputs.cpp LIBS vsing::validate)
+# Against the independent reference's per-run outcomes (data/golden/campaign_outcomes.csv, tests/reference/).
+vsing_add_test(test_validate_reference_campaign SOURCES test_reference_campaign.cpp LIBS vsing::validate)
