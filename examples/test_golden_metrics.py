@@ -16,7 +16,7 @@ GOLDEN = Path(os.environ.get("VSING_DATA_DIR", Path(__file__).resolve().parents[
 
 def read(name):
     with open(GOLDEN / name, newline="") as f:
-        return list(csv.DictReader(f))
+        return list(csv.DictReader(line for line in f if not line.startswith("#")))  # the provenance line
 
 
 @pytest.fixture(scope="module")

@@ -6,8 +6,11 @@ fixed camera poses (look-at and explicit), L (eq. 4) is built from scratch here,
 FIM metrics of F = L^T L (S = I) come from numpy.linalg. det F and lambda_min F use the stable forms
 det(L)^2 and sigma_min^2 (numpy's SVD is backward stable: sigma_min keeps ~eps*sigma_max absolute accuracy).
 
-Run: /usr/bin/python3 data/golden/make_core_golden.py   (from the repository root)
+Each file starts with its provenance line (data/golden/README.md).
+
+Run: /usr/bin/python3 data/golden/make_core_golden.py [--out DIR]   (from the repository root)
 """
+import argparse
 import csv
 import os
 
@@ -69,7 +72,13 @@ def interaction(x, y, Z):
     return np.array([[-1 / Z, 0, x / Z, x * y, -(1 + x * x), y], [0, -1 / Z, y / Z, 1 + y * y, -x * y, -x]])
 
 
+PROVENANCE = "# produced by data/golden/make_core_golden.py; reference implementation, imports nothing of vsing\n"
+
+
 def main():
+    ap = argparse.ArgumentParser(description="independent reference values for vsing's core")
+    ap.add_argument("--out", default=HERE)
+    out = ap.parse_args().out
     centre, axis, r = circumcircle(POINTS)
     centroid = POINTS.mean(axis=0)
     e1 = POINTS[0] - centre
@@ -87,8 +96,9 @@ def main():
     poses.append(("far", centre + 4.0 * axis + 0.3 * e2, centroid))
     poses.append(("behind", centre + 0.5 * axis, centre + 1.5 * axis))
 
-    with open(os.path.join(HERE, "core_golden_points.csv"), "w", newline="") as f:
-        w = csv.writer(f)
+    with open(os.path.join(out, "core_golden_points.csv"), "w", newline="") as f:
+        f.write(PROVENANCE)
+        w = csv.writer(f, lineterminator="\n")
         w.writerow(["X", "Y", "Z"])
         for p in POINTS:
             w.writerow([repr(float(v)) for v in p])
@@ -107,12 +117,14 @@ def main():
         rho = np.linalg.norm((c - centre) - axis * np.dot(axis, c - centre))
         rows.append([name] + [repr(float(v)) for v in s] + [repr(float(det)), repr(float(np.sum(L * L))),
                      repr(float(det * det)), repr(float(s[-1] ** 2)), repr(float(rho - r)), 1])
-    with open(os.path.join(HERE, "core_golden_poses.csv"), "w", newline="") as f:
-        w = csv.writer(f)
+    with open(os.path.join(out, "core_golden_poses.csv"), "w", newline="") as f:
+        f.write(PROVENANCE)
+        w = csv.writer(f, lineterminator="\n")
         w.writerow(["id", "cx", "cy", "cz", "qw", "qx", "qy", "qz"])
         w.writerows(pose_rows)
-    with open(os.path.join(HERE, "core_golden.csv"), "w", newline="") as f:
-        w = csv.writer(f)
+    with open(os.path.join(out, "core_golden.csv"), "w", newline="") as f:
+        f.write(PROVENANCE)
+        w = csv.writer(f, lineterminator="\n")
         w.writerow(["id"] + [f"sigma_{i}" for i in range(1, 7)] + ["det_L", "trace_F", "det_F", "lambda_min_F", "cyl_distance", "valid"])
         w.writerows(rows)
 
