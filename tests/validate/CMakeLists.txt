@@ -3,6 +3,7 @@
 vsing_add_test(test_validate_campaign SOURCES test_campaign.cpp LIBS vsing::validate)
 vsing_add_test(test_validate_engine SOURCES test_engine.cpp LIBS vsing::validate)
 vsing_add_test(test_validate_aggregate SOURCES test_aggregate.cpp LIBS vsing::validate)
+vsing_add_test(test_validate_crb_ratio SOURCES test_crb_ratio.cpp LIBS vsing::validate)
 vsing_add_test(test_validate_pose_check SOURCES test_pose_check.cpp LIBS vsing::validate)
 vsing_add_test(test_validate_cli SOURCES test_cli.cpp LIBS vsing::validate)
 add_dependencies(test_validate_cli vsing)
