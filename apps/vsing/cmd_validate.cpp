@@ -91,8 +91,7 @@ void log_summary(std::ostream& os, const std::string& prefix, const CampaignSumm
          << "%, avoidance " << 100 * r.avoidance << "%, " << r.cell << ")\n";
   }
   if (s.pose_check)
-    os << prefix << "pose check: the Cramer-Rao bound holds at " << s.pose_check->holds << " of " << s.pose_check->points
-       << " trajectory points\n";
+    os << prefix << "pose check: " << pose_check_sentence(*s.pose_check) << "\n";
 }
 
 void run_validate(const ValidateOptions& o) {

@@ -162,13 +162,21 @@ void validate_section(std::ostream& os, const json& v) {
          << at(c, "p95_peak_v_classical", 3) << " |\n";
   if (v.contains("pose_check") && v["pose_check"].is_object()) {
     const json& pc = v["pose_check"];
-    os << "\nPose-estimation check: the Cramér–Rao bound holds (empirical MSE / tr F⁻¹ in [0.8, 1.25], the estimates "
-          "converged) at " << at(pc, "holds") << " of " << at(pc, "points") << " trajectory points.\n";
+    os << "\nPose-estimation check (Cramér–Rao bound): " << pc.value("sentence", std::string("—")) << "\n";
     if (pc.contains("bands") && pc["bands"].is_array() && !pc["bands"].empty()) {
-      os << "\n| distance to the cylinder | points | bound holds | median MSE / CRB | min | max |\n|---|---:|---:|---:|---:|---:|\n";
+      // Verdict counts as consistent / above / below, without (converged estimates) and with the non-converged runs.
+      auto counts = [](const json& b, const char* key) {
+        const json& vc = b.value(key, json());
+        return at(vc, "consistent") + " / " + at(vc, "above") + " / " + at(vc, "below");
+      };
+      os << "\n| distance to the cylinder | points | consistent / above / below | median MSE / CRB | min | max | "
+            "with the non-converged runs: consistent / above / below | median MSE / CRB |\n"
+            "|---|---:|---:|---:|---:|---:|---:|---:|\n";
       for (const auto& b : pc["bands"])
-        os << "| " << cell(b.value("band", std::string("?"))) << " | " << at(b, "points") << " | " << at(b, "holds") << " | "
-           << at(b, "median_trace_ratio", 3) << " | " << at(b, "min_trace_ratio", 3) << " | " << at(b, "max_trace_ratio", 3) << " |\n";
+        os << "| " << cell(b.value("band", std::string("?"))) << " | " << at(b, "points") << " | " << counts(b, "verdicts")
+           << " | " << at(b, "median_trace_ratio", 3) << " | " << at(b, "min_trace_ratio", 3) << " | "
+           << at(b, "max_trace_ratio", 3) << " | " << counts(b, "verdicts_all") << " | " << at(b, "median_trace_ratio_all", 3)
+           << " |\n";
     }
   }
   os << "\nSuccess: converged to the desired pose; avoidance: no crossing of the cylinder. Per-run records: "

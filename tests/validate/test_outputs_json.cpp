@@ -27,14 +27,17 @@ ControllerStats stats_named(const std::string& name, double success) {
   return s;
 }
 
-PoseCheckPoint at(double d, bool holds, double ratio) {
+// A point with a verdict (without the non-converged runs) and, with them, the verdict `all` and ratio 2·ratio.
+PoseCheckPoint at(double d, CrbVerdict v, double ratio, CrbVerdict all = CrbVerdict::Consistent) {
   PoseCheckPoint p;
   p.distance = d;
-  p.holds = holds;
+  p.verdict = v;
+  p.verdict_all = all;
   p.trace_ratio = ratio;
+  p.trace_ratio_all = 2 * ratio;
   p.samples = 10;
-  p.converged = holds ? 10 : 5;
-  p.other_solution = holds ? 0 : 2;
+  p.converged = v == CrbVerdict::Consistent ? 10 : 5;
+  p.other_solution = v == CrbVerdict::Consistent ? 0 : 2;
   return p;
 }
 }  // namespace
@@ -56,24 +59,44 @@ TEST(ValidateJson, AggregateEstimates) {
 }
 
 TEST(ValidateJson, PoseCheckBands) {
-  // Bands |d| < 0.01: two points (one holds), [0.01, 0.05): none, >= 0.05: one (holds).
-  const PoseCheckSummary s = pose_check_summary({at(0.001, true, 1.0), at(-0.005, false, 3.0), at(0.2, true, 0.9)});
-  EXPECT_EQ(s.points, 3u);
-  EXPECT_EQ(s.holds, 2);
+  // Bands |d| < 0.01: three points (consistent, below, undefined), [0.01, 0.05): none, >= 0.05: one (above).
+  using V = CrbVerdict;
+  const PoseCheckSummary s = pose_check_summary({at(0.001, V::Consistent, 1.0), at(-0.005, V::Below, 3.0, V::Above),
+                                                 at(0.002, V::Undefined, 0.0, V::Undefined), at(0.2, V::Above, 0.9)});
+  EXPECT_EQ(s.points, 4u);
+  EXPECT_EQ(s.verdicts.consistent, 1);
+  EXPECT_EQ(s.verdicts.above, 1);
+  EXPECT_EQ(s.verdicts.below, 1);
+  EXPECT_EQ(s.verdicts.undefined, 1);
+  EXPECT_EQ(s.verdicts_all.consistent, 2);
+  EXPECT_EQ(s.verdicts_all.above, 1);
+  EXPECT_EQ(s.verdicts_all.below, 0);
   ASSERT_EQ(s.bands.size(), 3u);
-  EXPECT_EQ(s.bands[0].points, 2u);
-  EXPECT_DOUBLE_EQ(*s.bands[0].median_trace_ratio, 2.0);   // median of {1, 3}
-  EXPECT_DOUBLE_EQ(*s.bands[0].median_converged_fraction, 0.75);  // median of {1, 0.5}
+  EXPECT_EQ(s.bands[0].points, 3u);
+  EXPECT_EQ(s.bands[0].verdicts.below, 1);
+  EXPECT_DOUBLE_EQ(*s.bands[0].median_trace_ratio, 2.0);       // median of {1, 3}: the undefined point is left out
+  EXPECT_DOUBLE_EQ(*s.bands[0].median_trace_ratio_all, 4.0);   // median of {2, 6}
+  EXPECT_DOUBLE_EQ(*s.bands[0].median_converged_fraction, 0.5);  // median of {1, 0.5, 0.5}
   EXPECT_DOUBLE_EQ(*s.bands[0].max_other_solution_fraction, 0.2);
   EXPECT_FALSE(s.bands[1].median_trace_ratio.has_value());
   const nlohmann::json j = to_json(s);
-  EXPECT_EQ(j["points"], 3u);
-  EXPECT_EQ(j["holds"], 2);
+  EXPECT_EQ(j["points"], 4u);
+  EXPECT_DOUBLE_EQ(j["level"].get<double>(), 0.95);
+  EXPECT_EQ(j["verdicts"], nlohmann::json({{"consistent", 1}, {"above", 1}, {"below", 1}, {"undefined", 1}}));
+  EXPECT_EQ(j["verdicts_all"], nlohmann::json({{"consistent", 2}, {"above", 1}, {"below", 0}, {"undefined", 1}}));
+  EXPECT_EQ(j["sentence"],
+            "MSE / tr F⁻¹ of the converged estimates is consistent with the bound at 1 of 4 trajectory points, above "
+            "the bound (the estimator is not efficient here) at 1, below the bound at 1, undefined at 1 (95 % "
+            "Satterthwaite χ² interval for the number of estimates; about 0 of 4 points fall outside it by chance "
+            "alone); with the non-converged runs: consistent at 2, above at 1, below at 0, undefined at 1.");
+  EXPECT_EQ(j["verdict_words"]["above"], "above the bound (the estimator is not efficient here)");
   EXPECT_TRUE(j["criterion"].is_string());
   EXPECT_EQ(j["bands"][0]["band"], "|d| < 0.01");
   EXPECT_DOUBLE_EQ(j["bands"][0]["max_trace_ratio"].get<double>(), 3.0);
-  EXPECT_EQ(j["bands"][1], nlohmann::json({{"band", "0.01 <= |d| < 0.05"}, {"points", 0}, {"holds", 0}}));
+  const nlohmann::json none = {{"consistent", 0}, {"above", 0}, {"below", 0}, {"undefined", 0}};
+  EXPECT_EQ(j["bands"][1], nlohmann::json({{"band", "0.01 <= |d| < 0.05"}, {"points", 0}, {"verdicts", none}, {"verdicts_all", none}}));
   EXPECT_DOUBLE_EQ(j["bands"][2]["min_trace_ratio"].get<double>(), 0.9);
+  EXPECT_EQ(j["bands"][2]["verdicts"]["above"], 1);
 }
 
 TEST(ValidateJson, FrontierRows) {
@@ -103,12 +126,12 @@ TEST(ValidateJson, SummaryOptionalParts) {
   EXPECT_EQ(j["per_controller"]["b"]["avoidance_ci95"], nlohmann::json({0.9, 1.0}));
   EXPECT_DOUBLE_EQ(j["per_controller"]["b"]["p95_peak_v_classical"].get<double>(), 7.0);
   s.grid_cells = 6;
-  s.pose_check = pose_check_summary({at(0.2, true, 1.0)});
+  s.pose_check = pose_check_summary({at(0.2, CrbVerdict::Consistent, 1.0)});
   s.seconds = 1.5;
   j = to_json(s);
   EXPECT_EQ(j["grid_cells"], 6);
   EXPECT_EQ(j["frontier"]["rows"], nlohmann::json::array());
-  EXPECT_EQ(j["pose_check"]["holds"], 1);
+  EXPECT_EQ(j["pose_check"]["verdicts"]["consistent"], 1);
   EXPECT_DOUBLE_EQ(j["seconds"].get<double>(), 1.5);
 }
 

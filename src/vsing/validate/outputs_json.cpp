@@ -110,20 +110,43 @@ nlohmann::json frontier_json(const std::vector<FrontierRow>& rows, const Frontie
   return j;
 }
 
+namespace {
+nlohmann::json counts_json(const VerdictCounts& v) {
+  return {{"consistent", v.consistent}, {"above", v.above}, {"below", v.below}, {"undefined", v.undefined}};
+}
+}  // namespace
+
 nlohmann::json to_json(const PoseCheckSummary& s) {
   nlohmann::json j;
   j["points"] = s.points;
-  j["holds"] = s.holds;
+  j["level"] = s.level;
+  j["verdicts"] = counts_json(s.verdicts);
+  j["verdicts_all"] = counts_json(s.verdicts_all);
+  j["sentence"] = pose_check_sentence(s);
   j["criterion"] =
-      "holds: >= 95% of the Gauss-Newton estimates converge near the true pose and 0.8 <= tr(MSE)/tr(F^-1) <= 1.25; "
-      "estimates with |xi|^2 > 25 tr(F^-1) count as other P3P solutions (a tracker that jumped branch at the fold)";
+      "trace_ratio = tr(MSE)/tr(F^-1) over the n converged estimates near the true pose; trace_ratio_all over every "
+      "sample but the other P3P solutions, a non-converged one with its last Gauss-Newton iterate. Interval of the "
+      "true ratio: Satterthwaite-Welch scaled chi-square, nu = n (sum lambda)^2 / sum lambda^2 for the eigenvalues "
+      "lambda of F^-1, [R nu / chi2_nu(1 - a/2), R nu / chi2_nu(a/2)] with a = 1 - level. Verdict: consistent with "
+      "the bound when the interval contains 1, above the bound (the estimator is not efficient here) when it lies "
+      "above 1, below the bound when below 1 (for an unbiased estimator: a bug, or the bias of keeping only "
+      "converged estimates), undefined when no estimate or F singular. Estimates with |xi|^2 > 25 tr(F^-1) count "
+      "as other P3P solutions (a tracker that jumped branch at the fold) and are in neither ratio.";
+  j["verdict_words"] = nlohmann::json::object();
+  for (CrbVerdict v : {CrbVerdict::Consistent, CrbVerdict::Above, CrbVerdict::Below, CrbVerdict::Undefined})
+    j["verdict_words"][verdict_token(v)] = verdict_words(v);
+  j["bands"] = nlohmann::json::array();
   for (const auto& b : s.bands) {
-    nlohmann::json jb = {{"band", b.band}, {"points", b.points}, {"holds", b.holds}};
-    if (b.median_trace_ratio) jb["median_trace_ratio"] = *b.median_trace_ratio;
-    if (b.min_trace_ratio) jb["min_trace_ratio"] = *b.min_trace_ratio;
-    if (b.max_trace_ratio) jb["max_trace_ratio"] = *b.max_trace_ratio;
-    if (b.median_converged_fraction) jb["median_converged_fraction"] = *b.median_converged_fraction;
-    if (b.max_other_solution_fraction) jb["max_other_solution_fraction"] = *b.max_other_solution_fraction;
+    nlohmann::json jb = {{"band", b.band}, {"points", b.points}, {"verdicts", counts_json(b.verdicts)},
+                         {"verdicts_all", counts_json(b.verdicts_all)}};
+    const std::pair<const char*, const std::optional<double>*> opt[] = {
+        {"median_trace_ratio", &b.median_trace_ratio},         {"min_trace_ratio", &b.min_trace_ratio},
+        {"max_trace_ratio", &b.max_trace_ratio},               {"median_trace_ratio_all", &b.median_trace_ratio_all},
+        {"min_trace_ratio_all", &b.min_trace_ratio_all},       {"max_trace_ratio_all", &b.max_trace_ratio_all},
+        {"median_converged_fraction", &b.median_converged_fraction},
+        {"max_other_solution_fraction", &b.max_other_solution_fraction}};
+    for (const auto& [key, value] : opt)
+      if (*value) jb[key] = **value;
     j["bands"].push_back(jb);
   }
   return j;

@@ -19,7 +19,8 @@ nlohmann::json aggregate_json(const Campaign& c, const std::vector<ControllerSta
 /// frontier.json: axis, min_avoidance, min_success, rows [{grid, combination, found, status, cell, success,
 /// avoidance, smallest | best_cell_value, other_axes}].
 nlohmann::json frontier_json(const std::vector<FrontierRow>& rows, const FrontierSpec& spec);
-/// pose_check.json: points, holds, criterion, bands [{band, points, holds, median/min/max_trace_ratio,
+/// pose_check.json: points, level, verdicts, verdicts_all ({consistent, above, below, undefined}), sentence,
+/// criterion, verdict_words, bands [{band, points, verdicts, verdicts_all, median/min/max_trace_ratio(_all),
 /// median_converged_fraction, max_other_solution_fraction}].
 nlohmann::json to_json(const PoseCheckSummary& s);
 /// validate_summary.json: runs, starts, controllers, steps, cloud_points, per_controller {name: {rates,

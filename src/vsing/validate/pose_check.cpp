@@ -15,6 +15,7 @@
 #include "vsing/io/csv.h"
 #include "vsing/servo/simulate.h"
 #include "vsing/validate/aggregate.h"
+#include "vsing/validate/crb_ratio.h"
 
 namespace vsing::validate {
 
@@ -40,12 +41,14 @@ GaussNewtonResult estimate_pose_gn(const Points3& w_points, const VecX& xy_meas,
                                    int max_iterations, double tol) {
   GaussNewtonResult g;
   g.w_T_c = w_T_init;
+  g.best_w_T_c = w_T_init;
   Features f;
   for (int it = 0; it <= max_iterations; ++it) {
     if (!try_observe(g.w_T_c, w_points, f)) return g;  // a point went behind the camera: not converged
     const VecX r = f.xy - xy_meas;
     g.residual = r.norm();
     if (!std::isfinite(g.residual)) return g;
+    if (g.residual < g.best_residual) g.best_residual = g.residual, g.best_w_T_c = g.w_T_c;
     if (r.cwiseAbs().maxCoeff() < tol) {
       g.converged = true;
       return g;
@@ -70,28 +73,47 @@ PoseCheckPoint pose_check_at(const Points3& w_points, const Pose& w_T_true, std:
   const MatX6 L = pose_residual_jacobian(w_T_true, w_points);
   const Mat6 F = L.transpose() * L / (sigma * sigma);
   Eigen::FullPivLU<Mat6> lu(F);
-  p.crb_trace = lu.isInvertible() ? lu.inverse().trace() : std::numeric_limits<double>::infinity();
-  Mat6 M = Mat6::Zero();
+  const bool regular = lu.isInvertible();
+  const Mat6 crb = regular ? Mat6(lu.inverse()) : Mat6::Constant(std::numeric_limits<double>::infinity());
+  p.crb_trace = regular ? crb.trace() : std::numeric_limits<double>::infinity();
+  p.crb_dims = regular ? effective_dimensions(crb) : 0.0;
+  double sum_near = 0, sum_not_converged = 0;
+  int not_converged = 0;
   VecX xy(2 * n);
   for (int j = 0; j < p.samples; ++j) {
     for (int m = 0; m < 2 * n; ++m)
       xy[m] = f.xy[m] + sigma * gaussian(seed, stream, static_cast<std::uint64_t>(j), static_cast<std::uint64_t>(m));
     const GaussNewtonResult g = estimate_pose_gn(w_points, xy, estimates[static_cast<std::size_t>(j)], iterations);
-    if (!g.converged) continue;
+    if (!g.converged) {
+      // The estimator's output for this image is its best iterate (the iterates near the fold can run off):
+      // kept in the "with the non-converged runs" ratio, since leaving it out selects the images whose noise
+      // kept a nearby solution.
+      ++not_converged;
+      sum_not_converged += se3_log(w_T_true.inverse() * g.best_w_T_c).squaredNorm();
+      continue;
+    }
+    const double e2 = se3_log(w_T_true.inverse() * g.w_T_c).squaredNorm();
     estimates[static_cast<std::size_t>(j)] = g.w_T_c;
     ++p.converged;
-    const Vec6 xi = se3_log(w_T_true.inverse() * g.w_T_c);
-    // A Gaussian error has ‖ξ‖² ≈ tr(F⁻¹); 25× that is a jump to another solution of the image (P3P).
-    if (xi.squaredNorm() > 25 * p.crb_trace) {
+    // Under efficiency ‖ξ‖² has mean tr(F⁻¹) and P(‖ξ‖² > 25 tr F⁻¹) < 1e-6 (χ²₁ tail at 25, the worst
+    // case): such an estimate is a jump to another solution of the image (P3P), not a Gaussian error.
+    if (e2 > 25 * p.crb_trace) {
       ++p.other_solution;
       continue;
     }
-    M += xi * xi.transpose();
+    sum_near += e2;
   }
-  const int near = p.converged - p.other_solution;
-  if (near > 0) p.empirical_trace = M.trace() / near;
-  p.trace_ratio = std::isfinite(p.crb_trace) && p.crb_trace > 0 ? p.empirical_trace / p.crb_trace : 0.0;
-  p.holds = near >= 0.95 * p.samples && p.trace_ratio >= 0.8 && p.trace_ratio <= 1.25;
+  const int near = p.converged - p.other_solution, all = near + not_converged;
+  if (near > 0) p.empirical_trace = sum_near / near;
+  if (all > 0) p.empirical_trace_all = (sum_near + sum_not_converged) / all;
+  if (regular && p.crb_trace > 0) {
+    if (near > 0) p.trace_ratio = p.empirical_trace / p.crb_trace;
+    if (all > 0) p.trace_ratio_all = p.empirical_trace_all / p.crb_trace;
+    p.ci = crb_ratio_interval(p.trace_ratio, near, p.crb_dims, kPoseCheckLevel);
+    p.ci_all = crb_ratio_interval(p.trace_ratio_all, all, p.crb_dims, kPoseCheckLevel);
+  }
+  p.verdict = crb_verdict(p.trace_ratio, p.ci);
+  p.verdict_all = crb_verdict(p.trace_ratio_all, p.ci_all);
   return p;
 }
 
@@ -109,23 +131,13 @@ std::vector<PoseCheckPoint> pose_check_run(const Campaign& c, int controller, lo
   std::vector<PoseCheckPoint> out;
   for (std::size_t k = 0; k < steps.size(); k += static_cast<std::size_t>(pc.stride)) {
     const auto& st = steps[k];
-    PoseCheckPoint p;
+    PoseCheckPoint p = pose_check_at(c.sim.points, st.w_T_c, est, pc.sigma, pc.iterations, seed, task * 1000003ULL + k);
     p.controller = controller;
     p.run = run;
     p.step = static_cast<int>(k);
     p.t = st.t;
     p.distance = st.cyl_distance;
     p.sigma_min = st.sigma_min;
-    p.samples = pc.samples;
-    const PoseCheckPoint q = pose_check_at(c.sim.points, st.w_T_c, est, pc.sigma, pc.iterations, seed,
-                                           task * 1000003ULL + k);
-    p.samples = q.samples;
-    p.converged = q.converged;
-    p.other_solution = q.other_solution;
-    p.crb_trace = q.crb_trace;
-    p.empirical_trace = q.empirical_trace;
-    p.trace_ratio = q.trace_ratio;
-    p.holds = q.holds;
     out.push_back(p);
   }
   return out;
@@ -150,13 +162,26 @@ std::vector<PoseCheckPoint> run_pose_check(const Campaign& c, int threads) {
 
 std::string pose_check_csv(const Campaign& c, const std::vector<PoseCheckPoint>& pts) {
   std::ostringstream os;
-  os << "controller,run,step,t,distance,sigma_min,samples,converged,other_solution,crb_trace,empirical_trace,trace_ratio,holds\n";
+  os << "controller,run,step,t,distance,sigma_min,samples,converged,other_solution,crb_trace,crb_dims,empirical_trace,"
+        "trace_ratio,ratio_lo,ratio_hi,verdict,empirical_trace_all,trace_ratio_all,ratio_all_lo,ratio_all_hi,verdict_all\n";
   for (const auto& p : pts)
     os << c.controllers.at(static_cast<std::size_t>(p.controller)).name << ',' << p.run << ',' << p.step << ','
        << format_double(p.t) << ',' << format_double(p.distance) << ',' << format_double(p.sigma_min) << ','
        << p.samples << ',' << p.converged << ',' << p.other_solution << ',' << format_double(p.crb_trace) << ','
-       << format_double(p.empirical_trace) << ',' << format_double(p.trace_ratio) << ',' << int(p.holds) << "\n";
+       << format_double(p.crb_dims) << ',' << format_double(p.empirical_trace) << ',' << format_double(p.trace_ratio) << ','
+       << format_double(p.ci.lo) << ',' << format_double(p.ci.hi) << ',' << verdict_token(p.verdict) << ','
+       << format_double(p.empirical_trace_all) << ',' << format_double(p.trace_ratio_all) << ','
+       << format_double(p.ci_all.lo) << ',' << format_double(p.ci_all.hi) << ',' << verdict_token(p.verdict_all) << "\n";
   return os.str();
+}
+
+void VerdictCounts::add(CrbVerdict v) {
+  switch (v) {
+    case CrbVerdict::Consistent: ++consistent; break;
+    case CrbVerdict::Above: ++above; break;
+    case CrbVerdict::Below: ++below; break;
+    case CrbVerdict::Undefined: ++undefined; break;
+  }
 }
 
 PoseCheckSummary pose_check_summary(const std::vector<PoseCheckPoint>& pts) {
@@ -167,30 +192,57 @@ PoseCheckSummary pose_check_summary(const std::vector<PoseCheckPoint>& pts) {
   const Band bands[] = {{"|d| < 0.01", 0, 0.01}, {"0.01 <= |d| < 0.05", 0.01, 0.05}, {"|d| >= 0.05", 0.05, 1e300}};
   PoseCheckSummary s;
   s.points = pts.size();
-  for (const auto& p : pts) s.holds += p.holds;
+  for (const auto& p : pts) s.verdicts.add(p.verdict), s.verdicts_all.add(p.verdict_all);
   for (const auto& b : bands) {
-    std::vector<double> ratios, conv, other;
+    std::vector<double> ratios, ratios_all, conv, other;
     PoseCheckBand pb;
     pb.band = b.name, pb.lo = b.lo, pb.hi = b.hi;
     for (const auto& p : pts) {
       const double d = std::abs(p.distance);
       if (d < b.lo || d >= b.hi) continue;
-      ratios.push_back(p.trace_ratio);
+      ++pb.points;
+      if (p.verdict != CrbVerdict::Undefined) ratios.push_back(p.trace_ratio);
+      if (p.verdict_all != CrbVerdict::Undefined) ratios_all.push_back(p.trace_ratio_all);
       conv.push_back(static_cast<double>(p.converged) / std::max(1, p.samples));
       other.push_back(static_cast<double>(p.other_solution) / std::max(1, p.samples));
-      pb.holds += p.holds;
+      pb.verdicts.add(p.verdict);
+      pb.verdicts_all.add(p.verdict_all);
     }
-    pb.points = ratios.size();
     if (!ratios.empty()) {
       pb.median_trace_ratio = quantile(ratios, 0.5);
       pb.min_trace_ratio = quantile(ratios, 0.0);
       pb.max_trace_ratio = quantile(ratios, 1.0);
+    }
+    if (!ratios_all.empty()) {
+      pb.median_trace_ratio_all = quantile(ratios_all, 0.5);
+      pb.min_trace_ratio_all = quantile(ratios_all, 0.0);
+      pb.max_trace_ratio_all = quantile(ratios_all, 1.0);
+    }
+    if (!conv.empty()) {
       pb.median_converged_fraction = quantile(conv, 0.5);
       pb.max_other_solution_fraction = quantile(other, 1.0);
     }
     s.bands.push_back(pb);
   }
   return s;
+}
+
+std::string pose_check_sentence(const PoseCheckSummary& s) {
+  const auto& v = s.verdicts;
+  const auto& a = s.verdicts_all;
+  std::ostringstream os;
+  const long pct = std::lround(100 * s.level);
+  os << "MSE / tr F⁻¹ of the converged estimates is " << verdict_words(CrbVerdict::Consistent) << " at " << v.consistent
+     << " of " << s.points << " trajectory points, " << verdict_words(CrbVerdict::Above) << " at " << v.above << ", "
+     << verdict_words(CrbVerdict::Below) << " at " << v.below;
+  if (v.undefined) os << ", undefined at " << v.undefined;
+  os << " (" << pct << " % Satterthwaite χ² interval for the number of estimates; about "
+     << std::lround((1 - s.level) * static_cast<double>(s.points)) << " of " << s.points
+     << " points fall outside it by chance alone); with the non-converged runs: consistent at " << a.consistent
+     << ", above at " << a.above << ", below at " << a.below;
+  if (a.undefined) os << ", undefined at " << a.undefined;
+  os << ".";
+  return os.str();
 }
 
 }  // namespace vsing::validate

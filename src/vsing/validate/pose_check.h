@@ -1,13 +1,16 @@
 // Pose estimation along campaign trajectories: Monte Carlo Gauss–Newton pose estimates from noisy image
 // points, each started from that sample's previous estimate (a tracker), compared with the Cramér–Rao
-// bound F⁻¹ = σ² (LᵀL)⁻¹ of the right-perturbation twist ξ (T_est = T_true · exp(ξ)). JSON: outputs_json.h.
+// bound F⁻¹ = σ² (LᵀL)⁻¹ of the right-perturbation twist ξ (T_est = T_true · exp(ξ)) through the sampling
+// interval of tr(MSE) / tr(F⁻¹) for the number of estimates (crb_ratio.h). JSON: outputs_json.h.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "vsing/validate/campaign.h"
+#include "vsing/validate/crb_ratio.h"
 
 namespace vsing::validate {
 
@@ -21,11 +24,18 @@ struct GaussNewtonResult {
   int iterations = 0;
   bool converged = false;   ///< ‖r‖∞ < tol within max_iterations, every point in front
   double residual = 0;      ///< ‖xy(T) − xy_meas‖ at the end
+  /// The iterate with the smallest residual (w_T_c when converged): the estimate of an image that has no
+  /// nearby solution, where the iterates themselves may run off.
+  Pose best_w_T_c;
+  double best_residual = std::numeric_limits<double>::infinity();
 };
 
 /// Gauss–Newton on the 6-dof pose: r(T) = xy(T) − xy_meas, T ← T · exp(−(JᵀJ)⁻¹ Jᵀ r).
 GaussNewtonResult estimate_pose_gn(const Points3& w_points, const VecX& xy_meas, const Pose& w_T_init,
                                    int max_iterations = 20, double tol = 1e-12);
+
+/// The confidence level of the per-point interval of tr(MSE) / tr(F⁻¹).
+inline constexpr double kPoseCheckLevel = 0.95;
 
 struct PoseCheckPoint {
   int controller = 0;
@@ -35,14 +45,22 @@ struct PoseCheckPoint {
   int samples = 0, converged = 0;
   int other_solution = 0;     ///< converged to a far pose (‖ξ‖² > 25 tr(F⁻¹)): another P3P branch, not in the MSE
   double crb_trace = 0;       ///< tr(F⁻¹), F = LᵀL / σ²
-  double empirical_trace = 0; ///< tr(E[ξ ξᵀ]) over the converged samples near the true pose
-  double trace_ratio = 0;     ///< empirical / CRB (≈ 1 where the linearized bound holds)
-  bool holds = false;         ///< ≥ 95 % converged near the true pose and 0.8 ≤ ratio ≤ 1.25
+  double crb_dims = 0;        ///< effective_dimensions(F⁻¹): ν = estimates × crb_dims
+  /// Without the non-converged runs: over the converged estimates near the true pose (converged − other_solution).
+  double empirical_trace = 0; ///< tr(E[ξ ξᵀ])
+  double trace_ratio = 0;     ///< empirical / CRB (0 when undefined)
+  CrbRatioInterval ci;        ///< kPoseCheckLevel interval of the ratio
+  CrbVerdict verdict = CrbVerdict::Undefined;
+  /// With the non-converged runs: every sample but the other solutions (samples − other_solution), a
+  /// non-converged one with its Gauss–Newton iterate of smallest residual.
+  double empirical_trace_all = 0, trace_ratio_all = 0;
+  CrbRatioInterval ci_all;
+  CrbVerdict verdict_all = CrbVerdict::Undefined;
 };
 
 /// The check at one true pose: `estimates.size()` Monte Carlo samples, sample j measured with noise drawn from
 /// counters (seed, stream, j) and estimated by Gauss–Newton from estimates[j], which is replaced by the new
-/// estimate when it converges. Fills samples, converged, the traces, the ratio and `holds`.
+/// estimate when it converges. Fills the counts, the traces, the ratios, their intervals and verdicts.
 PoseCheckPoint pose_check_at(const Points3& w_points, const Pose& w_T_true, std::vector<Pose>& estimates, double sigma,
                              int iterations, std::uint64_t seed, std::uint64_t stream);
 
@@ -52,26 +70,42 @@ std::vector<PoseCheckPoint> pose_check_run(const Campaign& c, int controller, lo
 std::vector<PoseCheckPoint> run_pose_check(const Campaign& c, int threads);
 
 std::string pose_check_csv(const Campaign& c, const std::vector<PoseCheckPoint>& pts);
+/// How many points got each verdict.
+struct VerdictCounts {
+  long consistent = 0, above = 0, below = 0, undefined = 0;
+  void add(CrbVerdict v);
+  long total() const { return consistent + above + below + undefined; }
+};
+
 /// The check's points within one band of |distance to the cylinder|, lo <= |d| < hi.
 struct PoseCheckBand {
   std::string band;         ///< its label, e.g. "|d| < 0.01"
   double lo = 0, hi = 0;    ///< scene units
   std::size_t points = 0;
-  long holds = 0;           ///< points where the bound holds
-  /// Over the band's points (none when it has none): quantiles of the trace ratio, the median converged
-  /// fraction and the largest other-solution fraction.
-  std::optional<double> median_trace_ratio, min_trace_ratio, max_trace_ratio, median_converged_fraction,
-      max_other_solution_fraction;
+  VerdictCounts verdicts;       ///< without the non-converged runs
+  VerdictCounts verdicts_all;   ///< with them
+  /// Over the band's points with a defined ratio (none when it has none): quantiles of the trace ratio
+  /// without and with the non-converged runs; over all its points: the median converged fraction and the
+  /// largest other-solution fraction.
+  std::optional<double> median_trace_ratio, min_trace_ratio, max_trace_ratio, median_trace_ratio_all,
+      min_trace_ratio_all, max_trace_ratio_all, median_converged_fraction, max_other_solution_fraction;
 };
 
-/// Where the Cramér–Rao bound holds (pose_check.json).
+/// The verdicts of the check (pose_check.json).
 struct PoseCheckSummary {
   std::size_t points = 0;
-  long holds = 0;
+  double level = kPoseCheckLevel;
+  VerdictCounts verdicts, verdicts_all;
   std::vector<PoseCheckBand> bands;  ///< |d| < 0.01, 0.01 <= |d| < 0.05, |d| >= 0.05
 };
 
-/// Counts and median ratios by distance band (|d| < 0.01, 0.01–0.05, ≥ 0.05), and where the bound holds.
+/// Counts of the verdicts and quantiles of the ratios by distance band (|d| < 0.01, 0.01–0.05, ≥ 0.05).
 PoseCheckSummary pose_check_summary(const std::vector<PoseCheckPoint>& pts);
+
+/// The summary sentence (the same words in the command's output, pose_check.json, report.md and Python):
+/// "MSE / tr F⁻¹ of the converged estimates is consistent with the bound at A of N trajectory points, above
+/// the bound (the estimator is not efficient here) at B, below the bound at C (…); with the non-converged
+/// runs: consistent at A', above at B', below at C'."
+std::string pose_check_sentence(const PoseCheckSummary& s);
 
 }  // namespace vsing::validate
