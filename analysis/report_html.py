@@ -636,17 +636,36 @@ def validate_section(page, found):
             if rows:
                 dist = np.maximum(np.abs([float(r["distance"]) for r in rows]), 1e-6)
                 ratio = np.maximum([float(r["trace_ratio"]) for r in rows], 1e-6)
-                conv = [float(r["converged"]) / max(1.0, float(r["samples"])) for r in rows]
-                data = [{"type": "scatter", "mode": "markers", "x": page.A(dist, 5), "y": page.A(ratio, 5), "name": "trajectory points",
-                         "marker": {"color": page.A(conv, 4), "colorscale": "Viridis", "cmin": 0, "cmax": 1, "size": 8,
-                                    "colorbar": {"title": {"text": "converged fraction"}}},
-                         "hovertemplate": "|d| %{x:.3g} m, MSE/CRB %{y:.3g}<extra></extra>"}]
+                lo = np.minimum(np.maximum([float(r["ratio_lo"]) for r in rows], 1e-6), ratio)
+                hi = np.maximum(np.maximum([float(r["ratio_hi"]) for r in rows], 1e-6), ratio)
+                ratio_all = np.maximum([float(r["trace_ratio_all"]) for r in rows], 1e-6)
+                verdict = np.array([r["verdict"] for r in rows])
+                conv = np.array([float(r["converged"]) / max(1.0, float(r["samples"])) for r in rows])
+                colours = {"consistent": "green", "above": "red", "below": "blue", "undefined": "gray"}
+                words = {"consistent": "consistent with the bound", "above": "above the bound (not efficient)",
+                         "below": "below the bound", "undefined": "undefined"}
+                data = []
+                for v, colour in colours.items():
+                    m = verdict == v
+                    if not m.any():
+                        continue
+                    data.append({"type": "scatter", "mode": "markers", "x": page.A(dist[m], 5), "y": page.A(ratio[m], 5),
+                                 "name": "%s (%d)" % (words[v], m.sum()), "marker": {"color": colour, "size": 7},
+                                 "error_y": {"type": "data", "symmetric": False, "array": page.A(hi[m] - ratio[m], 5),
+                                             "arrayminus": page.A(ratio[m] - lo[m], 5), "thickness": 1, "width": 0},
+                                 "customdata": page.A(conv[m], 3),
+                                 "hovertemplate": "|d| %{x:.3g} m, MSE/CRB %{y:.3g}, converged %{customdata:.0%}<extra></extra>"})
+                data.append({"type": "scatter", "mode": "markers", "x": page.A(dist, 5), "y": page.A(ratio_all, 5),
+                             "name": "with the non-converged runs", "marker": {"color": "black", "size": 6, "symbol": "circle-open"},
+                             "hovertemplate": "|d| %{x:.3g} m, MSE/CRB with the non-converged runs %{y:.3g}<extra></extra>"})
                 layout = {"title": {"text": "pose estimation vs the Cramér–Rao bound"}, "xaxis": {"type": "log", "title": {"text": "|distance to the cylinder| (m)"}},
-                          "yaxis": {"type": "log", "title": {"text": "tr(MSE) / tr(F⁻¹)"}},
-                          "shapes": [{"type": "rect", "xref": "paper", "x0": 0, "x1": 1, "yref": "y", "y0": 0.8, "y1": 1.25,
-                                      "fillcolor": "green", "opacity": 0.15, "line": {"width": 0}}]}
+                          "yaxis": {"type": "log", "title": {"text": "tr(MSE) / tr(F⁻¹), 95 % interval"}},
+                          "shapes": [{"type": "line", "xref": "paper", "x0": 0, "x1": 1, "yref": "y", "y0": 1, "y1": 1,
+                                      "line": {"color": "black", "width": 1}}]}
                 page.plot(data, layout, "Empirical pose-estimation MSE over the Cramér–Rao bound along trajectories against the distance "
-                          "to the cylinder; the green band (0.8–1.25) is where the bound holds.", height=450)
+                          "to the cylinder, with each point's 95 % interval for its number of estimates (Satterthwaite χ²): "
+                          "consistent with the bound (green), above it (red: not efficient), below it (blue: the bias of keeping "
+                          "only converged estimates); open circles: the ratio with the non-converged runs.", height=450)
 
 
 def temporal_section(page, found):

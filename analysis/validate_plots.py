@@ -90,6 +90,11 @@ def distributions(d, camp, runs):
     plt.close(fig)
 
 
+VERDICT_COLOURS = {"consistent": "tab:green", "above": "tab:red", "below": "tab:blue", "undefined": "tab:gray"}
+VERDICT_LABELS = {"consistent": "consistent with the bound", "above": "above the bound (not efficient)",
+                  "below": "below the bound", "undefined": "undefined"}
+
+
 def pose_check(d):
     path = os.path.join(d, "pose_check.csv")
     if not os.path.exists(path):
@@ -97,19 +102,27 @@ def pose_check(d):
     rows = read_csv(path)
     if not rows:
         return
-    dist = np.array([abs(float(r["distance"])) for r in rows])
-    ratio = np.array([float(r["trace_ratio"]) for r in rows])
-    conv = np.array([float(r["converged"]) / max(1.0, float(r["samples"])) for r in rows])
+    dist = np.maximum(np.array([abs(float(r["distance"])) for r in rows]), 1e-6)
+    ratio = np.maximum(np.array([float(r["trace_ratio"]) for r in rows]), 1e-6)
+    lo = np.maximum(np.array([float(r["ratio_lo"]) for r in rows]), 1e-6)
+    hi = np.maximum(np.array([float(r["ratio_hi"]) for r in rows]), 1e-6)
+    ratio_all = np.maximum(np.array([float(r["trace_ratio_all"]) for r in rows]), 1e-6)
+    verdict = np.array([r["verdict"] for r in rows])
     fig, ax = plt.subplots(figsize=(5.5, 4))
-    sc = ax.scatter(np.maximum(dist, 1e-6), np.maximum(ratio, 1e-6), c=conv, cmap="viridis", vmin=0, vmax=1, s=16)
-    ax.axhspan(0.8, 1.25, color="tab:green", alpha=0.15, label="bound holds (0.8-1.25)")
+    for v, colour in VERDICT_COLOURS.items():
+        m = verdict == v
+        if not m.any():
+            continue
+        # each point's 95 % interval of the true ratio for its number of estimates
+        ax.errorbar(dist[m], ratio[m], yerr=[ratio[m] - np.minimum(lo[m], ratio[m]), np.maximum(hi[m], ratio[m]) - ratio[m]],
+                    fmt="o", ms=3.5, lw=0.7, color=colour, label="%s (%d)" % (VERDICT_LABELS[v], m.sum()))
+    ax.scatter(dist, ratio_all, s=14, facecolors="none", edgecolors="k", lw=0.5, label="with the non-converged runs")
     ax.axhline(1.0, color="k", lw=0.8)
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("|distance to the cylinder| (m)")
-    ax.set_ylabel("tr(MSE) / tr(F^-1)")
-    fig.colorbar(sc, ax=ax, label="fraction of Gauss-Newton estimates converged")
-    ax.legend(fontsize=7)
+    ax.set_ylabel("tr(MSE) / tr(F^-1), 95 % interval")
+    ax.legend(fontsize=6)
     ax.set_title("pose estimation vs the Cramer-Rao bound", fontsize=9)
     # fixed margins: tight_layout() would draw the figure once more just to measure it
     fig.subplots_adjust(left=0.14, right=0.97, bottom=0.13, top=0.91)

@@ -198,8 +198,10 @@ class Validation:
     one row per run), ``aggregate`` the dict of aggregate.json, ``pose_check`` the columns of pose_check.csv
     (Monte Carlo Gauss–Newton pose estimates against the Cramér–Rao bound along trajectories: controller, run,
     step, t (s), distance (m, signed, to the cylinder), sigma_min, samples, converged, other_solution, crb_trace,
-    empirical_trace, trace_ratio, holds) and ``pose_check_summary`` the dict of pose_check.json (both None when
-    not run), ``grid`` the columns of grid.csv and ``frontier`` the dict of frontier.json (None without a
+    crb_dims, empirical_trace, trace_ratio, ratio_lo, ratio_hi, verdict, and the same with the non-converged
+    runs: empirical_trace_all, trace_ratio_all, ratio_all_lo, ratio_all_hi, verdict_all; a verdict is
+    "consistent", "above" or "below" the bound, or "undefined") and ``pose_check_summary`` the dict of
+    pose_check.json (verdict counts, their ``sentence``, by distance band; both None when not run), ``grid`` the columns of grid.csv and ``frontier`` the dict of frontier.json (None without a
     campaign grid), ``runs`` and ``total_steps``."""
 
     def __init__(self, d: Dict[str, Any]):
@@ -213,8 +215,11 @@ class Validation:
         self.total_steps = d["total_steps"]
 
     def __repr__(self) -> str:
-        pc = "" if self.pose_check_summary is None else \
-            f", pose check holds at {self.pose_check_summary['holds']} of {self.pose_check_summary['points']} points"
+        pc = ""
+        if self.pose_check_summary is not None:
+            v = self.pose_check_summary["verdicts"]
+            pc = (f", pose check: consistent with the bound at {v['consistent']} of {self.pose_check_summary['points']}"
+                  f" points, above at {v['above']}, below at {v['below']}")
         return f"Validation({self.runs} runs{pc})"
 
 

@@ -32,7 +32,15 @@ def test_validate_equals_cli(tmp_path, vsing_bin, data_dir):
     assert_columns_equal(v.pose_check, read_csv(tmp_path / "pose_check.csv"), "pose_check.csv")
     assert v.pose_check_summary == json.loads((tmp_path / "pose_check.json").read_text())
     assert set(v.pose_check["controller"]) == {"eq19_wF0"} and set(v.pose_check["run"]) == {0, 1}
-    assert v.pose_check["holds"].sum() == v.pose_check_summary["holds"] > 0
+    # Every point has a verdict, and the summary counts them (with and without the non-converged runs).
+    for col, key in (("verdict", "verdicts"), ("verdict_all", "verdicts_all")):
+        tokens = list(v.pose_check[col])
+        assert set(tokens) <= {"consistent", "above", "below", "undefined"}
+        assert {t: tokens.count(t) for t in v.pose_check_summary[key]} == v.pose_check_summary[key]
+    assert v.pose_check_summary["verdicts"]["consistent"] > 0
+    assert "consistent with the bound at %d of %d" % (v.pose_check_summary["verdicts"]["consistent"],
+                                                       v.pose_check_summary["points"]) in v.pose_check_summary["sentence"]
+    assert ("consistent with the bound at %d of" % v.pose_check_summary["verdicts"]["consistent"]) in repr(v)
     assert v.grid is None and v.frontier is None  # no campaign grid in this scenario
     # Another thread count, without the pose check (as --no-pose-check): the same records.
     v1 = vsing.validate(vsing.Scenario.load(f), threads=1, pose_check=False)
