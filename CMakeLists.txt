@@ -24,6 +24,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)  # before the libraries: their INSTALL_INTERFACE include dir needs it
+include(VsingInstallLayout)  # where the installed programs find data/ and analysis/
 include(VsingDependencies)
 include(VsingWarnings)
 

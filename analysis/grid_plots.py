@@ -2,16 +2,15 @@
 """Heat maps of a vsing campaign grid: avoidance and success rates over two axes of grid.csv, one panel
 per value of the remaining axes. Usage: grid_plots.py DIR [--x AXIS] [--y AXIS]. DIR holds grid.csv;
 writes DIR/grid_avoidance.png and DIR/grid_success.png. By default x is active_vision.weight (else the
-first numeric axis that varies) and y the categorical values (metric/derivative/normalization) joined."""
+first numeric axis that varies) and y the categorical values (metric/derivative/normalization) joined.
+heat_map_figures(axes, rows) draws them from memory and returns {name: Figure}; vsing.plots.grid_heatmaps()
+calls it on a vsing.Validation."""
 import argparse
 import csv
 import os
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import numpy as np
+from matplotlib.figure import Figure
 
 CATEGORICAL = ("active_vision.metric", "active_vision.derivative", "active_vision.normalization",
                "visual.interaction")
@@ -44,7 +43,16 @@ def label(v, numeric):
 
 def heat_maps(d, axes, rows, x_axis=None, y_axis=None):
     """Writes the two figures; returns the names of the files written."""
-    written = []
+    figs = heat_map_figures(axes, rows, x_axis, y_axis)
+    for name, fig in figs.items():
+        fig.savefig(os.path.join(d, name))
+    return list(figs)
+
+
+def heat_map_figures(axes, rows, x_axis=None, y_axis=None):
+    """{"grid_avoidance.png", "grid_success.png"} -> Figure. axes: the grid's axis columns; rows: one dict per
+    cell (its values as grid.csv holds them: text; the rates are read with float())."""
+    figs = {}
     grids = distinct([r["grid"] for r in rows], False)
     for key, title in (("avoidance", "avoidance (no cylinder crossing)"),
                        ("success", "success (desired pose reached)")):
@@ -79,7 +87,8 @@ def heat_maps(d, axes, rows, x_axis=None, y_axis=None):
         shown = panels[:MAX_PANELS]
         cols = min(4, len(shown))
         nrows = (len(shown) + cols - 1) // cols
-        fig, axs = plt.subplots(nrows, cols, figsize=(4.6 * cols, 0.9 + 3.9 * nrows), squeeze=False)
+        fig = Figure(figsize=(4.6 * cols, 0.9 + 3.9 * nrows), dpi=100)
+        axs = fig.subplots(nrows, cols, squeeze=False)
         im = None
         for k, (g, x, y, facets, fv, cell_rows) in enumerate(shown):
             ax = axs[k // cols][k % cols]
@@ -110,11 +119,8 @@ def heat_maps(d, axes, rows, x_axis=None, y_axis=None):
         more = "" if len(panels) <= MAX_PANELS else " (first %d of %d panels)" % (MAX_PANELS, len(panels))
         fig.suptitle(title + ", % of starts" + more, fontsize=9)
         fig.colorbar(im, ax=axs, shrink=0.8, label=key + " rate")
-        name = "grid_%s.png" % key
-        fig.savefig(os.path.join(d, name), dpi=100)
-        plt.close(fig)
-        written.append(name)
-    return written
+        figs["grid_%s.png" % key] = fig
+    return figs
 
 
 def main(argv):

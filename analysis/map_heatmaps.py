@@ -6,15 +6,15 @@ usage: map_heatmaps.py MAP.pcd MAP.summary.json OUT_PREFIX   (writes OUT_PREFIX.
 
 The cylinder's trace is the zero set of rho(p)^2 - r^2 with p = origin + u e_u + v e_v, a conic in (u, v);
 it is evaluated on a fine grid from the summary's cylinder and plane (not from the sampled map).
+
+figures(fields, summary) draws them from memory (fields: the map's columns by name, summary: the dict of
+MAP.summary.json) and returns {tag: Figure}; vsing.plots.map_heatmaps() calls it on a vsing.Map.
 """
 import json
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import numpy as np
+from matplotlib.figure import Figure
 
 
 def read_pcd(path):
@@ -43,16 +43,11 @@ PLOTS = [  # (file tag, candidate fields, transform, label)
 ]
 
 
-def main(argv):
-    if len(argv) != 3:
-        sys.stderr.write(__doc__)
-        return 2
-    pcd, summary_path, prefix = argv
-    with open(summary_path) as fh:
-        s = json.load(fh)
+def figures(f, s, tags=None):
+    """{tag: Figure} of a planar map: f the fields by name (arrays of n_u * n_v samples, u fastest), s the
+    summary (its grid, scene.cylinder and map name); tags: a subset of the PLOTS tags (None: all present)."""
     g = s["grid"]
     nu, nv = g["u"]["n"], g["v"]["n"]
-    f = read_pcd(pcd)
     u0, u1, v0, v1 = g["u"]["lo"], g["u"]["hi"], g["v"]["lo"], g["v"]["hi"]
     cyl = s["scene"].get("cylinder")
     conic = None
@@ -63,8 +58,10 @@ def main(argv):
         p = o[None, None, :] + uu[..., None] * eu + vv[..., None] * ev - c
         rho2 = (p ** 2).sum(-1) - (p @ a) ** 2
         conic = (uu, vv, rho2 - r * r)
-    written = 0
+    figs = {}
     for tag, cands, tr, label in PLOTS:
+        if tags is not None and tag not in tags:
+            continue
         name = next((c for c in cands if c in f), None)
         if name is None:
             continue
@@ -75,7 +72,8 @@ def main(argv):
             with np.errstate(divide="ignore", invalid="ignore"):
                 z = np.log10(np.abs(z))
             z[~np.isfinite(z)] = np.nan
-        fig, ax = plt.subplots(figsize=(6.4, 5.4), dpi=110)
+        fig = Figure(figsize=(6.4, 5.4), dpi=110)
+        ax = fig.subplots()
         # Percentile limits: the few samples that fall exactly on the cylinder (1e-16) would flatten the rest.
         finite = z[np.isfinite(z)]
         lims = (np.percentile(finite, 1), np.percentile(finite, 99.5)) if finite.size else (None, None)
@@ -91,10 +89,21 @@ def main(argv):
         ax.set_title(f"map '{s['map']}' ({g['shape']}): {name}")
         # fixed margins: tight_layout() would draw the figure once more just to measure it
         fig.subplots_adjust(left=0.1, right=0.96, bottom=0.1, top=0.93)
+        figs[tag] = fig
+    return figs
+
+
+def main(argv):
+    if len(argv) != 3:
+        sys.stderr.write(__doc__)
+        return 2
+    pcd, summary_path, prefix = argv
+    with open(summary_path) as fh:
+        s = json.load(fh)
+    figs = figures(read_pcd(pcd), s)
+    for tag, fig in figs.items():
         fig.savefig(f"{prefix}.heat_{tag}.png")
-        plt.close(fig)
-        written += 1
-    print(f"map_heatmaps: {written} pictures for {s['map']}", file=sys.stderr)
+    print(f"map_heatmaps: {len(figs)} pictures for {s['map']}", file=sys.stderr)
     return 0
 
 

@@ -3,16 +3,17 @@
 fitted circle, the analytic circumcircle) and cylinder_3d.png (samples and the fitted cylinder).
 
 Usage: reconstruct_plots.py DIR   (DIR holds report.json and samples.csv)
+
+figures(report, xyz, dist) draws both from memory (report: the dict of report.json, xyz: (M, 3) singular
+samples, dist: (M,) their signed distance to the fitted cylinder) and returns {"cylinder_top",
+"cylinder_3d"} -> Figure (empty without a cylinder); vsing.plots.cylinder() calls it on a vsing.Reconstruction.
 """
 import json
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import numpy as np
+from matplotlib.figure import Figure
 
 
 def frame(axis):
@@ -26,31 +27,25 @@ def frame(axis):
     return a, u, np.cross(a, u)
 
 
-def main(argv):
-    if len(argv) != 1:
-        sys.stderr.write(__doc__)
-        return 2
-    d = argv[0]
-    with open(os.path.join(d, "report.json")) as fh:
-        rep = json.load(fh)
-    data = np.genfromtxt(os.path.join(d, "samples.csv"), delimiter=",", names=True)
-    data = np.atleast_1d(data)
-    xyz = np.stack([data["x"], data["y"], data["z"]], axis=1) if data.size else np.zeros((0, 3))
+def figures(rep, xyz, dist):
+    """{"cylinder_top", "cylinder_3d"} -> Figure; {} when the report has neither a fitted nor an analytic cylinder."""
+    xyz = np.asarray(xyz, float).reshape(-1, 3)
+    dist = np.asarray(dist, float).reshape(-1)
     fit = rep["result"].get("cylinder")
     ana = rep.get("analytic")
     ref = ana or fit
     if ref is None:
-        print("reconstruct_plots: no cylinder in the report, nothing to draw", file=sys.stderr)
-        return 0
+        return {}
     a, u, v = frame(ref["axis_direction"])
     o = np.asarray(ref["axis_point"], float)
     P = xyz - o
     pu, pv = P @ u, P @ v
-    dist = data["dist_fitted"] if data.size else np.zeros(0)
 
-    fig, ax = plt.subplots(figsize=(6.4, 6))
+    figs = {}
+    fig = Figure(figsize=(6.4, 6), dpi=110)
+    ax = fig.subplots()
     sc = ax.scatter(pu, pv, c=dist, s=4, cmap="coolwarm", label="singular samples")
-    if data.size:
+    if len(xyz):
         fig.colorbar(sc, ax=ax, label="signed distance to the fitted cylinder")
     th = np.linspace(0, 2 * np.pi, 400)
     for cyl, style, name in ((fit, "k-", "fitted (%s)" % rep["result"]["fit"]), (ana, "g--", "analytic circumcircle")):
@@ -71,10 +66,9 @@ def main(argv):
     ax.set_title(title, fontsize=9)
     ax.legend(loc="upper right", fontsize=7)
     fig.tight_layout()
-    fig.savefig(os.path.join(d, "cylinder_top.png"), dpi=110)
-    plt.close(fig)
+    figs["cylinder_top"] = fig
 
-    fig = plt.figure(figsize=(6.4, 6))
+    fig = Figure(figsize=(6.4, 6), dpi=110)
     ax3 = fig.add_subplot(projection="3d")
     step = max(1, len(xyz) // 4000)
     ax3.scatter(xyz[::step, 0], xyz[::step, 1], xyz[::step, 2], s=2, c=dist[::step], cmap="coolwarm")
@@ -91,8 +85,25 @@ def main(argv):
     ax3.set_zlabel("z")
     ax3.set_title("singular samples and the fitted cylinder", fontsize=9)
     fig.tight_layout()
-    fig.savefig(os.path.join(d, "cylinder_3d.png"), dpi=110)
-    plt.close(fig)
+    figs["cylinder_3d"] = fig
+    return figs
+
+
+def main(argv):
+    if len(argv) != 1:
+        sys.stderr.write(__doc__)
+        return 2
+    d = argv[0]
+    with open(os.path.join(d, "report.json")) as fh:
+        rep = json.load(fh)
+    data = np.atleast_1d(np.genfromtxt(os.path.join(d, "samples.csv"), delimiter=",", names=True))
+    xyz = np.stack([data["x"], data["y"], data["z"]], axis=1) if data.size else np.zeros((0, 3))
+    dist = data["dist_fitted"] if data.size else np.zeros(0)
+    figs = figures(rep, xyz, dist)
+    if not figs:
+        print("reconstruct_plots: no cylinder in the report, nothing to draw", file=sys.stderr)
+    for name, fig in figs.items():
+        fig.savefig(os.path.join(d, name + ".png"))
     return 0
 
 

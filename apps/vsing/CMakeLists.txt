@@ -10,4 +10,6 @@ foreach(lib export map reconstruct servo validate temporal)
 endforeach()
 target_compile_definitions(vsing PRIVATE VSING_VERSION="${PROJECT_VERSION}"
   VSING_ANALYSIS_DIR="${PROJECT_SOURCE_DIR}/analysis" VSING_PYTHON="${VSING_PYTHON}")
+# Only analysis_dir() needs it (the installed analysis scripts, relative to bin/: VsingInstallLayout.cmake).
+set_source_files_properties(figures.cpp PROPERTIES COMPILE_DEFINITIONS VSING_INSTALL_ANALYSIS_REL="${VSING_INSTALL_ANALYSIS_REL}")
 install(TARGETS vsing)

@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "vsing/core/types.h"
+#include "vsing/io/install_dir.h"
 
 extern char** environ;
 
@@ -359,6 +360,9 @@ std::string failure_text(const Job& j) {
 
 std::filesystem::path analysis_dir() {
   if (const char* d = std::getenv("VSING_ANALYSIS_DIR")) return d;
+#ifdef VSING_INSTALL_ANALYSIS_REL
+  if (auto d = installed_dir(VSING_INSTALL_ANALYSIS_REL); !d.empty()) return d;  // <prefix>/share/vsing/analysis
+#endif
   return VSING_ANALYSIS_DIR;
 }
 

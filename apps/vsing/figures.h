@@ -48,7 +48,8 @@ bool figures_enabled();
 /// Whether a python3 with matplotlib and numpy was found (starts the server to find out).
 bool figures_available();
 
-/// Directory of the analysis scripts ($VSING_ANALYSIS_DIR, else the source tree's).
+/// Directory of the analysis scripts: $VSING_ANALYSIS_DIR, else the installed <prefix>/share/vsing/analysis
+/// beside an installed program, else the source tree's.
 std::filesystem::path analysis_dir();
 
 }  // namespace vsing::app

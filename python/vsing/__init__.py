@@ -26,7 +26,7 @@ __all__ = [
     "InputError", "Evaluation", "MetricGradient", "Cylinder", "Map", "Trajectory", "Validation", "Temporal",
     "Reconstruction", "Scenario", "evaluate", "interaction_matrix", "fisher", "metric_gradient",
     "singularity_cylinder", "look_at", "sweep", "reconstruct_cylinder", "servo", "simulate", "validate", "temporal",
-    "temporal_trajectories",
+    "temporal_trajectories", "data_dir",
 ]
 __version__ = "0.1.0"
 
@@ -86,6 +86,15 @@ def look_at(centres, target, roll: float = 0.0) -> np.ndarray:
     """(M, 7) poses [cx, cy, cz, qw, qx, qy, qz] whose optical axis points from each centre (M, 3) to
     ``target`` (3,), camera x horizontal (world z up), rolled by ``roll`` radians."""
     return _vsing.look_at(centres, target, roll)
+
+
+def data_dir() -> str:
+    """The bundled data (``scenarios/``, ``points/``): $VSING_DATA_DIR, else the directory this copy of the
+    package was built or installed with (the source tree's data/; ``<prefix>/share/vsing/data`` installed, as
+    ``vsing run`` finds it). ``vsing.Scenario.load(os.path.join(vsing.data_dir(), "scenarios", "paper_servo.yaml"))``."""
+    from . import _layout
+
+    return os.environ.get("VSING_DATA_DIR") or _layout.data_dir()
 
 
 def _floats(v: Any, name: str, what: str) -> np.ndarray:

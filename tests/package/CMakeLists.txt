@@ -10,3 +10,14 @@ add_test(NAME Package.FindPackageConsumer
           -DCONSUMER_CXX=${CMAKE_CXX_COMPILER} "-DCONSUMER_LINK_FLAGS=${_vsing_consumer_link}"
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package-test -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 set_tests_properties(Package.FindPackageConsumer PROPERTIES TIMEOUT 300 RESOURCE_LOCK vsing_install)
+
+# The Debian package (cmake/VsingPackage.cmake): cpack -G DEB from this build, its control fields and files,
+# the unpacked copy's vsing run, import vsing and find_package(vsing), and lintian (check_deb.py says why
+# each step's environment is what it is).
+if(VSING_BUILD_PYTHON AND CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_test(NAME Package.DebianPackage
+    COMMAND ${VSING_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_deb.py ${PROJECT_BINARY_DIR} ${PROJECT_VERSION}
+            ${CMAKE_CURRENT_BINARY_DIR}/deb-test ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${CMAKE_CXX_COMPILER}
+            ${CMAKE_COMMAND} ${CMAKE_CPACK_COMMAND})
+  set_tests_properties(Package.DebianPackage PROPERTIES TIMEOUT 600 RESOURCE_LOCK vsing_install)
+endif()

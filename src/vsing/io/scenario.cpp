@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "vsing/io/install_dir.h"
 #include "vsing/io/pose_csv.h"
 
 #ifndef VSING_SOURCE_DATA_DIR
@@ -315,6 +316,11 @@ EvalContext make_eval_context(const Scenario& sc) {
 
 std::filesystem::path data_dir() {
   if (const char* d = std::getenv("VSING_DATA_DIR")) return d;
+#ifdef VSING_INSTALL_DATA_REL
+  // An installed vsing (bin/vsing beside share/vsing/data) uses its own copy, whatever the working directory;
+  // a build tree's program has no such directory beside it and falls through to the source tree.
+  if (auto d = installed_dir(VSING_INSTALL_DATA_REL); !d.empty()) return d;
+#endif
   return VSING_SOURCE_DATA_DIR;
 }
 

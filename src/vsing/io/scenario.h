@@ -82,9 +82,15 @@ inline constexpr double kMinSceneExtent = 1e-12;
 /// not all collinear for n > 3. Throws InputError at `where`.
 void validate_points(const Points3& points, const std::string& file, int line, const std::string& where);
 
-/// Path of the bundled default scenario: $VSING_DATA_DIR/scenarios/default.yaml, else the source tree's.
+/// Path of the bundled default scenario: data_dir() / "scenarios/default.yaml".
 std::filesystem::path default_scenario_path();
-/// The data directory ($VSING_DATA_DIR, else the one the build was configured from).
+/// The data directory: $VSING_DATA_DIR; else, for an installed program, the one installed beside it
+/// (<prefix>/share/vsing/data next to <prefix>/bin, see installed_dir()); else the source tree's one the build
+/// was configured from.
 std::filesystem::path data_dir();
+/// `relative` resolved against the directory of the running program (/proc/self/exe), when that directory
+/// exists; empty otherwise. With relative = "../share/vsing/data", /usr/bin/vsing finds /usr/share/vsing/data
+/// and a copy unpacked under any root finds its own, whatever the working directory.
+std::filesystem::path installed_dir(const std::filesystem::path& relative);
 
 }  // namespace vsing
