@@ -32,7 +32,7 @@ def main(argv):
         spec = os.path.join(tmp, "jupyter", "kernels", "vsing-test")
         os.makedirs(spec)
         with open(os.path.join(spec, "kernel.json"), "w") as f:
-            json.dump({"argv": [sys.executable, "-m", "ipykernel_launcher", "-f", "{connection_file}"],
+            json.dump({"argv": [sys.executable, "-Xfrozen_modules=off", "-m", "ipykernel_launcher", "-f", "{connection_file}"],
                        "display_name": "vsing test kernel", "language": "python"}, f)
         os.environ["JUPYTER_PATH"] = os.path.join(tmp, "jupyter")
         os.environ["JUPYTER_RUNTIME_DIR"] = os.path.join(tmp, "runtime")
