@@ -34,7 +34,7 @@ file(MAKE_DIRECTORY ${VSING_DEB_DOC})
 file(WRITE ${VSING_DEB_DOC}/copyright
 "vsing: singularity maps, cylinder reconstruction and active-vision servoing for three-point visual servoing
 
-Copyright: the vsing developers.
+Copyright 2026 the vsing developers.
 License: no licence has been chosen for vsing yet; until one is, all rights are reserved by its authors.
 
 The package links the Debian 12 libraries named in its Depends: (TBB, yaml-cpp, NLopt, PCL, SuiteSparse,
@@ -45,7 +45,7 @@ Open MPI, ...) dynamically and ships none of their code; their licences are in /
 file(WRITE ${VSING_DEB_DOC}/changelog
 "vsing (${PROJECT_VERSION}) unstable; urgency=medium
 
-  * Package built with CPack from the vsing source tree (cmake/VsingPackage.cmake).
+  * Built with CPack from the vsing source tree (cmake/VsingPackage.cmake).
 
  -- ${VSING_DEB_MAINTAINER}  Sat, 19 Dec 2026 00:00:00 +0000
 ")
@@ -67,14 +67,17 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # vsing_<version>_amd64.deb
 set(CPACK_DEBIAN_PACKAGE_MAINTAINER ${VSING_DEB_MAINTAINER})
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
-set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION_SUMMARY}
-With three image points the stacked interaction matrix of visual servoing loses rank when the camera
-centre lies on the cylinder through the points. vsing maps where that happens and how the Fisher
-information degrades around it, recovers the cylinder from sampled poses, runs the closed-loop QP servo
-of Agravante and Chaumette (IROS 2017) with an active-vision task, and validates it in campaigns.
-The package holds the vsing command, the Python package vsing (numpy in, numpy out, with the report's
-figures in vsing.plots), the static libraries, headers and CMake package (find_package(vsing)), the
-bundled scenarios and analysis scripts in /usr/share/vsing, and the documentation and notebooks.")
+# The synopsis is CPACK_PACKAGE_DESCRIPTION_SUMMARY; the extended description below (lines of at most 80
+# characters, as lintian wants).
+set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "With three image points the stacked interaction matrix of visual servoing
+loses rank when the camera centre lies on the cylinder through the points.
+vsing maps where that happens and how the Fisher information degrades around
+it, recovers the cylinder from sampled poses, runs the closed-loop QP servo of
+Agravante and Chaumette (IROS 2017) with an active-vision task, and validates
+it in campaigns. The package holds the vsing command, the Python package vsing
+(numpy in, numpy out, with the report's figures in vsing.plots), the static
+libraries, headers and CMake package (find_package(vsing)), the scenarios and
+analysis scripts in /usr/share/vsing, and the documentation and notebooks.")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-numpy, python3-matplotlib")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "libeigen3-dev, libcgal-dev, libnlopt-cxx-dev, libpcl-dev, libsuitesparse-dev, libtbb-dev, libyaml-cpp-dev, nlohmann-json3-dev, libopenmpi-dev, python3-nbclient, python3-ipykernel, jupyter-notebook")

@@ -109,8 +109,8 @@ def main(argv):
     r = run([os.path.join(usr, "bin", "vsing"), "run", "--only", "eval,servo", "-o", out], cwd=elsewhere, env=clean_env())
     if check(r.returncode == 0, f"the unpacked vsing run failed (exit {r.returncode})"):
         man = open(os.path.join(out, "manifest.json")).read()
-        check(os.path.join(usr, "share", "vsing", "data", "scenarios", "default.yaml") in man,
-              "manifest.json does not name the unpacked default scenario as the input")
+        want = os.path.realpath(os.path.join(usr, "share", "vsing", "data", "scenarios", "default.yaml"))
+        check(want in man, f"manifest.json does not name the unpacked default scenario {want} as the input")
         pngs = [f for _, _, fs in os.walk(out) for f in fs if f.endswith(".png")]
         check(len(pngs) >= 5, f"vsing run drew {len(pngs)} PNGs with the unpacked analysis scripts, expected the servo figures")
         check(os.path.isfile(os.path.join(out, "report.md")), "no report.md")
@@ -123,9 +123,10 @@ def main(argv):
     r = run([sys.executable, "-c", code], cwd=elsewhere, env=dict(clean_env(), PYTHONPATH=site))
     if check(r.returncode == 0, "import vsing from the unpacked package failed"):
         where, adir, ddir, radius = r.stdout.split()
-        check(where.startswith(site), f"vsing imported from {where}, not from {site}")
-        check(adir == os.path.join(usr, "share", "vsing", "analysis"), f"vsing.plots.analysis_dir() is {adir}")
-        check(ddir == os.path.join(usr, "share", "vsing", "data"), f"vsing.data_dir() is {ddir}")
+        real = os.path.realpath
+        check(real(where).startswith(real(site)), f"vsing imported from {where}, not from {site}")
+        check(real(adir) == real(os.path.join(usr, "share", "vsing", "analysis")), f"vsing.plots.analysis_dir() is {adir}")
+        check(real(ddir) == real(os.path.join(usr, "share", "vsing", "data")), f"vsing.data_dir() is {ddir}")
         check(abs(float(radius) - 0.25) < 1e-15, f"radius {radius}, expected 0.25")
 
     # find_package(vsing) with no CMAKE_PREFIX_PATH, re-rooted into the scratch root.
@@ -136,14 +137,14 @@ def main(argv):
     if check(r.returncode == 0, "configuring the find_package consumer against the unpacked package failed"):
         cache = open(os.path.join(cb, "CMakeCache.txt")).read()
         m = re.search(r"^vsing_DIR:PATH=(.*)$", cache, re.M)
-        check(m and m.group(1).startswith(root), f"find_package(vsing) found {m and m.group(1)}, not the unpacked root")
+        check(m and os.path.realpath(m.group(1)).startswith(os.path.realpath(root)), f"find_package(vsing) found {m and m.group(1)}, not the unpacked root")
         if check(run([cmake, "--build", cb]).returncode == 0, "building the consumer failed"):
             r = run([os.path.join(cb, "c")])
             check(r.returncode == 0 and r.stdout.strip() == "0.25", f"consumer printed {r.stdout.strip()!r}, expected 0.25")
 
     # 5. lintian: no error (warnings and notes are printed, not fatal).
     if shutil.which("lintian"):
-        r = subprocess.run(["lintian", "--no-tag-display-limit", deb], capture_output=True, text=True)
+        r = subprocess.run(["lintian", "--tag-display-limit", "0", deb], capture_output=True, text=True)
         print("lintian:\n" + (r.stdout + r.stderr).strip())
         errors = [ln for ln in (r.stdout + r.stderr).splitlines() if ln.startswith("E: ")]
         check(not errors, f"lintian reports {len(errors)} error(s)")

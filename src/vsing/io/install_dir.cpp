@@ -9,7 +9,8 @@ std::filesystem::path installed_dir(const std::filesystem::path& relative) {
   std::error_code ec;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (ec || exe.empty()) return {};
-  const std::filesystem::path d = (exe.parent_path() / relative).lexically_normal();
+  std::filesystem::path d = (exe.parent_path() / relative).lexically_normal();
+  if (!d.has_filename()) d = d.parent_path();  // "bin/." normalizes to "bin/": no trailing separator
   return std::filesystem::is_directory(d, ec) ? d : std::filesystem::path();
 }
 
