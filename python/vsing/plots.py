@@ -96,7 +96,7 @@ def servo_scene(trajectory: Trajectory, points, desired=None, camera: Optional[D
     elif "goal" in sc:
         sc["desired_centre"] = sc["goal"]
     av = c.get("active_vision") or {}
-    if av.get("enabled", False) and av.get("metric"):
+    if av.get("enabled", True) and av.get("metric"):  # the resolved controller lists active_vision when it is on
         sc["metric"] = av["metric"]
     if camera is not None:
         sc["camera"] = {k: float(camera[k]) for k in ("fx", "fy", "u0", "v0", "width", "height")}

@@ -22,6 +22,15 @@ def circumradius(p):
     return a * b * c / (4 * math.sqrt(s * (s - a) * (s - b) * (s - c)))
 
 
+def circumcentre_xy(p):
+    # The circumcentre of three points of the plane z = 0: the textbook determinant formula.
+    (ax, ay), (bx, by), (cx, cy) = p[0, :2], p[1, :2], p[2, :2]
+    d = 2 * (ax * (by - cy) + bx * (cy - ay) + cx * (ay - by))
+    ux = ((ax * ax + ay * ay) * (by - cy) + (bx * bx + by * by) * (cy - ay) + (cx * cx + cy * cy) * (ay - by)) / d
+    uy = ((ax * ax + ay * ay) * (cx - bx) + (bx * bx + by * by) * (ax - cx) + (cx * cx + cy * cy) * (bx - ax)) / d
+    return np.array([ux, uy])
+
+
 @pytest.fixture(scope="module")
 def eq19(tmp_path_factory, vsing_bin, data_dir):
     scenario = data_dir / "scenarios" / "paper_servo.yaml"
@@ -46,10 +55,9 @@ def test_servo_scene_is_scene_json(eq19):
     tr, d = eq19
     ref = json.loads((d / "scene.json").read_text())
     sc = vsing.plots.servo_scene(tr, POINTS, desired=ref["desired_centre"], camera=CAMERA, title=ref["title"])
-    for k in ("points", "start_centre", "desired_centre", "desired_xy", "goal", "camera"):
-        np.testing.assert_allclose(np.asarray(sc[k] if k != "camera" else list(sc[k].values()), float),
-                                   np.asarray(ref[k] if k != "camera" else list(ref[k].values()), float),
-                                   rtol=1e-12, atol=1e-15, err_msg=k)
+    for k in ("points", "start_centre", "desired_centre", "desired_xy", "goal"):
+        np.testing.assert_allclose(np.asarray(sc[k], float), np.asarray(ref[k], float), rtol=1e-12, atol=1e-15, err_msg=k)
+    assert sc["camera"] == {k: float(v) for k, v in ref["camera"].items()}
     assert sc["metric"] == ref["metric"] == "lambda_min"
     np.testing.assert_allclose(sc["cylinder"]["center"], ref["cylinder"]["center"], atol=1e-15)
     assert abs(sc["cylinder"]["radius"] - ref["cylinder"]["radius"]) < 1e-15
@@ -63,8 +71,7 @@ def test_servo_figures_draw_the_circumcircle_and_the_path(eq19):
     assert list(figs) == ["top_view", "image", "errors", "v_classical", "metric"]
     lines = {ln.get_label(): ln for ln in figs["top_view"].axes[0].get_lines()}
     circle = np.column_stack(lines["singularity cylinder"].get_data())
-    centre = circle.mean(axis=0)
-    np.testing.assert_allclose(np.linalg.norm(circle - centre, axis=1), circumradius(POINTS), rtol=1e-9)
+    np.testing.assert_allclose(np.linalg.norm(circle - circumcentre_xy(POINTS), axis=1), circumradius(POINTS), rtol=1e-9)
     path = np.column_stack(lines["camera centre"].get_data())
     np.testing.assert_array_equal(path, tr.pose[:, :2])
     # ‖v_classical‖'s peak in the title is the trajectory's.
@@ -77,7 +84,9 @@ def test_map_heatmap_shows_log10_sigma_min():
     figs = vsing.plots.map_heatmaps(m)
     assert "log10_sigma_min" in figs
     img = figs["log10_sigma_min"].axes[0].get_images()[0].get_array()
-    want = np.log10(np.abs(m.grid("sigma_6")))
+    with np.errstate(divide="ignore"):
+        want = np.log10(np.abs(m.grid("sigma_6")))
+    want[~np.isfinite(want)] = np.nan  # a sample exactly on the cylinder (σ_min = 0) is left blank
     np.testing.assert_allclose(np.ma.filled(img, np.nan), want, rtol=1e-12, equal_nan=True)
     with pytest.raises(ValueError, match="planar"):
         vsing.plots.map_heatmaps(vsing.sweep(POINTS, slice="box", extent=(-0.1, 0.1, -0.1, 0.1, 0.4, 0.5),
@@ -89,14 +98,18 @@ def test_cylinder_figure_draws_the_fitted_radius():
     figs = vsing.plots.cylinder(r)
     assert set(figs) == {"cylinder_top", "cylinder_3d"}
     lines = {ln.get_label(): ln for ln in figs["cylinder_top"].axes[0].get_lines()}
+    # The top view is drawn in the frame (u, v) of the plane normal to the axis, centred on the analytic axis
+    # point: the circumcircle is a circle of the circumradius about the origin.
     ana = np.column_stack(lines["analytic circumcircle"].get_data())
-    np.testing.assert_allclose(np.linalg.norm(ana - ana.mean(axis=0), axis=1), circumradius(POINTS), rtol=1e-9)
+    np.testing.assert_allclose(np.linalg.norm(ana, axis=1), circumradius(POINTS), rtol=1e-9)
 
 
 def tiny_campaign(controller):
     return vsing.Scenario.from_dict({
         "name": "plots_grid", "points": POINTS.tolist(),
         "validate": {"seed": 3, "count": 2, "dt": 0.05, "duration": 2.0, "cloud_stride": 0, "bootstrap": 20,
+                     "region": {"kind": "shell", "distance": [0.03, 0.25], "height": [0.35, 0.6]},
+                     "desired": {"centre": [-0.28, -0.04, 0.50], "look_at": "centroid"},
                      "pose_check": {"enabled": False}, "controllers": [controller]}})
 
 
