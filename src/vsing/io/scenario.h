@@ -84,13 +84,8 @@ void validate_points(const Points3& points, const std::string& file, int line, c
 
 /// Path of the bundled default scenario: data_dir() / "scenarios/default.yaml".
 std::filesystem::path default_scenario_path();
-/// The data directory: $VSING_DATA_DIR; else, for an installed program, the one installed beside it
-/// (<prefix>/share/vsing/data next to <prefix>/bin, see installed_dir()); else the source tree's one the build
-/// was configured from.
+/// The data directory: $VSING_DATA_DIR; else, for an installed program, <prefix>/share/vsing/data beside its
+/// <prefix>/bin (vsing::installed_dir, vsing/io/install_dir.h); else the source tree's data/ of the build.
 std::filesystem::path data_dir();
-/// `relative` resolved against the directory of the running program (/proc/self/exe), when that directory
-/// exists; empty otherwise. With relative = "../share/vsing/data", /usr/bin/vsing finds /usr/share/vsing/data
-/// and a copy unpacked under any root finds its own, whatever the working directory.
-std::filesystem::path installed_dir(const std::filesystem::path& relative);
 
 }  // namespace vsing
