@@ -24,3 +24,4 @@ endforeach()
 if(VSING_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+add_subdirectory(notebooks)  # examples/notebooks/: stored without outputs, executed with nbclient

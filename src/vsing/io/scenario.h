@@ -82,9 +82,10 @@ inline constexpr double kMinSceneExtent = 1e-12;
 /// not all collinear for n > 3. Throws InputError at `where`.
 void validate_points(const Points3& points, const std::string& file, int line, const std::string& where);
 
-/// Path of the bundled default scenario: $VSING_DATA_DIR/scenarios/default.yaml, else the source tree's.
+/// Path of the bundled default scenario: data_dir() / "scenarios/default.yaml".
 std::filesystem::path default_scenario_path();
-/// The data directory ($VSING_DATA_DIR, else the one the build was configured from).
+/// The data directory: $VSING_DATA_DIR; else, for an installed program, <prefix>/share/vsing/data beside its
+/// <prefix>/bin (vsing::installed_dir, vsing/io/install_dir.h); else the source tree's data/ of the build.
 std::filesystem::path data_dir();
 
 }  // namespace vsing
