@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Figures of a vsing validation campaign: start positions coloured by outcome over the circumcircle,
-distributions of the peaks and minima per controller, and the pose-estimation check against the
-Cramer-Rao bound. Usage: validate_plots.py DIR (DIR holds runs.csv, campaign.json, pose_check.csv)."""
+distributions of the peaks and minima per controller, the pose-estimation check against the
+Cramer-Rao bound, the frontier bisections (frontier.json with search: bisect: every probe's rates against
+the axis) and the searches (search.csv: the explored points, coloured by avoidance, the best one marked).
+Usage: validate_plots.py DIR (DIR holds runs.csv, campaign.json, pose_check.csv, frontier.json, search.csv)."""
 import csv
 import json
 import math
@@ -117,6 +119,102 @@ def pose_check(d):
     plt.close(fig)
 
 
+def frontier_bisection(d):
+    path = os.path.join(d, "frontier.json")
+    if not os.path.exists(path):
+        return
+    with open(path) as f:
+        fr = json.load(f)
+    if fr.get("search") != "bisect" or not fr.get("rows"):
+        return
+    rows = fr["rows"]
+    n = len(rows)
+    cols = min(4, n)
+    nr = int(math.ceil(n / cols))
+    fig, axes = plt.subplots(nr, cols, figsize=(3.8 * cols, 2.9 * nr), squeeze=False)
+    for k, row in enumerate(rows):
+        ax = axes[k // cols][k % cols]
+        x = np.array([p["value"] for p in row["probes"]])
+        for key, colour, label in (("avoidance", "tab:blue", "avoidance"), ("success", "tab:green", "success")):
+            v = np.array([p[key]["value"] for p in row["probes"]])
+            lo = np.array([p[key]["ci95"][0] for p in row["probes"]])
+            hi = np.array([p[key]["ci95"][1] for p in row["probes"]])
+            ax.errorbar(x, v, yerr=[v - lo, hi - v], fmt="o-", ms=3, lw=1, color=colour, capsize=2, label=label)
+        ax.axhline(fr["min_avoidance"], color="tab:blue", lw=0.6, ls=":")
+        ax.axhline(fr["min_success"], color="tab:green", lw=0.6, ls=":")
+        if row.get("below") is not None and row.get("above") is not None:
+            ax.axvspan(row["below"], row["above"], color="tab:red", alpha=0.25, label="bracket")
+        ax.set_xscale("log")
+        ax.set_ylim(-0.03, 1.03)
+        title = row["combination"] + ("" if row.get("monotone", True) else " (not monotone)")
+        ax.set_title(title, fontsize=8)
+        ax.tick_params(labelsize=7)
+        if k == 0:
+            ax.legend(fontsize=6, loc="lower right")
+            ax.set_ylabel("rate (Wilson 95 %)", fontsize=7)
+        if k // cols == nr - 1:
+            ax.set_xlabel(fr["axis"], fontsize=7)
+    for k in range(n, nr * cols):
+        axes[k // cols][k % cols].axis("off")
+    fig.suptitle("frontier bisection: rates of every probe against %s" % fr["axis"], fontsize=10)
+    fig.subplots_adjust(left=0.06, right=0.98, bottom=0.08, top=0.9, wspace=0.25, hspace=0.45)
+    fig.savefig(os.path.join(d, "frontier.png"), dpi=100)
+    plt.close(fig)
+
+
+def search_points(d):
+    path = os.path.join(d, "search.csv")
+    if not os.path.exists(path):
+        return
+    rows = read_csv(path)
+    if not rows:
+        return
+    fixed = {"search", "index", "phase", "runs", "success", "success_lo", "success_hi", "avoidance", "avoidance_lo",
+             "avoidance_hi", "median_min_distance", "worst_min_distance", "median_peak_v_classical",
+             "max_peak_v_classical", "clearance", "surrogate", "meets", "best"}
+    keys = [k for k in rows[0].keys() if k not in fixed]
+    names = []
+    for r in rows:
+        if r["search"] not in names:
+            names.append(r["search"])
+    pairs = [(keys[i], keys[j]) for i in range(len(keys)) for j in range(i + 1, len(keys))] or [(keys[0], None)]
+    fig, axes = plt.subplots(len(names), len(pairs), figsize=(3.9 * len(pairs), 3.4 * len(names)), squeeze=False)
+    for a, name in enumerate(names):
+        sel = [r for r in rows if r["search"] == name]
+        for b, (kx, ky) in enumerate(pairs):
+            ax = axes[a][b]
+            pts = [r for r in sel if r[kx] != "" and (ky is None or r[ky] != "")]
+            if not pts:
+                ax.axis("off")
+                continue
+            x = np.array([float(r[kx]) for r in pts])
+            y = np.array([float(r[ky]) for r in pts]) if ky else np.array([float(r["surrogate"]) for r in pts])
+            c = np.array([float(r["avoidance"]) for r in pts])
+            meets = np.array([r["meets"] == "1" for r in pts])
+            sc = ax.scatter(x[meets], y[meets], c=c[meets], cmap="viridis", vmin=0, vmax=1, s=16, marker="o",
+                            label="meets subject_to")
+            ax.scatter(x[~meets], y[~meets], c=c[~meets], cmap="viridis", vmin=0, vmax=1, s=16, marker="x",
+                       label="misses subject_to")
+            best = [r for r in pts if r["best"] == "1"]
+            if best:
+                ax.plot(float(best[0][kx]), float(best[0][ky]) if ky else float(best[0]["surrogate"]), "r*", ms=14,
+                        mfc="none", label="best")
+            ax.set_xscale("log")
+            if ky:
+                ax.set_yscale("log")
+            ax.set_xlabel(kx, fontsize=7)
+            ax.set_ylabel(ky or "surrogate", fontsize=7)
+            ax.tick_params(labelsize=6)
+            ax.set_title(name, fontsize=8)
+            if a == 0 and b == 0:
+                ax.legend(fontsize=6)
+        fig.colorbar(sc, ax=axes[a][-1], label="avoidance")
+    fig.suptitle("searches: the evaluated points (colour: avoidance rate)", fontsize=10)
+    fig.subplots_adjust(left=0.07, right=0.93, bottom=0.08, top=0.92, wspace=0.35, hspace=0.45)
+    fig.savefig(os.path.join(d, "search.png"), dpi=100)
+    plt.close(fig)
+
+
 def main(argv):
     if len(argv) != 1:
         sys.stderr.write(__doc__ + "\n")
@@ -128,6 +226,8 @@ def main(argv):
     outcomes_by_start(d, camp, runs)
     distributions(d, camp, runs)
     pose_check(d)
+    frontier_bisection(d)
+    search_points(d)
     return 0
 
 

@@ -32,7 +32,9 @@ void figures(const std::filesystem::path& dir, std::function<void(const OutputFi
     const std::pair<const char*, const char*> figs[] = {
         {"outcomes_by_start.png", "validate: start positions over the circumcircle, coloured by outcome, per controller"},
         {"distributions.png", "validate: distributions of peak |v_classical|, peak |v|, min |d| and min sigma_min"},
-        {"pose_check.png", "validate: empirical pose-estimation MSE / Cramer-Rao bound against the distance to the cylinder"}};
+        {"pose_check.png", "validate: empirical pose-estimation MSE / Cramer-Rao bound against the distance to the cylinder"},
+        {"frontier.png", "validate: frontier bisections: every probe's avoidance and success (Wilson 95 %) against the axis"},
+        {"search.png", "validate: searches: the evaluated points, coloured by avoidance, the best marked"}};
     for (const auto& [f, d] : figs)
       if (std::filesystem::exists(dir / f)) add({f, "png", d});
   });
@@ -60,8 +62,15 @@ CampaignRun run_and_write(const Campaign& c, const std::filesystem::path& dir, c
   cr.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   Campaign cc = c;
   if (!pose_check) cc.pose_check.enabled = false;
+  // Frontier bisections and searches: their probes are campaigns of their own under dir/probes (cached).
+  ProbeOptions po;
+  po.threads = eo.threads;
+  po.dir = eo.state_dir;
+  po.compute = eo.compute;  // a merge replays the bisections from the cache (the searches run here: explore)
+  const Explorations ex = explore(c, po);
+  cr.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const auto pc = run_pose_check(cc, eo.threads);
-  cr.outputs = write_campaign_outputs(cc, cr.engine, pc, dir, eo.threads);
+  cr.outputs = write_campaign_outputs(cc, cr.engine, pc, dir, eo.threads, &ex);
   cr.outputs.summary.seconds = cr.seconds;
   return cr;
 }
@@ -89,6 +98,36 @@ void log_summary(std::ostream& os, const std::string& prefix, const CampaignSumm
       os << prefix << "  " << r.grid << " " << r.combination << ": "
          << (r.found ? scalar_text(r.value) : std::string("none in the grid")) << " (success " << 100 * r.success
          << "%, avoidance " << 100 * r.avoidance << "%, " << r.cell << ")\n";
+  }
+  if (!s.bisect.empty()) {
+    os << prefix << "frontier bisection of " << s.frontier_spec.axis << " (bracket: fails, passes):\n";
+    for (const auto& r : s.bisect) {
+      const auto& b = r.result;
+      os << prefix << "  " << r.grid << " " << r.combination;
+      for (const auto& [k, v] : r.other) os << " " << k << "=" << v;
+      os << ": ";
+      const auto& hi = b.probes[static_cast<std::size_t>(b.above)];
+      if (b.status == BisectStatus::Bracketed)
+        os << "(" << scalar_text(b.probes[static_cast<std::size_t>(b.below)].value) << ", " << scalar_text(hi.value) << "]";
+      else if (b.status == BisectStatus::AtLowerEnd)
+        os << "<= " << scalar_text(hi.value);
+      else
+        os << "none in the range (best " << scalar_text(hi.value) << ")";
+      os << " success " << 100 * hi.rates.success.value << "%, avoidance " << 100 * hi.rates.avoidance.value << "%, "
+         << b.evaluations << " probes" << (b.monotone() ? "" : ", not monotone: " + b.pattern) << "\n";
+    }
+  }
+  for (std::size_t i = 0; i < s.searches.size() && i < s.search_specs.size(); ++i) {
+    const auto& r = s.searches[i];
+    os << prefix << "search " << r.name << ": " << r.trace.size() << " evaluations";
+    if (r.best >= 0) {
+      const auto& e = r.trace[static_cast<std::size_t>(r.best)];
+      os << ", best";
+      for (std::size_t k = 0; k < e.values.size(); ++k) os << " " << s.search_specs[i].space[k].path << "=" << scalar_text(e.values[k]);
+      os << ": success " << 100 * e.rates.success.value << "%, avoidance " << 100 * e.rates.avoidance.value << "%"
+         << (r.best_meets ? "" : " (subject_to not met)");
+    }
+    os << "\n";
   }
   if (s.pose_check)
     os << prefix << "pose check: the Cramer-Rao bound holds at " << s.pose_check->holds << " of " << s.pose_check->points
@@ -131,6 +170,10 @@ void run_validate(const ValidateOptions& o) {
     // same content and is renamed into place atomically.
     try {
       (void)run_campaign(c, eo);
+      ProbeOptions po;
+      po.threads = eo.threads;
+      po.dir = eo.state_dir;
+      (void)explore(c, po, m.rank, m.size);  // this rank's frontier combinations (searches run on rank 0 after)
     } catch (const std::exception& e) {
       std::cerr << "vsing validate (rank " << m.rank << "): " << e.what() << "\n";
       mpi_abort(1);
@@ -148,11 +191,17 @@ void run_validate(const ValidateOptions& o) {
     eo.shard = sh.index, eo.shards = sh.count;
     const auto t0 = std::chrono::steady_clock::now();
     const EngineResult r = run_campaign(c, eo);
+    ProbeOptions po;
+    po.threads = eo.threads;
+    po.dir = eo.state_dir;
+    const Explorations ex = explore(c, po, eo.shard, eo.shards);  // this shard's frontier combinations
     std::cout << "vsing validate: shard " << o.shard << ": " << r.computed_blocks << " blocks computed, "
               << r.reused_blocks << " reused, " << r.records.size() << " runs, "
               << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s; "
               << r.missing_blocks << " of " << block_count(c) << " blocks still missing in "
-              << (out / "blocks").string() << (r.missing_blocks ? "" : " (complete: run --merge)") << "\n";
+              << (out / "blocks").string() << (r.missing_blocks ? "" : " (complete: run --merge)");
+    if (!ex.frontier.empty()) std::cout << "; " << ex.frontier.size() << " frontier bisections";
+    std::cout << "\n";
     return;
   }
   eo.compute = !o.merge;

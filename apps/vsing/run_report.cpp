@@ -171,6 +171,48 @@ void validate_section(std::ostream& os, const json& v) {
            << at(b, "median_trace_ratio", 3) << " | " << at(b, "min_trace_ratio", 3) << " | " << at(b, "max_trace_ratio", 3) << " |\n";
     }
   }
+  if (v.contains("frontier") && v["frontier"].is_object() && v["frontier"].value("search", std::string()) == "bisect") {
+    const json& f = v["frontier"];
+    os << "\nFrontier of `" << f.value("axis", std::string("?")) << "` by bisection (log scale, to "
+       << at(f, "resolution_decades", 3) << " decade): the bracket (fails, passes] of avoidance >= "
+       << percent(f.value("min_avoidance", json())) << " and success >= " << percent(f.value("min_success", json()))
+       << "; rates with Wilson 95 % intervals.\n\n| combination | status | bracket | success above | avoidance above | probes | monotone |\n"
+          "|---|---|---|---|---|---:|---|\n";
+    for (const auto& r : f.value("rows", json::array())) {
+      const json& probes = r.value("probes", json::array());
+      json above;
+      for (const auto& p : probes)
+        if (r.contains("above") && !r["above"].is_null() && p.value("value", 0.0) == r["above"].get<double>()) above = p;
+      const auto ci = [](const json& e) {
+        return e.is_object() ? percent(e.value("value", json())) + interval(e.value("ci95", json())) : std::string("—");
+      };
+      os << "| " << cell(r.value("combination", std::string("?"))) << " | " << cell(r.value("status", std::string("?"))) << " | "
+         << (r["below"].is_null() ? std::string("—") : at(r, "below", 3)) << ", " << (r["above"].is_null() ? std::string("—") : at(r, "above", 3))
+         << " | " << ci(above.value("success", json())) << " | " << ci(above.value("avoidance", json())) << " | "
+         << at(r, "evaluations") << " | " << (r.value("monotone", true) ? "yes" : "no (" + r.value("pattern", std::string()) + ")") << " |\n";
+    }
+  }
+  if (v.contains("searches") && v["searches"].is_array()) {
+    os << "\nSearches (NLopt, on the campaign's starts): the best setting found, rates with Wilson 95 % intervals.\n\n"
+          "| search | evaluations | best setting | success | avoidance | median min \\|d\\| | max peak ‖v_classical‖ | meets subject_to |\n"
+          "|---|---:|---|---|---|---:|---:|---|\n";
+    for (const auto& sj : v["searches"]) {
+      const json& b = sj.value("best", json());
+      std::string setting = "—";
+      if (b.is_object() && b.contains("values")) {
+        setting.clear();
+        for (const auto& [k, x] : b["values"].items()) setting += (setting.empty() ? "" : ", ") + k + " = " + at(b["values"], k.c_str(), 3);
+      }
+      const auto ci = [](const json& e) {
+        return e.is_object() ? percent(e.value("value", json())) + interval(e.value("ci95", json())) : std::string("—");
+      };
+      os << "| " << cell(sj.value("name", std::string("?"))) << " | " << at(sj, "evaluations") << " | " << cell(setting) << " | "
+         << ci(b.is_object() ? b.value("success", json()) : json()) << " | " << ci(b.is_object() ? b.value("avoidance", json()) : json())
+         << " | " << (b.is_object() ? at(b, "median_min_distance", 3) : "—") << " | "
+         << (b.is_object() ? at(b, "max_peak_v_classical", 3) : "—") << " | "
+         << (sj.value("best_meets_subject_to", false) ? "yes" : "no") << " |\n";
+    }
+  }
   os << "\nSuccess: converged to the desired pose; avoidance: no crossing of the cylinder. Per-run records: "
         "`validate/runs.csv`; every trajectory's camera centres: `validate/trajectories.ply` (and `.pcd`).\n\n";
 }

@@ -5,6 +5,7 @@
 
 #include "common.h"
 #include "vsing/validate/aggregate.h"
+#include "vsing/validate/outputs.h"
 #include "vsing/validate/outputs_json.h"
 #include "vsing/validate/engine.h"
 #include "vsing/validate/grid.h"
@@ -75,7 +76,8 @@ py::dict run_validate(const std::shared_ptr<Scenario>& sc, const py::object& thr
   std::string csv, pc_csv, grid;
   std::vector<ControllerStats> stats;
   std::vector<PoseCheckPoint> pc;
-  nlohmann::json front;
+  nlohmann::json front, search;
+  std::string search_trace;
   {
     py::gil_scoped_release nogil;
     r = run_campaign(c, o);
@@ -91,6 +93,15 @@ py::dict run_validate(const std::shared_ptr<Scenario>& sc, const py::object& thr
       grid = grid_csv(c.grids, stats);
       front = frontier_json(frontier(c.grids, stats, c.frontier), c.frontier);
     }
+    // Frontier bisections and searches, in memory (no probe cache), as frontier.json / search.json.
+    ProbeOptions po;
+    po.threads = threads;
+    const Explorations ex = explore(c, po);
+    if (c.frontier.bisect) front = bisect_json(ex.frontier, c.frontier);
+    if (!c.searches.empty()) {
+      search = search_json(c.searches, ex.searches);
+      search_trace = search_csv(c.searches, ex.searches);
+    }
   }
   py::dict d;
   d["records"] = columns(csv);
@@ -99,6 +110,8 @@ py::dict run_validate(const std::shared_ptr<Scenario>& sc, const py::object& thr
   d["pose_check_summary"] = c.pose_check.enabled ? from_json(to_json(pose_check_summary(pc))) : py::object(py::none());
   d["grid"] = grid.empty() ? py::object(py::none()) : py::object(columns(grid));
   d["frontier"] = grid.empty() ? py::object(py::none()) : from_json(front);
+  d["search"] = search.is_null() ? py::object(py::none()) : from_json(search);
+  d["search_trace"] = search_trace.empty() ? py::object(py::none()) : py::object(columns(search_trace));
   d["runs"] = static_cast<long>(r.records.size());
   d["total_steps"] = r.total_steps;
   return d;
@@ -108,7 +121,8 @@ py::dict run_validate(const std::shared_ptr<Scenario>& sc, const py::object& thr
 
 void bind_validate(py::module_& m) {
   m.def("validate", &run_validate, py::arg("scenario"), py::arg("threads") = 0, py::arg("pose_check") = true,
-        "The scenario's campaign, in memory (records, aggregate, pose check, grid and frontier).");
+        "The scenario's campaign, in memory (records, aggregate, pose check, grid, frontier (bisected with "
+        "frontier: {search: bisect}), and the searches with their evaluation trace).");
 }
 
 }  // namespace vsing::py

@@ -200,7 +200,9 @@ class Validation:
     step, t (s), distance (m, signed, to the cylinder), sigma_min, samples, converged, other_solution, crb_trace,
     empirical_trace, trace_ratio, holds) and ``pose_check_summary`` the dict of pose_check.json (both None when
     not run), ``grid`` the columns of grid.csv and ``frontier`` the dict of frontier.json (None without a
-    campaign grid), ``runs`` and ``total_steps``."""
+    campaign grid; with ``frontier: {search: bisect}`` the bisections with every probe), ``search`` the list of
+    search.json (one dict per controller entry with ``search:``: spec, evaluations, best setting with its rates)
+    and ``search_trace`` the columns of search.csv (both None without searches), ``runs`` and ``total_steps``."""
 
     def __init__(self, d: Dict[str, Any]):
         self.records = d["records"]
@@ -209,6 +211,8 @@ class Validation:
         self.pose_check_summary = d["pose_check_summary"]
         self.grid = d["grid"]
         self.frontier = d["frontier"]
+        self.search = d["search"]
+        self.search_trace = d["search_trace"]
         self.runs = d["runs"]
         self.total_steps = d["total_steps"]
 

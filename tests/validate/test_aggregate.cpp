@@ -32,6 +32,26 @@ TEST(ValidateAggregate, QuantilesByHand) {
   EXPECT_DOUBLE_EQ(quantile(v, 1.0), 10.0);
 }
 
+TEST(ValidateAggregate, WilsonIntervalsByHand) {
+  // 95 of 100 (z = 1.959964): centre (0.95 + z²/200)/(1 + z²/100) = 0.933353, half-width
+  // z·sqrt(0.95·0.05/100 + z²/40000)/(1 + z²/100) = 0.045103: [0.888250, 0.978456] (Wilson 1927, by hand with a
+  // calculator; R's prop.test(95, 100, correct = FALSE) prints 0.8882 0.9785).
+  const Estimate a = wilson_interval(95, 100);
+  EXPECT_DOUBLE_EQ(a.value, 0.95);
+  EXPECT_NEAR(a.lo, 0.888250, 2e-6);
+  EXPECT_NEAR(a.hi, 0.978456, 2e-6);
+  // 100 of 100: lo = 1/(1 + z²/100) = 0.962296, hi = 1; 0 of 100 mirrors it; n = 0 is all zero.
+  const Estimate b = wilson_interval(100, 100);
+  EXPECT_NEAR(b.lo, 1.0 / (1.0 + 1.959963984540054 * 1.959963984540054 / 100), 1e-12);
+  EXPECT_DOUBLE_EQ(b.hi, 1.0);
+  const Estimate c = wilson_interval(0, 100);
+  EXPECT_DOUBLE_EQ(c.lo, 0.0);
+  EXPECT_NEAR(c.hi, 1.0 - b.lo, 1e-12);
+  const Estimate d = wilson_interval(0, 0);
+  EXPECT_EQ(d.value, 0.0);
+  EXPECT_EQ(d.hi, 0.0);
+}
+
 TEST(ValidateAggregate, RatesAndBootstrapIntervals) {
   const Campaign c = one_controller(2000);
   std::vector<RunRecord> recs;

@@ -2,6 +2,7 @@
 // merge equal to one run, resume, bad input with its field and no output.
 #include <gtest/gtest.h>
 
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "support/run_command.h"
@@ -80,4 +81,67 @@ TEST(ValidateCli, RunStageWritesTheReport) {
   bool listed = false;
   for (const auto& o : m["outputs"]) listed = listed || o["path"] == "report.md";
   EXPECT_TRUE(listed);
+}
+
+TEST(ValidateCli, FrontierBisectionAndSearchEndToEnd) {
+  // The small campaign with a two-metric grid bisected over w_F and a 5-evaluation search in the paper's ordering;
+  // then shards 0/2 and 1/2 (each one combination) and a merge: the same frontier and search bytes.
+  std::string y = kScenario;
+  y = y.substr(0, y.find("  controllers:")) +
+      "  frontier: {axis: active_vision.weight, search: bisect, range: [1.0e-4, 1.0e-1], resolution_decades: 0.5, "
+      "min_avoidance: 0.9, min_success: 0.5}\n"
+      "  controllers:\n    - {name: eq7, controller: {visual: {weight: 1.0, gain: 1.0}}}\n"
+      "    - name: av\n      grid: {active_vision.metric: [lambda_min, trace]}\n      controller:\n"
+      "        visual: {weight: 1.0, gain: 1.0}\n"
+      "        active_vision: {weight: 0.01, gain: 0.1, metric: lambda_min, derivative: full, normalization: log_rate}\n"
+      "        position: {weight: 1.0, gain: 1.0, goal: desired}\n        regularization: 1.0e-4\n"
+      "    - name: paper_order\n      controller:\n        visual: {weight: 1.0, gain: 1.0}\n"
+      "        active_vision: {weight: 0.01, gain: 0.1, metric: trace, derivative: depth_held, normalization: proportional}\n"
+      "        position: {weight: 0.001, gain: 1.0, goal: desired}\n        regularization: 1.0e-4\n"
+      "      search:\n        space: {active_vision.weight: {log: [1.0e-4, 1]}, position.weight: {log: [1.0e-4, 1]}}\n"
+      "        constraints: [\"visual.weight > active_vision.weight\", \"active_vision.weight > position.weight\", "
+      "\"position.weight > regularization\"]\n        subject_to: {success: 0.5}\n        budget: 5\n";
+  TempDir dir;
+  write_text(dir / "s.yaml", y);
+  const auto out = dir / "out";
+  auto r = run_vsing("validate '" + (dir / "s.yaml").string() + "' -o '" + out.string() + "' --no-figures --no-pose-check --threads 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("frontier bisection of active_vision.weight"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("search paper_order: 5 evaluations"), std::string::npos) << r.out;
+  const auto m = nlohmann::json::parse(slurp(out / "manifest.json"));
+  std::set<std::string> listed;
+  for (const auto& o : m["outputs"]) listed.insert(o["path"].get<std::string>());
+  for (const char* f : {"frontier.csv", "frontier.json", "frontier.md", "search.csv", "search.json", "search.md"}) {
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+    EXPECT_TRUE(listed.count(f)) << f << " not in the manifest";
+  }
+  const auto fr = vsing::CsvTable::read(out / "frontier.csv");
+  ASSERT_EQ(fr.rows(), 2u);  // lambda_min, trace
+  EXPECT_EQ(fr.cell(0, 1), "lambda_min");
+  const auto se = vsing::CsvTable::read(out / "search.csv");
+  EXPECT_EQ(se.rows(), 5u);
+  const auto fj = nlohmann::json::parse(slurp(out / "frontier.json"));
+  EXPECT_EQ(fj["search"], "bisect");
+  EXPECT_GE(fj["rows"][0]["probes"].size(), 4u);  // the scan of 3 decades: 4 values
+  // Rerun: every probe from the cache, the same bytes.
+  const std::string front = slurp(out / "frontier.csv"), search = slurp(out / "search.csv");
+  std::size_t probes = 0;
+  for (const auto& e : std::filesystem::directory_iterator(out / "probes")) probes += e.is_directory();
+  r = run_vsing("validate '" + (dir / "s.yaml").string() + "' -o '" + out.string() + "' --no-figures --no-pose-check --threads 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(slurp(out / "frontier.csv"), front);
+  EXPECT_EQ(slurp(out / "search.csv"), search);
+  std::size_t again = 0;
+  for (const auto& e : std::filesystem::directory_iterator(out / "probes")) again += e.is_directory();
+  EXPECT_EQ(again, probes);
+  const auto sh = dir / "sharded";
+  for (const char* s : {"0/2", "1/2"}) {
+    r = run_vsing("validate '" + (dir / "s.yaml").string() + "' -o '" + sh.string() + "' --shard " + s + " --threads 1");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("1 frontier bisections"), std::string::npos) << r.out;
+  }
+  r = run_vsing("validate '" + (dir / "s.yaml").string() + "' -o '" + sh.string() + "' --merge --no-figures --no-pose-check");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(slurp(sh / "frontier.csv"), front);
+  EXPECT_EQ(slurp(sh / "search.csv"), search);
 }

@@ -2,8 +2,10 @@
 # statistics with bootstrap intervals, Monte Carlo pose estimation against the Cramér–Rao bound; MPI ranks
 # as shards when VSING_WITH_MPI (only mpi_shard.cpp sees mpi.h).
 vsing_add_library(validate
-  SOURCES campaign.cpp grid.cpp engine.cpp aggregate.cpp pose_check.cpp outputs.cpp outputs_json.cpp mpi_shard.cpp
-  DEPS vsing::servo vsing::export vsing::io TBB::tbb)
+  SOURCES campaign.cpp grid.cpp engine.cpp aggregate.cpp pose_check.cpp probe.cpp bisect_frontier.cpp search.cpp outputs.cpp
+          outputs_json.cpp mpi_shard.cpp
+  DEPS vsing::servo vsing::export vsing::io TBB::tbb
+  PRIVATE_DEPS NLopt::nlopt)
 if(VSING_WITH_MPI AND TARGET MPI::MPI_CXX)
   target_link_libraries(vsing_validate PRIVATE MPI::MPI_CXX)
   target_compile_definitions(vsing_validate PRIVATE VSING_VALIDATE_MPI)

@@ -20,6 +20,19 @@ double quantile_sorted(const std::vector<double>& v, double q) {
 }
 }  // namespace
 
+Estimate wilson_interval(long k, long n, double z) {
+  Estimate e;
+  if (n <= 0) return e;
+  const double nn = static_cast<double>(n), p = static_cast<double>(k) / nn, z2 = z * z;
+  const double denom = 1 + z2 / nn;
+  const double centre = (p + z2 / (2 * nn)) / denom;
+  const double half = z * std::sqrt(p * (1 - p) / nn + z2 / (4 * nn * nn)) / denom;
+  e.value = p;
+  e.lo = k <= 0 ? 0.0 : std::max(0.0, centre - half);  // exact ends (centre - half rounds to ~1e-18 at k = 0)
+  e.hi = k >= n ? 1.0 : std::min(1.0, centre + half);
+  return e;
+}
+
 double quantile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
   return quantile_sorted(v, q);

@@ -27,6 +27,10 @@ struct ControllerStats {
   double median_time_to_converge = -1;  ///< over converged runs (-1: none)
 };
 
+/// Wilson score interval of a binomial rate k / n (z = 1.96: 95 %); value = k / n. n = 0: all zero. Used for
+/// the rates of frontier probes and search evaluations, where a rate at 0 or 1 still gets a width.
+Estimate wilson_interval(long k, long n, double z = 1.959963984540054);
+
 /// Linear-interpolation quantile (type 7) of `v` (sorted or not), q in [0, 1]. Precondition: v non-empty.
 double quantile(std::vector<double> v, double q);
 

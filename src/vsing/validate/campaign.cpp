@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -103,6 +104,11 @@ Campaign parse_campaign(const Scenario& sc) {
   c.sim.s = sc.noise.information_diagonal();
   c.sim.camera = sc.camera;
   c.sim.w_T_desired = parse_pose_section(sec->child("desired"), sc, "desired");
+  {
+    const auto scp = std::make_shared<const Scenario>(sc);
+    const Vec3 w_desired = c.sim.w_T_desired.w_c;
+    c.make_controller = [scp, w_desired](const YamlSection& s) { return servo::parse_controller(s, *scp, w_desired); };
+  }
   c.sim.dt = sec->positive("dt", 0.01);
   c.sim.duration = sec->positive("duration", 5.0);
   c.sim.convergence_threshold = sec->positive("convergence_threshold", 1e-4);
@@ -118,7 +124,7 @@ Campaign parse_campaign(const Scenario& sc) {
   if (items.empty()) sec->fail("controllers", "expected at least one controller");
   std::set<std::string> names;
   for (const auto& it : items) {
-    it.allow_only({"name", "controller", "variants", "grid"});
+    it.allow_only({"name", "controller", "variants", "grid", "search"});
     const std::string name = it.string("name");
     if (name.empty()) it.fail("name", "expected a non-empty name");
     for (char ch : name)
@@ -129,6 +135,12 @@ Campaign parse_campaign(const Scenario& sc) {
     cfg.name = name;
     std::vector<NamedController> add;
     const bool variants = it.boolean("variants", false);
+    if (it.has("search")) {
+      if (variants || it.has("grid")) it.fail("search", "a search entry has neither grid: nor variants: (one search per entry)");
+      if (!names.insert(name).second) it.fail("name", "duplicate controller name '" + name + "'");
+      c.searches.push_back(parse_search_spec(it.child("search"), ctl, name));
+      continue;
+    }
     if (variants && !cfg.active_vision.enabled) it.fail("variants", "variants vary the active-vision task: the controller has none");
     if (variants || it.has("grid")) {
       // variants: true is the grid of every metric x derivative x normalization; cells are parsed from the
@@ -145,6 +157,7 @@ Campaign parse_campaign(const Scenario& sc) {
         if (g.cells > 10000) it.fail("grid", "more than 10000 cells");
       }
       g.first = static_cast<int>(c.controllers.size());
+      g.base = ctl;
       const int gi = static_cast<int>(c.grids.size());
       for (long k = 0; k < g.cells; ++k) {
         const auto idx = g.cell_index(k);
@@ -168,9 +181,11 @@ Campaign parse_campaign(const Scenario& sc) {
       c.controllers.push_back(std::move(a));
     }
   }
+  if (c.controllers.empty())
+    sec->fail("controllers", "expected at least one controller besides the search entries (e.g. the reference without active vision)");
   if (c.controllers.size() > 10000) sec->fail("controllers", "at most 10000 controllers (grid cells included)");
   if (auto f = sec->optional_child("frontier")) {
-    f->allow_only({"axis", "min_avoidance", "min_success"});
+    f->allow_only({"axis", "min_avoidance", "min_success", "search", "range", "resolution_decades", "scan"});
     c.frontier.axis = f->string("axis", c.frontier.axis);
     if (!is_numeric_grid_key(c.frontier.axis))
       f->fail("axis", "expected a numeric grid key (e.g. active_vision.weight), found '" + c.frontier.axis + "'");
@@ -178,6 +193,29 @@ Campaign parse_campaign(const Scenario& sc) {
     c.frontier.min_success = f->number("min_success", c.frontier.min_success);
     if (!(c.frontier.min_avoidance >= 0 && c.frontier.min_avoidance <= 1)) f->fail("min_avoidance", "expected a rate in [0, 1]");
     if (!(c.frontier.min_success >= 0 && c.frontier.min_success <= 1)) f->fail("min_success", "expected a rate in [0, 1]");
+    const std::string search = f->string("search", "grid");
+    if (search != "grid" && search != "bisect") f->fail("search", "expected grid or bisect, found '" + search + "'");
+    c.frontier.bisect = search == "bisect";
+    if (!c.frontier.bisect)
+      for (const char* k : {"range", "resolution_decades", "scan"})
+        if (f->has(k)) f->fail(k, "only with search: bisect");
+    if (c.frontier.bisect) {
+      if (f->has("range")) {
+        const auto r = f->numbers("range");
+        if (r.size() != 2 || !std::isfinite(r[0]) || !std::isfinite(r[1])) f->fail("range", "expected a range [lo, hi] of finite numbers");
+        if (!(r[0] > 0 && r[1] > r[0])) f->fail("range", "expected 0 < lo < hi (the axis is probed on a log scale)");
+        c.frontier.lo = r[0];
+        c.frontier.hi = r[1];
+      }
+      c.frontier.resolution_decades = f->positive("resolution_decades", c.frontier.resolution_decades);
+      if (!(c.frontier.resolution_decades >= 1e-3 && c.frontier.resolution_decades <= 10))
+        f->fail("resolution_decades", "expected a number in [0.001, 10]");
+      const long scan = f->integer("scan", 0);
+      if (scan != 0 && (scan < 2 || scan > 1000)) f->fail("scan", "expected 0 (one probe per decade) or an integer in [2, 1000]");
+      c.frontier.scan = static_cast<int>(scan);
+      if (c.grids.empty()) f->fail("search", "search: bisect probes the combinations of a controller with grid: or variants: true; the campaign has none");
+      for (const auto& g : c.grids) require_key_section(*f, "axis", c.frontier.axis, *g.base);
+    }
   }
 
   if (auto p = sec->optional_child("pose_check")) {

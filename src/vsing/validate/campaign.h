@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,10 @@ struct Campaign {
   Cylinder cylinder;
   std::vector<ControllerGrid> grids;  ///< controllers with `grid:` or `variants: true` (their cells are controllers)
   FrontierSpec frontier;
+  std::vector<SearchSpec> searches;   ///< controllers with `search:` (search.h; they are not campaign controllers)
+  /// Parses a controller mapping as the campaign's controllers are (the scenario's camera, the desired pose);
+  /// frontier bisections and searches build their probes with it. Throws InputError at the mapping.
+  std::function<servo::ControllerConfig(const YamlSection&)> make_controller;
 
   long runs() const { return count * static_cast<long>(controllers.size()); }
 };

@@ -2,6 +2,8 @@
 #include "vsing/validate/grid.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -111,12 +113,8 @@ std::vector<std::string> number_labels(const std::vector<double>& v) {
   return l;
 }
 
-GridAxis parse_axis(const YamlSection& grid, const std::string& path, const YamlSection& base) {
-  const int rank = key_rank(path);
-  if (rank < 0)
-    grid.fail(path, "unknown grid key '" + path + "': expected one of " + join(grid_keys(), ", "));
-  const KeyInfo& info = key_table()[static_cast<std::size_t>(rank)];
-  // The key's section must exist in the controller: a grid varies a task or constraint, it does not add one.
+// The key's section must exist in the controller: a grid varies a task or constraint, it does not add one.
+void require_section(const YamlSection& grid, const std::string& path, const YamlSection& base) {
   const auto parts = split_path(path);
   YAML::Node sec = YAML::Clone(base.node());  // operator[] on a non-const node may insert: work on a copy
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
@@ -125,6 +123,14 @@ GridAxis parse_axis(const YamlSection& grid, const std::string& path, const Yaml
                           "' section to vary");
     sec.reset(sec[parts[i]]);  // reset, not '=': assigning a Node overwrites the node it refers to
   }
+}
+
+GridAxis parse_axis(const YamlSection& grid, const std::string& path, const YamlSection& base) {
+  const int rank = key_rank(path);
+  if (rank < 0)
+    grid.fail(path, "unknown grid key '" + path + "': expected one of " + join(grid_keys(), ", "));
+  const KeyInfo& info = key_table()[static_cast<std::size_t>(rank)];
+  require_section(grid, path, base);
   GridAxis ax;
   ax.path = path;
   ax.kind = info.kind;
@@ -185,6 +191,17 @@ GridAxis parse_axis(const YamlSection& grid, const std::string& path, const Yaml
   return ax;
 }
 }  // namespace
+
+void require_key_section(const YamlSection& where, const std::string& field, const std::string& path, const YamlSection& base) {
+  const auto parts = split_path(path);
+  YAML::Node sec = YAML::Clone(base.node());
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    if (!sec.IsMap() || !sec[parts[i]] || !sec[parts[i]].IsMap())
+      where.fail(field, "the controller '" + base.path() + "' has no '" +
+                            join(std::vector<std::string>(parts.begin(), parts.begin() + static_cast<long>(i) + 1), ".") + "' section to vary");
+    sec.reset(sec[parts[i]]);
+  }
+}
 
 std::vector<std::string> grid_keys() {
   std::vector<std::string> k;
@@ -410,6 +427,139 @@ std::string frontier_markdown(const std::vector<FrontierRow>& rows, const Fronti
        << " | " << pct(r.success) << " | " << pct(r.avoidance) << " | " << r.cell << " |\n";
   }
   return os.str();
+}
+
+}  // namespace vsing::validate
+
+namespace vsing::validate {
+
+namespace {
+// The value of a dotted key in a controller mapping, when written there as a number.
+std::optional<double> mapping_number(const YamlSection& base, const std::string& path) {
+  const auto parts = split_path(path);
+  YAML::Node n = YAML::Clone(base.node());
+  for (const auto& p : parts) {
+    if (!n.IsMap() || !n[p]) return std::nullopt;
+    n.reset(n[p]);
+  }
+  if (!n.IsScalar()) return std::nullopt;
+  try {
+    return n.as<double>();
+  } catch (const YAML::Exception&) {
+    return std::nullopt;
+  }
+}
+
+SearchConstraint parse_constraint(const YamlSection& item, const std::vector<SearchDim>& space, const YamlSection& base) {
+  SearchConstraint k;
+  k.text = item.as_string();
+  std::string t;
+  for (char ch : k.text)
+    if (!std::isspace(static_cast<unsigned char>(ch))) t += ch;
+  std::size_t at = std::string::npos, len = 1;
+  for (const char* op : {">=", "<=", ">", "<"}) {
+    at = t.find(op);
+    if (at != std::string::npos) {
+      len = std::string(op).size();
+      k.greater = op[0] == '>';
+      k.strict = len == 1;
+      break;
+    }
+  }
+  if (at == std::string::npos || at == 0 || at + len >= t.size())
+    item.fail("expected 'a > b' (or <, >=, <=) with a controller key or a number on each side, found '" + k.text + "'");
+  const std::string sides[2] = {t.substr(0, at), t.substr(at + len)};
+  for (int i = 0; i < 2; ++i) {
+    const std::string& sd = sides[i];
+    std::string& key = i == 0 ? k.lhs : k.rhs;
+    double& val = i == 0 ? k.lhs_value : k.rhs_value;
+    char* end = nullptr;
+    const double x = std::strtod(sd.c_str(), &end);
+    if (end && *end == '\0' && std::isfinite(x)) {
+      val = x;
+      continue;
+    }
+    if (!is_numeric_grid_key(sd))
+      item.fail("'" + sd + "' is neither a number nor a numeric controller key (" + join(grid_keys(), ", ") + ")");
+    key = sd;
+    bool in_space = false;
+    for (const auto& d : space) in_space = in_space || d.path == sd;
+    if (!in_space) {
+      const auto v = mapping_number(base, sd);
+      if (!v) item.fail("'" + sd + "' is not in the search space and the controller does not set it to a number");
+      val = *v;
+    }
+  }
+  if (k.lhs.empty() && k.rhs.empty()) item.fail("a constraint between two numbers constrains nothing: '" + k.text + "'");
+  return k;
+}
+}  // namespace
+
+SearchSpec parse_search_spec(const YamlSection& s, const YamlSection& base, const std::string& name) {
+  if (!s.is_map()) s.fail("expected a map (space, constraints, objective, subject_to, budget, seed, algorithms)");
+  s.allow_only({"space", "constraints", "objective", "subject_to", "budget", "seed", "global", "local", "global_fraction"});
+  SearchSpec sp;
+  sp.name = name;
+  sp.base = base;
+  const YamlSection space = s.child("space");
+  if (!space.is_map() || space.node().size() == 0) space.fail("expected a map of controller keys to {log: [lo, hi]} or {linear: [lo, hi]}");
+  for (const auto& kv : space.node()) {
+    const std::string path = kv.first.as<std::string>();
+    if (!is_numeric_grid_key(path)) {
+      std::vector<std::string> numeric;
+      for (const auto& k : grid_keys())
+        if (is_numeric_grid_key(k)) numeric.push_back(k);
+      space.fail(path, "unknown or non-numeric key '" + path + "': expected one of " + join(numeric, ", "));
+    }
+    require_section(space, path, base);
+    const YamlSection d = space.child(path);
+    if (!d.is_map()) d.fail("expected {log: [lo, hi]} or {linear: [lo, hi]}");
+    d.allow_only({"log", "linear"});
+    SearchDim dim;
+    dim.path = path;
+    dim.log = d.has("log");
+    if (dim.log == d.has("linear")) d.fail("expected exactly one of log: [lo, hi] or linear: [lo, hi]");
+    const std::string kind = dim.log ? "log" : "linear";
+    const auto r = d.numbers(kind);
+    if (r.size() != 2 || !std::isfinite(r[0]) || !std::isfinite(r[1])) d.fail(kind, "expected a range [lo, hi] of finite numbers");
+    if (dim.log && !(r[0] > 0)) d.fail(kind, "a log range needs lo > 0");
+    if (!(r[0] < r[1])) d.fail(kind, "expected lo < hi");
+    dim.lo = r[0];
+    dim.hi = r[1];
+    for (const auto& o : sp.space)
+      if (o.path == path) space.fail(path, "the key '" + path + "' twice");
+    sp.space.push_back(dim);
+  }
+  if (auto cs = s.optional_child("constraints")) {
+    if (!cs->is_sequence()) cs->fail("expected a list of strings such as \"visual.weight > active_vision.weight\"");
+    for (const auto& it : cs->items()) sp.constraints.push_back(parse_constraint(it, sp.space, base));
+  }
+  sp.objective = s.string("objective", sp.objective);
+  if (sp.objective != "avoidance" && sp.objective != "success") s.fail("objective", "expected avoidance or success, found '" + sp.objective + "'");
+  if (auto st = s.optional_child("subject_to")) {
+    st->allow_only({"success", "avoidance"});
+    sp.min_success = st->number("success", 0.0);
+    sp.min_avoidance = st->number("avoidance", 0.0);
+    if (!(sp.min_success >= 0 && sp.min_success <= 1)) st->fail("success", "expected a rate in [0, 1]");
+    if (!(sp.min_avoidance >= 0 && sp.min_avoidance <= 1)) st->fail("avoidance", "expected a rate in [0, 1]");
+  }
+  const long budget = s.integer("budget", sp.budget);
+  if (budget < 1 || budget > 100000) s.fail("budget", "expected an integer in [1, 100000] (campaign evaluations)");
+  sp.budget = static_cast<int>(budget);
+  const long seed = s.integer("seed", 1);
+  if (seed < 0 || seed > 4294967295L) s.fail("seed", "expected an integer in [0, 2^32 - 1]");
+  sp.seed = static_cast<std::uint64_t>(seed);
+  const std::vector<std::string> globals = {"GN_DIRECT_L", "GN_DIRECT", "GN_CRS2_LM", "GN_ISRES", "GN_ESCH"};
+  const std::vector<std::string> locals = {"LN_COBYLA", "LN_BOBYQA", "LN_NELDERMEAD", "LN_SBPLX", "none"};
+  sp.global = s.string("global", sp.global);
+  if (std::find(globals.begin(), globals.end(), sp.global) == globals.end())
+    s.fail("global", "expected one of " + join(globals, ", ") + ", found '" + sp.global + "'");
+  sp.local = s.string("local", sp.local);
+  if (std::find(locals.begin(), locals.end(), sp.local) == locals.end())
+    s.fail("local", "expected one of " + join(locals, ", ") + ", found '" + sp.local + "'");
+  sp.global_fraction = s.number("global_fraction", sp.global_fraction);
+  if (!(sp.global_fraction > 0 && sp.global_fraction <= 1)) s.fail("global_fraction", "expected a fraction in (0, 1]");
+  return sp;
 }
 
 }  // namespace vsing::validate

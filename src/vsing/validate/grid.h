@@ -3,6 +3,8 @@
 // per-cell rates (grid.csv) and the frontier (smallest w_F that avoids the cylinder and still succeeds).
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,16 +32,58 @@ struct ControllerGrid {
   std::vector<GridAxis> axes;
   int first = 0;
   long cells = 0;
+  std::optional<YamlSection> base;  ///< the controller mapping the cells vary (a frontier bisection writes into it)
   /// Axis value indices of cell k (0 ≤ k < cells).
   std::vector<int> cell_index(long k) const;
 };
 
 /// The frontier question: along `axis`, the smallest value whose cell reaches both rates.
+/// search: grid reads it off the grid's cells; search: bisect probes the axis on a log scale over [lo, hi]
+/// (bisect_frontier.h), per combination of the other axes, until the transition is within resolution_decades.
 struct FrontierSpec {
   std::string axis = "active_vision.weight";
   double min_avoidance = 0.95;
   double min_success = 0.95;
+  bool bisect = false;
+  double lo = 1e-9, hi = 1.0;       ///< bisect: the range of the axis (both > 0)
+  double resolution_decades = 0.1;  ///< bisect: the bracket's width at most, in decades
+  int scan = 0;                     ///< bisect: log-spaced probes before bisecting (ends included); 0: one per decade + 1
 };
+
+/// A search over a controller's numeric parameters (a controller entry's `search:`; run by search.h).
+struct SearchDim {
+  std::string path;   ///< a numeric grid key
+  bool log = true;    ///< searched in log10 of the value
+  double lo = 0, hi = 0;
+};
+/// "a > b" (or <, >=, <=): each side a numeric grid key or a number; a key outside the space takes the base
+/// controller's value.
+struct SearchConstraint {
+  std::string text, lhs, rhs;  ///< lhs / rhs: a key, or "" when the side is a number
+  double lhs_value = 0, rhs_value = 0;
+  bool greater = true, strict = true;  ///< lhs > rhs (greater, strict), lhs >= rhs, lhs < rhs, lhs <= rhs
+};
+struct SearchSpec {
+  std::string name;                 ///< the controller entry's name
+  std::optional<YamlSection> base;  ///< its controller mapping
+  std::vector<SearchDim> space;
+  std::vector<SearchConstraint> constraints;
+  std::string objective = "avoidance";   ///< avoidance or success: the rate to maximize
+  double min_success = 0, min_avoidance = 0;  ///< subject_to
+  int budget = 200;                 ///< campaign evaluations at most (the global phase's share first)
+  std::uint64_t seed = 1;           ///< nlopt_srand (the stochastic algorithms)
+  std::string global = "GN_DIRECT_L", local = "LN_COBYLA";  ///< NLopt algorithms; local "none": global only
+  double global_fraction = 0.6;     ///< of the budget
+};
+
+/// Reads a controller entry's `search:` map (`base`: its controller mapping). InputError at the key: unknown
+/// keys, a key that is not numeric, a range that is not [lo, hi] with lo < hi (> 0 for log), a constraint that is
+/// not "side op side" with a known key or number, an unknown NLopt algorithm, budget outside [1, 100000].
+SearchSpec parse_search_spec(const YamlSection& s, const YamlSection& base, const std::string& name);
+
+/// InputError at where.path when the controller mapping `base` lacks the section of the dotted key (a grid,
+/// a frontier or a search varies a task or constraint, it does not add one).
+void require_key_section(const YamlSection& where, const std::string& field, const std::string& path, const YamlSection& base);
 
 /// The dotted keys a grid may vary, numeric and categorical, in canonical order.
 std::vector<std::string> grid_keys();

@@ -64,7 +64,12 @@ nlohmann::json campaign_json(const Campaign& c) {
     }
     j["grids"].push_back(jg);
   }
-  j["frontier"] = {{"axis", c.frontier.axis}, {"min_avoidance", c.frontier.min_avoidance}, {"min_success", c.frontier.min_success}};
+  j["frontier"] = {{"axis", c.frontier.axis}, {"min_avoidance", c.frontier.min_avoidance}, {"min_success", c.frontier.min_success},
+                   {"search", c.frontier.bisect ? "bisect" : "grid"}};
+  if (c.frontier.bisect)
+    j["frontier"].update({{"range", {c.frontier.lo, c.frontier.hi}}, {"resolution_decades", c.frontier.resolution_decades},
+                          {"scan", scan_values(c.frontier).size()}});
+  for (const auto& sp : c.searches) j["searches"].push_back(search_json({sp}, {})[0]["spec"]);
   return j;
 }
 
@@ -110,6 +115,93 @@ nlohmann::json frontier_json(const std::vector<FrontierRow>& rows, const Frontie
   return j;
 }
 
+namespace {
+nlohmann::json probe_json(const ProbeRates& r) {
+  return {{"cell", r.cell},
+          {"runs", r.runs},
+          {"success", est(r.success)},
+          {"avoidance", est(r.avoidance)},
+          {"median_min_distance", r.median_min_distance},
+          {"worst_min_distance", r.worst_min_distance},
+          {"median_peak_v_classical", r.median_peak_v_classical},
+          {"max_peak_v_classical", r.max_peak_v_classical},
+          {"clearance", r.clearance}};
+}
+}  // namespace
+
+nlohmann::json bisect_json(const std::vector<BisectRow>& rows, const FrontierSpec& spec) {
+  nlohmann::json j;
+  j["axis"] = spec.axis;
+  j["search"] = "bisect";
+  j["range"] = {spec.lo, spec.hi};
+  j["resolution_decades"] = spec.resolution_decades;
+  j["min_avoidance"] = spec.min_avoidance;
+  j["min_success"] = spec.min_success;
+  j["interval"] = "Wilson 95 %";
+  j["rows"] = nlohmann::json::array();
+  for (const auto& row : rows) {
+    const auto& b = row.result;
+    nlohmann::json r = {{"grid", row.grid}, {"combination", row.combination}, {"status", to_string(b.status)},
+                        {"evaluations", b.evaluations}, {"monotone", b.monotone()}, {"pass_monotone", b.pass_monotone},
+                        {"avoidance_monotone", b.avoidance_monotone}, {"pattern", b.pattern}};
+    r["other_axes"] = nlohmann::json::object();
+    for (const auto& [k, v] : row.other) r["other_axes"][k] = v;
+    r["below"] = b.below >= 0 ? nlohmann::json(b.probes[static_cast<std::size_t>(b.below)].value) : nlohmann::json(nullptr);
+    r["above"] = b.above >= 0 ? nlohmann::json(b.probes[static_cast<std::size_t>(b.above)].value) : nlohmann::json(nullptr);
+    r["probes"] = nlohmann::json::array();
+    for (const auto& p : b.probes) {
+      nlohmann::json pj = probe_json(p.rates);
+      pj["value"] = p.value;
+      pj["pass"] = p.pass;
+      r["probes"].push_back(pj);
+    }
+    j["rows"].push_back(r);
+  }
+  return j;
+}
+
+nlohmann::json search_json(const std::vector<SearchSpec>& specs, const std::vector<SearchResult>& results) {
+  nlohmann::json a = nlohmann::json::array();
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const auto& s = specs[i];
+    nlohmann::json sp;
+    sp["name"] = s.name;
+    for (const auto& d : s.space) sp["space"][d.path] = {{d.log ? "log" : "linear", {d.lo, d.hi}}};
+    sp["constraints"] = nlohmann::json::array();
+    for (const auto& k : s.constraints) sp["constraints"].push_back(k.text);
+    sp["objective"] = s.objective;
+    sp["subject_to"] = {{"success", s.min_success}, {"avoidance", s.min_avoidance}};
+    sp["budget"] = s.budget;
+    sp["seed"] = s.seed;
+    sp["global"] = s.global;
+    sp["local"] = s.local;
+    sp["global_fraction"] = s.global_fraction;
+    nlohmann::json j = {{"name", s.name}, {"spec", sp}};
+    if (i < results.size()) {
+      const auto& r = results[i];
+      j["evaluations"] = r.trace.size();
+      j["optimizer_calls"] = r.optimizer_calls;
+      j["infeasible_calls"] = r.infeasible;
+      j["global_status"] = r.global_status;
+      j["local_status"] = r.local_status;
+      j["best_meets_subject_to"] = r.best_meets;
+      if (r.best >= 0) {
+        const auto& e = r.trace[static_cast<std::size_t>(r.best)];
+        nlohmann::json b = probe_json(e.rates);
+        b["index"] = e.index;
+        b["phase"] = e.phase;
+        for (std::size_t k = 0; k < s.space.size(); ++k) b["values"][s.space[k].path] = e.values[k];
+        b["surrogate"] = e.surrogate;
+        j["best"] = b;
+      } else {
+        j["best"] = nullptr;
+      }
+    }
+    a.push_back(j);
+  }
+  return a;
+}
+
 nlohmann::json to_json(const PoseCheckSummary& s) {
   nlohmann::json j;
   j["points"] = s.points;
@@ -148,6 +240,8 @@ nlohmann::json to_json(const CampaignSummary& s) {
     j["grid_cells"] = *s.grid_cells;
     j["frontier"] = frontier_json(s.frontier, s.frontier_spec);
   }
+  if (!s.bisect.empty()) j["frontier"] = bisect_json(s.bisect, s.frontier_spec);
+  if (!s.searches.empty()) j["searches"] = search_json(s.search_specs, s.searches);
   if (s.pose_check) j["pose_check"] = to_json(*s.pose_check);
   if (s.seconds) j["seconds"] = *s.seconds;
   return j;

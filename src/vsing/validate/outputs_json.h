@@ -19,6 +19,13 @@ nlohmann::json aggregate_json(const Campaign& c, const std::vector<ControllerSta
 /// frontier.json: axis, min_avoidance, min_success, rows [{grid, combination, found, status, cell, success,
 /// avoidance, smallest | best_cell_value, other_axes}].
 nlohmann::json frontier_json(const std::vector<FrontierRow>& rows, const FrontierSpec& spec);
+/// frontier.json of a bisection: axis, range, resolution_decades, min rates, rows [{grid, combination, other_axes,
+/// status, below, above, evaluations, monotone, pass_monotone, avoidance_monotone, pattern, probes [{value, pass,
+/// cell, runs, success, avoidance: {value, ci95}, median_min_distance, median_peak_v_classical}]}].
+nlohmann::json bisect_json(const std::vector<BisectRow>& rows, const FrontierSpec& spec);
+/// search.json: per search {name, space, constraints, objective, subject_to, budget, seed, algorithms, evaluations,
+/// optimizer_calls, infeasible_calls, status, best {index, phase, values, rates with ci95, min |d|, peaks, meets}}.
+nlohmann::json search_json(const std::vector<SearchSpec>& specs, const std::vector<SearchResult>& results);
 /// pose_check.json: points, holds, criterion, bands [{band, points, holds, median/min/max_trace_ratio,
 /// median_converged_fraction, max_other_solution_fraction}].
 nlohmann::json to_json(const PoseCheckSummary& s);
