@@ -90,7 +90,7 @@ void log_summary(std::ostream& os, const std::string& prefix, const CampaignSumm
     os << prefix << name << ": success " << 100 * v->success.value << "%, avoidance " << 100 * v->avoidance.value
        << "%, other P3P solution " << 100 * v->other_solution << "%, median peak |v_classical| "
        << v->median_peak_v_classical.value << "\n";
-  if (s.grid_cells) {
+  if (s.grid_cells && !s.frontier.empty()) {
     const FrontierSpec& f = s.frontier_spec;
     os << prefix << "frontier (smallest " << f.axis << " with avoidance >= " << 100 * f.min_avoidance
        << "% and success >= " << 100 * f.min_success << "%):\n";
@@ -114,7 +114,11 @@ void log_summary(std::ostream& os, const std::string& prefix, const CampaignSumm
       else
         os << "none in the range (best " << scalar_text(hi.value) << ")";
       os << " success " << 100 * hi.rates.success.value << "%, avoidance " << 100 * hi.rates.avoidance.value << "%, "
-         << b.evaluations << " probes" << (b.monotone() ? "" : ", not monotone: " + b.pattern) << "\n";
+         << b.evaluations << " probes";
+      if (b.upper_fail >= 0)
+        os << ", fails again above [" << scalar_text(b.probes[static_cast<std::size_t>(b.upper_pass)].value) << ", "
+           << scalar_text(b.probes[static_cast<std::size_t>(b.upper_fail)].value) << ")";
+      os << (b.monotone() ? "" : ", not monotone: " + b.pattern) << "\n";
     }
   }
   for (std::size_t i = 0; i < s.searches.size() && i < s.search_specs.size(); ++i) {

@@ -57,6 +57,7 @@ TEST(ValidateBisectFrontier, MonotoneRateFindsTheKnownTransitionWithinResolution
   EXPECT_EQ(r.evaluations, 14);
   EXPECT_EQ(calls, 14);
   EXPECT_TRUE(r.monotone());
+  EXPECT_EQ(r.upper_fail, -1);  // passes up to the range's end
   // By hand: the scan fails at 1e-9..1e-5 and passes at 1e-4..1; the midpoints 10^-4.5 (3.2e-5) fail,
   // 10^-4.25 and 10^-4.375 pass, 10^-4.4375 (3.65e-5) fails: 7 F then 7 P.
   EXPECT_EQ(r.pattern, std::string(7, 'F') + std::string(7, 'P'));
@@ -88,6 +89,14 @@ TEST(ValidateBisectFrontier, NonMonotoneRatesAreDetectedAndListed) {
   EXPECT_FALSE(r.monotone());
   EXPECT_EQ(r.pattern.back(), 'F');  // at 1e-1 and 1
   EXPECT_NEAR(r.probes[static_cast<std::size_t>(r.above)].value, 1e-4, 1e-4 * 1e-12);  // the scan point itself passes
+  // The upper transition (success lost above 1e-2) is bisected too: last pass <= 1e-2 < first fail, <= 0.1 decade.
+  ASSERT_GE(r.upper_fail, 0);
+  const double up = r.probes[static_cast<std::size_t>(r.upper_pass)].value, uf = r.probes[static_cast<std::size_t>(r.upper_fail)].value;
+  EXPECT_LE(up, 1e-2);
+  EXPECT_GT(uf, 1e-2);
+  EXPECT_LE(std::log10(uf / up), 0.1 + 1e-12);
+  EXPECT_TRUE(r.probes[static_cast<std::size_t>(r.upper_pass)].pass);
+  EXPECT_FALSE(r.probes[static_cast<std::size_t>(r.upper_fail)].pass);
   BisectRow row;
   row.grid = "g";
   row.combination = "trace/depth_held/proportional";

@@ -66,6 +66,28 @@ BisectResult bisect_axis(const std::function<ProbeRates(double)>& rates, const F
     }
     k = first_pass();
   }
+  // The upper end of the lowest passing run, when a probe above it fails again.
+  auto upper = [&]() -> int {
+    if (k < 0) return -1;
+    for (std::size_t i = static_cast<std::size_t>(k); i < res.probes.size(); ++i)
+      if (!res.probes[i].pass) return static_cast<int>(i);
+    return -1;
+  };
+  if (int j = upper(); j > 0) {
+    double a = res.probes[static_cast<std::size_t>(j - 1)].value, b = res.probes[static_cast<std::size_t>(j)].value;
+    while (std::log10(b / a) > spec.resolution_decades * (1 + 1e-12)) {
+      const double m = std::sqrt(a) * std::sqrt(b);
+      if (!(m > a && m < b)) break;
+      probe(m);
+      const auto it = std::find_if(res.probes.begin(), res.probes.end(), [m](const BisectProbe& p) { return p.value == m; });
+      if (it->pass) a = m;
+      else b = m;
+    }
+    k = first_pass();
+    j = upper();
+    res.upper_fail = j;
+    res.upper_pass = j - 1;
+  }
   // The bracket from the final probes (the lowest passing probe and its lower neighbour).
   if (k < 0) {
     res.status = BisectStatus::NoneInRange;
@@ -189,7 +211,7 @@ std::string bisect_csv(const std::vector<BisectRow>& rows, const FrontierSpec& s
   os << "grid,combination,other_axes,status,below,above,probes,monotone,pattern,below_success,below_success_lo,"
         "below_success_hi,below_avoidance,below_avoidance_lo,below_avoidance_hi,above_success,above_success_lo,"
         "above_success_hi,above_avoidance,above_avoidance_lo,above_avoidance_hi,above_median_min_distance,"
-        "above_median_peak_v_classical,above_cell\n";
+        "above_median_peak_v_classical,above_cell,upper_pass,upper_fail,upper_fail_success,upper_fail_avoidance\n";
   (void)spec;
   auto d = [](double v) { return format_double(v); };
   auto rates = [&](std::ostream& s, const BisectProbe* p) {
@@ -212,7 +234,11 @@ std::string bisect_csv(const std::vector<BisectRow>& rows, const FrontierSpec& s
     os << ',';
     rates(os, hi);
     os << ',' << (hi ? d(hi->rates.median_min_distance) : "") << ',' << (hi ? d(hi->rates.median_peak_v_classical) : "")
-       << ',' << (hi ? hi->rates.cell : "") << "\n";
+       << ',' << (hi ? hi->rates.cell : "");
+    const BisectProbe* up = b.upper_pass >= 0 ? &b.probes[static_cast<std::size_t>(b.upper_pass)] : nullptr;
+    const BisectProbe* uf = b.upper_fail >= 0 ? &b.probes[static_cast<std::size_t>(b.upper_fail)] : nullptr;
+    os << ',' << (up ? d(up->value) : "") << ',' << (uf ? d(uf->value) : "") << ','
+       << (uf ? d(uf->rates.success.value) : "") << ',' << (uf ? d(uf->rates.avoidance.value) : "") << "\n";
   }
   return os.str();
 }
@@ -223,7 +249,7 @@ std::string bisect_markdown(const std::vector<BisectRow>& rows, const FrontierSp
      << "] to " << g4(spec.resolution_decades) << " decade: the transition to avoidance >= " << pct(spec.min_avoidance)
      << " and success >= " << pct(spec.min_success) << ". Rates with Wilson 95 % intervals.\n\n";
   os << "| grid | combination | status | bracket (fails, passes) | rates below (success, avoidance) | rates above "
-        "(success, avoidance) | probes | monotone |\n|---|---|---|---|---|---|---:|---|\n";
+        "(success, avoidance) | fails again above (passes, fails) | probes | monotone |\n|---|---|---|---|---|---|---|---:|---|\n";
   std::vector<const BisectRow*> odd;
   for (const auto& row : rows) {
     const auto& b = row.result;
@@ -237,7 +263,13 @@ std::string bisect_markdown(const std::vector<BisectRow>& rows, const FrontierSp
     os << "| " << row.grid << " | " << row.combination << (o.empty() ? "" : " " + o) << " | " << status_text(b.status)
        << " | " << bracket << " | "
        << (lo ? rate_ci(lo->rates.success) + ", " + rate_ci(lo->rates.avoidance) : "") << " | "
-       << (hi ? rate_ci(hi->rates.success) + ", " + rate_ci(hi->rates.avoidance) : "") << " | " << b.evaluations << " | "
+       << (hi ? rate_ci(hi->rates.success) + ", " + rate_ci(hi->rates.avoidance) : "") << " | "
+       << (b.upper_fail >= 0 ? "[" + g4(b.probes[static_cast<std::size_t>(b.upper_pass)].value) + ", " +
+                                   g4(b.probes[static_cast<std::size_t>(b.upper_fail)].value) + ") at " +
+                                   pct(b.probes[static_cast<std::size_t>(b.upper_fail)].rates.success.value) + " success, " +
+                                   pct(b.probes[static_cast<std::size_t>(b.upper_fail)].rates.avoidance.value) + " avoidance"
+                             : std::string("—"))
+       << " | " << b.evaluations << " | "
        << (b.monotone() ? "yes" : "no (" + b.pattern + ")") << " |\n";
     if (!b.monotone()) odd.push_back(&row);
   }

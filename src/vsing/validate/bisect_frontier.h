@@ -2,7 +2,8 @@
 // other axes, the axis (e.g. w_F) is probed on a log scale over [lo, hi], a scan first (one probe per decade by
 // default) and then bisection between the lowest passing probe and the failing probe below it, until the
 // transition is bracketed within resolution_decades. Every probe is a campaign cell on the same paired starts
-// (probe.h: cached, resumable; shards split the combinations).
+// (probe.h: cached, resumable; shards split the combinations). When the rates fail again above the lowest
+// passing probes (success lost at large w_F), that upper transition is bisected too.
 #pragma once
 
 #include <functional>
@@ -30,6 +31,9 @@ struct BisectResult {
   BisectStatus status = BisectStatus::NoneInRange;
   std::vector<BisectProbe> probes;  ///< sorted by value (each value once)
   int below = -1, above = -1;       ///< indices into probes (below = -1 unless Bracketed)
+  /// When probes above the lowest passing run fail again (e.g. success lost at large w_F), the upper end of
+  /// that passing run, bisected to the same resolution: the last passing probe and the failing one above it.
+  int upper_pass = -1, upper_fail = -1;
   std::string pattern;              ///< 'P' / 'F' per probe, by value
   bool pass_monotone = true;        ///< pattern is F...FP...P
   bool avoidance_monotone = true;   ///< avoidance never falls as the value grows

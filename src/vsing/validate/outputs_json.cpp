@@ -148,6 +148,8 @@ nlohmann::json bisect_json(const std::vector<BisectRow>& rows, const FrontierSpe
     for (const auto& [k, v] : row.other) r["other_axes"][k] = v;
     r["below"] = b.below >= 0 ? nlohmann::json(b.probes[static_cast<std::size_t>(b.below)].value) : nlohmann::json(nullptr);
     r["above"] = b.above >= 0 ? nlohmann::json(b.probes[static_cast<std::size_t>(b.above)].value) : nlohmann::json(nullptr);
+    r["upper_pass"] = b.upper_pass >= 0 ? nlohmann::json(b.probes[static_cast<std::size_t>(b.upper_pass)].value) : nlohmann::json(nullptr);
+    r["upper_fail"] = b.upper_fail >= 0 ? nlohmann::json(b.probes[static_cast<std::size_t>(b.upper_fail)].value) : nlohmann::json(nullptr);
     r["probes"] = nlohmann::json::array();
     for (const auto& p : b.probes) {
       nlohmann::json pj = probe_json(p.rates);
