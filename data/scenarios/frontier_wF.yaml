@@ -1,11 +1,12 @@
-# The frontier of w_F found by bisection, not read off a grid: for each of the 20 metric x derivative x
-# normalization variants of the eq. (19) active-vision task (gain lambda_F = 0.03, the study's best), w_F is
-# probed on a log scale over [1e-9, 1] (one probe per decade, then bisection) until the transition to
-# avoidance >= 95 % and success >= 95 % is bracketed within 0.1 decade. The study's 100 starts.
+# The study's frontier of w_F (study_wF.yaml) found by bisection, not read off its grid: for each of the 20
+# metric x derivative x normalization variants of the eq. (19) active-vision task and each of the study's 4
+# gains lambda_F, w_F is probed on a log scale over [1e-9, 1] (one probe per decade, then bisection) until the
+# transition to avoidance >= 95 % and success >= 95 % is bracketed within 0.1 decade (and, where success is
+# lost again at large w_F, that upper transition too). The study's 100 starts, controllers and settings.
 # Run: vsing validate data/scenarios/frontier_wF.yaml -o frontier_wF --threads 2 (docs/results.md holds its
 # table). Lengths in metres, normalized image units, angles in degrees.
 name: frontier_wF
-description: bisection frontier of w_F per active-vision variant (gain 0.03), 100 starts
+description: bisection frontier of w_F per active-vision variant and gain (the study's 80 combinations), 100 starts
 points:
   - [0.10, 0.00, 0.0]
   - [-0.05, 0.08, 0.0]
@@ -43,6 +44,8 @@ validate:
         regularization: 1.0e-4
     - name: av
       variants: true
+      grid:
+        active_vision.gain: [0.03, 0.1, 0.3, 1.0]
       controller:
         visual: {weight: 1.0, gain: 1.0}
         active_vision: {weight: 1.0e-5, gain: 0.03, metric: lambda_min, derivative: full, normalization: log_rate}

@@ -40,18 +40,18 @@ validate:
         visual: {weight: 1.0, gain: 1.0}
         position: {weight: 1.0, gain: 1.0, goal: desired}
         regularization: 1.0e-4
-    - name: trace_paper_order       # the paper's T-optimality task, w_vs > w_F > w_pos > w
-      controller: &trace
+    - name: trace_paper_order       # the paper's T-optimality task (eq. 15, 16), w_vs > w_F > w_pos > w
+      controller:
         visual: {weight: 1.0, gain: 1.0}
         active_vision: {weight: 0.01, gain: 0.1, metric: trace, derivative: depth_held, normalization: proportional}
         position: {weight: 0.001, gain: 1.0, goal: desired}
         regularization: 1.0e-4
       search:
-        space: &space_ordered
+        space:
           active_vision.weight: {log: [1.0e-6, 1]}
           position.weight: {log: [1.0e-6, 1]}
           active_vision.gain: {log: [1.0e-2, 10]}
-        constraints: &paper_order
+        constraints:
           - "visual.weight > active_vision.weight"
           - "active_vision.weight > position.weight"
           - "position.weight > regularization"
@@ -60,9 +60,13 @@ validate:
         budget: 200
         seed: 1
     - name: trace_any_order         # the same task, no ordering (w_F and w_pos up to 10 > w_vs)
-      controller: *trace
+      controller:
+        visual: {weight: 1.0, gain: 1.0}
+        active_vision: {weight: 0.01, gain: 0.1, metric: trace, derivative: depth_held, normalization: proportional}
+        position: {weight: 0.001, gain: 1.0, goal: desired}
+        regularization: 1.0e-4
       search:
-        space: &space_any
+        space:
           active_vision.weight: {log: [1.0e-6, 10]}
           position.weight: {log: [1.0e-6, 10]}
           active_vision.gain: {log: [1.0e-2, 10]}
@@ -71,22 +75,35 @@ validate:
         budget: 200
         seed: 1
     - name: lambda_min_paper_order  # E-optimality, full derivative, log rate, in the paper's ordering
-      controller: &lmin
+      controller:
         visual: {weight: 1.0, gain: 1.0}
         active_vision: {weight: 0.01, gain: 0.1, metric: lambda_min, derivative: full, normalization: log_rate}
         position: {weight: 0.001, gain: 1.0, goal: desired}
         regularization: 1.0e-4
       search:
-        space: *space_ordered
-        constraints: *paper_order
+        space:
+          active_vision.weight: {log: [1.0e-6, 1]}
+          position.weight: {log: [1.0e-6, 1]}
+          active_vision.gain: {log: [1.0e-2, 10]}
+        constraints:
+          - "visual.weight > active_vision.weight"
+          - "active_vision.weight > position.weight"
+          - "position.weight > regularization"
         objective: avoidance
         subject_to: {success: 0.95}
         budget: 200
         seed: 1
     - name: lambda_min_any_order
-      controller: *lmin
+      controller:
+        visual: {weight: 1.0, gain: 1.0}
+        active_vision: {weight: 0.01, gain: 0.1, metric: lambda_min, derivative: full, normalization: log_rate}
+        position: {weight: 0.001, gain: 1.0, goal: desired}
+        regularization: 1.0e-4
       search:
-        space: *space_any
+        space:
+          active_vision.weight: {log: [1.0e-6, 10]}
+          position.weight: {log: [1.0e-6, 10]}
+          active_vision.gain: {log: [1.0e-2, 10]}
         objective: avoidance
         subject_to: {success: 0.95}
         budget: 200

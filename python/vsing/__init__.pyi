@@ -96,6 +96,8 @@ class Validation:
     pose_check_summary: Optional[Dict[str, Any]]
     grid: Optional[Dict[str, NDArray[Any]]]
     frontier: Optional[Dict[str, Any]]
+    search: Optional[List[Dict[str, Any]]]
+    search_trace: Optional[Dict[str, NDArray[Any]]]
     runs: int
     total_steps: int
 

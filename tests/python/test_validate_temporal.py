@@ -77,6 +77,37 @@ def test_validate_grid_and_frontier_equal_cli(tmp_path, vsing_bin):
     assert v.frontier == json.loads((tmp_path / "out" / "frontier.json").read_text())
 
 
+def test_validate_bisection_and_search_equal_cli(tmp_path, vsing_bin):
+    # The grid campaign with its frontier bisected over w_F and a 4-evaluation search in the paper's ordering:
+    # vsing.validate returns what `vsing validate` writes to frontier.json, search.json and search.csv.
+    text = GRID_CAMPAIGN.replace(
+        "frontier: {axis: active_vision.weight, min_avoidance: 0.5, min_success: 0.5}",
+        "frontier: {axis: active_vision.weight, search: bisect, range: [1.0e-3, 1.0e-1], resolution_decades: 0.5, "
+        "min_avoidance: 0.5, min_success: 0.5}")
+    text += """    - name: s
+      controller:
+        visual: {weight: 1.0, gain: 1.0}
+        active_vision: {weight: 0.01, gain: 0.1, metric: trace}
+        position: {weight: 0.001, gain: 1.0, goal: desired}
+      search:
+        space: {active_vision.weight: {log: [1.0e-4, 1]}, position.weight: {log: [1.0e-4, 1]}}
+        constraints: ["active_vision.weight > position.weight"]
+        budget: 4
+"""
+    f = tmp_path / "bisect.yaml"
+    f.write_text(text)
+    run_cli(vsing_bin, "validate", f, "-o", tmp_path / "out", "--no-figures")
+    v = vsing.validate(f, threads=2)
+    assert v.frontier == json.loads((tmp_path / "out" / "frontier.json").read_text())
+    assert v.frontier["search"] == "bisect"
+    assert [r["combination"] for r in v.frontier["rows"]] == ["lambda_min", "det"]
+    assert v.search == json.loads((tmp_path / "out" / "search.json").read_text())
+    assert v.search[0]["evaluations"] == 4
+    assert_columns_equal(v.search_trace, read_csv(tmp_path / "out" / "search.csv"), "search.csv")
+    w = v.search_trace["active_vision.weight"]
+    assert np.all(w > v.search_trace["position.weight"])  # the constraint held at every evaluated point
+
+
 def test_validate_without_section(data_dir):
     with pytest.raises(vsing.InputError) as e:
         vsing.validate(vsing.Scenario.from_points(POINTS))
