@@ -40,6 +40,39 @@ validate:
         visual: {weight: 1.0, gain: 1.0}
         position: {weight: 1.0, gain: 1.0, goal: desired}
         regularization: 1.0e-4
+    - name: trace_best_paper_order  # the trace search's best setting in the paper's ordering (from search.json)
+      controller:
+        visual: {weight: 1.0, gain: 1.0}
+        active_vision: {weight: 8.175003771201611e-04, gain: 1.0213368887663282e-02, metric: trace, derivative: depth_held, normalization: proportional}
+        position: {weight: 2.0894009640396623e-04, gain: 1.0, goal: desired}
+        regularization: 1.0e-4
+    - name: no_av_at_trace_best_paper_order  # the same weights without the active-vision task: what the task adds
+      controller:
+        visual: {weight: 1.0, gain: 1.0}
+        position: {weight: 2.0894009640396623e-04, gain: 1.0, goal: desired}
+        regularization: 1.0e-4
+    - name: trace_best_any_order
+      controller:
+        visual: {weight: 1.0, gain: 1.0}
+        active_vision: {weight: 2.4952803210644477e-05, gain: 6.791435668556648e-01, metric: trace, derivative: depth_held, normalization: proportional}
+        position: {weight: 1.4677992676220705e-05, gain: 1.0, goal: desired}
+        regularization: 1.0e-4
+    - name: no_av_at_trace_best_any_order
+      controller:
+        visual: {weight: 1.0, gain: 1.0}
+        position: {weight: 1.4677992676220705e-05, gain: 1.0, goal: desired}
+        regularization: 1.0e-4
+    - name: lambda_min_best_any_order
+      controller:
+        visual: {weight: 1.0, gain: 1.0}
+        active_vision: {weight: 1.47586270474589e-02, gain: 4.572451365312623e-02, metric: lambda_min, derivative: full, normalization: log_rate}
+        position: {weight: 6.009846870666349e-01, gain: 1.0, goal: desired}
+        regularization: 1.0e-4
+    - name: no_av_at_lambda_min_best_any_order
+      controller:
+        visual: {weight: 1.0, gain: 1.0}
+        position: {weight: 6.009846870666349e-01, gain: 1.0, goal: desired}
+        regularization: 1.0e-4
     - name: trace_paper_order       # the paper's T-optimality task (eq. 15, 16), w_vs > w_F > w_pos > w
       controller:
         visual: {weight: 1.0, gain: 1.0}
