@@ -277,7 +277,8 @@ std::string bisect_markdown(const std::vector<BisectRow>& rows, const FrontierSp
     os << "\nNot monotone in " << spec.axis << " (pass pattern by value, P = passes; or the avoidance rate falls as "
        << spec.axis << " grows): every probe\n";
     for (const BisectRow* r : odd) {
-      os << "\n- " << r->grid << " " << r->combination << ":";
+      const std::string o = others_text(*r);
+      os << "\n- " << r->grid << " " << r->combination << (o.empty() ? "" : " " + o) << ":";
       for (const auto& p : r->result.probes)
         os << " " << g4(p.value) << " (" << pct(p.rates.success.value) << ", " << pct(p.rates.avoidance.value) << ", "
            << (p.pass ? "P" : "F") << ");";
