@@ -647,6 +647,62 @@ def validate_section(page, found):
                                       "fillcolor": "green", "opacity": 0.15, "line": {"width": 0}}]}
                 page.plot(data, layout, "Empirical pose-estimation MSE over the Cramér–Rao bound along trajectories against the distance "
                           "to the cylinder; the green band (0.8–1.25) is where the bound holds.", height=450)
+        exploration_plots(page, d)
+
+
+def exploration_plots(page, d):
+    """The frontier bisections (frontier.json with search: bisect) and the searches (search.json, search.csv)."""
+    fp = os.path.join(d, "frontier.json")
+    fr = read_json(fp) if os.path.exists(fp) else None
+    if fr and fr.get("search") == "bisect" and fr.get("rows"):
+        data = []
+        for k, row in enumerate(fr["rows"]):
+            x = [p["value"] for p in row["probes"]]
+            name = row["combination"] + "".join(" %s=%s" % kv for kv in sorted(row.get("other_axes", {}).items()))
+            for key, dash in (("avoidance", "solid"), ("success", "dot")):
+                data.append({"type": "scatter", "mode": "lines+markers", "x": x, "y": [p[key]["value"] for p in row["probes"]],
+                             "name": name + " " + key, "legendgroup": name, "line": {"dash": dash, "color": COLOURS[k % len(COLOURS)]},
+                             "visible": True if k < 4 else "legendonly"})
+        page.plot(data, {"title": {"text": "frontier bisection: rates of every probe"},
+                         "xaxis": {"type": "log", "title": {"text": fr["axis"]}}, "yaxis": {"title": {"text": "rate"}, "range": [-0.03, 1.03]}},
+                  "Per combination (legend; the first four shown), the avoidance (solid) and success (dotted) rate of every probe of "
+                  "the bisection against %s; frontier.md has the brackets with Wilson intervals." % fr["axis"], height=480)
+    sp = os.path.join(d, "search.json")
+    if os.path.exists(sp):
+        rows = []
+        for srch in read_json(sp):
+            b = srch.get("best") or {}
+            vals = ", ".join("%s = %.3g" % kv for kv in sorted((b.get("values") or {}).items()))
+            def ci(e):
+                return "%.0f %% [%.1f, %.1f]" % (100 * e["value"], 100 * e["ci95"][0], 100 * e["ci95"][1]) if e else "—"
+            rows.append("<tr><td>%s</td><td>%s</td><td>%s</td><td>%s</td><td>%s</td><td>%s</td></tr>" % (
+                html.escape(srch["name"]), srch.get("evaluations", 0), html.escape(vals), ci(b.get("success")), ci(b.get("avoidance")),
+                "yes" if srch.get("best_meets_subject_to") else "no"))
+        page.note("<table><tr><th>search</th><th>evaluations</th><th>best setting</th><th>success</th><th>avoidance</th>"
+                  "<th>meets subject_to</th></tr>%s</table>" % "".join(rows))
+        tp = os.path.join(d, "search.csv")
+        if os.path.exists(tp):
+            with open(tp, newline="") as f:
+                tr = list(csv.DictReader(f))
+            fixed = {"search", "index", "phase", "runs", "success", "success_lo", "success_hi", "avoidance", "avoidance_lo",
+                     "avoidance_hi", "median_min_distance", "worst_min_distance", "median_peak_v_classical",
+                     "max_peak_v_classical", "clearance", "surrogate", "meets", "best"}
+            keys = [k for k in (tr[0].keys() if tr else []) if k not in fixed]
+            if len(keys) >= 2:
+                data = []
+                for k, name in enumerate(sorted(set(r["search"] for r in tr))):
+                    pts = [r for r in tr if r["search"] == name and r[keys[0]] and r[keys[1]]]
+                    data.append({"type": "scatter", "mode": "markers", "name": name,
+                                 "x": [float(r[keys[0]]) for r in pts], "y": [float(r[keys[1]]) for r in pts],
+                                 "marker": {"color": [float(r["avoidance"]) for r in pts], "colorscale": "Viridis", "cmin": 0, "cmax": 1,
+                                            "symbol": ["circle" if r["meets"] == "1" else "x" for r in pts], "size": 7,
+                                            "colorbar": {"title": {"text": "avoidance"}} if k == 0 else None},
+                                 "text": ["success %.2f, avoidance %.2f" % (float(r["success"]), float(r["avoidance"])) for r in pts],
+                                 "hovertemplate": "%{text}<extra>" + name + "</extra>"})
+                page.plot(data, {"title": {"text": "searches: evaluated points"}, "xaxis": {"type": "log", "title": {"text": keys[0]}},
+                                 "yaxis": {"type": "log", "title": {"text": keys[1]}}},
+                          "Every evaluation of every search in (%s, %s), coloured by avoidance; circles meet subject_to, crosses "
+                          "do not (search.csv)." % (keys[0], keys[1]), height=480)
 
 
 def temporal_section(page, found):
