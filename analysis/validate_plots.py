@@ -146,7 +146,8 @@ def frontier_bisection(d):
             ax.axvspan(row["below"], row["above"], color="tab:red", alpha=0.25, label="bracket")
         ax.set_xscale("log")
         ax.set_ylim(-0.03, 1.03)
-        title = row["combination"] + ("" if row.get("monotone", True) else " (not monotone)")
+        others = "".join(" %s=%s" % (k.split(".")[-1], v) for k, v in sorted(row.get("other_axes", {}).items()))
+        title = row["combination"] + others + ("" if row.get("monotone", True) else " (not monotone)")
         ax.set_title(title, fontsize=8)
         ax.tick_params(labelsize=7)
         if k == 0:
@@ -157,7 +158,8 @@ def frontier_bisection(d):
     for k in range(n, nr * cols):
         axes[k // cols][k % cols].axis("off")
     fig.suptitle("frontier bisection: rates of every probe against %s" % fr["axis"], fontsize=10)
-    fig.subplots_adjust(left=0.06, right=0.98, bottom=0.08, top=0.9, wspace=0.25, hspace=0.45)
+    h = 2.9 * nr  # fixed margins in inches: a tall figure keeps a thin title band
+    fig.subplots_adjust(left=0.06, right=0.98, bottom=0.5 / h, top=1 - 0.7 / h, wspace=0.25, hspace=0.45)
     fig.savefig(os.path.join(d, "frontier.png"), dpi=100)
     plt.close(fig)
 
