@@ -3,9 +3,7 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <nlohmann/json.hpp>
 
-#include "vsing/servo/output_json.h"
 
 namespace vsing::validate {
 
@@ -60,16 +58,17 @@ ProbeRates run_probe(const Campaign& base, const servo::ControllerConfig& cfg, c
   eo.threads = o.threads;
   eo.progress = false;
   eo.compute = o.compute;
+  // The name is not part of the key (blocks hold the name: it is "probe" there), so two explorations that meet
+  // at the same setting share the probe; the key is the probe campaign's fingerprint (starts, settings and the
+  // controller), so a campaign with other settings in the same directory gets probes of its own.
+  Campaign named = c;
   if (!o.dir.empty()) {
-    // The name is not part of the key: two searches that meet at the same setting share the probe.
-    servo::ControllerConfig unnamed = cfg;
-    unnamed.name = "probe";
+    named.controllers[0].name = "probe";
+    named.controllers[0].config.name = "probe";
     char hex[32];
-    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a(servo::controller_json(unnamed).dump())));
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a(campaign_fingerprint(named))));
     eo.state_dir = o.dir / "probes" / hex;
   }
-  Campaign named = c;
-  if (!o.dir.empty()) named.controllers[0].name = "probe";  // blocks hold the name: keep it the key's
   const EngineResult r = run_campaign(named, eo);
   ProbeRates p = probe_rates(r.records, base.cylinder.radius, cfg.name);
   p.reused = r.computed_blocks == 0;

@@ -1,5 +1,5 @@
 // A probe: one controller setting run on the campaign's paired starts as a campaign of its own (the same
-// engine, blocks and fingerprint), cached under DIR/probes/<hash of the controller>/ so that a frontier
+// engine, blocks and fingerprint), cached under DIR/probes/<hash of the probe campaign>/ so that a frontier
 // bisection or a parameter search that is run again (or resumed, or merged) reuses every probe it has.
 #pragma once
 
@@ -36,7 +36,8 @@ struct ProbeOptions {
 
 /// The campaign `base` with `cfg` as its only controller (no grids, no pose check, no cloud).
 Campaign probe_campaign(const Campaign& base, const servo::ControllerConfig& cfg);
-/// Runs (or reloads) the probe; its directory is probes/<16 hex digits of the controller's JSON>/.
+/// Runs (or reloads) the probe; its directory is probes/<16 hex digits of FNV-1a of the probe campaign's
+/// fingerprint (campaign_fingerprint: starts, settings, the controller named "probe")>/.
 ProbeRates run_probe(const Campaign& base, const servo::ControllerConfig& cfg, const ProbeOptions& o);
 
 }  // namespace vsing::validate
