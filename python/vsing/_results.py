@@ -201,8 +201,11 @@ class Validation:
     crb_dims, empirical_trace, trace_ratio, ratio_lo, ratio_hi, verdict, and the same with the non-converged
     runs: empirical_trace_all, trace_ratio_all, ratio_all_lo, ratio_all_hi, verdict_all; a verdict is
     "consistent", "above" or "below" the bound, or "undefined") and ``pose_check_summary`` the dict of
-    pose_check.json (verdict counts, their ``sentence``, by distance band; both None when not run), ``grid`` the columns of grid.csv and ``frontier`` the dict of frontier.json (None without a
-    campaign grid), ``runs`` and ``total_steps``."""
+    pose_check.json (verdict counts, their ``sentence``, by distance band; both None when not run), ``grid``
+    the columns of grid.csv and ``frontier`` the dict of frontier.json (None without a campaign grid; with
+    ``frontier: {search: bisect}`` the bisections with every probe), ``search`` the list of search.json (one
+    dict per controller entry with ``search:``: spec, evaluations, best setting with its rates) and
+    ``search_trace`` the columns of search.csv (both None without searches), ``runs`` and ``total_steps``."""
 
     def __init__(self, d: Dict[str, Any]):
         self.records = d["records"]
@@ -211,6 +214,8 @@ class Validation:
         self.pose_check_summary = d["pose_check_summary"]
         self.grid = d["grid"]
         self.frontier = d["frontier"]
+        self.search = d["search"]
+        self.search_trace = d["search_trace"]
         self.runs = d["runs"]
         self.total_steps = d["total_steps"]
 

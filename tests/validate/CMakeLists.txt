@@ -17,3 +17,6 @@ vsing_add_test(test_validate_outputs_json SOURCES test_outputs_json.cpp LIBS vsi
 vsing_add_test(test_validate_outputs SOURCES test_outputs.cpp LIBS vsing::validate)
 # Against the independent reference's per-run outcomes (data/golden/campaign_outcomes.csv, tests/reference/).
 vsing_add_test(test_validate_reference_campaign SOURCES test_reference_campaign.cpp LIBS vsing::validate)
+vsing_add_test(test_validate_probe SOURCES test_probe.cpp LIBS vsing::validate)
+vsing_add_test(test_validate_bisect_frontier SOURCES test_bisect_frontier.cpp LIBS vsing::validate)
+vsing_add_test(test_validate_search SOURCES test_search.cpp LIBS vsing::validate)
