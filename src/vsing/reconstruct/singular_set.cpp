@@ -1,0 +1,991 @@
+// Exact singular set of n object points: triple cylinders as rational quadrics, elimination to one
+// univariate polynomial over Q (GMP), Sturm isolation of its real roots, back-substitution, Gauss–Newton
+// polish in double and σ_min(L) at a look-at pose.
+//
+// The elimination (n >= 4, base four non-coplanar points, coordinates y = x − O with O their sphere centre):
+// every base cylinder is the central quadric yᵀ(N I − w wᵀ)y = N r² (w the triple normal, N = |w|²), linear
+// in the six monomials m = (y1², y2², y3², y1y2, y1y3, y2y3). After a random rational change y = T y', the
+// four equations give y1², y2², y1y2, y1y3 as affine functions of s = y3² and t = y2y3, and m is of rank
+// one (m = y' y'ᵀ) with y3 ≠ 0 iff three conics c1, c2, c3 in (s, t) vanish. Res_t(c1, c2) and the
+// back-substitution t = −S0(s)/S1(s) into c3 give g(s) whose roots are, one to one, the solutions m:
+// real s > 0 is a real pair ±y', s < 0 an imaginary pair. Every step is exact; a coordinate change that is
+// not generic (s = 0 a root, S1 = 0 at a root, a singular block) is detected exactly and another is tried.
+#include "vsing/reconstruct/singular_set.h"
+
+#include <gmpxx.h>
+#include <tbb/parallel_for.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <random>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <tuple>
+
+#include "vsing/core/interaction.h"
+#include "vsing/core/pose.h"
+
+namespace vsing::reconstruct {
+
+double SingularSet::largest_sigma_min() const {
+  double m = 0;
+  for (const SingularCentre& c : centres)
+    if (std::isfinite(c.sigma_min)) m = std::max(m, c.sigma_min);
+  return m;
+}
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using Q = mpq_class;
+using QVec = std::array<Q, 3>;
+using QMat = std::array<std::array<Q, 3>, 3>;
+
+// ---------------------------------------------------------------- univariate polynomials over Q
+using Poly = std::vector<Q>;  // ascending powers; the zero polynomial is empty
+
+void trim(Poly& p) {
+  while (!p.empty() && sgn(p.back()) == 0) p.pop_back();
+}
+int deg(const Poly& p) { return static_cast<int>(p.size()) - 1; }
+Poly padd(const Poly& a, const Poly& b) {
+  Poly r(std::max(a.size(), b.size()));
+  for (std::size_t i = 0; i < a.size(); ++i) r[i] += a[i];
+  for (std::size_t i = 0; i < b.size(); ++i) r[i] += b[i];
+  trim(r);
+  return r;
+}
+Poly pneg(Poly a) {
+  for (Q& c : a) c = -c;
+  return a;
+}
+Poly psub(const Poly& a, const Poly& b) { return padd(a, pneg(b)); }
+Poly pmul(const Poly& a, const Poly& b) {
+  if (a.empty() || b.empty()) return {};
+  Poly r(a.size() + b.size() - 1);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < b.size(); ++j) r[i + j] += a[i] * b[j];
+  trim(r);
+  return r;
+}
+Poly pscale(Poly a, const Q& k) {
+  for (Q& c : a) c *= k;
+  trim(a);
+  return a;
+}
+Poly lin(const Q& c0, const Q& c1) {  // c0 + c1 s
+  Poly p{c0, c1};
+  trim(p);
+  return p;
+}
+Poly prem(Poly a, const Poly& b) {  // remainder of a / b, b ≠ 0
+  while (deg(a) >= deg(b) && !a.empty()) {
+    const Q k = a.back() / b.back();
+    const int sh = deg(a) - deg(b);
+    for (int i = 0; i <= deg(b); ++i) a[static_cast<std::size_t>(i + sh)] -= k * b[static_cast<std::size_t>(i)];
+    trim(a);
+  }
+  return a;
+}
+Poly pdiv(Poly a, const Poly& b) {  // exact quotient
+  if (deg(a) < deg(b)) return {};
+  Poly q(static_cast<std::size_t>(deg(a) - deg(b) + 1));
+  while (!a.empty() && deg(a) >= deg(b)) {
+    const Q k = a.back() / b.back();
+    const int sh = deg(a) - deg(b);
+    q[static_cast<std::size_t>(sh)] = k;
+    for (int i = 0; i <= deg(b); ++i) a[static_cast<std::size_t>(i + sh)] -= k * b[static_cast<std::size_t>(i)];
+    a.pop_back();
+    trim(a);
+  }
+  trim(q);
+  return q;
+}
+Poly monic(Poly a) {
+  if (a.empty()) return a;
+  const Q k = a.back();
+  for (Q& c : a) c /= k;
+  return a;
+}
+Poly pgcd(Poly a, Poly b) {
+  while (!b.empty()) {
+    Poly r = prem(a, b);
+    a = std::move(b);
+    b = monic(std::move(r));
+  }
+  return monic(a);
+}
+Poly deriv(const Poly& p) {
+  Poly d;
+  for (std::size_t i = 1; i < p.size(); ++i) d.push_back(p[i] * static_cast<long>(i));
+  trim(d);
+  return d;
+}
+Q peval(const Poly& p, const Q& x) {
+  Q r = 0;
+  for (std::size_t i = p.size(); i-- > 0;) r = r * x + p[i];
+  return r;
+}
+int psign(const Poly& p, const Q& x) { return sgn(peval(p, x)); }
+
+// Sturm sequence of a square-free p; roots counted in (a, b] by V(a) − V(b).
+struct Sturm {
+  std::vector<Poly> seq;
+  explicit Sturm(const Poly& p) {
+    seq.push_back(p);
+    seq.push_back(deriv(p));
+    while (!seq.back().empty()) {
+      Poly r = pneg(prem(seq[seq.size() - 2], seq.back()));
+      if (r.empty()) break;
+      seq.push_back(std::move(r));
+    }
+    if (seq.back().empty()) seq.pop_back();
+  }
+  int changes(const Q& x) const {
+    int v = 0, last = 0;
+    for (const Poly& p : seq) {
+      const int s = psign(p, x);
+      if (s == 0) continue;
+      if (last != 0 && s != last) ++v;
+      last = s;
+    }
+    return v;
+  }
+};
+
+struct RootBox {  // an open interval (lo, hi) holding exactly one root of the square-free eliminant
+  Q lo, hi;
+};
+
+// Split points that are not roots: try a few fractions of the interval.
+Q split_point(const Poly& p, const Q& lo, const Q& hi) {
+  static const int num[] = {1, 3, 5, 7, 9, 11, 13, 15};
+  for (int k : num) {
+    const Q m = lo + (hi - lo) * Q(k, 16) + (hi - lo) * Q(1, 1000003);
+    if (psign(p, m) != 0) return m;
+  }
+  return (lo + hi) / 2;  // p has at most deg(p) roots: unreachable for the degrees here
+}
+
+void isolate(const Poly& p, const Sturm& st, const Q& lo, const Q& hi, int vlo, int vhi, std::vector<RootBox>& out) {
+  const int n = vlo - vhi;
+  if (n <= 0) return;
+  if (n == 1) {
+    out.push_back({lo, hi});
+    return;
+  }
+  const Q m = split_point(p, lo, hi);
+  const int vm = st.changes(m);
+  isolate(p, st, lo, m, vlo, vm, out);
+  isolate(p, st, m, hi, vm, vhi, out);
+}
+
+// The root in a sign-changing box of a simple root, to long-double accuracy: bisection on the long-double
+// polynomial inside the exact box (the box, not this value, is the certificate; the centre is polished later).
+long double root_value(const Poly& p, const RootBox& b) {
+  if (b.lo == b.hi) return static_cast<long double>(b.lo.get_d());
+  std::vector<long double> c;
+  for (const Q& q : p) c.push_back(static_cast<long double>(q.get_d()));
+  auto f = [&](long double x) {
+    long double r = 0;
+    for (std::size_t i = c.size(); i-- > 0;) r = r * x + c[i];
+    return r;
+  };
+  long double lo = b.lo.get_d(), hi = b.hi.get_d();
+  const int slo = psign(p, b.lo);
+  for (int it = 0; it < 200 && hi - lo > 0; ++it) {
+    const long double m = 0.5L * (lo + hi);
+    if (m <= lo || m >= hi) break;
+    const long double fm = f(m);
+    if (fm == 0) return m;
+    if ((fm > 0) == (slo > 0)) {
+      lo = m;
+    } else {
+      hi = m;
+    }
+  }
+  return 0.5L * (lo + hi);
+}
+
+Q cauchy_bound(const Poly& p) {
+  Q m = 0;
+  for (int i = 0; i < deg(p); ++i) m = std::max(m, Q(abs(p[static_cast<std::size_t>(i)] / p.back())));
+  return m + 1;
+}
+
+// Exact sign of q at the root of the square-free p isolated by b (b refined in place as needed).
+int sign_at_root(const Poly& q, const Poly& p, RootBox& b) {
+  if (q.empty()) return 0;
+  if (b.lo == b.hi) return psign(q, b.lo);  // an exact rational root
+  const Poly g = pgcd(p, q);
+  // g | p, so g has at most the one root of p in (lo, hi): a sign change of g there means q(root) = 0.
+  if (deg(g) >= 1 && psign(g, b.lo) * psign(g, b.hi) < 0) return 0;
+  // q(root) ≠ 0: bisect until q has no root in [lo, hi] (its Sturm count), then its sign at lo is the answer.
+  const Poly qs = pdiv(q, pgcd(q, deriv(q)));  // square-free part: same roots, Sturm applies
+  const Sturm sq(qs);
+  for (int it = 0; it < 400; ++it) {
+    if (psign(qs, b.lo) != 0 && psign(qs, b.hi) != 0 && sq.changes(b.lo) == sq.changes(b.hi)) return psign(q, b.lo);
+    const Q m = split_point(p, b.lo, b.hi);
+    if (psign(p, b.lo) * psign(p, m) < 0) {
+      b.hi = m;
+    } else {
+      b.lo = m;
+    }
+  }
+  throw std::logic_error("singular_set: sign at an algebraic root not decided in 400 bisections");
+}
+
+// ---------------------------------------------------------------- exact vectors and quadrics
+QVec qv(const Vec3& p) { return {Q(p.x()), Q(p.y()), Q(p.z())}; }
+QVec sub(const QVec& a, const QVec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+QVec addv(const QVec& a, const QVec& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+QVec mulv(const QVec& a, const Q& k) { return {a[0] * k, a[1] * k, a[2] * k}; }
+Q dot(const QVec& a, const QVec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+QVec cross(const QVec& a, const QVec& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+Q det3(const QVec& a, const QVec& b, const QVec& c) { return dot(a, cross(b, c)); }
+Vec3 to_d(const QVec& a) { return {a[0].get_d(), a[1].get_d(), a[2].get_d()}; }
+
+/// Quadric yᵀQy + 2bᵀy + c = 0 (the triple cylinder scaled by N = |w|², in coordinates y = x − origin).
+struct Quadric {
+  QMat A;
+  QVec b;
+  Q c;
+};
+
+/// Circumcentre of the triangle a, b, c (precondition: not collinear).
+QVec circumcentre(const QVec& a, const QVec& b, const QVec& c) {
+  const QVec u = sub(b, a), v = sub(c, a), w = cross(u, v);
+  const QVec num = addv(mulv(cross(v, w), dot(u, u)), mulv(cross(w, u), dot(v, v)));
+  return addv(a, mulv(num, Q(1) / (2 * dot(w, w))));
+}
+
+Quadric cylinder_quadric(const QVec& a, const QVec& b, const QVec& c, const QVec& origin) {
+  const QVec w = cross(sub(b, a), sub(c, a));
+  const Q N = dot(w, w);
+  const QVec cc = circumcentre(a, b, c);
+  const QVec d = sub(cc, origin);
+  const Q r2 = dot(sub(a, cc), sub(a, cc));
+  Quadric q;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) q.A[i][j] = (i == j ? N : Q(0)) - w[i] * w[j];
+  QVec Qd;
+  for (int i = 0; i < 3; ++i) Qd[i] = q.A[i][0] * d[0] + q.A[i][1] * d[1] + q.A[i][2] * d[2];
+  q.b = mulv(Qd, Q(-1));
+  q.c = dot(d, Qd) - N * r2;
+  return q;
+}
+
+Quadric transformed(const Quadric& q, const QMat& T) {  // y = T y'
+  Quadric r;
+  QMat QT;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) QT[i][j] = q.A[i][0] * T[0][j] + q.A[i][1] * T[1][j] + q.A[i][2] * T[2][j];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r.A[i][j] = T[0][i] * QT[0][j] + T[1][i] * QT[1][j] + T[2][i] * QT[2][j];
+  for (int j = 0; j < 3; ++j) r.b[j] = T[0][j] * q.b[0] + T[1][j] * q.b[1] + T[2][j] * q.b[2];
+  r.c = q.c;
+  return r;
+}
+
+/// Monomial coefficients (y1², y2², y3², y1y2, y1y3, y2y3) of yᵀQy.
+std::array<Q, 6> monomial_row(const QMat& Qm) {
+  return {Qm[0][0], Qm[1][1], Qm[2][2], 2 * Qm[0][1], 2 * Qm[0][2], 2 * Qm[1][2]};
+}
+
+/// An affine form c0 + cs·s + ct·t.
+struct Aff {
+  Q c0, cs, ct;
+};
+/// An affine form multiplied by S1 after t = −S0/S1: a polynomial in s.
+Poly times_s1(const Aff& a, const Poly& S0, const Poly& S1) {
+  return psub(pmul(lin(a.c0, a.cs), S1), pscale(S0, a.ct));
+}
+using PolyT = std::array<Poly, 3>;  // coefficients of t⁰, t¹, t² (polynomials in s)
+
+// Deterministic generic coordinate changes: small integer matrices from a fixed LCG.
+QMat coordinate_change(int k) {
+  if (k == 0) return {{{Q(1), Q(0), Q(0)}, {Q(0), Q(1), Q(0)}, {Q(0), Q(0), Q(1)}}};
+  std::uint64_t st = 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(k) + 12345u;
+  for (;;) {
+    QMat T;
+    for (auto& row : T)
+      for (Q& e : row) {
+        st = st * 6364136223846793005ull + 1442695040888963407ull;
+        e = Q(static_cast<long>((st >> 33) % 19) - 9);
+      }
+    if (sgn(det3({T[0][0], T[1][0], T[2][0]}, {T[0][1], T[1][1], T[2][1]}, {T[0][2], T[1][2], T[2][2]})) != 0)
+      return T;
+  }
+}
+
+/// Exact 4×4 solve B X = R (R with several columns); false when B is singular.
+bool solve4(std::array<std::array<Q, 4>, 4> B, std::vector<std::array<Q, 4>>& R) {
+  for (int c = 0; c < 4; ++c) {
+    int piv = -1;
+    for (int r = c; r < 4; ++r)
+      if (sgn(B[r][c]) != 0) {
+        piv = r;
+        break;
+      }
+    if (piv < 0) return false;
+    std::swap(B[c], B[piv]);
+    for (auto& col : R) std::swap(col[c], col[piv]);
+    for (int r = 0; r < 4; ++r) {
+      if (r == c || sgn(B[r][c]) == 0) continue;
+      const Q f = B[r][c] / B[c][c];
+      for (int k = c; k < 4; ++k) B[r][k] -= f * B[c][k];
+      for (auto& col : R) col[r] -= f * col[c];
+    }
+  }
+  for (int r = 0; r < 4; ++r)
+    for (auto& col : R) col[r] /= B[r][r];
+  return true;
+}
+
+int exact_rank(std::vector<std::vector<Q>> A) {
+  int rank = 0;
+  const int rows = static_cast<int>(A.size()), cols = rows ? static_cast<int>(A[0].size()) : 0;
+  for (int c = 0; c < cols && rank < rows; ++c) {
+    int piv = -1;
+    for (int r = rank; r < rows; ++r)
+      if (sgn(A[r][c]) != 0) {
+        piv = r;
+        break;
+      }
+    if (piv < 0) continue;
+    std::swap(A[rank], A[piv]);
+    for (int r = 0; r < rows; ++r) {
+      if (r == rank || sgn(A[r][c]) == 0) continue;
+      const Q f = A[r][c] / A[rank][c];
+      for (int k = c; k < cols; ++k) A[r][k] -= f * A[rank][k];
+    }
+    ++rank;
+  }
+  return rank;
+}
+
+// ---------------------------------------------------------------- the elimination for four points
+struct Elimination {
+  bool ok = false;
+  std::string why;  // when !ok
+  QMat T;
+  Aff X, Y, XY, XZ;  // y1², y2², y1y2, y1y3 in terms of s = y3², t = y2y3
+  Poly S0, S1;       // t = −S0/S1 on the solutions
+  Poly g;            // eliminant: its roots are the solutions m, one to one
+  Poly gsf;          // its square-free part
+  std::vector<RootBox> roots;  // real roots of gsf, ascending, none at 0
+};
+
+Elimination eliminate(const std::array<Quadric, 4>& base, std::vector<std::string>& warnings, int& tries) {
+  Elimination e;
+  // Coordinate-free facts first: rank of the monomial system and its consistency.
+  {
+    std::vector<std::vector<Q>> A, Ab;
+    for (const Quadric& q : base) {
+      const auto row = monomial_row(q.A);
+      A.emplace_back(row.begin(), row.end());
+      Ab.emplace_back(row.begin(), row.end());
+      Ab.back().push_back(-q.c);
+    }
+    const int ra = exact_rank(A), rab = exact_rank(Ab);
+    if (ra < rab) {
+      e.ok = true;  // inconsistent linear system in m: no centre at all, real or complex
+      e.g = Poly{Q(1)};
+      e.gsf = e.g;
+      e.why = "the four cylinder equations are inconsistent as linear equations in the monomials";
+      return e;
+    }
+    if (ra < 4) {
+      e.why = "the four cylinder quadrics are linearly dependent (rank " + std::to_string(ra) +
+              " < 4): the intersection may be a curve";
+      return e;
+    }
+  }
+  for (int k = 0; k < 12; ++k) {
+    tries = k + 1;
+    const QMat T = coordinate_change(k);
+    std::array<std::array<Q, 4>, 4> B;
+    std::vector<std::array<Q, 4>> R(3);  // columns: constant, coefficient of s, coefficient of t
+    for (int i = 0; i < 4; ++i) {
+      const Quadric q = transformed(base[static_cast<std::size_t>(i)], T);
+      const auto row = monomial_row(q.A);
+      B[i] = {row[0], row[1], row[3], row[4]};
+      R[0][i] = -q.c;
+      R[1][i] = -row[2];
+      R[2][i] = -row[5];
+    }
+    if (!solve4(B, R)) {
+      warnings.push_back("coordinate change " + std::to_string(k) + " not generic (singular monomial block)");
+      continue;
+    }
+    const Aff X{R[0][0], R[1][0], R[2][0]}, Y{R[0][1], R[1][1], R[2][1]}, XY{R[0][2], R[1][2], R[2][2]},
+        XZ{R[0][3], R[1][3], R[2][3]};
+    const Poly s{Q(0), Q(1)};
+    const Poly alpha = lin(XZ.c0, XZ.cs);
+    // c1 = t² − Y s, c2 = XZ² − X s, c3 = XY s − XZ t
+    const PolyT c1{psub(Poly{}, pmul(lin(Y.c0, Y.cs), s)), pscale(s, -Y.ct), Poly{Q(1)}};
+    const PolyT c2{psub(pmul(alpha, alpha), pmul(lin(X.c0, X.cs), s)),
+                   psub(pscale(alpha, 2 * XZ.ct), pscale(s, X.ct)), [&] {
+                     Poly p{XZ.ct * XZ.ct};
+                     trim(p);
+                     return p;
+                   }()};
+    const PolyT c3{pmul(lin(XY.c0, XY.cs), s), psub(pscale(s, XY.ct), alpha), [&] {
+                     Poly p{-XZ.ct};
+                     trim(p);
+                     return p;
+                   }()};
+    const Poly& f0 = c1[0];
+    const Poly& f1 = c1[1];
+    const Poly& f2 = c1[2];
+    const Poly& g0 = c2[0];
+    const Poly& g1 = c2[1];
+    const Poly& g2 = c2[2];
+    const Poly A0 = psub(pmul(f2, g0), pmul(g2, f0));
+    const Poly R12 = psub(pmul(A0, A0), pmul(psub(pmul(f2, g1), pmul(g2, f1)), psub(pmul(f1, g0), pmul(g1, f0))));
+    const Poly S1 = psub(pmul(g2, f1), pmul(f2, g1));
+    const Poly S0 = psub(pmul(g2, f0), pmul(f2, g0));
+    if (R12.empty()) {
+      warnings.push_back("coordinate change " + std::to_string(k) + " not generic (c1, c2 share a factor)");
+      continue;
+    }
+    const Poly H = padd(psub(pmul(c3[2], pmul(S0, S0)), pmul(c3[1], pmul(S0, S1))), pmul(c3[0], pmul(S1, S1)));
+    const Poly g = H.empty() ? monic(R12) : pgcd(R12, H);
+    if (psign(g, Q(0)) == 0) {
+      warnings.push_back("coordinate change " + std::to_string(k) + " not generic (a root at y3 = 0)");
+      continue;
+    }
+    if (deg(pgcd(g, S1)) >= 1) {
+      warnings.push_back("coordinate change " + std::to_string(k) + " not generic (S1 vanishes at a root)");
+      continue;
+    }
+    e.ok = true;
+    e.T = T;
+    e.X = X;
+    e.Y = Y;
+    e.XY = XY;
+    e.XZ = XZ;
+    e.S0 = S0;
+    e.S1 = S1;
+    e.g = g;
+    e.gsf = deg(g) >= 1 ? pdiv(g, pgcd(g, deriv(g))) : g;
+    if (deg(e.gsf) >= 1) {
+      const Sturm st(e.gsf);
+      const Q B = cauchy_bound(e.gsf);
+      const int vlo = st.changes(-B), v0 = st.changes(Q(0)), vhi = st.changes(B);
+      isolate(e.gsf, st, -B, Q(0), vlo, v0, e.roots);
+      isolate(e.gsf, st, Q(0), B, v0, vhi, e.roots);
+    }
+    return e;
+  }
+  e.why = "no generic coordinate change among 12 tried";
+  return e;
+}
+
+// ---------------------------------------------------------------- floating-point checks
+struct TripleCyl {
+  Vec3 c, a;
+  double r;
+};
+
+std::vector<TripleCyl> all_cylinders(const Points3& p) {
+  std::vector<TripleCyl> out;
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      for (std::size_t k = j + 1; k < n; ++k) {
+        const TriangleGeometry g = triangle_geometry(p[i], p[j], p[k], 0.0);
+        out.push_back({g.circumcenter, g.normal, g.circumradius});
+      }
+  return out;
+}
+
+double max_residual(const std::vector<TripleCyl>& cyl, const Vec3& x) {
+  double m = 0;
+  for (const TripleCyl& c : cyl) {
+    const Vec3 d = x - c.c;
+    m = std::max(m, std::abs((d - c.a * c.a.dot(d)).norm() - c.r));
+  }
+  return m;
+}
+
+// Gauss–Newton on f_k = ρ_k² − r_k² over every triple cylinder; a step is kept only if it lowers the residual.
+Vec3 polish(const std::vector<TripleCyl>& cyl, Vec3 x) {
+  double best = max_residual(cyl, x);
+  for (int it = 0; it < 4; ++it) {
+    Eigen::MatrixXd J(cyl.size(), 3);
+    Eigen::VectorXd f(cyl.size());
+    for (std::size_t k = 0; k < cyl.size(); ++k) {
+      const Vec3 d = x - cyl[k].c;
+      const Vec3 perp = d - cyl[k].a * cyl[k].a.dot(d);
+      f[static_cast<Eigen::Index>(k)] = perp.squaredNorm() - cyl[k].r * cyl[k].r;
+      J.row(static_cast<Eigen::Index>(k)) = 2 * perp.transpose();
+    }
+    const Vec3 step = J.colPivHouseholderQr().solve(-f);
+    const Vec3 y = x + step;
+    const double r = max_residual(cyl, y);
+    if (!(r < best)) break;
+    best = r;
+    x = y;
+  }
+  return x;
+}
+
+Vec3 centroid(const Points3& p) {
+  Vec3 m = Vec3::Zero();
+  for (const Vec3& q : p) m += q;
+  return m / static_cast<double>(p.size());
+}
+
+double scale_of(const Points3& p) {
+  double s = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = i + 1; j < p.size(); ++j) s = std::max(s, (p[i] - p[j]).norm());
+  return s;
+}
+
+// σ_min and σ_min/σ_max of L at the look-at pose from w_c to the centroid. Points behind are allowed (the
+// rank of L does not depend on the orientation); a depth ≈ 0 gives NaN.
+std::pair<double, double> sigma_at(const Points3& pts, const Vec3& w_c) {
+  const double scale = scale_of(pts);
+  Vec3 target = centroid(pts);
+  if ((target - w_c).norm() < 1e-9 * scale) target = w_c + Vec3::UnitZ();
+  const Pose w_T_c = look_at(w_c, target);
+  MatX6 L(2 * static_cast<Eigen::Index>(pts.size()), 6);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Vec3 c_p = w_T_c.to_camera(pts[i]);
+    if (std::abs(c_p.z()) < 1e-9 * scale) return {kNaN, kNaN};
+    L.middleRows<2>(2 * static_cast<Eigen::Index>(i)) = interaction_point(c_p.x() / c_p.z(), c_p.y() / c_p.z(), c_p.z());
+  }
+  const Eigen::JacobiSVD<MatX6> svd(L);
+  const auto& s = svd.singularValues();
+  return {s[5], s[0] > 0 ? s[5] / s[0] : kNaN};
+}
+
+// Some direction sees every point strictly in front iff w_c ∉ conv(points) (a strictly separating plane).
+// Carathéodory: a point of the hull of a non-coplanar set lies in one of its non-degenerate tetrahedra.
+bool admissible(const Points3& p, const Vec3& w_c) {
+  const double scale = scale_of(p);
+  for (const Vec3& q : p)
+    if ((q - w_c).norm() <= 1e-12 * scale) return false;
+  const std::size_t n = p.size();
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = a + 1; b < n; ++b)
+      for (std::size_t c = b + 1; c < n; ++c)
+        for (std::size_t d = c + 1; d < n; ++d) {
+          Mat3 M;
+          M << p[b] - p[a], p[c] - p[a], p[d] - p[a];
+          if (std::abs(M.determinant()) <= 1e-12 * scale * scale * scale) continue;
+          const Vec3 l = M.partialPivLu().solve(w_c - p[a]);
+          if (l.minCoeff() >= -1e-12 && l.sum() <= 1 + 1e-12) return false;
+        }
+  return true;
+}
+
+std::string idx_list(std::initializer_list<std::size_t> l) {
+  std::string s;
+  for (std::size_t i : l) s += (s.empty() ? "" : ", ") + std::to_string(i + 1);
+  return s;
+}
+
+void check_degenerate_input(const Points3& p, double tol) {
+  const double L = scale_of(p);
+  if (!(L > 0)) throw GeometryError("all object points coincide");
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = i + 1; j < p.size(); ++j)
+      if ((p[i] - p[j]).norm() <= tol * L) {
+        std::ostringstream os;
+        os << "points " << idx_list({i, j}) << " coincide (distance " << (p[i] - p[j]).norm()
+           << " <= " << tol << " x the longest edge)";
+        throw GeometryError(os.str());
+      }
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = i + 1; j < p.size(); ++j)
+      for (std::size_t k = j + 1; k < p.size(); ++k) {
+        const QVec a = qv(p[i]), b = qv(p[j]), c = qv(p[k]);
+        const QVec w = cross(sub(b, a), sub(c, a));
+        const double e = std::max({(p[j] - p[i]).norm(), (p[k] - p[i]).norm(), (p[k] - p[j]).norm()});
+        const double rel = std::sqrt(dot(w, w).get_d()) / (e * e);
+        if (sgn(dot(w, w)) == 0 || rel <= tol) {
+          std::ostringstream os;
+          os << "points " << idx_list({i, j, k}) << " are collinear (2 x area / longest edge^2 = " << rel
+             << "): their 6 x 6 block of L is singular at every pose, the cylinder argument does not apply";
+          throw GeometryError(os.str());
+        }
+      }
+}
+
+}  // namespace
+
+SingularSet singular_set(const Points3& pts, const SingularSetOptions& opt) {
+  SingularSet out;
+  out.n_points = pts.size();
+  if (pts.size() < 3) throw GeometryError("need at least three object points, got " + std::to_string(pts.size()));
+  for (const Vec3& p : pts)
+    if (!p.allFinite()) throw GeometryError("an object point is not finite");
+  check_degenerate_input(pts, opt.degenerate_tol);
+  if (pts.size() == 3) {
+    out.kind = "cylinder";
+    out.cylinder = singularity_cylinder(pts);
+    out.certified = true;
+    out.certificate = "certified: three points, the analytic cylinder (closed form)";
+    return out;
+  }
+  const std::size_t n = pts.size();
+  const double L = scale_of(pts);
+  std::vector<QVec> P;
+  for (const Vec3& p : pts) P.push_back(qv(p));
+
+  // Base four: the largest |volume| (ties by index), exactly non-coplanar.
+  std::array<std::size_t, 4> base{};
+  double best = -1;
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = a + 1; b < n; ++b)
+      for (std::size_t c = b + 1; c < n; ++c)
+        for (std::size_t d = c + 1; d < n; ++d) {
+          const double v = std::abs((pts[b] - pts[a]).dot((pts[c] - pts[a]).cross(pts[d] - pts[a])));
+          if (v > best && sgn(det3(sub(P[b], P[a]), sub(P[c], P[a]), sub(P[d], P[a]))) != 0) {
+            best = v;
+            base = {a, b, c, d};
+          }
+        }
+  if (best < 0) {
+    // Every point in one plane: all cylinders are perpendicular to it, over the circumcircles.
+    out.kind = "none";
+    out.degeneracy = "coplanar";
+    const QVec cc = circumcentre(P[0], P[1], P[2]);
+    const Q r2 = dot(sub(P[0], cc), sub(P[0], cc));
+    std::size_t off = n;
+    for (std::size_t i = 3; i < n && off == n; ++i)
+      if (dot(sub(P[i], cc), sub(P[i], cc)) != r2) off = i;
+    if (off < n) {
+      // Circles 123 and 12i meet only at points 1 and 2, which are off the circles 13i resp. 23i (else the four
+      // would be concyclic): no point is on every circle, so no camera centre is on every cylinder.
+      out.certified = true;
+      out.certificate = "certified: coplanar, points 1, 2, 3, " + std::to_string(off + 1) +
+                        " not concyclic (exact test): their four circumcircles share no point, so the cylinders "
+                        "have no common point";
+      return out;
+    }
+    out.degeneracy = "concyclic";
+    // All cylinders coincide; the stacked L must be checked on that cylinder.
+    const Cylinder cyl = singularity_cylinder(Points3{pts[0], pts[1], pts[2]});
+    const Vec3 u = (std::abs(cyl.axis.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(cyl.axis).normalized();
+    const Vec3 v = cyl.axis.cross(u);
+    const int K = std::max(16, opt.concyclic_samples);
+    const int nh = std::max(4, static_cast<int>(std::sqrt(static_cast<double>(K) / 4)));
+    const int nt = std::max(4, K / nh);
+    double min_ratio = std::numeric_limits<double>::infinity();
+    Vec3 argmin = Vec3::Zero();
+    int used = 0;
+    for (int ih = 0; ih < nh; ++ih) {
+      const double h = cyl.radius * (-3.0 + 6.0 * (ih + 0.5) / nh);  // never 0: heights off the plane
+      for (int it = 0; it < nt; ++it) {
+        const double th = 2 * M_PI * (it + 0.5) / nt;
+        const Vec3 x = cyl.center + cyl.radius * (std::cos(th) * u + std::sin(th) * v) + h * cyl.axis;
+        const double r = sigma_at(pts, x).second;
+        if (!std::isfinite(r)) continue;
+        ++used;
+        if (r < min_ratio) {
+          min_ratio = r;
+          argmin = x;
+        }
+      }
+    }
+    std::ostringstream os;
+    os << "not certified: coplanar and concyclic, every triple cylinder is the same cylinder; the stacked L was "
+          "checked on "
+       << used << " samples of it (heights within +-3 radii): min sigma_min/sigma_max = " << min_ratio << " at ("
+       << argmin.x() << ", " << argmin.y() << ", " << argmin.z() << ")";
+    out.certificate = os.str();
+    if (min_ratio < 1e-8) out.warnings.push_back("a sample of the common cylinder is nearly singular");
+    return out;
+  }
+
+  out.base = {static_cast<int>(base[0]), static_cast<int>(base[1]), static_cast<int>(base[2]), static_cast<int>(base[3])};
+  const QVec &A = P[base[0]], &B = P[base[1]], &C = P[base[2]], &D = P[base[3]];
+  const double rel_vol = best / (L * L * L);
+  if (rel_vol <= opt.degenerate_tol) {
+    std::ostringstream os;
+    os << "near-coplanar: the base four's 6 x volume / longest edge^3 = " << rel_vol
+       << " (the centres are ill-conditioned in the input)";
+    out.warnings.push_back(os.str());
+    out.degeneracy = "near-coplanar";
+  }
+  // Sphere centre O: 2(Pi − A)·O = |Pi|² − |A|².
+  const QVec u1 = sub(B, A), u2 = sub(C, A), u3 = sub(D, A);
+  const Q rhs1 = dot(B, B) - dot(A, A), rhs2 = dot(C, C) - dot(A, A), rhs3 = dot(D, D) - dot(A, A);
+  const Q det = 2 * det3(u1, u2, u3);
+  // Cramer with rows u_i: O = (rhs1 (u2×u3) + rhs2 (u3×u1) + rhs3 (u1×u2)) / (2 det[u1,u2,u3]).
+  const QVec O = mulv(addv(addv(mulv(cross(u2, u3), rhs1), mulv(cross(u3, u1), rhs2)), mulv(cross(u1, u2), rhs3)),
+                      Q(1) / det);
+  out.sphere_centre = to_d(O);
+
+  std::array<Quadric, 4> bq = {cylinder_quadric(A, B, C, O), cylinder_quadric(A, B, D, O),
+                               cylinder_quadric(A, C, D, O), cylinder_quadric(B, C, D, O)};
+  for (const Quadric& q : bq)
+    if (sgn(q.b[0]) || sgn(q.b[1]) || sgn(q.b[2]))
+      throw std::logic_error("singular_set: a base cylinder axis misses the sphere centre (exact check failed)");
+
+  const Elimination el = eliminate(bq, out.warnings, out.projection_tries);
+  out.kind = "points";
+  if (!el.ok) {
+    out.certificate = "not certified: " + el.why;
+    return out;
+  }
+  out.eliminant_degree = deg(el.g);
+  if (deg(el.g) < 1) {
+    out.certified = true;
+    out.certificate = el.why.empty() ? "certified: the eliminant is constant: no centre, real or complex"
+                                     : "certified: " + el.why + ": no centre";
+    return out;
+  }
+  std::vector<RootBox> roots = el.roots;
+  for (const RootBox& r : roots) (sgn(r.lo) >= 0 ? out.real_pairs : out.complex_pairs)++;
+  const int distinct = deg(el.gsf);
+  out.complex_pairs += distinct - static_cast<int>(roots.size());
+
+  // The other triple cylinders (n >= 5) in the same coordinates y' (y = x − O = T y').
+  struct Other {
+    Quadric q;
+    std::string name;
+  };
+  std::vector<Other> others;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      for (std::size_t k = j + 1; k < n; ++k) {
+        const int in_base = static_cast<int>(std::count(base.begin(), base.end(), i) +
+                                             std::count(base.begin(), base.end(), j) +
+                                             std::count(base.begin(), base.end(), k));
+        if (in_base == 3) continue;
+        others.push_back({transformed(cylinder_quadric(P[i], P[j], P[k], O), el.T), idx_list({i, j, k})});
+      }
+
+  const std::vector<TripleCyl> cyl = all_cylinders(pts);
+  std::ostringstream cert;
+  cert << "certified: base points " << idx_list({base[0], base[1], base[2], base[3]}) << ", eliminant of degree "
+       << deg(el.g) << " (" << distinct << " distinct roots, Sturm: " << roots.size() << " real, "
+       << out.real_pairs << " with a real centre pair)";
+  if (distinct < deg(el.g)) cert << ", multiple roots: tangential intersection";
+  int excluded_pairs = 0, kept_single = 0;
+  for (RootBox rb : roots) {
+    if (sgn(rb.lo) < 0) continue;  // imaginary pair (s = y3'² < 0)
+    // Branch signs that survive every other cylinder: +1 for y' = v/√s, −1 for −v/√s.
+    bool keep_plus = true, keep_minus = true;
+    for (const Other& o : others) {
+      if (!keep_plus && !keep_minus) break;
+      // M = y'y'ᵀ entries (affine in s, t), times S1 after t = −S0/S1.
+      const Aff S{Q(0), Q(1), Q(0)}, Tt{Q(0), Q(0), Q(1)};
+      const Aff* m[3][3] = {{&el.X, &el.XY, &el.XZ}, {&el.XY, &el.Y, &Tt}, {&el.XZ, &Tt, &S}};
+      Aff tr{o.q.c, Q(0), Q(0)}, bMb{Q(0), Q(0), Q(0)};
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+          const Q kq = o.q.A[a][b], kb = o.q.b[a] * o.q.b[b];
+          tr.c0 += kq * m[a][b]->c0, tr.cs += kq * m[a][b]->cs, tr.ct += kq * m[a][b]->ct;
+          bMb.c0 += kb * m[a][b]->c0, bMb.cs += kb * m[a][b]->cs, bMb.ct += kb * m[a][b]->ct;
+        }
+      const Poly F = times_s1(tr, el.S0, el.S1);    // S1 (yᵀQy + c)
+      const Poly G = times_s1(bMb, el.S0, el.S1);   // S1 (bᵀy)²
+      const Poly Pq = psub(pmul(F, F), pscale(pmul(G, el.S1), Q(4)));  // S1² ((yᵀQy + c)² − 4 (bᵀy)²)
+      if (sign_at_root(Pq, el.gsf, rb) != 0) {
+        keep_plus = keep_minus = false;  // neither ±y' is on this cylinder
+        break;
+      }
+      // (yᵀQy + c) = −2 bᵀy decides the branch: with v = (y1y3, y2y3, y3²), bᵀy = bᵀv / y3.
+      const Aff bv{o.q.b[0] * el.XZ.c0, o.q.b[0] * el.XZ.cs + o.q.b[2], o.q.b[0] * el.XZ.ct + o.q.b[1]};
+      const Poly W = times_s1(bv, el.S0, el.S1);
+      // F = S1·(yᵀQy + c) and W = S1·bᵀv share the factor S1 (≠ 0 at the root): compare their signs.
+      const int sf = sign_at_root(F, el.gsf, rb);
+      const int sw = sign_at_root(W, el.gsf, rb);
+      // Branch + has y3 = +√s: yᵀQy + c = −2 bᵀv/√s; branch − the opposite sign. Both when both vanish.
+      if (sf != -sw) keep_plus = false;
+      if (sf != sw) keep_minus = false;
+    }
+    if (!keep_plus && !keep_minus) {
+      ++excluded_pairs;
+      continue;
+    }
+    // Back-substitution in long double (s0 from the exact box), then y' = (y1y3, y2y3, y3²)/y3.
+    const long double s0 = root_value(el.gsf, rb);
+    auto ld = [](const Q& q) { return static_cast<long double>(q.get_d()); };
+    auto pev = [&](const Poly& p) {
+      long double r = 0;
+      for (std::size_t i = p.size(); i-- > 0;) r = r * s0 + ld(p[i]);
+      return r;
+    };
+    const long double t0 = -pev(el.S0) / pev(el.S1);
+    const long double z3 = std::sqrt(s0);
+    const long double xz = ld(el.XZ.c0) + ld(el.XZ.cs) * s0 + ld(el.XZ.ct) * t0;
+    const Vec3 yp(static_cast<double>(xz / z3), static_cast<double>(t0 / z3), static_cast<double>(z3));
+    Mat3 Td;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) Td(i, j) = el.T[i][j].get_d();
+    const Vec3 y = Td * yp;
+    const Vec3 Od = out.sphere_centre;
+    const int first = static_cast<int>(out.centres.size());
+    for (int sign : {+1, -1}) {
+      if ((sign > 0 && !keep_plus) || (sign < 0 && !keep_minus)) continue;
+      SingularCentre c;
+      c.position = polish(cyl, Od + sign * y);
+      c.mirror = 2 * Od - c.position;
+      c.residual = max_residual(cyl, c.position);
+      std::tie(c.sigma_min, c.sigma_ratio) = sigma_at(pts, c.position);
+      c.admissible = admissible(pts, c.position);
+      for (std::size_t i = 0; i < n; ++i)
+        if ((pts[i] - c.position).norm() <= 1e-9 * L) c.coincides_with_point = static_cast<int>(i);
+      c.certified = true;
+      out.centres.push_back(c);
+    }
+    if (keep_plus && keep_minus) {
+      out.centres[static_cast<std::size_t>(first)].pair = first + 1;
+      out.centres[static_cast<std::size_t>(first + 1)].pair = first;
+    } else {
+      ++kept_single;
+    }
+  }
+  if (!others.empty())
+    cert << "; other " << others.size() << " triple cylinders: " << excluded_pairs << " pair(s) excluded, "
+         << kept_single << " kept on one side only (exact sign tests)";
+  out.certified = true;
+  out.certificate = cert.str();
+  // Deterministic order, independent of the coordinate change: by x, y, z.
+  std::vector<std::size_t> order(out.centres.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const Vec3 &p = out.centres[a].position, &q = out.centres[b].position;
+    return std::make_tuple(p.x(), p.y(), p.z()) < std::make_tuple(q.x(), q.y(), q.z());
+  });
+  std::vector<SingularCentre> sorted;
+  std::vector<int> inv(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) inv[order[i]] = static_cast<int>(i);
+  for (std::size_t i : order) {
+    SingularCentre c = out.centres[i];
+    if (c.pair >= 0) c.pair = inv[static_cast<std::size_t>(c.pair)];
+    sorted.push_back(c);
+  }
+  out.centres = std::move(sorted);
+  return out;
+}
+
+}  // namespace vsing::reconstruct
+
+namespace vsing::reconstruct {
+
+namespace {
+nlohmann::json vec_json(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+nlohmann::json num_json(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+}  // namespace
+
+nlohmann::json to_json(const SingularSet& s) {
+  nlohmann::json j;
+  j["n_points"] = s.n_points;
+  j["kind"] = s.kind;
+  j["certified"] = s.certified;
+  j["certificate"] = s.certificate;
+  j["degeneracy"] = s.degeneracy;
+  j["warnings"] = s.warnings;
+  if (s.cylinder) {
+    j["cylinder"] = {{"center", vec_json(s.cylinder->center)}, {"axis", vec_json(s.cylinder->axis)},
+                     {"radius", s.cylinder->radius}};
+  }
+  if (s.n_points >= 4 && !s.base.empty()) {
+    j["sphere_centre"] = vec_json(s.sphere_centre);
+    j["base_points"] = s.base;
+    j["eliminant_degree"] = s.eliminant_degree;
+    j["real_pairs"] = s.real_pairs;
+    j["complex_pairs"] = s.complex_pairs;
+    j["projection_tries"] = s.projection_tries;
+  }
+  j["count"] = s.centres.size();
+  int adm = 0;
+  nlohmann::json cs = nlohmann::json::array();
+  for (const SingularCentre& c : s.centres) {
+    adm += c.admissible;
+    cs.push_back({{"position", vec_json(c.position)},
+                  {"sigma_min", num_json(c.sigma_min)},
+                  {"sigma_ratio", num_json(c.sigma_ratio)},
+                  {"admissible", c.admissible},
+                  {"pair", c.pair},
+                  {"mirror", vec_json(c.mirror)},
+                  {"residual", c.residual},
+                  {"coincides_with_point", c.coincides_with_point},
+                  {"certified", c.certified}});
+  }
+  j["admissible_count"] = adm;
+  j["largest_sigma_min"] = s.largest_sigma_min();
+  j["centres"] = cs;
+  return j;
+}
+
+std::string centres_csv(const SingularSet& s) {
+  std::ostringstream o;
+  o.precision(17);
+  o << "x,y,z,sigma_min,sigma_ratio,admissible,pair,mirror_x,mirror_y,mirror_z,residual,coincides_with_point,"
+       "certified\n";
+  for (const SingularCentre& c : s.centres)
+    o << c.position.x() << ',' << c.position.y() << ',' << c.position.z() << ',' << c.sigma_min << ','
+      << c.sigma_ratio << ',' << (c.admissible ? 1 : 0) << ',' << c.pair << ',' << c.mirror.x() << ','
+      << c.mirror.y() << ',' << c.mirror.z() << ',' << c.residual << ',' << c.coincides_with_point << ','
+      << (c.certified ? 1 : 0) << '\n';
+  return o.str();
+}
+
+Points3 study_object(std::uint64_t seed, int index, const std::string& distribution) {
+  if (distribution != "uniform" && distribution != "normal")
+    throw GeometryError("unknown distribution '" + distribution + "', expected 'uniform' or 'normal'");
+  // splitmix64 of (seed, index): one independent stream per object.
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (static_cast<std::uint64_t>(index) + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  std::mt19937_64 rng(z);
+  Points3 p;
+  if (distribution == "uniform") {
+    std::uniform_real_distribution<double> U(-1, 1);
+    for (int i = 0; i < 4; ++i) p.emplace_back(U(rng), U(rng), U(rng));
+  } else {
+    std::normal_distribution<double> N(0, 1);
+    for (int i = 0; i < 4; ++i) p.emplace_back(N(rng), N(rng), N(rng));
+  }
+  return p;
+}
+
+SingularSetStudy singular_set_study(int objects, std::uint64_t seed, const std::string& distribution) {
+  (void)study_object(seed, 0, distribution);  // validates the distribution before any work
+  SingularSetStudy st;
+  st.distribution = distribution;
+  st.seed = seed;
+  st.rows.resize(static_cast<std::size_t>(std::max(0, objects)));
+  const auto t0 = std::chrono::steady_clock::now();
+  tbb::parallel_for(0, objects, [&](int i) {
+    const Points3 p = study_object(seed, i, distribution);
+    SingularSetStudyRow& r = st.rows[static_cast<std::size_t>(i)];
+    const auto a = std::chrono::steady_clock::now();
+    try {
+      const SingularSet s = singular_set(p);
+      r.centres = static_cast<int>(s.centres.size());
+      for (const SingularCentre& c : s.centres) r.admissible += c.admissible;
+      r.certified = s.certified;
+      r.largest_sigma_min = s.largest_sigma_min();
+    } catch (const GeometryError&) {
+      r.centres = -1;  // a degenerate draw (probability zero): counted apart
+    }
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+  });
+  st.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const SingularSetStudyRow& r : st.rows) {
+    ++st.centres_histogram[r.centres];
+    if (r.centres >= 0) ++st.admissible_histogram[r.admissible];
+    st.certified += r.certified;
+    st.largest_sigma_min = std::max(st.largest_sigma_min, r.largest_sigma_min);
+  }
+  return st;
+}
+
+}  // namespace vsing::reconstruct

@@ -1,0 +1,106 @@
+// The whole real singular set of the stacked 2n × 6 L of n object points, by exact algebra: the
+// intersection of the C(n, 3) triple cylinders, eliminated with rational arithmetic (GMP), real roots
+// isolated with Sturm sequences, then polished in double and checked with σ_min(L).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vsing/core/cylinder.h"
+#include "vsing/core/types.h"
+
+namespace vsing::reconstruct {
+
+/// One real singular camera centre.
+struct SingularCentre {
+  Vec3 position = Vec3::Zero();
+  /// σ_min(L) at the look-at pose from `position` to the points' centroid (every point with Z ≠ 0, some
+  /// may be behind: the rank of L does not depend on the orientation); NaN when a depth vanishes there.
+  double sigma_min = 0;
+  double sigma_ratio = 0;          ///< σ_min / σ_max at the same pose (NaN as sigma_min)
+  bool admissible = false;         ///< some orientation sees every point strictly in front (C ∉ conv(points))
+  double residual = 0;             ///< largest |ρ_k − r_k| over all triple cylinders, after the polish
+  int pair = -1;                   ///< index of the mirror partner in SingularSet::centres (−1: none)
+  Vec3 mirror = Vec3::Zero();      ///< 2O − C, O the centre of the sphere through the four base points
+  int coincides_with_point = -1;   ///< index of an object point at this centre (L undefined there), else −1
+  bool certified = false;          ///< existence and isolation proved exactly (see SingularSet::certificate)
+};
+
+/// The singular set of n object points.
+struct SingularSet {
+  std::size_t n_points = 0;
+  /// "cylinder" (n = 3), "points" (isolated centres, possibly none), or "none" (a degenerate input whose
+  /// answer is the empty set, e.g. coplanar non-concyclic points).
+  std::string kind;
+  std::optional<Cylinder> cylinder;  ///< n = 3 only
+  std::vector<SingularCentre> centres;
+  Vec3 sphere_centre = Vec3::Zero();  ///< O of the base four points (n >= 4, non-coplanar)
+  std::vector<int> base;              ///< the four points the elimination used (indices), n >= 4
+  /// Degree of the univariate eliminant (number of complex centre pairs of the base four points).
+  int eliminant_degree = 0;
+  int real_pairs = 0;      ///< real roots with a real centre pair
+  int complex_pairs = 0;   ///< roots whose centre pair is not real
+  bool certified = false;  ///< the count is exact: every step below was decided in exact arithmetic
+  /// What was proved or why not: e.g. "certified: eliminant of degree 3, Sturm count 3 real roots, 3 > 0".
+  std::string certificate;
+  std::string degeneracy;             ///< "" or the named degenerate configuration (coplanar, concyclic, ...)
+  std::vector<std::string> warnings;  ///< near-degeneracies within tolerance, non-generic projections retried
+  int projection_tries = 0;           ///< random rational coordinate changes tried before one was generic
+  double largest_sigma_min() const;
+};
+
+struct SingularSetOptions {
+  /// Relative tolerance under which an input is *named* near-degenerate (coplanar: 6·volume / (longest
+  /// edge)³; collinear triple: 2·area / (longest edge)²; repeated point: distance / longest edge).
+  double degenerate_tol = 1e-9;
+  /// Samples of the common cylinder checked with σ_min/σ_max when all points are concyclic.
+  int concyclic_samples = 2000;
+};
+
+/// Every real singular camera centre of the stacked L of `points` (n >= 3), exact and certified:
+/// - n = 3: the analytic cylinder (`kind` = "cylinder");
+/// - n = 4 non-coplanar: the intersection of the four triple cylinders (2 to 6 centres in pairs C, 2O − C);
+/// - n >= 5: the centres of the best-conditioned non-coplanar four that lie on every other triple cylinder;
+/// - coplanar points: the empty set, proved exactly unless all points are concyclic (a square): then the
+///   cylinders coincide and the empty set is checked by sampling σ_min/σ_max on it (not certified).
+/// Throws GeometryError for repeated points or collinear triples (exact or within `degenerate_tol`): L is then
+/// singular on sets the cylinder argument does not describe. Deterministic, independent of the point order
+/// up to rounding of the positions.
+SingularSet singular_set(const Points3& points, const SingularSetOptions& options = {});
+
+/// The set as JSON: kind, certificate, counts, and one object per centre (position, sigma_min, admissible,
+/// mirror, pair, residual, certified).
+nlohmann::json to_json(const SingularSet& s);
+
+/// One CSV row per centre: `x,y,z,sigma_min,sigma_ratio,admissible,pair,mirror_x,mirror_y,mirror_z,residual,
+/// coincides_with_point,certified` (17 significant digits; pair and point indices 0-based, −1 for none).
+std::string centres_csv(const SingularSet& s);
+
+/// A study over random four-point objects: vertices uniform in [−1, 1]³ or standard normal, object i drawn
+/// from its own generator seeded by (seed, i), so results do not depend on the thread count.
+struct SingularSetStudyRow {
+  int centres = 0, admissible = 0;
+  bool certified = false;
+  double largest_sigma_min = 0;
+  double seconds = 0;  ///< time of singular_set() on this object (not part of the deterministic outputs)
+};
+struct SingularSetStudy {
+  std::string distribution;
+  std::uint64_t seed = 0;
+  std::vector<SingularSetStudyRow> rows;      ///< by object index
+  std::map<int, int> centres_histogram;       ///< centre count → objects
+  std::map<int, int> admissible_histogram;    ///< admissible centre count → objects
+  int certified = 0;
+  double largest_sigma_min = 0;
+  double wall_seconds = 0;
+};
+/// Throws GeometryError for an unknown distribution ("uniform" or "normal" expected).
+SingularSetStudy singular_set_study(int objects, std::uint64_t seed, const std::string& distribution);
+/// The objects of the study: object i's four vertices.
+Points3 study_object(std::uint64_t seed, int index, const std::string& distribution);
+
+}  // namespace vsing::reconstruct
