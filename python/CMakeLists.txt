@@ -2,7 +2,7 @@
 # in <build>/python/vsing so that PYTHONPATH=<build>/python imports it, and installed into the site directory
 # of the interpreter CMake found (Debian layout: lib/python3/dist-packages under /usr).
 pybind11_add_module(vsing_python MODULE NO_EXTRAS
-  src/module.cpp src/common.cpp src/core.cpp src/scenario.cpp src/map.cpp src/reconstruct.cpp src/servo.cpp
+  src/module.cpp src/common.cpp src/core.cpp src/scenario.cpp src/map.cpp src/reconstruct.cpp src/singular_set.cpp src/servo.cpp
   src/validate.cpp src/temporal.cpp)
 target_link_libraries(vsing_python PRIVATE vsing::core vsing::io vsing::map vsing::reconstruct vsing::servo
   vsing::validate vsing::temporal TBB::tbb vsing_warnings)

@@ -4,6 +4,8 @@
 #include <tbb/global_control.h>
 
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <iostream>
 #include <sstream>
 
@@ -14,6 +16,7 @@
 #include "vsing/reconstruct/options.h"
 #include "vsing/reconstruct/reconstruct.h"
 #include "vsing/reconstruct/reconstruct_json.h"
+#include "vsing/reconstruct/singular_set.h"
 
 namespace vsing::app {
 namespace {
@@ -51,7 +54,37 @@ rec::ReconstructSection stage_section(const Scenario& sc) {
 struct CylinderReport {
   std::optional<rec::Reconstruction> reconstruction;
   std::optional<rec::IsolatedReport> isolated;
+  std::optional<Points3> exact_points;
+  std::optional<rec::SingularSet> exact;  ///< n >= 4: the exact singular set (the grid search cross-checks it)
+  int grid_misses = 0;                    ///< exact centres in the box, points in front, no grid minimum near
+  int grid_spurious = 0;                  ///< singular grid minima with no exact centre near
 };
+
+/// The exact set's JSON with the grid search's agreement: which exact centres (inside the box, every point
+/// well in front) the grid missed, and which singular grid minima are not exact centres.
+nlohmann::json exact_json(CylinderReport& rep) {
+  nlohmann::json j = rec::to_json(*rep.exact);
+  const rec::IsolatedReport& iso = *rep.isolated;
+  const double tol = iso.box.step.maxCoeff();
+  nlohmann::json missed = nlohmann::json::array();
+  for (const rec::SingularCentre& c : rep.exact->centres) {
+    if (!iso.box.contains(c.position) || !std::isfinite(rec::sigma_ratio(*rep.exact_points, c.position))) continue;
+    double d = std::numeric_limits<double>::infinity();
+    for (const auto& m : iso.minima) d = std::min(d, (m.position - c.position).norm());
+    if (d > tol) missed.push_back({c.position.x(), c.position.y(), c.position.z()});
+  }
+  int spurious = 0;
+  for (const auto& m : iso.minima) {
+    if (!m.singular) continue;
+    double d = std::numeric_limits<double>::infinity();
+    for (const rec::SingularCentre& c : rep.exact->centres) d = std::min(d, (m.position - c.position).norm());
+    spurious += d > tol;
+  }
+  rep.grid_misses = static_cast<int>(missed.size());
+  rep.grid_spurious = spurious;
+  j["grid_cross_check"] = {{"missed_by_grid", missed}, {"grid_singular_not_exact", spurious}, {"distance_tolerance", tol}};
+  return j;
+}
 
 /// Runs the reconstruction (or, for n >= 4 points, the isolated-singularity search) and writes every output
 /// into `dir`, registering it in `manifest`. Returns the report.
@@ -63,8 +96,16 @@ CylinderReport reconstruct_into(const std::optional<Points3>& pts, const std::st
     // No cylinder is expected: say what there is.
     const rec::SweepBox box = rec::auto_box_any(*pts, o.box);
     report.isolated = rec::find_isolated_singularities(*pts, box);
+    nlohmann::json j = rec::to_json(*report.isolated);
+    try {
+      report.exact = rec::singular_set(*pts);
+      report.exact_points = *pts;
+      j["exact"] = exact_json(report);
+    } catch (const GeometryError& e) {  // a collinear triple or repeated points: named, the grid still runs
+      j["exact"] = {{"error", e.what()}};
+    }
     ensure_writable_dir(dir);
-    write_json_atomic(dir / "report.json", rec::to_json(*report.isolated));
+    write_json_atomic(dir / "report.json", j);
     manifest.add_output(prefix + "report.json", "json", "local minima of sigma_min/sigma_max and singular positions (n >= 4: no cylinder expected)");
     return report;
   }
@@ -87,6 +128,10 @@ std::string summary_line(const CylinderReport& rep) {
   if (const auto& iso = rep.isolated) {
     s << iso->singular_count() << " singular position(s) among " << iso->minima.size()
       << " local minima of σ_min/σ_max (min " << iso->grid_min_ratio << ")";
+    if (rep.exact)
+      s << "; exact set: " << rep.exact->centres.size() << " centre(s) in the whole space ("
+        << (rep.exact->certified ? "certified" : "not certified") << "), " << rep.grid_misses
+        << " missed by the grid box";
     return s.str();
   }
   const rec::Reconstruction& r = *rep.reconstruction;
@@ -167,7 +212,9 @@ RunStageRegistrar stage(30, "cylinder", [](RunContext& rc) {
   ThreadLimit limit(rc.threads);
   const rec::ReconstructSection rs = stage_section(sc);
   const CylinderReport rep = reconstruct_into(sc.points, "", rs.options, rc.out_dir / "cylinder", "cylinder/", rc.manifest, rs.plots && rc.figures);
-  rc.summary["cylinder"] = rep.reconstruction ? rec::result_json(*rep.reconstruction) : rec::to_json(*rep.isolated);
+  nlohmann::json summary = rep.reconstruction ? rec::result_json(*rep.reconstruction) : rec::to_json(*rep.isolated);
+  if (rep.exact) summary["exact"] = rec::to_json(*rep.exact);
+  rc.summary["cylinder"] = summary;
   rc.log << "  cylinder: " << summary_line(rep) << "\n";
 }, [](const Scenario& sc) {
   check_box_memory(sc.points, stage_section(sc).options, sc.file.string(), "reconstruct.cells");

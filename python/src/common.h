@@ -83,6 +83,7 @@ void bind_core(py::module_& m);
 void bind_scenario(py::module_& m);
 void bind_map(py::module_& m);
 void bind_reconstruct(py::module_& m);
+void bind_singular_set(py::module_& m);
 void bind_servo(py::module_& m);
 void bind_validate(py::module_& m);
 void bind_temporal(py::module_& m);

@@ -37,6 +37,7 @@ PYBIND11_MODULE(_vsing, m) {
   vp::bind_scenario(m);
   vp::bind_map(m);
   vp::bind_reconstruct(m);
+  vp::bind_singular_set(m);
   vp::bind_servo(m);
   vp::bind_validate(m);
   vp::bind_temporal(m);

@@ -20,13 +20,14 @@ import numpy as np
 
 from . import _vsing
 from ._errors import InputError
-from ._results import Cylinder, Evaluation, Map, MetricGradient, Reconstruction, Temporal, Trajectory, Validation
+from ._results import (Cylinder, Evaluation, Map, MetricGradient, Reconstruction, SingularSet, Temporal, Trajectory,
+                       Validation)
 
 __all__ = [
     "InputError", "Evaluation", "MetricGradient", "Cylinder", "Map", "Trajectory", "Validation", "Temporal",
     "Reconstruction", "Scenario", "evaluate", "interaction_matrix", "fisher", "metric_gradient",
     "singularity_cylinder", "look_at", "sweep", "reconstruct_cylinder", "servo", "simulate", "validate", "temporal",
-    "temporal_trajectories",
+    "temporal_trajectories", "SingularSet", "singular_set",
 ]
 __version__ = "0.1.0"
 
@@ -245,6 +246,17 @@ def reconstruct_cylinder(points=None, samples: Optional[Map] = None, seed: int =
     if not isinstance(samples, Map):
         raise ValueError(f"samples: expected a vsing.Map, got {type(samples).__name__}")
     return Reconstruction(_vsing.reconstruct_from_samples(samples.centres, samples.fields, points, seed, field))
+
+
+def singular_set(points) -> SingularSet:
+    """Every real singular camera centre of the stacked L of ``points`` ((n, 3), n >= 3), exact and certified:
+    what ``vsing singular-set`` writes to singular_set.json. n = 3 gives the cylinder; four non-coplanar points
+    2 to 6 centres in pairs C, 2O − C; coplanar points none. Repeated points and collinear triples raise
+    ValueError naming them.
+
+    >>> s = vsing.singular_set([[0, 0, 0], [1, 0, 0], [0.6, 0.4, 0], [0.3, 0.9, 0.3]]); s.positions
+    """
+    return SingularSet(_vsing.singular_set(points))
 
 
 def servo(scenario: "Scenario", experiment: str = "eq19") -> Trajectory:

@@ -116,6 +116,24 @@ class Reconstruction:
     report: Dict[str, Any]
     def __getattr__(self, name: str) -> Any: ...
 
+class SingularSet:
+    report: Dict[str, Any]
+    kind: str
+    certified: bool
+    certificate: str
+    degeneracy: str
+    warnings: List[str]
+    cylinder: Optional[Dict[str, Any]]
+    sphere_centre: Optional[NDArray[np.float64]]
+    positions: NDArray[np.float64]
+    sigma_min: NDArray[np.float64]
+    sigma_ratio: NDArray[np.float64]
+    admissible: NDArray[np.bool_]
+    mirror: NDArray[np.float64]
+    pair: NDArray[np.int_]
+    residual: NDArray[np.float64]
+    def __len__(self) -> int: ...
+
 class Scenario:
     name: str
     description: str
@@ -158,6 +176,7 @@ def sweep(points: Union[ArrayLike, Scenario], slice: str = "z=0.5", extent: Sequ
           fov: bool = False) -> Map: ...
 def reconstruct_cylinder(points: Optional[ArrayLike] = None, samples: Optional[Map] = None, seed: int = 1,
                          field: str = "") -> Reconstruction: ...
+def singular_set(points: ArrayLike) -> SingularSet: ...
 def servo(scenario: Union[Scenario, str, os.PathLike], experiment: str = "eq19") -> Trajectory: ...
 def simulate(points: ArrayLike, start: ArrayLike, desired: ArrayLike, controller: Optional[Dict[str, Any]] = None,
              dt: float = 0.01, duration: float = 10.0, sigma: float = 1.0, convergence_threshold: float = 0.0001,

@@ -241,6 +241,39 @@ class Temporal:
         return f"Temporal({len(self.t)} steps, {len(self.crossings)} crossings)"
 
 
+class SingularSet:
+    """Every real singular camera centre of n points (``vsing singular-set``'s singular_set.json): ``kind``
+    ("points", "cylinder" for n = 3, "none"), ``certified``, ``certificate``, ``degeneracy``, ``warnings``;
+    per centre (K rows) ``positions`` (K, 3), ``sigma_min``, ``sigma_ratio`` (K,; NaN where a depth is 0),
+    ``admissible`` (K,) bool, ``mirror`` (K, 3) = 2O − C, ``pair`` (K,) int (−1: none), ``residual`` (K,);
+    ``sphere_centre`` (3,) for n >= 4; ``cylinder`` (dict) for n = 3; ``report`` is the whole dict."""
+
+    def __init__(self, report: Dict[str, Any]):
+        self.report = report
+        c = report["centres"]
+        self.kind = report["kind"]
+        self.certified = bool(report["certified"])
+        self.certificate = report["certificate"]
+        self.degeneracy = report["degeneracy"]
+        self.warnings = list(report["warnings"])
+        self.cylinder = report.get("cylinder")
+        self.sphere_centre = np.array(report["sphere_centre"], dtype=float) if "sphere_centre" in report else None
+        self.positions = np.array([r["position"] for r in c], dtype=float).reshape(-1, 3)
+        nan = float("nan")
+        self.sigma_min = np.array([nan if r["sigma_min"] is None else r["sigma_min"] for r in c], dtype=float)
+        self.sigma_ratio = np.array([nan if r["sigma_ratio"] is None else r["sigma_ratio"] for r in c], dtype=float)
+        self.admissible = np.array([r["admissible"] for r in c], dtype=bool)
+        self.mirror = np.array([r["mirror"] for r in c], dtype=float).reshape(-1, 3)
+        self.pair = np.array([r["pair"] for r in c], dtype=int)
+        self.residual = np.array([r["residual"] for r in c], dtype=float)
+
+    def __len__(self) -> int:
+        return len(self.positions)
+
+    def __repr__(self) -> str:
+        return f"SingularSet(kind={self.kind!r}, centres={len(self)}, certified={self.certified})"
+
+
 class Reconstruction:
     """The cylinder reconstruction, as report.json holds it: every top-level key is an attribute (``fits``
     the CGAL / PCL / polished fits, ``result`` the chosen one, ``analytic`` and ``agreement`` its comparison

@@ -39,13 +39,16 @@ bool has(const std::string& help, const std::string& flag) {
 TEST(CliSurface, EveryCommandsHelpHasTheSharedFlags) {
   const auto cmds = commands();
   const std::set<std::string> expected = {"run", "eval", "sweep", "compare", "merge", "cylinder",
-                                          "servo", "temporal", "temporal-trajectory", "validate", "report"};
+                                          "servo", "temporal", "temporal-trajectory", "validate", "report",
+                                          "singular-set"};
   ASSERT_EQ(std::set<std::string>(cmds.begin(), cmds.end()), expected);
   // Which commands write a directory, write one file, draw figures, take a scenario first.
-  const std::set<std::string> writes_dir = {"run", "sweep", "merge", "cylinder", "servo", "temporal", "validate"};
+  const std::set<std::string> writes_dir = {"run", "sweep", "merge", "cylinder", "servo", "temporal", "validate",
+                                            "singular-set"};
   const std::set<std::string> writes_file = {"eval", "temporal-trajectory"};
   const std::set<std::string> figures = {"run", "sweep", "merge", "cylinder", "servo", "temporal", "validate"};
-  const std::set<std::string> scenario_first = {"run", "sweep", "servo", "temporal", "temporal-trajectory", "validate"};
+  const std::set<std::string> scenario_first = {"run", "sweep", "servo", "temporal", "temporal-trajectory", "validate",
+                                                "singular-set"};
   const std::set<std::string> no_threads = {"compare", "temporal-trajectory", "report"};
   for (const auto& c : cmds) {
     SCOPED_TRACE(c);

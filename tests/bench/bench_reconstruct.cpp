@@ -4,7 +4,9 @@
 
 #include <filesystem>
 
+#include "vsing/reconstruct/isolated.h"
 #include "vsing/reconstruct/reconstruct.h"
+#include "vsing/reconstruct/singular_set.h"
 
 namespace {
 
@@ -89,5 +91,35 @@ void BM_ReconstructFromPoints(benchmark::State& st) {
   st.counters["nodes"] = static_cast<double>(r.box.size());
 }
 BENCHMARK(BM_ReconstructFromPoints)->Arg(32)->Arg(48)->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// The exact singular set of one four-point object (reconstruct/singular_set), over 64 random uniform objects
+/// in turn: the target is <= 10 ms per object.
+void BM_SingularSetFourPoints(benchmark::State& st) {
+  std::vector<Points3> objs;
+  for (int i = 0; i < 64; ++i) objs.push_back(study_object(1, i, "uniform"));
+  std::size_t k = 0, centres = 0, runs = 0;
+  for (auto _ : st) {
+    const SingularSet s = singular_set(objs[k++ % objs.size()]);
+    centres += s.centres.size();
+    ++runs;
+    benchmark::DoNotOptimize(s.centres.data());
+  }
+  st.counters["centres_per_object"] = static_cast<double>(centres) / static_cast<double>(runs);
+}
+BENCHMARK(BM_SingularSetFourPoints)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// Baseline: the numeric search it replaces for n >= 4 (grid local minima of σ_min/σ_max, BOBYQA polish) on
+/// a 32-cell automatic box, which sees only its box.
+void BM_SingularSetBaselineGridSearch(benchmark::State& st) {
+  const Points3 p = study_object(1, 0, "uniform");
+  AutoBoxOptions o;
+  o.cells = 32;
+  const SweepBox box = auto_box_any(p, o);
+  for (auto _ : st) {
+    const IsolatedReport r = find_isolated_singularities(p, box);
+    benchmark::DoNotOptimize(r.minima.data());
+  }
+}
+BENCHMARK(BM_SingularSetBaselineGridSearch)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -4,3 +4,5 @@ foreach(t signed_field singular_samples refine cylinder_fit reconstruct options 
 endforeach()
 vsing_add_test(test_rec_cmd_cylinder SOURCES test_cmd_cylinder.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_rec_cmd_cylinder vsing)
+vsing_add_test(test_rec_cmd_singular_set SOURCES test_cmd_singular_set.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_rec_cmd_singular_set vsing)

@@ -384,8 +384,9 @@ struct Elimination {
 
 Elimination eliminate(const std::array<Quadric, 4>& base, std::vector<std::string>& warnings, int& tries) {
   Elimination e;
-  // Coordinate-free facts first: rank of the monomial system and its consistency.
-  {
+  // Rank of the monomial system and its consistency (coordinate-free), computed only when a block is singular:
+  // with rank 4 and a consistent system some coordinate change makes the (y1², y2², y1y2, y1y3) block regular.
+  auto rank_failure = [&]() -> std::optional<Elimination> {
     std::vector<std::vector<Q>> A, Ab;
     for (const Quadric& q : base) {
       const auto row = monomial_row(q.A);
@@ -394,19 +395,22 @@ Elimination eliminate(const std::array<Quadric, 4>& base, std::vector<std::strin
       Ab.back().push_back(-q.c);
     }
     const int ra = exact_rank(A), rab = exact_rank(Ab);
+    Elimination f;
     if (ra < rab) {
-      e.ok = true;  // inconsistent linear system in m: no centre at all, real or complex
-      e.g = Poly{Q(1)};
-      e.gsf = e.g;
-      e.why = "the four cylinder equations are inconsistent as linear equations in the monomials";
-      return e;
+      f.ok = true;  // inconsistent linear system in m: no centre at all, real or complex
+      f.g = Poly{Q(1)};
+      f.gsf = f.g;
+      f.why = "the four cylinder equations are inconsistent as linear equations in the monomials";
+      return f;
     }
     if (ra < 4) {
-      e.why = "the four cylinder quadrics are linearly dependent (rank " + std::to_string(ra) +
+      f.why = "the four cylinder quadrics are linearly dependent (rank " + std::to_string(ra) +
               " < 4): the intersection may be a curve";
-      return e;
+      return f;
     }
-  }
+    return std::nullopt;
+  };
+  bool rank_checked = false;
   for (int k = 0; k < 12; ++k) {
     tries = k + 1;
     const QMat T = coordinate_change(k);
@@ -421,6 +425,10 @@ Elimination eliminate(const std::array<Quadric, 4>& base, std::vector<std::strin
       R[2][i] = -row[5];
     }
     if (!solve4(B, R)) {
+      if (!rank_checked) {
+        rank_checked = true;
+        if (auto f = rank_failure()) return *f;
+      }
       warnings.push_back("coordinate change " + std::to_string(k) + " not generic (singular monomial block)");
       continue;
     }
@@ -477,10 +485,10 @@ Elimination eliminate(const std::array<Quadric, 4>& base, std::vector<std::strin
     e.gsf = deg(g) >= 1 ? pdiv(g, pgcd(g, deriv(g))) : g;
     if (deg(e.gsf) >= 1) {
       const Sturm st(e.gsf);
-      const Q B = cauchy_bound(e.gsf);
-      const int vlo = st.changes(-B), v0 = st.changes(Q(0)), vhi = st.changes(B);
-      isolate(e.gsf, st, -B, Q(0), vlo, v0, e.roots);
-      isolate(e.gsf, st, Q(0), B, v0, vhi, e.roots);
+      const Q bound = cauchy_bound(e.gsf);
+      const int vlo = st.changes(-bound), v0 = st.changes(Q(0)), vhi = st.changes(bound);
+      isolate(e.gsf, st, -bound, Q(0), vlo, v0, e.roots);
+      isolate(e.gsf, st, Q(0), bound, v0, vhi, e.roots);
     }
     return e;
   }

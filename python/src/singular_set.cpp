@@ -1,0 +1,24 @@
+// Binding of vsing/reconstruct/singular_set: every real singular camera centre of n points, exact and
+// certified, as the JSON `vsing singular-set` writes (singular_set.json).
+#include "common.h"
+#include "vsing/reconstruct/singular_set.h"
+
+namespace vsing::py {
+namespace {
+
+py::object singular_set(const py::object& points) {
+  const Points3 pts = points_arg(points);
+  if (pts.size() < 3) throw ArgumentError("points: need at least three points, got " + std::to_string(pts.size()));
+  nlohmann::json j;
+  {
+    py::gil_scoped_release nogil;
+    j = reconstruct::to_json(reconstruct::singular_set(pts));
+  }
+  return from_json(j);
+}
+
+}  // namespace
+
+void bind_singular_set(py::module_& m) { m.def("singular_set", &singular_set, py::arg("points")); }
+
+}  // namespace vsing::py

@@ -1,0 +1,101 @@
+# vsing.singular_set against an independent numpy implementation of the stacked L (σ_min by numpy's SVD at
+# the centres and on a dense grid around them) and the published IJCV 2021 scene 2.
+import numpy as np
+import pytest
+
+import vsing
+
+SCENE1 = np.array([[0, 0, 0], [1, 0, 0], [0.6, 0.4, 0], [0.3, 0.9, 0.3]], dtype=float)
+SCENE2 = np.array([[0, 0, 0], [1, 0, 0], [0.7, 0.3, 0], [0.3, 0.8, 0.3]], dtype=float)
+
+
+def look_at(c, target):
+    z = target - c
+    z /= np.linalg.norm(z)
+    x = np.cross(z, [0.0, 0.0, 1.0]) if abs(z[2]) < 0.999 else np.cross(z, [1.0, 0.0, 0.0])
+    x /= np.linalg.norm(x)
+    y = np.cross(z, x)
+    return np.column_stack([x, y, z])
+
+
+def sigma(points, c):
+    """(σ_min, σ_max) of the 2n × 6 L of eq. (4), look-at the centroid; numpy only."""
+    R = look_at(c, points.mean(axis=0))
+    rows = []
+    for p in points:
+        X, Y, Z = R.T @ (p - c)
+        x, y = X / Z, Y / Z
+        rows.append([-1 / Z, 0, x / Z, x * y, -(1 + x * x), y])
+        rows.append([0, -1 / Z, y / Z, 1 + y * y, -x * y, -x])
+    s = np.linalg.svd(np.array(rows), compute_uv=False)
+    return s[-1], s[0]
+
+
+def test_published_scene_two_and_numpy_sigma():
+    s = vsing.singular_set(SCENE2)
+    assert s.kind == "points" and s.certified, s.certificate
+    assert len(s) == 2  # the sympy Gröbner reference (data/singular_set/ijcv_reference_centres.csv)
+    # Pascual-Escudero et al., IJCV 2021, config.yaml scene 2, printed with 10 digits.
+    d = np.linalg.norm(s.positions - [1.019461993, -0.3419832309, 2.546854000], axis=1)
+    assert d.min() <= 1e-8
+    for c in s.positions:
+        assert sigma(SCENE2, c)[0] <= 1e-10
+    # pairs C, 2O − C
+    np.testing.assert_allclose(s.positions + s.positions[s.pair], 2 * s.sphere_centre, atol=1e-12)
+    np.testing.assert_allclose(s.mirror, s.positions[s.pair], atol=1e-12)
+
+
+def test_no_grid_minimum_is_missed():
+    # numpy grid of σ_min/σ_max (41³ over [-1.5, 2.5]³, every point well in front), batched SVDs: each local
+    # minimum below 1e-2 lies within two grid steps of a returned centre (the ratio vanishes only there).
+    s = vsing.singular_set(SCENE1)
+    n = 41
+    g = np.linspace(-1.5, 2.5, n)
+    h = g[1] - g[0]
+    C = np.stack(np.meshgrid(g, g, g, indexing="ij"), axis=-1).reshape(-1, 3)
+    m = SCENE1.mean(axis=0)
+    z = m - C
+    dist = np.linalg.norm(z, axis=1)
+    ok = dist > 1e-9
+    z[ok] /= dist[ok, None]
+    up = np.where(np.abs(z[:, 2:3]) < 0.999, [[0.0, 0.0, 1.0]], [[1.0, 0.0, 0.0]])
+    x = np.cross(z, up)
+    x /= np.linalg.norm(x, axis=1)[:, None]
+    y = np.cross(z, x)
+    P = SCENE1[None, :, :] - C[:, None, :]            # (N, 4, 3)
+    X, Y, Z = (np.einsum("npk,nk->np", P, a) for a in (x, y, z))
+    front = ok & (Z.min(axis=1) >= 0.05 * dist)
+    Zs = np.where(front[:, None], Z, 1.0)
+    u, v = X / Zs, Y / Zs
+    L = np.zeros((len(C), 8, 6))
+    L[:, 0::2, 0] = -1 / Zs
+    L[:, 0::2, 2] = u / Zs
+    L[:, 0::2, 3] = u * v
+    L[:, 0::2, 4] = -(1 + u * u)
+    L[:, 0::2, 5] = v
+    L[:, 1::2, 1] = -1 / Zs
+    L[:, 1::2, 2] = v / Zs
+    L[:, 1::2, 3] = 1 + v * v
+    L[:, 1::2, 4] = -u * v
+    L[:, 1::2, 5] = -u
+    sv = np.linalg.svd(L, compute_uv=False)
+    V = np.where(front, sv[:, -1] / sv[:, 0], np.inf).reshape(n, n, n)
+    found = 0
+    for i, j, k in zip(*np.nonzero(V < 1e-2)):
+        if 0 < i < n - 1 and 0 < j < n - 1 and 0 < k < n - 1 and V[i, j, k] <= V[i - 1:i + 2, j - 1:j + 2, k - 1:k + 2].min():
+            c = np.array([g[i], g[j], g[k]])
+            assert np.linalg.norm(s.positions - c, axis=1).min() <= 2 * h, c
+            found += 1
+    assert found >= 1
+
+
+def test_three_points_and_degenerate_inputs():
+    s = vsing.singular_set(SCENE1[:3])
+    assert s.kind == "cylinder" and len(s) == 0
+    # closed form: circumradius of (0,0,0), (1,0,0), (0.6,0.4,0) = abc / (4A)
+    a, b, c = 1.0, np.hypot(0.6, 0.4), np.hypot(0.4, 0.4)
+    assert s.cylinder["radius"] == pytest.approx(a * b * c / (4 * 0.5 * 0.4), rel=1e-14)
+    with pytest.raises(ValueError, match="collinear"):
+        vsing.singular_set([[0, 0, 0], [1, 0, 0], [2, 0, 0], [0, 1, 1]])
+    sq = vsing.singular_set([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]])
+    assert sq.kind == "none" and sq.degeneracy == "concyclic" and not sq.certified

@@ -1,0 +1,75 @@
+// End to end: `vsing singular-set` on a points CSV (the IJCV 2021 scene 1), a random study (same bytes with 1
+// and 2 threads), and bad input (one message per mistake, nothing written).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "support/run_command.h"
+
+namespace vsing::test {
+namespace {
+
+nlohmann::json read_json(const std::filesystem::path& p) { return nlohmann::json::parse(slurp(p)); }
+
+TEST(CmdSingularSet, PublishedSceneOne) {
+  TempDir tmp;
+  write_text(tmp / "p.csv", "X,Y,Z\n0,0,0\n1,0,0\n0.6,0.4,0\n0.3,0.9,0.3\n");
+  const auto r = run_vsing("singular-set --points '" + (tmp / "p.csv").string() + "' -o '" + (tmp / "out").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"centres.csv", "centres.ply", "singular_set.json", "manifest.json"})
+    EXPECT_TRUE(std::filesystem::exists(tmp / "out" / f)) << f;
+  const auto j = read_json(tmp / "out" / "singular_set.json");
+  EXPECT_TRUE(j["certified"].get<bool>());
+  ASSERT_EQ(j["count"].get<int>(), 2);  // sympy Gröbner reference, data/singular_set/ijcv_reference_centres.csv
+  // Published centre (Pascual-Escudero et al., IJCV 2021, config.yaml scene 1), 10 digits.
+  const auto& c = j["centres"][1]["position"];
+  EXPECT_NEAR(c[0].get<double>(), 1.009595331, 1e-8);
+  EXPECT_NEAR(c[1].get<double>(), -0.08231952894, 1e-8);
+  EXPECT_NEAR(c[2].get<double>(), 2.504038525, 1e-8);
+  EXPECT_LE(j["largest_sigma_min"].get<double>(), 1e-10);
+  const std::string csv = slurp(tmp / "out" / "centres.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);  // header + 2 centres
+  EXPECT_NE(r.out.find("2 real singular centre(s)"), std::string::npos) << r.out;
+}
+
+TEST(CmdSingularSet, RandomStudyIsDeterministicAcrossThreads) {
+  TempDir tmp;
+  const auto a = run_vsing("singular-set --random 40 --seed 3 --threads 1 -o '" + (tmp / "a").string() + "'");
+  const auto b = run_vsing("singular-set --random 40 --seed 3 --threads 2 --distribution uniform -o '" + (tmp / "b").string() + "'");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_EQ(slurp(tmp / "a" / "objects.csv"), slurp(tmp / "b" / "objects.csv"));
+  EXPECT_EQ(slurp(tmp / "a" / "study.json"), slurp(tmp / "b" / "study.json"));
+  const auto j = read_json(tmp / "a" / "study.json");
+  int total = 0;
+  for (auto& [k, v] : j["centres_histogram"].items()) {
+    const int n = std::stoi(k);
+    EXPECT_TRUE(n == 2 || n == 4 || n == 6) << k;  // IJCV 2021: 2 to 6 real centres
+    total += v.get<int>();
+  }
+  EXPECT_EQ(total, 40);
+  EXPECT_EQ(j["certified"].get<int>(), 40);
+}
+
+TEST(CmdSingularSet, BadInputIsNamedAndWritesNothing) {
+  TempDir tmp;
+  write_text(tmp / "col.csv", "X,Y,Z\n0,0,0\n1,0,0\n2,0,0\n0,1,1\n");
+  write_text(tmp / "bad.csv", "X,Y,Z\n0,0,0\n1,x,0\n0,1,0\n");
+  const std::string out = (tmp / "out").string();
+  auto r = run_vsing("singular-set --points '" + (tmp / "col.csv").string() + "' -o '" + out + "'");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("points 1, 2, 3 are collinear"), std::string::npos) << r.err;
+  r = run_vsing("singular-set --points '" + (tmp / "bad.csv").string() + "' -o '" + out + "'");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(":3"), std::string::npos) << r.err;  // the line of the bad cell
+  r = run_vsing("singular-set -o '" + out + "'");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("expected exactly one of SCENARIO, --points"), std::string::npos) << r.err;
+  r = run_vsing("singular-set --random 5 --distribution cauchy -o '" + out + "'");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("--distribution"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+}  // namespace
+}  // namespace vsing::test
