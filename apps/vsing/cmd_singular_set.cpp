@@ -91,18 +91,20 @@ void run_study(const SingularSetOptions& o) {
   check_output_dir(dir);
   ThreadLimit limit(o.threads);
   const rec::SingularSetStudy st = rec::singular_set_study(o.random, static_cast<std::uint64_t>(o.seed), o.distribution);
-  std::vector<double> t;
-  for (const auto& r : st.rows) t.push_back(r.seconds);
+  std::vector<double> t, cpu;
+  for (const auto& r : st.rows) t.push_back(r.seconds), cpu.push_back(r.cpu_seconds);
   std::sort(t.begin(), t.end());
+  std::sort(cpu.begin(), cpu.end());
   auto q = [&](double f) { return t.empty() ? 0.0 : t[std::min(t.size() - 1, static_cast<std::size_t>(f * static_cast<double>(t.size())))]; };
   ensure_writable_dir(dir);
   Manifest manifest("singular-set");
   std::ostringstream csv;
   csv.precision(17);
-  csv << "object,centres,admissible,certified,largest_sigma_min\n";
+  csv << "object,centres,admissible,certified,largest_sigma_min,largest_sigma_ratio\n";
   for (std::size_t i = 0; i < st.rows.size(); ++i) {
     const auto& r = st.rows[i];
-    csv << i << ',' << r.centres << ',' << r.admissible << ',' << (r.certified ? 1 : 0) << ',' << r.largest_sigma_min << '\n';
+    csv << i << ',' << r.centres << ',' << r.admissible << ',' << (r.certified ? 1 : 0) << ',' << r.largest_sigma_min << ','
+        << r.largest_sigma_ratio << '\n';
   }
   write_file_atomic(dir / "objects.csv", csv.str());
   manifest.add_output("objects.csv", "csv", "per random object: centre count, admissible count, certified, largest sigma_min (centres -1: degenerate draw)");
@@ -117,19 +119,27 @@ void run_study(const SingularSetOptions& o) {
   j["admissible_histogram"] = ha;
   j["certified"] = st.certified;
   j["largest_sigma_min"] = st.largest_sigma_min;
+  j["largest_sigma_ratio"] = st.largest_sigma_ratio;
   write_json_atomic(dir / "study.json", j);
   manifest.add_output("study.json", "json", "histograms of centre counts and admissible counts (deterministic for a seed)");
   double sum = 0;
   for (double x : t) sum += x;
   manifest.json()["per_object_seconds"] = {{"median", q(0.5)}, {"p99", q(0.99)}, {"max", t.empty() ? 0.0 : t.back()},
                                            {"mean", t.empty() ? 0.0 : sum / static_cast<double>(t.size())}};
+  double csum = 0;
+  for (double x : cpu) csum += x;
+  manifest.json()["per_object_cpu_seconds"] = {
+      {"median", cpu.empty() ? 0.0 : cpu[cpu.size() / 2]},
+      {"max", cpu.empty() ? 0.0 : cpu.back()},
+      {"mean", cpu.empty() ? 0.0 : csum / static_cast<double>(cpu.size())}};
   manifest.set_timing("study", st.wall_seconds);
   manifest.json()["options"] = o.options;
   manifest.write(dir / "manifest.json");
   std::cout << "vsing singular-set: " << o.random << " random objects (" << o.distribution << ", seed " << o.seed
             << "): centres " << h.dump() << ", admissible " << ha.dump() << ", " << st.certified
-            << " certified, largest sigma_min " << st.largest_sigma_min << ", median " << q(0.5) * 1e3
-            << " ms per object, " << st.wall_seconds << " s wall\nresults in "
+            << " certified, largest sigma_min " << st.largest_sigma_min << " (sigma_min/sigma_max "
+            << st.largest_sigma_ratio << "), median " << q(0.5) * 1e3 << " ms wall, "
+            << (cpu.empty() ? 0.0 : cpu[cpu.size() / 2]) * 1e3 << " ms CPU per object, " << st.wall_seconds << " s wall\nresults in "
             << std::filesystem::absolute(dir).lexically_normal().string() << "\n";
 }
 

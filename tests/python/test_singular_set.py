@@ -41,7 +41,7 @@ def test_published_scene_two_and_numpy_sigma():
     for c in s.positions:
         assert sigma(SCENE2, c)[0] <= 1e-10
     # pairs C, 2O − C
-    np.testing.assert_allclose(s.positions + s.positions[s.pair], 2 * s.sphere_centre, atol=1e-12)
+    np.testing.assert_allclose(s.positions + s.positions[s.pair], np.tile(2 * s.sphere_centre, (len(s), 1)), atol=1e-12)
     np.testing.assert_allclose(s.mirror, s.positions[s.pair], atol=1e-12)
 
 
@@ -80,13 +80,29 @@ def test_no_grid_minimum_is_missed():
     L[:, 1::2, 5] = -u
     sv = np.linalg.svd(L, compute_uv=False)
     V = np.where(front, sv[:, -1] / sv[:, 0], np.inf).reshape(n, n, n)
-    found = 0
+    # Refine every grid local minimum below 1e-2 with scipy's Nelder–Mead (an independent local search): the
+    # ones that reach a singular point (ratio < 1e-9) must be returned centres; others are regular minima.
+    from scipy.optimize import minimize
+
+    def ratio(c):
+        c = np.asarray(c, dtype=float)
+        if np.min((SCENE1 - c) @ look_at(c, m)[:, 2]) < 0.05 * np.linalg.norm(c - m):
+            return 1.0
+        lo, hi = sigma(SCENE1, c)
+        return lo / hi
+
+    singular = 0
     for i, j, k in zip(*np.nonzero(V < 1e-2)):
         if 0 < i < n - 1 and 0 < j < n - 1 and 0 < k < n - 1 and V[i, j, k] <= V[i - 1:i + 2, j - 1:j + 2, k - 1:k + 2].min():
-            c = np.array([g[i], g[j], g[k]])
-            assert np.linalg.norm(s.positions - c, axis=1).min() <= 2 * h, c
-            found += 1
-    assert found >= 1
+            r = minimize(ratio, [g[i], g[j], g[k]], method="Nelder-Mead",
+                         options={"xatol": 1e-11, "fatol": 1e-16, "maxfev": 1000})
+            # (the singular minima converge in ~370 evaluations; the regular ones, on the edge of the
+            # points-in-front region, stay above 1e-4: 1000 evaluations separate them by 10 decades)
+            if r.fun < 1e-9:
+                assert np.linalg.norm(s.positions - r.x, axis=1).min() <= 1e-6, r.x
+                singular += 1
+    # and every returned centre (both are in the grid, every point in front) is such a refined minimum
+    assert singular >= len(s)
 
 
 def test_three_points_and_degenerate_inputs():

@@ -132,6 +132,7 @@ TEST(SingularSet, RandomObjectsSingularCentresAndSymmetry) {
     for (const SingularCentre& c : s.centres) {
       if (c.coincides_with_point < 0 && std::isfinite(c.sigma_min)) {
         EXPECT_LE(c.sigma_min, 1e-10) << trial;
+        EXPECT_LE(c.sigma_ratio, 1e-14) << trial;  // scale-free: ε·cond of the root ≈ 1e-16 here
       }
       EXPECT_LE(c.residual, 1e-12 * scale) << trial;
     }
@@ -159,16 +160,16 @@ TEST(SingularSet, RankDropDoesNotDependOnTheOrientation) {
 }
 
 TEST(SingularSet, NoMissedCentreOnADenseGrid) {
-  // An independent search: local minima of σ_min/σ_max on a 37³ grid of camera centres, refined by BOBYQA
+  // An independent search: local minima of σ_min/σ_max on a 49³ grid of camera centres, refined by BOBYQA
   // (find_isolated_singularities). Every singular grid minimum must be a returned centre, and every returned
   // centre in the box with every point well in front must be found by the grid.
   for (const Points3& p : {ijcv_scene(0.6, 0.4, 0.3, 0.9, 0.3), ijcv_scene(0.5, 0.3, 0.9, 0.9, 0.3)}) {
     const SingularSet s = singular_set(p);
     SweepBox box;
     box.origin = Vec3(-1.5, -1.5, -1.5);
-    box.n = Eigen::Vector3i::Constant(37);
-    box.step = Vec3::Constant(5.0 / 36);
-    const IsolatedReport rep = find_isolated_singularities(p, box, 1e-7, 24);
+    box.n = Eigen::Vector3i::Constant(49);
+    box.step = Vec3::Constant(5.0 / 48);  // 37³ (step 0.14) leaves the centre next to the points 0.19 away
+    const IsolatedReport rep = find_isolated_singularities(p, box, 1e-7, 40);
     int matched = 0;
     for (const SingularCandidate& m : rep.minima) {
       if (!m.singular) continue;

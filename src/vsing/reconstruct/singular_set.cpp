@@ -13,6 +13,7 @@
 #include "vsing/reconstruct/singular_set.h"
 
 #include <gmpxx.h>
+#include <time.h>
 #include <tbb/parallel_for.h>
 
 #include <Eigen/Dense>
@@ -35,6 +36,13 @@ double SingularSet::largest_sigma_min() const {
   double m = 0;
   for (const SingularCentre& c : centres)
     if (std::isfinite(c.sigma_min)) m = std::max(m, c.sigma_min);
+  return m;
+}
+
+double SingularSet::largest_sigma_ratio() const {
+  double m = 0;
+  for (const SingularCentre& c : centres)
+    if (std::isfinite(c.sigma_ratio)) m = std::max(m, c.sigma_ratio);
   return m;
 }
 
@@ -927,6 +935,7 @@ nlohmann::json to_json(const SingularSet& s) {
   }
   j["admissible_count"] = adm;
   j["largest_sigma_min"] = s.largest_sigma_min();
+  j["largest_sigma_ratio"] = s.largest_sigma_ratio();
   j["centres"] = cs;
   return j;
 }
@@ -975,16 +984,21 @@ SingularSetStudy singular_set_study(int objects, std::uint64_t seed, const std::
     const Points3 p = study_object(seed, i, distribution);
     SingularSetStudyRow& r = st.rows[static_cast<std::size_t>(i)];
     const auto a = std::chrono::steady_clock::now();
+    timespec c0{}, c1{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
     try {
       const SingularSet s = singular_set(p);
       r.centres = static_cast<int>(s.centres.size());
       for (const SingularCentre& c : s.centres) r.admissible += c.admissible;
       r.certified = s.certified;
       r.largest_sigma_min = s.largest_sigma_min();
+      r.largest_sigma_ratio = s.largest_sigma_ratio();
     } catch (const GeometryError&) {
       r.centres = -1;  // a degenerate draw (probability zero): counted apart
     }
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
+    r.cpu_seconds = static_cast<double>(c1.tv_sec - c0.tv_sec) + 1e-9 * static_cast<double>(c1.tv_nsec - c0.tv_nsec);
   });
   st.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (const SingularSetStudyRow& r : st.rows) {
@@ -992,6 +1006,7 @@ SingularSetStudy singular_set_study(int objects, std::uint64_t seed, const std::
     if (r.centres >= 0) ++st.admissible_histogram[r.admissible];
     st.certified += r.certified;
     st.largest_sigma_min = std::max(st.largest_sigma_min, r.largest_sigma_min);
+    st.largest_sigma_ratio = std::max(st.largest_sigma_ratio, r.largest_sigma_ratio);
   }
   return st;
 }

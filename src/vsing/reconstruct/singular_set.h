@@ -51,6 +51,9 @@ struct SingularSet {
   std::vector<std::string> warnings;  ///< near-degeneracies within tolerance, non-generic projections retried
   int projection_tries = 0;           ///< random rational coordinate changes tried before one was generic
   double largest_sigma_min() const;
+  /// Largest σ_min/σ_max at a returned centre: scale-free (σ_min alone grows as a centre nears an object
+  /// point, where entries of L grow as 1/Z).
+  double largest_sigma_ratio() const;
 };
 
 struct SingularSetOptions {
@@ -86,7 +89,9 @@ struct SingularSetStudyRow {
   int centres = 0, admissible = 0;
   bool certified = false;
   double largest_sigma_min = 0;
-  double seconds = 0;  ///< time of singular_set() on this object (not part of the deterministic outputs)
+  double largest_sigma_ratio = 0;
+  double seconds = 0;      ///< wall time of singular_set() on this object (not part of the deterministic outputs)
+  double cpu_seconds = 0;  ///< its thread CPU time (what a loaded machine does not inflate)
 };
 struct SingularSetStudy {
   std::string distribution;
@@ -96,6 +101,7 @@ struct SingularSetStudy {
   std::map<int, int> admissible_histogram;    ///< admissible centre count → objects
   int certified = 0;
   double largest_sigma_min = 0;
+  double largest_sigma_ratio = 0;
   double wall_seconds = 0;
 };
 /// Throws GeometryError for an unknown distribution ("uniform" or "normal" expected).
