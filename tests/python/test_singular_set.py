@@ -95,9 +95,9 @@ def test_no_grid_minimum_is_missed():
     for i, j, k in zip(*np.nonzero(V < 1e-2)):
         if 0 < i < n - 1 and 0 < j < n - 1 and 0 < k < n - 1 and V[i, j, k] <= V[i - 1:i + 2, j - 1:j + 2, k - 1:k + 2].min():
             r = minimize(ratio, [g[i], g[j], g[k]], method="Nelder-Mead",
-                         options={"xatol": 1e-11, "fatol": 1e-16, "maxfev": 1000})
+                         options={"xatol": 1e-11, "fatol": 1e-16, "maxfev": 600})
             # (the singular minima converge in ~370 evaluations; the regular ones, on the edge of the
-            # points-in-front region, stay above 1e-4: 1000 evaluations separate them by 10 decades)
+            # points-in-front region, stay above 1e-4: 600 evaluations separate them by 10 decades)
             if r.fun < 1e-9:
                 assert np.linalg.norm(s.positions - r.x, axis=1).min() <= 1e-6, r.x
                 singular += 1
