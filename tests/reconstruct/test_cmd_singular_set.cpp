@@ -32,6 +32,18 @@ TEST(CmdSingularSet, PublishedSceneOne) {
   EXPECT_NE(r.out.find("2 real singular centre(s)"), std::string::npos) << r.out;
 }
 
+TEST(CmdSingularSet, BundledFourPointScenario) {
+  // data/scenarios/four_points.yaml holds scene 1 of the IJCV 2021 paper: the published centre is returned.
+  TempDir tmp;
+  const auto r = run_vsing("singular-set '" + std::string(VSING_TEST_DATA_DIR) + "/scenarios/four_points.yaml' -o '" +
+                           (tmp / "out").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = read_json(tmp / "out" / "singular_set.json");
+  ASSERT_EQ(j["count"].get<int>(), 2);
+  EXPECT_NEAR(j["centres"][1]["position"][2].get<double>(), 2.504038525, 1e-8);  // config.yaml, 10 digits
+  EXPECT_EQ(j["centres"][1]["pair"].get<int>(), 0);
+}
+
 TEST(CmdSingularSet, RandomStudyIsDeterministicAcrossThreads) {
   TempDir tmp;
   const auto a = run_vsing("singular-set --random 40 --seed 3 --threads 1 -o '" + (tmp / "a").string() + "'");
