@@ -134,6 +134,8 @@ def discover(root):
                     found["maps"].append((rel, name, os.path.join(d, f), os.path.join(d, data)))
         if "report.json" in fs and ("samples.csv" in fs or "cylinder_mesh.ply" in fs):
             found["cylinder"].append((rel, d))
+        elif "report.json" in fs:  # n >= 4 points: the exact singular set and the grid search's minima
+            found.setdefault("exact", []).append((rel, d))
         if "steps.csv" in fs and "scene.json" in fs:
             found["servo"].append((rel, d))
         if "runs.csv" in fs and "campaign.json" in fs:
@@ -409,6 +411,21 @@ def scene_section(page, found, scene_info, stride_note):
         data.append({"type": "mesh3d", "name": "reconstructed cylinder (%s)" % (rel or "."), "showlegend": True,
                      "x": page.A(v[:, 0]), "y": page.A(v[:, 1]), "z": page.A(v[:, 2]), "i": page.A(tri[:, 0]), "j": page.A(tri[:, 1]),
                      "k": page.A(tri[:, 2]), "color": "#1f77b4", "opacity": 0.25, "hoverinfo": "name"})
+    for rel, d in found.get("exact", []):
+        ex = (read_json(os.path.join(d, "report.json")) or {}).get("exact") or {}
+        cs = [c["position"] for c in ex.get("centres", [])]
+        if cs:
+            c = np.asarray(cs, float)
+            data.append({"type": "scatter3d", "mode": "markers", "name": "exact singular centres (%d, %s)" % (
+                len(c), "certified" if ex.get("certified") else "not certified"),
+                "x": page.A(c[:, 0]), "y": page.A(c[:, 1]), "z": page.A(c[:, 2]),
+                "marker": {"size": 7, "color": "#d62728", "symbol": "x"}})
+        missed = (ex.get("grid_cross_check") or {}).get("missed_by_grid") or []
+        if missed:
+            m = np.asarray(missed, float)
+            data.append({"type": "scatter3d", "mode": "markers", "name": "missed by the grid search (%d)" % len(m),
+                         "x": page.A(m[:, 0]), "y": page.A(m[:, 1]), "z": page.A(m[:, 2]),
+                         "marker": {"size": 10, "color": "#ff7f0e", "symbol": "circle-open"}})
     if len(points):
         p = np.asarray(points, float)
         data.append({"type": "scatter3d", "mode": "markers", "name": "object points", "x": page.A(p[:, 0]), "y": page.A(p[:, 1]),
