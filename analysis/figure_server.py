@@ -56,7 +56,10 @@ def run_job(modules, directory, job, plt, rc_defaults):
     except Exception as e:  # noqa: BLE001 -- reported to vsing, which names the script
         rc = 1
         err = "%s: %s" % (type(e).__name__, e)
-        traceback.print_exc(file=sys.stderr)
+        # A bad input file (vsing_files.InputError) is the user's one-line error; anything else is a bug
+        # of the script, whose traceback helps.
+        if type(e).__name__ != "InputError":
+            traceback.print_exc(file=sys.stderr)
     finally:
         # No state leaks from one job into the next: open figures and rc settings are reset.
         plt.close("all")

@@ -13,6 +13,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # vsing_files beside this script
+from vsing_files import open_input, save_figure  # noqa: E402
+
 CATEGORICAL = ("active_vision.metric", "active_vision.derivative", "active_vision.normalization",
                "visual.interaction")
 COMBINATION = "categorical values"
@@ -20,7 +23,7 @@ MAX_PANELS = 16
 
 
 def read_grid(path):
-    with open(path, newline="") as f:
+    with open_input(path, newline="") as f:
         reader = csv.reader(f)
         header = next(reader)
         rows = [dict(zip(header, r)) for r in reader]
@@ -111,7 +114,7 @@ def heat_maps(d, axes, rows, x_axis=None, y_axis=None):
         fig.suptitle(title + ", % of starts" + more, fontsize=9)
         fig.colorbar(im, ax=axs, shrink=0.8, label=key + " rate")
         name = "grid_%s.png" % key
-        fig.savefig(os.path.join(d, name), dpi=100)
+        save_figure(fig, os.path.join(d, name), dpi=100)
         plt.close(fig)
         written.append(name)
     return written

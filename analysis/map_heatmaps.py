@@ -8,17 +8,21 @@ The cylinder's trace is the zero set of rho(p)^2 - r^2 with p = origin + u e_u +
 it is evaluated on a fine grid from the summary's cylinder and plane (not from the sampled map).
 """
 import json
+import os
 import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import numpy as np  # 
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # vsing_files beside this script
+from vsing_files import open_input, save_figure  # noqa: E402noqa: E402
 
 
 def read_pcd(path):
-    with open(path, "rb") as f:
+    with open_input(path, "rb") as f:
         fields, n = None, None
         while True:
             line = f.readline().decode("ascii").strip()
@@ -48,7 +52,7 @@ def main(argv):
         sys.stderr.write(__doc__)
         return 2
     pcd, summary_path, prefix = argv
-    with open(summary_path) as fh:
+    with open_input(summary_path) as fh:
         s = json.load(fh)
     g = s["grid"]
     nu, nv = g["u"]["n"], g["v"]["n"]
@@ -91,7 +95,7 @@ def main(argv):
         ax.set_title(f"map '{s['map']}' ({g['shape']}): {name}")
         # fixed margins: tight_layout() would draw the figure once more just to measure it
         fig.subplots_adjust(left=0.1, right=0.96, bottom=0.1, top=0.93)
-        fig.savefig(f"{prefix}.heat_{tag}.png")
+        save_figure(fig, f"{prefix}.heat_{tag}.png")
         plt.close(fig)
         written += 1
     print(f"map_heatmaps: {written} pictures for {s['map']}", file=sys.stderr)

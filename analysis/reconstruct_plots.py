@@ -14,6 +14,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # vsing_files beside this script
+from vsing_files import open_input, save_figure  # noqa: E402
+
 
 def frame(axis):
     a = np.asarray(axis, float)
@@ -31,9 +34,10 @@ def main(argv):
         sys.stderr.write(__doc__)
         return 2
     d = argv[0]
-    with open(os.path.join(d, "report.json")) as fh:
+    with open_input(os.path.join(d, "report.json")) as fh:
         rep = json.load(fh)
-    data = np.genfromtxt(os.path.join(d, "samples.csv"), delimiter=",", names=True)
+    with open_input(os.path.join(d, "samples.csv")) as fh:
+        data = np.genfromtxt(fh, delimiter=",", names=True)
     data = np.atleast_1d(data)
     xyz = np.stack([data["x"], data["y"], data["z"]], axis=1) if data.size else np.zeros((0, 3))
     fit = rep["result"].get("cylinder")
@@ -71,7 +75,7 @@ def main(argv):
     ax.set_title(title, fontsize=9)
     ax.legend(loc="upper right", fontsize=7)
     fig.tight_layout()
-    fig.savefig(os.path.join(d, "cylinder_top.png"), dpi=110)
+    save_figure(fig, os.path.join(d, "cylinder_top.png"), dpi=110)
     plt.close(fig)
 
     fig = plt.figure(figsize=(6.4, 6))
@@ -91,7 +95,7 @@ def main(argv):
     ax3.set_zlabel("z")
     ax3.set_title("singular samples and the fitted cylinder", fontsize=9)
     fig.tight_layout()
-    fig.savefig(os.path.join(d, "cylinder_3d.png"), dpi=110)
+    save_figure(fig, os.path.join(d, "cylinder_3d.png"), dpi=110)
     plt.close(fig)
     return 0
 

@@ -27,6 +27,10 @@ import time
 
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # vsing_files beside this script
+from vsing_files import InputError, open_input, remove_output, write_atomic  # noqa: E402
+import vsing_files  # noqa: E402
+
 MAX_POINTS = 200000
 METRICS = [  # key, label, candidate fields (first present wins), transform
     ("sigma_min", "σ_min(L)", ["sigma_6", "sigma_min", "sigma_min_min"], "log"),
@@ -43,12 +47,15 @@ OUTCOME_COLOURS = {"desired": "#2ca02c", "other_solution": "#ff7f0e", "not_conve
 # --- reading -----------------------------------------------------------------------------------------------
 
 def read_json(path):
-    with open(path) as f:
-        return json.load(f)
+    with open_input(path) as f:
+        try:
+            return json.load(f)
+        except ValueError as e:
+            raise InputError("%s: not valid JSON (%s), expected the file vsing wrote" % (path, e)) from None
 
 
 def read_pcd(path):
-    with open(path, "rb") as f:
+    with open_input(path, "rb") as f:
         fields, n, types, sizes = None, None, None, None
         while True:
             raw = f.readline()
@@ -76,7 +83,7 @@ def read_pcd(path):
 
 
 def read_csv_columns(path):
-    with open(path, newline="") as f:
+    with open_input(path, newline="") as f:
         rows = list(csv.reader(f))
     if not rows:
         return {}, 0
@@ -93,7 +100,7 @@ def read_csv_columns(path):
 
 def read_ascii_ply_mesh(path):
     """Vertices and triangles of an ASCII PLY (the CGAL-written cylinder mesh); None for anything else."""
-    with open(path, "rb") as f:
+    with open_input(path, "rb") as f:
         if f.readline().strip() != b"ply":
             return None
         nv = nf = 0
@@ -586,7 +593,7 @@ def validate_section(page, found):
                  "peaks and minima; the pose-estimation check against the Cramér–Rao bound.")
     for rel, d in found["validate"]:
         camp = read_json(os.path.join(d, "campaign.json"))
-        with open(os.path.join(d, "runs.csv"), newline="") as f:
+        with open_input(os.path.join(d, "runs.csv"), newline="") as f:
             runs = list(csv.DictReader(f))
         names = [c["name"] for c in camp.get("controllers", [])]
         if not runs or not names:
@@ -631,7 +638,7 @@ def validate_section(page, found):
                   "cylinder and the smallest σ_min(L) over the runs.", height=380)
         pc = os.path.join(d, "pose_check.csv")
         if os.path.exists(pc):
-            with open(pc, newline="") as f:
+            with open_input(pc, newline="") as f:
                 rows = list(csv.DictReader(f))
             if rows:
                 dist = np.maximum(np.abs([float(r["distance"]) for r in rows]), 1e-6)
@@ -701,6 +708,18 @@ def decimate(maps, max_points):
 
 
 def main(argv):
+    """The page of DIR; a file of DIR that is not what vsing writes is one InputError line naming it."""
+    vsing_files.last_input = None
+    try:
+        return make_page(argv)
+    except InputError:
+        raise
+    except (KeyError, ValueError, TypeError, IndexError, AttributeError, OverflowError) as e:
+        where = vsing_files.last_input or (argv[0] if argv else "report")
+        raise InputError("%s: unexpected content (%s: %s), expected the file vsing wrote" % (where, type(e).__name__, e)) from None
+
+
+def make_page(argv):
     args = list(argv)
     out, max_points = None, MAX_POINTS
     allow_empty = "--allow-empty" in args
@@ -725,11 +744,11 @@ def main(argv):
         sys.stderr.write("report_html.py: %s: expected a vsing output directory\n" % root)
         return 1
     out = out or os.path.join(root, "report.html")
+    vsing_files.check_output(out)  # before any work: a link at report.html is refused, not replaced
     try:
         import plotly.offline
     except ImportError:
-        if os.path.exists(out):
-            os.remove(out)  # a page of an earlier run would describe other results
+        remove_output(out)  # a page of an earlier run would describe other results (a link there: refused)
         sys.stderr.write("report_html.py: python3-plotly is not installed: report.html skipped\n")
         return 0
     t0 = time.perf_counter()
@@ -741,6 +760,8 @@ def main(argv):
     maps, planar = [], []
     for rel, name, sj, data_path in found["maps"]:
         s = read_json(sj)
+        if not isinstance(s, dict) or not isinstance(s.get("grid", {}), dict) or not isinstance(s.get("scene", {}), dict):
+            raise InputError("%s: expected the map summary vsing writes (an object with 'grid' and 'scene' objects)" % sj)
         if "grid" not in s:
             continue
         cols = read_pcd(data_path) if data_path.endswith(".pcd") else read_csv_columns(data_path)[0]
@@ -789,13 +810,14 @@ def main(argv):
              "<a href=\"report.md\">report.md</a>.</p>" % (html.escape(os.path.basename(os.path.abspath(root))),
                                                           (", scenario <b>%s</b>" % html.escape(str(name))) if summary else "")
     text = page.render("vsing report: %s" % name, header, plotly.offline.get_plotlyjs())
-    tmp = out + ".tmp-%d" % os.getpid()
-    with open(tmp, "w", encoding="utf-8") as f:
-        f.write(text)
-    os.replace(tmp, out)
+    write_atomic(out, text)  # through a vsing temporary; a link or FIFO at report.html is refused
     print("report_html: %s (%d plots, %.1f MB, %.1f s)" % (out, page.figures, len(text.encode()) / 1e6, time.perf_counter() - t0), file=sys.stderr)
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    try:
+        sys.exit(main(sys.argv[1:]))
+    except InputError as e:
+        sys.stderr.write("report_html.py: %s\n" % e)
+        sys.exit(1)

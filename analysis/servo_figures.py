@@ -15,11 +15,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # vsing_files beside this script
+from vsing_files import open_input, save_figure  # noqa: E402
+
 
 def load_csv(path):
-    with open(path) as f:
+    with open_input(path) as f:
         header = f.readline().strip().split(",")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+        data = np.loadtxt(f, delimiter=",", ndmin=2)
     return {h: data[:, i] for i, h in enumerate(header)}
 
 
@@ -27,7 +30,7 @@ def save(fig, d, name, right=0.97):
     # Fixed margins instead of tight_layout(): the figures have fixed sizes and labels, and tight_layout
     # draws each figure once more just to measure it (a third of the drawing time).
     fig.subplots_adjust(left=0.13, right=right, bottom=0.13, top=0.91)
-    fig.savefig(os.path.join(d, name + ".png"), dpi=110)
+    save_figure(fig, os.path.join(d, name + ".png"), dpi=110)
     plt.close(fig)
 
 
@@ -37,7 +40,7 @@ def main(argv):
         return 2
     d = argv[0]
     s = load_csv(os.path.join(d, "steps.csv"))
-    with open(os.path.join(d, "scene.json")) as f:
+    with open_input(os.path.join(d, "scene.json")) as f:
         sc = json.load(f)
     t = s["t"]
     pts = np.array(sc["points"])

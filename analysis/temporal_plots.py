@@ -11,6 +11,7 @@ Cylinder crossings are marked by vertical lines.
 import csv
 import json
 import math
+import os
 import sys
 
 import matplotlib
@@ -18,14 +19,17 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # vsing_files beside this script
+from vsing_files import open_input, save_figure  # noqa: E402
+
 
 def main(argv):
     if len(argv) != 3:
         sys.stderr.write(__doc__)
         return 2
-    with open(argv[0], newline="") as f:
+    with open_input(argv[0], newline="") as f:
         rows = list(csv.DictReader(f))
-    with open(argv[1]) as f:
+    with open_input(argv[1]) as f:
         summary = json.load(f)
     if not rows:
         sys.stderr.write("temporal_plots.py: empty CSV\n")
@@ -69,7 +73,7 @@ def main(argv):
         summary.get("sigma", float("nan")), len(summary.get("crossings", []))))
     # fixed margins: tight_layout() would draw the figure once more just to measure it
     fig.subplots_adjust(left=0.1, right=0.98, bottom=0.07, top=0.95, hspace=0.08)
-    fig.savefig(argv[2], dpi=110)
+    save_figure(fig, argv[2], dpi=110)
     plt.close(fig)
     return 0
 

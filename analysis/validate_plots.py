@@ -14,12 +14,15 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # vsing_files beside this script
+from vsing_files import open_input, save_figure  # noqa: E402
+
 COLOURS = {"desired": "tab:green", "other_solution": "tab:orange", "not_converged": "tab:gray",
            "behind_camera": "tab:red"}
 
 
 def read_csv(path):
-    with open(path, newline="") as f:
+    with open_input(path, newline="") as f:
         return list(csv.DictReader(f))
 
 
@@ -59,7 +62,7 @@ def outcomes_by_start(d, camp, runs):
     fig.suptitle("start positions (top view, x-y) by outcome", fontsize=10)
     # fixed margins: tight_layout() would draw the figure once more just to measure it
     fig.subplots_adjust(left=0.05, right=0.98, bottom=0.06, top=0.9, wspace=0.25, hspace=0.25)
-    fig.savefig(os.path.join(d, "outcomes_by_start.png"), dpi=110)
+    save_figure(fig, os.path.join(d, "outcomes_by_start.png"), dpi=110)
     plt.close(fig)
 
 
@@ -86,7 +89,7 @@ def distributions(d, camp, runs):
     axes[0].legend(fontsize=6)
     # fixed margins: tight_layout() would draw the figure once more just to measure it
     fig.subplots_adjust(left=0.04, right=0.99, bottom=0.16, top=0.95, wspace=0.2)
-    fig.savefig(os.path.join(d, "distributions.png"), dpi=110)
+    save_figure(fig, os.path.join(d, "distributions.png"), dpi=110)
     plt.close(fig)
 
 
@@ -113,7 +116,7 @@ def pose_check(d):
     ax.set_title("pose estimation vs the Cramer-Rao bound", fontsize=9)
     # fixed margins: tight_layout() would draw the figure once more just to measure it
     fig.subplots_adjust(left=0.14, right=0.97, bottom=0.13, top=0.91)
-    fig.savefig(os.path.join(d, "pose_check.png"), dpi=110)
+    save_figure(fig, os.path.join(d, "pose_check.png"), dpi=110)
     plt.close(fig)
 
 
@@ -122,7 +125,7 @@ def main(argv):
         sys.stderr.write(__doc__ + "\n")
         return 2
     d = argv[0]
-    with open(os.path.join(d, "campaign.json")) as f:
+    with open_input(os.path.join(d, "campaign.json")) as f:
         camp = json.load(f)
     runs = read_csv(os.path.join(d, "runs.csv"))
     outcomes_by_start(d, camp, runs)
