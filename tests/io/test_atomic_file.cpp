@@ -6,7 +6,10 @@
 #include <unistd.h>
 
 #include "support/run_command.h"
+#include <functional>
+
 #include "vsing/core/types.h"
+#include "vsing/io/input_error.h"
 
 using namespace vsing;
 
@@ -74,16 +77,115 @@ TEST(AtomicFile, OutputDirectoryMustBeADirectory) {
   EXPECT_FALSE(std::filesystem::exists(d / "absent"));
 }
 
-// Temporaries of processes that no longer exist go; those of a live process (this one) and other files stay.
-TEST(AtomicFile, RemovesOnlyStaleTemporaries) {
+// Temporaries vsing named (".vsing-tmp-<name>-<pid>-<nonce>") of processes that no longer exist go; those
+// of a live process (the parent of this one), a user's own "*.tmp-<N>" files and other files stay.
+TEST(AtomicFile, RemovesOnlyItsOwnStaleTemporaries) {
   test::TempDir d;
-  const std::string live = "a.csv.tmp-" + std::to_string(::getppid());
-  for (const std::string f : {"a.csv.tmp-99999999", "b.pcd.tmp-99999998", "keep.csv", "notes.tmp-x", "c.tmp-123abc"})
-    test::write_text(d / f, "x");
+  const std::string nonce = "0123456789abcdef";
+  const std::string live = ".vsing-tmp-a.csv-" + std::to_string(::getppid()) + "-" + nonce;
+  const std::vector<std::string> stale = {".vsing-tmp-a.csv-99999999-" + nonce, ".vsing-tmp-b-c.pcd-99999998-fedcba9876543210"};
+  const std::vector<std::string> keep = {
+      "keep.csv", "notes.tmp-x", "c.tmp-123abc",
+      "thesis.tex.tmp-4242",                        // the old pattern: a user's file, whatever its number
+      "a.csv.tmp-99999999",                         // the old pattern with a pid that runs nowhere
+      ".vsing-tmp-a.csv-99999999-0123456789ABCDEF",  // not our nonce's digits
+      ".vsing-tmp-a.csv-99999999-0123",             // nonce too short
+      ".vsing-tmp--99999999-" + nonce,              // no target name
+      ".vsing-tmp-a.csv-x99-" + nonce};
+  for (const auto& f : stale) test::write_text(d / f, "x");
+  for (const auto& f : keep) test::write_text(d / f, "x");
   test::write_text(d / live, "x");
+  test::write_text(d / "target", "t");
+  std::filesystem::create_symlink(d / "target", d / (".vsing-tmp-l-99999997-" + nonce));  // a link: not ours
   EXPECT_EQ(remove_stale_temporaries(d.path), 2);
-  EXPECT_FALSE(std::filesystem::exists(d / "a.csv.tmp-99999999"));
-  EXPECT_FALSE(std::filesystem::exists(d / "b.pcd.tmp-99999998"));
-  for (const std::string& f : {live, std::string("keep.csv"), std::string("notes.tmp-x"), std::string("c.tmp-123abc")})
-    EXPECT_TRUE(std::filesystem::exists(d / f)) << f;
+  for (const auto& f : stale) EXPECT_FALSE(std::filesystem::exists(d / f)) << f;
+  for (const auto& f : keep) EXPECT_TRUE(std::filesystem::exists(d / f)) << f;
+  EXPECT_TRUE(std::filesystem::exists(d / live));
+  EXPECT_TRUE(std::filesystem::is_symlink(d / (".vsing-tmp-l-99999997-" + nonce)));
+}
+
+// The temporary of a write sits beside the target, carries its name and this pid, is fresh per call, and
+// stays within NAME_MAX (255 bytes) however long the target's name.
+TEST(AtomicFile, TemporaryNamesAreVsingsOwnAndFitNameMax) {
+  test::TempDir d;
+  const auto a = temporary_path_for(d / "slice.csv"), b = temporary_path_for(d / "slice.csv");
+  EXPECT_NE(a, b);
+  EXPECT_EQ(a.parent_path(), d.path);
+  const std::string pid = std::to_string(::getpid());
+  EXPECT_EQ(a.filename().string().rfind(".vsing-tmp-slice.csv-" + pid + "-", 0), 0u) << a;
+  EXPECT_EQ(a.filename().string().size(), std::string(".vsing-tmp-slice.csv-").size() + pid.size() + 1 + 16) << a;
+  const std::string longest(255, 'n');
+  EXPECT_EQ(temporary_path_for(d / longest).filename().string().size(), 255u);
+  write_file_atomic(d / longest, "x\n");
+  EXPECT_EQ(test::slurp(d / longest), "x\n");
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(d.path), std::filesystem::directory_iterator()), 1);
+}
+
+// A name over NAME_MAX is an InputError naming the path and the limit, not a raw filesystem_error.
+TEST(AtomicFile, OverlongNamesAreInputErrorsWithTheLimit) {
+  test::TempDir d;
+  const std::string name(256, 'n');
+  for (const auto& f : {std::function<void()>([&] { write_file_atomic(d / name, "x"); }),
+                        std::function<void()>([&] { check_output_dir(d / name); }),
+                        std::function<void()>([&] { ensure_writable_dir(d / name / "sub"); })}) {
+    try {
+      f();
+      ADD_FAILURE() << "an overlong name was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("256 bytes"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("at most 255 bytes per name (NAME_MAX)"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(check_path_lengths(std::string(5000, 'p')), InputError);  // PATH_MAX - 1 = 4095
+  EXPECT_NO_THROW(check_path_lengths(d / std::string(255, 'n')));
+  EXPECT_TRUE(std::filesystem::is_empty(d.path));
+}
+
+// "-o /" would make vsing replace and clean up files in the root directory.
+TEST(AtomicFile, TheRootDirectoryIsNoOutputDirectory) {
+  for (const char* dir : {"/", "//", "/.", "/tmp/.."}) {
+    SCOPED_TRACE(dir);
+    try {
+      check_output_dir(dir);
+      ADD_FAILURE() << "'/' accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("the root directory"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// A stale output is removed only when it is a regular file: a link planted at its name (pointing at a file
+// elsewhere) is refused and kept, as are directories and FIFOs.
+TEST(AtomicFile, RemovesOnlyRegularStaleOutputs) {
+  test::TempDir d;
+  test::write_text(d / "old.csv", "old");
+  EXPECT_TRUE(remove_output_file(d / "old.csv"));
+  EXPECT_FALSE(std::filesystem::exists(d / "old.csv"));
+  EXPECT_FALSE(remove_output_file(d / "absent.csv"));
+  test::write_text(d / "elsewhere", "keep\n");
+  std::filesystem::create_symlink(d / "elsewhere", d / "link.csv");
+  ASSERT_EQ(::mkfifo((d / "fifo.csv").c_str(), 0644), 0);
+  for (const char* f : {"link.csv", "fifo.csv"}) {
+    SCOPED_TRACE(f);
+    EXPECT_THROW(remove_output_file(d / f), Error);
+  }
+  EXPECT_TRUE(std::filesystem::is_symlink(d / "link.csv"));
+  EXPECT_EQ(test::slurp(d / "elsewhere"), "keep\n");
+}
+
+// A directory vsing names below the output directory (<map>.parts, blocks/) must not be a link: files
+// written there would land, and stay, elsewhere.
+TEST(AtomicFile, SubdirectoriesOfItsOwnMustNotBeLinks) {
+  test::TempDir d;
+  std::filesystem::create_directory(d / "other");
+  std::filesystem::create_directory_symlink(d / "other", d / "slice.parts");
+  try {
+    ensure_writable_subdir(d / "slice.parts");
+    ADD_FAILURE() << "a linked subdirectory was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("is a symbolic link"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(ensure_writable_subdir(d / "blocks"));
+  EXPECT_TRUE(std::filesystem::is_directory(d / "blocks"));
+  EXPECT_TRUE(std::filesystem::is_empty(d / "other"));
 }

@@ -16,12 +16,14 @@
 #include <unistd.h>
 
 #include "vsing/export/point_cloud.h"
+#include "vsing/io/atomic_file.h"
 #include "vsing/io/input_error.h"
 #include "vsing/io/input_file.h"
 
 namespace vsing {
 
 void write_pcd(const std::filesystem::path& file, const PointCloud& cloud, bool binary) {
+  check_output_file(file);  // PCL's writer is not an AtomicFile: the same rules, by hand
   pcl::PCLPointCloud2 pc;
   const std::size_t n = cloud.size(), nf = cloud.field_count();
   std::vector<std::string> names = {"x", "y", "z"};
@@ -45,14 +47,26 @@ void write_pcd(const std::filesystem::path& file, const PointCloud& cloud, bool 
     std::memcpy(dst, &cloud.xyz[3 * i], 12);
     if (nf) std::memcpy(dst + 12, &cloud.fields[nf * i], 4 * nf);
   }
-  const std::string tmp = file.string() + ".tmp-" + std::to_string(::getpid());
+  const std::string tmp = temporary_path_for(file).string();
   pcl::PCDWriter w;
   const int rc = w.write(tmp, pc, Eigen::Vector4f::Zero(), Eigen::Quaternionf::Identity(), binary);
+  std::error_code ec;
   if (rc != 0) {
-    std::filesystem::remove(tmp);
+    std::filesystem::remove(tmp, ec);
     throw Error("PCL could not write '" + file.string() + "'");
   }
-  std::filesystem::rename(tmp, file);
+  try {
+    check_output_file(file);  // something may have appeared there meanwhile
+  } catch (...) {
+    std::filesystem::remove(tmp, ec);
+    throw;
+  }
+  std::filesystem::rename(tmp, file, ec);
+  if (ec) {
+    const std::string why = ec.message();
+    std::filesystem::remove(tmp, ec);
+    throw Error("cannot rename the temporary of '" + file.string() + "' into place: " + why);
+  }
 }
 
 namespace {

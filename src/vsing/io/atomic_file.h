@@ -8,7 +8,7 @@
 
 namespace vsing {
 
-/// Writes to "<path>.tmp-<pid>" and renames it over `path` in commit(); the destructor removes an
+/// Writes to temporary_path_for(path) and renames it over `path` in commit(); the destructor removes an
 /// uncommitted temporary, so an interrupted or failed writer leaves no half-written file.
 /// The constructor refuses (vsing::Error) a target that check_output_file() refuses.
 class AtomicFile {
@@ -33,6 +33,28 @@ class AtomicFile {
 /// Writes `text` to `path` atomically.
 void write_file_atomic(const std::filesystem::path& path, const std::string& text);
 
+/// The temporary an atomic write of `target` uses, beside it: ".vsing-tmp-<target name>-<pid>-<nonce>"
+/// (the name cut to keep the whole within NAME_MAX; the nonce is 16 hex digits, fresh for each call). Only
+/// names of this form are ever removed as stale (remove_stale_temporaries).
+std::filesystem::path temporary_path_for(const std::filesystem::path& target);
+
+/// Throws InputError naming `path` when one of its names is longer than NAME_MAX (255 bytes) or the whole
+/// longer than PATH_MAX - 1 (4095): the system would refuse it with "File name too long".
+void check_path_lengths(const std::filesystem::path& path);
+
+/// Removes an output vsing is about to replace or that is stale (absent: nothing to do, returns false).
+/// Throws vsing::Error, removing nothing, unless it is a regular file check_output_file() accepts: a
+/// symbolic link, a directory, a FIFO or an input is never removed.
+bool remove_output_file(const std::filesystem::path& path);
+
+/// ensure_writable_dir() for a directory vsing names itself below the output directory (<map>.parts,
+/// blocks/, a stage's directory): it must also not be a symbolic link, so that no chunk, block or stage
+/// output is written into (and left in) a directory elsewhere.
+void ensure_writable_subdir(const std::filesystem::path& dir);
+/// The check of ensure_writable_subdir() without creating anything: `dir` is absent or a directory that is
+/// not a symbolic link.
+void check_output_subdir(const std::filesystem::path& dir);
+
 /// Throws vsing::Error unless `path` may be replaced by an output: it must be absent or a regular file
 /// (not a symbolic link, directory, FIFO, device or socket), and not a file registered with
 /// protect_input(). The rename of an atomic write would otherwise replace a device node or a link, or
@@ -47,13 +69,14 @@ void protect_input(const std::filesystem::path& path);
 /// the directory and the system's reason otherwise (an existing non-directory is refused, not replaced).
 void ensure_writable_dir(const std::filesystem::path& dir);
 
-/// Throws vsing::Error unless `dir` is absent or a directory (a symbolic link to one counts as one):
-/// the check of an output directory before any work, without creating it.
+/// Throws vsing::Error unless `dir` is absent or a directory (a symbolic link to one counts as one), and
+/// not the root directory "/": the check of an output directory before any work, without creating it.
 void check_output_dir(const std::filesystem::path& dir);
 
-/// Removes the temporaries "<name>.tmp-<pid>" that an interrupted writer (a killed process) left in
-/// `dir`, i.e. those whose process no longer runs on this machine. Returns how many were removed.
-/// Not for directories that processes on other machines write to (MPI ranks).
+/// Removes the temporaries that an interrupted vsing writer (a killed process) left in `dir`: only regular
+/// files named by temporary_path_for() (".vsing-tmp-<name>-<pid>-<16 hex digits>"), owned by this user,
+/// whose process no longer runs on this machine. Nothing else is touched (a user's "notes.tmp-4242" stays).
+/// Returns how many were removed. Not for directories that processes on other machines write to (MPI ranks).
 int remove_stale_temporaries(const std::filesystem::path& dir);
 
 }  // namespace vsing

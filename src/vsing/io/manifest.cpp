@@ -7,6 +7,10 @@
 
 #include "vsing/core/eigen6.h"
 #include "vsing/io/atomic_file.h"
+#include "vsing/io/input_error.h"
+#include "vsing/io/input_file.h"
+
+#include <sys/stat.h>
 
 #ifndef VSING_VERSION
 #define VSING_VERSION "0.1.0"
@@ -48,5 +52,77 @@ void write_json_atomic(const std::filesystem::path& file, const nlohmann::json& 
 }
 
 void Manifest::write(const std::filesystem::path& file) const { write_json_atomic(file, j_); }
+
+std::vector<ManifestEntry> manifest_outputs(const nlohmann::json& m, const std::string& file) {
+  if (!m.is_object()) throw InputError(file, 0, "", std::string("the manifest is a JSON ") + m.type_name() + ", expected an object");
+  std::vector<ManifestEntry> v;
+  if (!m.contains("outputs")) return v;
+  const nlohmann::json& o = m["outputs"];
+  if (!o.is_array()) throw InputError(file, 0, "outputs", std::string("found a ") + o.type_name() + ", expected a list of {path, kind, description}");
+  for (std::size_t i = 0; i < o.size(); ++i) {
+    const std::string at = "outputs[" + std::to_string(i) + "]";
+    const nlohmann::json& e = o[i];
+    if (!e.is_object()) throw InputError(file, 0, at, std::string("found a ") + e.type_name() + ", expected {path, kind, description}");
+    ManifestEntry me;
+    for (const auto& [key, dst] : {std::pair<const char*, std::string*>{"path", &me.path}, {"kind", &me.kind}, {"description", &me.description}}) {
+      if (!e.contains(key)) {
+        if (std::string(key) == "path") throw InputError(file, 0, at + ".path", "missing, expected the output's path");
+        continue;
+      }
+      if (!e[key].is_string()) throw InputError(file, 0, at + "." + key, std::string("found a ") + e[key].type_name() + ", expected a string");
+      *dst = e[key].get<std::string>();
+    }
+    const std::filesystem::path p(me.path);
+    bool inside = !me.path.empty() && p.is_relative();
+    for (const auto& part : p) inside = inside && part != "..";
+    if (!inside) throw InputError(file, 0, at + ".path", "found '" + me.path.substr(0, 80) + "', expected a relative path inside the directory");
+    v.push_back(std::move(me));
+  }
+  return v;
+}
+
+nlohmann::json read_manifest(const std::filesystem::path& file) {
+  const std::string text = read_input_file(file, std::uintmax_t(64) << 20);
+  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded()) throw InputError(file.string(), 0, "", "not valid JSON, expected a vsing manifest");
+  (void)manifest_outputs(j, file.string());
+  return j;
+}
+
+int retire_previous_outputs(const std::filesystem::path& dir) {
+  const std::filesystem::path file = dir / "manifest.json";
+  struct stat st {};
+  if (::lstat(file.c_str(), &st) != 0) return 0;
+  std::vector<ManifestEntry> old;
+  if (S_ISREG(st.st_mode)) {
+    try {
+      old = manifest_outputs(read_manifest(file), file.string());
+    } catch (const InputError&) {
+      old.clear();  // not a manifest vsing can read: it names nothing to remove
+    }
+  }
+  remove_output_file(file);  // a link or a FIFO at the manifest's name is refused here, before any write
+  int removed = 0;
+  for (const auto& e : old) {
+    // No link on the way below `dir`: a listed "maps/x.csv" with maps -> elsewhere is not followed.
+    std::filesystem::path p = dir;
+    bool plain = true;
+    const std::filesystem::path rel(e.path);
+    for (auto it = rel.begin(); it != rel.end() && plain; ++it) {
+      p /= *it;
+      struct stat s {};
+      if (::lstat(p.c_str(), &s) != 0) plain = false;  // gone already
+      else if (std::next(it) != rel.end() && !S_ISDIR(s.st_mode)) plain = false;
+      else if (std::next(it) == rel.end() && !S_ISREG(s.st_mode)) plain = false;
+    }
+    if (!plain || p == file) continue;
+    try {
+      removed += remove_output_file(p);
+    } catch (const Error&) {
+      // one of the command's inputs (cylinder --samples out/slice.pcd -o out): it stays
+    }
+  }
+  return removed;
+}
 
 }  // namespace vsing

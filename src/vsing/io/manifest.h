@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace vsing {
 
@@ -22,6 +23,27 @@ class Manifest {
  private:
   nlohmann::json j_;
 };
+
+/// The outputs a manifest lists: its "outputs" as (path, kind, description). Throws InputError naming `file`
+/// and the field ("outputs", "outputs[3].path") unless the manifest is a JSON object whose "outputs" (when
+/// present) is a list of objects with a string "path" (relative, inside the directory) and string "kind" /
+/// "description" when given.
+struct ManifestEntry {
+  std::string path, kind, description;
+};
+std::vector<ManifestEntry> manifest_outputs(const nlohmann::json& manifest, const std::string& file);
+
+/// Reads and checks a manifest (read_input_file: a regular file of at most 64 MB; JSON; manifest_outputs()).
+/// Throws InputError naming the file and what is wrong.
+nlohmann::json read_manifest(const std::filesystem::path& file);
+
+/// Before a command writes into `dir`: the previous manifest.json there is removed, then each output it
+/// listed that is still a regular file vsing may replace (check_output_file(): no link, no FIFO, none of the
+/// command's inputs), reached without a link below `dir`. What the run then writes is all its manifest
+/// lists, and nothing an earlier run wrote is left looking current (an interrupted run leaves no manifest).
+/// A manifest that is not vsing's (unreadable, not JSON, bad shape) removes nothing but itself. Returns the
+/// number of outputs removed.
+int retire_previous_outputs(const std::filesystem::path& dir);
 
 /// vsing's version string and the versions of the libraries compiled into the core.
 nlohmann::json build_versions();

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -20,7 +21,9 @@
 #include "vsing/io/thread_count.h"
 #include "vsing/map/map_spec_json.h"
 #include "vsing/map/sample.h"
+#include "vsing/map/sweep_chunk.h"
 #include "vsing/map/sweep_json.h"
+#include "vsing/io/checksum.h"
 
 namespace vsing::map {
 
@@ -28,7 +31,7 @@ namespace fs = std::filesystem;
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr const char* kPartsFormat = "vsing-map-parts 1";
+constexpr const char* kPartsFormat = "vsing-map-parts 2";  // 2: each chunk's stats carry its FNV-1a 64
 
 std::string chunk_stem(std::uint64_t c) {
   char buf[32];
@@ -45,61 +48,7 @@ nlohmann::json read_json(const fs::path& p) {
   }
 }
 
-double jnum(const nlohmann::json& j) { return j.is_null() ? kNaN : j.get<double>(); }
-nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
-// What a chunk's stats file holds, and their ordered combination.
-struct Stats {
-  std::uint64_t count = 0, valid = 0, singular = 0;
-  double min_sigma = kNaN;
-  std::uint64_t min_index = 0;
-  Vec3 min_pos = Vec3::Zero();
-  std::vector<double> fmin, fmax;
-
-  explicit Stats(std::size_t nf = 0) : fmin(nf, kNaN), fmax(nf, kNaN) {}
-  void add_field(std::size_t f, double v) {
-    if (!std::isfinite(v)) return;
-    if (!(v >= fmin[f])) fmin[f] = v;
-    if (!(v <= fmax[f])) fmax[f] = v;
-  }
-  // `o` covers later samples: ties keep the earlier one.
-  void merge(const Stats& o) {
-    count += o.count, valid += o.valid, singular += o.singular;
-    if (std::isfinite(o.min_sigma) && !(o.min_sigma >= min_sigma)) {
-      min_sigma = o.min_sigma, min_index = o.min_index, min_pos = o.min_pos;
-    }
-    for (std::size_t f = 0; f < fmin.size(); ++f) {
-      add_field(f, o.fmin[f]);
-      add_field(f, o.fmax[f]);
-    }
-  }
-  nlohmann::json to_json() const {
-    nlohmann::json a = nlohmann::json::array(), b = nlohmann::json::array();
-    for (std::size_t f = 0; f < fmin.size(); ++f) a.push_back(num(fmin[f])), b.push_back(num(fmax[f]));
-    return {{"count", count}, {"valid", valid}, {"singular", singular}, {"min_sigma_min", num(min_sigma)},
-            {"min_index", min_index}, {"min_position", {min_pos.x(), min_pos.y(), min_pos.z()}},
-            {"field_min", a}, {"field_max", b}};
-  }
-  // A damaged or foreign stats file is named, never trusted: its sizes decide what is read.
-  static Stats from_json(const nlohmann::json& j, std::size_t nf, const fs::path& file) {
-    try {
-      if (j.at("field_min").size() != nf || j.at("field_max").size() != nf || j.at("min_position").size() != 3)
-        throw Error("expected " + std::to_string(nf) + " field minima and maxima");
-      return parse(j);
-    } catch (const std::exception& e) {
-      throw Error("chunk stats '" + file.string() + "' are damaged (" + e.what() + "): remove it to recompute that chunk");
-    }
-  }
-  static Stats parse(const nlohmann::json& j) {
-    Stats s(j.at("field_min").size());
-    s.count = j.at("count"), s.valid = j.at("valid"), s.singular = j.at("singular");
-    s.min_sigma = jnum(j.at("min_sigma_min"));
-    s.min_index = j.at("min_index");
-    for (int k = 0; k < 3; ++k) s.min_pos[k] = j.at("min_position")[k];
-    for (std::size_t f = 0; f < s.fmin.size(); ++f) s.fmin[f] = jnum(j["field_min"][f]), s.fmax[f] = jnum(j["field_max"][f]);
-    return s;
-  }
-};
+using Stats = ChunkStats;
 
 nlohmann::json parts_spec(const MapSpec& spec, const EvalContext& ctx, const std::optional<Intrinsics>& camera) {
   const std::uint64_t n = spec.grid.size();
@@ -112,15 +61,23 @@ std::vector<std::string> final_names(const std::string& name) {
   return {name + ".pcd", name + ".ply", name + ".csv", name + ".summary.json"};
 }
 
-void remove_stale_outputs(const fs::path& dir, const std::string& name) {
+// The map's final outputs and heat maps present in `dir`.
+std::vector<fs::path> stale_outputs(const fs::path& dir, const std::string& name) {
+  std::vector<fs::path> v;
+  for (const auto& f : final_names(name)) v.push_back(dir / f);
   std::error_code ec;
-  for (const auto& f : final_names(name)) fs::remove(dir / f, ec);
-  if (!fs::is_directory(dir)) return;
+  if (!fs::is_directory(dir, ec)) return v;
   const std::string prefix = name + ".heat_";
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const std::string fn = e.path().filename().string();
-    if (fn.rfind(prefix, 0) == 0 && e.path().extension() == ".png") fs::remove(e.path(), ec);
+    if (fn.rfind(prefix, 0) == 0 && e.path().extension() == ".png") v.push_back(e.path());
   }
+  return v;
+}
+
+void remove_stale_outputs(const fs::path& dir, const std::string& name) {
+  check_map_outputs(name, dir);
+  for (const auto& f : stale_outputs(dir, name)) remove_output_file(f);
 }
 
 bool chunk_done(const fs::path& parts, std::uint64_t c) { return fs::exists(parts / (chunk_stem(c) + ".stats.json")); }
@@ -162,8 +119,10 @@ void compute_chunk(const SampleEvaluator& ev, const MapSpec& spec, std::uint64_t
   progress.add(since);
   {
     AtomicFile f(parts / (chunk_stem(c) + ".bin"), std::ios::out | std::ios::binary);
-    f.stream().write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(buf.size() * sizeof(float)));
+    const std::string_view bytes(reinterpret_cast<const char*>(buf.data()), buf.size() * sizeof(float));
+    f.stream().write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     f.commit();
+    st.checksum = hex64(fnv1a64(bytes));
   }
   write_json_atomic(parts / (chunk_stem(c) + ".stats.json"), st.to_json());
 }
@@ -202,20 +161,20 @@ MapRun assemble(const nlohmann::json& pspec, const std::function<fs::path(std::u
   }
   std::vector<float> buf;
   std::string line;
+  ChunkLayout layout;
+  layout.fields = fields;
   for (std::uint64_t c = 0; c < m; ++c) {
     const fs::path bin = chunk_path(c);
     const std::uint64_t count = std::min(n, (c + 1) * cs) - c * cs;
     const std::uintmax_t bytes = count * rec * sizeof(float);
-    std::error_code ec;
-    if (fs::file_size(bin, ec) != bytes || ec)
-      throw Error("chunk file '" + bin.string() + "' has the wrong size (expected " + std::to_string(bytes) + " bytes)");
-    buf.resize(static_cast<std::size_t>(count * rec));
-    std::ifstream in(bin, std::ios::binary);
-    in.read(reinterpret_cast<char*>(buf.data()), static_cast<std::streamsize>(bytes));
-    if (!in) throw Error("cannot read chunk file '" + bin.string() + "'");
+    // Read with the size the spec gives (a larger file is refused before it is read whole).
+    const std::string raw_bytes = read_input_file(bin, bytes);
     fs::path stats = bin;
     stats.replace_extension(".stats.json");
-    total.merge(Stats::from_json(read_json(stats), nf, stats));
+    layout.first = c * cs, layout.count = count;
+    total.merge(check_chunk(raw_bytes, read_json(stats), layout, bin.string(), stats.string()));
+    buf.resize(static_cast<std::size_t>(count * rec));
+    std::memcpy(buf.data(), raw_bytes.data(), static_cast<std::size_t>(bytes));
     const char* raw = reinterpret_cast<const char*>(buf.data());
     if (pcd) pcd->stream().write(raw, static_cast<std::streamsize>(bytes));
     if (ply) ply->stream().write(raw, static_cast<std::streamsize>(bytes));
@@ -256,6 +215,13 @@ MapRun assemble(const nlohmann::json& pspec, const std::function<fs::path(std::u
   return run;
 }
 }  // namespace
+
+void check_map_outputs(const std::string& name, const fs::path& out_dir) {
+  // Every one is checked before the first is removed: a link at one of the names (slice.csv -> elsewhere)
+  // refuses the run with nothing removed or written.
+  for (const auto& f : stale_outputs(out_dir, name)) check_output_file(f);
+  check_output_subdir(out_dir / (name + ".parts"));
+}
 
 std::string pcd_header(std::uint64_t n, const std::vector<std::string>& fields) {
   std::ostringstream o;
@@ -323,6 +289,7 @@ void check_map_size(const MapSpec& spec, const fs::path& out_dir, const SweepOpt
 
 void check_resumable(const MapSpec& spec, const EvalContext& ctx, const std::optional<Intrinsics>& camera,
                      const fs::path& out_dir) {
+  check_map_outputs(spec.name, out_dir);
   const fs::path parts = out_dir / (spec.name + ".parts");
   const fs::path spec_file = parts / "spec.json";
   if (fs::exists(spec_file) && read_json(spec_file) != parts_spec(spec, ctx, camera))
@@ -347,7 +314,7 @@ MapRun run_map(const MapSpec& spec, const EvalContext& ctx, const std::optional<
   const fs::path spec_file = parts / "spec.json";
   const bool resuming = fs::exists(spec_file);  // its fingerprint was checked by check_resumable above
   remove_stale_outputs(out_dir, spec.name);
-  fs::create_directories(parts);
+  ensure_writable_subdir(parts);
   if (!resuming) write_json_atomic(spec_file, pspec);
   const std::uint64_t m = pspec.at("chunks");
   MapRun run;

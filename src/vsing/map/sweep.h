@@ -77,6 +77,11 @@ MapRun run_map(const MapSpec& spec, const EvalContext& ctx, const std::optional<
 void check_resumable(const MapSpec& spec, const EvalContext& ctx, const std::optional<Intrinsics>& camera,
                      const std::filesystem::path& out_dir);
 
+/// Throws vsing::Error unless every output of map `name` present in out_dir (<name>.pcd/.ply/.csv/
+/// .summary.json, heat maps) is a regular file vsing may replace, and <name>.parts is absent or a directory
+/// that is not a symbolic link: the check before anything of the map is removed or written.
+void check_map_outputs(const std::string& name, const std::filesystem::path& out_dir);
+
 /// Names of the maps with parts in `dir` (sub-directories <name>.parts).
 std::vector<std::string> maps_with_parts(const std::filesystem::path& dir);
 

@@ -203,7 +203,7 @@ EngineResult run_campaign(const Campaign& c, const EngineOptions& o) {
   fs::path blocks;
   if (!o.state_dir.empty()) {
     blocks = o.state_dir / "blocks";
-    ensure_writable_dir(blocks);
+    ensure_writable_subdir(blocks);  // a link there would put the blocks, and leave them, elsewhere
     char hex[32];
     std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a(campaign_fingerprint(c))));
     const fs::path fp = blocks / "fingerprint.txt";

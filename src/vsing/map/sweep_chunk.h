@@ -1,0 +1,47 @@
+// One chunk of a sweep as stored in <map>.parts/: chunk-<c>.bin (float32 records x, y, z, fields...) and
+// chunk-<c>.stats.json (counts, the σ_min minimum, field ranges, and the FNV-1a 64 of the .bin). The
+// reader used by resume and merge checks a chunk against the spec before trusting it: sizes, finite
+// positions, counts within the chunk, the checksum.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "vsing/core/types.h"
+
+namespace vsing::map {
+
+/// What a chunk's stats file holds, and their ordered combination.
+struct ChunkStats {
+  std::uint64_t count = 0, valid = 0, singular = 0;
+  double min_sigma;  ///< NaN when no sample of the chunk is valid
+  std::uint64_t min_index = 0;
+  Vec3 min_pos = Vec3::Zero();
+  std::vector<double> fmin, fmax;
+  std::string checksum;  ///< FNV-1a 64 of the chunk's bytes, 16 hex digits
+
+  explicit ChunkStats(std::size_t nf = 0);
+  void add_field(std::size_t f, double v);
+  /// `o` covers later samples: ties keep the earlier one.
+  void merge(const ChunkStats& o);
+  nlohmann::json to_json() const;
+};
+
+/// Where a chunk sits in its map.
+struct ChunkLayout {
+  std::uint64_t first = 0, count = 0;  ///< its samples: [first, first + count)
+  std::vector<std::string> fields;     ///< the map's fields (each record: x, y, z, then these)
+};
+
+/// Checks a chunk's bytes and stats against its layout and returns the stats: the stats must have the
+/// spec's shape and a checksum equal to the bytes'; the bytes must be count records; positions finite;
+/// count, valid <= count, singular <= valid, the minimum's index inside the chunk, agree with the spec and
+/// with the records' own `valid` / `singular` fields when the map records them. Throws vsing::Error
+/// naming `bin_name` or `stats_name` and what is wrong, ending "remove it to recompute that chunk".
+ChunkStats check_chunk(std::string_view bytes, const nlohmann::json& stats, const ChunkLayout& layout,
+                       const std::string& bin_name, const std::string& stats_name);
+
+}  // namespace vsing::map
