@@ -63,7 +63,7 @@ CylinderReport reconstruct_into(const std::optional<Points3>& pts, const std::st
     // No cylinder is expected: say what there is.
     const rec::SweepBox box = rec::auto_box_any(*pts, o.box);
     report.isolated = rec::find_isolated_singularities(*pts, box);
-    ensure_writable_dir(dir);
+    prefix.empty() ? ensure_writable_dir(dir) : ensure_writable_subdir(dir);  // run's cylinder/: vsing's own
     write_json_atomic(dir / "report.json", rec::to_json(*report.isolated));
     manifest.add_output(prefix + "report.json", "json", "local minima of sigma_min/sigma_max and singular positions (n >= 4: no cylinder expected)");
     return report;
@@ -72,7 +72,8 @@ CylinderReport reconstruct_into(const std::optional<Points3>& pts, const std::st
   report.reconstruction = samples.empty() ? rec::reconstruct_from_points(*pts, o)
                                           : rec::reconstruct_from_cloud(rec::read_sample_cloud(file), file.string(), pts, o);
   const rec::Reconstruction& r = *report.reconstruction;
-  ensure_writable_dir(dir);  // only once there is something to write: bad input leaves no directory
+  // Only once there is something to write: bad input leaves no directory. A run's cylinder/ is vsing's own.
+  prefix.empty() ? ensure_writable_dir(dir) : ensure_writable_subdir(dir);
   for (const auto& f : rec::write_reconstruction(r, dir)) manifest.add_output(prefix + f.path, f.kind, f.description);
   if (plots)
     run_analysis_script("reconstruct_plots.py", {dir.string()}, [&manifest, prefix] {
@@ -119,6 +120,10 @@ void run_cylinder(CylinderOptions o) {
   if (pts && o.samples.empty()) check_box_memory(*pts, o.r, "command line", "--cells");
   const std::filesystem::path dir(o.out);
   check_output_dir(dir);
+  // Into an existing directory: its lock and the retirement of the previous outputs come before the work
+  // (a new directory is only created once there is something to write).
+  std::unique_ptr<OutputLock> claim;
+  if (std::filesystem::is_directory(dir)) claim = claim_output_dir(dir);
   ThreadLimit limit(o.threads);
   Manifest manifest("cylinder");
   const auto t0 = std::chrono::steady_clock::now();

@@ -31,8 +31,12 @@ inline map::SweepOptions sweep_options(int threads, const std::string& shard, lo
     if (f == "pcd") so.pcd = true;
     else if (f == "ply") so.ply = true;
     else if (f == "csv") so.csv = true;
+    else if (f.empty()) throw InputError("command line", 0, "--formats", "found '" + formats + "' with an empty item, expected a list of pcd, ply, csv");
     else throw InputError("command line", 0, "--formats", "unknown format '" + f + "': expected pcd, ply, csv");
   }
+  // A map with no output at all would be computed, counted as done and written nowhere.
+  if (!so.pcd && !so.ply && !so.csv)
+    throw InputError("command line", 0, "--formats", "found '" + formats + "', expected at least one of pcd, ply, csv");
   return so;
 }
 
@@ -41,7 +45,7 @@ inline void add_map_engine_options(CLI::App* sub, int& threads, std::string& sha
   add_threads_option(sub, threads);
   sub->add_option("--shard", shard, "compute only shard i of N (i/N, 0-based); join with vsing merge");
   sub->add_option("--max-chunks", max_chunks, "compute at most this many chunks, then stop with exit code 2 (rerun to continue)")
-      ->check(integer_at_least(0))->default_str("all");
+      ->check(integer_at_least(1))->default_str("all");  // 0 would stop before any work and report it as progress
   sub->add_flag("--keep-parts", keep_parts, "keep <map>.parts/ (the chunk files) after assembling the outputs");
   sub->add_option("--formats", formats, "outputs: any of pcd,ply,csv");
   add_no_figures_flag(sub, no_figures, "no PNG heat maps for planar maps");

@@ -14,6 +14,7 @@ struct MergeCli {
 };
 
 void run_merge(const MergeCli& o) {
+  const map::SweepOptions so = sweep_options(o.threads, "", -1, true, o.formats);  // the options first
   std::vector<std::filesystem::path> dirs(o.dirs.begin(), o.dirs.end());
   std::vector<std::string> names;
   for (const auto& d : dirs) {
@@ -23,9 +24,9 @@ void run_merge(const MergeCli& o) {
   }
   if (names.empty()) throw InputError(o.dirs.front(), 0, "", "no <map>.parts directory found in the shard directories");
   std::sort(names.begin(), names.end());
-  map::SweepOptions so = sweep_options(o.threads, "", -1, true, o.formats);
   const std::filesystem::path out(o.out);
-  ensure_writable_dir(out);
+  for (const auto& n : names) map::check_map_outputs(n, out);  // before anything is removed or written
+  const auto claim = claim_output_dir(out);
   clean_stale_temporaries(out);
   Manifest manifest("merge");
   manifest.json()["shards"] = o.dirs;

@@ -6,6 +6,7 @@
 #include "command.h"
 #include "run_report.h"
 #include "vsing/io/atomic_file.h"
+#include "vsing/io/input_file.h"
 
 namespace vsing::app {
 namespace {
@@ -15,14 +16,13 @@ struct ReportOptions {
   bool html = true, markdown = true;
 };
 
-nlohmann::json read_json_file(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  if (!in) throw InputError(p.string(), 0, "", "cannot be read");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(p.string(), 0, "", std::string("expected JSON (") + e.what() + ")");
-  }
+// A regular file only (a FIFO would block for ever), of bounded size, holding a JSON object.
+nlohmann::json read_json_object(const std::filesystem::path& p) {
+  const std::string text = read_input_file(p, std::uintmax_t(256) << 20);
+  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded()) throw InputError(p.string(), 0, "", "not valid JSON, expected the JSON object vsing wrote");
+  if (!j.is_object()) throw InputError(p.string(), 0, "", std::string("found a JSON ") + j.type_name() + ", expected an object");
+  return j;
 }
 
 void add_once(nlohmann::json& manifest, const std::string& path, const std::string& kind, const std::string& desc) {
@@ -31,13 +31,27 @@ void add_once(nlohmann::json& manifest, const std::string& path, const std::stri
   manifest["outputs"].push_back({{"path", path}, {"kind", kind}, {"description", desc}});
 }
 
+std::string markdown(const std::filesystem::path& dir, const nlohmann::json& summary, const nlohmann::json& manifest) {
+  try {
+    return run_report_markdown(dir, summary, manifest);
+  } catch (const nlohmann::json::exception& e) {
+    // A member of another type than vsing writes ("servo": {"eq7": 3}): the files, not vsing, are wrong.
+    throw InputError((dir / "summary.json").string(), 0, "", std::string("a member has an unexpected type (") + e.what() +
+                                                                 "), expected the summary.json a vsing run writes (with manifest.json)");
+  }
+}
+
 void run_report_command(const ReportOptions& o) {
   const std::filesystem::path dir(o.dir);
   if (!std::filesystem::is_directory(dir))
     throw InputError(o.dir, 0, "DIR", "expected an output directory of vsing (run, sweep, cylinder, servo, validate or temporal)");
   ensure_writable_dir(dir);
   const bool is_run = std::filesystem::exists(dir / "summary.json");
-  nlohmann::json manifest = std::filesystem::exists(dir / "manifest.json") ? read_json_file(dir / "manifest.json") : nlohmann::json();
+  // Every input is checked before the page is drawn: regular files, JSON of the expected shape.
+  nlohmann::json manifest = std::filesystem::exists(dir / "manifest.json") ? read_manifest(dir / "manifest.json") : nlohmann::json();
+  const nlohmann::json summary = is_run ? read_json_object(dir / "summary.json") : nlohmann::json();
+  for (const char* f : {"report.html", "report.md", "manifest.json"}) check_output_file(dir / f);  // no link replaced
+  if (o.markdown && is_run && manifest.is_object()) (void)markdown(dir, summary, manifest);  // its errors before any write
   if (manifest.is_object() && !manifest.contains("outputs")) manifest["outputs"] = nlohmann::json::array();
   bool html = false;
   if (o.html) {
@@ -50,7 +64,7 @@ void run_report_command(const ReportOptions& o) {
   }
   if (o.markdown && is_run && manifest.is_object()) {
     add_once(manifest, "report.md", "md", "the run's report: key numbers as tables, figures with captions");
-    write_file_atomic(dir / "report.md", run_report_markdown(dir, read_json_file(dir / "summary.json"), manifest));
+    write_file_atomic(dir / "report.md", markdown(dir, summary, manifest));
   }
   if (manifest.is_object() && std::filesystem::exists(dir / "manifest.json")) write_json_atomic(dir / "manifest.json", manifest);
   std::cout << "vsing report: ";

@@ -73,7 +73,7 @@ nlohmann::json run_plan(const Scenario& sc, const ServoPlan& plan, const std::fi
   for (const auto& ex : plan.experiments) {
     if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), ex.name) == o.only.end()) continue;
     const auto dir = out / ex.name;
-    ensure_writable_dir(dir);
+    ensure_writable_subdir(dir);  // vsing names it: never a link (the files would land elsewhere)
     const std::string rel = prefix + ex.name + "/";
     const SimResult r = simulate(ex.sim, ex.w_T_start);
     write_steps_csv(dir / "steps.csv", r.trajectory);
@@ -153,7 +153,7 @@ void run_servo(const ServoOptions& o) {
   }
   check_plan(sc, plan);
   const std::filesystem::path out(o.out);
-  ensure_writable_dir(out);
+  const auto claim = claim_output_dir(out);
   clean_stale_temporaries(out);
   ThreadLimit limit(o.threads);
   const auto t0 = std::chrono::steady_clock::now();
@@ -197,7 +197,7 @@ RunStageRegistrar stage(40, "servo", [](RunContext& rc) {
   ServoOptions o;
   o.no_figures = !rc.figures;
   const auto out = rc.out_dir / "servo";
-  ensure_writable_dir(out);
+  ensure_writable_subdir(out);
   ThreadLimit limit(rc.threads);
   rc.summary["servo"] = run_plan(rc.scenario, plan, out, o, rc.manifest, "servo/", rc.log);
 }, [](const Scenario& sc) { check_plan(sc, parse_servo_plan(sc)); });

@@ -142,7 +142,9 @@ void run_sweep(const SweepCli& o) {
     validate_points(pts, o.points, 0, "points");
     sc = scenario_from_points(pts, "sweep", o.sigma);
   } else {
-    throw InputError("command line", 0, "", "give a scenario YAML or --points P.csv");
+    // Neither: the bundled scenario, as for run and validate (docs/commands.md, SCENARIO).
+    protect_input(default_scenario_path());
+    sc = load_scenario(default_scenario_path());
   }
   const bool quick = !o.slice.empty() || o.vertical || o.box || o.cylindrical || !o.poses.empty();
   std::vector<map::MapSpec> maps;
@@ -190,7 +192,10 @@ void run_sweep(const SweepCli& o) {
   ensure_writable_dir(out);
   // One run per output directory; MPI ranks share theirs (rank 0 holds the lock for all of them).
   std::optional<OutputLock> lock;
-  if (!mpi || mpi->rank() == 0) lock.emplace(out);
+  if (!mpi || mpi->rank() == 0) {
+    lock.emplace(out);
+    retire_previous_outputs(out);  // the manifest goes first: an unfinished sweep (exit 2) leaves none
+  }
   so.log = !mpi || mpi->rank() == 0 ? &std::cerr : nullptr;
   if (!mpi) {
     clean_stale_temporaries(out);
@@ -247,7 +252,7 @@ void run_sweep(const SweepCli& o) {
 CommandRegistrar reg(20, [](CLI::App& root) {
   auto o = std::make_shared<SweepCli>();
   auto* sub = root.add_subcommand("sweep", "singularity maps: metrics of L and F over a grid of camera poses");
-  sub->add_option("scenario", o->scenario, "scenario YAML with a 'sweep:' section");
+  sub->add_option("scenario", o->scenario, "scenario YAML with a 'sweep:' section (default: the bundled one)");
   sub->add_option("--points", o->points, "object points CSV (X,Y,Z), instead of a scenario");
   sub->add_option("-o,--output", o->out, "output DIRECTORY")->required();
   sub->add_option("--map", o->map, "run only this map of the scenario");
@@ -296,6 +301,8 @@ RunStageRegistrar stage(20, "sweep", [](RunContext& rc) {
   }
   const auto maps = map::parse_sweep_section(*sw, sc);
   const std::filesystem::path dir = rc.out_dir / "maps";
+  for (const auto& m : maps) map::check_map_outputs(m.name, dir);
+  ensure_writable_subdir(dir);
   map::SweepOptions so;
   so.threads = rc.threads;
   nlohmann::json s = nlohmann::json::object();

@@ -57,7 +57,7 @@ TemporalSummary analyze_to_dir(const Trajectory& traj, const EvalContext& ctx, c
                                Manifest* manifest, const std::string& rel) {
   const TemporalResult r = analyze_trajectory(traj, ctx, opt);
   TemporalSummary s = temporal_summary(r, opt, sigma, exclusion);
-  ensure_writable_dir(dir);
+  rel.empty() ? ensure_writable_dir(dir) : ensure_writable_subdir(dir);  // temporal/<name>/ of a run: vsing's own
   write_temporal_csv(dir / "temporal.csv", r);
   write_tum(dir / "trajectory.tum", traj);
   write_json_atomic(dir / "temporal_summary.json", to_json(s));
@@ -97,6 +97,8 @@ void run_temporal(const TemporalCliOptions& o) {
   check_output_dir(o.out);
   for (const char* f : {"temporal.csv", "trajectory.tum", "temporal_summary.json", "temporal.png", "manifest.json"})
     check_output_file(std::filesystem::path(o.out) / f);  // e.g. the input trajectory is DIR/trajectory.tum
+  std::unique_ptr<OutputLock> claim;  // an existing directory: locked, the previous outputs retired
+  if (std::filesystem::is_directory(o.out)) claim = claim_output_dir(o.out);
   ThreadLimit limit(o.threads);
   const double sigma = sigma_in > 0 ? sigma_in : 1.0 / std::sqrt(ctx.s[0]);
   const double excl = o.exclusion > 0 ? o.exclusion : 0.1 * ctx.cylinder->radius;
@@ -203,6 +205,7 @@ RunStageRegistrar stage(50, "temporal", [](RunContext& rc) {
   const double sig = sigma > 0 ? sigma : 1.0 / std::sqrt(ctx.s[0]);
   ThreadLimit limit(rc.threads);
   nlohmann::json all;
+  ensure_writable_subdir(rc.out_dir / "temporal");
   for (const auto& nt : trajs) {
     const Trajectory tr = generate_trajectory(nt.spec, sc.cylinder(), sc.points[0], sc.centroid());
     const std::string rel = "temporal/" + nt.name + "/";

@@ -114,6 +114,10 @@ void run_validate(const ValidateOptions& o) {
   if (!o.shard.empty()) (void)parse_shard(o.shard);
   const std::filesystem::path out(o.out);
   ensure_writable_dir(out);
+  // One writer per directory and no stale outputs (pose_check.* of an earlier run with the check): shards
+  // of one campaign may share a directory, so --shard (and MPI, whose ranks are shards) takes no lock.
+  std::unique_ptr<OutputLock> claim;
+  if (o.shard.empty() && !mpi) claim = claim_output_dir(out);
   if (!mpi) {
     clean_stale_temporaries(out);
     clean_stale_temporaries(out / "blocks");
@@ -197,6 +201,7 @@ RunStageRegistrar stage(60, "validate", [](RunContext& rc) {
   const Campaign c = parse_campaign(rc.scenario);
   if (c.count > 0) {
     const auto dir = rc.out_dir / "validate";
+    ensure_writable_subdir(dir);
     EngineOptions eo;
     eo.threads = rc.threads;
     eo.state_dir = dir;

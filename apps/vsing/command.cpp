@@ -221,6 +221,13 @@ void clean_stale_temporaries(const std::filesystem::path& dir) {
   if (std::filesystem::is_directory(dir)) remove_stale_temporaries(dir);
 }
 
+std::unique_ptr<OutputLock> claim_output_dir(const std::filesystem::path& dir) {
+  ensure_writable_dir(dir);
+  auto lock = std::make_unique<OutputLock>(dir);
+  retire_previous_outputs(dir);
+  return lock;
+}
+
 void validate_flags(const std::function<void()>& validate) {
   try {
     validate();

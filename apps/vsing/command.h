@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <functional>
 #include <iosfwd>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -15,7 +16,8 @@
 
 #include "figures.h"  // run_analysis_script(), the bridge to analysis/
 #include "vsing/io/manifest.h"
-#include "vsing/io/memory_budget.h"  // check_memory(), human_bytes() for the commands
+#include "vsing/io/memory_budget.h"
+#include "vsing/io/output_lock.h"  // check_memory(), human_bytes() for the commands
 #include "vsing/io/scenario.h"
 
 namespace vsing::app {
@@ -107,6 +109,12 @@ Shard parse_shard(const std::string& text);
 /// Paths of an output directory's own temporaries left by a killed run: removed before writing (not under
 /// MPI, whose ranks may run on other machines).
 void clean_stale_temporaries(const std::filesystem::path& dir);
+
+/// One writer per output directory, and nothing of an earlier run left looking current: takes DIR's
+/// OutputLock (creating DIR), then removes the previous manifest and the outputs it listed
+/// (retire_previous_outputs). Call after every check and before the first write into DIR; keep the result
+/// alive until the command is done.
+std::unique_ptr<OutputLock> claim_output_dir(const std::filesystem::path& dir);
 
 /// Runs a library's validate() on options filled from flags and re-throws its InputError under the flag's
 /// name: field "h_max" becomes "--h-max" (the flags are the scenario keys with '-' for '_').

@@ -2,6 +2,8 @@
 // the figures with captions; the raw key/value listings stay in summary.json.
 #include "run_report.h"
 
+#include "vsing/io/input_file.h"
+
 #include <cmath>
 #include <fstream>
 #include <algorithm>
@@ -51,9 +53,10 @@ std::string interval(const json& ci) {
 }
 
 json read_json_or_null(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  if (!in) return nullptr;
-  return json::parse(in, nullptr, false);  // a damaged file is left out of the report, not a failure
+  if (!std::filesystem::exists(p)) return nullptr;
+  // Only a regular file is read (a FIFO would block for ever): check_regular_input refuses the others.
+  const json j = json::parse(read_input_file(p, std::uintmax_t(256) << 20), nullptr, false);
+  return j.is_discarded() ? json(nullptr) : j;  // a damaged file is left out of the report, not a failure
 }
 
 // The keys of `obj` in the order the run wrote them (the manifest lists outputs as they were made, e.g.
