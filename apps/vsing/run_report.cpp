@@ -241,7 +241,8 @@ std::string figure_caption(const std::string& rel, const std::string& fallback) 
 
 std::string run_report_markdown(const std::filesystem::path& dir, const json& summary, const json& manifest) {
   std::ostringstream os;
-  const json& sc = manifest.value("scenario", json::object());
+  // A sweep's or a validate's manifest names its scenario by file (a string), a run's by an object.
+  const json sc = manifest.is_object() && manifest.contains("scenario") && manifest["scenario"].is_object() ? manifest["scenario"] : json::object();
   os << "# vsing run: " << summary.value("scenario", sc.value("name", std::string("?"))) << "\n\n";
   if (sc.contains("description") && sc["description"].is_string() && !sc["description"].get<std::string>().empty())
     os << sc["description"].get<std::string>() << "\n\n";

@@ -7,7 +7,7 @@
 # fuzz build is small; the scenario targets need the core model and link vsing::io. Every other build has
 # the libraries anyway: there the replay programs link them (_replay_<name>) instead of compiling the same
 # sources a second time.
-set(VSING_FUZZ_TARGETS csv pose_csv scenario ply pcd trajectory)
+set(VSING_FUZZ_TARGETS csv pose_csv scenario ply pcd trajectory report map_chunk)
 set(_io ${PROJECT_SOURCE_DIR}/src/vsing/io)
 set(_base ${_io}/csv.cpp ${_io}/input_error.cpp ${_io}/input_file.cpp)
 set(_srcs_csv ${_base})
@@ -23,12 +23,22 @@ set(_libs_pcd Eigen3::Eigen vsing_pcl::io)
 set(_srcs_trajectory ${PROJECT_SOURCE_DIR}/src/vsing/temporal/trajectory.cpp)  # pose lists: vsing::io's pose_io
 set(_libs_trajectory vsing::io)
 
+# report: the JSON readers of `vsing report` (manifest_outputs in vsing::io, run_report.cpp of the command);
+# map_chunk: the shard chunk reader of merge and resume (map/sweep_chunk.cpp).
+set(_srcs_report ${PROJECT_SOURCE_DIR}/apps/vsing/run_report.cpp)
+set(_libs_report vsing::io)
+set(_srcs_map_chunk ${PROJECT_SOURCE_DIR}/src/vsing/map/sweep_chunk.cpp)
+set(_libs_map_chunk vsing::io)
+set(_replay_srcs_report ${PROJECT_SOURCE_DIR}/apps/vsing/run_report.cpp)  # apps/ is no library
+
 set(_replay_csv vsing::io)
 set(_replay_pose_csv vsing::io)
 set(_replay_scenario vsing::map)
 set(_replay_ply vsing::export)
 set(_replay_pcd vsing::export vsing_pcl::io)  # fuzz_pcd.cpp quiets PCL
 set(_replay_trajectory vsing::temporal)
+set(_replay_report vsing::io)
+set(_replay_map_chunk vsing::map)
 
 foreach(t ${VSING_FUZZ_TARGETS})
   if(VSING_BUILD_FUZZ)
@@ -36,11 +46,11 @@ foreach(t ${VSING_FUZZ_TARGETS})
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
     target_link_libraries(fuzz_${t} PRIVATE ${_libs_${t}})
   else()
-    add_executable(fuzz_${t} fuzz_${t}.cpp replay_main.cpp)
+    add_executable(fuzz_${t} fuzz_${t}.cpp replay_main.cpp ${_replay_srcs_${t}})
     target_link_libraries(fuzz_${t} PRIVATE ${_replay_${t}})
     add_test(NAME fuzz_replay_${t}
              COMMAND fuzz_${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t})
     set_tests_properties(fuzz_replay_${t} PROPERTIES ENVIRONMENT "VSING_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
   endif()
-  target_include_directories(fuzz_${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(fuzz_${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/apps/vsing)
 endforeach()

@@ -7,7 +7,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 build=${FUZZ_BUILD_DIR:-$here/../../build/fuzz/tests/fuzz}
 seconds=${1:-30}
 shift || true
-targets=${*:-csv pose_csv scenario ply pcd trajectory}
+targets=${*:-csv pose_csv scenario ply pcd trajectory report map_chunk}
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 status=0
