@@ -78,7 +78,7 @@ TEST(CliEval, BadInputsGiveAClearMessageAndNoOutput) {
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
     EXPECT_FALSE(std::filesystem::exists(d / "out.csv"));
     for (const auto& e : std::filesystem::directory_iterator(d.path))
-      EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << "temporary left behind";
+      EXPECT_EQ(e.path().filename().string().find("tmp-"), std::string::npos) << "temporary left behind";  // .vsing-tmp-*
   }
 }
 

@@ -162,7 +162,7 @@ TEST(CliSafety, BadOptionsAreRefusedBeforeAnyWrite) {
       {val + "--count=-5", "validate --count: found '-5', expected an integer >= 1"},
       {val + "--count many", "validate --count: found 'many', expected an integer >= 1"},
       {sweep + "--chunk-size=-1", "sweep --chunk-size: found '-1', expected an integer in [1, 4194304]"},
-      {sweep + "--max-chunks=-5", "sweep --max-chunks: found '-5', expected an integer >= 0"},
+      {sweep + "--max-chunks=-5", "sweep --max-chunks: found '-5', expected an integer >= 1"},
       {sweep + "--singular-threshold nan", "sweep --singular-threshold: found 'nan', expected a number in"},
       {sweep + "--resolution 0", "sweep --resolution: found '0', expected an integer >= 1"},
       {sweep + "--extent=-0.2,inf,-0.2,0.2", "sweep --extent: found 'inf', expected a finite number"},
@@ -253,15 +253,16 @@ TEST(CliSafety, StaleTemporariesOfTheCommandsOwnOutputsAreRemoved) {
   const auto stop = run_vsing(args + " --max-chunks 1");
   ASSERT_EQ(stop.exit_code, 2) << stop.err;  // resumable, not finished
   EXPECT_NE(stop.err.find("rerun the same command to continue"), std::string::npos) << stop.err;
-  // pid 99999999 exceeds any pid_max (2^22): no such process.
-  write_text(s.d / "out" / "slice.pcd.tmp-99999999", std::string(1000, 'x'));
-  write_text(s.d / "out" / "slice.parts" / "chunk_000001.bin.tmp-99999999", "x");
-  const std::string live = "slice.csv.tmp-" + std::to_string(::getpid());  // this test is alive
+  // pid 99999999 exceeds any pid_max (2^22): no such process. vsing's temporaries: .vsing-tmp-<target>-<pid>-<nonce>.
+  const std::string nonce = "-0123456789abcdef";
+  write_text(s.d / "out" / (".vsing-tmp-slice.pcd-99999999" + nonce), std::string(1000, 'x'));
+  write_text(s.d / "out" / "slice.parts" / (".vsing-tmp-chunk_000001.bin-99999999" + nonce), "x");
+  const std::string live = ".vsing-tmp-slice.csv-" + std::to_string(::getpid()) + nonce;  // this test is alive
   write_text(s.d / "out" / live, "x");
   const auto r = run_vsing(args);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_FALSE(fs::exists(s.d / "out" / "slice.pcd.tmp-99999999"));
-  EXPECT_FALSE(fs::exists(s.d / "out" / "slice.parts" / "chunk_000001.bin.tmp-99999999"));
+  EXPECT_FALSE(fs::exists(s.d / "out" / (".vsing-tmp-slice.pcd-99999999" + nonce)));
+  EXPECT_FALSE(fs::exists(s.d / "out" / "slice.parts" / (".vsing-tmp-chunk_000001.bin-99999999" + nonce)));
   EXPECT_TRUE(fs::exists(s.d / "out" / live));
   EXPECT_TRUE(fs::exists(s.d / "out" / "slice.pcd"));
   // validate's blocks/.
@@ -270,10 +271,10 @@ TEST(CliSafety, StaleTemporariesOfTheCommandsOwnOutputsAreRemoved) {
                                      "  bootstrap: 10\n  pose_check: {runs: 1, samples: 10, stride: 50}\n"
                                      "  controllers:\n    - {name: classical, controller: {kind: classical}}\n");
   fs::create_directories(s.d / "v" / "blocks");
-  write_text(s.d / "v" / "blocks" / "block_000000.csv.tmp-99999999", "x");
+  write_text(s.d / "v" / "blocks" / (".vsing-tmp-block_000000.csv-99999999" + nonce), "x");
   const auto v = run_vsing("validate " + q(s.d / "v.yaml") + " --no-figures --no-pose-check -o " + q(s.d / "v"));
   ASSERT_EQ(v.exit_code, 0) << v.err;
-  EXPECT_FALSE(fs::exists(s.d / "v" / "blocks" / "block_000000.csv.tmp-99999999"));
+  EXPECT_FALSE(fs::exists(s.d / "v" / "blocks" / (".vsing-tmp-block_000000.csv-99999999" + nonce)));
 }
 
 // A failed write names the system's reason and leaves neither the output nor a temporary.

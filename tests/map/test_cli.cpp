@@ -78,9 +78,10 @@ TEST(MapCli, BadInputGetsAMessageANonZeroExitAndNoCompleteLookingOutput) {
   const auto r = run_vsing(base + "--extent=-0.3,0.3,-0.3,0.3 --resolution 3 -o " + q(t / "a_file" / "sub"));
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("a_file"), std::string::npos) << r.err;
-  const auto r2 = run_vsing("sweep --slice z=0.5 --extent=-0.3,0.3,-0.3,0.3 -o " + q(t / "x"));
-  EXPECT_NE(r2.exit_code, 0);
-  EXPECT_NE(r2.err.find("--points"), std::string::npos) << r2.err;
+  // Neither a scenario nor --points: the bundled scenario's points (docs/commands.md, SCENARIO), not an error.
+  const auto r2 = run_vsing("sweep --slice z=0.5 --extent=-0.3,0.3,-0.3,0.3 --resolution 3 --no-figures --formats csv -o " + q(t / "x"));
+  EXPECT_EQ(r2.exit_code, 0) << r2.err;
+  EXPECT_NE(vsing::test::slurp(t / "x" / "manifest.json").find("default.yaml"), std::string::npos);
 }
 
 // The batched kernels run on the best instruction set the CPU has (VSING_ISA sets a ceiling): every one
