@@ -209,7 +209,11 @@ std::string figure_caption(const std::string& rel, const std::string& fallback) 
   if (top == "maps") {
     const auto h = file.find(".heat_");
     if (h != std::string::npos) {
-      const std::string map = file.substr(0, h), tag = p.stem().string().substr(h + 6);
+      // The tag between ".heat_" and the extension; of the file name itself (its stem may end before h + 6:
+      // "x.heat_" has the stem "x", a manifest vsing did not write may list it).
+      std::string tag = file.substr(h + 6);
+      if (const auto dot = tag.rfind('.'); dot != std::string::npos) tag.resize(dot);
+      const std::string map = file.substr(0, h);
       const auto it = heat_captions().find(tag);
       return "Map '" + map + "': " + (it != heat_captions().end() ? it->second : tag) +
              " over the plane, with the analytic cylinder's trace in red.";
