@@ -6,6 +6,7 @@ first numeric axis that varies) and y the categorical values (metric/derivative/
 import argparse
 import csv
 import os
+import sys
 
 import matplotlib
 
