@@ -57,13 +57,21 @@ struct CylinderReport {
 /// into `dir`, registering it in `manifest`. Returns the report.
 CylinderReport reconstruct_into(const std::optional<Points3>& pts, const std::string& samples,
                                 const rec::ReconstructOptions& o, const std::filesystem::path& dir,
-                                const std::string& prefix, Manifest& manifest, bool plots) {
+                                const std::string& prefix, Manifest& manifest, bool plots,
+                                std::unique_ptr<OutputLock>* claim = nullptr) {
   CylinderReport report;
+  // The command's own directory is claimed (locked, the previous outputs retired) only once the inputs are
+  // read: --samples may be a map in that very directory, listed by its manifest.
+  const auto make_dir = [&] {
+    if (claim) *claim = claim_output_dir(dir, "cylinder");
+    else if (prefix.empty()) ensure_writable_dir(dir);
+    else ensure_writable_subdir(dir);  // run's cylinder/: vsing's own
+  };
   if (samples.empty() && pts && pts->size() >= 4) {
     // No cylinder is expected: say what there is.
     const rec::SweepBox box = rec::auto_box_any(*pts, o.box);
     report.isolated = rec::find_isolated_singularities(*pts, box);
-    prefix.empty() ? ensure_writable_dir(dir) : ensure_writable_subdir(dir);  // run's cylinder/: vsing's own
+    make_dir();
     write_json_atomic(dir / "report.json", rec::to_json(*report.isolated));
     manifest.add_output(prefix + "report.json", "json", "local minima of sigma_min/sigma_max and singular positions (n >= 4: no cylinder expected)");
     return report;
@@ -72,8 +80,7 @@ CylinderReport reconstruct_into(const std::optional<Points3>& pts, const std::st
   report.reconstruction = samples.empty() ? rec::reconstruct_from_points(*pts, o)
                                           : rec::reconstruct_from_cloud(rec::read_sample_cloud(file), file.string(), pts, o);
   const rec::Reconstruction& r = *report.reconstruction;
-  // Only once there is something to write: bad input leaves no directory. A run's cylinder/ is vsing's own.
-  prefix.empty() ? ensure_writable_dir(dir) : ensure_writable_subdir(dir);
+  make_dir();  // only once there is something to write: bad input leaves no directory
   for (const auto& f : rec::write_reconstruction(r, dir)) manifest.add_output(prefix + f.path, f.kind, f.description);
   if (plots)
     run_analysis_script("reconstruct_plots.py", {dir.string()}, [&manifest, prefix] {
@@ -120,14 +127,11 @@ void run_cylinder(CylinderOptions o) {
   if (pts && o.samples.empty()) check_box_memory(*pts, o.r, "command line", "--cells");
   const std::filesystem::path dir(o.out);
   check_output_dir(dir);
-  // Into an existing directory: its lock and the retirement of the previous outputs come before the work
-  // (a new directory is only created once there is something to write).
-  std::unique_ptr<OutputLock> claim;
-  if (std::filesystem::is_directory(dir)) claim = claim_output_dir(dir);
+  std::unique_ptr<OutputLock> claim;  // taken in reconstruct_into, after the inputs are read
   ThreadLimit limit(o.threads);
   Manifest manifest("cylinder");
   const auto t0 = std::chrono::steady_clock::now();
-  const CylinderReport rep = reconstruct_into(pts, o.samples, o.r, dir, "", manifest, !o.no_figures);
+  const CylinderReport rep = reconstruct_into(pts, o.samples, o.r, dir, "", manifest, !o.no_figures, &claim);
   manifest.set_timing("total", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   manifest.json()["options"] = o.options;
   manifest.write(dir / "manifest.json");

@@ -26,7 +26,7 @@ void run_merge(const MergeCli& o) {
   std::sort(names.begin(), names.end());
   const std::filesystem::path out(o.out);
   for (const auto& n : names) map::check_map_outputs(n, out);  // before anything is removed or written
-  const auto claim = claim_output_dir(out);
+  const auto claim = claim_output_dir(out, "merge");
   clean_stale_temporaries(out);
   Manifest manifest("merge");
   manifest.json()["shards"] = o.dirs;

@@ -36,7 +36,7 @@ void run_main(const RunOptions& o) {
   for (const auto& st : stages)
     if (selected(st) && st.check) st.check(sc);
   const std::filesystem::path out = o.out.empty() ? std::filesystem::path("vsing-out") / sc.name : std::filesystem::path(o.out);
-  const auto claim = claim_output_dir(out);  // one run per directory; the previous run's outputs go
+  const auto claim = claim_output_dir(out, "run");  // one run per directory; the previous run's outputs go
   clean_stale_temporaries(out);
   const auto t0 = std::chrono::steady_clock::now();
   Manifest manifest("run");

@@ -153,7 +153,7 @@ void run_servo(const ServoOptions& o) {
   }
   check_plan(sc, plan);
   const std::filesystem::path out(o.out);
-  const auto claim = claim_output_dir(out);
+  const auto claim = claim_output_dir(out, "servo");
   clean_stale_temporaries(out);
   ThreadLimit limit(o.threads);
   const auto t0 = std::chrono::steady_clock::now();

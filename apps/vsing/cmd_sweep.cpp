@@ -194,7 +194,7 @@ void run_sweep(const SweepCli& o) {
   std::optional<OutputLock> lock;
   if (!mpi || mpi->rank() == 0) {
     lock.emplace(out);
-    retire_previous_outputs(out);  // the manifest goes first: an unfinished sweep (exit 2) leaves none
+    retire_previous_outputs(out, "sweep");  // the manifest goes first: an unfinished sweep (exit 2) leaves none
   }
   so.log = !mpi || mpi->rank() == 0 ? &std::cerr : nullptr;
   if (!mpi) {

@@ -98,7 +98,7 @@ void run_temporal(const TemporalCliOptions& o) {
   for (const char* f : {"temporal.csv", "trajectory.tum", "temporal_summary.json", "temporal.png", "manifest.json"})
     check_output_file(std::filesystem::path(o.out) / f);  // e.g. the input trajectory is DIR/trajectory.tum
   std::unique_ptr<OutputLock> claim;  // an existing directory: locked, the previous outputs retired
-  if (std::filesystem::is_directory(o.out)) claim = claim_output_dir(o.out);
+  if (std::filesystem::is_directory(o.out)) claim = claim_output_dir(o.out, "temporal");
   ThreadLimit limit(o.threads);
   const double sigma = sigma_in > 0 ? sigma_in : 1.0 / std::sqrt(ctx.s[0]);
   const double excl = o.exclusion > 0 ? o.exclusion : 0.1 * ctx.cylinder->radius;

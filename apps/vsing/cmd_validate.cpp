@@ -117,7 +117,7 @@ void run_validate(const ValidateOptions& o) {
   // One writer per directory and no stale outputs (pose_check.* of an earlier run with the check): shards
   // of one campaign may share a directory, so --shard (and MPI, whose ranks are shards) takes no lock.
   std::unique_ptr<OutputLock> claim;
-  if (o.shard.empty() && !mpi) claim = claim_output_dir(out);
+  if (o.shard.empty() && !mpi) claim = claim_output_dir(out, "validate");
   if (!mpi) {
     clean_stale_temporaries(out);
     clean_stale_temporaries(out / "blocks");

@@ -221,10 +221,10 @@ void clean_stale_temporaries(const std::filesystem::path& dir) {
   if (std::filesystem::is_directory(dir)) remove_stale_temporaries(dir);
 }
 
-std::unique_ptr<OutputLock> claim_output_dir(const std::filesystem::path& dir) {
+std::unique_ptr<OutputLock> claim_output_dir(const std::filesystem::path& dir, const std::string& command) {
   ensure_writable_dir(dir);
   auto lock = std::make_unique<OutputLock>(dir);
-  retire_previous_outputs(dir);
+  retire_previous_outputs(dir, command);
   return lock;
 }
 

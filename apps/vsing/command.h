@@ -111,10 +111,10 @@ Shard parse_shard(const std::string& text);
 void clean_stale_temporaries(const std::filesystem::path& dir);
 
 /// One writer per output directory, and nothing of an earlier run left looking current: takes DIR's
-/// OutputLock (creating DIR), then removes the previous manifest and the outputs it listed
+/// OutputLock (creating DIR), then removes the previous manifest of `command` and the outputs it listed
 /// (retire_previous_outputs). Call after every check and before the first write into DIR; keep the result
 /// alive until the command is done.
-std::unique_ptr<OutputLock> claim_output_dir(const std::filesystem::path& dir);
+std::unique_ptr<OutputLock> claim_output_dir(const std::filesystem::path& dir, const std::string& command);
 
 /// Runs a library's validate() on options filled from flags and re-throws its InputError under the flag's
 /// name: field "h_max" becomes "--h-max" (the flags are the scenario keys with '-' for '_').

@@ -227,6 +227,22 @@ TEST(CliOwnership, OutputsTheRunDidNotWriteAreRemoved) {
   }
 }
 
+// Another command's results in the directory are not its stale outputs: `cylinder --samples DIR -o DIR`
+// after a sweep into DIR reads the map and leaves it (the sweep's files stay, only the manifest is the
+// cylinder's).
+TEST(CliOwnership, AnotherCommandsOutputsStay) {
+  Scene s;
+  const auto sw = run_vsing("sweep --points " + q(s.d / "P.csv") + " --box --extent=-0.3,0.3,-0.3,0.3,0.2,0.6 --resolution 11 "
+                            "--no-figures --name box -o " + q(s.d / "out"));
+  ASSERT_EQ(sw.exit_code, 0) << sw.err;
+  const std::string map = slurp(s.d / "out" / "box.csv");
+  const auto cy = run_vsing("cylinder --points " + q(s.d / "P.csv") + " --samples " + q(s.d / "out") + " --no-figures -o " + q(s.d / "out"));
+  ASSERT_EQ(cy.exit_code, 0) << cy.err;
+  EXPECT_EQ(slurp(s.d / "out" / "box.csv"), map);
+  EXPECT_TRUE(fs::exists(s.d / "out" / "box.pcd"));
+  EXPECT_EQ(read_json(s.d / "out" / "manifest.json").at("command"), "cylinder");
+}
+
 // W5: `vsing run` takes the output directory's lock: a second writer into the same -o is refused (before:
 // two runs mixed their outputs). The first writer is a process holding the flock on .vsing.lock.
 TEST(CliOwnership, RunTakesTheOutputLock) {

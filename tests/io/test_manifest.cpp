@@ -54,7 +54,8 @@ TEST(Manifest, ReadsOnlyManifestsOfTheExpectedShape) {
   EXPECT_EQ(v[0].kind, "csv");
 }
 
-// retire_previous_outputs removes the previous manifest and the regular files it listed, nothing else: not
+// retire_previous_outputs, on a rerun of the same command, removes the previous manifest and the regular
+// files it listed, nothing else: not
 // a file it did not list, not a link (nor what it points at), not a file reached through a linked
 // directory, not one of the command's inputs.
 TEST(Manifest, RetiresOnlyTheOutputsThePreviousManifestListed) {
@@ -71,7 +72,11 @@ TEST(Manifest, RetiresOnlyTheOutputsThePreviousManifestListed) {
   for (const char* f : {"a.csv", "maps/h.csv", "input.csv", "link.csv", "linked/b.csv", "gone.csv"}) m.add_output(f, "csv", "");
   m.write(dir / "manifest.json");
   protect_input(dir / "input.csv");
-  EXPECT_EQ(retire_previous_outputs(dir), 2);  // a.csv and maps/h.csv
+  // Another command's manifest (a cylinder run into a sweep's directory): its results stay, manifest too.
+  EXPECT_EQ(retire_previous_outputs(dir, "cylinder"), 0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "manifest.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "a.csv"));
+  EXPECT_EQ(retire_previous_outputs(dir, "run"), 2);  // a rerun: a.csv and maps/h.csv
   EXPECT_FALSE(std::filesystem::exists(dir / "manifest.json"));
   EXPECT_FALSE(std::filesystem::exists(dir / "a.csv"));
   EXPECT_FALSE(std::filesystem::exists(dir / "maps" / "h.csv"));
@@ -82,8 +87,8 @@ TEST(Manifest, RetiresOnlyTheOutputsThePreviousManifestListed) {
   EXPECT_EQ(test::slurp(d / "other" / "b.csv"), "keep");
   // A manifest vsing cannot read names nothing: only it goes.
   test::write_text(dir / "manifest.json", "{\"outputs\": \"x\"}");
-  EXPECT_EQ(retire_previous_outputs(dir), 0);
+  EXPECT_EQ(retire_previous_outputs(dir, "run"), 0);
   EXPECT_FALSE(std::filesystem::exists(dir / "manifest.json"));
   EXPECT_TRUE(std::filesystem::exists(dir / "notes.txt"));
-  EXPECT_EQ(retire_previous_outputs(dir), 0);  // no manifest: nothing to do
+  EXPECT_EQ(retire_previous_outputs(dir, "run"), 0);  // no manifest: nothing to do
 }

@@ -89,14 +89,16 @@ nlohmann::json read_manifest(const std::filesystem::path& file) {
   return j;
 }
 
-int retire_previous_outputs(const std::filesystem::path& dir) {
+int retire_previous_outputs(const std::filesystem::path& dir, const std::string& command) {
   const std::filesystem::path file = dir / "manifest.json";
   struct stat st {};
   if (::lstat(file.c_str(), &st) != 0) return 0;
   std::vector<ManifestEntry> old;
   if (S_ISREG(st.st_mode)) {
     try {
-      old = manifest_outputs(read_manifest(file), file.string());
+      const nlohmann::json m = read_manifest(file);
+      if (!m.contains("command") || m["command"] != command) return 0;  // another command's results stay
+      old = manifest_outputs(m, file.string());
     } catch (const InputError&) {
       old.clear();  // not a manifest vsing can read: it names nothing to remove
     }

@@ -37,13 +37,15 @@ std::vector<ManifestEntry> manifest_outputs(const nlohmann::json& manifest, cons
 /// Throws InputError naming the file and what is wrong.
 nlohmann::json read_manifest(const std::filesystem::path& file);
 
-/// Before a command writes into `dir`: the previous manifest.json there is removed, then each output it
+/// Before `command` writes into `dir` again: when the previous manifest.json there is one of the same
+/// command (a rerun: its outputs are the ones this run replaces), it is removed, then each output it
 /// listed that is still a regular file vsing may replace (check_output_file(): no link, no FIFO, none of the
 /// command's inputs), reached without a link below `dir`. What the run then writes is all its manifest
-/// lists, and nothing an earlier run wrote is left looking current (an interrupted run leaves no manifest).
-/// A manifest that is not vsing's (unreadable, not JSON, bad shape) removes nothing but itself. Returns the
-/// number of outputs removed.
-int retire_previous_outputs(const std::filesystem::path& dir);
+/// lists, and nothing the earlier run wrote is left looking current (an interrupted rerun leaves no
+/// manifest). Another command's manifest and outputs (cylinder --samples DIR -o DIR after a sweep) are
+/// left alone: they are that command's current results. A manifest vsing cannot read (not JSON, bad
+/// shape) removes nothing but itself. Returns the number of outputs removed.
+int retire_previous_outputs(const std::filesystem::path& dir, const std::string& command);
 
 /// vsing's version string and the versions of the libraries compiled into the core.
 nlohmann::json build_versions();
