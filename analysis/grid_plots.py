@@ -8,9 +8,13 @@ calls it on a vsing.Validation."""
 import argparse
 import csv
 import os
+import sys
 
 import numpy as np
 from matplotlib.figure import Figure
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # vsing_files beside this script
+from vsing_files import open_input, save_figure  # noqa: E402
 
 CATEGORICAL = ("active_vision.metric", "active_vision.derivative", "active_vision.normalization",
                "visual.interaction")
@@ -19,7 +23,7 @@ MAX_PANELS = 16
 
 
 def read_grid(path):
-    with open(path, newline="") as f:
+    with open_input(path, newline="") as f:
         reader = csv.reader(f)
         header = next(reader)
         rows = [dict(zip(header, r)) for r in reader]
@@ -45,7 +49,7 @@ def heat_maps(d, axes, rows, x_axis=None, y_axis=None):
     """Writes the two figures; returns the names of the files written."""
     figs = heat_map_figures(axes, rows, x_axis, y_axis)
     for name, fig in figs.items():
-        fig.savefig(os.path.join(d, name))
+        save_figure(fig, os.path.join(d, name))
     return list(figs)
 
 

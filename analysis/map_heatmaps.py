@@ -11,14 +11,18 @@ figures(fields, summary) draws them from memory (fields: the map's columns by na
 MAP.summary.json) and returns {tag: Figure}; vsing.plots.map_heatmaps() calls it on a vsing.Map.
 """
 import json
+import os
 import sys
 
 import numpy as np
 from matplotlib.figure import Figure
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # vsing_files beside this script
+from vsing_files import open_input, save_figure  # noqa: E402
+
 
 def read_pcd(path):
-    with open(path, "rb") as f:
+    with open_input(path, "rb") as f:
         fields, n = None, None
         while True:
             line = f.readline().decode("ascii").strip()
@@ -98,11 +102,11 @@ def main(argv):
         sys.stderr.write(__doc__)
         return 2
     pcd, summary_path, prefix = argv
-    with open(summary_path) as fh:
+    with open_input(summary_path) as fh:
         s = json.load(fh)
     figs = figures(read_pcd(pcd), s)
     for tag, fig in figs.items():
-        fig.savefig(f"{prefix}.heat_{tag}.png")
+        save_figure(fig, f"{prefix}.heat_{tag}.png")
     print(f"map_heatmaps: {len(figs)} pictures for {s['map']}", file=sys.stderr)
     return 0
 

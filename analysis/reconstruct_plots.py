@@ -15,6 +15,9 @@ import sys
 import numpy as np
 from matplotlib.figure import Figure
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # vsing_files beside this script
+from vsing_files import open_input, save_figure  # noqa: E402
+
 
 def frame(axis):
     a = np.asarray(axis, float)
@@ -94,16 +97,17 @@ def main(argv):
         sys.stderr.write(__doc__)
         return 2
     d = argv[0]
-    with open(os.path.join(d, "report.json")) as fh:
+    with open_input(os.path.join(d, "report.json")) as fh:
         rep = json.load(fh)
-    data = np.atleast_1d(np.genfromtxt(os.path.join(d, "samples.csv"), delimiter=",", names=True))
+    with open_input(os.path.join(d, "samples.csv")) as fh:
+        data = np.atleast_1d(np.genfromtxt(fh, delimiter=",", names=True))
     xyz = np.stack([data["x"], data["y"], data["z"]], axis=1) if data.size else np.zeros((0, 3))
     dist = data["dist_fitted"] if data.size else np.zeros(0)
     figs = figures(rep, xyz, dist)
     if not figs:
         print("reconstruct_plots: no cylinder in the report, nothing to draw", file=sys.stderr)
     for name, fig in figs.items():
-        fig.savefig(os.path.join(d, name + ".png"))
+        save_figure(fig, os.path.join(d, name + ".png"))
     return 0
 
 

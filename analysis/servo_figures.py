@@ -16,13 +16,16 @@ import sys
 import numpy as np
 from matplotlib.figure import Figure
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # vsing_files beside this script
+from vsing_files import open_input, save_figure  # noqa: E402
+
 NAMES = ("top_view", "image", "errors", "v_classical", "metric")
 
 
 def load_csv(path):
-    with open(path) as f:
+    with open_input(path) as f:
         header = f.readline().strip().split(",")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+        data = np.loadtxt(f, delimiter=",", ndmin=2)
     return {h: data[:, i] for i, h in enumerate(header)}
 
 
@@ -128,10 +131,10 @@ def main(argv):
         return 2
     d = argv[0]
     s = load_csv(os.path.join(d, "steps.csv"))
-    with open(os.path.join(d, "scene.json")) as f:
+    with open_input(os.path.join(d, "scene.json")) as f:
         sc = json.load(f)
     for name, fig in figures(s, sc).items():
-        fig.savefig(os.path.join(d, name + ".png"))
+        save_figure(fig, os.path.join(d, name + ".png"))
     return 0
 
 

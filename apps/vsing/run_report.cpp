@@ -2,6 +2,8 @@
 // the figures with captions; the raw key/value listings stay in summary.json.
 #include "run_report.h"
 
+#include "vsing/io/input_file.h"
+
 #include <cmath>
 #include <fstream>
 #include <algorithm>
@@ -51,9 +53,10 @@ std::string interval(const json& ci) {
 }
 
 json read_json_or_null(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  if (!in) return nullptr;
-  return json::parse(in, nullptr, false);  // a damaged file is left out of the report, not a failure
+  if (!std::filesystem::exists(p)) return nullptr;
+  // Only a regular file is read (a FIFO would block for ever): check_regular_input refuses the others.
+  const json j = json::parse(read_input_file(p, std::uintmax_t(256) << 20), nullptr, false);
+  return j.is_discarded() ? json(nullptr) : j;  // a damaged file is left out of the report, not a failure
 }
 
 // The keys of `obj` in the order the run wrote them (the manifest lists outputs as they were made, e.g.
@@ -256,7 +259,11 @@ std::string figure_caption(const std::string& rel, const std::string& fallback) 
   if (top == "maps") {
     const auto h = file.find(".heat_");
     if (h != std::string::npos) {
-      const std::string map = file.substr(0, h), tag = p.stem().string().substr(h + 6);
+      // The tag between ".heat_" and the extension; of the file name itself (its stem may end before h + 6:
+      // "x.heat_" has the stem "x", a manifest vsing did not write may list it).
+      std::string tag = file.substr(h + 6);
+      if (const auto dot = tag.rfind('.'); dot != std::string::npos) tag.resize(dot);
+      const std::string map = file.substr(0, h);
       const auto it = heat_captions().find(tag);
       return "Map '" + map + "': " + (it != heat_captions().end() ? it->second : tag) +
              " over the plane, with the analytic cylinder's trace in red.";
@@ -288,7 +295,8 @@ std::string figure_caption(const std::string& rel, const std::string& fallback) 
 
 std::string run_report_markdown(const std::filesystem::path& dir, const json& summary, const json& manifest) {
   std::ostringstream os;
-  const json& sc = manifest.value("scenario", json::object());
+  // A sweep's or a validate's manifest names its scenario by file (a string), a run's by an object.
+  const json sc = manifest.is_object() && manifest.contains("scenario") && manifest["scenario"].is_object() ? manifest["scenario"] : json::object();
   os << "# vsing run: " << summary.value("scenario", sc.value("name", std::string("?"))) << "\n\n";
   if (sc.contains("description") && sc["description"].is_string() && !sc["description"].get<std::string>().empty())
     os << sc["description"].get<std::string>() << "\n\n";
