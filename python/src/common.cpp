@@ -1,12 +1,18 @@
 // Argument checks, pose layouts, dict → YAML and JSON → Python for the compiled module.
 #include "common.h"
 
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <limits>
+#include <mutex>
 #include <sstream>
 #include <thread>
 
+#include "vsing/core/cancel.h"
+#include "vsing/core/format_number.h"
 #include "vsing/io/input_error.h"
+#include "vsing/io/memory_budget.h"
 #include "vsing/io/thread_count.h"
 
 namespace vsing::py {
@@ -18,12 +24,7 @@ std::string shape_str(const py::array& a) {
   return s + (a.ndim() == 1 ? ",)" : ")");
 }
 
-std::string num(double v) {
-  std::ostringstream o;
-  o.precision(17);
-  o << v;
-  return o.str();
-}
+std::string num(double v) { return format_number(v); }
 }  // namespace
 
 Array as_array(const py::handle& obj, const std::string& name) {
@@ -33,7 +34,77 @@ Array as_array(const py::handle& obj, const std::string& name) {
   if (kind != 'f' && kind != 'i' && kind != 'u')
     throw ArgumentError(name + ": expected an array of real numbers (float or int dtype), got dtype " +
                         std::string(py::str(raw.dtype())));
-  return Array::ensure(raw);
+  // The float64 C-contiguous copy (when needed) may not fit: Array(raw) raises numpy's MemoryError, where
+  // Array::ensure would clear it and return a null array (a segfault at its first use).
+  if (!(raw.flags() & py::array::c_style) || kind != 'f' || raw.itemsize() != 8) {
+    check_call_memory(name, static_cast<double>(raw.size()) * 8.0,
+                      "a float64 copy of " + std::to_string(raw.size()) + " numbers (the array is not C-contiguous float64)");
+  }
+  return Array(raw);
+}
+
+void check_call_memory(const std::string& name, double bytes, const std::string& what) {
+  try {
+    check_memory("arguments", name, bytes, what, "fewer poses per call (split the array into batches)");
+  } catch (const InputError& e) {
+    if (e.field() != name) throw;  // a malformed $VSING_MEMORY_LIMIT, named as such
+    throw ArgumentError(name + ": " + e.message());
+  }
+}
+
+void interruptible(const std::function<void()>& work, bool small) {
+  if (small) {
+    py::gil_scoped_release nogil;
+    work();
+    return;
+  }
+  CancelToken token;
+  std::mutex m;
+  std::condition_variable cv;
+  bool done = false;
+  std::exception_ptr error;
+  std::thread worker;
+  {
+    py::gil_scoped_release nogil;
+    try {
+      worker = std::thread([&] {
+        {
+          CancelScope scope(&token);
+          try {
+            work();
+          } catch (...) {
+            error = std::current_exception();
+          }
+        }
+        std::lock_guard<std::mutex> lock(m);
+        done = true;
+        cv.notify_one();
+      });
+    } catch (const std::system_error&) {  // no thread to be had: run it here, uninterruptible
+      work();
+      return;
+    }
+  }
+  bool interrupted = false;
+  for (;;) {
+    {
+      py::gil_scoped_release nogil;
+      std::unique_lock<std::mutex> lock(m);
+      if (cv.wait_for(lock, std::chrono::milliseconds(50), [&] { return done; })) break;
+    }
+    // With the GIL, on the calling thread: Python runs its signal handlers here (only the main thread's calls
+    // do, so a call from another thread is not interrupted). After the first, the work is only waited for.
+    if (!interrupted && PyErr_CheckSignals() != 0) {
+      interrupted = true;
+      token.request();
+    }
+  }
+  {
+    py::gil_scoped_release nogil;
+    worker.join();
+  }
+  if (interrupted) throw py::error_already_set();  // the handler's exception (KeyboardInterrupt), now set
+  if (error) std::rethrow_exception(error);
 }
 
 void require_finite(const Array& a, const std::string& name) {

@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <nlohmann/json.hpp>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -78,6 +79,21 @@ bool bool_arg(const py::handle& obj, const std::string& name);
 /// Worker threads: 0 = all cores, else the number given (ValueError below 0), bounded by the machine's hardware
 /// threads (oneTBB cannot make an arena of tens of thousands of threads; the results do not depend on the count).
 int threads_arg(const py::handle& threads);
+
+/// Runs `work` (C++ only: it must not touch a Python object) without the GIL, in a thread of its own, while the
+/// calling thread checks for signals every 50 ms (PyErr_CheckSignals). When a signal's handler raises (Ctrl-C:
+/// KeyboardInterrupt), the work's cancel token (vsing/core/cancel.h) is set, the library's long loops stop at
+/// their next poll, and the Python exception propagates once the work has stopped. `small`: the call is short,
+/// so it runs on the calling thread (no thread started, nothing to interrupt). C++ exceptions of `work`
+/// propagate as they are.
+void interruptible(const std::function<void()>& work, bool small = false);
+/// Poses below which a per-pose call is run without a thread of its own (tens of microseconds of work).
+inline constexpr std::size_t kInterruptibleMinPoses = 4096;
+
+/// Refuses (MemoryError) a call whose arrays would take more than the memory limit of the commands
+/// (vsing/io/memory_budget.h; $VSING_MEMORY_LIMIT lowers it) before any of it is allocated: `what` names the
+/// request in the message ("poses: 4e8 poses of 3 points ...").
+void check_call_memory(const std::string& name, double bytes, const std::string& what);
 
 void bind_core(py::module_& m);
 void bind_scenario(py::module_& m);

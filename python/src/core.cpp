@@ -9,15 +9,22 @@
 #include <optional>
 
 #include "common.h"
+#include "vsing/core/cancel.h"
 #include "vsing/core/evaluate.h"
 #include "vsing/core/fisher.h"
+#include "vsing/core/format_number.h"
+#include "vsing/core/noise_range.h"
 #include "vsing/core/interaction.h"
 #include "vsing/core/metric_gradient.h"
 
 namespace vsing::py {
 namespace {
 
-double sigma_arg(const py::handle& sigma) { return positive_arg(sigma, "sigma", " (image noise, normalized units)"); }
+double sigma_arg(const py::handle& sigma) {
+  const double s = positive_arg(sigma, "sigma", " (image noise, normalized units)");
+  if (!noise_sigma_ok(s)) throw ArgumentError(std::string("sigma: ") + kNoiseSigmaExpected + ", got " + format_number(s));
+  return s;
+}
 
 template <class T>
 py::array_t<T> empty(std::vector<py::ssize_t> shape) {
@@ -56,6 +63,11 @@ py::dict evaluate_ctx(const EvalContext& ctx, const PoseArray& poses, const py::
   const int threads = threads_arg(threads_obj);
   if (!out.is_none() && !py::isinstance<py::dict>(out)) throw ArgumentError("out: expected a vsing.Evaluation");
   const py::ssize_t N = static_cast<py::ssize_t>(poses.size), n = static_cast<py::ssize_t>(ctx.points.size());
+  // The result's arrays (x, Z, σ, rank and 8 metrics in float64, valid and reason in bytes), refused up front
+  // when they cannot fit, as vsing.sweep's samples are; an `out` of an earlier call allocates nothing.
+  if (out.is_none())
+    check_call_memory("poses", static_cast<double>(N) * (8.0 * static_cast<double>(3 * n + 15) + 2.0),
+                      std::to_string(N) + " poses of " + std::to_string(n) + " points, 15 + 3n float64 each");
   auto xy = output<double>(out, "x", {N, 2 * n}, "float64"), Z = output<double>(out, "Z", {N, n}, "float64"),
        sig = output<double>(out, "sigma", {N, 6}, "float64");
   auto rank = output<double>(out, "rank", {N}, "float64");
@@ -74,8 +86,8 @@ py::dict evaluate_ctx(const EvalContext& ctx, const PoseArray& poses, const py::
   constexpr std::size_t kBlock = 2048;
   const std::size_t blocks = (poses.size + kBlock - 1) / kBlock;
   std::vector<std::string> errors(blocks);
-  {
-    py::gil_scoped_release nogil;
+  interruptible([&] {
+    const CancelToken* cancel = current_cancel_token();
     tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
     arena.execute([&] {
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
@@ -84,6 +96,7 @@ py::dict evaluate_ctx(const EvalContext& ctx, const PoseArray& poses, const py::
         std::vector<int> rank_block(kBlock);
         const std::string name = "poses";
         for (std::size_t b = r.begin(); b != r.end(); ++b) {
+          throw_if_cancelled(cancel);
           const std::size_t lo = b * kBlock, hi = std::min(poses.size, lo + kBlock);
           local.clear();
           try {
@@ -105,7 +118,7 @@ py::dict evaluate_ctx(const EvalContext& ctx, const PoseArray& poses, const py::
         }
       });
     });
-  }
+  }, poses.size < kInterruptibleMinPoses);
   for (const auto& e : errors)
     if (!e.empty()) throw ArgumentError(e);
   py::dict d;
@@ -146,16 +159,19 @@ py::array interaction(const py::object& points_obj, const py::object& pose_obj) 
   const Points3 pts = points_arg(points_obj);
   const PoseArray poses = poses_arg(pose_obj, "pose");
   const py::ssize_t n = static_cast<py::ssize_t>(pts.size()), N = static_cast<py::ssize_t>(poses.size);
+  check_call_memory("pose", static_cast<double>(N) * static_cast<double>(2 * n * 6) * 8.0,
+                    std::to_string(N) + " matrices L of " + std::to_string(2 * n) + " x 6");
   auto out = poses.single ? empty<double>({2 * n, 6}) : empty<double>({N, 2 * n, 6});
   double* o = out.mutable_data();
-  {
-    py::gil_scoped_release nogil;  // pure C++ below (the errors are C++ exceptions until the GIL is back)
+  interruptible([&] {  // pure C++ below (the errors are C++ exceptions until the GIL is back)
+    const CancelToken* cancel = current_cancel_token();
     for (std::size_t k = 0; k < poses.size; ++k) {
+      if (k % 1024 == 0) throw_if_cancelled(cancel);
       const MatX6 L = interaction_matrix(features_at(poses.at(k, "pose"), pts, poses, k));
       for (py::ssize_t r = 0; r < 2 * n; ++r)
         for (int c = 0; c < 6; ++c) o[(static_cast<py::ssize_t>(k) * 2 * n + r) * 6 + c] = L(r, c);
     }
-  }
+  }, poses.size < kInterruptibleMinPoses);
   return std::move(out);
 }
 
@@ -164,16 +180,18 @@ py::array fisher(const py::object& points_obj, const py::object& pose_obj, const
   const PoseArray poses = poses_arg(pose_obj, "pose");
   const double sigma = sigma_arg(sigma_obj);
   const VecX s = NoiseModel::uniform(static_cast<int>(pts.size()), sigma).information_diagonal();
+  check_call_memory("pose", static_cast<double>(poses.size) * 36.0 * 8.0, std::to_string(poses.size) + " matrices F of 6 x 6");
   auto out = poses.single ? empty<double>({6, 6}) : empty<double>({static_cast<py::ssize_t>(poses.size), 6, 6});
   double* o = out.mutable_data();
-  {
-    py::gil_scoped_release nogil;
+  interruptible([&] {
+    const CancelToken* cancel = current_cancel_token();
     for (std::size_t k = 0; k < poses.size; ++k) {
+      if (k % 1024 == 0) throw_if_cancelled(cancel);
       const Mat6 F = fisher_information(interaction_matrix(features_at(poses.at(k, "pose"), pts, poses, k)), s);
       for (int r = 0; r < 6; ++r)
         for (int c = 0; c < 6; ++c) o[k * 36 + r * 6 + c] = F(r, c);
     }
-  }
+  }, poses.size < kInterruptibleMinPoses);
   return std::move(out);
 }
 
@@ -195,20 +213,23 @@ py::dict gradient(const py::object& points_obj, const py::object& pose_obj, cons
     if (!poses.single) tail.insert(tail.begin(), N);
     return tail;
   };
+  check_call_memory("pose", static_cast<double>(N) * static_cast<double>(13 + 3 * n) * 8.0,
+                    std::to_string(N) + " gradients of " + std::to_string(13 + 3 * n) + " numbers");
   auto value = empty<double>(shape({})), image = empty<double>(shape({2 * n})), depth = empty<double>(shape({n})),
        held = empty<double>(shape({6})), full = empty<double>(shape({6}));
   double *pv = value.mutable_data(), *pi = image.mutable_data(), *pd = depth.mutable_data(), *ph = held.mutable_data(),
          *pf = full.mutable_data();
-  {
-    py::gil_scoped_release nogil;
+  interruptible([&] {
+    const CancelToken* cancel = current_cancel_token();
     for (std::size_t k = 0; k < poses.size; ++k) {
+      if (k % 1024 == 0) throw_if_cancelled(cancel);
       const MetricGradient g = metric_gradient(features_at(poses.at(k, "pose"), pts, poses, k), s, spec);
       pv[k] = g.value;
       for (py::ssize_t i = 0; i < 2 * n; ++i) pi[k * 2 * n + i] = g.d_image[i];
       for (py::ssize_t i = 0; i < n; ++i) pd[k * n + i] = g.d_depth[i];
       for (int i = 0; i < 6; ++i) ph[k * 6 + i] = g.d_v_paper[i], pf[k * 6 + i] = g.d_v_full[i];
     }
-  }
+  }, poses.size < kInterruptibleMinPoses);
   py::dict d;
   d["value"] = poses.single ? py::object(py::float_(value.data()[0])) : py::object(value);
   d["image"] = image, d["depth"] = depth, d["depth_held"] = held, d["full"] = full;
@@ -255,7 +276,7 @@ py::object cylinder_distance(const py::object& centre, const py::object& axis, c
 
 py::array look_at_poses(const py::object& centres, const py::object& target, const py::object& roll_obj) {
   const double roll = real_arg(roll_obj, "roll");
-  if (!std::isfinite(roll)) throw ArgumentError("roll: expected a finite angle (radians), got " + std::to_string(roll));
+  if (!std::isfinite(roll)) throw ArgumentError("roll: expected a finite angle (radians), got " + format_number(roll));
   const Array p = as_array(centres, "centres"), t = as_array(target, "target");
   if (p.ndim() != 2 || p.shape(1) != 3) throw ArgumentError("centres: expected camera centres of shape (M, 3)");
   if (t.ndim() != 1 || t.shape(0) != 3) throw ArgumentError("target: expected a point of shape (3,)");

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "common.h"
+#include "vsing/core/cancel.h"
 #include "vsing/io/input_error.h"
 #include "vsing/io/memory_budget.h"
 #include "vsing/map/map_spec.h"
@@ -39,13 +40,14 @@ py::dict run_spec(const map::MapSpec& spec, const Scenario& sc, int threads) {
   double* cp = centres.mutable_data();
   constexpr std::uint64_t kBlock = 256;  // the engine's block: the batched metrics see as many poses
   const std::uint64_t blocks = (N + kBlock - 1) / kBlock;
-  {
-    py::gil_scoped_release nogil;
+  interruptible([&] {
+    const CancelToken* cancel = current_cancel_token();
     tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
     arena.execute([&] {
       tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, blocks, 4), [&](const tbb::blocked_range<std::uint64_t>& r) {
         std::vector<Vec3> c(kBlock);
         for (std::uint64_t b = r.begin(); b != r.end(); ++b) {
+          throw_if_cancelled(cancel);
           const std::uint64_t lo = b * kBlock;
           const std::size_t count = static_cast<std::size_t>(std::min(kBlock, N - lo));
           ev.evaluate(lo, count, rows.data() + lo * nf, c.data(), keys.data() + 3 * lo);
@@ -54,7 +56,7 @@ py::dict run_spec(const map::MapSpec& spec, const Scenario& sc, int threads) {
         }
       });
     });
-  }
+  }, N < kInterruptibleMinPoses);
   // The summary the engine writes, from the same doubles (the files hold floats, the ranges doubles).
   const nlohmann::json mj = map::to_json(spec);
   const std::vector<std::string> names = mj.at("fields");

@@ -27,10 +27,7 @@ py::object from_points(const py::object& points, const py::object& seed_obj) {
   const unsigned seed = seed_arg(seed_obj);
   if (pts.size() != 3) throw ArgumentError("points: the cylinder reconstruction needs exactly three points, got " + std::to_string(pts.size()));
   nlohmann::json j;
-  {
-    py::gil_scoped_release nogil;
-    j = rec::to_json(rec::reconstruct_from_points(pts, options(seed, "")));
-  }
+  interruptible([&] { j = rec::to_json(rec::reconstruct_from_points(pts, options(seed, ""))); });
   return from_json(j);
 }
 
@@ -62,10 +59,7 @@ py::object from_samples(const py::object& centres_obj, const py::object& fields_
   std::optional<Points3> pts;
   if (!points.is_none()) pts = points_arg(points);
   nlohmann::json j;
-  {
-    py::gil_scoped_release nogil;
-    j = rec::to_json(rec::reconstruct_from_cloud(cloud, "map", pts, options(seed, field)));
-  }
+  interruptible([&] { j = rec::to_json(rec::reconstruct_from_cloud(cloud, "map", pts, options(seed, field))); });
   return from_json(j);
 }
 

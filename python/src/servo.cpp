@@ -1,7 +1,10 @@
 // Bindings of vsing/servo: a scenario's experiment, or one closed loop from arrays and a controller dict
 // (parsed by the `servo` section's controller parser), as per-step arrays and the summary.json numbers.
+#include <cmath>
+
 #include "common.h"
 #include "vsing/servo/config.h"
+#include "vsing/core/format_number.h"
 #include "vsing/servo/output_json.h"
 
 namespace vsing::py {
@@ -40,8 +43,7 @@ py::dict trajectory_dict(const SimResult& r, const SimConfig& cfg) {
 SimResult run(const SimConfig& cfg, const Pose& start, const std::string& where) {
   SimResult r;
   try {
-    py::gil_scoped_release nogil;
-    r = simulate(cfg, start);
+    interruptible([&] { r = simulate(cfg, start); });
   } catch (const BehindCameraError& e) {
     throw ArgumentError(where + ": " + e.what());
   }
@@ -88,8 +90,13 @@ py::dict simulate_arrays(const py::object& points, const py::object& start, cons
   if (!(convergence_threshold > 0)) throw ArgumentError("convergence_threshold: expected a number > 0 (normalized units)");
   const bool stop_at_convergence = bool_arg(stop_obj, "stop_at_convergence");
   // The simulator's own limit, named after the arguments (it would say "duration / dt exceeds 1e7 steps").
-  if (duration / dt > 1e7) throw ArgumentError("duration: " + std::to_string(duration) + " s at dt = " + std::to_string(dt) +
+  if (duration / dt > 1e7) throw ArgumentError("duration: " + format_number(duration) + " s at dt = " + format_number(dt) +
                                                " s is more than 1e7 steps, expected duration / dt <= 1e7");
+  // Every step is logged and returned: the records and the arrays made of them (2 × 2n image numbers, 38 others
+  // per step), refused up front when they cannot fit, as vsing.evaluate's results are.
+  const double steps = std::ceil(duration / dt) + 1, n2 = 2.0 * static_cast<double>(pts.size());
+  check_call_memory("duration", steps * (static_cast<double>(sizeof(StepRecord)) + 8.0 * (4.0 * n2 + 38.0)),
+                    format_number(steps) + " logged steps of " + std::to_string(pts.size()) + " points");
   const Scenario sc = scenario_from_points(pts, "python", sigma);
   for (std::size_t i = 0; i < pts.size(); ++i) {
     if (!(w_T_desired.to_camera(pts[i]).z() > 1e-9))

@@ -6,6 +6,8 @@
 #include <type_traits>
 
 #include "common.h"
+#include "vsing/core/noise_range.h"
+#include "vsing/core/format_number.h"
 #include "vsing/io/input_error.h"
 #include "vsing/temporal/options.h"
 #include "vsing/temporal/report.h"
@@ -148,7 +150,8 @@ py::dict run_temporal(const py::object& t_obj, const py::object& poses_obj, cons
     throw ArgumentError(e.field() + ": " + e.message());  // the field is the argument's name
   }
   const bool has_sigma = given(sigma_obj, sigma, "sigma");
-  if (has_sigma && (!(sigma > 0) || !std::isfinite(sigma))) throw ArgumentError("sigma: expected a finite number > 0");
+  if (has_sigma && !noise_sigma_ok(sigma))
+    throw ArgumentError(std::string("sigma: ") + kNoiseSigmaExpected + ", got " + format_number(sigma));
   if (given(exclusion_obj, exclusion, "exclusion") && (!(exclusion > 0) || !std::isfinite(exclusion)))
     throw ArgumentError("exclusion: expected a finite number > 0 (metres)");
   // σ: the argument, else the section's, else the scenario's noise (as scene_context in `vsing temporal`).
@@ -158,8 +161,7 @@ py::dict run_temporal(const py::object& t_obj, const py::object& poses_obj, cons
   sigma = sigma_in > 0 ? sigma_in : 1.0 / std::sqrt(ctx.s[0]);
   const double excl = exclusion > 0 ? exclusion : 0.1 * ctx.cylinder->radius;
   TemporalResult r;
-  {
-    py::gil_scoped_release nogil;
+  interruptible([&] {
     try {
       r = analyze_trajectory(traj, ctx, opt);
     } catch (const InputError&) {
@@ -167,7 +169,7 @@ py::dict run_temporal(const py::object& t_obj, const py::object& poses_obj, cons
     } catch (const Error& e) {  // about the poses given (e.g. too large a rotation between two steps): say so
       throw ArgumentError(std::string("trajectory: ") + e.what());
     }
-  }
+  });
   const py::ssize_t N = r.N;
   py::dict d;
   py::array_t<long long> step(N);

@@ -68,6 +68,7 @@ py::dict run_validate(const std::shared_ptr<Scenario>& sc, const py::object& thr
   Campaign c = parse_campaign(*sc);
   if (c.count == 0) throw InputError(sc->file.string(), 0, "validate", "the scenario has no 'validate:' section");
   if (!pose_check) c.pose_check.enabled = false;  // as `vsing validate --no-pose-check`
+  check_pose_check_memory(c);                     // before the campaign runs, as `vsing validate`
   EngineOptions o;
   o.threads = threads;
   o.progress = false;
@@ -76,8 +77,7 @@ py::dict run_validate(const std::shared_ptr<Scenario>& sc, const py::object& thr
   std::vector<ControllerStats> stats;
   std::vector<PoseCheckPoint> pc;
   nlohmann::json front;
-  {
-    py::gil_scoped_release nogil;
+  interruptible([&] {
     r = run_campaign(c, o);
     csv = records_csv(c, r.records);
     stats = aggregate(c, r.records, threads);
@@ -91,7 +91,7 @@ py::dict run_validate(const std::shared_ptr<Scenario>& sc, const py::object& thr
       grid = grid_csv(c.grids, stats);
       front = frontier_json(frontier(c.grids, stats, c.frontier), c.frontier);
     }
-  }
+  });
   py::dict d;
   d["records"] = columns(csv);
   d["aggregate"] = from_json(aggregate_json(c, stats));

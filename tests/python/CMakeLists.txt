@@ -16,3 +16,10 @@ set_tests_properties(python_runtime PROPERTIES RUN_SERIAL TRUE)
 # Installs the whole build (as Package.FindPackageConsumer does): the two must not write the build's
 # install_manifest.txt at once.
 set_tests_properties(python_install PROPERTIES RESOURCE_LOCK vsing_install)
+# Issue 22's Python classes: allocation failures, memory refusals, Ctrl-C, out-of-range numbers. Each case
+# runs a child interpreter or times a call against its own uninterrupted duration: alone on the machine.
+add_test(NAME python_hostile
+  COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_hostile.py)
+set_tests_properties(python_hostile PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;VSING_BINARY=$<TARGET_FILE:vsing>;VSING_DATA_DIR=${PROJECT_SOURCE_DIR}/data;CI=1"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} RUN_SERIAL TRUE)

@@ -4,7 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include "support/random_scene.h"
+#include "vsing/core/cancel.h"
 #include "vsing/core/interaction.h"
 #include "vsing/core/metrics.h"
 #include "vsing/servo/config.h"
@@ -281,4 +285,28 @@ TEST(ServoPaper, LambdaMinInequalityAvoidsDespiteTheHeavyPositionTask) {
   EXPECT_EQ(s.infeasible_steps, 0);
   EXPECT_EQ(s.failed_steps, 0);
   EXPECT_GT(no_av.peak_v_classical / s.peak_v_classical, 8.0);  // measured 88.5 / 4.96 ≈ 18
+}
+
+// The caller's cancel token (vsing/core/cancel.h) is polled at every step: set from another thread 100 ms
+// into a run of 10⁶ steps at dt = 1e-3 (tens of seconds, the log off), the run stops with Cancelled; a token
+// set before the run stops it before the first step.
+TEST(ServoSimulate, ACancelTokenStopsTheRun) {
+  SimConfig sim = experiment("eq19").sim;
+  sim.dt = 1e-3;
+  sim.duration = 1000.0;
+  sim.stop_at_convergence = false;
+  sim.log_stride = 0;
+  const Pose start = experiment("eq19").w_T_start;
+  CancelToken token;
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    token.request();
+  });
+  {
+    const CancelScope scope(&token);
+    EXPECT_THROW(simulate(sim, start), Cancelled);  // a run that ignored the token would return, after seconds
+  }
+  stopper.join();
+  const CancelScope scope(&token);  // already set: not one step
+  EXPECT_THROW(simulate(sim, start), Cancelled);
 }

@@ -5,9 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <chrono>
 #include <limits>
+#include <thread>
 
 #include "four_step_result.h"
+#include "temporal_fixture.h"
+#include "vsing/core/cancel.h"
+#include "vsing/io/scenario.h"
 
 using namespace vsing;
 using namespace vsing::temporal;
@@ -57,3 +62,25 @@ TEST(TemporalSummary, TypedFieldsFromTheResult) {
   EXPECT_EQ(s.monte_carlo->failed, 2);
 }
 
+
+// The caller's cancel token (vsing/core/cancel.h) reaches the Monte Carlo smoother runs (TBB tasks) and the
+// phases of analyze_trajectory: set from another thread 200 ms into an analysis with 20000 smoother runs
+// (tens of seconds), it stops with Cancelled instead of returning.
+TEST(TemporalReport, ACancelTokenStopsTheAnalysis) {
+  const Trajectory traj = vsing::test::line_trajectory(50);
+  EvalContext ctx = make_eval_context(scenario_from_points(vsing::test::default_points(), "t", 1e-3));
+  TemporalOptions opt;
+  opt.monte_carlo = 20000;
+  CancelToken token;
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    token.request();
+  });
+  {
+    const CancelScope scope(&token);
+    EXPECT_THROW(analyze_trajectory(traj, ctx, opt), Cancelled);
+  }
+  stopper.join();
+  opt.monte_carlo = 0;  // without a token: the same analysis runs to its end, one row per step
+  EXPECT_EQ(analyze_trajectory(traj, ctx, opt).N, 50);
+}

@@ -4,11 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <thread>
 
 #include "support/run_command.h"
+#include "vsing/core/cancel.h"
 #include "vsing/io/csv.h"
 
 using namespace vsing;
@@ -200,4 +203,33 @@ TEST(ValidateEngine, NonFiniteRecordsRoundTrip) {
   ASSERT_EQ(back.size(), 1u);
   EXPECT_TRUE(std::isnan(back[0].final_error));
   EXPECT_EQ(records_csv(c, back), csv);
+}
+
+// The cancel token of the caller (vsing/core/cancel.h) reaches the campaign's TBB tasks and the simulations
+// they run: set from another thread while a campaign of 10⁶ runs per controller (hours of work) is under way,
+// run_campaign stops with Cancelled instead of returning. The token is installed only in this thread: the
+// workers see it because the engine hands it to each task.
+TEST(ValidateEngine, ACancelTokenSetDuringTheCampaignStopsIt) {
+  const Campaign c = small(1000000, 1000);
+  CancelToken token;
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    token.request();
+  });
+  EngineOptions o;
+  o.threads = 2;
+  o.progress = false;
+  bool cancelled = false;
+  {
+    const CancelScope scope(&token);
+    try {
+      (void)run_campaign(c, o);
+    } catch (const Cancelled&) {
+      cancelled = true;
+    }
+  }
+  stopper.join();
+  EXPECT_TRUE(cancelled);
+  // Without a token the same engine runs a campaign to its end (12 runs per controller, 2 controllers).
+  EXPECT_EQ(run_campaign(small(), o).records.size(), 24u);
 }

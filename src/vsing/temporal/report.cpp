@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "vsing/core/cancel.h"
 #include "vsing/core/fisher.h"
 #include "vsing/core/interaction.h"
 #include "vsing/io/atomic_file.h"
@@ -42,22 +43,27 @@ TemporalResult analyze_trajectory(const Trajectory& traj, const EvalContext& ctx
   TemporalResult r;
   r.N = traj.size();
   r.t = traj.t;
+  const CancelToken* cancel = current_cancel_token();  // polled between the phases and at every step
   const auto t0 = std::chrono::steady_clock::now();
   const BatchInformation bi = build_batch_information(traj.w_T_c, traj.t, ctx.points, ctx.s, opt.prior, ctx.z_min);
   const SparseMat J = assemble_lower(bi);
   r.seconds_assemble = seconds_since(t0);
+  throw_if_cancelled(cancel);
   const auto t1 = std::chrono::steady_clock::now();
   const InformationFactor fac(J);
   r.seconds_factor = seconds_since(t1);
   r.factor_nonzeros = fac.factor_nonzeros();
+  throw_if_cancelled(cancel);
   const auto t2 = std::chrono::steady_clock::now();
   r.batch_cov = fac.marginal_blocks();
   r.seconds_marginals = seconds_since(t2);
+  throw_if_cancelled(cancel);
   const auto t3 = std::chrono::steady_clock::now();
   const auto filt = filter_marginals(bi);
   const auto win = window_marginals(bi, opt.window);
   r.seconds_causal = seconds_since(t3);
   for (int k = 0; k < r.N; ++k) {
+    if (k % 1024 == 0) throw_if_cancelled(cancel);
     const Pose& p = traj.w_T_c[k];
     const PoseEvaluation ev = evaluate_pose(p, ctx);
     r.centre.push_back(p.w_c);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "vsing/core/cancel.h"
 #include "vsing/core/interaction.h"
 #include "vsing/io/memory_budget.h"
 #include "vsing/temporal/se3_jacobians.h"
@@ -77,7 +78,9 @@ SmootherResult gauss_newton_smoother(const std::vector<Pose>& init, const std::v
   const int N = static_cast<int>(init.size());
   std::vector<Pose>& T = res.estimate;
   double cost = cost_of(T, t, pts, s, opt, obs, z_min);
+  const CancelToken* cancel = current_cancel_token();
   for (int it = 0; it < max_iterations; ++it) {
+    throw_if_cancelled(cancel);
     BatchInformation bi = build_batch_information(T, t, pts, s, opt, z_min);
     // The image term uses only the steps with data (the information of a step without data is zero).
     VecX g = VecX::Zero(6 * N);  // gradient of the cost: −Σ Jᵀ W (residual)
@@ -138,7 +141,10 @@ MonteCarloResult monte_carlo_smoother(const std::vector<Pose>& truth, const std:
   const int N = static_cast<int>(truth.size());
   std::vector<std::vector<Vec6>> err(runs);
   std::vector<unsigned char> ok(runs, 0);
+  const CancelToken* cancel = current_cancel_token();  // the caller's, installed in every run
   tbb::parallel_for(0, runs, [&](int i) {
+    const CancelScope scope(cancel);
+    throw_if_cancelled(cancel);
     std::mt19937_64 rng(seed + static_cast<std::uint64_t>(i));
     const Observations obs = simulate_observations(truth, t, pts, s, opt, rng, z_min);
     SmootherResult r;

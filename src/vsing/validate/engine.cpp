@@ -9,6 +9,7 @@
 #include <limits>
 #include <sstream>
 
+#include "vsing/core/cancel.h"
 #include "vsing/io/input_file.h"
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/csv.h"
@@ -237,6 +238,7 @@ EngineResult run_campaign(const Campaign& c, const EngineOptions& o) {
   for (long b : todo) todo_runs += static_cast<std::uint64_t>(std::min<long>(c.block_size, c.runs() - b * c.block_size));
   Progress progress("validate", todo_runs, o.progress && progress_enabled());
   tbb::task_arena arena(o.threads > 0 ? o.threads : tbb::task_arena::automatic);
+  const CancelToken* cancel = current_cancel_token();  // the caller's, installed in every task below
   std::size_t ti = 0;
   for (long b : mine) {
     const long lo = b * c.block_size, hi = std::min<long>(c.runs(), lo + c.block_size);
@@ -249,7 +251,9 @@ EngineResult run_campaign(const Campaign& c, const EngineOptions& o) {
       std::vector<PointCloud> clouds(static_cast<std::size_t>(hi - lo));
       arena.execute([&] {
         tbb::parallel_for(tbb::blocked_range<long>(lo, hi, 1), [&](const tbb::blocked_range<long>& r) {
+          const CancelScope scope(cancel);  // the run's simulation polls it at every step
           for (long t = r.begin(); t != r.end(); ++t) {
+            throw_if_cancelled(cancel);
             PointCloud& pc = clouds[static_cast<std::size_t>(t - lo)];
             pc.field_names = campaign_cloud_fields();
             recs[static_cast<std::size_t>(t - lo)] = run_one(c, t, &pc);
