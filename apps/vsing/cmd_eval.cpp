@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "command.h"
+#include "vsing/core/noise_range.h"
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/eval_csv.h"
 #include "vsing/io/pose_csv.h"
@@ -38,10 +39,14 @@ void run_eval(const EvalOptions& o) {
   const std::filesystem::path out(o.out);
   if (out.has_parent_path()) ensure_writable_dir(out.parent_path());
   const auto evs = write_eval_csv(out, make_eval_context(sc), poses, has_id ? &ids : nullptr);
-  std::size_t invalid = 0;
-  for (const auto& e : evs) invalid += !e.valid;
+  std::size_t behind = 0, nonfinite = 0;  // counted by reason: a non-finite pose is not "behind the camera"
+  for (const auto& e : evs) {
+    behind += !e.valid && e.reason == InvalidReason::BehindCamera;
+    nonfinite += !e.valid && e.reason == InvalidReason::NonFinite;
+  }
   std::cerr << "vsing eval: " << evs.size() << " poses -> " << o.out;
-  if (invalid) std::cerr << " (" << invalid << " with a point behind the camera: valid = 0)";
+  if (behind) std::cerr << " (" << behind << " with a point behind the camera: valid = 0)";
+  if (nonfinite) std::cerr << " (" << nonfinite << " whose numbers are not finite: valid = 0, reason non_finite)";
   std::cerr << "\n";
 }
 
@@ -52,7 +57,7 @@ CommandRegistrar reg(10, [](CLI::App& root) {
   sub->add_option("--poses", opts->poses, "camera poses CSV ([id,]cx,cy,cz,qw,qx,qy,qz), or another format (--pose-format)")->required();
   sub->add_option("--pose-format", opts->pose_format, "format of --poses: " + pose_format_choices() + " (default auto: by extension, see docs/conventions.md)");
   sub->add_option("-o,--output", opts->out, "output CSV FILE (a file, not a directory)")->required();
-  sub->add_option("--sigma", opts->sigma, "image noise σx = σy in normalized units")->check(positive_number());
+  sub->add_option("--sigma", opts->sigma, "image noise σx = σy in normalized units")->check(number_in(kMinNoiseSigma, kMaxNoiseSigma));
   sub->add_option("--rank-rtol", opts->rank_rtol, "relative tolerance of the numerical rank")->check(positive_number());
   add_threads_option(sub, opts->threads, true);
   sub->callback([opts] { run_eval(*opts); });

@@ -7,7 +7,10 @@
 #include <iostream>
 #include <sstream>
 
+#include <cmath>
+
 #include "command.h"
+#include "vsing/core/format_number.h"
 #include "vsing/io/atomic_file.h"
 #include "vsing/servo/output_json.h"
 
@@ -118,7 +121,9 @@ nlohmann::json run_plan(const Scenario& sc, const ServoPlan& plan, const std::fi
     }
     const Summary& s = r.summary;
     log << "  servo " << ex.name << ": " << (s.converged ? "converged" : "not converged") << " (|e| "
-        << s.final_error << "), " << s.crossings << " cylinder crossings, min |d| " << s.min_abs_distance
+        << s.final_error << "), "
+        << (!std::isnan(s.min_abs_distance) ? std::to_string(s.crossings) + " cylinder crossings, min |d| " + format_number(s.min_abs_distance)
+                           : std::string("no cylinder (") + std::to_string(s.steps) + " steps, n != 3)")
         << ", peak |v_classical| " << s.peak_v_classical << ", peak |v| " << s.peak_v
         << (s.at_desired_pose ? ", at the desired pose" : s.converged ? ", at another P3P solution" : "");
     if (report.variants)

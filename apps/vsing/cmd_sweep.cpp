@@ -1,10 +1,14 @@
 // `vsing sweep`: singularity maps of a scenario's `sweep:` section, or one quick map from the command line;
 // and the sweep stage of `vsing run` (the default scenario's maps with their pictures).
+#include <cmath>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include "command.h"
+#include "vsing/core/noise_range.h"
 #include "cmd_map_common.h"
+#include "vsing/core/format_number.h"
 #include "vsing/io/output_lock.h"
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/pose_csv.h"
@@ -20,7 +24,7 @@ struct SweepCli {
   std::vector<double> extent, r, theta, z, cone;
   std::vector<long> resolution;
   std::vector<std::string> fields;
-  double roll = 0, azimuth = 0, sigma = 1.0, singular_threshold = -1;
+  double roll = 0, azimuth = 0, sigma = 1.0, singular_threshold = std::numeric_limits<double>::quiet_NaN();
   long seed = 1, chunk_size = -1, max_chunks = -1;  // chunk_size -1: not given
   int threads = 0;
   std::string shard, formats = "pcd,ply,csv";
@@ -104,7 +108,8 @@ std::string quick_map_yaml(const SweepCli& o) {
     for (std::size_t i = 0; i < o.fields.size(); ++i) y << (i ? ", " : "") << o.fields[i];
     y << "]\n";
   }
-  if (o.singular_threshold > 0) y << "    singular_threshold: " << o.singular_threshold << "\n";
+  // Any number given goes to the library's check (map::singular_threshold_ok), reported as the flag's.
+  if (!std::isnan(o.singular_threshold)) y << "    singular_threshold: " << format_number(o.singular_threshold) << "\n";
   if (o.fov) y << "    fov: true\n";
   return y.str();
 }
@@ -273,9 +278,9 @@ CommandRegistrar reg(20, [](CLI::App& root) {
   sub->add_option("--fixed", o->fixed, "fixed orientation qw,qx,qy,qz (w_R_c)");
   sub->add_option("--fields", o->fields, "fields to record (default: all; docs/commands.md lists them)")->delimiter(',');
   sub->add_option("--singular-threshold", o->singular_threshold, "singular = σ_min/σ_max below this")
-      ->check(fraction())->default_str(default_text(map::MapSpec{}.singular_threshold));
+      ->check(finite_number())->default_str(default_text(map::MapSpec{}.singular_threshold));
   sub->add_flag("--fov", o->fov, "valid also requires the points inside the scenario camera's image");
-  sub->add_option("--sigma", o->sigma, "image noise σ with --points (normalized units)")->check(positive_number());
+  sub->add_option("--sigma", o->sigma, "image noise σ with --points (normalized units)")->check(number_in(kMinNoiseSigma, kMaxNoiseSigma));
   add_map_engine_options(sub, o->threads, o->shard, o->max_chunks, o->keep_parts, o->formats, o->no_figures);
   sub->add_option("--chunk-size", o->chunk_size, "samples per chunk (part of the sweep's identity)")
       ->check(integer_in(1, 1L << 22))->default_str(std::to_string(map::MapSpec{}.chunk_size));

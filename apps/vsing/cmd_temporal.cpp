@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "command.h"
+#include "vsing/core/noise_range.h"
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/pose_csv.h"
 #include "vsing/temporal/options.h"
@@ -146,7 +147,7 @@ CommandRegistrar reg(50, [](CLI::App& root) {
   sub->add_option("--prior", o->prior, "motion prior")->check(one_of({"random_walk", "constant_velocity"}));
   sub->add_option("--process-noise", o->q, "process-noise density q (translation; random walk m²/s, constant velocity m²/s³)")->check(positive_number());
   sub->add_option("--process-noise-rot", o->q_rot, "rotation process-noise density")->check(positive_number())->default_str("= --process-noise");
-  sub->add_option("--sigma", o->sigma, "image noise σ in normalized units")->check(positive_number())->default_str("the scenario's");
+  sub->add_option("--sigma", o->sigma, "image noise σ in normalized units")->check(number_in(kMinNoiseSigma, kMaxNoiseSigma))->default_str("the scenario's");
   sub->add_option("--window", o->window, "steps of the finite-memory causal tracker")->check(integer_in(1, 1000000));
   sub->add_option("--dt", o->dt, "time step of a pose CSV without a t column")->check(positive_number());
   sub->add_option("--monte-carlo", o->monte_carlo, "Gauss-Newton smoother runs for the empirical check (0: none)")

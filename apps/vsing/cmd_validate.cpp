@@ -55,6 +55,7 @@ struct CampaignRun {
 CampaignRun run_and_write(const Campaign& c, const std::filesystem::path& dir, const EngineOptions& eo,
                           bool pose_check) {
   CampaignRun cr;
+  if (pose_check) check_pose_check_memory(c);  // before run_campaign writes its blocks
   const auto t0 = std::chrono::steady_clock::now();
   cr.engine = run_campaign(c, eo);
   cr.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -106,6 +107,7 @@ void run_validate(const ValidateOptions& o) {
       throw InputError("command line", 0, "--count", "the scenario's start region is a list with a fixed number of starts, expected no --count");
     c.count = o.count;
   }
+  if (!o.no_pose_check) check_pose_check_memory(c);  // before anything is written (blocks/ included)
   const bool mpi = use_mpi(o.mpi);
   if (mpi && (o.merge || !o.shard.empty()))
     throw InputError("command line", 0, o.merge ? "--merge" : "--shard", "under MPI the ranks are the shards, expected neither --shard nor --merge");

@@ -34,6 +34,10 @@ PoseEvaluation evaluate_pose(const Pose& w_T_c, const EvalContext& ctx) {
   ev.features.Z.resize(n);
   for (int i = 0; i < n; ++i) {
     const Vec3 c_p = w_T_c.to_camera(ctx.points[i]);
+    if (!c_p.allFinite()) {  // a non-finite pose (or one that overflows): not "behind the camera"
+      ev.reason = InvalidReason::NonFinite;
+      return ev;
+    }
     if (!(c_p.z() > ctx.z_min)) {
       ev.behind_point = i;
       return ev;
@@ -94,8 +98,8 @@ void evaluate_poses(const Pose* poses, std::size_t count, const EvalContext& ctx
   if (n != 3) {
     for (std::size_t k = 0; k < count; ++k) {
       const PoseEvaluation ev = evaluate_pose(poses[k], ctx);
-      if (ev.behind_point >= 0) {
-        store_invalid(k, n, out, InvalidReason::BehindCamera);
+      if (!ev.valid) {  // behind the camera, or non-finite (its features and metrics are then NaN anyway)
+        store_invalid(k, n, out, ev.reason);
         continue;
       }
       for (int i = 0; i < 2 * n; ++i) out.xy[2 * n * k + i] = ev.features.xy[i];
@@ -130,9 +134,11 @@ void evaluate_poses(const Pose* poses, std::size_t count, const EvalContext& ctx
   for (std::size_t k = 0; k < count; ++k) {
     Mat6 L;
     bool ok = true;
+    InvalidReason why = InvalidReason::BehindCamera;
     for (int i = 0; i < 3 && ok; ++i) {
       const Vec3 c_p = poses[k].to_camera(ctx.points[i]);
-      if (!(c_p.z() > ctx.z_min)) {
+      if (!c_p.allFinite()) why = InvalidReason::NonFinite;  // as evaluate_pose: not "behind the camera"
+      if (!c_p.allFinite() || !(c_p.z() > ctx.z_min)) {
         ok = false;
         break;
       }
@@ -141,7 +147,7 @@ void evaluate_poses(const Pose* poses, std::size_t count, const EvalContext& ctx
       L.middleRows<2>(2 * i) = interaction_point(x, y, c_p.z());
     }
     if (!ok) {
-      store_invalid(k, 3, out, InvalidReason::BehindCamera);
+      store_invalid(k, 3, out, why);
       continue;
     }
     batch.set(lanes, L);

@@ -1,5 +1,7 @@
 // Noise model and Fisher information.
 #include "vsing/core/fisher.h"
+#include "vsing/core/format_number.h"
+#include "vsing/core/noise_range.h"
 
 #include <cmath>
 
@@ -7,12 +9,15 @@ namespace vsing {
 
 namespace {
 void check_sigma(double s, const char* what) {
-  if (!(std::isfinite(s) && s > 0)) throw Error(std::string(what) + " must be a positive finite number, got " + std::to_string(s));
+  if (!(std::isfinite(s) && s > 0)) throw Error(std::string(what) + " must be a positive finite number, got " + format_number(s));
+}
+void check_noise(double s, const char* what) {
+  if (!noise_sigma_ok(s)) throw Error(std::string(what) + ": " + kNoiseSigmaExpected + ", got " + format_number(s));
 }
 }  // namespace
 
 NoiseModel NoiseModel::uniform(int n, double sigma) {
-  check_sigma(sigma, "sigma");
+  check_noise(sigma, "sigma");
   NoiseModel m;
   m.sigma_x = VecX::Constant(n, sigma);
   m.sigma_y = VecX::Constant(n, sigma);
@@ -23,6 +28,8 @@ NoiseModel NoiseModel::from_pixels(int n, double sigma_px, double fx, double fy)
   check_sigma(sigma_px, "sigma_px");
   check_sigma(fx, "fx");
   check_sigma(fy, "fy");
+  check_noise(sigma_px / fx, "sigma_px / fx");
+  check_noise(sigma_px / fy, "sigma_px / fy");
   NoiseModel m;
   m.sigma_x = VecX::Constant(n, sigma_px / fx);
   m.sigma_y = VecX::Constant(n, sigma_px / fy);

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "vsing/core/format_number.h"
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/csv.h"
 #include "vsing/io/input_error.h"
@@ -19,6 +20,8 @@ namespace {
 // The same tolerance as the pose CSV's quaternion norm: a file that is off by more is a data error, not
 // rounding (ViSP's 10 significant digits leave ~1e-10).
 constexpr double kRotationTol = 1e-6;
+// The largest θ = ‖θu‖ of a ViSP pose vector: ulp(1e6) = 1.2e-10 rad, ViSP's own precision.
+constexpr double kMaxThetaU = 1e6;
 
 struct Token {
   std::string text;
@@ -185,6 +188,14 @@ PoseList read_visp_pose_vector(const std::filesystem::path& path) {
     complete(path, b, 6, "a vpPoseVector (tx ty tz θux θuy θuz)", fields);
     double v[6];
     for (int i = 0; i < 6; ++i) v[i] = number(file, b[i], fields[i]);
+    // θ = ‖θu‖ (stableNorm: no overflow for finite entries). ViSP writes θ in [0, π]; beyond kMaxThetaU the
+    // double θ itself is rounded by more than 1e-10 rad (ViSP's own precision) and Rodrigues' formula
+    // overflows past 1e154: refused, rather than a NaN pose labelled "behind the camera".
+    const double angle = Vec3(v[3], v[4], v[5]).stableNorm();
+    if (!(angle <= kMaxThetaU))
+      throw InputError(file, b[3].line, fields[3],
+                       "the rotation vector θu has norm " + format_number(angle) + " rad, expected at most " +
+                           format_number(kMaxThetaU) + " rad (ViSP writes θ in [0, π])");
     l.poses.push_back({"", from_c_T_o(rotation_from_theta_u(Vec3(v[3], v[4], v[5])), Vec3(v[0], v[1], v[2]))});
     l.lines.push_back(b[0].line);
   }
@@ -255,7 +266,8 @@ PoseFormat resolve_pose_format(const std::string& name, const std::filesystem::p
   throw InputError(where, 0, field, "expected one of " + pose_format_choices() + ", found '" + name + "'");
 }
 
-PoseList read_pose_list(const std::filesystem::path& file, std::optional<PoseFormat> format) {
+namespace {
+PoseList read_any_pose_list(const std::filesystem::path& file, std::optional<PoseFormat> format) {
   switch (format ? *format : detect_pose_format(file)) {
     case PoseFormat::Csv: {
       const CsvTable table = CsvTable::read(file);
@@ -275,6 +287,22 @@ PoseList read_pose_list(const std::filesystem::path& file, std::optional<PoseFor
     case PoseFormat::VispPoseVector: return read_visp_pose_vector(file);
   }
   throw Error("read_pose_list: unknown format");
+}
+}  // namespace
+
+PoseList read_pose_list(const std::filesystem::path& file, std::optional<PoseFormat> format) {
+  PoseList l = read_any_pose_list(file, format);
+  // Every number read was finite; a pose computed from them must be too (an inversion or a rotation that
+  // overflows): refused at its line, never passed on as a NaN pose.
+  for (std::size_t k = 0; k < l.poses.size(); ++k) {
+    const Pose& p = l.poses[k].w_T_c;
+    if (!p.w_c.allFinite() || !p.w_R_c.allFinite())
+      throw InputError(file.string(), k < l.lines.size() ? l.lines[k] : 0, "",
+                       "the pose is not finite once converted to w_T_c (camera centre " + format_number(p.w_c.x()) + ", " +
+                           format_number(p.w_c.y()) + ", " + format_number(p.w_c.z()) +
+                           "), expected coordinates whose products stay within the range of a double");
+  }
+  return l;
 }
 
 void write_pose_list(const std::filesystem::path& file, const PoseList& list, std::optional<PoseFormat> format) {

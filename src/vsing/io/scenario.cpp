@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "vsing/core/format_number.h"
+#include "vsing/core/noise_range.h"
 #include "vsing/io/pose_csv.h"
 
 #ifndef VSING_SOURCE_DATA_DIR
@@ -46,7 +48,7 @@ void parse_eval(const YamlSection& e, Scenario& sc) {
       const double phi = 2 * M_PI * (k + 0.5) / naz;
       for (double d : dists) {
         const double rho = cyl.radius + d;
-        if (rho < 0) cp->fail("distances", "distance " + std::to_string(d) + " is inside the axis (radius " + std::to_string(cyl.radius) + ")");
+        if (rho < 0) cp->fail("distances", "distance " + format_number(d) + " is inside the axis (radius " + format_number(cyl.radius) + ")");
         const Vec3 c = cyl.center + h * cyl.axis + rho * (std::cos(phi) * e1 + std::sin(phi) * e2);
         if ((target - c).norm() < 1e-12) cp->fail("look_at", "the look-at target coincides with a probe centre");
         std::ostringstream name;
@@ -65,17 +67,30 @@ void parse_noise(const YamlSection& s, Scenario& sc) {
   if (kinds > 1) s.fail("give one of sigma, sigma_px (with camera), or sigma_x and sigma_y");
   if (s.has("sigma_px")) {
     if (!sc.camera) s.fail("sigma_px", "pixel noise needs the camera intrinsics (a 'camera' section)");
-    sc.noise = NoiseModel::from_pixels(n, s.positive("sigma_px", 1.0), sc.camera->fx, sc.camera->fy);
+    const double px = s.positive("sigma_px", 1.0);
+    s.check([&] {
+      try {
+        sc.noise = NoiseModel::from_pixels(n, px, sc.camera->fx, sc.camera->fy);
+      } catch (const Error& e) {
+        throw InputError("", 0, "sigma_px", e.what());
+      }
+    });
   } else if (s.has("sigma_x") || s.has("sigma_y")) {
     const auto sx = s.numbers("sigma_x"), sy = s.numbers("sigma_y");
     if (static_cast<int>(sx.size()) != n || static_cast<int>(sy.size()) != n)
       s.fail("expected sigma_x and sigma_y with one value per point (" + std::to_string(n) + ")");
     sc.noise.sigma_x = Eigen::Map<const VecX>(sx.data(), n);
     sc.noise.sigma_y = Eigen::Map<const VecX>(sy.data(), n);
-    if (!(sc.noise.sigma_x.array() > 0).all() || !(sc.noise.sigma_y.array() > 0).all())
-      s.fail("every sigma must be > 0");
+    for (int i = 0; i < n; ++i)
+      if (!noise_sigma_ok(sc.noise.sigma_x[i]) || !noise_sigma_ok(sc.noise.sigma_y[i]))
+        s.fail(noise_sigma_ok(sc.noise.sigma_x[i]) ? "sigma_y" : "sigma_x",
+               std::string(kNoiseSigmaExpected) + ", found " +
+                   format_number(noise_sigma_ok(sc.noise.sigma_x[i]) ? sc.noise.sigma_y[i] : sc.noise.sigma_x[i]) +
+                   " for point " + std::to_string(i + 1));
   } else {
-    sc.noise = NoiseModel::uniform(n, s.positive("sigma", 1.0));
+    const double sigma = s.number("sigma", 1.0);
+    if (!noise_sigma_ok(sigma)) s.fail("sigma", std::string(kNoiseSigmaExpected) + ", found " + format_number(sigma));
+    sc.noise = NoiseModel::uniform(n, sigma);
   }
 }
 }  // namespace
@@ -139,6 +154,12 @@ Vec3 Scenario::centroid() const {
 
 void validate_points(const Points3& points, const std::string& file, int line, const std::string& where) {
   if (points.empty()) throw InputError(file, line, where, "no object points");
+  // One or two points give L (2 or 4 rows) a rank <= 4 < 6 at every pose: every map and evaluation would be
+  // singular everywhere, and there is no cylinder. Refused here, for every command and the Python package.
+  if (points.size() < 3)
+    throw InputError(file, line, where, std::to_string(points.size()) + " object point" + (points.size() == 1 ? "" : "s") +
+                                            ", expected at least 3 (with n points L has 2n rows: rank <= " +
+                                            std::to_string(2 * points.size()) + " < 6 at every pose)");
   if (points.size() > kMaxPoints)
     throw InputError(file, line, where, std::to_string(points.size()) + " object points, expected at most " +
                                             std::to_string(kMaxPoints) + " (L has two rows per point)");

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "vsing/core/format_number.h"
 #include "vsing/io/input_file.h"
 
 namespace vsing {
@@ -201,7 +202,7 @@ double YamlSection::number(const std::string& key, double fallback) const {
 double YamlSection::positive(const std::string& key, double fallback, bool allow_zero) const {
   const double v = number(key, fallback);
   if (allow_zero ? !(v >= 0) : !(v > 0))
-    fail(key, std::string("expected a number ") + (allow_zero ? ">= 0" : "> 0") + ", found " + std::to_string(v));
+    fail(key, std::string("expected a number ") + (allow_zero ? ">= 0" : "> 0") + ", found " + format_number(v));
   return v;
 }
 

@@ -1,15 +1,25 @@
 // Pose sets, orientation policies and the `sweep:` section.
 #include "vsing/map/map_spec.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <sstream>
 
+#include "vsing/core/format_number.h"
 #include "vsing/io/pose_csv.h"
 #include "vsing/io/pose_io.h"
 #include "vsing/io/scenario.h"
 
 namespace vsing::map {
+
+namespace {
+// singular_threshold is in (0, 1]: σ_min/σ_max is at most 1, so above 1 every valid sample would be
+// "singular". The one check of the scenario key (sweep-wide and per map), `vsing sweep --singular-threshold`
+// (whose flag becomes that key) and vsing.sweep (which parses a sweep section), and of MapSpec::validate.
+bool singular_threshold_ok(double t) { return t > 0 && t <= 1; }
+constexpr const char* kSingularThresholdExpected = "expected a number in (0, 1] (the ratio sigma_min/sigma_max is at most 1)";
+}  // namespace
 
 namespace {
 constexpr double kDeg = M_PI / 180.0;
@@ -24,7 +34,7 @@ std::vector<long> parse_resolution(const YamlSection& m, std::size_t axes, long 
   if (v.size() != axes) r.fail("expected one resolution or " + std::to_string(axes) + " (one per axis)");
   for (std::size_t i = 0; i < axes; ++i) {
     if (!(v[i] >= 1) || v[i] != std::floor(v[i]) || v[i] > 1e9)
-      r.fail("expected integer resolutions in [1, 1e9], found " + std::to_string(v[i]));
+      r.fail("expected integer resolutions in [1, 1e9], found " + format_number(v[i]));
     res[i] = static_cast<long>(v[i]);
   }
   return res;
@@ -72,9 +82,9 @@ Range make_range(double lo, double hi, long n, const std::string& file, int line
     throw InputError(file, line, where, msg.str());
   }
   if (hi < lo)
-    throw InputError(file, line, where, "inverted range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]: expected lo < hi");
+    throw InputError(file, line, where, "inverted range [" + format_number(lo) + ", " + format_number(hi) + "]: expected lo < hi");
   if (hi == lo && n > 1)
-    throw InputError(file, line, where, "empty range [" + std::to_string(lo) + ", " + std::to_string(hi) + "] with " +
+    throw InputError(file, line, where, "empty range [" + format_number(lo) + ", " + format_number(hi) + "] with " +
                                             std::to_string(n) + " samples: expected lo < hi");
   return Range{lo, hi, n};
 }
@@ -148,7 +158,7 @@ void MapSpec::validate() const {
   if (o.kind == OrientationKind::Fixed &&
       !((o.w_R_c.transpose() * o.w_R_c - Mat3::Identity()).norm() <= 1e-9 && o.w_R_c.determinant() > 0))
     bad("orientation.quaternion", "expected a rotation (w_R_c orthonormal, det +1)");
-  if (!(singular_threshold > 0) || !std::isfinite(singular_threshold)) bad("singular_threshold", "expected a number > 0");
+  if (!singular_threshold_ok(singular_threshold)) bad("singular_threshold", kSingularThresholdExpected);
   if (fields.empty()) bad("fields", "expected at least one field");
   if (chunk_size < 1 || chunk_size > (1u << 22)) bad("chunk_size", "expected an integer in [1, 4194304]");
 }
@@ -157,16 +167,26 @@ std::vector<std::string> select_fields(const std::vector<std::string>& requested
                                        const std::string& file, int line, const std::string& where) {
   if (requested.empty()) return available;
   std::vector<bool> take(available.size(), false);
-  for (std::string r : requested) {
-    if (r == "sigma_min") r = "sigma_6";
-    if (r == "sigma_max") r = "sigma_1";
+  auto has = [&](const std::string& n) { return std::find(available.begin(), available.end(), n) != available.end(); };
+  for (const std::string& asked : requested) {
+    // sigma_min / sigma_max name sigma_6 / sigma_1 where the map has those (not in a cone map, whose fields are
+    // aggregates such as sigma_min_min): the message names what the user wrote, never the alias.
+    std::string r = asked;
+    if (r == "sigma_min" && has("sigma_6")) r = "sigma_6";
+    if (r == "sigma_max" && has("sigma_1")) r = "sigma_1";
     bool found = false;
     for (std::size_t i = 0; i < available.size(); ++i)
       if (available[i] == r) take[i] = found = true;
     if (!found) {
-      std::string list;
-      for (const auto& a : available) list += (list.empty() ? "" : ", ") + a;
-      throw InputError(file, line, where, "unknown metric '" + r + "'; available: " + list);
+      std::string list, close;
+      for (const auto& a : available) {
+        list += (list.empty() ? "" : ", ") + a;
+        if (a.rfind(asked + "_", 0) == 0) close += (close.empty() ? "" : ", ") + a;
+      }
+      throw InputError(file, line, where,
+                       "unknown metric '" + asked + "'" +
+                           (close.empty() ? "" : " (this map has it aggregated over orientations: " + close + ")") +
+                           "; available: " + list);
     }
   }
   std::vector<std::string> out;
@@ -345,7 +365,12 @@ MapSpec parse_map(const YamlSection& m, const Scenario& sc, const YamlSection& s
   }
   check_sample_count(g, m);
   spec.orientation = parse_orientation(m, sc, g.kind == GridKind::List);
-  spec.singular_threshold = m.positive("singular_threshold", sweep.positive("singular_threshold", spec.singular_threshold));
+  const double sweep_threshold = sweep.number("singular_threshold", spec.singular_threshold);
+  if (!singular_threshold_ok(sweep_threshold))
+    sweep.fail("singular_threshold", std::string(kSingularThresholdExpected) + ", found " + format_number(sweep_threshold));
+  spec.singular_threshold = m.number("singular_threshold", sweep_threshold);
+  if (!singular_threshold_ok(spec.singular_threshold))
+    m.fail("singular_threshold", std::string(kSingularThresholdExpected) + ", found " + format_number(spec.singular_threshold));
   spec.fov = m.boolean("fov", sweep.boolean("fov", false));
   if (spec.fov && !sc.camera) m.fail("fov", "a field-of-view check needs the scenario's camera intrinsics ('camera:')");
   const long cs = m.integer("chunk_size", sweep.integer("chunk_size", static_cast<long>(spec.chunk_size)));

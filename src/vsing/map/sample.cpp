@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "vsing/core/format_number.h"
 #include "vsing/core/interaction.h"
 #include "vsing/core/metrics.h"
 
@@ -118,8 +119,8 @@ Pose SampleEvaluator::orientation_at(std::uint64_t index, int k, const Vec3& w_c
   const OrientationPolicy& o = spec_.orientation;
   auto target_check = [&](const Vec3& t) {
     if (!((t - w_c).norm() > 1e-12))
-      throw GeometryError("map '" + spec_.name + "': sample " + std::to_string(index) + " at (" + std::to_string(w_c.x()) +
-                          ", " + std::to_string(w_c.y()) + ", " + std::to_string(w_c.z()) +
+      throw GeometryError("map '" + spec_.name + "': sample " + format_number(index) + " at (" + format_number(w_c.x()) +
+                          ", " + format_number(w_c.y()) + ", " + format_number(w_c.z()) +
                           ") coincides with the look-at target: its orientation is undefined");
   };
   switch (o.kind) {

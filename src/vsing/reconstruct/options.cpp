@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "vsing/core/format_number.h"
 #include "vsing/io/input_error.h"
 #include "vsing/io/yaml_section.h"
 
@@ -15,13 +16,13 @@ namespace {
 
 // The same wording as YamlSection::positive, so a value is refused in the same words from YAML and flags.
 void require_positive(double v, const std::string& field) {
-  if (!(v > 0) || !std::isfinite(v)) bad(field, "expected a number > 0, found " + std::to_string(v));
+  if (!(v > 0) || !std::isfinite(v)) bad(field, "expected a number > 0, found " + format_number(v));
 }
 void require_nonnegative(double v, const std::string& field) {
-  if (!(v >= 0) || !std::isfinite(v)) bad(field, "expected a number >= 0, found " + std::to_string(v));
+  if (!(v >= 0) || !std::isfinite(v)) bad(field, "expected a number >= 0, found " + format_number(v));
 }
 void require_finite(double v, const std::string& field) {
-  if (!std::isfinite(v)) bad(field, "expected a finite number, found " + std::to_string(v));
+  if (!std::isfinite(v)) bad(field, "expected a finite number, found " + format_number(v));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vsing/core/format_number.h"
 #include "vsing/servo/options_check.h"
 
 namespace vsing::servo {
@@ -42,7 +43,7 @@ void ActiveVisionOptions::validate() const {
     require_pos(adaptive.power, "active_vision.adaptive.power");
     if (!(adaptive.max_factor >= 1) || !std::isfinite(adaptive.max_factor))
       throw Error("active_vision.adaptive.max_factor must be a finite number >= 1, found " +
-                  std::to_string(adaptive.max_factor));
+                  format_number(adaptive.max_factor));
   }
 }
 

@@ -3,9 +3,16 @@
 
 #include <cmath>
 
+#include "vsing/core/format_number.h"
+
 namespace vsing::servo {
 
 namespace {
+// The largest noise a simulation accepts, checked here at its key (with its line) and again by
+// SimConfig::validate (simulate.cpp, the same numbers): image σ in normalized units (1 is a 45° angular error
+// already; 1e300 made the measured L infinite and v = 0 at every step) and the relative depth σ (above 1 most
+// depth estimates would be negative).
+constexpr double kMaxImageSigma = 1.0, kMaxDepthSigma = 1.0;
 
 template <class F>
 auto with_field(const YamlSection& s, const std::string& key, F&& f) -> decltype(f()) {
@@ -21,9 +28,17 @@ auto with_field(const YamlSection& s, const std::string& key, F&& f) -> decltype
 void parse_noise(const YamlSection& s, SimNoise& n) {
   s.allow_only({"image_sigma", "depth_bias", "depth_sigma", "seed"});
   n.image_sigma = s.positive("image_sigma", n.image_sigma, true);
+  // Normalized image units: σ = 1 is already a 45° angular error on every point; beyond it the noise is no
+  // measurement (1e300 made the measured L infinite and the controller's v = 0 at every step).
+  if (n.image_sigma > kMaxImageSigma)
+    s.fail("image_sigma", "expected a number in [0, " + format_number(kMaxImageSigma) + "] (normalized image units), found " +
+                              format_number(n.image_sigma));
   n.depth_bias = s.number("depth_bias", n.depth_bias);
   if (!(n.depth_bias > -1)) s.fail("depth_bias", "expected a relative depth error > -1");
   n.depth_sigma = s.positive("depth_sigma", n.depth_sigma, true);
+  if (n.depth_sigma > kMaxDepthSigma)  // a relative error: above 1 most depth estimates would be negative
+    s.fail("depth_sigma", "expected a relative depth error in [0, " + format_number(kMaxDepthSigma) + "], found " +
+                              format_number(n.depth_sigma));
   const long seed = s.integer("seed", static_cast<long>(n.seed));
   if (seed < 0) s.fail("seed", "expected an integer >= 0");
   n.seed = static_cast<std::uint64_t>(seed);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vsing/core/format_number.h"
 #include "vsing/core/interaction.h"
 #include "vsing/core/metrics.h"
 
@@ -36,7 +37,7 @@ void ControllerConfig::validate() const {
   active_vision.validate();
   position.validate();
   if (!(regularization >= 0) || !std::isfinite(regularization))
-    throw Error("regularization must be a finite number >= 0, found " + std::to_string(regularization));
+    throw Error("regularization must be a finite number >= 0, found " + format_number(regularization));
   velocity_bounds.validate();
   fov.validate();
   lambda_min.validate();

@@ -1,5 +1,6 @@
 // The event detector of servo runs.
 #include "vsing/servo/events.h"
+#include "vsing/core/format_number.h"
 
 namespace vsing::servo {
 
@@ -57,11 +58,11 @@ bool EventDetector::convergence(double t, double e_max) {
   if (now && !converged_) {
     converged_ = true;
     convergence_time_ = t;
-    events_.push_back({t, EventKind::Converged, "max |e| < " + std::to_string(threshold_)});
+    events_.push_back({t, EventKind::Converged, "max |e| < " + format_number(threshold_)});
   } else if (!now && converged_) {
     converged_ = false;
     convergence_time_ = -1;
-    events_.push_back({t, EventKind::LeftConvergence, "max |e| >= " + std::to_string(threshold_)});
+    events_.push_back({t, EventKind::LeftConvergence, "max |e| >= " + format_number(threshold_)});
   }
   return now;
 }

@@ -1,6 +1,8 @@
 // Writers of a servo run's JSON (summary.json and the pieces campaigns nest).
 #include "vsing/servo/output_json.h"
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 namespace vsing::servo {
@@ -19,9 +21,12 @@ nlohmann::json summary_json(const Summary& s) {
   j["final_error"] = s.final_error;
   j["final_error_max"] = s.final_error_max;
   j["steps"] = s.steps;
-  j["crossings"] = s.crossings;
-  j["crossing_times"] = s.crossing_times;
-  j["min_abs_distance"] = s.min_abs_distance;
+  // Without a cylinder (n != 3; SummaryBuilder leaves the distance NaN) the cylinder's numbers do not apply:
+  // null, not "0 crossings at distance 0, avoids the cylinder".
+  const nlohmann::json na = nullptr;
+  j["crossings"] = !std::isnan(s.min_abs_distance) ? nlohmann::json(s.crossings) : na;
+  j["crossing_times"] = !std::isnan(s.min_abs_distance) ? nlohmann::json(s.crossing_times) : na;
+  j["min_abs_distance"] = !std::isnan(s.min_abs_distance) ? nlohmann::json(s.min_abs_distance) : na;
   j["min_sigma_min"] = s.min_sigma_min;
   j["peak_v_classical"] = s.peak_v_classical;
   j["peak_v"] = s.peak_v;
@@ -36,8 +41,8 @@ nlohmann::json summary_json(const Summary& s) {
   j["desired_solution"] = s.desired_solution;
   j["at_desired_pose"] = s.at_desired_pose;
   j["final_position_error"] = s.final_position_error;
-  j["avoids_cylinder"] = s.avoids_cylinder();
-  j["success"] = s.success();
+  j["avoids_cylinder"] = !std::isnan(s.min_abs_distance) ? nlohmann::json(s.avoids_cylinder()) : na;
+  j["success"] = !std::isnan(s.min_abs_distance) ? nlohmann::json(s.success()) : na;
   j["final_pose"] = pose_json(s.final_pose);
   return j;
 }
@@ -104,13 +109,13 @@ nlohmann::json experiment_json(const ExperimentReport& r) {
                        {"metric", to_string(v.spec.metric.kind)},
                        {"derivative", to_string(v.spec.derivative)},
                        {"normalization", to_string(v.spec.normalization)},
-                       {"crossings", s.crossings},
+                       {"crossings", !std::isnan(s.min_abs_distance) ? nlohmann::json(s.crossings) : nlohmann::json(nullptr)},
                        {"converged", s.converged},
                        {"at_desired_pose", s.at_desired_pose},
                        {"behind_camera", s.behind_camera},
-                       {"avoids_cylinder", s.avoids_cylinder()},
-                       {"success", s.success()},
-                       {"min_abs_distance", s.min_abs_distance},
+                       {"avoids_cylinder", !std::isnan(s.min_abs_distance) ? nlohmann::json(s.avoids_cylinder()) : nlohmann::json(nullptr)},
+                       {"success", !std::isnan(s.min_abs_distance) ? nlohmann::json(s.success()) : nlohmann::json(nullptr)},
+                       {"min_abs_distance", !std::isnan(s.min_abs_distance) ? nlohmann::json(s.min_abs_distance) : nlohmann::json(nullptr)},
                        {"min_sigma_min", s.min_sigma_min},
                        {"peak_v_classical", s.peak_v_classical},
                        {"peak_v", s.peak_v},

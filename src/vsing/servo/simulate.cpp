@@ -3,18 +3,27 @@
 
 #include <cmath>
 
+#include "vsing/core/cancel.h"
+#include "vsing/core/format_number.h"
+
 namespace vsing::servo {
+
+namespace {
+// The noise bounds of parse_noise (config.cpp), for configurations made in code.
+constexpr double kMaxImageSigma = 1.0, kMaxDepthSigma = 1.0;
+}  // namespace
 
 void SimConfig::validate() const {
   check_point_count(static_cast<int>(points.size()));
   if (s.size() != 2 * static_cast<int>(points.size())) throw Error("S's diagonal must have 2n entries");
-  if (!(dt > 0) || !std::isfinite(dt)) throw Error("dt must be > 0, found " + std::to_string(dt));
-  if (!(duration > 0) || !std::isfinite(duration)) throw Error("duration must be > 0, found " + std::to_string(duration));
+  if (!(dt > 0) || !std::isfinite(dt)) throw Error("dt must be > 0, found " + format_number(dt));
+  if (!(duration > 0) || !std::isfinite(duration)) throw Error("duration must be > 0, found " + format_number(duration));
   if (duration / dt > 1e7) throw Error("duration / dt exceeds 1e7 steps");
   if (!(convergence_threshold > 0)) throw Error("convergence_threshold must be > 0");
   if (log_stride < 0) throw Error("log_stride must be >= 0, found " + std::to_string(log_stride));
-  if (noise.image_sigma < 0 || noise.depth_sigma < 0 || !(noise.depth_bias > -1))
-    throw Error("noise: image_sigma and depth_sigma must be >= 0 and depth_bias > -1");
+  if (!(noise.image_sigma >= 0 && noise.image_sigma <= kMaxImageSigma) ||
+      !(noise.depth_sigma >= 0 && noise.depth_sigma <= kMaxDepthSigma) || !(noise.depth_bias > -1))
+    throw Error("noise: image_sigma must be in [0, 1] (normalized units), depth_sigma in [0, 1] and depth_bias > -1");
   controller.validate();
 }
 
@@ -51,7 +60,9 @@ SimResult simulate(const SimConfig& cfg, const Pose& w_T_start) {
   StepRecord rec;
   bool last_logged = false, any_step = false, rec_exact = false;
   const bool check_av = cfg.controller.active_vision.enabled && cfg.controller.kind != ControllerKind::Classical;
+  const CancelToken* cancel = current_cancel_token();
   for (long k = 0; k <= max_steps; ++k) {
+    throw_if_cancelled(cancel);
     const double t = k * cfg.dt;
     if (!try_observe(T, cfg.points, f)) {
       events.behind_camera(t);
@@ -69,12 +80,15 @@ SimResult simulate(const SimConfig& cfg, const Pose& w_T_start) {
     rec.av_metric = st.av_metric;
     rec.av_weight = st.av_weight;
     rec.solve_status = st.solve.status;
-    const bool finite = rec.v.allFinite() && rec.v_classical.allFinite() && rec.xy.allFinite() &&
+    // Norms too: a velocity of 1e300 is finite but its norm (v_norm, the pose step) overflows; and the
+    // measured features' L (image noise of 1e300 makes it inf, and the solver then returns v = 0).
+    const bool finite = std::isfinite(rec.v.squaredNorm()) && std::isfinite(rec.v_classical.squaredNorm()) &&
+                        L_meas.allFinite() && rec.xy.allFinite() &&
                         std::isfinite(rec.sigma_min) && std::isfinite(rec.trace_F) && std::isfinite(rec.det_F) &&
                         std::isfinite(rec.lambda_min_F) && (!cyl || std::isfinite(rec.cyl_distance)) &&
                         (!check_av || std::isfinite(rec.av_metric));
     if (!finite) events.nonfinite(t);
-    if (!rec.v.allFinite()) rec.v.setZero();
+    if (!std::isfinite(rec.v.squaredNorm())) rec.v.setZero();
     summary.add(rec, st.solve.status, st.av_degenerate);
     if (cyl) events.cylinder_distance(rec.t, cfg.dt, rec.cyl_distance);
     any_step = true;

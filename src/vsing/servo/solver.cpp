@@ -87,6 +87,7 @@ SolveOutput WeightedLeastSquares::solve(const TaskStack& stack) const {
   normal_equations(stack, H, g);
   SolveOutput out;
   out.v = closed_form(H, g);
+  if (!H.allFinite() || !g.allFinite()) out.status = SolveStatus::Failed;  // v = 0 is no solution: say so
   return out;
 }
 

@@ -64,7 +64,10 @@ Summary SummaryBuilder::finish(const EventDetector& ev, const StepRecord* last, 
   } else {
     sm.final_pose = w_T_now;
   }
-  if (!std::isfinite(sm.min_abs_distance)) sm.min_abs_distance = 0;
+  // Without three points there is no cylinder: the distance is NaN, and summary_json writes the cylinder's
+  // numbers (crossings, distance, avoidance, success) as null, not "0 crossings at distance 0".
+  if (scene.points.size() != 3) sm.min_abs_distance = std::numeric_limits<double>::quiet_NaN();
+  else if (!std::isfinite(sm.min_abs_distance)) sm.min_abs_distance = 0;
   if (!std::isfinite(sm.min_sigma_min)) sm.min_sigma_min = 0;
   sm.final_position_error = (sm.final_pose.w_c - scene.w_T_desired.w_c).norm();
   if (scene.points.size() == 3) {

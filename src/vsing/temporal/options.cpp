@@ -6,6 +6,8 @@
 #include <cmath>
 #include <set>
 
+#include "vsing/core/noise_range.h"
+#include "vsing/core/format_number.h"
 #include "vsing/io/input_error.h"
 #include "vsing/io/yaml_section.h"
 
@@ -36,9 +38,9 @@ std::string name_problem(const std::string& n, std::set<std::string>& seen) {
 void TemporalOptions::validate() const {
   // The same wording as YamlSection::positive, so YAML and flags are refused alike.
   if (!(prior.q_trans > 0) || !std::isfinite(prior.q_trans))
-    bad("process_noise", "expected a number > 0, found " + std::to_string(prior.q_trans));
+    bad("process_noise", "expected a number > 0, found " + format_number(prior.q_trans));
   if (!(prior.q_rot > 0) || !std::isfinite(prior.q_rot))
-    bad("process_noise_rot", "expected a number > 0, found " + std::to_string(prior.q_rot));
+    bad("process_noise_rot", "expected a number > 0, found " + format_number(prior.q_rot));
   if (window < 1) bad("window", "expected an integer >= 1");
   if (monte_carlo < 0) bad("monte_carlo", "expected an integer >= 0");
 }
@@ -51,7 +53,7 @@ std::vector<NamedTrajectory> TemporalSection::default_trajectories() {
 
 void TemporalSection::validate() const {
   options.validate();
-  if (sigma && (!(*sigma > 0) || !std::isfinite(*sigma))) bad("sigma", "expected a number > 0, found " + std::to_string(*sigma));
+  if (sigma && !noise_sigma_ok(*sigma)) bad("sigma", std::string(kNoiseSigmaExpected) + ", found " + format_number(*sigma));
   std::set<std::string> names;
   for (std::size_t i = 0; i < trajectories.size(); ++i) {
     const std::string at = "trajectories[" + std::to_string(i) + "].";

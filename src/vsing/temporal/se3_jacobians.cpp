@@ -1,5 +1,6 @@
 // SE(3) adjoints and the inverse right Jacobian (Bernoulli series).
 #include "vsing/temporal/se3_jacobians.h"
+#include "vsing/core/format_number.h"
 
 #include <cmath>
 
@@ -25,7 +26,7 @@ Mat6 small_adjoint(const Vec6& xi) {
 Mat6 right_jacobian_inverse(const Vec6& xi) {
   const double theta = xi.tail<3>().norm();
   if (!(theta <= 1.0))
-    throw GeometryError("relative rotation of " + std::to_string(theta) +
+    throw GeometryError("relative rotation of " + format_number(theta) +
                         " rad between consecutive poses: a motion prior needs steps below 1 rad");
   // Bₙ/n! for even n = 2..20 (Bernoulli numbers B2 = 1/6, B4 = −1/30, …, B20 = −174611/330).
   static const double c[] = {1.0 / 12.0,

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "vsing/core/format_number.h"
 #include "vsing/io/csv.h"
 #include "vsing/io/input_error.h"
 
@@ -48,9 +49,9 @@ void TrajectorySpec::validate() const {
   const std::pair<const char*, double> positive[] = {
       {"duration", duration}, {"half_length", half_length}, {"radius", radius}, {"turns", turns}};
   for (const auto& [field, v] : positive)
-    if (!(v > 0) || !std::isfinite(v)) bad(field, "expected a number > 0, found " + std::to_string(v));
-  if (!std::isfinite(height)) bad("height", "expected a finite number, found " + std::to_string(height));
-  if (!std::isfinite(offset)) bad("offset", "expected a finite number, found " + std::to_string(offset));
+    if (!(v > 0) || !std::isfinite(v)) bad(field, "expected a number > 0, found " + format_number(v));
+  if (!std::isfinite(height)) bad("height", "expected a finite number, found " + format_number(height));
+  if (!std::isfinite(offset)) bad("offset", "expected a finite number, found " + format_number(offset));
 }
 
 Trajectory generate_trajectory(const TrajectorySpec& s, const Cylinder& cyl, const Vec3& first_point,

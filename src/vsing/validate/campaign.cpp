@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "vsing/core/format_number.h"
 #include "vsing/servo/config.h"
 #include "vsing/servo/output_json.h"
 
@@ -35,7 +37,7 @@ constexpr double kDeg = M_PI / 180.0;
 std::pair<double, double> range(const YamlSection& s, const std::string& key, double scale = 1.0) {
   const auto v = s.numbers(key);
   if (v.size() != 2) s.fail(key, "expected a range [lo, hi]");
-  if (!(v[0] <= v[1])) s.fail(key, "expected lo <= hi, found [" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + "]");
+  if (!(v[0] <= v[1])) s.fail(key, "expected lo <= hi, found [" + format_number(v[0]) + ", " + format_number(v[1]) + "]");
   return {v[0] * scale, v[1] * scale};
 }
 
@@ -52,13 +54,13 @@ void parse_region(const YamlSection& r, const Scenario& sc, Campaign& c) {
     c.region.kind = RegionKind::Shell;
     std::tie(c.region.d_lo, c.region.d_hi) = range(r, "distance");
     if (c.region.d_lo < -c.cylinder.radius)
-      r.fail("distance", "a signed distance below -radius (" + std::to_string(-c.cylinder.radius) + ") is not a place");
+      r.fail("distance", "a signed distance below -radius (" + format_number(-c.cylinder.radius) + ") is not a place");
     std::tie(c.region.h_lo, c.region.h_hi) = range(r, "height");
     if (r.has("azimuth_deg")) {
       std::tie(c.region.az_lo, c.region.az_hi) = range(r, "azimuth_deg", kDeg);
       if (!(c.region.az_hi - c.region.az_lo <= 2 * M_PI * (1 + 1e-12)))
-        r.fail("azimuth_deg", "expected a span of at most 360 degrees, found [" + std::to_string(c.region.az_lo / kDeg) + ", " +
-                                  std::to_string(c.region.az_hi / kDeg) + "]");
+        r.fail("azimuth_deg", "expected a span of at most 360 degrees, found [" + format_number(c.region.az_lo / kDeg) + ", " +
+                                  format_number(c.region.az_hi / kDeg) + "]");
     }
   } else if (kind == "list") {
     r.allow_only({"kind", "poses"});
@@ -186,8 +188,14 @@ Campaign parse_campaign(const Scenario& sc) {
     pc.enabled = p->boolean("enabled", true);
     pc.runs = static_cast<int>(p->integer("runs", pc.runs));
     if (pc.runs < 0) p->fail("runs", "expected an integer >= 0");
-    pc.samples = static_cast<int>(p->integer("samples", pc.samples));
-    if (pc.samples < 10) p->fail("samples", "expected at least 10 Monte Carlo samples");
+    const long samples = p->integer("samples", pc.samples);
+    if (samples < 10) p->fail("samples", "expected at least 10 Monte Carlo samples");
+    if (samples > std::numeric_limits<int>::max())
+      p->fail("samples", "expected at most " + std::to_string(std::numeric_limits<int>::max()) + " Monte Carlo samples, found " +
+                             std::to_string(samples));
+    pc.samples = static_cast<int>(samples);
+    pc.file = p->file();
+    pc.samples_line = p->has("samples") ? p->child("samples").line() : p->line();
     pc.stride = static_cast<int>(p->integer("stride", pc.stride));
     if (pc.stride < 1) p->fail("stride", "expected an integer >= 1");
     pc.sigma = p->positive("sigma", pc.sigma);

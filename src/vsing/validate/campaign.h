@@ -53,6 +53,8 @@ struct PoseCheckSpec {
   int stride = 25;       ///< every stride-th logged step
   double sigma = 1e-3;   ///< image noise (normalized units, isotropic)
   int iterations = 20;   ///< Gauss–Newton iterations at most
+  std::string file;      ///< where `samples` was given (for check_pose_check_memory's message)
+  int samples_line = 0;
 };
 
 struct Campaign {

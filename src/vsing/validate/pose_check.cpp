@@ -10,9 +10,13 @@
 #include <cmath>
 #include <sstream>
 
+#include "vsing/core/cancel.h"
 #include "vsing/core/metrics.h"
 #include "vsing/core/projection.h"
 #include "vsing/io/csv.h"
+#include "vsing/io/input_error.h"
+#include "vsing/io/memory_budget.h"
+#include "vsing/io/thread_count.h"
 #include "vsing/servo/simulate.h"
 #include "vsing/validate/aggregate.h"
 
@@ -107,7 +111,9 @@ std::vector<PoseCheckPoint> pose_check_run(const Campaign& c, int controller, lo
   const std::uint64_t seed = mix64(c.seed ^ 0x5eedc0ffee123ULL);
   std::vector<Pose> est(static_cast<std::size_t>(pc.samples), start);  // each sample's tracked estimate
   std::vector<PoseCheckPoint> out;
+  const CancelToken* cancel = current_cancel_token();
   for (std::size_t k = 0; k < steps.size(); k += static_cast<std::size_t>(pc.stride)) {
+    throw_if_cancelled(cancel);
     const auto& st = steps[k];
     PoseCheckPoint p;
     p.controller = controller;
@@ -131,17 +137,38 @@ std::vector<PoseCheckPoint> pose_check_run(const Campaign& c, int controller, lo
   return out;
 }
 
+void check_pose_check_memory(const Campaign& c) {
+  const PoseCheckSpec& pc = c.pose_check;
+  if (!pc.enabled || pc.runs == 0) return;
+  const double concurrent = static_cast<double>(std::max(1, hardware_threads()));
+  const double per_sample = concurrent * static_cast<double>(sizeof(Pose));
+  try {
+    check_memory(pc.file, "validate.pose_check.samples", per_sample * static_cast<double>(pc.samples),
+                 std::to_string(pc.samples) + " tracked poses per checked run x " + std::to_string(static_cast<int>(concurrent)) +
+                     " runs checked at once",
+                 "samples <= " + std::to_string(static_cast<long long>(std::floor(memory_limit() / per_sample))));
+  } catch (const InputError& e) {
+    throw InputError(e.file(), pc.samples_line, e.field(), e.message());
+  }
+}
+
 std::vector<PoseCheckPoint> run_pose_check(const Campaign& c, int threads) {
   std::vector<std::pair<int, long>> jobs;
   if (!c.pose_check.enabled) return {};
+  check_pose_check_memory(c);
   for (const auto& name : c.pose_check.controllers)
     for (std::size_t k = 0; k < c.controllers.size(); ++k)
       if (c.controllers[k].name == name)
         for (long r = 0; r < std::min<long>(c.pose_check.runs, c.count); ++r) jobs.emplace_back(static_cast<int>(k), r);
   std::vector<std::vector<PoseCheckPoint>> parts(jobs.size());
   tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+  const CancelToken* cancel = current_cancel_token();  // the caller's, installed in every task
   arena.execute([&] {
-    tbb::parallel_for(std::size_t(0), jobs.size(), [&](std::size_t i) { parts[i] = pose_check_run(c, jobs[i].first, jobs[i].second); });
+    tbb::parallel_for(std::size_t(0), jobs.size(), [&](std::size_t i) {
+      const CancelScope scope(cancel);
+      throw_if_cancelled(cancel);
+      parts[i] = pose_check_run(c, jobs[i].first, jobs[i].second);
+    });
   });
   std::vector<PoseCheckPoint> out;
   for (const auto& p : parts) out.insert(out.end(), p.begin(), p.end());

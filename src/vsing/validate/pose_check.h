@@ -49,6 +49,11 @@ PoseCheckPoint pose_check_at(const Points3& w_points, const Pose& w_T_true, std:
 /// The check along the trajectory of (controller, run) (deterministic; seeded by the campaign seed).
 std::vector<PoseCheckPoint> pose_check_run(const Campaign& c, int controller, long run);
 /// Every run the spec asks for, in parallel over runs (order fixed: controllers as listed, then runs).
+/// Refuses (InputError at validate.pose_check.samples, with its line) a pose check whose samples cannot fit in
+/// memory: each checked run keeps one tracked estimate per sample, and up to one run per hardware thread is
+/// checked at once. `vsing validate` calls it before it writes anything; run_pose_check calls it too.
+void check_pose_check_memory(const Campaign& c);
+
 std::vector<PoseCheckPoint> run_pose_check(const Campaign& c, int threads);
 
 std::string pose_check_csv(const Campaign& c, const std::vector<PoseCheckPoint>& pts);
