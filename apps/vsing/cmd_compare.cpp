@@ -18,13 +18,18 @@ struct CompareCli {
 
 void run_compare(const CompareCli& o) {
   const auto results = map::compare_paths(o.ref, o.test, o.rtol, o.atol, o.fields, o.worst);
+  // Inputs that cannot be compared (other columns, other row counts, a file missing) are a user error, not
+  // "DIFFERENT": one line naming both and why, exit 1, before any comparison is printed.
+  for (const auto& r : results)
+    if (!r.structural.empty()) {
+      std::string why = r.structural;  // one line: "the columns differ: A: a,b; B: b,a"
+      for (std::size_t p; (p = why.find(":\n  ")) != std::string::npos;) why.replace(p, 4, ": ");
+      for (std::size_t p; (p = why.find("\n  ")) != std::string::npos;) why.replace(p, 3, "; ");
+      throw InputError(r.test, 0, "", "cannot compare with " + r.ref + ": " + why +
+                                          ", expected the same kind of map or evaluation (same columns, same rows)");
+    }
   bool ok = true;
   for (const auto& r : results) {
-    if (!r.structural.empty()) {
-      std::cout << r.ref << " vs " << r.test << ": cannot compare: " << r.structural << "\n";
-      ok = false;
-      continue;
-    }
     std::cout << r.ref << " vs " << r.test << ": " << r.rows << " rows, " << r.values << " values, " << r.beyond
               << " beyond |Δ| <= " << o.atol << " + " << o.rtol << "·|ref|; worst excess " << r.worst_excess << "\n";
     for (const auto& m : r.worst) {

@@ -1,6 +1,7 @@
 // vsing: one binary with subcommands (`vsing --help` lists them), and the one exit-code contract of them
 // all (docs/commands.md): 0 done; 1 a user error, one line "vsing: error: <where>: <what>, expected
 // <what>"; 2 resumable and not finished (the command said "rerun to continue"); 3 an internal error.
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 #include <iostream>
@@ -59,6 +60,16 @@ int main(int argc, char** argv) {
   // Under a file-size limit (ulimit -f) a write fails with EFBIG and a message, instead of SIGXFSZ killing vsing
   // without a word.
   std::signal(SIGXFSZ, SIG_IGN);
+  // A first word that is no command: say so and list them (CLI11 would say "A subcommand is required").
+  const auto commands = app.get_subcommands([](CLI::App*) { return true; });
+  if (argc > 1 && argv[1][0] != '-' &&
+      std::none_of(commands.begin(), commands.end(), [&](CLI::App* s) { return s->check_name(argv[1]); })) {
+    std::string names;
+    for (const CLI::App* s : commands) names += (names.empty() ? "" : ", ") + s->get_name();
+    std::cerr << "vsing: error: unknown command '" << std::string(argv[1]).substr(0, 80) << "', expected one of: " << names
+              << " (vsing --help describes them)\n";
+    return 1;
+  }
   try {
     vsing::eigen6_isa();  // a bad VSING_ISA is reported before any work starts
     app.parse(argc, argv);

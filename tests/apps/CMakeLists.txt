@@ -6,3 +6,6 @@ endforeach()
 # vsing eval against an independent numpy implementation on random poses it generates (seeded).
 add_test(NAME IndependentEval.RandomPosesAgreeWithNumpy
   COMMAND ${VSING_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/independent_eval.py $<TARGET_FILE:vsing> 20261212)
+# Issue 22's numbers and messages (hostile input, end to end).
+vsing_add_test(test_cli_hostile_input SOURCES test_cli_hostile_input.cpp LIBS vsing::io nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_hostile_input vsing)

@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <string_view>
+#include <unordered_set>
 
 #include "vsing/io/input_file.h"
 
@@ -20,9 +22,15 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
+// The header as a message quotes it: the names up to ~200 bytes, then "… (N columns)" (a 200 000-column
+// header made a 1.5 MB error line).
 std::string join(const std::vector<std::string>& v) {
+  constexpr std::size_t kMax = 200;
   std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + v[i];
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (s.size() + 1 + v[i].size() > kMax) return s + (i ? "," : "") + "\u2026 (" + std::to_string(v.size()) + " columns)";
+    s += (i ? "," : "") + v[i];
+  }
   return s;
 }
 }  // namespace
@@ -60,11 +68,12 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& source_name
     if (!have_header) {
       t.header_ = cells;
       have_header = true;
-      for (std::size_t i = 0; i < cells.size(); ++i) {
-        if (cells[i].empty()) throw InputError(source_name, lineno, "", "empty column name in the header");
-        for (std::size_t j = 0; j < i; ++j)
-          if (cells[j] == cells[i])
-            throw InputError(source_name, lineno, cells[i], "the column appears twice in the header, expected each name once");
+      std::unordered_set<std::string_view> seen;  // linear in the header's size (a pairwise check took 25 s at 2e5 columns)
+      seen.reserve(cells.size());
+      for (const auto& c : t.header_) {
+        if (c.empty()) throw InputError(source_name, lineno, "", "empty column name in the header");
+        if (!seen.insert(c).second)
+          throw InputError(source_name, lineno, c, "the column appears twice in the header, expected each name once");
       }
       continue;
     }

@@ -2,6 +2,7 @@
 // NormalEstimation for samples without normals. PCL works in float: the samples are centred (in double)
 // before the conversion so that float keeps ~1e-7 of the cylinder's size, not of its distance to the origin.
 #include <pcl/ModelCoefficients.h>
+#include <pcl/console/print.h>
 #include <pcl/PointIndices.h>
 #include <pcl/features/normal_3d.h>
 #include <pcl/point_types.h>
@@ -13,6 +14,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <mutex>
 
 #include "vsing/reconstruct/cylinder_fit.h"
 
@@ -34,6 +36,40 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr to_pcl(const Points3& p, const Vec3& origin)
   }
   return c;
 }
+// PCL's console quiet while a fit runs: on degenerate samples its cylinder model prints one
+// "isSampleGood" error per rejected draw (a thousand lines for one fit); vsing reports the fit's outcome
+// itself (`note`). PCL's verbosity is one global: the first of overlapping fits saves and silences it, the
+// last restores it.
+class QuietPcl {
+ public:
+  QuietPcl() {
+    const std::lock_guard<std::mutex> lock(mutex());
+    if (depth()++ == 0) {
+      saved() = pcl::console::getVerbosityLevel();
+      pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+    }
+  }
+  ~QuietPcl() {
+    const std::lock_guard<std::mutex> lock(mutex());
+    if (--depth() == 0) pcl::console::setVerbosityLevel(saved());
+  }
+  QuietPcl(const QuietPcl&) = delete;
+  QuietPcl& operator=(const QuietPcl&) = delete;
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  static int& depth() {
+    static int d = 0;
+    return d;
+  }
+  static pcl::console::VERBOSITY_LEVEL& saved() {
+    static pcl::console::VERBOSITY_LEVEL v = pcl::console::L_INFO;
+    return v;
+  }
+};
 }  // namespace
 
 CylinderFit fit_pcl_sac(const SingularSamples& s, const RansacOptions& o) {
@@ -44,6 +80,7 @@ CylinderFit fit_pcl_sac(const SingularSamples& s, const RansacOptions& o) {
     fit.note = s.size() < 10 ? "fewer than 10 samples" : "no normals";
     return fit;
   }
+  const QuietPcl quiet;
   const Vec3 origin = mean_of(s.points);
   auto cloud = to_pcl(s.points, origin);
   pcl::PointCloud<pcl::Normal>::Ptr normals(new pcl::PointCloud<pcl::Normal>);
@@ -83,6 +120,7 @@ CylinderFit fit_pcl_sac(const SingularSamples& s, const RansacOptions& o) {
 }
 
 Points3 estimate_normals_pcl(const Points3& pts, int k) {
+  const QuietPcl quiet;
   Points3 out(pts.size(), Vec3::Zero());
   if (pts.size() < 3) return out;
   auto cloud = to_pcl(pts, mean_of(pts));
