@@ -212,7 +212,10 @@ RunStageRegistrar stage(60, "validate", [](RunContext& rc) {
   } else {
     rc.log << "  validate: no validate section in the scenario (campaign skipped)\n";
   }
-}, [](const Scenario& sc) { (void)parse_campaign(sc); });
+}, [](const Scenario& sc) {
+  const Campaign c = parse_campaign(sc);
+  if (c.count > 0) check_pose_check_memory(c);  // before `vsing run` writes anything
+});
 
 }  // namespace
 }  // namespace vsing::app

@@ -56,7 +56,7 @@ py::dict run_spec(const map::MapSpec& spec, const Scenario& sc, int threads) {
         }
       });
     });
-  }, N < kInterruptibleMinPoses);
+  });  // always in a worker thread: a small grid can be long (a cone of 10⁵ orientations per sample)
   // The summary the engine writes, from the same doubles (the files hold floats, the ranges doubles).
   const nlohmann::json mj = map::to_json(spec);
   const std::vector<std::string> names = mj.at("fields");

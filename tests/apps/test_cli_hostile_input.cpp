@@ -85,8 +85,10 @@ TEST(CliHostileInput, AThetaUVectorBeyondItsRangeIsRefused) {
   write_text(d / "P.csv", kPts);
   write_text(d / "p.vpp", "0 0 0.5 0 3.1 0\n0 0 0.5 1e200 1e200 0\n");
   const auto r = run_vsing("eval --points " + q(d / "P.csv") + " --poses " + q(d / "p.vpp") + " -o " + q(d / "o.csv"));
-  // ‖(1e200, 1e200, 0)‖ = √2·1e200 = 1.4142135623730951e+200 (stableNorm: no overflow).
-  expect_one_error_line(r, "p.vpp:2: 'tux': the rotation vector θu has norm 1.4142135623730951e+200 rad, expected at most 1e+06 rad");
+  // ‖(1e200, 1e200, 0)‖ = √2·1e200 ≈ 1.41421356237309505e+200 (stableNorm scales first: no overflow, within an
+  // ulp of it, printed 1.414213562373095e+200).
+  expect_one_error_line(r, "p.vpp:2: 'tux': the rotation vector θu has norm 1.41421356237309");
+  EXPECT_NE(r.err.find("e+200 rad, expected at most 1e+06 rad"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(d / "o.csv"));
   const auto s = run_vsing("sweep --points " + q(d / "P.csv") + " --poses " + q(d / "p.vpp") + " -o " + q(d / "m"));
   expect_one_error_line(s, "p.vpp:2: 'tux'");
@@ -125,7 +127,7 @@ TEST(CliHostileInput, ASigmaThatOverflowsFIsRefused) {
   expect_one_error_line(e, "--sigma: found '1e21'");
   write_text(d / "s.yaml", "name: s\n" + kPoints3 + "noise:\n  sigma: 1.0e-300\n");
   const auto s = run_vsing("sweep " + q(d / "s.yaml") + " -o " + q(d / "m"));
-  expect_one_error_line(s, "s.yaml:6: 'noise.sigma': expected a number in [1e-20, 1e20]");
+  expect_one_error_line(s, "s.yaml:7: 'noise.sigma': expected a number in [1e-20, 1e20]");
   EXPECT_NE(s.err.find("found 1e-300"), std::string::npos) << s.err;
 }
 
@@ -143,7 +145,7 @@ TEST(CliHostileInput, AnOverflowingServoIsReportedAndAbsurdNoiseRefused) {
   EXPECT_TRUE(event) << j["events"].dump();
   write_text(d / "n.yaml", servo_yaml(kPoints3, "{visual: {weight: 1.0, gain: 1.0}}", "  noise: {image_sigma: 1.0e300}\n"));
   const auto n = run_vsing("servo " + q(d / "n.yaml") + " -o " + q(d / "n") + " --no-variants --no-clouds --no-figures");
-  expect_one_error_line(n, "n.yaml:13: 'servo.noise.image_sigma': expected a number in [0, 1] (normalized image units), found 1e+300");
+  expect_one_error_line(n, "n.yaml:10: 'servo.noise.image_sigma': expected a number in [0, 1] (normalized image units), found 1e+300");
   EXPECT_FALSE(fs::exists(d / "n" / "x"));
 }
 
@@ -155,15 +157,15 @@ TEST(CliHostileInput, ASingularThresholdAboveOneIsRefusedEverywhere) {
   const std::string map = "  maps:\n    - {name: m, type: horizontal, height: 0.5, extent: [-0.3, 0.3, -0.3, 0.3], resolution: 5}\n";
   write_text(d / "a.yaml", "name: a\n" + kPoints3 + "sweep:\n  singular_threshold: 2\n" + map);
   const auto a = run_vsing("sweep " + q(d / "a.yaml") + " -o " + q(d / "a"));
-  expect_one_error_line(a, "a.yaml:6: 'sweep.singular_threshold': expected a number in (0, 1] (the ratio sigma_min/sigma_max is at most 1), found 2");
+  expect_one_error_line(a, "a.yaml:7: 'sweep.singular_threshold': expected a number in (0, 1] (the ratio sigma_min/sigma_max is at most 1), found 2");
   EXPECT_FALSE(fs::exists(d / "a" / "m.csv"));
   write_text(d / "b.yaml", "name: b\n" + kPoints3 +
                                "sweep:\n  maps:\n    - {name: m, type: horizontal, height: 0.5, extent: [-0.3, 0.3, -0.3, 0.3], "
                                "resolution: 5, singular_threshold: 1.5}\n");
   expect_one_error_line(run_vsing("sweep " + q(d / "b.yaml") + " -o " + q(d / "b")), "'sweep.maps[0].singular_threshold'");
-  const auto c = run_vsing("sweep --points " + q(d / "P.csv") + " --slice z=0.5 --singular-threshold 2 -o " + q(d / "c"));
+  const auto c = run_vsing("sweep --points " + q(d / "P.csv") + " --slice z=0.5 --extent=-0.3,0.3,-0.3,0.3 --resolution 3 --singular-threshold 2 -o " + q(d / "c"));
   expect_one_error_line(c, "'--singular-threshold': expected a number in (0, 1]");
-  const auto z = run_vsing("sweep --points " + q(d / "P.csv") + " --slice z=0.5 --singular-threshold 0 -o " + q(d / "z"));
+  const auto z = run_vsing("sweep --points " + q(d / "P.csv") + " --slice z=0.5 --extent=-0.3,0.3,-0.3,0.3 --resolution 3 --singular-threshold 0 -o " + q(d / "z"));
   expect_one_error_line(z, "'--singular-threshold'");
 }
 
@@ -202,7 +204,7 @@ TEST(CliHostileInput, FewerThanThreePointsAreRefusedEverywhere) {
   const auto c = run_vsing("cylinder --points " + q(d / "two.csv") + " -o " + q(d / "c"));
   expect_one_error_line(c, "2 object points, expected at least 3");
   write_text(d / "s.yaml", "name: s\npoints:\n  - [0.1, 0, 0]\n  - [0, 0.1, 0]\n");
-  expect_one_error_line(run_vsing("sweep " + q(d / "s.yaml") + " -o " + q(d / "m2")), "s.yaml:2: 'points': 2 object points");
+  expect_one_error_line(run_vsing("sweep " + q(d / "s.yaml") + " -o " + q(d / "m2")), "s.yaml:3: 'points': 2 object points");
 }
 
 // I1. Before: pose_check samples 1e9 wrote blocks/ and then died out of memory (exit 3). Now: refused at its
@@ -215,7 +217,7 @@ TEST(CliHostileInput, APoseCheckBeyondMemoryIsRefusedBeforeAnyWrite) {
                                "  pose_check:\n    runs: 1\n    samples: 1000000000\n"
                                "  controllers:\n    - {name: eq7, controller: {visual: {weight: 1.0, gain: 1.0}}}\n");
   const auto r = run_vsing("validate " + q(d / "v.yaml") + " -o " + q(d / "o") + " --no-figures");
-  expect_one_error_line(r, "v.yaml:14: 'validate.pose_check.samples': needs about ");
+  expect_one_error_line(r, "v.yaml:15: 'validate.pose_check.samples': needs about ");
   EXPECT_NE(r.err.find("expected samples <= "), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(d / "o"));
   // --no-pose-check skips the check, as it skips the pose check.

@@ -31,7 +31,7 @@ TEST(YamlSection, ErrorsCarryFileLineAndPath) {
   const YamlSection s = YamlSection::parse("a: x\nlist:\n  - {r: -1}\n  - {r: 2, extra: 3}\n", "s.yaml");
   EXPECT_EQ(error_of([&] { s.number("a"); }), "s.yaml:1: 'a': expected a number, found 'x'");
   const auto items = s.child("list").items();
-  EXPECT_EQ(error_of([&] { items[0].positive("r", 1.0); }), "s.yaml:3: 'list[0].r': expected a number > 0, found -1.000000");
+  EXPECT_EQ(error_of([&] { items[0].positive("r", 1.0); }), "s.yaml:3: 'list[0].r': expected a number > 0, found -1");
   EXPECT_EQ(error_of([&] { items[1].allow_only({"r"}); }), "s.yaml:4: 'list[1].extra': unknown field (allowed here: r)");
   EXPECT_EQ(error_of([&] { s.child("missing"); }), "s.yaml:1: 'missing': missing field");
   EXPECT_NE(error_of([] { YamlSection::parse("a: [1, 2\n", "bad.yaml"); }).find("bad.yaml:"), std::string::npos);

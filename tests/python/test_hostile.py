@@ -19,7 +19,12 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 
 def run_child(code, env_extra=None, timeout=120):
     """Runs `code` in a fresh interpreter (the same PYTHONPATH), returns the CompletedProcess."""
-    env = dict(os.environ, **(env_extra or {}))
+    env = dict(os.environ)
+    for k, v in (env_extra or {}).items():  # None removes the variable
+        if v is None:
+            env.pop(k, None)
+        else:
+            env[k] = v
     env["PYTHONPATH"] = os.pathsep.join([HERE] + [p for p in [env.get("PYTHONPATH")] if p])
     return subprocess.run([sys.executable, "-c", textwrap.dedent(code)], capture_output=True, text=True, env=env,
                           timeout=timeout)
@@ -55,7 +60,7 @@ def test_a_copy_that_cannot_be_allocated_is_a_memory_error(call):
             print("MemoryError")
         except ValueError as e:  # the memory refusal (a machine with less than 2.8 GB): also no crash
             print("ValueError", e)
-        """, env_extra={"VSING_MEMORY_LIMIT": ""})
+        """, env_extra={"VSING_MEMORY_LIMIT": None})
     assert r.returncode == 0, f"exit {r.returncode} (139 = segfault): {r.stderr[-2000:]}"
     assert r.stdout.startswith("MemoryError") or "needs about" in r.stdout, r.stdout + r.stderr[-2000:]
 
@@ -122,11 +127,10 @@ points:
   - [-0.07, -0.06, 0.0]
 validate:
   seed: 2
-  count: 20000
+  count: 200000
   region: {kind: shell, distance: [0.03, 0.25], height: [0.35, 0.6]}
   desired: {centre: [-0.28, -0.04, 0.5]}
   duration: 10.0
-  stop_at_convergence: false
   pose_check: {enabled: false}
   controllers:
     - {name: eq7, controller: {visual: {weight: 1.0, gain: 1.0}}}
@@ -237,10 +241,11 @@ def test_sigma_outside_the_range_f_can_be_formed_with_is_refused(sigma):
 
 
 def test_sigma_at_the_bounds_gives_finite_information():
-    """σ = 1e-20: F = Lᵀ L / σ² = 1e40 · Lᵀ L exactly (a power of ten squared: the scaling is exact to 1 ulp),
-    finite; the largest entry of Lᵀ L at this pose is O(10)."""
+    """σ = 1e-20: F = Lᵀ L / σ² = 1e40 · Lᵀ L, finite. 1/σ² is rounded once (1 ulp) and each entry is a sum
+    of products scaled by it: agreement to a few ulps of the largest entry (entries that cancel to near zero
+    carry the absolute error of that sum), hence 1e-14 of max |F|."""
     p = [0, 0, 0.5, 0, 1, 0, 0]
     F1 = vsing.fisher(POINTS, p)
     F = vsing.fisher(POINTS, p, sigma=1e-20)
     assert np.isfinite(F).all()
-    np.testing.assert_allclose(F, F1 * 1e40, rtol=1e-15)
+    np.testing.assert_allclose(F, F1 * 1e40, rtol=0, atol=1e-14 * np.abs(F1).max() * 1e40)

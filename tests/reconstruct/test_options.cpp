@@ -73,7 +73,7 @@ TEST(ReconstructOptions, SectionErrorsNameFileLineAndField) {
   EXPECT_EQ(parse_error("  cells: 3\n"), "s.yaml:3: 'reconstruct.cells': expected an integer in [4, 2000]");
   EXPECT_EQ(parse_error("  h_min: 0\n  cells: 2001\n"), "s.yaml:4: 'reconstruct.cells': expected an integer in [4, 2000]");
   EXPECT_EQ(parse_error("  cells: 4.5\n"), "s.yaml:3: 'reconstruct.cells': expected an integer, found 4.5");
-  EXPECT_EQ(parse_error("  half_width: -1\n"), "s.yaml:3: 'reconstruct.half_width': expected a number > 0, found -1.000000");
+  EXPECT_EQ(parse_error("  half_width: -1\n"), "s.yaml:3: 'reconstruct.half_width': expected a number > 0, found -1");
   EXPECT_EQ(parse_error("  h_min: 1\n  h_max: 0.5\n"), "s.yaml:4: 'reconstruct.h_max': must exceed h_min");
   // h_max absent (2): the error sits at the section's first key, the line YamlSection gives a mapping.
   EXPECT_EQ(parse_error("  h_min: 2\n"), "s.yaml:3: 'reconstruct.h_max': must exceed h_min");
@@ -93,12 +93,12 @@ TEST(ReconstructOptions, ValidateNamesTheOption) {
   };
   EXPECT_EQ(bad([](auto& o) { o.box.cells = 3; }), "<input>: 'cells': expected an integer in [4, 2000]");
   EXPECT_EQ(bad([](auto& o) { o.box.cells = 2000; }), "no error");
-  EXPECT_EQ(bad([](auto& o) { o.box.half_width = 0; }), "<input>: 'half_width': expected a number > 0, found 0.000000");
+  EXPECT_EQ(bad([](auto& o) { o.box.half_width = 0; }), "<input>: 'half_width': expected a number > 0, found 0");
   EXPECT_EQ(bad([](auto& o) { o.box.h_max = o.box.h_min; }), "<input>: 'h_max': must exceed h_min");
   EXPECT_EQ(bad([](auto& o) { o.box.h_min = std::nan(""); }), "<input>: 'h_min': expected a finite number, found nan");
-  EXPECT_EQ(bad([](auto& o) { o.epsilon_steps = -0.5; }), "<input>: 'epsilon_steps': expected a number > 0, found -0.500000");
+  EXPECT_EQ(bad([](auto& o) { o.epsilon_steps = -0.5; }), "<input>: 'epsilon_steps': expected a number > 0, found -0.5");
   EXPECT_EQ(bad([](auto& o) { o.max_ransac_samples = 0; }), "<input>: 'max_ransac_samples': expected an integer >= 1");
-  EXPECT_EQ(bad([](auto& o) { o.sigma_threshold = -1; }), "<input>: 'sigma_threshold': expected a number >= 0, found -1.000000");
+  EXPECT_EQ(bad([](auto& o) { o.sigma_threshold = -1; }), "<input>: 'sigma_threshold': expected a number >= 0, found -1");
 }
 
 TEST(ReconstructOptions, BoxFrameNames) {

@@ -35,7 +35,7 @@ TEST(ServoOptionsCheck, EachBadValueIsNamedWithItsField) {
     EXPECT_EQ(m.rfind("sim.dt must be a finite number > 0, found ", 0), 0u) << bad << ": " << m;
   }
   // The value found is in the message (std::to_string: six decimals).
-  EXPECT_EQ(error_of([] { require_pos(-3.0, "sim.dt"); }), "sim.dt must be a finite number > 0, found -3.000000");
+  EXPECT_EQ(error_of([] { require_pos(-3.0, "sim.dt"); }), "sim.dt must be a finite number > 0, found -3");
 }
 
 TEST(ServoOptionsCheck, BoundaryValuesPass) {

@@ -87,10 +87,10 @@ TEST(TemporalOptions, Defaults) {
 TEST(TemporalOptions, SectionErrorsNameFileLineAndField) {
   EXPECT_EQ(parse_error("  prior: brownian\n"),
             "s.yaml:3: 'temporal.prior': unknown motion prior 'brownian': expected random_walk or constant_velocity");
-  EXPECT_EQ(parse_error("  process_noise: 0\n"), "s.yaml:3: 'temporal.process_noise': expected a number > 0, found 0.000000");
+  EXPECT_EQ(parse_error("  process_noise: 0\n"), "s.yaml:3: 'temporal.process_noise': expected a number > 0, found 0");
   EXPECT_EQ(parse_error("  process_noise_rot: -1\n"),
-            "s.yaml:3: 'temporal.process_noise_rot': expected a number > 0, found -1.000000");
-  EXPECT_EQ(parse_error("  sigma: 0\n"), "s.yaml:3: 'temporal.sigma': expected a number > 0, found 0.000000");
+            "s.yaml:3: 'temporal.process_noise_rot': expected a number > 0, found -1");
+  EXPECT_EQ(parse_error("  sigma: 0\n"), "s.yaml:3: 'temporal.sigma': expected a number > 0, found 0");
   EXPECT_EQ(parse_error("  prior: random_walk\n  window: 0\n"), "s.yaml:4: 'temporal.window': expected an integer >= 1");
   EXPECT_EQ(parse_error("  window: 3000000000\n"), "s.yaml:3: 'temporal.window': expected an integer <= 2147483647");
   EXPECT_EQ(parse_error("  monte_carlo: -2\n"), "s.yaml:3: 'temporal.monte_carlo': expected an integer >= 0");
@@ -105,9 +105,9 @@ TEST(TemporalOptions, SectionErrorsNameFileLineAndField) {
   EXPECT_EQ(parse_error(head + "    - {n: 2000000000}\n"),
             "s.yaml:5: 'temporal.trajectories[1].n': expected an integer <= 10000000, found 2000000000");
   EXPECT_EQ(parse_error(head + "    - {duration: -4}\n"),
-            "s.yaml:5: 'temporal.trajectories[1].duration': expected a number > 0, found -4.000000");
+            "s.yaml:5: 'temporal.trajectories[1].duration': expected a number > 0, found -4");
   EXPECT_EQ(parse_error(head + "    - {turns: 0}\n"),
-            "s.yaml:5: 'temporal.trajectories[1].turns': expected a number > 0, found 0.000000");
+            "s.yaml:5: 'temporal.trajectories[1].turns': expected a number > 0, found 0");
   EXPECT_EQ(parse_error(head + "    - {name: a}\n"),
             "s.yaml:5: 'temporal.trajectories[1].name': 'a' names two trajectories, expected unique names");
   EXPECT_EQ(parse_error(head + "    - {name: ../x}\n"),
@@ -128,7 +128,7 @@ TEST(TemporalOptions, ValidateNamesTheOption) {
   TrajectorySpec sp;
   EXPECT_EQ(error_of([&] { sp.validate(); }), "no error");
   sp.half_length = 0;
-  EXPECT_EQ(error_of([&] { sp.validate(); }), "<input>: 'half_length': expected a number > 0, found 0.000000");
+  EXPECT_EQ(error_of([&] { sp.validate(); }), "<input>: 'half_length': expected a number > 0, found 0");
   sp = TrajectorySpec{};
   sp.offset = std::nan("");
   EXPECT_EQ(error_of([&] { sp.validate(); }), "<input>: 'offset': expected a finite number, found nan");
@@ -143,5 +143,5 @@ TEST(TemporalOptions, ValidateNamesTheOption) {
             "<input>: 'trajectories[1].name': 'crossing' names two trajectories, expected unique names");
   ts.trajectories.clear();
   ts.sigma = -1.0;
-  EXPECT_EQ(error_of([&] { ts.validate(); }), "<input>: 'sigma': expected a number > 0, found -1.000000");
+  EXPECT_EQ(error_of([&] { ts.validate(); }), "<input>: 'sigma': expected a number in [1e-20, 1e20] (normalized units; beyond, S = 1/sigma^2 and F overflow or vanish), found -1");
 }

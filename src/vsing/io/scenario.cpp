@@ -133,7 +133,7 @@ Pose parse_pose_section(const YamlSection& p, const Scenario& sc, const std::str
     for (std::size_t i = 0; i < sc.points.size(); ++i) {
       const double z = pose.to_camera(sc.points[i]).z();
       if (!(z > sc.z_min))
-        p.fail("the " + role + " pose has point " + std::to_string(i + 1) + " behind the camera (Z = " + std::to_string(z) + ")");
+        p.fail("the " + role + " pose has point " + std::to_string(i + 1) + " behind the camera (Z = " + format_number(z) + ")");
     }
   }
   return pose;
