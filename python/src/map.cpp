@@ -40,6 +40,8 @@ py::dict run_spec(const map::MapSpec& spec, const Scenario& sc, int threads) {
   double* cp = centres.mutable_data();
   constexpr std::uint64_t kBlock = 256;  // the engine's block: the batched metrics see as many poses
   const std::uint64_t blocks = (N + kBlock - 1) / kBlock;
+  const std::size_t per = spec.orientation.kind == map::OrientationKind::Cone ? static_cast<std::size_t>(spec.orientation.count) : 1;
+  const std::size_t sub = std::max<std::size_t>(1, std::min<std::size_t>(kBlock, 4096 / per));
   interruptible([&] {
     const CancelToken* cancel = current_cancel_token();
     tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
@@ -47,10 +49,16 @@ py::dict run_spec(const map::MapSpec& spec, const Scenario& sc, int threads) {
       tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, blocks, 4), [&](const tbb::blocked_range<std::uint64_t>& r) {
         std::vector<Vec3> c(kBlock);
         for (std::uint64_t b = r.begin(); b != r.end(); ++b) {
-          throw_if_cancelled(cancel);
           const std::uint64_t lo = b * kBlock;
           const std::size_t count = static_cast<std::size_t>(std::min(kBlock, N - lo));
-          ev.evaluate(lo, count, rows.data() + lo * nf, c.data(), keys.data() + 3 * lo);
+          // A cone map evaluates K orientations per sample: a block of 256 samples of 10⁵ orientations is
+          // a minute of work. Its samples go by sub-blocks of ~4096 orientations, the cancel token polled
+          // between them (the bytes do not depend on the grouping: the batched kernels give one matrix's bytes).
+          for (std::size_t s0 = 0; s0 < count; s0 += sub) {
+            throw_if_cancelled(cancel);
+            const std::size_t m = std::min(sub, count - s0);
+            ev.evaluate(lo + s0, m, rows.data() + (lo + s0) * nf, c.data() + s0, keys.data() + 3 * (lo + s0));
+          }
           for (std::size_t s = 0; s < count; ++s)
             for (int k = 0; k < 3; ++k) cp[3 * (lo + s) + k] = c[s][k];
         }
