@@ -304,7 +304,9 @@ def build():
     ok("evaluate-poses-near-point", lambda: v().evaluate(POINTS, v().look_at([POINTS[0] + [0, 0, 1e-9]], CENTROID)),
        finite_or_invalid)
     arg_real("evaluate-sigma", lambda s: v().evaluate(POINTS, poses5(), sigma=s), "sigma")
-    ok("evaluate-sigma-1e308", lambda: v().evaluate(POINTS, poses5(), sigma=1e308))
+    # S = 1/σ² underflows (and for tiny σ overflows): refused with the range (issue 22, W3).
+    bad("evaluate-sigma-1e308", lambda: v().evaluate(POINTS, poses5(), sigma=1e308), "ValueError",
+        "sigma: expected a number in [1e-20, 1e20]")
     arg_real("evaluate-rank_rtol", lambda s: v().evaluate(POINTS, poses5(), rank_rtol=s), "rank_rtol")
     arg_threads("evaluate-threads", lambda t: v().evaluate(POINTS, poses5(), threads=t))
     bad("evaluate-out-str", lambda: v().evaluate(POINTS, poses5(), out="x"), "ValueError", "out: expected a vsing.Evaluation")
@@ -510,9 +512,9 @@ def build():
     ok("Scenario.from_dict-sweep-empty", lambda: S().from_dict({"name": "x", "points": POINTS, "sweep": {}}))  # read when used
     bad("Scenario.from_dict-sweep-empty-used", lambda: S().from_dict({"name": "x", "points": POINTS, "sweep": {}}).sweep(),
         "InputError", "sweep")
-    # The scenario parser takes fewer than three points (then L is rank-deficient everywhere): evaluate says so.
-    ok("Scenario.from_dict-points-two", lambda: S().from_dict({"name": "x", "points": POINTS[:2]}).evaluate(poses5()),
-       lambda r: bool(np.all(r.rank <= 4)))
+    # Fewer than three points make L rank-deficient at every pose: refused by the scenario parser (issue 22, W10).
+    bad("Scenario.from_dict-points-two", lambda: S().from_dict({"name": "x", "points": POINTS[:2]}),
+        "InputError", "2 object points, expected at least 3")
     bad("Scenario.from_dict-points-many", lambda: S().from_dict({"name": "x", "points": np.random.default_rng(1).random((1001, 3))}),
         "InputError", "at most 1000")
     bad("Scenario.from_dict-eval-bad", lambda: S().from_dict({"name": "x", "points": POINTS, "eval": {"poses": [{"centre": [0, 0]}]}}),
