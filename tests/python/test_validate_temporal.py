@@ -212,7 +212,7 @@ def test_temporal_of_a_trajectory_and_bad_arguments(monkeypatch):
         vsing.temporal((t, poses), POINTS, window=2.5)
     with pytest.raises(ValueError, match=r"process_noise: "):
         vsing.temporal((t, poses), POINTS, process_noise=-1)
-    with pytest.raises(ValueError, match=r"sigma: expected a finite number > 0"):
+    with pytest.raises(ValueError, match=r"sigma: expected a number in \[1e-20, 1e20\]"):
         vsing.temporal((t, poses), POINTS, sigma=0)
     with pytest.raises(ValueError, match=r"points: the temporal analysis needs exactly three points, got 4"):
         vsing.temporal((t, poses), vsing.Scenario.from_points(np.vstack([POINTS, [[0, 0, 0.1]]])))
