@@ -53,7 +53,7 @@ TEST(Scenario, FieldLevelErrors) {
             "eval, sweep, reconstruct, servo, validate, temporal, run)");
   EXPECT_NE(error_of("points: [[0,0,0], [1,1,1], [2,2,2]]\n").find("collinear"), std::string::npos);
   EXPECT_NE(error_of("points: [[0,0,0], [1,1,1], [1,1,1]]\n").find("coincide"), std::string::npos);
-  EXPECT_NE(error_of(kPts + "noise: {sigma: -1}\n").find("'noise.sigma': expected a number > 0"), std::string::npos);
+  EXPECT_NE(error_of(kPts + "noise: {sigma: -1}\n").find("'noise.sigma': expected a number in [1e-20, 1e20]"), std::string::npos);
   EXPECT_NE(error_of(kPts + "noise: {sigma_px: 1}\n").find("needs the camera intrinsics"), std::string::npos);
   EXPECT_NE(error_of(kPts + "eval:\n  poses:\n    - {centre: [0, 0, 1], look_at: [0, 0, 1]}\n").find("coincides"),
             std::string::npos);
