@@ -49,7 +49,7 @@ TEST(CliRun, BadScenarioIsAFieldLevelErrorAndWritesNothing) {
   test::write_text(d / "s.yaml", "name: bad\npoints: [[0,0,0],[1,0,0],[0,1,0]]\nnoise: {sigma: 0}\n");
   const auto r = run_vsing("run '" + (d / "s.yaml").string() + "' -o '" + (d / "out").string() + "'");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("s.yaml:3: 'noise.sigma': expected a number > 0"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("s.yaml:3: 'noise.sigma': expected a number in [1e-20, 1e20]"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(d / "out"));
   const auto r2 = run_vsing("run '" + (d / "none.yaml").string() + "'");
   EXPECT_EQ(r2.exit_code, 1);
