@@ -57,6 +57,7 @@ struct CampaignRun {
 CampaignRun run_and_write(const Campaign& c, const std::filesystem::path& dir, const EngineOptions& eo,
                           bool pose_check) {
   CampaignRun cr;
+  if (pose_check) check_pose_check_memory(c);  // before run_campaign writes its blocks
   const auto t0 = std::chrono::steady_clock::now();
   cr.engine = run_campaign(c, eo);
   cr.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -148,6 +149,7 @@ void run_validate(const ValidateOptions& o) {
       throw InputError("command line", 0, "--count", "the scenario's start region is a list with a fixed number of starts, expected no --count");
     c.count = o.count;
   }
+  if (!o.no_pose_check) check_pose_check_memory(c);  // before anything is written (blocks/ included)
   const bool mpi = use_mpi(o.mpi);
   if (mpi && (o.merge || !o.shard.empty()))
     throw InputError("command line", 0, o.merge ? "--merge" : "--shard", "under MPI the ranks are the shards, expected neither --shard nor --merge");
@@ -267,7 +269,10 @@ RunStageRegistrar stage(60, "validate", [](RunContext& rc) {
   } else {
     rc.log << "  validate: no validate section in the scenario (campaign skipped)\n";
   }
-}, [](const Scenario& sc) { (void)parse_campaign(sc); });
+}, [](const Scenario& sc) {
+  const Campaign c = parse_campaign(sc);
+  if (c.count > 0) check_pose_check_memory(c);  // before `vsing run` writes anything
+});
 
 }  // namespace
 }  // namespace vsing::app

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "common.h"
+#include "vsing/core/cancel.h"
 #include "vsing/io/input_error.h"
 #include "vsing/io/memory_budget.h"
 #include "vsing/map/map_spec.h"
@@ -39,8 +40,10 @@ py::dict run_spec(const map::MapSpec& spec, const Scenario& sc, int threads) {
   double* cp = centres.mutable_data();
   constexpr std::uint64_t kBlock = 256;  // the engine's block: the batched metrics see as many poses
   const std::uint64_t blocks = (N + kBlock - 1) / kBlock;
-  {
-    py::gil_scoped_release nogil;
+  const std::size_t per = spec.orientation.kind == map::OrientationKind::Cone ? static_cast<std::size_t>(spec.orientation.count) : 1;
+  const std::size_t sub = std::max<std::size_t>(1, std::min<std::size_t>(kBlock, 4096 / per));
+  interruptible([&] {
+    const CancelToken* cancel = current_cancel_token();
     tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
     arena.execute([&] {
       tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, blocks, 4), [&](const tbb::blocked_range<std::uint64_t>& r) {
@@ -48,13 +51,20 @@ py::dict run_spec(const map::MapSpec& spec, const Scenario& sc, int threads) {
         for (std::uint64_t b = r.begin(); b != r.end(); ++b) {
           const std::uint64_t lo = b * kBlock;
           const std::size_t count = static_cast<std::size_t>(std::min(kBlock, N - lo));
-          ev.evaluate(lo, count, rows.data() + lo * nf, c.data(), keys.data() + 3 * lo);
+          // A cone map evaluates K orientations per sample: a block of 256 samples of 10⁵ orientations is
+          // a minute of work. Its samples go by sub-blocks of ~4096 orientations, the cancel token polled
+          // between them (the bytes do not depend on the grouping: the batched kernels give one matrix's bytes).
+          for (std::size_t s0 = 0; s0 < count; s0 += sub) {
+            throw_if_cancelled(cancel);
+            const std::size_t m = std::min(sub, count - s0);
+            ev.evaluate(lo + s0, m, rows.data() + (lo + s0) * nf, c.data() + s0, keys.data() + 3 * (lo + s0));
+          }
           for (std::size_t s = 0; s < count; ++s)
             for (int k = 0; k < 3; ++k) cp[3 * (lo + s) + k] = c[s][k];
         }
       });
     });
-  }
+  });  // always in a worker thread: a small grid can be long (a cone of 10⁵ orientations per sample)
   // The summary the engine writes, from the same doubles (the files hold floats, the ranges doubles).
   const nlohmann::json mj = map::to_json(spec);
   const std::vector<std::string> names = mj.at("fields");

@@ -69,6 +69,7 @@ py::dict run_validate(const std::shared_ptr<Scenario>& sc, const py::object& thr
   Campaign c = parse_campaign(*sc);
   if (c.count == 0) throw InputError(sc->file.string(), 0, "validate", "the scenario has no 'validate:' section");
   if (!pose_check) c.pose_check.enabled = false;  // as `vsing validate --no-pose-check`
+  check_pose_check_memory(c);                     // before the campaign runs, as `vsing validate`
   EngineOptions o;
   o.threads = threads;
   o.progress = false;
@@ -78,8 +79,7 @@ py::dict run_validate(const std::shared_ptr<Scenario>& sc, const py::object& thr
   std::vector<PoseCheckPoint> pc;
   nlohmann::json front, search;
   std::string search_trace;
-  {
-    py::gil_scoped_release nogil;
+  interruptible([&] {
     r = run_campaign(c, o);
     csv = records_csv(c, r.records);
     stats = aggregate(c, r.records, threads);
@@ -102,7 +102,7 @@ py::dict run_validate(const std::shared_ptr<Scenario>& sc, const py::object& thr
       search = search_json(c.searches, ex.searches);
       search_trace = search_csv(c.searches, ex.searches);
     }
-  }
+  });
   py::dict d;
   d["records"] = columns(csv);
   d["aggregate"] = from_json(aggregate_json(c, stats));
