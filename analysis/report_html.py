@@ -725,7 +725,7 @@ def exploration_plots(page, d):
                   "<th>meets subject_to</th></tr>%s</table>" % "".join(rows))
         tp = os.path.join(d, "search.csv")
         if os.path.exists(tp):
-            with open(tp, newline="") as f:
+            with open_input(tp, newline="") as f:
                 tr = list(csv.DictReader(f))
             fixed = {"search", "index", "phase", "runs", "success", "success_lo", "success_hi", "avoidance", "avoidance_lo",
                      "avoidance_hi", "median_min_distance", "worst_min_distance", "median_peak_v_classical",

@@ -13,15 +13,18 @@ import json
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # vsing_files beside this script
+from vsing_files import open_input, write_atomic  # noqa: E402
+
 
 def evaluations(path, names):
-    with open(path, newline="") as f:
+    with open_input(path, newline="") as f:
         return [r for r in csv.DictReader(f) if r["search"] in names]
 
 
 def make(scenario, search_csv, out, names):
     ws = sorted(set(r["position.weight"] for r in evaluations(search_csv, names)), key=float)
-    with open(scenario) as f:
+    with open_input(scenario) as f:
         text = f.read()
     head = text[:text.index("  controllers:")]
     lines = [head, "  controllers:\n"]
@@ -29,17 +32,15 @@ def make(scenario, search_csv, out, names):
         lines.append("    - name: control%d  # position.weight %s, no active-vision task\n      controller:\n"
                      "        visual: {weight: 1.0, gain: 1.0}\n        position: {weight: %s, gain: 1.0, goal: desired}\n"
                      "        regularization: 1.0e-4\n" % (i, w, w))
-    with open(out, "w") as f:
-        f.write("".join(lines))
-    with open(out + ".weights.json", "w") as f:
-        json.dump(ws, f)
+    write_atomic(out, "".join(lines))
+    write_atomic(out + ".weights.json", json.dumps(ws))
     print("%s: %d controls" % (out, len(ws)))
 
 
 def compare(search_csv, control_dir, names):
-    with open(os.path.join(control_dir, "aggregate.json")) as f:
+    with open_input(os.path.join(control_dir, "aggregate.json")) as f:
         agg = json.load(f)
-    with open(os.path.join(control_dir, "campaign.json")) as f:
+    with open_input(os.path.join(control_dir, "campaign.json")) as f:
         camp_yaml = json.load(f)
     ws = {}
     for c in camp_yaml["controllers"]:

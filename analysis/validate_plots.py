@@ -31,6 +31,8 @@ def read_csv(path):
 def outcomes_by_start(d, camp, runs):
     names = [c["name"] for c in camp["controllers"]]
     n = len(names)
+    if n == 0:  # every controller entry is a grid or a search: grid_plots.py / the frontier figures draw them
+        return
     cols = min(4, n)
     rows = int(math.ceil(n / cols))
     fig, axes = plt.subplots(rows, cols, figsize=(3.6 * cols, 3.6 * rows), squeeze=False)
@@ -70,6 +72,8 @@ def outcomes_by_start(d, camp, runs):
 
 def distributions(d, camp, runs):
     names = [c["name"] for c in camp["controllers"]]
+    if not names:
+        return
     keys = [("peak_v_classical", True, "peak |v_classical|"), ("peak_v", True, "peak |v|"),
             ("min_abs_distance", True, "min |distance to cylinder| (m)"), ("min_sigma_min", True, "min sigma_min(L)")]
     fig, axes = plt.subplots(1, 4, figsize=(16, 3.6))
@@ -139,7 +143,7 @@ def frontier_bisection(d):
     path = os.path.join(d, "frontier.json")
     if not os.path.exists(path):
         return
-    with open(path) as f:
+    with open_input(path) as f:
         fr = json.load(f)
     if fr.get("search") != "bisect" or not fr.get("rows"):
         return
@@ -176,7 +180,7 @@ def frontier_bisection(d):
     fig.suptitle("frontier bisection: rates of every probe against %s" % fr["axis"], fontsize=10)
     h = 2.9 * nr  # fixed margins in inches: a tall figure keeps a thin title band
     fig.subplots_adjust(left=0.06, right=0.98, bottom=0.5 / h, top=1 - 0.7 / h, wspace=0.25, hspace=0.45)
-    fig.savefig(os.path.join(d, "frontier.png"), dpi=100)
+    save_figure(fig, os.path.join(d, "frontier.png"), dpi=100)
     plt.close(fig)
 
 
@@ -229,7 +233,7 @@ def search_points(d):
         fig.colorbar(sc, ax=axes[a][-1], label="avoidance")
     fig.suptitle("searches: the evaluated points (colour: avoidance rate)", fontsize=10)
     fig.subplots_adjust(left=0.07, right=0.93, bottom=0.08, top=0.92, wspace=0.35, hspace=0.45)
-    fig.savefig(os.path.join(d, "search.png"), dpi=100)
+    save_figure(fig, os.path.join(d, "search.png"), dpi=100)
     plt.close(fig)
 
 

@@ -10,6 +10,8 @@ Figure displays inline in Jupyter and saves with ``fig.savefig(path)``. matplotl
 - ``cylinder(reconstruction)``: the singular samples and the fitted cylinder, top view and 3-D
   (analysis/reconstruct_plots.py).
 - ``grid_heatmaps(validation)``: avoidance and success rates over a campaign grid (analysis/grid_plots.py).
+- ``singular_set(s, points, profiles)``: the singular centres of n points in 3-D, and σ_min/σ_max profiles
+  through them (analysis/singular_set_plots.py).
 
 The analysis scripts are found in ``$VSING_ANALYSIS_DIR``, else where this package was built or installed
 with them (the source tree's analysis/ for a build tree, ``<prefix>/share/vsing/analysis`` installed).
@@ -24,9 +26,9 @@ from typing import Any, Dict, Optional
 import numpy as np
 
 from . import _layout
-from ._results import Map, Reconstruction, Trajectory, Validation
+from ._results import Map, Reconstruction, SingularSet, Trajectory, Validation
 
-__all__ = ["analysis_dir", "servo", "servo_columns", "servo_scene", "map_heatmaps", "cylinder", "grid_heatmaps"]
+__all__ = ["analysis_dir", "servo", "servo_columns", "servo_scene", "map_heatmaps", "cylinder", "grid_heatmaps", "singular_set"]
 
 
 def analysis_dir() -> str:
@@ -163,3 +165,12 @@ def grid_heatmaps(v: Validation, x: Optional[str] = None, y: Optional[str] = Non
     rows = [{k: columns[k][i] for k in cols} for i in range(n)]
     figs = _script("grid_plots").heat_map_figures(axes, rows, x, y)
     return {k[:-4] if k.endswith(".png") else k: f for k, f in figs.items()}
+
+
+def singular_set(s: SingularSet, points, profiles: Optional[Dict[str, Any]] = None) -> Dict[str, Any]:
+    """The singular set of vsing.singular_set in 3-D ("singular_set_3d": the points, every centre, filled when
+    admissible, the sphere centre O and each mirror pair) and, with ``profiles`` = {label: (s (K,), ratio (K,))},
+    σ_min/σ_max of L against the distance along a line through a centre ("singular_profile", log scale)."""
+    if not isinstance(s, SingularSet):
+        raise TypeError(f"s: expected a vsing.SingularSet, got {type(s).__name__}")
+    return _script("singular_set_plots").figures(np.asarray(points, float), s.report, profiles)

@@ -94,3 +94,22 @@ def test_report_html_refuses_a_fifo_and_a_linked_page(tmp_path):
     r = run_report(tmp_path)
     assert r.returncode == 0, r.stderr
     assert (tmp_path / "report.html").read_text().startswith("<!DOCTYPE html>")
+
+
+def test_a_campaign_whose_every_controller_is_a_grid_draws_its_figures(tmp_path):
+    # validate_plots.py divided by the number of plain controllers (zero here: the only entry is a grid), so
+    # `vsing validate` of such a campaign failed in its figures. Now it draws the grid's heat maps, exit 0.
+    binary = os.environ.get("VSING_BINARY")
+    if not binary:
+        pytest.skip("VSING_BINARY is not set (run through ctest)")
+    (tmp_path / "g.yaml").write_text(
+        "name: grid_only\npoints: [[0.10, 0.0, 0.0], [-0.05, 0.08, 0.0], [-0.07, -0.06, 0.0]]\n"
+        "validate:\n  seed: 3\n  count: 2\n  dt: 0.05\n  duration: 1.0\n  bootstrap: 10\n"
+        "  region: {kind: shell, distance: [0.03, 0.25], height: [0.35, 0.6]}\n"
+        "  desired: {centre: [-0.28, -0.04, 0.50], look_at: centroid}\n  pose_check: {enabled: false}\n"
+        "  controllers:\n    - name: av\n      grid: {active_vision.weight: [0.001, 0.01]}\n"
+        "      controller: {visual: {weight: 1, gain: 1}, active_vision: {weight: 0.01, gain: 0.1}}\n")
+    r = subprocess.run([binary, "validate", str(tmp_path / "g.yaml"), "-o", str(tmp_path / "out")],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "out" / "grid_avoidance.png").is_file() and (tmp_path / "out" / "grid_success.png").is_file()

@@ -123,3 +123,21 @@ def test_grid_heatmaps_show_the_grid_rates():
     np.testing.assert_allclose(img.ravel(), np.asarray(v.grid["avoidance"], float)[order])
     with pytest.raises(ValueError, match="no grid"):
         vsing.plots.grid_heatmaps(tiny_campaign({"name": "av", "controller": ctrl}).validate())
+
+
+def test_singular_set_figure_draws_every_centre():
+    pts = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.6, 0.4, 0.0], [0.3, 0.9, 0.3]])  # IJCV 2021 scene 1
+    s = vsing.singular_set(pts)
+    t = np.linspace(-0.1, 0.1, 5)
+    figs = vsing.plots.singular_set(s, pts, {"line": (t, np.abs(t) + 1e-16)})
+    assert set(figs) == {"singular_set_3d", "singular_profile"}
+    ax = figs["singular_set_3d"].axes[0]
+    # One scatter for the points, one for O, one per centre: the centres drawn are the set's positions.
+    drawn = [np.asarray(c._offsets3d, float).T for c in ax.collections]
+    centres = np.vstack([d for d in drawn if d.shape == (1, 3)])
+    for p in s.positions:
+        assert np.min(np.linalg.norm(centres - p, axis=1)) < 1e-12
+    line = figs["singular_profile"].axes[0].get_lines()[0]
+    np.testing.assert_allclose(line.get_xdata(), t)
+    with pytest.raises(TypeError, match="SingularSet"):
+        vsing.plots.singular_set(pts, pts)
