@@ -9,6 +9,7 @@
 #include "command.h"
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/pose_csv.h"
+#include "vsing/reconstruct/reconstruct_json.h"
 #include "vsing/reconstruct/singular_set.h"
 
 namespace vsing::app {

@@ -1,6 +1,7 @@
 // Binding of vsing/reconstruct/singular_set: every real singular camera centre of n points, exact and
 // certified, as the JSON `vsing singular-set` writes (singular_set.json).
 #include "common.h"
+#include "vsing/reconstruct/reconstruct_json.h"
 #include "vsing/reconstruct/singular_set.h"
 
 namespace vsing::py {

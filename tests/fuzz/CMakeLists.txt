@@ -24,10 +24,10 @@ set(_srcs_trajectory ${PROJECT_SOURCE_DIR}/src/vsing/temporal/trajectory.cpp)  #
 set(_libs_trajectory vsing::io)
 
 # report: the JSON readers of `vsing report` (manifest_outputs in vsing::io, run_report.cpp of the command);
-# map_chunk: the shard chunk reader of merge and resume (map/sweep_chunk.cpp).
+# map_chunk: the shard chunk reader of merge and resume (map/sweep_chunk_json.cpp).
 set(_srcs_report ${PROJECT_SOURCE_DIR}/apps/vsing/run_report.cpp)
 set(_libs_report vsing::io)
-set(_srcs_map_chunk ${PROJECT_SOURCE_DIR}/src/vsing/map/sweep_chunk.cpp)
+set(_srcs_map_chunk ${PROJECT_SOURCE_DIR}/src/vsing/map/sweep_chunk_json.cpp)
 set(_libs_map_chunk vsing::io)
 set(_replay_srcs_report ${PROJECT_SOURCE_DIR}/apps/vsing/run_report.cpp)  # apps/ is no library
 

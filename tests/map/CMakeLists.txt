@@ -3,7 +3,7 @@
 vsing_add_test(test_map_sample SOURCES test_sample.cpp LIBS vsing::map)
 vsing_add_test(test_map_spec SOURCES test_map_spec.cpp LIBS vsing::map)
 vsing_add_test(test_map_sweep SOURCES test_sweep.cpp LIBS vsing::map)
-vsing_add_test(test_map_sweep_chunk SOURCES test_sweep_chunk.cpp LIBS vsing::map)
+vsing_add_test(test_map_sweep_chunk_json SOURCES test_sweep_chunk_json.cpp LIBS vsing::map)
 vsing_add_test(test_map_spec_json SOURCES test_map_spec_json.cpp LIBS vsing::map)
 vsing_add_test(test_map_sweep_json SOURCES test_sweep_json.cpp LIBS vsing::map)
 vsing_add_test(test_map_cli SOURCES test_cli.cpp LIBS vsing::map)

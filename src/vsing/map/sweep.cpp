@@ -6,6 +6,7 @@
 #include <tbb/task_arena.h>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -21,7 +22,7 @@
 #include "vsing/io/thread_count.h"
 #include "vsing/map/map_spec_json.h"
 #include "vsing/map/sample.h"
-#include "vsing/map/sweep_chunk.h"
+#include "vsing/map/sweep_chunk_json.h"
 #include "vsing/map/sweep_json.h"
 #include "vsing/io/checksum.h"
 

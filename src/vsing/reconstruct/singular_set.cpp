@@ -893,52 +893,6 @@ SingularSet singular_set(const Points3& pts, const SingularSetOptions& opt) {
 
 namespace vsing::reconstruct {
 
-namespace {
-nlohmann::json vec_json(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
-nlohmann::json num_json(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-}  // namespace
-
-nlohmann::json to_json(const SingularSet& s) {
-  nlohmann::json j;
-  j["n_points"] = s.n_points;
-  j["kind"] = s.kind;
-  j["certified"] = s.certified;
-  j["certificate"] = s.certificate;
-  j["degeneracy"] = s.degeneracy;
-  j["warnings"] = s.warnings;
-  if (s.cylinder) {
-    j["cylinder"] = {{"center", vec_json(s.cylinder->center)}, {"axis", vec_json(s.cylinder->axis)},
-                     {"radius", s.cylinder->radius}};
-  }
-  if (s.n_points >= 4 && !s.base.empty()) {
-    j["sphere_centre"] = vec_json(s.sphere_centre);
-    j["base_points"] = s.base;
-    j["eliminant_degree"] = s.eliminant_degree;
-    j["real_pairs"] = s.real_pairs;
-    j["complex_pairs"] = s.complex_pairs;
-    j["projection_tries"] = s.projection_tries;
-  }
-  j["count"] = s.centres.size();
-  int adm = 0;
-  nlohmann::json cs = nlohmann::json::array();
-  for (const SingularCentre& c : s.centres) {
-    adm += c.admissible;
-    cs.push_back({{"position", vec_json(c.position)},
-                  {"sigma_min", num_json(c.sigma_min)},
-                  {"sigma_ratio", num_json(c.sigma_ratio)},
-                  {"admissible", c.admissible},
-                  {"pair", c.pair},
-                  {"mirror", vec_json(c.mirror)},
-                  {"residual", c.residual},
-                  {"coincides_with_point", c.coincides_with_point},
-                  {"certified", c.certified}});
-  }
-  j["admissible_count"] = adm;
-  j["largest_sigma_min"] = s.largest_sigma_min();
-  j["largest_sigma_ratio"] = s.largest_sigma_ratio();
-  j["centres"] = cs;
-  return j;
-}
 
 std::string centres_csv(const SingularSet& s) {
   std::ostringstream o;

@@ -5,7 +5,6 @@
 
 #include <cstdint>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -74,10 +73,6 @@ struct SingularSetOptions {
 /// singular on sets the cylinder argument does not describe. Deterministic, independent of the point order
 /// up to rounding of the positions.
 SingularSet singular_set(const Points3& points, const SingularSetOptions& options = {});
-
-/// The set as JSON: kind, certificate, counts, and one object per centre (position, sigma_min, admissible,
-/// mirror, pair, residual, certified).
-nlohmann::json to_json(const SingularSet& s);
 
 /// One CSV row per centre: `x,y,z,sigma_min,sigma_ratio,admissible,pair,mirror_x,mirror_y,mirror_z,residual,
 /// coincides_with_point,certified` (17 significant digits; pair and point indices 0-based, −1 for none).

@@ -1,7 +1,8 @@
 // Chunk statistics and the checks of a stored chunk.
-#include "vsing/map/sweep_chunk.h"
+#include "vsing/map/sweep_chunk_json.h"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <cstring>
 #include <limits>
 

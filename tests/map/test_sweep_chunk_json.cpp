@@ -1,10 +1,11 @@
-// Tests of vsing/map/sweep_chunk: a stored chunk is checked against its layout before it is trusted (what
+// Tests of vsing/map/sweep_chunk_json: a stored chunk is checked against its layout before it is trusted (what
 // merge and a resumed sweep read), and chunk statistics combine in sample order.
-#include "vsing/map/sweep_chunk.h"
+#include "vsing/map/sweep_chunk_json.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <cstring>
 #include <limits>
 

@@ -1,11 +1,11 @@
-// One chunk of a sweep as stored in <map>.parts/: chunk-<c>.bin (float32 records x, y, z, fields...) and
+// One chunk of a sweep as stored in <map>.parts/, its JSON side: chunk-<c>.bin (float32 records x, y, z, fields...) and
 // chunk-<c>.stats.json (counts, the σ_min minimum, field ranges, and the FNV-1a 64 of the .bin). The
 // reader used by resume and merge checks a chunk against the spec before trusting it: sizes, finite
 // positions, counts within the chunk, the checksum.
 #pragma once
 
 #include <cstdint>
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
