@@ -95,3 +95,13 @@ TEST(ValidateAggregate, RatesAndBootstrapIntervals) {
   const std::string md = aggregate_markdown(st);
   EXPECT_NE(md.find("| a | 400 | 30%"), std::string::npos) << md;
 }
+
+TEST(Aggregate, RateTextsOfTheTables) {
+  // By hand: 0.125 -> "12.5%"; 1 -> "100%"; 3 significant digits; 2/3 -> 66.666... -> "66.7%".
+  EXPECT_EQ(percent_text(0.125), "12.5%");
+  EXPECT_EQ(percent_text(1.0), "100%");
+  EXPECT_EQ(percent_text(2.0 / 3.0), "66.7%");
+  EXPECT_EQ(rate_ci_text(Estimate{0.96, 0.902, 0.984}), "96% [90.2%, 98.4%]");
+  EXPECT_EQ(number_text4(1.15478e-6), "1.155e-06");
+  EXPECT_EQ(number_text4(0.0316228), "0.03162");
+}

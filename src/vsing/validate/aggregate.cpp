@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <sstream>
 
@@ -176,6 +177,22 @@ std::string aggregate_markdown(const std::vector<ControllerStats>& stats) {
   os << "\nBrackets: percentile-bootstrap 95 % confidence intervals (seeded). p05 of a minimum = the 95th percentile "
         "of how close the runs came.\n";
   return os.str();
+}
+
+std::string percent_text(double fraction) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.3g%%", 100 * fraction);
+  return b;
+}
+
+std::string rate_ci_text(const Estimate& e) {
+  return percent_text(e.value) + " [" + percent_text(e.lo) + ", " + percent_text(e.hi) + "]";
+}
+
+std::string number_text4(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
 }
 
 }  // namespace vsing::validate

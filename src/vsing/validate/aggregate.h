@@ -14,6 +14,13 @@ struct Estimate {
   double value = 0, lo = 0, hi = 0;
 };
 
+/// The texts of a rate in the Markdown tables (frontier.md, search.md, grid tables): "12.5%" (the fraction
+/// × 100, 3 significant digits), "96% [90.2%, 98.4%]" (with its 95 % interval), and a number to 4 significant
+/// digits ("%.4g").
+std::string percent_text(double fraction);
+std::string rate_ci_text(const Estimate& e);
+std::string number_text4(double v);
+
 struct ControllerStats {
   std::string name;
   long runs = 0;

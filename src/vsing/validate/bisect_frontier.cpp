@@ -126,17 +126,6 @@ std::string join(const std::vector<std::string>& v, const std::string& sep) {
   for (std::size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
   return s;
 }
-std::string g4(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
-}
-std::string pct(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.3g%%", 100 * v);
-  return b;
-}
-std::string rate_ci(const Estimate& e) { return pct(e.value) + " [" + pct(e.lo) + ", " + pct(e.hi) + "]"; }
 }  // namespace
 
 std::vector<BisectRow> bisect_frontiers(const Campaign& c, const ProbeOptions& o, int shard, int shards) {
@@ -179,7 +168,7 @@ std::vector<BisectRow> bisect_frontiers(const Campaign& c, const ProbeOptions& o
         std::vector<int> id = idx;
         id.push_back(0);
         servo::ControllerConfig cfg = c.make_controller(cell_controller_section(*g.base, axes, id));
-        cfg.name = base_name + (base_name.find(':') == std::string::npos ? ":" : "/") + c.frontier.axis + "=" + g4(x);
+        cfg.name = base_name + (base_name.find(':') == std::string::npos ? ":" : "/") + c.frontier.axis + "=" + number_text4(x);
         cfg.validate();
         return run_probe(c, cfg, o);
       };
@@ -245,9 +234,9 @@ std::string bisect_csv(const std::vector<BisectRow>& rows, const FrontierSpec& s
 
 std::string bisect_markdown(const std::vector<BisectRow>& rows, const FrontierSpec& spec) {
   std::ostringstream os;
-  os << "Bisection of " << spec.axis << " on a log scale over [" << g4(spec.lo) << ", " << g4(spec.hi)
-     << "] to " << g4(spec.resolution_decades) << " decade: the transition to avoidance >= " << pct(spec.min_avoidance)
-     << " and success >= " << pct(spec.min_success) << ". Rates with Wilson 95 % intervals.\n\n";
+  os << "Bisection of " << spec.axis << " on a log scale over [" << number_text4(spec.lo) << ", " << number_text4(spec.hi)
+     << "] to " << number_text4(spec.resolution_decades) << " decade: the transition to avoidance >= " << percent_text(spec.min_avoidance)
+     << " and success >= " << percent_text(spec.min_success) << ". Rates with Wilson 95 % intervals.\n\n";
   os << "| grid | combination | status | bracket (fails, passes) | rates below (success, avoidance) | rates above "
         "(success, avoidance) | fails again above (passes, fails) | probes | monotone |\n|---|---|---|---|---|---|---|---:|---|\n";
   std::vector<const BisectRow*> odd;
@@ -256,18 +245,18 @@ std::string bisect_markdown(const std::vector<BisectRow>& rows, const FrontierSp
     const BisectProbe* lo = b.below >= 0 ? &b.probes[static_cast<std::size_t>(b.below)] : nullptr;
     const BisectProbe* hi = b.above >= 0 ? &b.probes[static_cast<std::size_t>(b.above)] : nullptr;
     std::string bracket;
-    if (b.status == BisectStatus::Bracketed) bracket = "(" + g4(lo->value) + ", " + g4(hi->value) + "]";
-    else if (b.status == BisectStatus::AtLowerEnd) bracket = "<= " + g4(hi->value);
-    else bracket = "none (best probe " + g4(hi->value) + ")";
+    if (b.status == BisectStatus::Bracketed) bracket = "(" + number_text4(lo->value) + ", " + number_text4(hi->value) + "]";
+    else if (b.status == BisectStatus::AtLowerEnd) bracket = "<= " + number_text4(hi->value);
+    else bracket = "none (best probe " + number_text4(hi->value) + ")";
     const std::string o = others_text(row);
     os << "| " << row.grid << " | " << row.combination << (o.empty() ? "" : " " + o) << " | " << status_text(b.status)
        << " | " << bracket << " | "
-       << (lo ? rate_ci(lo->rates.success) + ", " + rate_ci(lo->rates.avoidance) : "") << " | "
-       << (hi ? rate_ci(hi->rates.success) + ", " + rate_ci(hi->rates.avoidance) : "") << " | "
-       << (b.upper_fail >= 0 ? "[" + g4(b.probes[static_cast<std::size_t>(b.upper_pass)].value) + ", " +
-                                   g4(b.probes[static_cast<std::size_t>(b.upper_fail)].value) + ") at " +
-                                   pct(b.probes[static_cast<std::size_t>(b.upper_fail)].rates.success.value) + " success, " +
-                                   pct(b.probes[static_cast<std::size_t>(b.upper_fail)].rates.avoidance.value) + " avoidance"
+       << (lo ? rate_ci_text(lo->rates.success) + ", " + rate_ci_text(lo->rates.avoidance) : "") << " | "
+       << (hi ? rate_ci_text(hi->rates.success) + ", " + rate_ci_text(hi->rates.avoidance) : "") << " | "
+       << (b.upper_fail >= 0 ? "[" + number_text4(b.probes[static_cast<std::size_t>(b.upper_pass)].value) + ", " +
+                                   number_text4(b.probes[static_cast<std::size_t>(b.upper_fail)].value) + ") at " +
+                                   percent_text(b.probes[static_cast<std::size_t>(b.upper_fail)].rates.success.value) + " success, " +
+                                   percent_text(b.probes[static_cast<std::size_t>(b.upper_fail)].rates.avoidance.value) + " avoidance"
                              : std::string("—"))
        << " | " << b.evaluations << " | "
        << (b.monotone() ? "yes" : "no (" + b.pattern + ")") << " |\n";
@@ -280,7 +269,7 @@ std::string bisect_markdown(const std::vector<BisectRow>& rows, const FrontierSp
       const std::string o = others_text(*r);
       os << "\n- " << r->grid << " " << r->combination << (o.empty() ? "" : " " + o) << ":";
       for (const auto& p : r->result.probes)
-        os << " " << g4(p.value) << " (" << pct(p.rates.success.value) << ", " << pct(p.rates.avoidance.value) << ", "
+        os << " " << number_text4(p.value) << " (" << percent_text(p.rates.success.value) << ", " << percent_text(p.rates.avoidance.value) << ", "
            << (p.pass ? "P" : "F") << ");";
       os << "\n";
     }

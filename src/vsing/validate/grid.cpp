@@ -395,12 +395,6 @@ std::string others_text(const FrontierRow& r) {
   for (const auto& [k, v] : r.other) p.push_back(k + "=" + v);
   return join(p, " ");
 }
-std::string pct(double v) {
-  std::ostringstream os;
-  os.precision(3);
-  os << 100 * v << "%";
-  return os.str();
-}
 }  // namespace
 
 std::string frontier_csv(const std::vector<FrontierRow>& rows, const FrontierSpec& spec) {
@@ -415,8 +409,8 @@ std::string frontier_csv(const std::vector<FrontierRow>& rows, const FrontierSpe
 
 std::string frontier_markdown(const std::vector<FrontierRow>& rows, const FrontierSpec& spec) {
   std::ostringstream os;
-  os << "| grid | categorical values | smallest " << spec.axis << " with avoidance >= " << pct(spec.min_avoidance)
-     << " and success >= " << pct(spec.min_success) << " | success | avoidance | cell |\n|---|---|---|---:|---:|---|\n";
+  os << "| grid | categorical values | smallest " << spec.axis << " with avoidance >= " << percent_text(spec.min_avoidance)
+     << " and success >= " << percent_text(spec.min_success) << " | success | avoidance | cell |\n|---|---|---|---:|---:|---|\n";
   for (const auto& r : rows) {
     std::ostringstream v;
     v.precision(4);
@@ -424,7 +418,7 @@ std::string frontier_markdown(const std::vector<FrontierRow>& rows, const Fronti
     const std::string o = others_text(r);
     os << "| " << r.grid << " | " << r.combination << " | "
        << (r.found ? v.str() + (o.empty() ? "" : " (" + o + ")") : "none in the grid (best: " + spec.axis + "=" + v.str() + (o.empty() ? "" : " " + o) + ")")
-       << " | " << pct(r.success) << " | " << pct(r.avoidance) << " | " << r.cell << " |\n";
+       << " | " << percent_text(r.success) << " | " << percent_text(r.avoidance) << " | " << r.cell << " |\n";
   }
   return os.str();
 }

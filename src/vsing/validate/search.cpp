@@ -17,17 +17,6 @@ namespace {
 
 constexpr double kStrictMargin = 1e-6;  // strict inequalities hold by 1e-6 (decades, or absolute on a linear side)
 
-std::string g4(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
-}
-std::string pct(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.3g%%", 100 * v);
-  return b;
-}
-std::string rate_ci(const Estimate& e) { return pct(e.value) + " [" + pct(e.lo) + ", " + pct(e.hi) + "]"; }
 
 // The side's value at the space's parameters.
 double side_value(const SearchSpec& s, const std::string& key, double fixed, const std::vector<double>& values) {
@@ -225,7 +214,7 @@ SearchResult run_search(const Campaign& c, const SearchSpec& s, const ProbeOptio
       a.numbers = {values[i]};
       a.labels = {format_double(values[i])};
       axes.push_back(a);
-      name += (i ? "/" : "") + a.path + "=" + g4(values[i]);
+      name += (i ? "/" : "") + a.path + "=" + number_text4(values[i]);
     }
     servo::ControllerConfig cfg = c.make_controller(cell_controller_section(*s.base, axes, std::vector<int>(axes.size(), 0)));
     cfg.name = name;
@@ -274,17 +263,17 @@ std::string search_markdown(const std::vector<SearchSpec>& specs, const std::vec
     const auto& s = specs[i];
     const auto& r = results[i];
     std::string region;
-    for (const auto& d : s.space) region += (region.empty() ? "" : ", ") + d.path + (d.log ? " log [" : " [") + g4(d.lo) + ", " + g4(d.hi) + "]";
+    for (const auto& d : s.space) region += (region.empty() ? "" : ", ") + d.path + (d.log ? " log [" : " [") + number_text4(d.lo) + ", " + number_text4(d.hi) + "]";
     for (const auto& k : s.constraints) region += "; " + k.text;
     std::string best = "(none)", su, av, dm, pv;
     if (r.best >= 0) {
       const auto& e = r.trace[static_cast<std::size_t>(r.best)];
       best.clear();
-      for (std::size_t j = 0; j < s.space.size(); ++j) best += (j ? ", " : "") + s.space[j].path + " = " + g4(e.values[j]);
-      su = rate_ci(e.rates.success);
-      av = rate_ci(e.rates.avoidance);
-      dm = g4(e.rates.median_min_distance);
-      pv = g4(e.rates.median_peak_v_classical) + " / " + g4(e.rates.max_peak_v_classical);
+      for (std::size_t j = 0; j < s.space.size(); ++j) best += (j ? ", " : "") + s.space[j].path + " = " + number_text4(e.values[j]);
+      su = rate_ci_text(e.rates.success);
+      av = rate_ci_text(e.rates.avoidance);
+      dm = number_text4(e.rates.median_min_distance);
+      pv = number_text4(e.rates.median_peak_v_classical) + " / " + number_text4(e.rates.max_peak_v_classical);
     }
     os << "| " << s.name << " | " << region << " | " << r.trace.size() << " of " << s.budget << " | " << best << " | " << su
        << " | " << av << " | " << dm << " | " << pv << " | " << (r.best_meets ? "yes" : "no") << " |\n";
