@@ -16,7 +16,7 @@ target_compile_definitions(vsing_test_support INTERFACE
   VSING_TEST_PYTHON="${VSING_PYTHON}"
   VSING_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-foreach(area core io export apps package map reconstruct servo validate temporal docs layering layout fuzz faults report reference)
+foreach(area core runtime io config export apps package map reconstruct servo validate temporal docs layering layout fuzz faults report reference)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -1,7 +1,7 @@
 # The vsing command line: one file per subcommand (cmd_*.cpp), each registering itself; thin over the libraries.
 file(GLOB VSING_CMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(vsing main.cpp command.cpp figures.cpp run_report.cpp ${VSING_CMD_SOURCES})
-target_link_libraries(vsing PRIVATE vsing::io CLI11::CLI11 TBB::tbb vsing_warnings)
+target_link_libraries(vsing PRIVATE vsing::runtime vsing::io vsing::config CLI11::CLI11 TBB::tbb vsing_warnings)
 foreach(lib export map reconstruct servo validate temporal)
   if(TARGET vsing::${lib})
     target_link_libraries(vsing PRIVATE vsing::${lib})

@@ -168,7 +168,7 @@ void run_cylinder(CylinderOptions o) {
   else throw InputError("", 0, "--box-frame", "expected 'plane' or 'world', found '" + o.frame + "'");
   if (!(o.r.box.h_max > o.r.box.h_min))
     throw InputError("command line", 0, "--h-max", "found " + default_text(o.r.box.h_max) + ", expected a number > --h-min (" + default_text(o.r.box.h_min) + ")");
-  validate_flags([&] { o.r.validate(); });  // the checks of the scenario's reconstruct section
+  validate_flags([&] { o.r.check(); });  // the checks of the scenario's reconstruct section
   if (pts && o.samples.empty()) check_box_memory(*pts, o.r, "command line", "--cells");
   const std::filesystem::path dir(o.out);
   check_output_dir(dir);

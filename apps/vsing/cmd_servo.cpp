@@ -32,11 +32,11 @@ struct ServoOptions {
 void check_plan(const Scenario& sc, const ServoPlan& plan) {
   for (const auto& ex : plan.experiments) {
     try {
-      ex.sim.validate();
+      ex.sim.check();
       (void)make_scene(ex.sim);
       (void)observe(ex.w_T_start, sc.points);
       if (ex.variants)
-        for (const auto& vc : active_vision_variants(ex.sim.controller)) vc.validate();
+        for (const auto& vc : active_vision_variants(ex.sim.controller)) vc.check();
     } catch (const InputError&) {
       throw;
     } catch (const Error& e) {

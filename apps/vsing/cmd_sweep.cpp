@@ -9,7 +9,7 @@
 #include "vsing/core/noise_range.h"
 #include "cmd_map_common.h"
 #include "vsing/core/format_number.h"
-#include "vsing/io/output_lock.h"
+#include "vsing/runtime/output_lock.h"
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/pose_csv.h"
 #include "vsing/io/pose_io.h"

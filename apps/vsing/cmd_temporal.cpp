@@ -89,7 +89,7 @@ void run_temporal(const TemporalCliOptions& o) {
   if (o.has_window) opt.window = o.window;
   if (o.has_mc) opt.monte_carlo = o.monte_carlo;
   if (o.has_seed) opt.seed = o.seed;
-  validate_flags([&] { opt.validate(); });  // the section's values passed it already: a bad one is a flag
+  validate_flags([&] { opt.check(); });  // the section's values passed it already: a bad one is a flag
   const double sigma_in = o.has_sigma ? o.sigma : ts.sigma.value_or(-1);
   const EvalContext ctx = scene_context(sc, sigma_in);
   protect_input(o.trajectory);
@@ -130,7 +130,7 @@ void run_generate(const GenOptions& o) {
   if (o.kind == "line") spec.kind = TrajectorySpec::Kind::Line;
   else if (o.kind == "circle") spec.kind = TrajectorySpec::Kind::Circle;
   else throw Error("unknown trajectory kind '" + o.kind + "': expected line or circle");
-  validate_flags([&] { spec.validate(); });  // the checks of the scenario's temporal.trajectories
+  validate_flags([&] { spec.check(); });  // the checks of the scenario's temporal.trajectories
   const Trajectory tr = generate_trajectory(spec, sc.cylinder(), sc.points[0], sc.centroid());
   const std::filesystem::path out(o.out);
   if (out.has_parent_path()) ensure_writable_dir(out.parent_path());

@@ -10,7 +10,7 @@
 #include <cstdlib>
 #include <iostream>
 
-#include "vsing/io/thread_count.h"
+#include "vsing/runtime/thread_count.h"
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/input_error.h"
 #ifdef VSING_HAVE_map

@@ -17,8 +17,8 @@
 #include "figures.h"  // run_analysis_script(), the bridge to analysis/
 #include "vsing/io/manifest.h"
 #include "vsing/io/memory_budget.h"
-#include "vsing/io/output_lock.h"  // check_memory(), human_bytes() for the commands
-#include "vsing/io/scenario.h"
+#include "vsing/runtime/output_lock.h"  // check_memory(), human_bytes() for the commands
+#include "vsing/config/scenario.h"
 
 namespace vsing::app {
 
@@ -116,7 +116,7 @@ void clean_stale_temporaries(const std::filesystem::path& dir);
 /// alive until the command is done.
 std::unique_ptr<OutputLock> claim_output_dir(const std::filesystem::path& dir, const std::string& command);
 
-/// Runs a library's validate() on options filled from flags and re-throws its InputError under the flag's
+/// Runs a library's check() on options filled from flags and re-throws its InputError under the flag's
 /// name: field "h_max" becomes "--h-max" (the flags are the scenario keys with '-' for '_').
 void validate_flags(const std::function<void()>& validate);
 

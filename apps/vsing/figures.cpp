@@ -20,7 +20,7 @@
 #include <thread>
 
 #include "vsing/core/types.h"
-#include "vsing/io/install_dir.h"
+#include "vsing/runtime/install_dir.h"
 
 extern char** environ;
 

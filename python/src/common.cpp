@@ -13,7 +13,7 @@
 #include "vsing/core/format_number.h"
 #include "vsing/io/input_error.h"
 #include "vsing/io/memory_budget.h"
-#include "vsing/io/thread_count.h"
+#include "vsing/runtime/thread_count.h"
 
 namespace vsing::py {
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "vsing/core/pose.h"
-#include "vsing/io/scenario.h"
+#include "vsing/config/scenario.h"
 
 namespace vsing::py {
 

@@ -1,4 +1,4 @@
-// Bindings of vsing/io/scenario: a scenario from a YAML file or a dict, through the same parser.
+// Bindings of vsing/config/scenario: a scenario from a YAML file or a dict, through the same parser.
 #include "common.h"
 
 namespace vsing::py {

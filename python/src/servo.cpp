@@ -58,7 +58,7 @@ py::dict servo_experiment(const std::shared_ptr<Scenario>& sc, const py::object&
   for (const auto& ex : plan.experiments) {
     if (ex.name == experiment) {
       try {  // the checks of `vsing servo` before it runs (apps/vsing/cmd_servo.cpp), with its field
-        ex.sim.validate();
+        ex.sim.check();
       } catch (const InputError&) {
         throw;
       } catch (const Error& e) {
@@ -110,7 +110,7 @@ py::dict simulate_arrays(const py::object& points, const py::object& start, cons
   cfg.controller.name = "python";
   cfg.dt = dt, cfg.duration = duration, cfg.convergence_threshold = convergence_threshold;
   cfg.stop_at_convergence = stop_at_convergence;
-  cfg.validate();
+  cfg.check();
   return trajectory_dict(run(cfg, w_T_start, "start"), cfg);
 }
 

@@ -96,7 +96,7 @@ Trajectory trajectory_arg(const py::object& t_obj, const py::object& poses_obj, 
   throw ArgumentError("trajectory: no generated trajectory named '" + name + "' (the section has: " + known + ")");
 }
 
-// An override of one option (None: not given), checked by TemporalOptions::validate under its own name.
+// An override of one option (None: not given), checked by TemporalOptions::check under its own name.
 template <class T>
 bool given(const py::object& o, T& into, const char* name) {
   if (o.is_none()) return false;
@@ -136,14 +136,14 @@ py::dict run_temporal(const py::object& t_obj, const py::object& poses_obj, cons
   else if (has_q) opt.prior.q_rot = q;
   auto as_int = [](long v, const char* name) {
     if (v > std::numeric_limits<int>::max()) throw ArgumentError(std::string(name) + ": expected an integer <= 2147483647, got " + std::to_string(v));
-    if (v < std::numeric_limits<int>::min()) v = std::numeric_limits<int>::min();  // still below 1: validate() names it
+    if (v < std::numeric_limits<int>::min()) v = std::numeric_limits<int>::min();  // still below 1: check() names it
     return static_cast<int>(v);
   };
   if (given(window_obj, window, "window")) opt.window = as_int(window, "window");
   if (given(mc_obj, mc, "monte_carlo")) opt.monte_carlo = as_int(mc, "monte_carlo");
   if (given(seed_obj, seed, "seed")) opt.seed = seed;
   try {
-    opt.validate();
+    opt.check();
     // Every run's error is kept: refused before the first run when that cannot fit (as --monte-carlo).
     check_monte_carlo_memory(opt.monte_carlo, traj.size(), "arguments", "monte_carlo");
   } catch (const InputError& e) {

@@ -12,7 +12,7 @@
 #include "vsing/core/eigen6.h"
 #include "vsing/core/evaluate.h"
 #include "vsing/core/interaction.h"
-#include "vsing/io/scenario.h"
+#include "vsing/config/scenario.h"
 #include "vsing/map/sample.h"
 #include "vsing/map/sweep.h"
 

@@ -5,7 +5,7 @@
 // 200-evaluation search (the trace task in the paper's ordering, data/scenarios/paper_claim.yaml), in memory.
 #include <benchmark/benchmark.h>
 
-#include "vsing/io/scenario.h"
+#include "vsing/config/scenario.h"
 #include "vsing/core/p3p.h"
 #include "vsing/validate/bisect_frontier.h"
 #include "vsing/validate/engine.h"

@@ -22,7 +22,7 @@ TEST_FILE_WITH_NAMES = re.compile(r"`(test_\w+\.cpp)`:?((?:\s*,?\s*(?:and\s+)?[A
 TEST_NAME = re.compile(r"\b([A-Z]\w*)\.([A-Z]\w*)\b")
 HEADER_SYMBOL = re.compile(r"`((?:[\w-]+/)+[\w-]+\.h)`:\s*`([A-Za-z_][\w:]*)")
 ROOTS = ("src", "apps", "tests", "analysis", "python", "examples", "data", "docs", "cmake", ".ci")
-AREAS = ("core", "io", "export", "map", "reconstruct", "servo", "temporal", "validate")
+AREAS = ("core", "runtime", "io", "config", "export", "map", "reconstruct", "servo", "temporal", "validate")
 
 
 def resolve(root, rel):

@@ -4,7 +4,7 @@
 # (regressions/<name>/), so those stay tests wherever the suite runs.
 # In the fuzz build a target compiles the few source files of its parser instead of linking their libraries
 # where that is enough (CSV, PLY, PCD, trajectories need neither the metrics nor the sweep engine), so the
-# fuzz build is small; the scenario targets need the core model and link vsing::io. Every other build has
+# fuzz build is small; the scenario targets need the core model and link vsing::config. Every other build has
 # the libraries anyway: there the replay programs link them (_replay_<name>) instead of compiling the same
 # sources a second time.
 set(VSING_FUZZ_TARGETS csv pose_csv scenario ply pcd trajectory report map_chunk)
@@ -12,10 +12,10 @@ set(_io ${PROJECT_SOURCE_DIR}/src/vsing/io)
 set(_base ${_io}/csv.cpp ${_io}/input_error.cpp ${_io}/input_file.cpp)
 set(_srcs_csv ${_base})
 set(_libs_csv Eigen3::Eigen)
-set(_libs_pose_csv vsing::io)
+set(_libs_pose_csv vsing::config)
 set(_srcs_scenario ${PROJECT_SOURCE_DIR}/src/vsing/map/map_spec.cpp ${PROJECT_SOURCE_DIR}/src/vsing/map/map_spec_json.cpp
                    ${PROJECT_SOURCE_DIR}/src/vsing/map/sample.cpp)
-set(_libs_scenario vsing::io)
+set(_libs_scenario vsing::config)
 set(_srcs_ply ${_base} ${_io}/atomic_file.cpp ${PROJECT_SOURCE_DIR}/src/vsing/export/point_cloud.cpp)
 set(_libs_ply Eigen3::Eigen)
 set(_srcs_pcd ${_srcs_ply} ${PROJECT_SOURCE_DIR}/src/vsing/export/pcd.cpp)
@@ -32,7 +32,7 @@ set(_libs_map_chunk vsing::io)
 set(_replay_srcs_report ${PROJECT_SOURCE_DIR}/apps/vsing/run_report.cpp)  # apps/ is no library
 
 set(_replay_csv vsing::io)
-set(_replay_pose_csv vsing::io)
+set(_replay_pose_csv vsing::config)
 set(_replay_scenario vsing::map)
 set(_replay_ply vsing::export)
 set(_replay_pcd vsing::export vsing_pcl::io)  # fuzz_pcd.cpp quiets PCL

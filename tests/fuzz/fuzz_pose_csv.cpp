@@ -2,7 +2,7 @@
 #include "fuzz_util.h"
 #include "vsing/io/csv.h"
 #include "vsing/io/pose_csv.h"
-#include "vsing/io/scenario.h"
+#include "vsing/config/scenario.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fuzz_util.h"
-#include "vsing/io/scenario.h"
+#include "vsing/config/scenario.h"
 #include "vsing/map/map_spec.h"
 #include "vsing/map/map_spec_json.h"
 

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "vsing/io/scenario.h"
+#include "vsing/config/scenario.h"
 #include "vsing/map/map_spec.h"
 
 namespace vsing::test {

@@ -89,12 +89,12 @@ TEST(MapSpec, ScalesNamesAndAngleSpansAreChecked) {
   EXPECT_NE(th.find("'sweep.maps[0].theta_deg': expected a span of at most 360 degrees"), std::string::npos) << th;
 }
 
-// A spec built in code (a library or Python user) gets the parser's checks from validate(), naming the
+// A spec built in code (a library or Python user) gets the parser's checks from check(), naming the
 // member by its scenario key; every parsed spec passes it.
 TEST(MapSpec, ValidateNamesTheBadMember) {
   const auto field_of = [](const MapSpec& m) -> std::string {
     try {
-      m.validate();
+      m.check();
     } catch (const InputError& e) {
       return e.field();
     }

@@ -1,4 +1,4 @@
-// The reconstruct section's parser and ReconstructOptions::validate(): parsed values, defaults, and each
+// The reconstruct section's parser and ReconstructOptions::check(): parsed values, defaults, and each
 // bad field's exact "file:line: 'field': message".
 #include "vsing/reconstruct/options.h"
 
@@ -8,7 +8,7 @@
 #include <functional>
 #include <limits>
 
-#include "vsing/io/yaml_section.h"
+#include "vsing/config/yaml_section.h"
 
 using namespace vsing;
 using namespace vsing::reconstruct;
@@ -65,8 +65,8 @@ TEST(ReconstructOptions, DefaultsAreTheStagesAndTheStructs) {
   EXPECT_TRUE(rs.options.cgal && rs.options.pcl && rs.plots);
   EXPECT_EQ(rs.options.seed, 1u);
   EXPECT_EQ(ReconstructSection{}.options.box.cells, 32);
-  EXPECT_NO_THROW(d.validate());
-  EXPECT_NO_THROW(rs.options.validate());
+  EXPECT_NO_THROW(d.check());
+  EXPECT_NO_THROW(rs.options.check());
 }
 
 TEST(ReconstructOptions, SectionErrorsNameFileLineAndField) {
@@ -89,7 +89,7 @@ TEST(ReconstructOptions, ValidateNamesTheOption) {
   auto bad = [](const std::function<void(ReconstructOptions&)>& change) {
     ReconstructOptions o;
     change(o);
-    return error_of([&] { o.validate(); });
+    return error_of([&] { o.check(); });
   };
   EXPECT_EQ(bad([](auto& o) { o.box.cells = 3; }), "<input>: 'cells': expected an integer in [4, 2000]");
   EXPECT_EQ(bad([](auto& o) { o.box.cells = 2000; }), "no error");

@@ -13,7 +13,7 @@
 #include "vsing/core/interaction.h"
 #include "vsing/core/metrics.h"
 
-#include "vsing/io/scenario.h"
+#include "vsing/config/scenario.h"
 #include "vsing/reconstruct/compare.h"
 #include "vsing/reconstruct/reconstruct_json.h"
 

@@ -104,12 +104,12 @@ TEST(ActiveVisionOptions, ValidateNamesTheField) {
   o.adaptive.enabled = true;
   o.adaptive.max_factor = 0.5;
   try {
-    o.validate();
+    o.check();
     FAIL() << "max_factor < 1 was accepted";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("active_vision.adaptive.max_factor"), std::string::npos) << e.what();
   }
   o.adaptive.max_factor = 10;
   o.gain = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(o.validate(), Error);
+  EXPECT_THROW(o.check(), Error);
 }

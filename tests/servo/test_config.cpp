@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <set>
 
-#include "vsing/io/scenario.h"
+#include "vsing/config/scenario.h"
 
 using namespace vsing;
 using namespace vsing::servo;

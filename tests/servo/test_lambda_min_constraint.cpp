@@ -40,5 +40,5 @@ TEST(LambdaMinConstraint, RightHandSideIsGainTimesTheMargin) {
   const double lmin = metric_value(f, scene.s, {MetricKind::LambdaMin, 0.05});
   EXPECT_NEAR(st.b[0], 2 * (lmin - 1e-4), 1e-10 * lmin);
   o.gain = 0;
-  EXPECT_THROW(o.validate(), Error);
+  EXPECT_THROW(o.check(), Error);
 }

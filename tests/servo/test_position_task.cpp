@@ -44,7 +44,7 @@ TEST(PositionOptions, ValidateNamesTheField) {
   PositionOptions o;
   o.weight = -3;
   try {
-    o.validate();
+    o.check();
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("position.weight"), std::string::npos) << e.what();

@@ -42,5 +42,5 @@ TEST(VelocityBounds, RightHandSidesAreTheBounds) {
   EXPECT_EQ(st.A(5, 5), -1.0);
   for (int i = 0; i < 6; ++i) EXPECT_EQ(st.b[i], 1.5);
   o.linear = -1;
-  EXPECT_THROW(o.validate(), Error);
+  EXPECT_THROW(o.check(), Error);
 }

@@ -44,10 +44,10 @@ TEST(VisualTask, ModelsAndRate) {
 
 TEST(VisualOptions, ValidateNamesTheField) {
   VisualOptions o;
-  EXPECT_NO_THROW(o.validate());
+  EXPECT_NO_THROW(o.check());
   o.gain = -1;
   try {
-    o.validate();
+    o.check();
     FAIL() << "a negative gain was accepted";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("visual.gain"), std::string::npos) << e.what();

@@ -1,4 +1,4 @@
-// The temporal section's parser and the validate() of TemporalOptions, TrajectorySpec and TemporalSection:
+// The temporal section's parser and the check() of TemporalOptions, TrajectorySpec and TemporalSection:
 // parsed values, defaults, and each bad field's exact "file:line: 'field': message".
 #include "vsing/temporal/options.h"
 
@@ -8,7 +8,7 @@
 #include <functional>
 #include <limits>
 
-#include "vsing/io/yaml_section.h"
+#include "vsing/config/yaml_section.h"
 
 using namespace vsing;
 using namespace vsing::temporal;
@@ -64,7 +64,7 @@ TEST(TemporalOptions, ParsesEveryKey) {
   EXPECT_DOUBLE_EQ(b.radius, 2.5);
   EXPECT_DOUBLE_EQ(b.turns, 0.5);
   EXPECT_EQ(b.n, TrajectorySpec{}.n);
-  EXPECT_NO_THROW(ts.validate());
+  EXPECT_NO_THROW(ts.check());
 }
 
 TEST(TemporalOptions, Defaults) {
@@ -119,29 +119,29 @@ TEST(TemporalOptions, SectionErrorsNameFileLineAndField) {
 
 TEST(TemporalOptions, ValidateNamesTheOption) {
   TemporalOptions o;
-  EXPECT_EQ(error_of([&] { o.validate(); }), "no error");
+  EXPECT_EQ(error_of([&] { o.check(); }), "no error");
   o.prior.q_rot = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(error_of([&] { o.validate(); }), "<input>: 'process_noise_rot': expected a number > 0, found inf");
+  EXPECT_EQ(error_of([&] { o.check(); }), "<input>: 'process_noise_rot': expected a number > 0, found inf");
   o = TemporalOptions{};
   o.window = 0;
-  EXPECT_EQ(error_of([&] { o.validate(); }), "<input>: 'window': expected an integer >= 1");
+  EXPECT_EQ(error_of([&] { o.check(); }), "<input>: 'window': expected an integer >= 1");
   TrajectorySpec sp;
-  EXPECT_EQ(error_of([&] { sp.validate(); }), "no error");
+  EXPECT_EQ(error_of([&] { sp.check(); }), "no error");
   sp.half_length = 0;
-  EXPECT_EQ(error_of([&] { sp.validate(); }), "<input>: 'half_length': expected a number > 0, found 0");
+  EXPECT_EQ(error_of([&] { sp.check(); }), "<input>: 'half_length': expected a number > 0, found 0");
   sp = TrajectorySpec{};
   sp.offset = std::nan("");
-  EXPECT_EQ(error_of([&] { sp.validate(); }), "<input>: 'offset': expected a finite number, found nan");
+  EXPECT_EQ(error_of([&] { sp.check(); }), "<input>: 'offset': expected a finite number, found nan");
   // A section assembled in code (as the Python package does) is checked with the list index in the path.
   TemporalSection ts;
   ts.trajectories = TemporalSection::default_trajectories();
-  EXPECT_EQ(error_of([&] { ts.validate(); }), "no error");
+  EXPECT_EQ(error_of([&] { ts.check(); }), "no error");
   ts.trajectories[1].spec.n = 1;
-  EXPECT_EQ(error_of([&] { ts.validate(); }), "<input>: 'trajectories[1].n': expected an integer >= 2");
+  EXPECT_EQ(error_of([&] { ts.check(); }), "<input>: 'trajectories[1].n': expected an integer >= 2");
   ts.trajectories[1] = ts.trajectories[0];
-  EXPECT_EQ(error_of([&] { ts.validate(); }),
+  EXPECT_EQ(error_of([&] { ts.check(); }),
             "<input>: 'trajectories[1].name': 'crossing' names two trajectories, expected unique names");
   ts.trajectories.clear();
   ts.sigma = -1.0;
-  EXPECT_EQ(error_of([&] { ts.validate(); }), "<input>: 'sigma': expected a number in [1e-20, 1e20] (normalized units; beyond, S = 1/sigma^2 and F overflow or vanish), found -1");
+  EXPECT_EQ(error_of([&] { ts.check(); }), "<input>: 'sigma': expected a number in [1e-20, 1e20] (normalized units; beyond, S = 1/sigma^2 and F overflow or vanish), found -1");
 }

@@ -12,7 +12,7 @@
 #include "four_step_result.h"
 #include "temporal_fixture.h"
 #include "vsing/core/cancel.h"
-#include "vsing/io/scenario.h"
+#include "vsing/config/scenario.h"
 
 using namespace vsing;
 using namespace vsing::temporal;

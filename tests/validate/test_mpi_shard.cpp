@@ -7,7 +7,7 @@
 
 #include "support/run_command.h"
 #include "small_campaign.h"
-#include "vsing/io/scenario.h"
+#include "vsing/config/scenario.h"
 #include "vsing/validate/campaign.h"
 #include "vsing/validate/engine.h"
 

@@ -8,7 +8,7 @@
 #include <numeric>
 
 #include "support/run_command.h"
-#include "vsing/io/scenario.h"
+#include "vsing/config/scenario.h"
 #include "vsing/validate/campaign.h"
 #include "vsing/validate/engine.h"
 #include "vsing/validate/outputs_json.h"

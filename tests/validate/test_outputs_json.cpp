@@ -8,7 +8,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "vsing/io/scenario.h"
+#include "vsing/config/scenario.h"
 
 using namespace vsing;
 using namespace vsing::validate;

@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "vsing/io/csv.h"
-#include "vsing/io/scenario.h"
+#include "vsing/config/scenario.h"
 #include "vsing/validate/campaign.h"
 #include "vsing/validate/engine.h"
 

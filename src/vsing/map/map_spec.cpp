@@ -9,14 +9,14 @@
 #include "vsing/core/format_number.h"
 #include "vsing/io/pose_csv.h"
 #include "vsing/io/pose_io.h"
-#include "vsing/io/scenario.h"
+#include "vsing/config/scenario.h"
 
 namespace vsing::map {
 
 namespace {
 // singular_threshold is in (0, 1]: σ_min/σ_max is at most 1, so above 1 every valid sample would be
 // "singular". The one check of the scenario key (sweep-wide and per map), `vsing sweep --singular-threshold`
-// (whose flag becomes that key) and vsing.sweep (which parses a sweep section), and of MapSpec::validate.
+// (whose flag becomes that key) and vsing.sweep (which parses a sweep section), and of MapSpec::check.
 bool singular_threshold_ok(double t) { return t > 0 && t <= 1; }
 constexpr const char* kSingularThresholdExpected = "expected a number in (0, 1] (the ratio sigma_min/sigma_max is at most 1)";
 }  // namespace
@@ -124,7 +124,7 @@ Vec3 PositionGrid::position(std::uint64_t index) const {
   return Vec3::Zero();
 }
 
-void MapSpec::validate() const {
+void MapSpec::check() const {
   auto bad = [](const std::string& field, const std::string& message) { throw InputError("", 0, field, message); };
   if (name.empty()) bad("name", "expected a non-empty name of letters, digits, '_' or '-'");
   for (char ch : name)
@@ -386,7 +386,7 @@ MapSpec parse_map(const YamlSection& m, const Scenario& sc, const YamlSection& s
   }
   const auto avail = available_fields(g, spec.orientation, spec.fov, static_cast<int>(sc.points.size()), sc.points.size() == 3);
   spec.fields = select_fields(req, avail, f, fline, m.path() + ".fields");
-  m.check([&] { spec.validate(); });  // every check above was made at its key; this one guards the struct
+  m.check([&] { spec.check(); });  // every check above was made at its key; this one guards the struct
   return spec;
 }
 }  // namespace

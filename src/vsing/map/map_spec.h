@@ -11,7 +11,7 @@
 #include "vsing/core/pose.h"
 
 namespace vsing {
-// vsing/io/yaml_section.h and vsing/io/scenario.h: only the section parser needs them, not this header's users.
+// vsing/config/yaml_section.h and vsing/config/scenario.h: only the section parser needs them, not this header's users.
 class YamlSection;
 struct Scenario;
 }  // namespace vsing
@@ -75,7 +75,7 @@ struct MapSpec {
   /// orientation.half_angle_deg ([0, 90)), orientation.quaternion (a rotation), singular_threshold (> 0),
   /// fields (at least one), chunk_size ([1, 4194304]). parse_sweep_section re-throws it at the map's line;
   /// run_map runs it first.
-  void validate() const;
+  void check() const;
   // Its JSON (everything that determines the bytes of the outputs, for resume/merge checks and
   // provenance): map_spec_json.h.
 };

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "vsing/core/evaluate.h"
-#include "vsing/io/scenario.h"
+#include "vsing/config/scenario.h"
 #include "vsing/map/map_spec.h"
 
 namespace vsing::map {

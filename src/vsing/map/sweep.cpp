@@ -18,8 +18,8 @@
 #include "vsing/io/input_file.h"
 #include "vsing/io/manifest.h"
 #include "vsing/io/memory_budget.h"
-#include "vsing/io/progress.h"
-#include "vsing/io/thread_count.h"
+#include "vsing/runtime/progress.h"
+#include "vsing/runtime/thread_count.h"
 #include "vsing/map/map_spec_json.h"
 #include "vsing/map/sample.h"
 #include "vsing/map/sweep_chunk_json.h"
@@ -300,7 +300,7 @@ void check_resumable(const MapSpec& spec, const EvalContext& ctx, const std::opt
 
 MapRun run_map(const MapSpec& spec, const EvalContext& ctx, const std::optional<Intrinsics>& camera,
                const fs::path& out_dir, const SweepOptions& opts) {
-  spec.validate();  // a spec built in code gets the parser's checks (InputError naming the member)
+  spec.check();  // a spec built in code gets the parser's checks (InputError naming the member)
   if (opts.shard_count < 1 || opts.shard_index < 0 || opts.shard_index >= opts.shard_count)
     throw Error("shard " + std::to_string(opts.shard_index) + "/" + std::to_string(opts.shard_count) +
                 " is out of range: expected i/N with 0 <= i < N");

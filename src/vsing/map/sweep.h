@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "vsing/io/scenario.h"
+#include "vsing/config/scenario.h"
 #include "vsing/map/map_spec.h"
 
 namespace vsing::map {

@@ -3,7 +3,7 @@
 vsing_add_library(reconstruct
   SOURCES signed_field.cpp singular_samples.cpp cgal_fit.cpp pcl_fit.cpp refine.cpp mesh.cpp compare.cpp
           isolated.cpp reconstruct.cpp options.cpp reconstruct_json.cpp singular_set.cpp
-  DEPS vsing::core vsing::io vsing::export
+  DEPS vsing::core vsing::config vsing::export
   PRIVATE_DEPS TBB::tbb NLopt::nlopt CGAL::CGAL vsing_pcl::segmentation vsing_pcl::features vsing_pcl::search
                vsing_pcl::kdtree vsing_pcl::sample_consensus vsing_pcl::common)
 install(TARGETS vsing_reconstruct EXPORT vsingTargets)

@@ -6,7 +6,7 @@
 
 #include "vsing/core/format_number.h"
 #include "vsing/io/input_error.h"
-#include "vsing/io/yaml_section.h"
+#include "vsing/config/yaml_section.h"
 
 namespace vsing::reconstruct {
 
@@ -27,7 +27,7 @@ void require_finite(double v, const std::string& field) {
 
 }  // namespace
 
-void ReconstructOptions::validate() const {
+void ReconstructOptions::check() const {
   if (box.cells < 4 || box.cells > 2000) bad("cells", "expected an integer in [4, 2000]");
   require_positive(box.half_width, "half_width");
   require_finite(box.h_min, "h_min");
@@ -59,11 +59,11 @@ ReconstructSection parse_reconstruct_section(const YamlSection& s) {
   s.allow_only({"cells", "half_width", "h_min", "h_max", "box_frame", "cgal", "pcl", "seed", "plots"});
   ReconstructSection rs;
   ReconstructOptions& o = rs.options;
-  // Integers are range-checked here before they are narrowed; everything else by validate().
+  // Integers are range-checked here before they are narrowed; everything else by check().
   const long cells = s.integer("cells", o.box.cells);
   if (cells < 4 || cells > 2000) s.fail("cells", "expected an integer in [4, 2000]");
   o.box.cells = static_cast<int>(cells);
-  // positive() checks the sign as validate() does, in the same words, at the key's line.
+  // positive() checks the sign as check() does, in the same words, at the key's line.
   o.box.half_width = s.positive("half_width", o.box.half_width);
   o.box.h_min = s.number("h_min", o.box.h_min);
   o.box.h_max = s.number("h_max", o.box.h_max);
@@ -77,7 +77,7 @@ ReconstructSection parse_reconstruct_section(const YamlSection& s) {
     s.fail("seed", "expected an integer in [0, " + std::to_string(std::numeric_limits<unsigned>::max()) + "]");
   o.seed = static_cast<unsigned>(seed);
   rs.plots = s.boolean("plots", rs.plots);
-  s.check([&] { o.validate(); });
+  s.check([&] { o.check(); });
   return rs;
 }
 

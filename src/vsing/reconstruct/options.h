@@ -1,5 +1,5 @@
 // The options of a cylinder reconstruction and the scenario's `reconstruct` section: one struct, one
-// validate() that names the bad field, and the one parser of the section (the CLI only calls these).
+// check() that names the bad field, and the one parser of the section (the CLI only calls these).
 #pragma once
 
 #include <cstddef>
@@ -9,7 +9,7 @@
 #include "vsing/reconstruct/signed_field.h"
 
 namespace vsing {
-class YamlSection;  // vsing/io/yaml_section.h: only the parser needs it, not this header's users
+class YamlSection;  // vsing/config/yaml_section.h: only the parser needs it, not this header's users
 }
 
 namespace vsing::reconstruct {
@@ -30,7 +30,7 @@ struct ReconstructOptions {
   /// (cells, half_width, h_min, h_max) or member name (epsilon_steps, ...): cells in [4, 2000], half_width
   /// > 0, h_max > h_min, finite heights, the step multiples > 0, max_ransac_samples >= 10, valley_zero_tol
   /// and sigma_threshold >= 0. The section parser re-throws it at the key's line; the CLI under its flag.
-  void validate() const;
+  void check() const;
 };
 
 /// The box frame's name in scenarios and on the command line: plane or world.

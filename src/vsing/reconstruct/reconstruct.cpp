@@ -45,7 +45,7 @@ const CylinderFit* Reconstruction::best() const {
 Reconstruction reconstruct_from_samples(SingularSamples samples, const SweepBox& box,
                                         const std::optional<Cylinder>& analytic, const ReconstructOptions& o) {
   const auto t0 = Clock::now();
-  o.validate();
+  o.check();
   Reconstruction r;
   r.box = box;
   r.analytic = analytic;
@@ -95,7 +95,7 @@ Reconstruction reconstruct_from_samples(SingularSamples samples, const SweepBox&
 
 Reconstruction reconstruct_from_points(const Points3& pts, const ReconstructOptions& o) {
   const auto t0 = Clock::now();
-  o.validate();
+  o.check();
   const Cylinder analytic = singularity_cylinder(pts);  // GeometryError for degenerate input
   const SweepBox box = auto_box(pts, o.box);
   const GridField g = sample_signed_field(pts, box);
@@ -252,7 +252,7 @@ std::filesystem::path find_map_samples(const std::filesystem::path& p, const std
 Reconstruction reconstruct_from_cloud(const PointCloud& cloud, const std::string& source,
                                       const std::optional<Points3>& pts, const ReconstructOptions& o) {
   const auto t0 = Clock::now();
-  o.validate();
+  o.check();
   const auto& signed_names_ = signed_names();
   const auto& sigma_names_ = sigma_names();
   int field = -1;

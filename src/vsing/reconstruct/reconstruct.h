@@ -35,7 +35,7 @@ struct Reconstruction {
   std::optional<CylinderComparison> best_vs_analytic() const;
 };
 
-// Every entry point runs o.validate() first (InputError naming the bad option).
+// Every entry point runs o.check() first (InputError naming the bad option).
 
 /// Fits and compares, from given samples. `box` bounds the samples (for the mesh and the comparison point).
 Reconstruction reconstruct_from_samples(SingularSamples samples, const SweepBox& box,

@@ -34,7 +34,7 @@ double AdaptiveWeight::factor(double q) const {
   return std::clamp(std::pow(ratio, power), 1.0, max_factor);
 }
 
-void ActiveVisionOptions::validate() const {
+void ActiveVisionOptions::check() const {
   require_nonneg(weight, "active_vision.weight");
   require_nonneg(gain, "active_vision.gain");
   require_pos(spec.metric.softmin_tau, "active_vision.softmin_tau");

@@ -51,7 +51,7 @@ struct ActiveVisionOptions {
   ActiveVisionSpec spec;
   AdaptiveWeight adaptive;
   /// Throws vsing::Error naming the field ("active_vision.gain", "active_vision.adaptive.power", ...).
-  void validate() const;
+  void check() const;
 };
 
 /// Eq. (16): one row. Proportional normalization: J = dm/dv, r = λ|m| (|m| so log det < 0 still asks for growth);

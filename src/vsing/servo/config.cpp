@@ -9,7 +9,7 @@ namespace vsing::servo {
 
 namespace {
 // The largest noise a simulation accepts, checked here at its key (with its line) and again by
-// SimConfig::validate (simulate.cpp, the same numbers): image σ in normalized units (1 is a 45° angular error
+// SimConfig::check (simulate.cpp, the same numbers): image σ in normalized units (1 is a 45° angular error
 // already; 1e300 made the measured L infinite and v = 0 at every step) and the relative depth σ (above 1 most
 // depth estimates would be negative).
 constexpr double kMaxImageSigma = 1.0, kMaxDepthSigma = 1.0;
@@ -143,7 +143,7 @@ ControllerConfig parse_controller(const YamlSection& s, const Scenario& sc, cons
     }
   }
   with_field(s, "kind", [&] {
-    c.validate();
+    c.check();
     return 0;
   });
   return c;

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "vsing/io/scenario.h"
+#include "vsing/config/scenario.h"
 #include "vsing/servo/simulate.h"
 
 namespace vsing::servo {

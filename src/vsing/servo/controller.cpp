@@ -32,15 +32,15 @@ void check_point_count(int n) {
                 std::to_string(kMaxTaskRows) + " rows of L), found " + std::to_string(n));
 }
 
-void ControllerConfig::validate() const {
-  visual.validate();
-  active_vision.validate();
-  position.validate();
+void ControllerConfig::check() const {
+  visual.check();
+  active_vision.check();
+  position.check();
   if (!(regularization >= 0) || !std::isfinite(regularization))
     throw Error("regularization must be a finite number >= 0, found " + format_number(regularization));
-  velocity_bounds.validate();
-  fov.validate();
-  lambda_min.validate();
+  velocity_bounds.check();
+  fov.check();
+  lambda_min.check();
   if (kind == ControllerKind::Weighted && regularization == 0 && has_constraints())
     throw Error("the constrained QP needs regularization > 0 (a positive-definite Hessian)");
   if (kind == ControllerKind::Hierarchical && has_constraints())
@@ -51,7 +51,7 @@ void ControllerConfig::validate() const {
 }
 
 Controller::Controller(ControllerConfig cfg, std::optional<Intrinsics> camera) : cfg_(std::move(cfg)) {
-  cfg_.validate();
+  cfg_.check();
   if (cfg_.fov.enabled && !camera) throw Error("the fov constraint needs the scenario's camera intrinsics");
   auto level_of = [&](const std::string& name) {
     const auto it = std::find(cfg_.priorities.begin(), cfg_.priorities.end(), name);

@@ -47,7 +47,7 @@ struct ControllerConfig {
 
   bool has_constraints() const { return velocity_bounds.enabled() || fov.enabled || lambda_min.enabled; }
   /// Throws vsing::Error naming the first bad option by its scenario key ("active_vision.gain", ...).
-  void validate() const;
+  void check() const;
 };
 
 /// The outcome of one control step.

@@ -6,7 +6,7 @@
 
 namespace vsing::servo {
 
-void FovOptions::validate() const {
+void FovOptions::check() const {
   require_nonneg(margin_px, "fov.margin_px");
   require_pos(gain, "fov.gain");
 }

@@ -12,7 +12,7 @@ struct FovOptions {
   double margin_px = 0.0;
   double gain = 5.0;
   /// Throws vsing::Error naming the field ("fov.margin_px", "fov.gain").
-  void validate() const;
+  void check() const;
 };
 
 /// For each point i and each image border: ẋ_i = L_xi v ≤ γ (x_max − x_i), −ẋ_i ≤ γ (x_i − x_min), and the

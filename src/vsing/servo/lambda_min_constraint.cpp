@@ -8,7 +8,7 @@
 
 namespace vsing::servo {
 
-void LambdaMinOptions::validate() const {
+void LambdaMinOptions::check() const {
   require_nonneg(epsilon, "lambda_min.epsilon");
   require_pos(gain, "lambda_min.gain");
 }

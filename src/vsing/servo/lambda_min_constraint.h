@@ -12,7 +12,7 @@ struct LambdaMinOptions {
   double epsilon = 1e-3;
   double gain = 5.0;
   /// Throws vsing::Error naming the field ("lambda_min.epsilon", "lambda_min.gain").
-  void validate() const;
+  void check() const;
 };
 
 /// One row: −(dλ_min/dv) v ≤ γ (λ_min − ε), with the full derivative (depth change included); no row when

@@ -5,7 +5,7 @@
 
 namespace vsing::servo {
 
-void PositionOptions::validate() const {
+void PositionOptions::check() const {
   require_nonneg(weight, "position.weight");
   require_nonneg(gain, "position.gain");
   if (!goal.allFinite()) throw Error("position.goal must be a finite point [x, y, z]");

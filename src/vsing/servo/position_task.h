@@ -12,7 +12,7 @@ struct PositionOptions {
   double weight = 1.0, gain = 1.0;
   Vec3 goal = Vec3::Zero();
   /// Throws vsing::Error naming the field ("position.weight", ...).
-  void validate() const;
+  void check() const;
 };
 
 /// Eq. (18): e_pos = c_R_w (c_goal − c), J = [I₃ 0], r = λ e_pos (moves the centre toward the goal).

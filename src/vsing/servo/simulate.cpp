@@ -13,7 +13,7 @@ namespace {
 constexpr double kMaxImageSigma = 1.0, kMaxDepthSigma = 1.0;
 }  // namespace
 
-void SimConfig::validate() const {
+void SimConfig::check() const {
   check_point_count(static_cast<int>(points.size()));
   if (s.size() != 2 * static_cast<int>(points.size())) throw Error("S's diagonal must have 2n entries");
   if (!(dt > 0) || !std::isfinite(dt)) throw Error("dt must be > 0, found " + format_number(dt));
@@ -24,7 +24,7 @@ void SimConfig::validate() const {
   if (!(noise.image_sigma >= 0 && noise.image_sigma <= kMaxImageSigma) ||
       !(noise.depth_sigma >= 0 && noise.depth_sigma <= kMaxDepthSigma) || !(noise.depth_bias > -1))
     throw Error("noise: image_sigma must be in [0, 1] (normalized units), depth_sigma in [0, 1] and depth_bias > -1");
-  controller.validate();
+  controller.check();
 }
 
 ServoScene make_scene(const SimConfig& cfg) {
@@ -37,7 +37,7 @@ ServoScene make_scene(const SimConfig& cfg) {
 }
 
 SimResult simulate(const SimConfig& cfg, const Pose& w_T_start) {
-  cfg.validate();
+  cfg.check();
   const ServoScene scene = make_scene(cfg);
   Controller ctl(cfg.controller, cfg.camera);
   const int n = static_cast<int>(cfg.points.size());

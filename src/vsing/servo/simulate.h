@@ -30,7 +30,7 @@ struct SimConfig {
   /// Events and the summary see every step whatever the stride (campaigns keep only what they store).
   int log_stride = 1;
   /// Throws vsing::Error (dt ≤ 0, duration ≤ 0, too few or too many points, a bad controller option).
-  void validate() const;
+  void check() const;
 };
 
 /// The scene of a configuration (p*, Z* at the desired pose). Throws BehindCameraError.

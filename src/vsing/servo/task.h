@@ -14,7 +14,7 @@
 namespace vsing::servo {
 
 /// Rows of one task (at most kMaxTaskRows: visual servoing on up to kMaxPoints points); fixed capacity, no
-/// heap. A scene with more points is refused up front (SimConfig::validate, Controller::step).
+/// heap. A scene with more points is refused up front (SimConfig::check, Controller::step).
 inline constexpr int kMaxTaskRows = 32;
 inline constexpr int kMaxPoints = kMaxTaskRows / 2;
 using TaskMat = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxTaskRows, 6>;

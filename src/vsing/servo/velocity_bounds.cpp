@@ -6,7 +6,7 @@
 
 namespace vsing::servo {
 
-void VelocityBoundsOptions::validate() const {
+void VelocityBoundsOptions::check() const {
   if (linear) require_pos(*linear, "velocity_bounds.linear");
   if (angular) require_pos(*angular, "velocity_bounds.angular");
 }

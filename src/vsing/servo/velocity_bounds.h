@@ -12,7 +12,7 @@ struct VelocityBoundsOptions {
   std::optional<double> linear, angular;
   bool enabled() const { return linear || angular; }
   /// Throws vsing::Error naming the field ("velocity_bounds.linear", ...).
-  void validate() const;
+  void check() const;
 };
 
 /// ±v_i ≤ bound for each bounded component, in the order vx, vy, vz, wx, wy, wz (rows +e_i, −e_i).

@@ -21,7 +21,7 @@ std::string to_string(InteractionAt a) {
   return "?";
 }
 
-void VisualOptions::validate() const {
+void VisualOptions::check() const {
   require_nonneg(weight, "visual.weight");
   require_nonneg(gain, "visual.gain");
 }

@@ -15,7 +15,7 @@ struct VisualOptions {
   double weight = 1.0, gain = 1.0;
   InteractionAt interaction = InteractionAt::Current;
   /// Throws vsing::Error naming the field ("visual.weight", ...).
-  void validate() const;
+  void check() const;
 };
 
 /// Eq. (6): e = p − p*, J = L (at current, desired or mean features), r = −λ e.

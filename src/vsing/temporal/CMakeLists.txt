@@ -3,6 +3,6 @@
 vsing_add_library(temporal
   SOURCES se3_jacobians.cpp trajectory.cpp batch_information.cpp selected_inverse.cpp causal.cpp smoother.cpp report.cpp report_json.cpp
           options.cpp
-  DEPS vsing::io Eigen3::Eigen SuiteSparse::cholmod
+  DEPS vsing::config Eigen3::Eigen SuiteSparse::cholmod
   PRIVATE_DEPS TBB::tbb)
 install(TARGETS vsing_temporal EXPORT vsingTargets)

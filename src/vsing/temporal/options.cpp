@@ -9,7 +9,7 @@
 #include "vsing/core/noise_range.h"
 #include "vsing/core/format_number.h"
 #include "vsing/io/input_error.h"
-#include "vsing/io/yaml_section.h"
+#include "vsing/config/yaml_section.h"
 
 namespace vsing::temporal {
 
@@ -17,7 +17,7 @@ namespace {
 
 [[noreturn]] void bad(const std::string& field, const std::string& message) { throw InputError("", 0, field, message); }
 
-// An integer key narrowed to int; the range that matters is validate()'s.
+// An integer key narrowed to int; the range that matters is check()'s.
 int int_key(const YamlSection& s, const std::string& key, int fallback) {
   const long v = s.integer(key, fallback);
   if (v > INT_MAX || v < INT_MIN) s.fail(key, "expected an integer <= " + std::to_string(INT_MAX));
@@ -35,7 +35,7 @@ std::string name_problem(const std::string& n, std::set<std::string>& seen) {
 
 }  // namespace
 
-void TemporalOptions::validate() const {
+void TemporalOptions::check() const {
   // The same wording as YamlSection::positive, so YAML and flags are refused alike.
   if (!(prior.q_trans > 0) || !std::isfinite(prior.q_trans))
     bad("process_noise", "expected a number > 0, found " + format_number(prior.q_trans));
@@ -51,8 +51,8 @@ std::vector<NamedTrajectory> TemporalSection::default_trajectories() {
   return {{"crossing", TrajectorySpec{}}, {"around", around}};
 }
 
-void TemporalSection::validate() const {
-  options.validate();
+void TemporalSection::check() const {
+  options.check();
   if (sigma && !noise_sigma_ok(*sigma)) bad("sigma", std::string(kNoiseSigmaExpected) + ", found " + format_number(*sigma));
   std::set<std::string> names;
   for (std::size_t i = 0; i < trajectories.size(); ++i) {
@@ -60,7 +60,7 @@ void TemporalSection::validate() const {
     const NamedTrajectory& t = trajectories[i];
     if (const std::string m = name_problem(t.name, names); !m.empty()) bad(at + "name", m);
     try {
-      t.spec.validate();
+      t.spec.check();
     } catch (const InputError& e) {
       bad(at + e.field(), e.message());
     }
@@ -78,7 +78,7 @@ TemporalSection parse_temporal_section(const YamlSection& s) {
   } catch (const Error& e) {
     s.fail("prior", e.what());
   }
-  // positive() refuses in validate()'s words, at the key's line.
+  // positive() refuses in check()'s words, at the key's line.
   opt.prior.q_trans = s.positive("process_noise", opt.prior.q_trans);
   opt.prior.q_rot = s.positive("process_noise_rot", opt.prior.q_trans);
   if (s.has("sigma")) ts.sigma = s.positive("sigma", 1.0);
@@ -87,7 +87,7 @@ TemporalSection parse_temporal_section(const YamlSection& s) {
   const long seed = s.integer("seed", static_cast<long>(opt.seed));
   if (seed < 0) s.fail("seed", "expected an integer >= 0");
   opt.seed = static_cast<std::uint64_t>(seed);
-  s.check([&] { opt.validate(); });
+  s.check([&] { opt.check(); });
   if (auto list = s.optional_child("trajectories")) {
     std::set<std::string> names;
     for (const auto& t : list->items()) {
@@ -107,7 +107,7 @@ TemporalSection parse_temporal_section(const YamlSection& s) {
       sp.half_length = t.positive("half_length", sp.half_length);
       sp.radius = t.positive("radius", sp.radius);
       sp.turns = t.positive("turns", sp.turns);
-      t.check([&] { sp.validate(); });
+      t.check([&] { sp.check(); });
       ts.trajectories.push_back(nt);
     }
   }

@@ -1,5 +1,5 @@
 // The options of the temporal analysis and the scenario's `temporal` section (prior, noise, window, Monte
-// Carlo, generated trajectories): plain structs, validate() naming the bad field, and the section's one parser.
+// Carlo, generated trajectories): plain structs, check() naming the bad field, and the section's one parser.
 #pragma once
 
 #include <cstdint>
@@ -11,7 +11,7 @@
 #include "vsing/temporal/trajectory.h"
 
 namespace vsing {
-class YamlSection;  // vsing/io/yaml_section.h: only the parser needs it, not this header's users
+class YamlSection;  // vsing/config/yaml_section.h: only the parser needs it, not this header's users
 }
 
 namespace vsing::temporal {
@@ -24,7 +24,7 @@ struct TemporalOptions {
 
   /// Throws InputError("", 0, field, message) for the first bad option, `field` being its scenario key:
   /// process_noise, process_noise_rot (finite, > 0), window (>= 1), monte_carlo (>= 0).
-  void validate() const;
+  void check() const;
 };
 
 /// A generated trajectory of the section, under its name (the output sub-directory).
@@ -42,9 +42,9 @@ struct TemporalSection {
   /// The stage's trajectories when the section lists none: "crossing" (a default line, crossing the
   /// cylinder twice) and "around" (a default circle outside it).
   static std::vector<NamedTrajectory> default_trajectories();
-  /// options.validate(), sigma > 0, and every trajectory (field "trajectories[i].KEY"): a name of letters,
-  /// digits, '_', '-', '.' (not "." or ".."), unique, and TrajectorySpec::validate().
-  void validate() const;
+  /// options.check(), sigma > 0, and every trajectory (field "trajectories[i].KEY"): a name of letters,
+  /// digits, '_', '-', '.' (not "." or ".."), unique, and TrajectorySpec::check().
+  void check() const;
 };
 
 /// Parses a `temporal` section (keys prior, process_noise, process_noise_rot, sigma, window, monte_carlo,

@@ -41,7 +41,7 @@ void write_tum(const std::filesystem::path& path, const Trajectory& traj) {
   write_pose_list(path, list, PoseFormat::Tum);
 }
 
-void TrajectorySpec::validate() const {
+void TrajectorySpec::check() const {
   auto bad = [](const std::string& field, const std::string& message) { throw InputError("", 0, field, message); };
   // 1e7 poses (the servo's step limit) is a 1.4 GB trajectory before any analysis: more is a mistake.
   if (n < 2 || n > 10000000) bad("n", n < 2 ? "expected an integer >= 2" : "expected an integer <= 10000000, found " + std::to_string(n));
@@ -56,7 +56,7 @@ void TrajectorySpec::validate() const {
 
 Trajectory generate_trajectory(const TrajectorySpec& s, const Cylinder& cyl, const Vec3& first_point,
                                const Vec3& target) {
-  s.validate();
+  s.check();
   Vec3 e1 = first_point - cyl.center;
   e1 = (e1 - cyl.axis * cyl.axis.dot(e1)).normalized();
   const Vec3 e2 = cyl.axis.cross(e1);

@@ -50,9 +50,9 @@ struct TrajectorySpec {
 
   /// Throws InputError("", 0, field, message) for the first bad value, `field` being its scenario key:
   /// 2 <= n <= 1e7, duration, half_length, radius, turns finite and > 0, height and offset finite.
-  void validate() const;
+  void check() const;
 };
-/// Throws InputError from spec.validate(), or vsing::Error for a pose looking at its own centre.
+/// Throws InputError from spec.check(), or vsing::Error for a pose looking at its own centre.
 Trajectory generate_trajectory(const TrajectorySpec& spec, const Cylinder& cyl, const Vec3& first_point,
                                const Vec3& target);
 

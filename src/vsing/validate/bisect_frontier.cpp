@@ -169,7 +169,7 @@ std::vector<BisectRow> bisect_frontiers(const Campaign& c, const ProbeOptions& o
         id.push_back(0);
         servo::ControllerConfig cfg = c.make_controller(cell_controller_section(*g.base, axes, id));
         cfg.name = base_name + (base_name.find(':') == std::string::npos ? ":" : "/") + c.frontier.axis + "=" + number_text4(x);
-        cfg.validate();
+        cfg.check();
         return run_probe(c, cfg, o);
       };
       row.result = bisect_axis(rates, c.frontier);

@@ -261,8 +261,8 @@ Campaign parse_campaign(const Scenario& sc) {
     }
   }
   try {
-    c.sim.validate();
-    for (const auto& nc : c.controllers) nc.config.validate();
+    c.sim.check();
+    for (const auto& nc : c.controllers) nc.config.check();
   } catch (const InputError&) {
     throw;
   } catch (const Error& e) {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "vsing/io/scenario.h"
+#include "vsing/config/scenario.h"
 #include "vsing/servo/simulate.h"
 #include "vsing/validate/grid.h"
 

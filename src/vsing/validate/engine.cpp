@@ -13,7 +13,7 @@
 #include "vsing/io/input_file.h"
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/csv.h"
-#include "vsing/io/progress.h"
+#include "vsing/runtime/progress.h"
 
 namespace vsing::validate {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "vsing/io/yaml_section.h"
+#include "vsing/config/yaml_section.h"
 
 namespace vsing::validate {
 

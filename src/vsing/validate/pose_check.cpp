@@ -16,7 +16,7 @@
 #include "vsing/io/csv.h"
 #include "vsing/io/input_error.h"
 #include "vsing/io/memory_budget.h"
-#include "vsing/io/thread_count.h"
+#include "vsing/runtime/thread_count.h"
 #include "vsing/servo/simulate.h"
 #include "vsing/validate/aggregate.h"
 #include "vsing/validate/crb_ratio.h"

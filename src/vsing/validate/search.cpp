@@ -218,7 +218,7 @@ SearchResult run_search(const Campaign& c, const SearchSpec& s, const ProbeOptio
     }
     servo::ControllerConfig cfg = c.make_controller(cell_controller_section(*s.base, axes, std::vector<int>(axes.size(), 0)));
     cfg.name = name;
-    cfg.validate();
+    cfg.check();
     return run_probe(c, cfg, o);
   };
   return run_search(s, eval);

@@ -1,5 +1,5 @@
-// Tests of vsing/io/output_lock: one holder per directory, released when the holder goes.
-#include "vsing/io/output_lock.h"
+// Tests of vsing/runtime/output_lock: one holder per directory, released when the holder goes.
+#include "vsing/runtime/output_lock.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>

@@ -1,5 +1,5 @@
-// Tests of vsing/io/scenario: the bundled default scenario, the schema's field-level errors.
-#include "vsing/io/scenario.h"
+// Tests of vsing/config/scenario: the bundled default scenario, the schema's field-level errors.
+#include "vsing/config/scenario.h"
 
 #include <gtest/gtest.h>
 

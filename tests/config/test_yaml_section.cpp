@@ -1,5 +1,5 @@
-// Tests of vsing/io/yaml_section: typed getters with dotted paths and lines in errors, unknown keys.
-#include "vsing/io/yaml_section.h"
+// Tests of vsing/config/yaml_section: typed getters with dotted paths and lines in errors, unknown keys.
+#include "vsing/config/yaml_section.h"
 
 #include <gtest/gtest.h>
 

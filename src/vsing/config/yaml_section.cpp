@@ -1,5 +1,5 @@
 // YAML sections with field-level errors.
-#include "vsing/io/yaml_section.h"
+#include "vsing/config/yaml_section.h"
 
 #include <yaml-cpp/eventhandler.h>
 

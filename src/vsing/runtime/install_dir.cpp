@@ -1,5 +1,5 @@
 // The installed program's shared directories, relative to /proc/self/exe.
-#include "vsing/io/install_dir.h"
+#include "vsing/runtime/install_dir.h"
 
 #include <system_error>
 

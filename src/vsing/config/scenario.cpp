@@ -1,5 +1,5 @@
 // Scenario loading and validation.
-#include "vsing/io/scenario.h"
+#include "vsing/config/scenario.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -8,7 +8,7 @@
 
 #include "vsing/core/format_number.h"
 #include "vsing/core/noise_range.h"
-#include "vsing/io/install_dir.h"
+#include "vsing/runtime/install_dir.h"
 #include "vsing/io/pose_csv.h"
 
 #ifndef VSING_SOURCE_DATA_DIR

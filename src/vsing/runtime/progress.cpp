@@ -1,5 +1,5 @@
 // Terminal progress bars.
-#include "vsing/io/progress.h"
+#include "vsing/runtime/progress.h"
 
 #include <unistd.h>
 

@@ -1,5 +1,5 @@
-// Tests of vsing/io/thread_count: requests above the machine's hardware threads are lowered, with a note.
-#include "vsing/io/thread_count.h"
+// Tests of vsing/runtime/thread_count: requests above the machine's hardware threads are lowered, with a note.
+#include "vsing/runtime/thread_count.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-// Tests of vsing/io/progress: silent in CI and in pipes (ctest runs with stderr not a terminal).
-#include "vsing/io/progress.h"
+// Tests of vsing/runtime/progress: silent in CI and in pipes (ctest runs with stderr not a terminal).
+#include "vsing/runtime/progress.h"
 
 #include <gtest/gtest.h>
 

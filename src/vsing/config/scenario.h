@@ -14,7 +14,7 @@
 #include "vsing/core/fisher.h"
 #include "vsing/core/metrics.h"
 #include "vsing/core/pose.h"
-#include "vsing/io/yaml_section.h"
+#include "vsing/config/yaml_section.h"
 
 namespace vsing {
 
@@ -85,7 +85,7 @@ void validate_points(const Points3& points, const std::string& file, int line, c
 /// Path of the bundled default scenario: data_dir() / "scenarios/default.yaml".
 std::filesystem::path default_scenario_path();
 /// The data directory: $VSING_DATA_DIR; else, for an installed program, <prefix>/share/vsing/data beside its
-/// <prefix>/bin (vsing::installed_dir, vsing/io/install_dir.h); else the source tree's data/ of the build.
+/// <prefix>/bin (vsing::installed_dir, vsing/runtime/install_dir.h); else the source tree's data/ of the build.
 std::filesystem::path data_dir();
 
 }  // namespace vsing

@@ -2,7 +2,7 @@
 // expected values come from the test program's own location, read with readlink(2) rather than through
 // std::filesystem. That an installed vsing finds /usr/share/vsing this way is checked on the unpacked
 // Debian package (tests/package/check_deb.py).
-#include "vsing/io/install_dir.h"
+#include "vsing/runtime/install_dir.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -59,7 +59,7 @@ class YamlSection {
   /// Throws InputError at this node (or at member `key`) with `message`.
   [[noreturn]] void fail(const std::string& message) const;
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
-  /// Runs `check` (an options struct's validate(), which throws InputError("", 0, field, ...)) and moves its
+  /// Runs `check` (an options struct's check(), which throws InputError("", 0, field, ...)) and moves its
   /// error to this section's file, the key's line and dotted path.
   template <class F>
   void check(F&& check_fn) const {

@@ -1,5 +1,5 @@
 // Thread counts bounded by the machine.
-#include "vsing/io/thread_count.h"
+#include "vsing/runtime/thread_count.h"
 
 #include <ostream>
 #include <thread>

@@ -1,5 +1,5 @@
 // Advisory output-directory locks.
-#include "vsing/io/output_lock.h"
+#include "vsing/runtime/output_lock.h"
 
 #include <fcntl.h>
 #include <sys/file.h>

@@ -1,0 +1,3 @@
+foreach(t yaml_section scenario)
+  vsing_add_test(test_${t} SOURCES test_${t}.cpp LIBS vsing::config)
+endforeach()
