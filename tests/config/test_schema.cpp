@@ -201,5 +201,19 @@ TEST(Schema, MarkdownTableHasOneRowPerFieldAndEscapesPipes) {
   EXPECT_EQ(std::count(t.begin(), t.end(), '\n'), 2 + 11);
 }
 
+TEST(Schema, DocumentBlocksAreRegeneratedAndStaleOnesNamed) {
+  const std::vector<SchemaTable> tables = {{"outer", "top", fields_of<Outer>()}, {"inner", "", fields_of<Inner>()}};
+  const std::string doc = "# Keys\n\n<!-- schema: outer -->\nold table\n<!-- /schema -->\n\nprose\n";
+  const SchemaBlocks b = update_schema_blocks(doc, tables);
+  EXPECT_EQ(b.stale, std::vector<std::string>{"outer"});
+  EXPECT_EQ(b.missing, std::vector<std::string>{"inner"});
+  EXPECT_EQ(b.text, "# Keys\n\n<!-- schema: outer -->\n" + markdown_table(tables[0].fields, "top") + "<!-- /schema -->\n\nprose\n");
+  const SchemaBlocks again = update_schema_blocks(b.text, tables);  // a regenerated document is up to date
+  EXPECT_TRUE(again.stale.empty());
+  EXPECT_EQ(again.text, b.text);
+  EXPECT_THROW(update_schema_blocks("<!-- schema: outer -->\nno end\n", tables), Error);
+  EXPECT_THROW(update_schema_blocks("<!-- schema: nope -->\n<!-- /schema -->\n", tables), Error);
+}
+
 }  // namespace
 }  // namespace vsing::config

@@ -1,6 +1,7 @@
 // The schema's texts: bounds as messages say them, and the Markdown key tables of docs/scenario.md.
 #include "vsing/config/schema.h"
 
+#include <algorithm>
 #include <sstream>
 
 namespace vsing::config {
@@ -47,6 +48,37 @@ std::string markdown_table(const std::vector<FieldInfo>& fields, const std::stri
        << cell(f.unit) << " | " << cell(f.doc) << " |\n";
   }
   return os.str();
+}
+
+SchemaBlocks update_schema_blocks(const std::string& document, const std::vector<SchemaTable>& tables) {
+  static const std::string open = "<!-- schema: ", open_end = " -->", close = "<!-- /schema -->";
+  SchemaBlocks out;
+  std::vector<bool> seen(tables.size(), false);
+  std::size_t pos = 0;
+  auto line_of = [&](std::size_t at) { return 1 + std::count(document.begin(), document.begin() + static_cast<long>(at), '\n'); };
+  while (true) {
+    const std::size_t b = document.find(open, pos);
+    if (b == std::string::npos) break;
+    const std::size_t name_end = document.find(open_end, b + open.size());
+    const std::size_t eol = document.find('\n', b);
+    if (name_end == std::string::npos || eol == std::string::npos || name_end > eol)
+      throw Error("line " + std::to_string(line_of(b)) + ": expected '<!-- schema: NAME -->' on one line");
+    const std::string name = document.substr(b + open.size(), name_end - b - open.size());
+    const std::size_t e = document.find(close, eol);
+    if (e == std::string::npos) throw Error("line " + std::to_string(line_of(b)) + ": the block '" + name + "' has no '" + close + "'");
+    std::size_t k = 0;
+    while (k < tables.size() && tables[k].name != name) ++k;
+    if (k == tables.size()) throw Error("line " + std::to_string(line_of(b)) + ": no key table named '" + name + "'");
+    seen[k] = true;
+    const std::string fresh = markdown_table(tables[k].fields, tables[k].prefix);
+    if (document.compare(eol + 1, e - eol - 1, fresh) != 0) out.stale.push_back(name);
+    out.text += document.substr(pos, eol + 1 - pos) + fresh;
+    pos = e;
+  }
+  out.text += document.substr(pos);
+  for (std::size_t k = 0; k < tables.size(); ++k)
+    if (!seen[k]) out.missing.push_back(tables[k].name);
+  return out;
 }
 
 }  // namespace vsing::config

@@ -249,4 +249,19 @@ void check_bounds(const T& o) {
 /// Sections appear as their own rows ("mapping"); `prefix` ("servo.experiments[].controller") heads the keys.
 std::string markdown_table(const std::vector<FieldInfo>& fields, const std::string& prefix = "");
 
+/// A generated key table of a document: the text between "<!-- schema: NAME -->" and "<!-- /schema -->".
+struct SchemaTable {
+  std::string name;    ///< e.g. "servo.controller"
+  std::string prefix;  ///< the keys' prefix in a scenario, e.g. "servo.experiments[].controller"
+  std::vector<FieldInfo> fields;
+};
+struct SchemaBlocks {
+  std::string text;                ///< the document with every block regenerated
+  std::vector<std::string> stale;  ///< blocks whose text differed from their table
+  std::vector<std::string> missing;  ///< tables with no block in the document
+};
+/// Regenerates the blocks of `document` from `tables`. Throws vsing::Error (naming the line) for a block with
+/// no end marker or a name that is not a table.
+SchemaBlocks update_schema_blocks(const std::string& document, const std::vector<SchemaTable>& tables);
+
 }  // namespace vsing::config
