@@ -73,6 +73,13 @@ TEST(Schema, FieldsListEveryKeyWithItsDefaultAndBounds) {
   EXPECT_FALSE(find_field<Outer>("inner.weight"));
 }
 
+TEST(Schema, CanonicalChoiceThroughTheParser) {
+  EXPECT_EQ(canonical_choice<Outer>("colour", "rouge"), std::optional<std::string>("red"));
+  EXPECT_EQ(canonical_choice<Outer>("colour", "green"), std::optional<std::string>("green"));
+  EXPECT_FALSE(canonical_choice<Outer>("colour", "blue"));
+  EXPECT_FALSE(canonical_choice<Outer>("weight", "red"));
+}
+
 TEST(Schema, BoundsTextsAndMessages) {
   EXPECT_EQ(at_least(0).text(), ">= 0");
   EXPECT_EQ(greater_than(0).text(), "> 0");

@@ -207,6 +207,31 @@ struct Checker {
   void custom(const char*, const char*, const char*) {}
 };
 
+/// The canonical name of a value of the choice field at `target` (old spellings through its parser).
+struct ChoiceCanonicalizer {
+  std::string prefix, target, value;
+  std::optional<std::string>* out;
+  template <class D> void number(const char*, D&, Bounds, const char*, const char*) {}
+  template <class I> void integer(const char*, I&, Bounds, const char*, const char*) {}
+  template <class B> void flag(const char*, B&, const char*) {}
+  template <class E>
+  void choice(const char* key, E&, const Choices<Bare<E>>& c, const char*) {
+    if (join_path(prefix, key) != target) return;
+    try {
+      *out = c.name(c.parse(value));
+    } catch (const Error&) {
+      *out = std::nullopt;
+    }
+  }
+  template <class S> void text(const char*, S&, const char*) {}
+  template <class Sub>
+  void section(const char* key, Sub& x, const char*, const bool* = nullptr) {
+    ChoiceCanonicalizer inner{join_path(prefix, key), target, value, out};
+    Bare<Sub>::schema(x, inner);
+  }
+  void custom(const char*, const char*, const char*) {}
+};
+
 }  // namespace detail
 
 /// Every field of T, depth first in declaration order, with the defaults of T{}.
@@ -235,6 +260,17 @@ std::optional<FieldInfo> find_field(const std::string& path) {
   for (auto& f : fields_of<T>())
     if (f.path == path) return f;
   return std::nullopt;
+}
+
+/// The canonical spelling of `value` for the choice field at dotted `path` of T (old spellings accepted), or
+/// none when the value is not one of its choices or `path` is not a choice field.
+template <class T>
+std::optional<std::string> canonical_choice(const std::string& path, const std::string& value) {
+  const T defaults{};
+  std::optional<std::string> out;
+  detail::ChoiceCanonicalizer v{"", path, value, &out};
+  T::schema(defaults, v);
+  return out;
 }
 
 /// Throws InputError("", 0, dotted key, "expected a number >= 0, found -1") for the first number or integer of
