@@ -7,7 +7,6 @@
 #include "vsing/config/schema.h"
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/input_file.h"
-#include "vsing/servo/config.h"
 
 namespace vsing::app {
 namespace {
@@ -15,11 +14,8 @@ namespace {
 // Every key table, in the order docs/scenario.md shows them. A new options struct adds its line here.
 std::vector<config::SchemaTable> schema_tables() {
   using config::fields_of;
-  return {
-      {"servo", "servo", fields_of<servo::ServoSection>()},
-      {"servo.experiment", "servo.experiments[]", fields_of<servo::ExperimentKeys>()},
-      {"servo.controller", "servo.experiments[].controller", fields_of<servo::ControllerConfig>()},
-  };
+  std::vector<config::SchemaTable> t;
+  return t;
 }
 
 struct SchemaCli {
