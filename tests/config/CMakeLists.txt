@@ -1,3 +1,6 @@
-foreach(t yaml_section scenario schema)
+foreach(t yaml_section scenario)
   vsing_add_test(test_${t} SOURCES test_${t}.cpp LIBS vsing::config)
 endforeach()
+vsing_add_test(test_config_schema SOURCES test_schema.cpp LIBS vsing::config)
+vsing_add_test(test_config_schema_yaml SOURCES test_schema_yaml.cpp LIBS vsing::config)
+vsing_add_test(test_config_schema_json SOURCES test_schema_json.cpp LIBS vsing::config)

@@ -6,20 +6,30 @@
 #include <string>
 
 #include "vsing/core/projection.h"
+#include "vsing/core/schema.h"
 
 namespace vsing {
 
 enum class MetricKind { Trace, Det, LogDet, LambdaMin, SoftMin };
 
+/// "trace", "det", "logdet", "lambda_min", "softmin". Throws vsing::Error naming the valid choices.
+MetricKind parse_metric(const std::string& name);
+std::string to_string(MetricKind kind);
+inline config::Choices<MetricKind> metric_choices() {
+  return config::choices<MetricKind>({MetricKind::Trace, MetricKind::Det, MetricKind::LogDet, MetricKind::LambdaMin, MetricKind::SoftMin},
+                                     &to_string, &parse_metric);
+}
+
 struct MetricSpec {
   MetricKind kind = MetricKind::Trace;
   /// Temperature τ of the soft-min m = −τ log Σ exp(−λ_i / τ) (≤ λ_min, → λ_min as τ → 0).
   double softmin_tau = 0.05;
+  template <class Self, class V>
+  static void schema(Self& o, V& v) {
+    v.choice("metric", o.kind, metric_choices(), "m(F): T-, D-, log D- or E-optimality, or the soft-min of F's eigenvalues");
+    v.number("softmin_tau", o.softmin_tau, config::greater_than(0), "", "τ of the soft-min m = −τ log Σ exp(−λ_i / τ)");
+  }
 };
-
-/// "trace", "det", "logdet", "lambda_min", "softmin". Throws vsing::Error naming the valid choices.
-MetricKind parse_metric(const std::string& name);
-std::string to_string(MetricKind kind);
 
 /// m(F) and its matrix gradient G = ∂m/∂F (symmetric): I (trace), det(F) F⁻¹ = adj F (det), F⁻¹ (log det),
 /// u uᵀ (λ_min, u its unit eigenvector; valid while λ_min is simple), Σ w_i u_i u_iᵀ with softmax weights
