@@ -145,7 +145,7 @@ TEST(CliHostileInput, AnOverflowingServoIsReportedAndAbsurdNoiseRefused) {
   EXPECT_TRUE(event) << j["events"].dump();
   write_text(d / "n.yaml", servo_yaml(kPoints3, "{visual: {weight: 1.0, gain: 1.0}}", "  noise: {image_sigma: 1.0e300}\n"));
   const auto n = run_vsing("servo " + q(d / "n.yaml") + " -o " + q(d / "n") + " --no-variants --no-clouds --no-figures");
-  expect_one_error_line(n, "n.yaml:10: 'servo.noise.image_sigma': expected a number in [0, 1] (normalized image units), found 1e+300");
+  expect_one_error_line(n, "n.yaml:10: 'servo.noise.image_sigma': expected a number in [0, 1], found 1e+300");
   EXPECT_FALSE(fs::exists(d / "n" / "x"));
 }
 

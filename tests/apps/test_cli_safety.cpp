@@ -219,9 +219,10 @@ TEST(CliSafety, RunChecksEveryStageBeforeWritingAnything) {
                                    "  experiments:\n    - {name: eq7, controller: {visual: {weight: 1.0, gain: 1.0}}}\n");
   const auto before = snapshot(d.path);
   const auto r = run_vsing("run " + q(d / "s.yaml") + " -o " + q(d / "out"));
-  expect_one_error_line(r, "'servo.experiments.eq7': duration / dt exceeds 1e7 steps");
+  // The experiment inherits dt and duration from the section: refused at the experiment, as the scenario's.
+  expect_one_error_line(r, "'servo.experiments[0].duration': duration / dt = 1.5e+10 steps, expected at most 1e7");
   EXPECT_EQ(snapshot(d.path), before);
-  expect_one_error_line(run_vsing("servo " + q(d / "s.yaml") + " --no-figures -o " + q(d / "out")), "servo.experiments.eq7");
+  expect_one_error_line(run_vsing("servo " + q(d / "s.yaml") + " --no-figures -o " + q(d / "out")), "servo.experiments[0]");
   EXPECT_EQ(snapshot(d.path), before);
   // The cylinder stage's section too.
   write_text(d / "c.yaml", kTiny + "reconstruct: {cells: 3}\n");

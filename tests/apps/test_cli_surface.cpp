@@ -40,7 +40,7 @@ TEST(CliSurface, EveryCommandsHelpHasTheSharedFlags) {
   const auto cmds = commands();
   const std::set<std::string> expected = {"run", "eval", "sweep", "compare", "merge", "cylinder",
                                           "servo", "temporal", "temporal-trajectory", "validate", "report",
-                                          "singular-set"};
+                                          "singular-set", "schema"};
   ASSERT_EQ(std::set<std::string>(cmds.begin(), cmds.end()), expected);
   // Which commands write a directory, write one file, draw figures, take a scenario first.
   const std::set<std::string> writes_dir = {"run", "sweep", "merge", "cylinder", "servo", "temporal", "validate",
@@ -49,7 +49,7 @@ TEST(CliSurface, EveryCommandsHelpHasTheSharedFlags) {
   const std::set<std::string> figures = {"run", "sweep", "merge", "cylinder", "servo", "temporal", "validate"};
   const std::set<std::string> scenario_first = {"run", "sweep", "servo", "temporal", "temporal-trajectory", "validate",
                                                 "singular-set"};
-  const std::set<std::string> no_threads = {"compare", "temporal-trajectory", "report"};
+  const std::set<std::string> no_threads = {"compare", "temporal-trajectory", "report", "schema"};
   for (const auto& c : cmds) {
     SCOPED_TRACE(c);
     const auto r = run_vsing(c + " --help");

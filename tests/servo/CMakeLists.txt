@@ -5,7 +5,7 @@ vsing_add_test(test_servo_tasks
   SOURCES test_visual_task.cpp test_active_vision_task.cpp test_position_task.cpp test_regularization_task.cpp
           test_velocity_bounds.cpp test_fov_constraint.cpp test_lambda_min_constraint.cpp
           test_controller.cpp test_events.cpp test_summary.cpp
-          test_solver.cpp test_eq19_controller.cpp test_options_check.cpp test_measurement.cpp test_config.cpp
+          test_solver.cpp test_eq19_controller.cpp test_measurement.cpp test_config.cpp
   LIBS vsing::servo)
 vsing_add_test(test_servo_qp SOURCES test_qp.cpp LIBS vsing::servo NLopt::nlopt CGAL::CGAL)
 vsing_add_test(test_servo_simulate SOURCES test_simulate.cpp LIBS vsing::servo)

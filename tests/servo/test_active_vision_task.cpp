@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/controller_with.h"
 #include "support/check_servo_rows.h"
 #include "support/servo_scene.h"
 #include "vsing/core/fisher.h"
@@ -104,12 +105,12 @@ TEST(ActiveVisionOptions, ValidateNamesTheField) {
   o.adaptive.enabled = true;
   o.adaptive.max_factor = 0.5;
   try {
-    o.check();
+    test::controller_with(o).check();
     FAIL() << "max_factor < 1 was accepted";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("active_vision.adaptive.max_factor"), std::string::npos) << e.what();
   }
   o.adaptive.max_factor = 10;
   o.gain = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(o.check(), Error);
+  EXPECT_THROW(test::controller_with(o).check(), Error);
 }

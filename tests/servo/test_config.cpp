@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include "vsing/config/scenario.h"
@@ -64,4 +65,59 @@ TEST(ServoConfig, ActiveVisionVariantsAreTheTwentyCombinationsWithTheBaseWeights
     EXPECT_EQ(std::count(c.name.begin(), c.name.end(), '/'), 2) << c.name;
   }
   EXPECT_EQ(names.size(), 20u);
+}
+
+// The controller's schema is the one list of its keys: each numeric key is read, and refused below its lower
+// bound at its own line with the schema's message. The keys and their order are those of the hand-kept grid
+// table and docs/scenario.md before the schema existed (the expected list below, written out from them).
+TEST(ServoConfig, ControllerSchemaListsTheDocumentedKeysWithTheirDefaults) {
+  std::vector<std::string> numeric;
+  for (const auto& f : config::fields_of<ControllerConfig>())
+    if (f.kind == config::FieldKind::Number) numeric.push_back(f.path);
+  EXPECT_EQ(numeric, (std::vector<std::string>{"active_vision.weight", "active_vision.gain", "active_vision.softmin_tau",
+                                               "active_vision.adaptive.threshold", "active_vision.adaptive.power",
+                                               "active_vision.adaptive.max_factor", "visual.weight", "visual.gain",
+                                               "position.weight", "position.gain", "regularization", "velocity_bounds.linear",
+                                               "velocity_bounds.angular", "fov.margin_px", "fov.gain", "lambda_min.epsilon",
+                                               "lambda_min.gain"}));
+  // Defaults as docs/scenario.md's hand-written table gave them (visual 1, 1, current; active vision 1, 1,
+  // trace, softmin_tau 0.05; adaptive sigma_min, 0.1, 2, 1000; position 1, 1; regularization 1e-3; fov 0, 5;
+  // lambda_min 1e-3, 5).
+  std::map<std::string, std::string> want = {
+      {"kind", "weighted"}, {"visual.weight", "1"}, {"visual.gain", "1"}, {"visual.interaction", "current"},
+      {"active_vision.weight", "1"}, {"active_vision.gain", "1"}, {"active_vision.metric", "trace"},
+      {"active_vision.softmin_tau", "0.05"}, {"active_vision.adaptive.on", "sigma_min"},
+      {"active_vision.adaptive.threshold", "0.1"}, {"active_vision.adaptive.power", "2"},
+      {"active_vision.adaptive.max_factor", "1000"}, {"position.weight", "1"}, {"position.gain", "1"},
+      {"regularization", "0.001"}, {"fov.margin_px", "0"}, {"fov.gain", "5"}, {"lambda_min.epsilon", "0.001"},
+      {"lambda_min.gain", "5"}, {"velocity_bounds.linear", "none"}};
+  for (const auto& f : config::fields_of<ControllerConfig>())
+    if (want.count(f.path)) EXPECT_EQ(f.default_text, want[f.path]) << f.path;
+}
+
+TEST(ServoConfig, EveryNumericControllerKeyIsRefusedBelowItsBoundAtItsLine) {
+  int checked = 0;
+  for (const auto& f : config::fields_of<ControllerConfig>()) {
+    if (f.kind != config::FieldKind::Number || !f.bounds.bounded_below()) continue;
+    const auto dot = f.path.rfind('.');
+    const std::string key = dot == std::string::npos ? f.path : f.path.substr(dot + 1);
+    const double bad = f.bounds.lo - 1;
+    // The key's sections as nested block mappings (line 13 is the controller's first line: 5 lines of
+    // points, then kBase's 7).
+    std::string yaml = kBase, indent = "        ";
+    std::string rest = f.path;
+    for (auto p = rest.find('.'); p != std::string::npos; p = rest.find('.')) {
+      yaml += indent + rest.substr(0, p) + ":\n";
+      indent += "  ";
+      rest = rest.substr(p + 1);
+    }
+    yaml += indent + key + ": " + std::to_string(bad) + "\n";
+    const int line = 13 + static_cast<int>(std::count(f.path.begin(), f.path.end(), '.'));
+    const std::string m = bad_input_message(yaml + (f.path.rfind("fov", 0) == 0 ? "camera: {fx: 800, fy: 800, u0: 320, v0: 240, width: 640, height: 480}\n" : ""));
+    const std::string want = "bad.yaml:" + std::to_string(line) + ": 'servo.experiments[0].controller." + f.path + "': " +
+                             config::bounds_message(f.bounds, bad, false);
+    EXPECT_NE(m.find(want), std::string::npos) << f.path << "\n" << m << "\nwanted: " << want;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 17);
 }

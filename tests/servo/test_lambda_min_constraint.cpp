@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/controller_with.h"
 #include "support/check_servo_rows.h"
 #include "support/servo_scene.h"
 #include "vsing/core/fisher.h"
@@ -40,5 +41,5 @@ TEST(LambdaMinConstraint, RightHandSideIsGainTimesTheMargin) {
   const double lmin = metric_value(f, scene.s, {MetricKind::LambdaMin, 0.05});
   EXPECT_NEAR(st.b[0], 2 * (lmin - 1e-4), 1e-10 * lmin);
   o.gain = 0;
-  EXPECT_THROW(o.check(), Error);
+  EXPECT_THROW(test::controller_with(o).check(), Error);
 }

@@ -51,10 +51,10 @@ TEST(ServoOutputJson, ExperimentJsonKeysAndValuesWithoutVariants) {
   EXPECT_DOUBLE_EQ(j["sim"]["dt"].get<double>(), 0.02);
   EXPECT_DOUBLE_EQ(j["sim"]["duration"].get<double>(), 3.5);
   EXPECT_DOUBLE_EQ(j["sim"]["convergence_threshold"].get<double>(), 1e-4);
-  EXPECT_DOUBLE_EQ(j["sim"]["image_sigma"].get<double>(), 1e-3);
-  EXPECT_DOUBLE_EQ(j["sim"]["depth_bias"].get<double>(), 0.1);
-  EXPECT_DOUBLE_EQ(j["sim"]["depth_sigma"].get<double>(), 0.05);
-  EXPECT_EQ(j["sim"]["seed"], 77u);
+  EXPECT_DOUBLE_EQ(j["sim"]["noise"]["image_sigma"].get<double>(), 1e-3);
+  EXPECT_DOUBLE_EQ(j["sim"]["noise"]["depth_bias"].get<double>(), 0.1);
+  EXPECT_DOUBLE_EQ(j["sim"]["noise"]["depth_sigma"].get<double>(), 0.05);
+  EXPECT_EQ(j["sim"]["noise"]["seed"], 77u);
   EXPECT_EQ(j["summary"], summary_json(r.summary));
   EXPECT_EQ(j["summary"]["steps"], 175);
   EXPECT_EQ(j["summary"]["crossings"], 2);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/controller_with.h"
 #include "support/check_servo_rows.h"
 #include "support/servo_scene.h"
 #include "vsing/core/fisher.h"
@@ -42,9 +43,10 @@ TEST(PositionTask, LeastSquaresVelocityMovesTheCentreTowardTheGoal) {
 
 TEST(PositionOptions, ValidateNamesTheField) {
   PositionOptions o;
+  o.enabled = true;  // the controller checks the tasks it has
   o.weight = -3;
   try {
-    o.check();
+    test::controller_with(o).check();
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("position.weight"), std::string::npos) << e.what();

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/controller_with.h"
 #include "support/check_servo_rows.h"
 #include "support/servo_scene.h"
 #include "vsing/core/fisher.h"
@@ -42,5 +43,5 @@ TEST(VelocityBounds, RightHandSidesAreTheBounds) {
   EXPECT_EQ(st.A(5, 5), -1.0);
   for (int i = 0; i < 6; ++i) EXPECT_EQ(st.b[i], 1.5);
   o.linear = -1;
-  EXPECT_THROW(o.check(), Error);
+  EXPECT_THROW(test::controller_with(o).check(), Error);
 }

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/controller_with.h"
 #include "support/check_servo_rows.h"
 #include "support/servo_scene.h"
 #include "vsing/core/fisher.h"
@@ -44,10 +45,10 @@ TEST(VisualTask, ModelsAndRate) {
 
 TEST(VisualOptions, ValidateNamesTheField) {
   VisualOptions o;
-  EXPECT_NO_THROW(o.check());
+  EXPECT_NO_THROW(test::controller_with(o).check());
   o.gain = -1;
   try {
-    o.check();
+    test::controller_with(o).check();
     FAIL() << "a negative gain was accepted";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("visual.gain"), std::string::npos) << e.what();

@@ -3,7 +3,7 @@
 # active-set QP; the simulator (measurement, events, summary) and the scenario's servo section.
 # Eigen + the io library; no heavy headers.
 vsing_add_library(servo
-  SOURCES options_check.cpp visual_task.cpp active_vision_task.cpp position_task.cpp regularization_task.cpp
+  SOURCES visual_task.cpp active_vision_task.cpp position_task.cpp regularization_task.cpp
           velocity_bounds.cpp fov_constraint.cpp lambda_min_constraint.cpp qp.cpp solver.cpp controller.cpp
           measurement.cpp events.cpp summary.cpp simulate.cpp config.cpp output.cpp output_json.cpp
   DEPS vsing::config vsing::export)

@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "vsing/core/format_number.h"
-#include "vsing/servo/options_check.h"
 
 namespace vsing::servo {
 
@@ -32,19 +31,6 @@ std::string to_string(AdaptiveQuantity q) { return q == AdaptiveQuantity::SigmaM
 double AdaptiveWeight::factor(double q) const {
   const double ratio = q > 0 ? threshold / q : max_factor;
   return std::clamp(std::pow(ratio, power), 1.0, max_factor);
-}
-
-void ActiveVisionOptions::check() const {
-  require_nonneg(weight, "active_vision.weight");
-  require_nonneg(gain, "active_vision.gain");
-  require_pos(spec.metric.softmin_tau, "active_vision.softmin_tau");
-  if (adaptive.enabled) {
-    require_pos(adaptive.threshold, "active_vision.adaptive.threshold");
-    require_pos(adaptive.power, "active_vision.adaptive.power");
-    if (!(adaptive.max_factor >= 1) || !std::isfinite(adaptive.max_factor))
-      throw Error("active_vision.adaptive.max_factor must be a finite number >= 1, found " +
-                  format_number(adaptive.max_factor));
-  }
 }
 
 namespace {

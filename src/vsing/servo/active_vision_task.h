@@ -1,6 +1,7 @@
 // The active-vision task of eq. (16) on a FIM metric m(F), its options and the adaptive weight.
 #pragma once
 
+#include "vsing/core/schema.h"
 #include "vsing/core/metric_gradient.h"
 #include "vsing/servo/task.h"
 
@@ -17,6 +18,13 @@ MetricDerivative parse_metric_derivative(const std::string& name);
 MetricNormalization parse_metric_normalization(const std::string& name);
 std::string to_string(MetricDerivative d);
 std::string to_string(MetricNormalization n);
+inline config::Choices<MetricDerivative> derivative_choices() {
+  return config::choices<MetricDerivative>({MetricDerivative::DepthHeld, MetricDerivative::Full}, &to_string, &parse_metric_derivative);
+}
+inline config::Choices<MetricNormalization> normalization_choices() {
+  return config::choices<MetricNormalization>({MetricNormalization::Proportional, MetricNormalization::LogRate}, &to_string,
+                                              &parse_metric_normalization);
+}
 
 struct ActiveVisionSpec {
   MetricSpec metric;
@@ -29,6 +37,9 @@ enum class AdaptiveQuantity { SigmaMin, LambdaMin };
 /// "sigma_min", "lambda_min". Throws vsing::Error naming the choices.
 AdaptiveQuantity parse_adaptive_quantity(const std::string& name);
 std::string to_string(AdaptiveQuantity q);
+inline config::Choices<AdaptiveQuantity> adaptive_quantity_choices() {
+  return config::choices<AdaptiveQuantity>({AdaptiveQuantity::SigmaMin, AdaptiveQuantity::LambdaMin}, &to_string, &parse_adaptive_quantity);
+}
 
 /// Adaptive active-vision weight (the paper's Sec. V discussion): w_F,eff = w_F · clamp((q0 / q)^power, 1,
 /// max_factor), q = σ_min(L) or λ_min(F) at the current features; w_F,eff = w_F while q ≥ q0, and it rises
@@ -41,6 +52,13 @@ struct AdaptiveWeight {
   double max_factor = 1e3;
   /// The factor multiplying w_F at quantity q (1 ≤ factor ≤ max_factor).
   double factor(double q) const;
+  template <class Self, class V>
+  static void schema(Self& o, V& v) {
+    v.choice("on", o.on, adaptive_quantity_choices(), "the quantity q watched at the measured features: σ_min(L) or λ_min(F)");
+    v.number("threshold", o.threshold, config::greater_than(0), "", "q0: w_F is raised while q < q0");
+    v.number("power", o.power, config::greater_than(0), "", "w_F,eff = w_F · clamp((q0 / q)^power, 1, max_factor)");
+    v.number("max_factor", o.max_factor, config::at_least(1), "", "the largest factor on w_F");
+  }
 };
 
 /// The `active_vision` options of a controller: w_F and λ of eq. (16) and (19), the metric and its
@@ -50,8 +68,18 @@ struct ActiveVisionOptions {
   double weight = 1.0, gain = 1.0;
   ActiveVisionSpec spec;
   AdaptiveWeight adaptive;
-  /// Throws vsing::Error naming the field ("active_vision.gain", "active_vision.adaptive.power", ...).
-  void check() const;
+  template <class Self, class V>
+  static void schema(Self& o, V& v) {
+    v.flag("enabled", o.enabled, "on when the section is given (enabled: false keeps it off)");
+    v.number("weight", o.weight, config::at_least(0), "", "w_F, the active-vision task's weight in eq. (19)");
+    v.number("gain", o.gain, config::at_least(0), "1/s", "λ of eq. (16)");
+    MetricSpec::schema(o.spec.metric, v);
+    v.choice("derivative", o.spec.derivative, derivative_choices(),
+             "dm/dv: eq. (15) with the depths held (the paper's L_F L) or the full one (old spelling: paper)");
+    v.choice("normalization", o.spec.normalization, normalization_choices(),
+             "ṁ = λ m (eq. 16, e_F = 1/m) or d(log m)/dt = λ (old spelling: paper)");
+    v.section("adaptive", o.adaptive, "the adaptive weight (Sec. V); on when the section is given", &o.adaptive.enabled);
+  }
 };
 
 /// Eq. (16): one row. Proportional normalization: J = dm/dv, r = λ|m| (|m| so log det < 0 still asks for growth);

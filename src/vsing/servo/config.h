@@ -1,5 +1,6 @@
 // The scenario's `servo` section: simulation settings, start and desired poses, and named experiments, each
-// with a controller (ControllerConfig) — read with field-level errors. docs/scenario.md documents the schema.
+// with a controller (ControllerConfig) — read by the options' schemas (SimConfig, Experiment, ControllerConfig,
+// config/schema.h) with field-level errors. docs/scenario.md's key tables are generated from those schemas.
 #pragma once
 
 #include <string>
@@ -15,6 +16,26 @@ struct Experiment {
   SimConfig sim;
   Pose w_T_start;
   bool variants = false;  ///< also run every metric × derivative × normalization of the active-vision task
+
+  /// An entry of `experiments`: its own keys, then the simulation keys (SimConfig's: they override the section's).
+  template <class Self, class V>
+  static void schema(Self& o, V& v) {
+    v.text("name", o.name, "letters, digits, '_' or '-' (required; names the output directory)");
+    v.text("description", o.description, "free text for the report");
+    v.custom("controller", "mapping", "the controller (servo.controller's keys; required)");
+    v.flag("variants", o.variants, "also run the 20 active-vision variants (metric × derivative × normalization)");
+    SimConfig::schema(o.sim, v);
+  }
+};
+
+/// The keys of the `servo` section itself: the simulation keys every experiment inherits, and the experiments.
+struct ServoSection {
+  SimConfig sim;
+  template <class Self, class V>
+  static void schema(Self& o, V& v) {
+    SimConfig::schema(o.sim, v);
+    v.custom("experiments", "list of mappings", "the experiments (servo.experiment's keys)");
+  }
 };
 
 struct ServoPlan {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vsing/config/schema.h"
 #include "vsing/core/format_number.h"
 #include "vsing/core/interaction.h"
 #include "vsing/core/metrics.h"
@@ -33,21 +34,15 @@ void check_point_count(int n) {
 }
 
 void ControllerConfig::check() const {
-  visual.check();
-  active_vision.check();
-  position.check();
-  if (!(regularization >= 0) || !std::isfinite(regularization))
-    throw Error("regularization must be a finite number >= 0, found " + format_number(regularization));
-  velocity_bounds.check();
-  fov.check();
-  lambda_min.check();
+  config::check_bounds(*this);
+  if (!position.goal.allFinite()) throw InputError("", 0, "position.goal", "expected a finite point [x, y, z]");
   if (kind == ControllerKind::Weighted && regularization == 0 && has_constraints())
-    throw Error("the constrained QP needs regularization > 0 (a positive-definite Hessian)");
+    throw InputError("", 0, "regularization", "the constrained QP needs regularization > 0 (a positive-definite Hessian)");
   if (kind == ControllerKind::Hierarchical && has_constraints())
-    throw Error("the hierarchical controller takes no inequalities (velocity bounds, fov, lambda_min)");
+    throw InputError("", 0, "kind", "the hierarchical controller takes no inequalities (velocity bounds, fov, lambda_min)");
   for (const auto& p : priorities)
     if (p != "visual" && p != "active_vision" && p != "position" && p != "regularization")
-      throw Error("unknown task '" + p + "' in priorities: expected visual, active_vision, position, regularization");
+      throw InputError("", 0, "priorities", "unknown task '" + p + "': expected visual, active_vision, position or regularization");
 }
 
 Controller::Controller(ControllerConfig cfg, std::optional<Intrinsics> camera) : cfg_(std::move(cfg)) {

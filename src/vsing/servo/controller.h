@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "vsing/core/schema.h"
 #include "vsing/core/camera.h"
 #include "vsing/servo/active_vision_task.h"
 #include "vsing/servo/constraint.h"
@@ -28,6 +29,10 @@ enum class ControllerKind {
 };
 ControllerKind parse_controller_kind(const std::string& name);
 std::string to_string(ControllerKind k);
+inline config::Choices<ControllerKind> controller_kind_choices() {
+  return config::choices<ControllerKind>({ControllerKind::Weighted, ControllerKind::Hierarchical, ControllerKind::Classical},
+                                         &to_string, &parse_controller_kind);
+}
 
 /// Every option of a controller, one struct per task and per constraint (the scenario's keys: `visual`,
 /// `active_vision`, `position`, `regularization`, `velocity_bounds`, `fov`, `lambda_min`, `priorities`).
@@ -46,8 +51,28 @@ struct ControllerConfig {
   std::vector<std::string> priorities = {"visual", "active_vision", "position", "regularization"};
 
   bool has_constraints() const { return velocity_bounds.enabled() || fov.enabled || lambda_min.enabled; }
-  /// Throws vsing::Error naming the first bad option by its scenario key ("active_vision.gain", ...).
+  /// Throws InputError (no file) naming the first bad option by its scenario key ("active_vision.gain", ...):
+  /// a number outside its schema's bounds, or a combination the law cannot take.
   void check() const;
+
+  /// The scenario keys of a controller. The order is the canonical order of a grid's axes (categorical ones
+  /// first, in this order, then the numeric ones): it names a grid's cells, so a new key goes at the end of
+  /// its section.
+  template <class Self, class V>
+  static void schema(Self& o, V& v) {
+    v.choice("kind", o.kind, controller_kind_choices(),
+             "the law: weighted least squares / QP of eq. (19), strict priorities, or v = −λ L⁺ e");
+    v.section("active_vision", o.active_vision, "the active-vision task of eq. (16); off unless given", &o.active_vision.enabled);
+    v.section("visual", o.visual, "the visual servoing task of eq. (6)");
+    v.section("position", o.position, "the position task of eq. (18); off unless given", &o.position.enabled);
+    v.number("regularization", o.regularization, config::at_least(0), "",
+             "w of the regularization term w‖v‖² of eqs. (7), (17), (19): 2w·I in the normal equations");
+    v.section("velocity_bounds", o.velocity_bounds, "|v_i| ≤ bound as QP inequalities");
+    v.section("fov", o.fov, "keep the image points inside the image (needs the scenario's camera); on when given", &o.fov.enabled);
+    v.section("lambda_min", o.lambda_min, "the E-optimality inequality λ̇_min ≥ −γ (λ_min − ε); on when given", &o.lambda_min.enabled);
+    v.custom("priorities", "list of task names",
+             "kind: hierarchical: visual, active_vision, position, regularization from the highest level down");
+  }
 };
 
 /// The outcome of one control step.

@@ -1,15 +1,9 @@
 // The linearized field-of-view inequalities.
 #include "vsing/servo/fov_constraint.h"
 
-#include "vsing/servo/options_check.h"
 #include "vsing/servo/solver.h"
 
 namespace vsing::servo {
-
-void FovOptions::check() const {
-  require_nonneg(margin_px, "fov.margin_px");
-  require_pos(gain, "fov.gain");
-}
 
 void FovConstraint::update(const TaskInput& in, TaskStack& stack) const {
   const NormalizedBounds& k = bounds_;

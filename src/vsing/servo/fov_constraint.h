@@ -1,6 +1,7 @@
 // The field-of-view constraint: every image point stays inside the image (linearized), and its options.
 #pragma once
 
+#include "vsing/core/schema.h"
 #include "vsing/core/camera.h"
 #include "vsing/servo/constraint.h"
 
@@ -11,8 +12,11 @@ struct FovOptions {
   bool enabled = false;
   double margin_px = 0.0;
   double gain = 5.0;
-  /// Throws vsing::Error naming the field ("fov.margin_px", "fov.gain").
-  void check() const;
+  template <class Self, class V>
+  static void schema(Self& o, V& v) {
+    v.number("margin_px", o.margin_px, config::at_least(0), "px", "distance kept from the image border");
+    v.number("gain", o.gain, config::greater_than(0), "1/s", "γ of ẋ ≤ γ (x_max − x)");
+  }
 };
 
 /// For each point i and each image border: ẋ_i = L_xi v ≤ γ (x_max − x_i), −ẋ_i ≤ γ (x_i − x_min), and the

@@ -3,15 +3,9 @@
 
 #include <cmath>
 
-#include "vsing/servo/options_check.h"
 #include "vsing/servo/solver.h"
 
 namespace vsing::servo {
-
-void LambdaMinOptions::check() const {
-  require_nonneg(epsilon, "lambda_min.epsilon");
-  require_pos(gain, "lambda_min.gain");
-}
 
 void LambdaMinConstraint::update(const TaskInput& in, TaskStack& stack) const {
   metric_gradient(in.f, in.scene.s, {MetricKind::LambdaMin, 0.05}, grad_, &warm_);

@@ -1,6 +1,7 @@
 // The E-optimality inequality λ̇_min(F) ≥ −γ (λ_min − ε) the paper suggests, and its options.
 #pragma once
 
+#include "vsing/core/schema.h"
 #include "vsing/core/metric_gradient.h"
 #include "vsing/servo/constraint.h"
 
@@ -11,8 +12,11 @@ struct LambdaMinOptions {
   bool enabled = false;
   double epsilon = 1e-3;
   double gain = 5.0;
-  /// Throws vsing::Error naming the field ("lambda_min.epsilon", "lambda_min.gain").
-  void check() const;
+  template <class Self, class V>
+  static void schema(Self& o, V& v) {
+    v.number("epsilon", o.epsilon, config::at_least(0), "", "ε of λ̇_min ≥ −γ (λ_min − ε)");
+    v.number("gain", o.gain, config::greater_than(0), "1/s", "γ of λ̇_min ≥ −γ (λ_min − ε)");
+  }
 };
 
 /// One row: −(dλ_min/dv) v ≤ γ (λ_min − ε), with the full derivative (depth change included); no row when

@@ -7,6 +7,7 @@
 #include <optional>
 #include <random>
 
+#include "vsing/core/schema.h"
 #include "vsing/core/cylinder.h"
 #include "vsing/core/metric_gradient.h"
 #include "vsing/servo/solver.h"
@@ -19,6 +20,17 @@ struct SimNoise {
   double depth_bias = 0.0;       ///< Z_est = Z (1 + bias + N(0, depth_sigma)): relative depth-estimate error
   double depth_sigma = 0.0;
   std::uint64_t seed = 1;
+  // The bounds: σ = 1 in normalized image units is already a 45° angular error on every point (1e300 made the
+  // measured L infinite and the controller's v = 0 at every step); a relative depth σ above 1 would make most
+  // depth estimates negative.
+  template <class Self, class V>
+  static void schema(Self& o, V& v) {
+    v.number("image_sigma", o.image_sigma, config::in_range(0, 1), "normalized image units",
+             "std. dev. of the Gaussian noise on each measured x, y");
+    v.number("depth_bias", o.depth_bias, config::greater_than(-1), "", "relative depth error: Z_est = Z (1 + bias + N(0, depth_sigma))");
+    v.number("depth_sigma", o.depth_sigma, config::in_range(0, 1), "", "std. dev. of the relative depth error");
+    v.integer("seed", o.seed, config::at_least(0), "", "seed of the run's noise generator");
+  }
 };
 
 /// The features the controller measures: image points + N(0, image_sigma²), depths scaled by

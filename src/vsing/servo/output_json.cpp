@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "vsing/config/schema_json.h"
+
 namespace vsing::servo {
 
 namespace {
@@ -15,66 +17,23 @@ nlohmann::json pose_json(const Pose& p) {
 }  // namespace
 
 nlohmann::json summary_json(const Summary& s) {
-  nlohmann::json j;
-  j["converged"] = s.converged;
-  j["convergence_time"] = s.convergence_time;
-  j["final_error"] = s.final_error;
-  j["final_error_max"] = s.final_error_max;
-  j["steps"] = s.steps;
+  nlohmann::json j = config::to_json(s);  // Summary::schema's fields; the custom ones below
   // Without a cylinder (n != 3; SummaryBuilder leaves the distance NaN) the cylinder's numbers do not apply:
   // null, not "0 crossings at distance 0, avoids the cylinder".
+  const bool cylinder = !std::isnan(s.min_abs_distance);
   const nlohmann::json na = nullptr;
-  j["crossings"] = !std::isnan(s.min_abs_distance) ? nlohmann::json(s.crossings) : na;
-  j["crossing_times"] = !std::isnan(s.min_abs_distance) ? nlohmann::json(s.crossing_times) : na;
-  j["min_abs_distance"] = !std::isnan(s.min_abs_distance) ? nlohmann::json(s.min_abs_distance) : na;
-  j["min_sigma_min"] = s.min_sigma_min;
-  j["peak_v_classical"] = s.peak_v_classical;
-  j["peak_v"] = s.peak_v;
-  j["fov_exits"] = s.fov_exits;
-  j["behind_camera"] = s.behind_camera;
-  j["nonfinite"] = s.nonfinite;
-  j["infeasible_steps"] = s.infeasible_steps;
-  j["failed_steps"] = s.failed_steps;
-  j["av_degenerate_steps"] = s.av_degenerate_steps;
-  j["p3p_solutions"] = s.p3p_solutions;
-  j["final_solution"] = s.final_solution;
-  j["desired_solution"] = s.desired_solution;
-  j["at_desired_pose"] = s.at_desired_pose;
-  j["final_position_error"] = s.final_position_error;
-  j["avoids_cylinder"] = !std::isnan(s.min_abs_distance) ? nlohmann::json(s.avoids_cylinder()) : na;
-  j["success"] = !std::isnan(s.min_abs_distance) ? nlohmann::json(s.success()) : na;
+  if (!cylinder) j["crossings"] = j["min_abs_distance"] = na;
+  j["crossing_times"] = cylinder ? nlohmann::json(s.crossing_times) : na;
+  j["avoids_cylinder"] = cylinder ? nlohmann::json(s.avoids_cylinder()) : na;
+  j["success"] = cylinder ? nlohmann::json(s.success()) : na;
   j["final_pose"] = pose_json(s.final_pose);
   return j;
 }
 
 nlohmann::json controller_json(const ControllerConfig& c) {
-  nlohmann::json j;
+  nlohmann::json j = config::to_json(c);  // every key of the schema; the custom ones below
   j["name"] = c.name;
-  j["kind"] = to_string(c.kind);
-  j["visual"] = {{"weight", c.visual.weight}, {"gain", c.visual.gain}, {"interaction", to_string(c.visual.interaction)}};
-  if (c.active_vision.enabled) {
-    const ActiveVisionOptions& a = c.active_vision;
-    j["active_vision"] = {{"weight", a.weight},
-                          {"gain", a.gain},
-                          {"metric", to_string(a.spec.metric.kind)},
-                          {"softmin_tau", a.spec.metric.softmin_tau},
-                          {"derivative", to_string(a.spec.derivative)},
-                          {"normalization", to_string(a.spec.normalization)}};
-    if (a.adaptive.enabled)
-      j["active_vision"]["adaptive"] = {{"on", to_string(a.adaptive.on)},
-                                        {"threshold", a.adaptive.threshold},
-                                        {"power", a.adaptive.power},
-                                        {"max_factor", a.adaptive.max_factor}};
-  }
-  if (c.position.enabled)
-    j["position"] = {{"weight", c.position.weight},
-                     {"gain", c.position.gain},
-                     {"goal", {c.position.goal.x(), c.position.goal.y(), c.position.goal.z()}}};
-  j["regularization"] = c.regularization;
-  if (c.velocity_bounds.linear) j["velocity_bounds"]["linear"] = *c.velocity_bounds.linear;
-  if (c.velocity_bounds.angular) j["velocity_bounds"]["angular"] = *c.velocity_bounds.angular;
-  if (c.fov.enabled) j["fov"] = {{"margin_px", c.fov.margin_px}, {"gain", c.fov.gain}};
-  if (c.lambda_min.enabled) j["lambda_min"] = {{"epsilon", c.lambda_min.epsilon}, {"gain", c.lambda_min.gain}};
+  if (c.position.enabled) j["position"]["goal"] = {c.position.goal.x(), c.position.goal.y(), c.position.goal.z()};
   if (c.kind == ControllerKind::Hierarchical) j["priorities"] = c.priorities;
   return j;
 }
@@ -90,13 +49,7 @@ nlohmann::json experiment_json(const ExperimentReport& r) {
   js["experiment"] = r.experiment;
   js["description"] = r.description;
   js["controller"] = controller_json(r.controller);
-  js["sim"] = {{"dt", r.sim.dt},
-               {"duration", r.sim.duration},
-               {"convergence_threshold", r.sim.convergence_threshold},
-               {"image_sigma", r.sim.noise.image_sigma},
-               {"depth_bias", r.sim.noise.depth_bias},
-               {"depth_sigma", r.sim.noise.depth_sigma},
-               {"seed", r.sim.noise.seed}};
+  js["sim"] = config::to_json(r.sim);
   js["summary"] = summary_json(r.summary);
   nlohmann::json ev = nlohmann::json::array();
   for (const auto& e : r.events) ev.push_back({{"t", e.t}, {"kind", to_string(e.kind)}, {"detail", e.detail}});

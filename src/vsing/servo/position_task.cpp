@@ -1,15 +1,8 @@
 // The positioning task (eq. 18).
 #include "vsing/servo/position_task.h"
 
-#include "vsing/servo/options_check.h"
 
 namespace vsing::servo {
-
-void PositionOptions::check() const {
-  require_nonneg(weight, "position.weight");
-  require_nonneg(gain, "position.gain");
-  if (!goal.allFinite()) throw Error("position.goal must be a finite point [x, y, z]");
-}
 
 void PositionTask::update(const TaskInput& in, double gain, TaskRows& out) const {
   out.e = in.w_T_c.w_R_c.transpose() * (w_goal_ - in.w_T_c.w_c);

@@ -2,29 +2,33 @@
 #include "vsing/servo/simulate.h"
 
 #include <cmath>
+#include <cstdio>
 
+#include "vsing/config/schema.h"
 #include "vsing/core/cancel.h"
 #include "vsing/core/format_number.h"
 
 namespace vsing::servo {
 
-namespace {
-// The noise bounds of parse_noise (config.cpp), for configurations made in code.
-constexpr double kMaxImageSigma = 1.0, kMaxDepthSigma = 1.0;
-}  // namespace
+
+std::string steps_text(double steps) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", steps);
+  return buf;
+}
 
 void SimConfig::check() const {
   check_point_count(static_cast<int>(points.size()));
   if (s.size() != 2 * static_cast<int>(points.size())) throw Error("S's diagonal must have 2n entries");
-  if (!(dt > 0) || !std::isfinite(dt)) throw Error("dt must be > 0, found " + format_number(dt));
-  if (!(duration > 0) || !std::isfinite(duration)) throw Error("duration must be > 0, found " + format_number(duration));
-  if (duration / dt > 1e7) throw Error("duration / dt exceeds 1e7 steps");
-  if (!(convergence_threshold > 0)) throw Error("convergence_threshold must be > 0");
+  config::check_bounds(*this);
+  if (duration / dt > 1e7)
+    throw InputError("", 0, "duration", "duration / dt = " + steps_text(duration / dt) + " steps, expected at most 1e7");
   if (log_stride < 0) throw Error("log_stride must be >= 0, found " + std::to_string(log_stride));
-  if (!(noise.image_sigma >= 0 && noise.image_sigma <= kMaxImageSigma) ||
-      !(noise.depth_sigma >= 0 && noise.depth_sigma <= kMaxDepthSigma) || !(noise.depth_bias > -1))
-    throw Error("noise: image_sigma must be in [0, 1] (normalized units), depth_sigma in [0, 1] and depth_bias > -1");
-  controller.check();
+  try {
+    controller.check();
+  } catch (const InputError& e) {
+    throw InputError(e.file(), e.line(), "controller." + e.field(), e.message());
+  }
 }
 
 ServoScene make_scene(const SimConfig& cfg) {
@@ -43,7 +47,7 @@ SimResult simulate(const SimConfig& cfg, const Pose& w_T_start) {
   const int n = static_cast<int>(cfg.points.size());
   std::optional<Cylinder> cyl;
   if (n == 3) cyl = singularity_cylinder(cfg.points);
-  const double classical_gain = cfg.classical_gain >= 0 ? cfg.classical_gain : cfg.controller.visual.gain;
+  const double classical_gain = cfg.classical_gain ? *cfg.classical_gain : cfg.controller.visual.gain;
   StepReference reference(scene, cyl, classical_gain);
   FeatureMeasurement measurement(cfg.noise);
   EventDetector events(n, cfg.camera, cfg.convergence_threshold);

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "vsing/core/schema.h"
 #include "vsing/servo/events.h"
 #include "vsing/servo/measurement.h"
 
@@ -36,6 +37,39 @@ struct Summary {
   bool avoids_cylinder() const { return crossings == 0; }
   /// Avoided the cylinder and reached the desired pose (not another P3P solution).
   bool success() const { return avoids_cylinder() && at_desired_pose; }
+
+  /// The fields of summary.json (its writer and Python's Trajectory.summary); the custom ones are written by
+  /// hand: crossing_times, final_pose, and avoids_cylinder / success (null, as crossings and min_abs_distance,
+  /// without a cylinder).
+  template <class Self, class V>
+  static void schema(Self& o, V& v) {
+    const config::Bounds any = config::any_number();
+    v.flag("converged", o.converged, "max |e| below the threshold at the last step");
+    v.number("convergence_time", o.convergence_time, any, "s", "when max |e| last went below the threshold (-1: not converged)");
+    v.number("final_error", o.final_error, any, "normalized image units", "‖e‖ at the last step");
+    v.number("final_error_max", o.final_error_max, any, "normalized image units", "max |e_i| at the last step");
+    v.integer("steps", o.steps, any, "", "steps simulated");
+    v.integer("crossings", o.crossings, any, "", "cylinder crossings (sign changes of the signed distance)");
+    v.custom("crossing_times", "list of numbers", "when they happened (s)");
+    v.number("min_abs_distance", o.min_abs_distance, any, "m", "min |signed distance to the cylinder| over the run");
+    v.number("min_sigma_min", o.min_sigma_min, any, "", "min σ_min(L) over the run");
+    v.number("peak_v_classical", o.peak_v_classical, any, "", "max ‖v_classical‖ (the logged v = −λ L⁺ e)");
+    v.number("peak_v", o.peak_v, any, "", "max ‖v‖");
+    v.integer("fov_exits", o.fov_exits, any, "", "times a point left the image");
+    v.flag("behind_camera", o.behind_camera, "a point went behind the camera (the run stopped)");
+    v.flag("nonfinite", o.nonfinite, "a non-finite number appeared (should never happen)");
+    v.integer("infeasible_steps", o.infeasible_steps, any, "", "steps whose QP was infeasible");
+    v.integer("failed_steps", o.failed_steps, any, "", "steps whose solve failed");
+    v.integer("av_degenerate_steps", o.av_degenerate_steps, any, "", "steps with a degenerate active-vision row");
+    v.integer("p3p_solutions", o.p3p_solutions, any, "", "poses with the desired image (three points)");
+    v.integer("final_solution", o.final_solution, any, "", "the one nearest the final pose (p3p order; -1: none)");
+    v.integer("desired_solution", o.desired_solution, any, "", "the desired pose among them");
+    v.flag("at_desired_pose", o.at_desired_pose, "converged and the nearest solution is the desired pose");
+    v.number("final_position_error", o.final_position_error, any, "m", "‖c_final − c_desired‖");
+    v.custom("avoids_cylinder", "true/false", "no crossing");
+    v.custom("success", "true/false", "avoids the cylinder and reaches the desired pose");
+    v.custom("final_pose", "pose", "centre and quaternion_wxyz of the last pose");
+  }
 };
 
 /// Builds a Summary: add() every step, then finish() once.

@@ -1,15 +1,9 @@
 // Velocity bounds as QP rows.
 #include "vsing/servo/velocity_bounds.h"
 
-#include "vsing/servo/options_check.h"
 #include "vsing/servo/solver.h"
 
 namespace vsing::servo {
-
-void VelocityBoundsOptions::check() const {
-  if (linear) require_pos(*linear, "velocity_bounds.linear");
-  if (angular) require_pos(*angular, "velocity_bounds.angular");
-}
 
 void VelocityBounds::update(const TaskInput&, TaskStack& stack) const {
   for (int i = 0; i < 6; ++i) {

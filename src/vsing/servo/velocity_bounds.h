@@ -3,6 +3,7 @@
 
 #include <optional>
 
+#include "vsing/core/schema.h"
 #include "vsing/servo/constraint.h"
 
 namespace vsing::servo {
@@ -11,8 +12,11 @@ namespace vsing::servo {
 struct VelocityBoundsOptions {
   std::optional<double> linear, angular;
   bool enabled() const { return linear || angular; }
-  /// Throws vsing::Error naming the field ("velocity_bounds.linear", ...).
-  void check() const;
+  template <class Self, class V>
+  static void schema(Self& o, V& v) {
+    v.number("linear", o.linear, config::greater_than(0), "m/s", "|v_x|, |v_y|, |v_z| at most (absent: unbounded)");
+    v.number("angular", o.angular, config::greater_than(0), "rad/s", "|ω_x|, |ω_y|, |ω_z| at most (absent: unbounded)");
+  }
 };
 
 /// ±v_i ≤ bound for each bounded component, in the order vx, vy, vz, wx, wy, wz (rows +e_i, −e_i).

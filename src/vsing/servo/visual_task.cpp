@@ -2,7 +2,6 @@
 #include "vsing/servo/visual_task.h"
 
 #include "vsing/core/interaction.h"
-#include "vsing/servo/options_check.h"
 
 namespace vsing::servo {
 
@@ -19,11 +18,6 @@ std::string to_string(InteractionAt a) {
     case InteractionAt::Mean: return "mean";
   }
   return "?";
-}
-
-void VisualOptions::check() const {
-  require_nonneg(weight, "visual.weight");
-  require_nonneg(gain, "visual.gain");
 }
 
 void VisualTask::update(const TaskInput& in, double gain, TaskRows& out) const {

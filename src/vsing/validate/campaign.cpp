@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "vsing/config/schema_json.h"
+#include "vsing/config/schema_yaml.h"
 #include "vsing/core/format_number.h"
 #include "vsing/servo/config.h"
 #include "vsing/servo/output_json.h"
@@ -80,13 +82,9 @@ Campaign parse_campaign(const Scenario& sc) {
   c.file = sc.file.string();
   const auto sec = sc.section("validate");
   if (!sec) return c;
-  sec->allow_only({"seed", "count", "region", "orientation", "desired", "dt", "duration", "convergence_threshold",
-                   "controllers", "block_size", "cloud_stride", "bootstrap", "pose_check", "frontier"});
+  config::read_yaml(*sec, c);  // the keys the schema reads (Campaign::schema); the custom ones below
   if (sc.points.size() != 3) sec->fail("a validation campaign needs exactly three object points (the cylinder)");
   c.cylinder = sc.cylinder();
-  const long seed = sec->integer("seed", 1);
-  if (seed < 0) sec->fail("seed", "expected an integer >= 0");
-  c.seed = static_cast<std::uint64_t>(seed);
   parse_region(sec->child("region"), sc, c);
   if (c.region.kind == RegionKind::List) {
     if (sec->has("count") && sec->integer("count") != static_cast<long>(c.region.poses.size()))
@@ -111,16 +109,8 @@ Campaign parse_campaign(const Scenario& sc) {
     const Vec3 w_desired = c.sim.w_T_desired.w_c;
     c.make_controller = [scp, w_desired](const YamlSection& s) { return servo::parse_controller(s, *scp, w_desired); };
   }
-  c.sim.dt = sec->positive("dt", 0.01);
-  c.sim.duration = sec->positive("duration", 5.0);
-  c.sim.convergence_threshold = sec->positive("convergence_threshold", 1e-4);
-  if (c.sim.duration / c.sim.dt > 1e7) sec->fail("duration", "duration / dt exceeds 1e7 steps");
-  c.block_size = static_cast<int>(sec->integer("block_size", 64));
-  if (c.block_size < 1 || c.block_size > 1000000) sec->fail("block_size", "expected an integer in [1, 1e6]");
-  c.cloud_stride = static_cast<int>(sec->integer("cloud_stride", 10));
-  if (c.cloud_stride < 0) sec->fail("cloud_stride", "expected an integer >= 0 (0: no trajectory cloud)");
-  c.bootstrap = static_cast<int>(sec->integer("bootstrap", 1000));
-  if (c.bootstrap < 0 || c.bootstrap > 100000) sec->fail("bootstrap", "expected an integer in [0, 100000]");
+  if (c.sim.duration / c.sim.dt > 1e7)
+    sec->fail("duration", "duration / dt = " + servo::steps_text(c.sim.duration / c.sim.dt) + " steps, expected at most 1e7");
 
   const auto items = sec->child("controllers").items();
   if (items.empty()) sec->fail("controllers", "expected at least one controller");
@@ -187,14 +177,8 @@ Campaign parse_campaign(const Scenario& sc) {
     sec->fail("controllers", "expected at least one controller besides the search entries (e.g. the reference without active vision)");
   if (c.controllers.size() > 10000) sec->fail("controllers", "at most 10000 controllers (grid cells included)");
   if (auto f = sec->optional_child("frontier")) {
-    f->allow_only({"axis", "min_avoidance", "min_success", "search", "range", "resolution_decades", "scan"});
-    c.frontier.axis = f->string("axis", c.frontier.axis);
     if (!is_numeric_grid_key(c.frontier.axis))
       f->fail("axis", "expected a numeric grid key (e.g. active_vision.weight), found '" + c.frontier.axis + "'");
-    c.frontier.min_avoidance = f->number("min_avoidance", c.frontier.min_avoidance);
-    c.frontier.min_success = f->number("min_success", c.frontier.min_success);
-    if (!(c.frontier.min_avoidance >= 0 && c.frontier.min_avoidance <= 1)) f->fail("min_avoidance", "expected a rate in [0, 1]");
-    if (!(c.frontier.min_success >= 0 && c.frontier.min_success <= 1)) f->fail("min_success", "expected a rate in [0, 1]");
     const std::string search = f->string("search", "grid");
     if (search != "grid" && search != "bisect") f->fail("search", "expected grid or bisect, found '" + search + "'");
     c.frontier.bisect = search == "bisect";
@@ -209,9 +193,6 @@ Campaign parse_campaign(const Scenario& sc) {
         c.frontier.lo = r[0];
         c.frontier.hi = r[1];
       }
-      c.frontier.resolution_decades = f->positive("resolution_decades", c.frontier.resolution_decades);
-      if (!(c.frontier.resolution_decades >= 1e-3 && c.frontier.resolution_decades <= 10))
-        f->fail("resolution_decades", "expected a number in [0.001, 10]");
       const long scan = f->integer("scan", 0);
       if (scan != 0 && (scan < 2 || scan > 1000)) f->fail("scan", "expected 0 (one probe per decade) or an integer in [2, 1000]");
       c.frontier.scan = static_cast<int>(scan);
@@ -221,24 +202,9 @@ Campaign parse_campaign(const Scenario& sc) {
   }
 
   if (auto p = sec->optional_child("pose_check")) {
-    p->allow_only({"enabled", "runs", "controllers", "samples", "stride", "sigma", "iterations"});
-    auto& pc = c.pose_check;
-    pc.enabled = p->boolean("enabled", true);
-    pc.runs = static_cast<int>(p->integer("runs", pc.runs));
-    if (pc.runs < 0) p->fail("runs", "expected an integer >= 0");
-    const long samples = p->integer("samples", pc.samples);
-    if (samples < 10) p->fail("samples", "expected at least 10 Monte Carlo samples");
-    if (samples > std::numeric_limits<int>::max())
-      p->fail("samples", "expected at most " + std::to_string(std::numeric_limits<int>::max()) + " Monte Carlo samples, found " +
-                             std::to_string(samples));
-    pc.samples = static_cast<int>(samples);
+    auto& pc = c.pose_check;  // its numbers were read with the section (PoseCheckSpec::schema)
     pc.file = p->file();
     pc.samples_line = p->has("samples") ? p->child("samples").line() : p->line();
-    pc.stride = static_cast<int>(p->integer("stride", pc.stride));
-    if (pc.stride < 1) p->fail("stride", "expected an integer >= 1");
-    pc.sigma = p->positive("sigma", pc.sigma);
-    pc.iterations = static_cast<int>(p->integer("iterations", pc.iterations));
-    if (pc.iterations < 1) p->fail("iterations", "expected an integer >= 1");
     if (auto cs = p->optional_child("controllers")) {
       for (const auto& n : cs->items()) {
         const std::string name = n.as_string();
@@ -307,8 +273,11 @@ Pose start_pose(const Campaign& c, long i) {
 }
 
 std::string campaign_fingerprint(const Campaign& c) {
-  nlohmann::json j;
-  j["seed"] = c.seed;
+  // The schema's keys (seed, dt, duration, ...) and the custom ones below; not the pose check's or the
+  // frontier's settings, which read the runs and do not make them.
+  nlohmann::json j = config::to_json(c);
+  j.erase("pose_check");
+  j.erase("frontier");
   j["count"] = c.count;
   j["region"] = {{"kind", c.region.kind == RegionKind::Box ? "box" : c.region.kind == RegionKind::Shell ? "shell" : "list"}};
   for (long i = 0; i < c.count && i < 4096; ++i) {  // the starts themselves (enough to tell regions apart)
@@ -319,11 +288,6 @@ std::string campaign_fingerprint(const Campaign& c) {
   const Pose& D = c.sim.w_T_desired;
   const auto qd = D.quaternion();
   j["desired"] = {D.w_c.x(), D.w_c.y(), D.w_c.z(), qd.w(), qd.x(), qd.y(), qd.z()};
-  j["dt"] = c.sim.dt;
-  j["duration"] = c.sim.duration;
-  j["convergence_threshold"] = c.sim.convergence_threshold;
-  j["block_size"] = c.block_size;
-  j["cloud_stride"] = c.cloud_stride;
   for (const auto& nc : c.controllers) j["controllers"].push_back({{"name", nc.name}, {"config", servo::controller_json(nc.config)}});
   return j.dump();
 }

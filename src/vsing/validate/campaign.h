@@ -56,6 +56,16 @@ struct PoseCheckSpec {
   int iterations = 20;   ///< Gauss–Newton iterations at most
   std::string file;      ///< where `samples` was given (for check_pose_check_memory's message)
   int samples_line = 0;
+  template <class Self, class V>
+  static void schema(Self& o, V& v) {
+    v.flag("enabled", o.enabled, "check the pose estimates against the Cramér–Rao bound");
+    v.integer("runs", o.runs, config::at_least(0), "", "the first runs of each checked controller");
+    v.custom("controllers", "list of names", "the checked controllers (absent: the first one)");
+    v.integer("samples", o.samples, config::in_range(10, 2147483647), "", "Monte Carlo samples per checked step");
+    v.integer("stride", o.stride, config::at_least(1), "", "every stride-th logged step");
+    v.number("sigma", o.sigma, config::greater_than(0), "normalized image units", "image noise of the samples (isotropic)");
+    v.integer("iterations", o.iterations, config::at_least(1), "", "Gauss–Newton iterations at most");
+  }
 };
 
 struct Campaign {
@@ -79,6 +89,23 @@ struct Campaign {
   std::function<servo::ControllerConfig(const YamlSection&)> make_controller;
 
   long runs() const { return count * static_cast<long>(controllers.size()); }
+
+  /// The keys of the scenario's `validate` section.
+  template <class Self, class V>
+  static void schema(Self& o, V& v) {
+    v.integer("seed", o.seed, config::at_least(0), "", "seed of the starts (and of the bootstrap)");
+    v.custom("count", "integer in [1, 100000000]", "starts per controller (a list region: as many as its poses)");
+    v.custom("region", "mapping", "where the starts are drawn: kind box, shell (around the cylinder) or list");
+    v.custom("orientation", "mapping", "look_at: the starts' target (centroid, circumcentre or [x, y, z]); jitter_deg");
+    v.custom("desired", "pose", "the pose whose image is p*");
+    servo::SimConfig::loop_schema(o.sim, v);
+    v.custom("controllers", "list of mappings", "name, controller and optionally variants, grid or search");
+    v.integer("block_size", o.block_size, config::in_range(1, 1000000), "", "runs per persisted block (the resume unit)");
+    v.integer("cloud_stride", o.cloud_stride, config::at_least(0), "", "every cloud_stride-th step to the trajectory cloud (0: none)");
+    v.integer("bootstrap", o.bootstrap, config::in_range(0, 100000), "", "bootstrap resamples of the aggregate table");
+    v.section("pose_check", o.pose_check, "the Cramér–Rao check of pose estimates along trajectories");
+    v.section("frontier", o.frontier, "the smallest value of an axis that avoids the cylinder and still succeeds");
+  }
 };
 
 /// Reads sc.section("validate"). Throws InputError (file, line, field) on bad input: unknown keys, an empty

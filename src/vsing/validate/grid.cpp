@@ -10,10 +10,9 @@
 #include <set>
 #include <sstream>
 
-#include "vsing/core/metric_gradient.h"
 #include "vsing/io/csv.h"
-#include "vsing/servo/active_vision_task.h"
-#include "vsing/servo/visual_task.h"
+#include "vsing/config/schema.h"
+#include "vsing/servo/controller.h"
 #include "vsing/validate/aggregate.h"
 
 namespace vsing::validate {
@@ -26,31 +25,20 @@ struct KeyInfo {
   std::vector<std::string> choices;  ///< categorical: the canonical values
 };
 
-// Canonical order: categorical keys first (their values name a cell), then the numeric ones.
+// The controller's schema (servo::ControllerConfig::schema) is the list: every numeric or categorical key is an
+// axis. Canonical order: the categorical keys first (their values name a cell), then the numeric ones, each in
+// the schema's order.
 const std::vector<KeyInfo>& key_table() {
-  static const std::vector<KeyInfo> t = {
-      {"active_vision.metric", AxisKind::Categorical, {"trace", "det", "logdet", "lambda_min", "softmin"}},
-      {"active_vision.derivative", AxisKind::Categorical, {"depth_held", "full"}},
-      {"active_vision.normalization", AxisKind::Categorical, {"proportional", "log_rate"}},
-      {"visual.interaction", AxisKind::Categorical, {"current", "desired", "mean"}},
-      {"active_vision.weight", AxisKind::Numeric, {}},
-      {"active_vision.gain", AxisKind::Numeric, {}},
-      {"active_vision.softmin_tau", AxisKind::Numeric, {}},
-      {"active_vision.adaptive.threshold", AxisKind::Numeric, {}},
-      {"active_vision.adaptive.power", AxisKind::Numeric, {}},
-      {"active_vision.adaptive.max_factor", AxisKind::Numeric, {}},
-      {"visual.weight", AxisKind::Numeric, {}},
-      {"visual.gain", AxisKind::Numeric, {}},
-      {"position.weight", AxisKind::Numeric, {}},
-      {"position.gain", AxisKind::Numeric, {}},
-      {"regularization", AxisKind::Numeric, {}},
-      {"velocity_bounds.linear", AxisKind::Numeric, {}},
-      {"velocity_bounds.angular", AxisKind::Numeric, {}},
-      {"fov.margin_px", AxisKind::Numeric, {}},
-      {"fov.gain", AxisKind::Numeric, {}},
-      {"lambda_min.epsilon", AxisKind::Numeric, {}},
-      {"lambda_min.gain", AxisKind::Numeric, {}},
-  };
+  static const std::vector<KeyInfo> t = [] {
+    std::vector<KeyInfo> categorical, numeric;
+    for (const auto& f : config::fields_of<servo::ControllerConfig>()) {
+      if (f.kind == config::FieldKind::Choice) categorical.push_back({f.path, AxisKind::Categorical, f.choices});
+      if (f.kind == config::FieldKind::Number || f.kind == config::FieldKind::Integer)
+        numeric.push_back({f.path, AxisKind::Numeric, {}});
+    }
+    categorical.insert(categorical.end(), numeric.begin(), numeric.end());
+    return categorical;
+  }();
   return t;
 }
 
@@ -78,15 +66,7 @@ std::vector<std::string> split_path(const std::string& p) {
 
 // The canonical spelling of a categorical value (old spellings accepted), or "" when unknown.
 std::string canonical_value(const std::string& path, const std::string& v) {
-  try {
-    if (path == "active_vision.metric") return to_string(parse_metric(v));
-    if (path == "active_vision.derivative") return servo::to_string(servo::parse_metric_derivative(v));
-    if (path == "active_vision.normalization") return servo::to_string(servo::parse_metric_normalization(v));
-    if (path == "visual.interaction") return servo::to_string(servo::parse_interaction_at(v));
-  } catch (const Error&) {
-    return "";
-  }
-  return "";
+  return config::canonical_choice<servo::ControllerConfig>(path, v).value_or("");
 }
 
 std::string join(const std::vector<std::string>& v, const std::string& sep) {

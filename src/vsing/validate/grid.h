@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "vsing/core/schema.h"
 #include "vsing/config/yaml_section.h"
 
 namespace vsing::validate {
@@ -48,6 +49,16 @@ struct FrontierSpec {
   double lo = 1e-9, hi = 1.0;       ///< bisect: the range of the axis (both > 0)
   double resolution_decades = 0.1;  ///< bisect: the bracket's width at most, in decades
   int scan = 0;                     ///< bisect: log-spaced probes before bisecting (ends included); 0: one per decade + 1
+  template <class Self, class V>
+  static void schema(Self& o, V& v) {
+    v.text("axis", o.axis, "a numeric grid key");
+    v.number("min_avoidance", o.min_avoidance, config::in_range(0, 1), "", "the avoidance rate a cell must reach");
+    v.number("min_success", o.min_success, config::in_range(0, 1), "", "the success rate a cell must reach");
+    v.custom("search", "grid or bisect", "read off the grid's cells, or bisect the axis on a log scale (default: grid)");
+    v.custom("range", "[lo, hi]", "bisect: the axis's range, 0 < lo < hi (default: [1e-9, 1])");
+    v.number("resolution_decades", o.resolution_decades, config::in_range(0.001, 10), "decades", "bisect: the bracket's width at most");
+    v.custom("scan", "integer", "bisect: log-spaced probes before bisecting, 0 or in [2, 1000] (0: one per decade + 1)");
+  }
 };
 
 /// A search over a controller's numeric parameters (a controller entry's `search:`; run by search.h).

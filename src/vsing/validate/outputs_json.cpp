@@ -4,6 +4,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "vsing/config/schema_json.h"
 #include "vsing/servo/output_json.h"
 
 namespace vsing::validate {
@@ -13,9 +14,8 @@ nlohmann::json est(const Estimate& e) { return {{"value", e.value}, {"ci95", {e.
 }  // namespace
 
 nlohmann::json campaign_json(const Campaign& c) {
-  nlohmann::json j;
+  nlohmann::json j = config::to_json(c);  // the schema's keys (Campaign::schema); the custom ones below
   j["count"] = c.count;
-  j["seed"] = c.seed;
   j["runs"] = c.runs();
   const auto& r = c.region;
   if (r.kind == RegionKind::Box) {
@@ -36,16 +36,7 @@ nlohmann::json campaign_json(const Campaign& c) {
                    {"axis", {c.cylinder.axis.x(), c.cylinder.axis.y(), c.cylinder.axis.z()}},
                    {"radius", c.cylinder.radius}};
   for (const auto& p : c.sim.points) j["points"].push_back({p.x(), p.y(), p.z()});
-  j["dt"] = c.sim.dt;
-  j["duration"] = c.sim.duration;
-  j["convergence_threshold"] = c.sim.convergence_threshold;
-  j["block_size"] = c.block_size;
-  j["cloud_stride"] = c.cloud_stride;
-  j["bootstrap"] = c.bootstrap;
-  j["pose_check"] = {{"enabled", c.pose_check.enabled}, {"runs", c.pose_check.runs},
-                     {"controllers", c.pose_check.controllers}, {"samples", c.pose_check.samples},
-                     {"stride", c.pose_check.stride}, {"sigma", c.pose_check.sigma},
-                     {"iterations", c.pose_check.iterations}};
+  j["pose_check"]["controllers"] = c.pose_check.controllers;
   // Grid cells are listed under their grid (the per-controller figures draw the other controllers).
   for (const auto& nc : c.controllers)
     if (nc.grid < 0) j["controllers"].push_back({{"name", nc.name}, {"config", servo::controller_json(nc.config)}});
@@ -64,10 +55,9 @@ nlohmann::json campaign_json(const Campaign& c) {
     }
     j["grids"].push_back(jg);
   }
-  j["frontier"] = {{"axis", c.frontier.axis}, {"min_avoidance", c.frontier.min_avoidance}, {"min_success", c.frontier.min_success},
-                   {"search", c.frontier.bisect ? "bisect" : "grid"}};
+  j["frontier"]["search"] = c.frontier.bisect ? "bisect" : "grid";
   if (c.frontier.bisect)
-    j["frontier"].update({{"range", {c.frontier.lo, c.frontier.hi}}, {"resolution_decades", c.frontier.resolution_decades},
+    j["frontier"].update({{"range", {c.frontier.lo, c.frontier.hi}},
                           {"scan", scan_values(c.frontier).size()}});
   for (const auto& sp : c.searches) j["searches"].push_back(search_json({sp}, {})[0]["spec"]);
   return j;
