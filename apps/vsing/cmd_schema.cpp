@@ -7,6 +7,8 @@
 #include "vsing/config/schema.h"
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/input_file.h"
+#include "vsing/servo/config.h"
+#include "vsing/validate/campaign.h"
 
 namespace vsing::app {
 namespace {
@@ -14,8 +16,12 @@ namespace {
 // Every key table, in the order docs/scenario.md shows them. A new options struct adds its line here.
 std::vector<config::SchemaTable> schema_tables() {
   using config::fields_of;
-  std::vector<config::SchemaTable> t;
-  return t;
+  return {
+      {"servo", "servo", fields_of<servo::ServoSection>()},
+      {"servo.experiment", "servo.experiments[]", fields_of<servo::Experiment>()},
+      {"controller", "controller", fields_of<servo::ControllerConfig>()},
+      {"validate", "validate", fields_of<validate::Campaign>()},
+  };
 }
 
 struct SchemaCli {
@@ -26,7 +32,7 @@ void run_schema(const SchemaCli& o) {
   const auto tables = schema_tables();
   if (!o.docs.empty() || !o.check.empty()) {
     const std::string file = o.docs.empty() ? o.check : o.docs;
-    protect_input(file);
+    if (o.docs.empty()) protect_input(file);  // --docs rewrites it: an input and the output at once
     config::SchemaBlocks b;
     try {
       b = config::update_schema_blocks(read_input_file(file, std::uintmax_t(16) << 20), tables);

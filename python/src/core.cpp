@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "common.h"
+#include "schema_py.h"
 #include "vsing/core/cancel.h"
 #include "vsing/core/evaluate.h"
 #include "vsing/core/fisher.h"
@@ -195,8 +196,9 @@ py::array fisher(const py::object& points_obj, const py::object& pose_obj, const
   return std::move(out);
 }
 
+// `metric` names m(F); the other keywords are MetricSpec's keys other than it (softmin_tau), read by its schema.
 py::dict gradient(const py::object& points_obj, const py::object& pose_obj, const py::object& metric,
-                  const py::object& sigma_obj, const py::object& softmin_tau) {
+                  const py::object& sigma_obj, const py::kwargs& options) {
   const Points3 pts = points_arg(points_obj);
   const PoseArray poses = poses_arg(pose_obj, "pose");
   const double sigma = sigma_arg(sigma_obj);
@@ -206,7 +208,7 @@ py::dict gradient(const py::object& points_obj, const py::object& pose_obj, cons
   } catch (const Error& e) {
     throw ArgumentError(std::string("metric: ") + e.what());
   }
-  spec.softmin_tau = positive_arg(softmin_tau, "softmin_tau");
+  read_kwargs(options, spec, {"metric"});
   const VecX s = NoiseModel::uniform(static_cast<int>(pts.size()), sigma).information_diagonal();
   const py::ssize_t n = static_cast<py::ssize_t>(pts.size()), N = static_cast<py::ssize_t>(poses.size);
   auto shape = [&](std::vector<py::ssize_t> tail) {
@@ -307,7 +309,9 @@ void bind_core(py::module_& m) {
   m.def("interaction_matrix", &interaction, py::arg("points"), py::arg("pose"), "Stacked L, (2n, 6) or (N, 2n, 6).");
   m.def("fisher", &fisher, py::arg("points"), py::arg("pose"), py::arg("sigma") = 1.0, "F = Lᵀ S L, (6, 6) or (N, 6, 6).");
   m.def("metric_gradient", &gradient, py::arg("points"), py::arg("pose"), py::arg("metric") = "lambda_min",
-        py::arg("sigma") = 1.0, py::arg("softmin_tau") = 0.05, "m(F) and its derivatives (dict).");
+        py::arg("sigma") = 1.0, "m(F) and its derivatives (dict); keywords: the metric's options (softmin_tau).");
+  m.def("metric_keys", [] { return fields_list<MetricSpec>({"metric"}); },
+        "The metric's keywords of metric_gradient(): key, type, default, allowed, unit, doc.");
   m.def("singularity_cylinder", &cylinder, py::arg("points"), "centre, axis, radius of the analytic cylinder (dict).");
   m.def("cylinder_distance", &cylinder_distance, py::arg("centre"), py::arg("axis"), py::arg("radius"), py::arg("centres"),
         "Signed distance ρ − r of camera centres to a cylinder.");

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common.h"
+#include "schema_py.h"
 #include "vsing/servo/config.h"
 #include "vsing/core/format_number.h"
 #include "vsing/servo/output_json.h"
@@ -79,16 +80,16 @@ py::list experiment_names(const std::shared_ptr<Scenario>& sc) {
   return l;
 }
 
+// The simulation keywords are the scenario's simulation keys (SimConfig::schema: dt, duration, ..., noise),
+// read with the module's argument errors; `sigma` is the scenario's image noise (S), not a simulation key.
 py::dict simulate_arrays(const py::object& points, const py::object& start, const py::object& desired, const py::object& controller,
-                         const py::object& dt_obj, const py::object& duration_obj, const py::object& sigma_obj,
-                         const py::object& convergence_obj, const py::object& stop_obj) {
+                         const py::object& sigma_obj, const py::kwargs& sim) {
   const Points3 pts = points_arg(points);
   const Pose w_T_start = pose_arg(start, "start"), w_T_desired = pose_arg(desired, "desired");
   const double sigma = positive_arg(sigma_obj, "sigma", " (image noise, normalized units)");
-  const double dt = positive_arg(dt_obj, "dt", " (seconds)"), duration = positive_arg(duration_obj, "duration", " (seconds)");
-  const double convergence_threshold = real_arg(convergence_obj, "convergence_threshold");
-  if (!(convergence_threshold > 0)) throw ArgumentError("convergence_threshold: expected a number > 0 (normalized units)");
-  const bool stop_at_convergence = bool_arg(stop_obj, "stop_at_convergence");
+  SimConfig cfg;
+  read_kwargs(sim, cfg);
+  const double dt = cfg.dt, duration = cfg.duration;
   // The simulator's own limit, named after the arguments (it would say "duration / dt exceeds 1e7 steps").
   if (duration / dt > 1e7) throw ArgumentError("duration: " + format_number(duration) + " s at dt = " + format_number(dt) +
                                                " s is more than 1e7 steps, expected duration / dt <= 1e7");
@@ -102,14 +103,11 @@ py::dict simulate_arrays(const py::object& points, const py::object& start, cons
     if (!(w_T_desired.to_camera(pts[i]).z() > 1e-9))
       throw ArgumentError("desired: point " + std::to_string(i + 1) + " is behind the camera");
   }
-  SimConfig cfg;
   cfg.points = pts;
   cfg.s = sc.noise.information_diagonal();
   cfg.w_T_desired = w_T_desired;
   cfg.controller = parse_controller(section_from_dict(controller, "controller"), sc, w_T_desired.w_c);
   cfg.controller.name = "python";
-  cfg.dt = dt, cfg.duration = duration, cfg.convergence_threshold = convergence_threshold;
-  cfg.stop_at_convergence = stop_at_convergence;
   cfg.check();
   return trajectory_dict(run(cfg, w_T_start, "start"), cfg);
 }
@@ -120,8 +118,9 @@ void bind_servo(py::module_& m) {
   m.def("servo", &servo_experiment, py::arg("scenario"), py::arg("experiment"), "One experiment of the scenario's servo section.");
   m.def("experiment_names", &experiment_names, py::arg("scenario"));
   m.def("simulate", &simulate_arrays, py::arg("points"), py::arg("start"), py::arg("desired"), py::arg("controller"),
-        py::arg("dt") = 0.01, py::arg("duration") = 10.0, py::arg("sigma") = 1.0, py::arg("convergence_threshold") = 1e-4,
-        py::arg("stop_at_convergence") = true, "One closed loop from arrays and a controller mapping.");
+        py::arg("sigma") = 1.0, "One closed loop from arrays and a controller mapping; keywords: the simulation keys.");
+  m.def("simulation_keys", [] { return fields_list<SimConfig>(); },
+        "The simulation keywords of simulate() (the scenario's servo keys): key, type, default, allowed, unit, doc.");
 }
 
 }  // namespace vsing::py

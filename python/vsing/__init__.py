@@ -69,11 +69,12 @@ def fisher(points, pose, sigma: float = 1.0) -> np.ndarray:
     return _vsing.fisher(points, pose, sigma)
 
 
-def metric_gradient(points, pose, metric: str = "lambda_min", sigma: float = 1.0, softmin_tau: float = 0.05) -> MetricGradient:
+def metric_gradient(points, pose, metric: str = "lambda_min", sigma: float = 1.0, **options: Any) -> MetricGradient:
     """The FIM metric m(F) ("trace", "det", "logdet", "lambda_min", "softmin") and its derivatives: ``value``,
     ``image`` (the paper's L_F, 2n), ``depth`` (n), ``depth_held`` (L_F L, the eq. 15 row, 6) and ``full``
-    (the full derivative ∂m/∂v, 6). For N poses every array gains a leading N."""
-    return MetricGradient(_vsing.metric_gradient(points, pose, metric, sigma, softmin_tau))
+    (the full derivative ∂m/∂v, 6). For N poses every array gains a leading N. The other keywords are the
+    metric's options, listed below from their declaration."""
+    return MetricGradient(_vsing.metric_gradient(points, pose, metric, sigma, **options))
 
 
 def singularity_cylinder(points) -> Cylinder:
@@ -273,18 +274,30 @@ def servo(scenario: "Scenario", experiment: str = "eq19") -> Trajectory:
     return Trajectory(_vsing.servo(_scenario(scenario), experiment))
 
 
-def simulate(points, start, desired, controller: Optional[Dict[str, Any]] = None, dt: float = 0.01,
-             duration: float = 10.0, sigma: float = 1.0, convergence_threshold: float = 1e-4,
-             stop_at_convergence: bool = True) -> Trajectory:
+def simulate(points, start, desired, controller: Optional[Dict[str, Any]] = None, sigma: float = 1.0,
+             **sim: Any) -> Trajectory:
     """One closed-loop servo run: the camera starts at ``start`` and servoes to the image of ``desired``
     (poses (7,) or (4, 4)). ``controller`` is the YAML mapping of a servo experiment's ``controller`` (e.g.
     ``{"visual": {"weight": 1, "gain": 1}, "active_vision": {"weight": 0.01, "gain": 0.1, "metric": "lambda_min"}}``),
-    validated by the same parser (InputError with ``.field``). dt, duration in seconds; sigma the image noise
-    of S; convergence on max |e| (normalized units)."""
+    validated by the same parser (InputError with ``.field``); ``sigma`` is the image noise of S. The other
+    keywords are the scenario's simulation keys (``dt``, ``duration``, ``convergence_threshold``, ``noise``, ...),
+    with the scenario's defaults; the list below is made from their declaration."""
     if controller is None:
         controller = {"visual": {"weight": 1.0, "gain": 1.0}}
-    return Trajectory(_vsing.simulate(points, start, desired, controller, dt, duration, sigma, convergence_threshold,
-                                      stop_at_convergence))
+    return Trajectory(_vsing.simulate(points, start, desired, controller, sigma, **sim))
+
+
+def _keys_doc(fields) -> str:
+    """A docstring's list of keywords from their declaration (key, type, default, allowed, unit, doc)."""
+    lines = []
+    for f in fields:
+        bits = [f["type"], "default " + f["default"]] + ([f["allowed"]] if f["allowed"] else []) + ([f["unit"]] if f["unit"] else [])
+        lines.append(f"    {f['key']} ({', '.join(bits)}): {f['doc']}")
+    return "\n".join(lines)
+
+
+simulate.__doc__ += "\n\n    Simulation keywords:\n" + _keys_doc(_vsing.simulation_keys())
+metric_gradient.__doc__ += "\n\n    Metric keywords:\n" + _keys_doc(_vsing.metric_keys())
 
 
 def validate(scenario: "Scenario", threads: int = 0, pose_check: bool = True) -> Validation:

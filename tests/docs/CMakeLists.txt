@@ -20,3 +20,11 @@ add_test(NAME Docs.ReferencesNameCodeThatExists
 add_test(NAME Docs.ReferenceCheckFailsOnStaleReferences
   COMMAND ${VSING_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_references.py ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/stale_refs)
 set_tests_properties(Docs.ReferenceCheckFailsOnStaleReferences PROPERTIES WILL_FAIL TRUE)
+# docs/scenario.md's key tables are the options' schemas (config/schema.h) as `vsing schema --docs` writes them;
+# the check fails on a document with a stale table, and names it.
+add_test(NAME Docs.ScenarioKeyTablesAreGeneratedFromTheSchemas
+  COMMAND vsing schema --check ${PROJECT_SOURCE_DIR}/docs/scenario.md)
+add_test(NAME Docs.SchemaCheckFailsOnAStaleKeyTable
+  COMMAND vsing schema --check ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/stale_keys/scenario.md)
+set_tests_properties(Docs.SchemaCheckFailsOnAStaleKeyTable PROPERTIES
+  PASS_REGULAR_EXPRESSION "key tables differ from the options' schemas: controller \\(stale\\)")

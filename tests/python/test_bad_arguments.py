@@ -602,8 +602,8 @@ def build():
         d = dict(SERVO_DICT, servo=dict(SERVO_DICT["servo"], **k))
         return lambda: v().servo(S().from_dict(d), "eq7")
     for key, val, want in (("dt", 0, "'servo.dt': expected a number > 0"), ("dt", "x", "'servo.dt': expected a number"),
-                           ("duration", 1e308, "'servo.experiments.eq7': duration / dt exceeds 1e7 steps"),
-                           ("dt", 1e-9, "'servo.experiments.eq7': duration / dt exceeds 1e7 steps"),
+                           ("duration", 1e308, "'servo.experiments[0].duration': duration / dt = inf steps, expected at most 1e7"),
+                           ("dt", 1e-9, "'servo.experiments[0].duration': duration / dt = 5e+08 steps, expected at most 1e7"),
                            ("duration", -1, "'servo.duration': expected a number > 0"),
                            ("experiments", [], "the scenario has no servo section with experiments"),
                            ("start", {"centre": [0, 0, np.nan]}, "'servo.start.centre[2]': expected a finite number")):

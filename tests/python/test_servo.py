@@ -78,7 +78,7 @@ def test_bad_simulate_arguments():
         vsing.simulate(POINTS, np.vstack([start, start]), desired)
     with pytest.raises(ValueError, match=r"desired: quaternion norm"):
         vsing.simulate(POINTS, start, desired * np.r_[1, 1, 1, 2, 2, 2, 2])
-    with pytest.raises(ValueError, match=r"dt: expected a finite number > 0"):
+    with pytest.raises(ValueError, match=r"dt: expected a number > 0, found 0"):
         vsing.simulate(POINTS, start, desired, dt=0)
     with pytest.raises(ValueError, match=r"start: point 1 is behind the camera"):
         vsing.simulate(POINTS, [0, 0, 0.5, 1, 0, 0, 0], desired)
@@ -90,3 +90,34 @@ def test_bad_simulate_arguments():
         vsing.servo(vsing.Scenario.from_dict({"name": "s", "points": POINTS.tolist(), "servo": {
             "start": {"centre": [0.3, 0.04, 0.5]}, "desired": {"centre": [-0.28, -0.04, 0.5]},
             "experiments": [{"name": "x", "controller": {}}]}}), "nope")
+
+
+def test_simulate_keywords_are_the_scenarios_simulation_keys():
+    """simulate()'s keywords are read by the servo section's declaration (SimConfig::schema): the same keys,
+    defaults and bounds as docs/scenario.md's servo table (dt 0.01, duration 5, convergence_threshold 1e-4),
+    a wrong type a TypeError, a bound a ValueError naming the key, an unknown keyword a TypeError listing them."""
+    keys = {f["key"]: f for f in vsing._vsing.simulation_keys()}
+    assert {"dt", "duration", "convergence_threshold", "stop_at_convergence", "classical_gain", "noise.image_sigma"} <= set(keys)
+    assert (keys["dt"]["default"], keys["duration"]["default"], keys["convergence_threshold"]["default"]) == ("0.01", "5", "1e-04")
+    assert "convergence_threshold" in vsing.simulate.__doc__ and "softmin_tau" in vsing.metric_gradient.__doc__
+    start, desired = _poses()
+    tr = vsing.simulate(POINTS, start, desired, dt=0.05)  # the defaults: duration 5 s at dt 0.05 is 101 steps at most
+    assert len(tr.t) <= 101 and tr.t[1] == pytest.approx(0.05)
+    with pytest.raises(ValueError, match=r"^dt: expected a number > 0, found 0$"):
+        vsing.simulate(POINTS, start, desired, dt=0)
+    with pytest.raises(ValueError, match=r"^noise\.image_sigma: expected a number in \[0, 1\], found 2$"):
+        vsing.simulate(POINTS, start, desired, noise={"image_sigma": 2.0})
+    with pytest.raises(TypeError, match="stop_at_convergence: expected a bool"):
+        vsing.simulate(POINTS, start, desired, stop_at_convergence="no")
+    with pytest.raises(TypeError, match=r"unexpected keyword 'durations', expected one of dt, duration, convergence_threshold"):
+        vsing.simulate(POINTS, start, desired, durations=1.0)
+    # The noise keyword reaches the simulator: a noisy run differs from the noise-free one, a seed repeats it.
+    a = vsing.simulate(POINTS, start, desired, dt=0.05, duration=0.5, noise={"image_sigma": 1e-3, "seed": 3})
+    b = vsing.simulate(POINTS, start, desired, dt=0.05, duration=0.5, noise={"image_sigma": 1e-3, "seed": 3})
+    c = vsing.simulate(POINTS, start, desired, dt=0.05, duration=0.5)
+    assert np.array_equal(a.v, b.v) and not np.array_equal(a.v, c.v)
+
+
+def _poses():
+    c = POINTS.mean(axis=0)
+    return (vsing.look_at(np.array([[0.30, 0.04, 0.50]]), c)[0], vsing.look_at(np.array([[-0.28, -0.04, 0.50]]), c)[0])

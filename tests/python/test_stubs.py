@@ -22,11 +22,16 @@ def stub_functions(path):
     return out
 
 
-def params(fn: ast.FunctionDef):
+def params(fn: ast.FunctionDef, keywords: bool = False):
+    """(name, default) of the positional-or-keyword parameters; with `keywords`, also ("**name", None) for a
+    **name parameter (the schema-read keywords of simulate and metric_gradient)."""
     a = fn.args
     names = [x.arg for x in a.args]
     defaults = [None] * (len(a.args) - len(a.defaults)) + [ast.literal_eval(d) if not isinstance(d, ast.Name) else d.id for d in a.defaults]
-    return list(zip(names, defaults))
+    out = list(zip(names, defaults))
+    if keywords and a.kwarg is not None:
+        out.append(("**" + a.kwarg.arg, None))
+    return out
 
 
 def test_py_typed_is_shipped():
@@ -40,8 +45,9 @@ def test_public_stub_matches_the_package():
         obj = getattr(vsing, name)
         if inspect.isfunction(obj):
             sig = inspect.signature(obj)
-            want = [(p.name, None if p.default is inspect.Parameter.empty else p.default) for p in sig.parameters.values()]
-            assert params(stubs[name]) == want, name
+            want = [("**" + p.name if p.kind is inspect.Parameter.VAR_KEYWORD else p.name,
+                     None if p.default is inspect.Parameter.empty else p.default) for p in sig.parameters.values()]
+            assert params(stubs[name], keywords=True) == want, name
             assert obj.__doc__ and len(obj.__doc__) > 40, f"{name} needs a docstring"
     for name, node in stubs.items():
         assert hasattr(vsing, name), f"__init__.pyi declares {name}, the package has none"
