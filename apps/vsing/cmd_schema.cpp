@@ -7,6 +7,7 @@
 #include "vsing/config/schema.h"
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/input_file.h"
+#include "vsing/map/map_spec.h"
 
 namespace vsing::app {
 namespace {
@@ -15,6 +16,13 @@ namespace {
 std::vector<config::SchemaTable> schema_tables() {
   using config::fields_of;
   std::vector<config::SchemaTable> t;
+  // sweep: the section's own keys, a map's (its orientation in its own table), the orientation policies.
+  t.push_back({"sweep", "sweep", fields_of<map::SweepDefaults>()});
+  std::vector<config::FieldInfo> map_keys;
+  for (auto& f : fields_of<map::MapSpec>())
+    if (f.path.rfind("orientation.", 0) != 0) map_keys.push_back(f);
+  t.push_back({"sweep.maps", "sweep.maps[]", map_keys});
+  t.push_back({"sweep.maps.orientation", "sweep.maps[].orientation", fields_of<map::OrientationPolicy>()});
   return t;
 }
 
@@ -26,7 +34,7 @@ void run_schema(const SchemaCli& o) {
   const auto tables = schema_tables();
   if (!o.docs.empty() || !o.check.empty()) {
     const std::string file = o.docs.empty() ? o.check : o.docs;
-    protect_input(file);
+    if (o.docs.empty()) protect_input(file);  // --docs rewrites its input in place (atomically)
     config::SchemaBlocks b;
     try {
       b = config::update_schema_blocks(read_input_file(file, std::uintmax_t(16) << 20), tables);

@@ -108,7 +108,7 @@ std::string quick_map_yaml(const SweepCli& o) {
     for (std::size_t i = 0; i < o.fields.size(); ++i) y << (i ? ", " : "") << o.fields[i];
     y << "]\n";
   }
-  // Any number given goes to the library's check (map::singular_threshold_ok), reported as the flag's.
+  // Any number given goes to the library's check (the bounds of MapSampling's schema), reported as the flag's.
   if (!std::isnan(o.singular_threshold)) y << "    singular_threshold: " << format_number(o.singular_threshold) << "\n";
   if (o.fov) y << "    fov: true\n";
   return y.str();

@@ -157,7 +157,7 @@ TEST(CliHostileInput, ASingularThresholdAboveOneIsRefusedEverywhere) {
   const std::string map = "  maps:\n    - {name: m, type: horizontal, height: 0.5, extent: [-0.3, 0.3, -0.3, 0.3], resolution: 5}\n";
   write_text(d / "a.yaml", "name: a\n" + kPoints3 + "sweep:\n  singular_threshold: 2\n" + map);
   const auto a = run_vsing("sweep " + q(d / "a.yaml") + " -o " + q(d / "a"));
-  expect_one_error_line(a, "a.yaml:7: 'sweep.singular_threshold': expected a number in (0, 1] (the ratio sigma_min/sigma_max is at most 1), found 2");
+  expect_one_error_line(a, "a.yaml:7: 'sweep.singular_threshold': expected a number in (0, 1], found 2");
   EXPECT_FALSE(fs::exists(d / "a" / "m.csv"));
   write_text(d / "b.yaml", "name: b\n" + kPoints3 +
                                "sweep:\n  maps:\n    - {name: m, type: horizontal, height: 0.5, extent: [-0.3, 0.3, -0.3, 0.3], "

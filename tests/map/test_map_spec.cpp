@@ -130,5 +130,73 @@ TEST(MapSpec, ValidateNamesTheBadMember) {
   EXPECT_EQ(field_of(m), "orientation.quaternion");
 }
 
+// The schema of the sweep section, of a map and of its orientation against what docs/scenario.md's
+// hand-written tables said before they were generated from it (the independent reference): `sweep`
+// singular_threshold 1e-3 in (0, 1], fov false, chunk_size 16384 in 1 … 4194304; a cone's count 8 in
+// 1 … 100000, seed 1.
+TEST(MapSpec, SchemaDefaultsAndBoundsAreTheDocumentedOnes) {
+  const auto f = config::fields_of<SweepDefaults>();
+  ASSERT_EQ(f.size(), 4u);
+  EXPECT_EQ(f[0].path, "singular_threshold");
+  EXPECT_EQ(f[0].default_text, "0.001");
+  EXPECT_EQ(f[0].allowed, "in (0, 1]");
+  EXPECT_FALSE(f[0].bounds.contains(0));
+  EXPECT_TRUE(f[0].bounds.contains(1));
+  EXPECT_FALSE(f[0].bounds.contains(1 + 1e-12));
+  EXPECT_EQ(f[1].path, "fov");
+  EXPECT_EQ(f[1].default_text, "false");
+  EXPECT_EQ(f[2].path, "chunk_size");
+  EXPECT_EQ(f[2].default_text, "16384");
+  EXPECT_EQ(f[2].allowed, "in [1, 4194304]");
+  EXPECT_EQ(f[3].path, "maps");
+  EXPECT_EQ(f[3].kind, config::FieldKind::Custom);
+  const auto count = config::find_field<MapSpec>("orientation.count");
+  ASSERT_TRUE(count);
+  EXPECT_EQ(count->default_text, "8");
+  EXPECT_EQ(count->allowed, "in [1, 100000]");
+  EXPECT_EQ(config::find_field<MapSpec>("orientation.seed")->default_text, "1");
+  const auto policy = config::find_field<MapSpec>("orientation.policy");
+  ASSERT_TRUE(policy);
+  EXPECT_EQ(policy->default_text, "look_at");
+  EXPECT_EQ(policy->allowed, "look_at, fixed, cone, file");
+  // A map's keys: the common ones, the three it shares with the section, every grid type's.
+  EXPECT_EQ(config::keys_of<MapSpec>(),
+            (std::vector<std::string>{"name", "type", "orientation", "fields", "singular_threshold", "fov", "chunk_size", "height",
+                                      "azimuth_deg", "origin", "u_axis", "v_axis", "extent", "resolution", "r", "theta_deg", "z",
+                                      "poses_file", "pose_format"}));
+  // The struct's 10° default is the scenario's half_angle_deg default (10 · π/180 rad).
+  EXPECT_DOUBLE_EQ(OrientationPolicy{}.half_angle, 10 * M_PI / 180);
+}
+
+// The section's values are every map's defaults; a map's own key overrides; bounds are the schema's, at
+// the key's line, for the section and for a map.
+TEST(MapSpec, SectionDefaultsAreInheritedAndCheckedAtTheirKey) {
+  const auto maps = maps_of(map_scenario(
+      "  singular_threshold: 0.01\n  chunk_size: 50\n  maps:\n"
+      "    - {name: a, type: horizontal, height: 0.5, extent: [-0.3, 0.3, -0.3, 0.3], resolution: 3}\n"
+      "    - {name: b, type: horizontal, height: 0.5, extent: [-0.3, 0.3, -0.3, 0.3], resolution: 3, singular_threshold: 0.5,"
+      " chunk_size: 7}\n"));
+  ASSERT_EQ(maps.size(), 2u);
+  EXPECT_EQ(maps[0].singular_threshold, 0.01);
+  EXPECT_EQ(maps[0].chunk_size, 50u);
+  EXPECT_EQ(maps[1].singular_threshold, 0.5);
+  EXPECT_EQ(maps[1].chunk_size, 7u);
+  EXPECT_FALSE(maps[1].fov);
+  const std::string h = "  maps:\n    - {name: h, type: horizontal, height: 0.5, extent: [-0.3, 0.3, -0.3, 0.3], ";
+  EXPECT_NE(error_of("  singular_threshold: 2\n" + h + "resolution: 3}\n").find("'sweep.singular_threshold': expected a number in (0, 1], found 2"),
+            std::string::npos);
+  EXPECT_NE(error_of(h + "chunk_size: 0}\n").find("'sweep.maps[0].chunk_size': expected an integer in [1, 4194304], found 0"),
+            std::string::npos);
+  EXPECT_NE(error_of(h + "orientation: {policy: cone, count: 0}}\n").find("'sweep.maps[0].orientation.count': expected an integer in [1, 100000], found 0"),
+            std::string::npos);
+  EXPECT_NE(error_of(h + "orientation: {policy: sideways}}\n").find("expected look_at, fixed, cone or file, found 'sideways'"),
+            std::string::npos);
+  // A key of another grid type is refused, naming this type's keys.
+  EXPECT_NE(error_of(h + "r: [0, 1]}\n").find("'sweep.maps[0].r': unknown field"), std::string::npos);
+  EXPECT_NE(error_of("  maps:\n    - {name: x, type: box, extent: [0, 1, 0, 1, 0, 1], orientation: {policy: fixed, roll_deg: 3}}\n")
+                .find("roll_deg"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace vsing::map

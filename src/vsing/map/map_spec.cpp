@@ -6,20 +6,13 @@
 #include <cstring>
 #include <sstream>
 
+#include "vsing/config/schema_yaml.h"
 #include "vsing/core/format_number.h"
 #include "vsing/io/pose_csv.h"
 #include "vsing/io/pose_io.h"
 #include "vsing/config/scenario.h"
 
 namespace vsing::map {
-
-namespace {
-// singular_threshold is in (0, 1]: σ_min/σ_max is at most 1, so above 1 every valid sample would be
-// "singular". The one check of the scenario key (sweep-wide and per map), `vsing sweep --singular-threshold`
-// (whose flag becomes that key) and vsing.sweep (which parses a sweep section), and of MapSpec::check.
-bool singular_threshold_ok(double t) { return t > 0 && t <= 1; }
-constexpr const char* kSingularThresholdExpected = "expected a number in (0, 1] (the ratio sigma_min/sigma_max is at most 1)";
-}  // namespace
 
 namespace {
 constexpr double kDeg = M_PI / 180.0;
@@ -124,6 +117,22 @@ Vec3 PositionGrid::position(std::uint64_t index) const {
   return Vec3::Zero();
 }
 
+std::string orientation_policy_name(OrientationKind k) {
+  switch (k) {
+    case OrientationKind::LookAt: return "look_at";
+    case OrientationKind::Fixed: return "fixed";
+    case OrientationKind::Cone: return "cone";
+    case OrientationKind::File: return "file";
+  }
+  return "look_at";
+}
+
+OrientationKind parse_orientation_policy(const std::string& name) {
+  for (OrientationKind k : {OrientationKind::LookAt, OrientationKind::Fixed, OrientationKind::Cone, OrientationKind::File})
+    if (name == orientation_policy_name(k)) return k;
+  throw Error("expected look_at, fixed, cone or file, found '" + name + "'");
+}
+
 void MapSpec::check() const {
   auto bad = [](const std::string& field, const std::string& message) { throw InputError("", 0, field, message); };
   if (name.empty()) bad("name", "expected a non-empty name of letters, digits, '_' or '-'");
@@ -150,17 +159,14 @@ void MapSpec::check() const {
       break;
   }
   (void)checked_sample_count(g, "", 0, "resolution");
+  config::check_bounds(*this);  // singular_threshold, chunk_size, orientation.count, orientation.seed
   const OrientationPolicy& o = orientation;
-  if (o.kind == OrientationKind::Cone) {
-    if (o.count < 1 || o.count > 100000) bad("orientation.count", "expected an integer in [1, 100000]");
-    if (!(o.half_angle >= 0 && o.half_angle < 0.5 * M_PI)) bad("orientation.half_angle_deg", "expected an angle in [0, 90) degrees");
-  }
+  if (o.kind == OrientationKind::Cone && !(o.half_angle >= 0 && o.half_angle < 0.5 * M_PI))
+    bad("orientation.half_angle_deg", "expected an angle in [0, 90) degrees");
   if (o.kind == OrientationKind::Fixed &&
       !((o.w_R_c.transpose() * o.w_R_c - Mat3::Identity()).norm() <= 1e-9 && o.w_R_c.determinant() > 0))
     bad("orientation.quaternion", "expected a rotation (w_R_c orthonormal, det +1)");
-  if (!singular_threshold_ok(singular_threshold)) bad("singular_threshold", kSingularThresholdExpected);
   if (fields.empty()) bad("fields", "expected at least one field");
-  if (chunk_size < 1 || chunk_size > (1u << 22)) bad("chunk_size", "expected an integer in [1, 4194304]");
 }
 
 std::vector<std::string> select_fields(const std::vector<std::string>& requested, const std::vector<std::string>& available,
@@ -220,6 +226,15 @@ void cylinder_basis(const Scenario& sc, Vec3& axis, Vec3& e1, Vec3& e2) {
 }
 
 namespace {
+// The keys of T but those in `drop` (a policy's or a grid type's allowed keys out of the schema's list).
+template <class T>
+std::vector<std::string> keys_but(const std::vector<std::string>& drop) {
+  std::vector<std::string> out;
+  for (const auto& k : config::keys_of<T>())
+    if (std::find(drop.begin(), drop.end(), k) == drop.end()) out.push_back(k);
+  return out;
+}
+
 OrientationPolicy parse_orientation(const YamlSection& m, const Scenario& sc, bool is_list) {
   OrientationPolicy o;
   o.target = sc.centroid();
@@ -228,39 +243,31 @@ OrientationPolicy parse_orientation(const YamlSection& m, const Scenario& sc, bo
     return o;
   }
   const YamlSection s = m.child("orientation");
-  s.allow_only({"policy", "target", "roll_deg", "quaternion", "count", "half_angle_deg", "seed"});
-  const std::string p = s.string("policy", "look_at");
-  if (p == "look_at" || p == "cone") {
-    s.allow_only({"policy", "target", "roll_deg", "count", "half_angle_deg", "seed"});
-    o.kind = p == "cone" ? OrientationKind::Cone : OrientationKind::LookAt;
+  // The schema's keys, the policy (look_at when not given, list maps included), count and seed.
+  config::read_yaml(s, o);
+  const OrientationKind p = o.kind;
+  if (p == OrientationKind::LookAt || p == OrientationKind::Cone) {
+    s.allow_only(keys_but<OrientationPolicy>({"quaternion"}));
     o.target = parse_target(s, "target", sc);
     o.roll = s.number("roll_deg", 0.0) * kDeg;
-    if (p == "cone") {
-      const long k = s.integer("count", 8);
-      if (k < 1 || k > 100000) s.fail("count", "expected an integer in [1, 100000]");
-      o.count = static_cast<int>(k);
-      const double a = s.number("half_angle_deg", 10.0);
-      if (!(a >= 0 && a < 90)) s.fail("half_angle_deg", "expected an angle in [0, 90) degrees");
-      o.half_angle = a * kDeg;
-      const long seed = s.integer("seed", 1);
-      if (seed < 0) s.fail("seed", "expected an integer >= 0");
-      o.seed = static_cast<std::uint64_t>(seed);
+    if (p == OrientationKind::Cone) {
+      if (s.has("half_angle_deg")) {
+        const double a = s.number("half_angle_deg");
+        if (!(a >= 0 && a < 90)) s.fail("half_angle_deg", "expected an angle in [0, 90) degrees");
+        o.half_angle = a * kDeg;
+      }
     } else if (s.has("count") || s.has("half_angle_deg") || s.has("seed")) {
       s.fail("count, half_angle_deg and seed belong to the 'cone' policy");
     }
-  } else if (p == "fixed") {
+  } else if (p == OrientationKind::Fixed) {
     s.allow_only({"policy", "quaternion"});
     const auto q = s.numbers("quaternion");
     if (q.size() != 4) s.fail("quaternion", "expected [qw, qx, qy, qz]");
     const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
     if (!(std::abs(n - 1) <= 1e-6)) s.fail("quaternion", "expected a unit quaternion, norm is " + std::to_string(n));
-    o.kind = OrientationKind::Fixed;
     o.w_R_c = Pose::from_quaternion(Vec3::Zero(), q[0], q[1], q[2], q[3]).w_R_c;
-  } else if (p == "file") {
-    if (!is_list) s.fail("policy", "'file' orientations need a map of type 'list'");
-    o.kind = OrientationKind::File;
-  } else {
-    s.fail("policy", "expected look_at, fixed, cone or file, found '" + p + "'");
+  } else if (!is_list) {
+    s.fail("policy", "'file' orientations need a map of type 'list'");
   }
   return o;
 }
@@ -270,7 +277,7 @@ void check_sample_count(const PositionGrid& g, const YamlSection& m) {
   checked_sample_count(g, m.file(), line, m.path() + ".resolution");
 }
 
-MapSpec parse_map(const YamlSection& m, const Scenario& sc, const YamlSection& sweep, std::size_t index) {
+MapSpec parse_map(const YamlSection& m, const Scenario& sc, const SweepDefaults& defaults, std::size_t index) {
   MapSpec spec;
   spec.name = m.string("name", "map" + std::to_string(index + 1));
   if (spec.name.empty()) m.fail("name", "expected a non-empty name of letters, digits, '_' or '-'");
@@ -278,11 +285,24 @@ MapSpec parse_map(const YamlSection& m, const Scenario& sc, const YamlSection& s
     if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'))
       m.fail("name", "expected letters, digits, '_' or '-', found '" + spec.name + "'");
   const std::string type = m.string("type");
-  const std::vector<std::string> common = {"name", "type", "orientation", "fields", "singular_threshold", "fov", "chunk_size"};
-  auto allow = [&](std::vector<std::string> extra) {
-    extra.insert(extra.end(), common.begin(), common.end());
-    m.allow_only(extra);
-  };
+  // Every type takes the keys of the schema but the other types' grid keys.
+  const std::vector<std::string> grid_keys = {"height", "azimuth_deg", "origin", "u_axis", "v_axis", "extent",
+                                              "resolution", "r", "theta_deg", "z", "poses_file", "pose_format"};
+  const std::vector<std::string> own = type == "horizontal"    ? std::vector<std::string>{"height", "extent", "resolution"}
+                                       : type == "vertical"    ? std::vector<std::string>{"azimuth_deg", "extent", "resolution"}
+                                       : type == "plane"       ? std::vector<std::string>{"origin", "u_axis", "v_axis", "extent", "resolution"}
+                                       : type == "box"         ? std::vector<std::string>{"extent", "resolution"}
+                                       : type == "cylindrical" ? std::vector<std::string>{"r", "theta_deg", "z", "resolution"}
+                                       : type == "list"        ? std::vector<std::string>{"poses_file", "pose_format"}
+                                                               : std::vector<std::string>{};
+  if (own.empty()) m.fail("type", "expected horizontal, vertical, plane, box, cylindrical or list, found '" + type + "'");
+  std::vector<std::string> not_here = config::keys_of<MapSampling>();  // read_yaml adds them
+  for (const auto& k : grid_keys)
+    if (std::find(own.begin(), own.end(), k) == own.end()) not_here.push_back(k);
+  // The section's singular_threshold, fov, chunk_size, overridden by the map's own (bounds from the schema);
+  // the other keys of this type are read below.
+  static_cast<MapSampling&>(spec) = defaults;
+  config::read_yaml(m, static_cast<MapSampling&>(spec), keys_but<MapSpec>(not_here));
   PositionGrid& g = spec.grid;
   g.shape = type;
   const std::string f = m.file();
@@ -294,9 +314,6 @@ MapSpec parse_map(const YamlSection& m, const Scenario& sc, const YamlSection& s
   const int eline = m.has("extent") ? m.child("extent").line() : m.line();
   const std::string ep = m.path() + ".extent";
   if (type == "horizontal" || type == "vertical" || type == "plane") {
-    allow(type == "horizontal" ? std::vector<std::string>{"height", "extent", "resolution"}
-          : type == "vertical" ? std::vector<std::string>{"azimuth_deg", "extent", "resolution"}
-                               : std::vector<std::string>{"origin", "u_axis", "v_axis", "extent", "resolution"});
     g.kind = GridKind::Plane;
     const auto e = extent(4);
     const auto res = parse_resolution(m, 2, 101);
@@ -325,7 +342,6 @@ MapSpec parse_map(const YamlSection& m, const Scenario& sc, const YamlSection& s
       if (g.e_u.cross(g.e_v).norm() < 1e-9) m.fail("v_axis", "plane axes must not be parallel");
     }
   } else if (type == "box") {
-    allow({"extent", "resolution"});
     g.kind = GridKind::Box;
     const auto e = extent(6);
     const auto res = parse_resolution(m, 3, 21);
@@ -333,7 +349,6 @@ MapSpec parse_map(const YamlSection& m, const Scenario& sc, const YamlSection& s
     g.b = make_range(e[2], e[3], res[1], f, eline, ep + " (y)");
     g.c = make_range(e[4], e[5], res[2], f, eline, ep + " (z)");
   } else if (type == "cylindrical") {
-    allow({"r", "theta_deg", "z", "resolution"});
     if (sc.points.size() != 3) m.fail("type", "a cylindrical grid around the cylinder's axis needs three points");
     g.kind = GridKind::Cylindrical;
     cylinder_basis(sc, g.axis, g.e1, g.e2);
@@ -349,7 +364,6 @@ MapSpec parse_map(const YamlSection& m, const Scenario& sc, const YamlSection& s
     g.b = make_range(t[0] * kDeg, t[1] * kDeg, res[1], f, m.line(), m.path() + ".theta_deg");
     g.c = make_range(z[0], z[1], res[2], f, m.child("z").line(), m.path() + ".z");
   } else if (type == "list") {
-    allow({"poses_file", "pose_format"});
     g.kind = GridKind::List;
     std::filesystem::path pf = m.string("poses_file");
     if (pf.is_relative() && !m.file().empty()) pf = std::filesystem::path(m.file()).parent_path() / pf;
@@ -365,18 +379,7 @@ MapSpec parse_map(const YamlSection& m, const Scenario& sc, const YamlSection& s
   }
   check_sample_count(g, m);
   spec.orientation = parse_orientation(m, sc, g.kind == GridKind::List);
-  const double sweep_threshold = sweep.number("singular_threshold", spec.singular_threshold);
-  if (!singular_threshold_ok(sweep_threshold))
-    sweep.fail("singular_threshold", std::string(kSingularThresholdExpected) + ", found " + format_number(sweep_threshold));
-  spec.singular_threshold = m.number("singular_threshold", sweep_threshold);
-  if (!singular_threshold_ok(spec.singular_threshold))
-    m.fail("singular_threshold", std::string(kSingularThresholdExpected) + ", found " + format_number(spec.singular_threshold));
-  spec.fov = m.boolean("fov", sweep.boolean("fov", false));
   if (spec.fov && !sc.camera) m.fail("fov", "a field-of-view check needs the scenario's camera intrinsics ('camera:')");
-  const long cs = m.integer("chunk_size", sweep.integer("chunk_size", static_cast<long>(spec.chunk_size)));
-  // The chunk size bounds the memory (one chunk per worker): keep it below 4 Mi samples.
-  if (cs < 1 || cs > (1L << 22)) m.fail("chunk_size", "expected an integer in [1, 4194304]");
-  spec.chunk_size = static_cast<std::uint64_t>(cs);
   std::vector<std::string> req;
   int fline = m.line();
   if (m.has("fields")) {
@@ -392,12 +395,13 @@ MapSpec parse_map(const YamlSection& m, const Scenario& sc, const YamlSection& s
 }  // namespace
 
 std::vector<MapSpec> parse_sweep_section(const YamlSection& sweep, const Scenario& sc) {
-  sweep.allow_only({"maps", "singular_threshold", "fov", "chunk_size"});
+  SweepDefaults defaults;
+  config::read_yaml(sweep, defaults);
   std::vector<MapSpec> maps;
   const auto items = sweep.child("maps").items();
   if (items.empty()) sweep.fail("maps", "expected at least one map");
   for (std::size_t i = 0; i < items.size(); ++i) {
-    maps.push_back(parse_map(items[i], sc, sweep, i));
+    maps.push_back(parse_map(items[i], sc, defaults, i));
     for (std::size_t j = 0; j + 1 < maps.size(); ++j)
       if (maps[j].name == maps.back().name) items[i].fail("name", "two maps are named '" + maps.back().name + "'");
   }

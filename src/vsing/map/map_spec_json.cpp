@@ -4,6 +4,8 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
+#include "vsing/config/schema_json.h"
+
 namespace vsing::map {
 
 namespace {
@@ -45,8 +47,8 @@ nlohmann::json to_json(const MapSpec& spec) {
     }
   }
   nlohmann::json o;
-  const char* kinds[] = {"look_at", "fixed", "cone", "file"};
-  o["policy"] = kinds[static_cast<int>(orientation.kind)];
+  // The orientation by policy, in radians (its keys differ from the scenario's degrees): by hand.
+  o["policy"] = orientation_policy_name(orientation.kind);
   if (orientation.kind == OrientationKind::LookAt || orientation.kind == OrientationKind::Cone) {
     o["target"] = vec_json(orientation.target);
     o["roll_rad"] = orientation.roll;
@@ -60,8 +62,12 @@ nlohmann::json to_json(const MapSpec& spec) {
     o["half_angle_rad"] = orientation.half_angle;
     o["seed"] = orientation.seed;
   }
-  return {{"name", spec.name},      {"grid", g},     {"orientation", o},         {"fields", spec.fields},
-          {"singular_threshold", spec.singular_threshold}, {"fov", spec.fov}, {"chunk_size", spec.chunk_size}};
+  nlohmann::json j = config::to_json(spec);  // the schema's: singular_threshold, fov, chunk_size
+  j["name"] = spec.name;
+  j["grid"] = g;
+  j["orientation"] = o;
+  j["fields"] = spec.fields;
+  return j;
 }
 
 }  // namespace vsing::map

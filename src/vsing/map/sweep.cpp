@@ -13,6 +13,7 @@
 #include <limits>
 #include <sstream>
 
+#include "vsing/config/schema_json.h"
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/input_error.h"
 #include "vsing/io/input_file.h"
@@ -199,7 +200,9 @@ MapRun assemble(const nlohmann::json& pspec, const std::function<fs::path(std::u
   sm.samples = n;
   sm.valid = total.valid;
   sm.singular = total.singular;
-  sm.singular_threshold = mj.at("singular_threshold").get<double>();
+  MapSampling sampling;
+  config::from_json(mj, sampling);  // the spec's singular_threshold (checked as the scenario key is)
+  sm.singular_threshold = sampling.singular_threshold;
   sm.planar = mj.at("grid").contains("u");
   if (std::isfinite(total.min_sigma)) sm.min_sigma_min = SigmaMinimum{total.min_sigma, total.min_index, total.min_pos};
   sm.fields = fields;

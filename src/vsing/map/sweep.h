@@ -55,6 +55,20 @@ struct MapSummary {
   /// Per field (same order): the smallest and largest finite value; NaN when the field has none.
   std::vector<std::pair<double, double>> ranges;
   std::vector<std::string> outputs;     ///< data files written (pcd, ply, csv), not the summary itself
+
+  /// Its scalar keys (the JSON writer's, sweep_json.h); the threshold is the spec's declaration.
+  template <class Self, class V>
+  static void schema(Self& o, V& v) {
+    v.text("map", o.map, "the map's name");
+    v.integer("samples", o.samples, config::at_least(0), "", "samples of the map");
+    v.integer("valid", o.valid, config::at_least(0), "", "samples whose every point is seen (in front, in the image with fov)");
+    v.integer("singular", o.singular, config::at_least(0), "", "valid samples whose σ_min/σ_max is below the threshold");
+    MapSampling::threshold_schema(o, v);
+    v.custom("min_sigma_min", "mapping or null", "{value, index, position} of the valid sample of smallest σ_min");
+    v.custom("ranges", "mapping", "{field: [min, max]} of the finite values (null for none)");
+    v.custom("fields", "list of names", "the fields, in output order");
+    v.custom("outputs", "list of names", "the data files written");
+  }
 };
 
 struct MapRun {
