@@ -24,7 +24,7 @@ namespace {
 namespace rec = vsing::reconstruct;
 
 struct CylinderOptions {
-  std::string points, samples, out, field, frame = "plane";
+  std::string points, samples, out, field, frame = rec::box_frame_name(rec::ReconstructOptions{}.box.frame);
   rec::ReconstructOptions r;
   bool no_figures = false;
   int threads = 0;
@@ -185,11 +185,13 @@ void run_cylinder(CylinderOptions o) {
 }
 
 void add_box_options(CLI::App* sub, rec::ReconstructOptions& r) {
+  // The bounds are the schema's (reconstruct/options.h), the defaults the struct's.
+  using R = rec::ReconstructOptions;
   sub->add_option("--cells", r.box.cells, "grid cells along the longest side of the automatic box (memory grows as cells³)")
-      ->check(integer_in(4, 2000));
-  sub->add_option("--half-width", r.box.half_width, "in-plane half-width of the box, in circumradii")->check(positive_number());
-  sub->add_option("--h-min", r.box.h_min, "lowest height above the plane, in circumradii")->check(finite_number());
-  sub->add_option("--h-max", r.box.h_max, "highest height above the plane, in circumradii (> --h-min)")->check(finite_number());
+      ->check(schema_check<R>("cells"));
+  sub->add_option("--half-width", r.box.half_width, "in-plane half-width of the box, in circumradii")->check(schema_check<R>("half_width"));
+  sub->add_option("--h-min", r.box.h_min, "lowest height above the plane, in circumradii")->check(schema_check<R>("h_min"));
+  sub->add_option("--h-max", r.box.h_max, "highest height above the plane, in circumradii (> --h-min)")->check(schema_check<R>("h_max"));
 }
 
 CommandRegistrar reg(30, [](CLI::App& root) {
@@ -201,10 +203,10 @@ CommandRegistrar reg(30, [](CLI::App& root) {
   sub->add_option("-o,--output", o->out, "output DIRECTORY")->required();
   add_box_options(sub, o->r);
   sub->add_option("--box-frame", o->frame, "axes of the automatic box: plane (triangle frame) or world")
-      ->check(one_of({"plane", "world"}));
+      ->check(one_of(rec::box_frame_choices().names()));
   sub->add_option("--sigma-threshold", o->r.sigma_threshold, "scattered sigma_min samples: threshold")
       ->check(positive_number())->default_str("the 2 % quantile");
-  sub->add_option("--seed", o->r.seed, "seed of CGAL's RANSAC")->check(integer_in(0, 4294967295LL));
+  sub->add_option("--seed", o->r.seed, "seed of CGAL's RANSAC")->check(schema_check<rec::ReconstructOptions>("seed"));
   sub->add_flag("!--no-cgal", o->r.cgal, "skip CGAL's Efficient_RANSAC");
   sub->add_flag("!--no-pcl", o->r.pcl, "skip PCL's SAC segmentation");
   add_no_figures_flag(sub, o->no_figures);

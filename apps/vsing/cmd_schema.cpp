@@ -8,6 +8,7 @@
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/input_file.h"
 #include "vsing/map/map_spec.h"
+#include "vsing/reconstruct/options.h"
 
 namespace vsing::app {
 namespace {
@@ -23,6 +24,7 @@ std::vector<config::SchemaTable> schema_tables() {
     if (f.path.rfind("orientation.", 0) != 0) map_keys.push_back(f);
   t.push_back({"sweep.maps", "sweep.maps[]", map_keys});
   t.push_back({"sweep.maps.orientation", "sweep.maps[].orientation", fields_of<map::OrientationPolicy>()});
+  t.push_back({"reconstruct", "reconstruct", fields_of<reconstruct::ReconstructSection>()});
   return t;
 }
 

@@ -145,6 +145,22 @@ CLI::Validator integer_in(long long lo, long long hi) {
   return integer_check(lo, hi, "an integer in " + r, "INTEGER in " + r);
 }
 
+CLI::Validator schema_check(const config::FieldInfo& field) {
+  const bool integer = field.kind == config::FieldKind::Integer;
+  const config::Bounds b = field.bounds;
+  const std::string range = field.allowed.empty() ? "" : " " + field.allowed;
+  const std::string expected = field.allowed.empty() && !integer ? "a finite number" : (integer ? "an integer" : "a number") + range;
+  const std::string desc = (integer ? "INTEGER" : "NUMBER") + range;
+  if (!integer) return number_check([b](double v) { return b.contains(v); }, expected, desc);
+  return CLI::Validator(
+      [b, expected](std::string& s) -> std::string {
+        const auto v = as_integer(s);
+        if (v && b.contains(static_cast<double>(*v))) return "";
+        return "found '" + s + "', expected " + expected;
+      },
+      desc);
+}
+
 CLI::Validator one_of(std::vector<std::string> names) {
   std::string list;
   for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;

@@ -19,6 +19,7 @@
 #include "vsing/io/memory_budget.h"
 #include "vsing/runtime/output_lock.h"  // check_memory(), human_bytes() for the commands
 #include "vsing/config/scenario.h"
+#include "vsing/config/schema.h"
 
 namespace vsing::app {
 
@@ -87,6 +88,16 @@ CLI::Validator fraction();                           ///< 0 < x <= 1
 CLI::Validator integer_at_least(long long lo);      ///< an integer >= lo
 CLI::Validator integer_in(long long lo, long long hi);  ///< an integer in [lo, hi]
 CLI::Validator one_of(std::vector<std::string> names);  ///< one of these words
+/// An options field's bounds as its schema declares them (config::fields_of), in the schema's words: "found '3',
+/// expected an integer in [4, 2000]" (an integer field), "found '-1', expected a number > 0".
+CLI::Validator schema_check(const config::FieldInfo& field);
+/// schema_check of T's field at the dotted `path` (vsing::Error when T has none: a programming error).
+template <class T>
+CLI::Validator schema_check(const std::string& path) {
+  const auto f = config::find_field<T>(path);
+  if (!f) throw Error("no option '" + path + "' in the schema");
+  return schema_check(*f);
+}
 
 /// A default for --help: the shortest text that reads back as `v` ("1e-3", "0.5").
 std::string default_text(double v);

@@ -66,9 +66,10 @@ py::object from_samples(const py::object& centres_obj, const py::object& fields_
 }  // namespace
 
 void bind_reconstruct(py::module_& m) {
-  m.def("reconstruct_from_points", &from_points, py::arg("points"), py::arg("seed") = 1u);
+  const rec::ReconstructOptions defaults;  // the schema's defaults (options.h), not spelled again here
+  m.def("reconstruct_from_points", &from_points, py::arg("points"), py::arg("seed") = defaults.seed);
   m.def("reconstruct_from_samples", &from_samples, py::arg("centres"), py::arg("fields"), py::arg("points") = py::none(),
-        py::arg("seed") = 1u, py::arg("field") = "");
+        py::arg("seed") = defaults.seed, py::arg("field") = defaults.field);
 }
 
 }  // namespace vsing::py
