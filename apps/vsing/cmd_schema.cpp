@@ -9,6 +9,7 @@
 #include "vsing/io/input_file.h"
 #include "vsing/map/map_spec.h"
 #include "vsing/reconstruct/options.h"
+#include "vsing/temporal/options.h"
 
 namespace vsing::app {
 namespace {
@@ -25,6 +26,8 @@ std::vector<config::SchemaTable> schema_tables() {
   t.push_back({"sweep.maps", "sweep.maps[]", map_keys});
   t.push_back({"sweep.maps.orientation", "sweep.maps[].orientation", fields_of<map::OrientationPolicy>()});
   t.push_back({"reconstruct", "reconstruct", fields_of<reconstruct::ReconstructSection>()});
+  t.push_back({"temporal", "temporal", fields_of<temporal::TemporalSection>()});
+  t.push_back({"temporal.trajectories", "temporal.trajectories[]", fields_of<temporal::NamedTrajectory>()});
   return t;
 }
 

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "command.h"
+#include "vsing/config/schema_json.h"
 #include "vsing/core/noise_range.h"
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/pose_csv.h"
@@ -19,13 +20,14 @@ namespace {
 using namespace vsing::temporal;
 
 struct TemporalCliOptions {
-  std::string trajectory, points, scenario, out, prior = "random_walk";
+  // The defaults --help shows are TemporalOptions' (its schema's), not spelled again here.
+  std::string trajectory, points, scenario, out, prior = to_string(TemporalOptions{}.prior.kind);
   // Options given on the command line (they override the scenario's temporal section).
   bool has_prior = false, has_q = false, has_q_rot = false, has_sigma = false, has_window = false, has_mc = false,
        has_seed = false;
-  double q = 1e-4, q_rot = -1, sigma = -1, dt = 1.0, exclusion = -1;
-  int window = 10, monte_carlo = 0;
-  std::uint64_t seed = 1;
+  double q = TemporalOptions{}.prior.q_trans, q_rot = -1, sigma = -1, dt = 1.0, exclusion = -1;
+  int window = TemporalOptions{}.window, monte_carlo = TemporalOptions{}.monte_carlo;
+  std::uint64_t seed = TemporalOptions{}.seed;
   bool no_figures = false;
   int threads = 0;
   nlohmann::json options;  ///< as given and defaulted (saved in the manifest)
@@ -105,9 +107,10 @@ void run_temporal(const TemporalCliOptions& o) {
   const double excl = o.exclusion > 0 ? o.exclusion : 0.1 * ctx.cylinder->radius;
   Manifest manifest("temporal");
   manifest.json()["options"] = o.options;
-  manifest.json()["resolved"] = {{"trajectory", o.trajectory}, {"prior", to_string(opt.prior.kind)}, {"process_noise", opt.prior.q_trans},
-                                 {"process_noise_rot", opt.prior.q_rot}, {"sigma", sigma}, {"window", opt.window},
-                                 {"monte_carlo", opt.monte_carlo}, {"seed", opt.seed}};
+  nlohmann::json resolved = config::to_json(opt);  // prior, process_noise(_rot), window, monte_carlo, seed
+  resolved["trajectory"] = o.trajectory;
+  resolved["sigma"] = sigma;
+  manifest.json()["resolved"] = resolved;
   const std::filesystem::path dir(o.out);
   const auto s = analyze_to_dir(traj, ctx, opt, sigma, excl, dir, !o.no_figures, &manifest, "");
   manifest.write(dir / "manifest.json");
@@ -116,7 +119,7 @@ void run_temporal(const TemporalCliOptions& o) {
 }
 
 struct GenOptions {
-  std::string points, scenario, out, kind = "line";
+  std::string points, scenario, out, kind = TrajectorySpec::kind_name(TrajectorySpec{}.kind);
   TrajectorySpec spec;
 };
 
@@ -127,9 +130,7 @@ void run_generate(const GenOptions& o) {
     throw InputError(o.points.empty() ? sc.file.string() : o.points, 0, "points",
                      std::to_string(sc.points.size()) + " points, expected exactly three for a generated trajectory");
   TrajectorySpec spec = o.spec;
-  if (o.kind == "line") spec.kind = TrajectorySpec::Kind::Line;
-  else if (o.kind == "circle") spec.kind = TrajectorySpec::Kind::Circle;
-  else throw Error("unknown trajectory kind '" + o.kind + "': expected line or circle");
+  spec.kind = TrajectorySpec::parse_kind(o.kind);  // --kind's check admitted it
   validate_flags([&] { spec.check(); });  // the checks of the scenario's temporal.trajectories
   const Trajectory tr = generate_trajectory(spec, sc.cylinder(), sc.points[0], sc.centroid());
   const std::filesystem::path out(o.out);
@@ -146,15 +147,17 @@ CommandRegistrar reg(50, [](CLI::App& root) {
   sub->add_option("--trajectory", o->trajectory, "TUM (t tx ty tz qx qy qz qw) or pose CSV ([id,][t,]cx,cy,cz,qw,qx,qy,qz)")->required();
   sub->add_option("--points", o->points, "object points CSV (X,Y,Z), exactly three, instead of a scenario");
   reject_option(sub, "--scenario", "the scenario as the first argument (vsing temporal SCENARIO --trajectory FILE)", true);
-  sub->add_option("--prior", o->prior, "motion prior")->check(one_of({"random_walk", "constant_velocity"}));
-  sub->add_option("--process-noise", o->q, "process-noise density q (translation; random walk m²/s, constant velocity m²/s³)")->check(positive_number());
-  sub->add_option("--process-noise-rot", o->q_rot, "rotation process-noise density")->check(positive_number())->default_str("= --process-noise");
+  sub->add_option("--prior", o->prior, "motion prior")->check(one_of(config::find_field<TemporalOptions>("prior")->choices));
+  sub->add_option("--process-noise", o->q, "process-noise density q (translation; random walk m²/s, constant velocity m²/s³)")
+      ->check(schema_check<TemporalOptions>("process_noise"));
+  sub->add_option("--process-noise-rot", o->q_rot, "rotation process-noise density")
+      ->check(schema_check<TemporalOptions>("process_noise_rot"))->default_str("= --process-noise");
   sub->add_option("--sigma", o->sigma, "image noise σ in normalized units")->check(number_in(kMinNoiseSigma, kMaxNoiseSigma))->default_str("the scenario's");
   sub->add_option("--window", o->window, "steps of the finite-memory causal tracker")->check(integer_in(1, 1000000));
   sub->add_option("--dt", o->dt, "time step of a pose CSV without a t column")->check(positive_number());
   sub->add_option("--monte-carlo", o->monte_carlo, "Gauss-Newton smoother runs for the empirical check (0: none)")
-      ->check(integer_in(0, std::numeric_limits<int>::max()));
-  sub->add_option("--seed", o->seed, "Monte Carlo seed (run i uses seed + i)")->check(integer_at_least(0));
+      ->check(schema_check<TemporalOptions>("monte_carlo"));
+  sub->add_option("--seed", o->seed, "Monte Carlo seed (run i uses seed + i)")->check(schema_check<TemporalOptions>("seed"));
   sub->add_option("--exclusion", o->exclusion, "|signed distance| below which a step counts as near the cylinder")
       ->check(positive_number())->default_str("0.1 r");
   add_no_figures_flag(sub, o->no_figures, "skip the PNG");
@@ -176,16 +179,16 @@ CommandRegistrar reg(50, [](CLI::App& root) {
   auto* gen = root.add_subcommand("temporal-trajectory", "generate a TUM trajectory: a line crossing the singularity "
                                                          "cylinder twice, or a circle around it");
   gen->add_option("scenario", g->scenario, "scenario YAML (default: the bundled one)");
-  gen->add_option("--kind", g->kind, "line or circle")->check(one_of({"line", "circle"}));
+  gen->add_option("--kind", g->kind, "line or circle")->check(one_of(config::find_field<TrajectorySpec>("kind")->choices));
   gen->add_option("--points", g->points, "object points CSV (X,Y,Z), instead of a scenario");
   reject_option(gen, "--scenario", "the scenario as the first argument (vsing temporal-trajectory SCENARIO -o FILE)", true);
-  gen->add_option("--n", g->spec.n, "poses")->check(integer_in(2, 10000000));
-  gen->add_option("--duration", g->spec.duration, "seconds")->check(positive_number());
-  gen->add_option("--height", g->spec.height, "height above the points' plane along the cylinder axis")->check(finite_number());
-  gen->add_option("--offset", g->spec.offset, "line: distance from the axis in radii (|offset| < 1 crosses twice)")->check(finite_number());
-  gen->add_option("--half-length", g->spec.half_length, "line: half length in radii")->check(positive_number());
-  gen->add_option("--radius", g->spec.radius, "circle: radius in radii (> 1 stays outside)")->check(positive_number());
-  gen->add_option("--turns", g->spec.turns, "circle: turns")->check(positive_number());
+  gen->add_option("--n", g->spec.n, "poses")->check(schema_check<TrajectorySpec>("n"));
+  gen->add_option("--duration", g->spec.duration, "seconds")->check(schema_check<TrajectorySpec>("duration"));
+  gen->add_option("--height", g->spec.height, "height above the points' plane along the cylinder axis")->check(schema_check<TrajectorySpec>("height"));
+  gen->add_option("--offset", g->spec.offset, "line: distance from the axis in radii (|offset| < 1 crosses twice)")->check(schema_check<TrajectorySpec>("offset"));
+  gen->add_option("--half-length", g->spec.half_length, "line: half length in radii")->check(schema_check<TrajectorySpec>("half_length"));
+  gen->add_option("--radius", g->spec.radius, "circle: radius in radii (> 1 stays outside)")->check(schema_check<TrajectorySpec>("radius"));
+  gen->add_option("--turns", g->spec.turns, "circle: turns")->check(schema_check<TrajectorySpec>("turns"));
   gen->add_option("-o,--output", g->out, "output TUM FILE (a file, not a directory)")->required();
   gen->callback([g] { run_generate(*g); });
 });

@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "common.h"
+#include "vsing/config/schema_json.h"
 #include "vsing/core/noise_range.h"
 #include "vsing/core/format_number.h"
 #include "vsing/io/input_error.h"
@@ -199,9 +200,10 @@ py::dict run_temporal(const py::object& t_obj, const py::object& poses_obj, cons
   out["columns"] = d;
   out["crossings"] = crossings;
   out["summary"] = from_json(temporal::to_json(temporal_summary(r, opt, sigma, excl)));
-  out["options"] = from_json({{"prior", to_string(opt.prior.kind)}, {"process_noise", opt.prior.q_trans},
-                              {"process_noise_rot", opt.prior.q_rot}, {"sigma", sigma}, {"window", opt.window},
-                              {"monte_carlo", opt.monte_carlo}, {"seed", opt.seed}, {"exclusion", excl}});
+  nlohmann::json resolved = config::to_json(opt);  // prior, process_noise(_rot), window, monte_carlo, seed
+  resolved["sigma"] = sigma;
+  resolved["exclusion"] = excl;
+  out["options"] = from_json(resolved);
   return out;
 }
 

@@ -20,3 +20,7 @@ add_test(NAME Docs.ReferencesNameCodeThatExists
 add_test(NAME Docs.ReferenceCheckFailsOnStaleReferences
   COMMAND ${VSING_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_references.py ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/stale_refs)
 set_tests_properties(Docs.ReferenceCheckFailsOnStaleReferences PROPERTIES WILL_FAIL TRUE)
+# docs/scenario.md's key tables are what `vsing schema --docs` writes from the options' schemas (a stale or
+# missing block fails, naming it).
+add_test(NAME Docs.ScenarioKeyTablesMatchTheSchemas
+  COMMAND $<TARGET_FILE:vsing> schema --check ${PROJECT_SOURCE_DIR}/docs/scenario.md)

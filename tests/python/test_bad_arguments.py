@@ -646,10 +646,10 @@ def build():
     for name, lo in (("window", 0), ("monte_carlo", -1)):
         bad(f"temporal-{name}-str", lambda name=name: tp(**{name: "3"}), "ValueError", f"{name}: expected an integer")
         bad(f"temporal-{name}-float", lambda name=name: tp(**{name: 2.5}), "ValueError", f"{name}: expected an integer")
-        bad(f"temporal-{name}-low", lambda name=name, lo=lo: tp(**{name: lo}), "ValueError", f"{name}: expected an integer >=")
+        bad(f"temporal-{name}-low", lambda name=name, lo=lo: tp(**{name: lo}), "ValueError", f"{name}: expected an integer in [")
         bad(f"temporal-{name}-2**63", lambda name=name: tp(**{name: 2 ** 63}), "ValueError", f"{name}: expected an integer")
         bad(f"temporal-{name}-2**31", lambda name=name: tp(**{name: 2 ** 31}), "ValueError", f"{name}: expected an integer <= 2147483647")
-        bad(f"temporal-{name}--2**63", lambda name=name: tp(**{name: -2 ** 63}), "ValueError", f"{name}: expected an integer >=")
+        bad(f"temporal-{name}--2**63", lambda name=name: tp(**{name: -2 ** 63}), "ValueError", f"{name}: expected an integer in [")
     ok("temporal-window-huge", lambda: tp(window=10 ** 6))
     bad("temporal-seed-neg", lambda: tp(seed=-1), "ValueError", "seed: expected an integer >= 0")
     bad("temporal-seed-2**64", lambda: tp(seed=2 ** 64), "ValueError", "seed: expected an integer >= 0")

@@ -239,9 +239,9 @@ def test_temporal_of_a_trajectory_and_bad_arguments(monkeypatch):
         vsing.temporal(42, POINTS)
     with pytest.raises(ValueError, match=r"trajectory: no generated trajectory named 'loop' \(the section has: crossing, around\)"):
         vsing.temporal("loop", POINTS)
-    with pytest.raises(ValueError, match=r"window: expected an integer >= 1"):
+    with pytest.raises(ValueError, match=r"window: expected an integer in \[1, 2147483647\], found 0"):
         vsing.temporal((t, poses), POINTS, window=0)
-    with pytest.raises(ValueError, match=r"window: expected an integer >= 1$"):
+    with pytest.raises(ValueError, match=r"window: expected an integer in \[1, 2147483647\], found -5$"):
         vsing.temporal((t, poses), POINTS, window=-5)
     with pytest.raises(ValueError, match=r"window: expected an integer <= 2147483647"):
         vsing.temporal((t, poses), POINTS, window=2**40)

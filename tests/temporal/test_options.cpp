@@ -8,6 +8,7 @@
 #include <functional>
 #include <limits>
 
+#include "vsing/config/schema.h"
 #include "vsing/config/yaml_section.h"
 
 using namespace vsing;
@@ -90,20 +91,20 @@ TEST(TemporalOptions, SectionErrorsNameFileLineAndField) {
   EXPECT_EQ(parse_error("  process_noise: 0\n"), "s.yaml:3: 'temporal.process_noise': expected a number > 0, found 0");
   EXPECT_EQ(parse_error("  process_noise_rot: -1\n"),
             "s.yaml:3: 'temporal.process_noise_rot': expected a number > 0, found -1");
-  EXPECT_EQ(parse_error("  sigma: 0\n"), "s.yaml:3: 'temporal.sigma': expected a number > 0, found 0");
-  EXPECT_EQ(parse_error("  prior: random_walk\n  window: 0\n"), "s.yaml:4: 'temporal.window': expected an integer >= 1");
-  EXPECT_EQ(parse_error("  window: 3000000000\n"), "s.yaml:3: 'temporal.window': expected an integer <= 2147483647");
-  EXPECT_EQ(parse_error("  monte_carlo: -2\n"), "s.yaml:3: 'temporal.monte_carlo': expected an integer >= 0");
-  EXPECT_EQ(parse_error("  seed: -1\n"), "s.yaml:3: 'temporal.seed': expected an integer >= 0");
+  EXPECT_EQ(parse_error("  sigma: 0\n"), "s.yaml:3: 'temporal.sigma': expected a number in [1e-20, 1e+20], found 0");
+  EXPECT_EQ(parse_error("  prior: random_walk\n  window: 0\n"), "s.yaml:4: 'temporal.window': expected an integer in [1, 2147483647], found 0");
+  EXPECT_EQ(parse_error("  window: 3000000000\n"), "s.yaml:3: 'temporal.window': expected an integer in [1, 2147483647], found 3000000000");
+  EXPECT_EQ(parse_error("  monte_carlo: -2\n"), "s.yaml:3: 'temporal.monte_carlo': expected an integer in [0, 2147483647], found -2");
+  EXPECT_EQ(parse_error("  seed: -1\n"), "s.yaml:3: 'temporal.seed': expected an integer >= 0, found -1");
   EXPECT_EQ(parse_error("  windw: 3\n"),
-            "s.yaml:3: 'temporal.windw': unknown field (allowed here: prior, process_noise, process_noise_rot, sigma, "
-            "window, monte_carlo, seed, trajectories)");
+            "s.yaml:3: 'temporal.windw': unknown field (allowed here: prior, process_noise, process_noise_rot, window, "
+            "monte_carlo, seed, sigma, trajectories)");
   const std::string head = "  trajectories:\n    - {name: a}\n";  // item [1] on line 5
   EXPECT_EQ(parse_error(head + "    - {kind: spiral}\n"),
             "s.yaml:5: 'temporal.trajectories[1].kind': expected line or circle, found 'spiral'");
-  EXPECT_EQ(parse_error(head + "    - {n: 1}\n"), "s.yaml:5: 'temporal.trajectories[1].n': expected an integer >= 2");
+  EXPECT_EQ(parse_error(head + "    - {n: 1}\n"), "s.yaml:5: 'temporal.trajectories[1].n': expected an integer in [2, 10000000], found 1");
   EXPECT_EQ(parse_error(head + "    - {n: 2000000000}\n"),
-            "s.yaml:5: 'temporal.trajectories[1].n': expected an integer <= 10000000, found 2000000000");
+            "s.yaml:5: 'temporal.trajectories[1].n': expected an integer in [2, 10000000], found 2000000000");
   EXPECT_EQ(parse_error(head + "    - {duration: -4}\n"),
             "s.yaml:5: 'temporal.trajectories[1].duration': expected a number > 0, found -4");
   EXPECT_EQ(parse_error(head + "    - {turns: 0}\n"),
@@ -124,7 +125,7 @@ TEST(TemporalOptions, ValidateNamesTheOption) {
   EXPECT_EQ(error_of([&] { o.check(); }), "<input>: 'process_noise_rot': expected a number > 0, found inf");
   o = TemporalOptions{};
   o.window = 0;
-  EXPECT_EQ(error_of([&] { o.check(); }), "<input>: 'window': expected an integer >= 1");
+  EXPECT_EQ(error_of([&] { o.check(); }), "<input>: 'window': expected an integer in [1, 2147483647], found 0");
   TrajectorySpec sp;
   EXPECT_EQ(error_of([&] { sp.check(); }), "no error");
   sp.half_length = 0;
@@ -137,11 +138,48 @@ TEST(TemporalOptions, ValidateNamesTheOption) {
   ts.trajectories = TemporalSection::default_trajectories();
   EXPECT_EQ(error_of([&] { ts.check(); }), "no error");
   ts.trajectories[1].spec.n = 1;
-  EXPECT_EQ(error_of([&] { ts.check(); }), "<input>: 'trajectories[1].n': expected an integer >= 2");
+  EXPECT_EQ(error_of([&] { ts.check(); }), "<input>: 'trajectories[1].n': expected an integer in [2, 10000000], found 1");
   ts.trajectories[1] = ts.trajectories[0];
   EXPECT_EQ(error_of([&] { ts.check(); }),
             "<input>: 'trajectories[1].name': 'crossing' names two trajectories, expected unique names");
   ts.trajectories.clear();
   ts.sigma = -1.0;
-  EXPECT_EQ(error_of([&] { ts.check(); }), "<input>: 'sigma': expected a number in [1e-20, 1e20] (normalized units; beyond, S = 1/sigma^2 and F overflow or vanish), found -1");
+  EXPECT_EQ(error_of([&] { ts.check(); }), "<input>: 'sigma': expected a number in [1e-20, 1e+20], found -1");
+}
+
+// The section's schema against docs/scenario.md's hand-written table before it was generated (the
+// independent reference): prior random_walk or constant_velocity (random_walk), process_noise > 0 (1e-4),
+// process_noise_rot (process_noise's value), window >= 1 (10), monte_carlo >= 0 (0), seed >= 0 (1), sigma
+// (none: the scenario's noise) within the noise range [1e-20, 1e20].
+TEST(TemporalOptions, SchemaDefaultsAndBoundsAreTheDocumentedOnes) {
+  const auto f = config::fields_of<TemporalSection>();
+  std::vector<std::string> keys, defaults;
+  for (const auto& x : f) keys.push_back(x.path), defaults.push_back(x.default_text);
+  EXPECT_EQ(keys, (std::vector<std::string>{"prior", "process_noise", "process_noise_rot", "window", "monte_carlo", "seed", "sigma",
+                                            "trajectories"}));
+  EXPECT_EQ(defaults, (std::vector<std::string>{"random_walk", "1e-04", "1e-04", "10", "0", "1", "none", ""}));
+  EXPECT_EQ(f[0].choices, (std::vector<std::string>{"random_walk", "constant_velocity"}));
+  EXPECT_EQ(f[1].allowed, "> 0");
+  EXPECT_EQ(f[2].allowed, "> 0");
+  EXPECT_TRUE(f[3].bounds.contains(1));
+  EXPECT_FALSE(f[3].bounds.contains(0));
+  EXPECT_TRUE(f[4].bounds.contains(0));
+  EXPECT_FALSE(f[4].bounds.contains(-1));
+  EXPECT_EQ(f[5].allowed, ">= 0");
+  EXPECT_TRUE(f[6].optional);
+  EXPECT_TRUE(f[6].bounds.contains(1e-20) && f[6].bounds.contains(1e20));
+  EXPECT_FALSE(f[6].bounds.contains(0.99e-20) || f[6].bounds.contains(1.01e20));
+  EXPECT_EQ(f[7].kind, config::FieldKind::Custom);
+}
+
+// A trajectory's schema against the prose docs/scenario.md had before its table was generated: kind line
+// (or circle), n >= 2 poses (400), duration 4, height 0.5, offset 0.5, half_length 2, radius 1.5, turns 1;
+// duration, half_length, radius, turns > 0 (n at most 1e7, TrajectorySpec::check's limit).
+TEST(TemporalOptions, TrajectorySchemaDefaultsAndBoundsAreTheDocumentedOnes) {
+  const auto f = config::fields_of<NamedTrajectory>();
+  std::vector<std::string> keys, defaults, allowed;
+  for (const auto& x : f) keys.push_back(x.path), defaults.push_back(x.default_text), allowed.push_back(x.allowed);
+  EXPECT_EQ(keys, (std::vector<std::string>{"name", "kind", "n", "duration", "height", "offset", "half_length", "radius", "turns"}));
+  EXPECT_EQ(defaults, (std::vector<std::string>{"", "line", "400", "4", "0.5", "0.5", "2", "1.5", "1"}));
+  EXPECT_EQ(allowed, (std::vector<std::string>{"", "line, circle", "in [2, 10000000]", "> 0", "", "", "> 0", "> 0", "> 0"}));
 }

@@ -26,7 +26,9 @@ std::string Bounds::text() const {
 std::string bounds_message(const Bounds& b, double found, bool integer) {
   const std::string what = integer ? "an integer" : "a number";
   const std::string range = b.text();
-  return "expected " + (range.empty() ? "a finite number" : what + " " + range) + ", found " + format_number(found);
+  // An integer as written (3000000000, not 3e+09).
+  return "expected " + (range.empty() ? "a finite number" : what + " " + range) + ", found " +
+         (integer ? bound_text(found) : format_number(found));
 }
 
 namespace {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "vsing/config/schema.h"
 #include "vsing/core/pose.h"
 
 namespace vsing::temporal {
@@ -31,6 +32,17 @@ struct PriorOptions {
   MotionPrior kind = MotionPrior::RandomWalk;
   double q_trans = 1e-4;  ///< process-noise density of the translation
   double q_rot = 1e-4;    ///< process-noise density of the rotation
+
+  /// The keys of a scenario's `temporal` section that set the prior (flat, as the section writes them).
+  template <class Self, class V>
+  static void schema(Self& o, V& v) {
+    v.choice("prior", o.kind, config::choices<MotionPrior>({MotionPrior::RandomWalk, MotionPrior::ConstantVelocity}, &to_string, &parse_motion_prior),
+             "the motion prior between consecutive poses");
+    v.number("process_noise", o.q_trans, config::greater_than(0), "m²/s or m²/s³",
+             "process-noise density q of the translation (random walk m²/s, constant velocity m²/s³)");
+    v.number("process_noise_rot", o.q_rot, config::greater_than(0), "rad²/s or rad²/s³",
+             "q of the rotation (in a scenario: the value of `process_noise` when not given)");
+  }
   /// Block bandwidth of J: 1 (random walk) or 2 (constant velocity).
   int bandwidth() const { return kind == MotionPrior::RandomWalk ? 1 : 2; }
   /// Poses one factor couples: 2 or 3.

@@ -6,23 +6,14 @@
 #include <cmath>
 #include <set>
 
-#include "vsing/core/noise_range.h"
-#include "vsing/core/format_number.h"
+#include "vsing/config/schema_yaml.h"
 #include "vsing/io/input_error.h"
-#include "vsing/config/yaml_section.h"
 
 namespace vsing::temporal {
 
 namespace {
 
 [[noreturn]] void bad(const std::string& field, const std::string& message) { throw InputError("", 0, field, message); }
-
-// An integer key narrowed to int; the range that matters is check()'s.
-int int_key(const YamlSection& s, const std::string& key, int fallback) {
-  const long v = s.integer(key, fallback);
-  if (v > INT_MAX || v < INT_MIN) s.fail(key, "expected an integer <= " + std::to_string(INT_MAX));
-  return static_cast<int>(v);
-}
 
 // What is wrong with a trajectory's name ("" when nothing): it names an output directory.
 std::string name_problem(const std::string& n, std::set<std::string>& seen) {
@@ -35,15 +26,7 @@ std::string name_problem(const std::string& n, std::set<std::string>& seen) {
 
 }  // namespace
 
-void TemporalOptions::check() const {
-  // The same wording as YamlSection::positive, so YAML and flags are refused alike.
-  if (!(prior.q_trans > 0) || !std::isfinite(prior.q_trans))
-    bad("process_noise", "expected a number > 0, found " + format_number(prior.q_trans));
-  if (!(prior.q_rot > 0) || !std::isfinite(prior.q_rot))
-    bad("process_noise_rot", "expected a number > 0, found " + format_number(prior.q_rot));
-  if (window < 1) bad("window", "expected an integer >= 1");
-  if (monte_carlo < 0) bad("monte_carlo", "expected an integer >= 0");
-}
+void TemporalOptions::check() const { config::check_bounds(*this); }
 
 std::vector<NamedTrajectory> TemporalSection::default_trajectories() {
   TrajectorySpec around;
@@ -52,8 +35,7 @@ std::vector<NamedTrajectory> TemporalSection::default_trajectories() {
 }
 
 void TemporalSection::check() const {
-  options.check();
-  if (sigma && !noise_sigma_ok(*sigma)) bad("sigma", std::string(kNoiseSigmaExpected) + ", found " + format_number(*sigma));
+  config::check_bounds(*this);  // options and sigma
   std::set<std::string> names;
   for (std::size_t i = 0; i < trajectories.size(); ++i) {
     const std::string at = "trajectories[" + std::to_string(i) + "].";
@@ -68,46 +50,18 @@ void TemporalSection::check() const {
 }
 
 TemporalSection parse_temporal_section(const YamlSection& s) {
-  s.allow_only({"prior", "process_noise", "process_noise_rot", "sigma", "window", "monte_carlo", "seed", "trajectories"});
   TemporalSection ts;
   TemporalOptions& opt = ts.options;
-  try {
-    opt.prior.kind = parse_motion_prior(s.string("prior", to_string(opt.prior.kind)));
-  } catch (const InputError&) {
-    throw;
-  } catch (const Error& e) {
-    s.fail("prior", e.what());
-  }
-  // positive() refuses in check()'s words, at the key's line.
-  opt.prior.q_trans = s.positive("process_noise", opt.prior.q_trans);
-  opt.prior.q_rot = s.positive("process_noise_rot", opt.prior.q_trans);
-  if (s.has("sigma")) ts.sigma = s.positive("sigma", 1.0);
-  opt.window = int_key(s, "window", opt.window);
-  opt.monte_carlo = int_key(s, "monte_carlo", opt.monte_carlo);
-  const long seed = s.integer("seed", static_cast<long>(opt.seed));
-  if (seed < 0) s.fail("seed", "expected an integer >= 0");
-  opt.seed = static_cast<std::uint64_t>(seed);
-  s.check([&] { opt.check(); });
+  // The schema's keys, types and bounds at their lines (check_bounds' words: flags and arguments alike).
+  config::read_yaml(s, ts);
+  if (!s.has("process_noise_rot")) opt.prior.q_rot = opt.prior.q_trans;  // the rotation's default: the translation's
   if (auto list = s.optional_child("trajectories")) {
     std::set<std::string> names;
     for (const auto& t : list->items()) {
-      t.allow_only({"name", "kind", "n", "duration", "height", "offset", "half_length", "radius", "turns"});
       NamedTrajectory nt;
+      config::read_yaml(t, nt);  // the keys, kind, bounds (TrajectorySpec's schema)
       nt.name = t.string("name", "trajectory" + std::to_string(ts.trajectories.size() + 1));
       if (const std::string m = name_problem(nt.name, names); !m.empty()) t.fail("name", m);
-      TrajectorySpec& sp = nt.spec;
-      const std::string kind = t.string("kind", "line");
-      if (kind == "line") sp.kind = TrajectorySpec::Kind::Line;
-      else if (kind == "circle") sp.kind = TrajectorySpec::Kind::Circle;
-      else t.fail("kind", "expected line or circle, found '" + kind + "'");
-      sp.n = int_key(t, "n", sp.n);
-      sp.duration = t.positive("duration", sp.duration);
-      sp.height = t.number("height", sp.height);
-      sp.offset = t.number("offset", sp.offset);
-      sp.half_length = t.positive("half_length", sp.half_length);
-      sp.radius = t.positive("radius", sp.radius);
-      sp.turns = t.positive("turns", sp.turns);
-      t.check([&] { sp.check(); });
       ts.trajectories.push_back(nt);
     }
   }

@@ -2,11 +2,13 @@
 // Carlo, generated trajectories): plain structs, check() naming the bad field, and the section's one parser.
 #pragma once
 
+#include <climits>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "vsing/core/noise_range.h"
 #include "vsing/temporal/batch_information.h"
 #include "vsing/temporal/trajectory.h"
 
@@ -22,8 +24,17 @@ struct TemporalOptions {
   int monte_carlo = 0;      ///< smoother runs for the empirical check (0: none)
   std::uint64_t seed = 1;
 
-  /// Throws InputError("", 0, field, message) for the first bad option, `field` being its scenario key:
-  /// process_noise, process_noise_rot (finite, > 0), window (>= 1), monte_carlo (>= 0).
+  template <class Self, class V>
+  static void schema(Self& o, V& v) {
+    PriorOptions::schema(o.prior, v);
+    v.integer("window", o.window, config::in_range(1, INT_MAX), "steps", "steps of the finite-memory causal tracker");
+    v.integer("monte_carlo", o.monte_carlo, config::in_range(0, INT_MAX), "",
+              "Gauss–Newton smoother runs per trajectory, the empirical check (0: none)");
+    v.integer("seed", o.seed, config::at_least(0), "", "seed of the Monte Carlo runs (run i uses seed + i)");
+  }
+
+  /// Throws InputError("", 0, field, message) for the first option outside its schema's bounds, `field`
+  /// being its scenario key: process_noise, process_noise_rot (finite, > 0), window (>= 1), monte_carlo (>= 0).
   void check() const;
 };
 
@@ -31,6 +42,13 @@ struct TemporalOptions {
 struct NamedTrajectory {
   std::string name;
   TrajectorySpec spec;
+
+  template <class Self, class V>
+  static void schema(Self& o, V& v) {
+    v.custom("name", "text",
+             "letters, digits, `_`, `-`, `.`, unique: it names the output directory (default `trajectory1`, … by position)");
+    TrajectorySpec::schema(o.spec, v);
+  }
 };
 
 /// The `temporal` section: the analysis options, the image noise of this stage, the trajectories.
@@ -39,10 +57,19 @@ struct TemporalSection {
   std::optional<double> sigma;                ///< σ overriding the scenario's noise, normalized units
   std::vector<NamedTrajectory> trajectories;  ///< empty: the stage runs default_trajectories()
 
+  template <class Self, class V>
+  static void schema(Self& o, V& v) {
+    TemporalOptions::schema(o.options, v);
+    v.number("sigma", o.sigma, config::in_range(kMinNoiseSigma, kMaxNoiseSigma), "normalized",
+             "image noise of this stage, overriding the scenario's `noise` (default: the scenario's)");
+    v.custom("trajectories", "list of mappings",
+             "generated trajectories, below (default: `crossing`, a default line, and `around`, a default circle)");
+  }
+
   /// The stage's trajectories when the section lists none: "crossing" (a default line, crossing the
   /// cylinder twice) and "around" (a default circle outside it).
   static std::vector<NamedTrajectory> default_trajectories();
-  /// options.check(), sigma > 0, and every trajectory (field "trajectories[i].KEY"): a name of letters,
+  /// The schema's bounds (options, sigma), and every trajectory (field "trajectories[i].KEY"): a name of letters,
   /// digits, '_', '-', '.' (not "." or ".."), unique, and TrajectorySpec::check().
   void check() const;
 };

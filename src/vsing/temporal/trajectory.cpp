@@ -41,17 +41,14 @@ void write_tum(const std::filesystem::path& path, const Trajectory& traj) {
   write_pose_list(path, list, PoseFormat::Tum);
 }
 
-void TrajectorySpec::check() const {
-  auto bad = [](const std::string& field, const std::string& message) { throw InputError("", 0, field, message); };
-  // 1e7 poses (the servo's step limit) is a 1.4 GB trajectory before any analysis: more is a mistake.
-  if (n < 2 || n > 10000000) bad("n", n < 2 ? "expected an integer >= 2" : "expected an integer <= 10000000, found " + std::to_string(n));
-  // The same wording as YamlSection::positive, so YAML and flags are refused alike.
-  const std::pair<const char*, double> positive[] = {
-      {"duration", duration}, {"half_length", half_length}, {"radius", radius}, {"turns", turns}};
-  for (const auto& [field, v] : positive)
-    if (!(v > 0) || !std::isfinite(v)) bad(field, "expected a number > 0, found " + format_number(v));
-  if (!std::isfinite(height)) bad("height", "expected a finite number, found " + format_number(height));
-  if (!std::isfinite(offset)) bad("offset", "expected a finite number, found " + format_number(offset));
+void TrajectorySpec::check() const { config::check_bounds(*this); }
+
+std::string TrajectorySpec::kind_name(Kind k) { return k == Kind::Circle ? "circle" : "line"; }
+
+TrajectorySpec::Kind TrajectorySpec::parse_kind(const std::string& name) {
+  if (name == "line") return Kind::Line;
+  if (name == "circle") return Kind::Circle;
+  throw Error("expected line or circle, found '" + name + "'");
 }
 
 Trajectory generate_trajectory(const TrajectorySpec& s, const Cylinder& cyl, const Vec3& first_point,

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "vsing/config/schema.h"
 #include "vsing/core/cylinder.h"
 #include "vsing/core/pose.h"
 #include "vsing/io/pose_io.h"
@@ -48,8 +49,27 @@ struct TrajectorySpec {
   double radius = 1.5;       ///< circle: radius in radii
   double turns = 1.0;        ///< circle
 
-  /// Throws InputError("", 0, field, message) for the first bad value, `field` being its scenario key:
-  /// 2 <= n <= 1e7, duration, half_length, radius, turns finite and > 0, height and offset finite.
+  /// line or circle; vsing::Error "expected line or circle, found '…'" for anything else.
+  static std::string kind_name(Kind k);
+  static Kind parse_kind(const std::string& name);
+  /// The keys of a generated trajectory (a `temporal.trajectories[]` item, `vsing temporal-trajectory`).
+  template <class Self, class V>
+  static void schema(Self& o, V& v) {
+    v.choice("kind", o.kind, config::choices<Kind>({Kind::Line, Kind::Circle}, &kind_name, &parse_kind),
+             "line: crosses the cylinder twice when |offset| < 1 < half_length; circle: around the axis");
+    // 1e7 poses (the servo's step limit) is a 1.4 GB trajectory before any analysis: more is a mistake.
+    v.integer("n", o.n, config::in_range(2, 10000000), "poses", "poses of the trajectory");
+    v.number("duration", o.duration, config::greater_than(0), "s", "its duration");
+    v.number("height", o.height, config::any_number(), "m", "height above the points' plane, along the cylinder's axis");
+    v.number("offset", o.offset, config::any_number(), "radii", "line: distance of the line from the axis");
+    v.number("half_length", o.half_length, config::greater_than(0), "radii", "line: half its length");
+    v.number("radius", o.radius, config::greater_than(0), "radii", "circle: its radius");
+    v.number("turns", o.turns, config::greater_than(0), "", "circle: turns about the axis");
+  }
+
+  /// Throws InputError("", 0, field, message) for the first value outside its schema's bounds, `field` being
+  /// its scenario key: 2 <= n <= 1e7, duration, half_length, radius, turns finite and > 0, height and offset
+  /// finite.
   void check() const;
 };
 /// Throws InputError from spec.check(), or vsing::Error for a pose looking at its own centre.
