@@ -147,7 +147,10 @@ MapRun assemble(const nlohmann::json& pspec, const std::function<fs::path(std::u
   const nlohmann::json& mj = pspec.at("map");
   const std::string name = mj.at("name");
   const std::vector<std::string> fields = mj.at("fields");
-  const std::uint64_t n = pspec.at("samples"), m = pspec.at("chunks"), cs = mj.at("chunk_size");
+  // The spec's singular_threshold and chunk_size, read (and checked) as the scenario keys are.
+  MapSampling sampling;
+  config::from_json(mj, sampling);
+  const std::uint64_t n = pspec.at("samples"), m = pspec.at("chunks"), cs = sampling.chunk_size;
   const std::size_t nf = fields.size(), rec = 3 + nf;
   MapRun run;
   run.name = name, run.samples = n, run.chunks_total = m, run.chunks_present = m;
@@ -200,8 +203,6 @@ MapRun assemble(const nlohmann::json& pspec, const std::function<fs::path(std::u
   sm.samples = n;
   sm.valid = total.valid;
   sm.singular = total.singular;
-  MapSampling sampling;
-  config::from_json(mj, sampling);  // the spec's singular_threshold (checked as the scenario key is)
   sm.singular_threshold = sampling.singular_threshold;
   sm.planar = mj.at("grid").contains("u");
   if (std::isfinite(total.min_sigma)) sm.min_sigma_min = SigmaMinimum{total.min_sigma, total.min_index, total.min_pos};
