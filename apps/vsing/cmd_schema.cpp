@@ -7,7 +7,10 @@
 #include "vsing/config/schema.h"
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/input_file.h"
+#include "vsing/map/map_spec.h"
+#include "vsing/reconstruct/options.h"
 #include "vsing/servo/config.h"
+#include "vsing/temporal/options.h"
 #include "vsing/validate/campaign.h"
 
 namespace vsing::app {
@@ -16,12 +19,22 @@ namespace {
 // Every key table, in the order docs/scenario.md shows them. A new options struct adds its line here.
 std::vector<config::SchemaTable> schema_tables() {
   using config::fields_of;
-  return {
-      {"servo", "servo", fields_of<servo::ServoSection>()},
-      {"servo.experiment", "servo.experiments[]", fields_of<servo::Experiment>()},
-      {"controller", "controller", fields_of<servo::ControllerConfig>()},
-      {"validate", "validate", fields_of<validate::Campaign>()},
-  };
+  std::vector<config::SchemaTable> t;
+  // sweep: the section's own keys, a map's (its orientation in its own table), the orientation policies.
+  t.push_back({"sweep", "sweep", fields_of<map::SweepDefaults>()});
+  std::vector<config::FieldInfo> map_keys;
+  for (auto& f : fields_of<map::MapSpec>())
+    if (f.path.rfind("orientation.", 0) != 0) map_keys.push_back(f);
+  t.push_back({"sweep.maps", "sweep.maps[]", map_keys});
+  t.push_back({"sweep.maps.orientation", "sweep.maps[].orientation", fields_of<map::OrientationPolicy>()});
+  t.push_back({"reconstruct", "reconstruct", fields_of<reconstruct::ReconstructSection>()});
+  t.push_back({"temporal", "temporal", fields_of<temporal::TemporalSection>()});
+  t.push_back({"temporal.trajectories", "temporal.trajectories[]", fields_of<temporal::NamedTrajectory>()});
+  t.push_back({"servo", "servo", fields_of<servo::ServoSection>()});
+  t.push_back({"servo.experiment", "servo.experiments[]", fields_of<servo::Experiment>()});
+  t.push_back({"controller", "controller", fields_of<servo::ControllerConfig>()});
+  t.push_back({"validate", "validate", fields_of<validate::Campaign>()});
+  return t;
 }
 
 struct SchemaCli {
@@ -32,7 +45,7 @@ void run_schema(const SchemaCli& o) {
   const auto tables = schema_tables();
   if (!o.docs.empty() || !o.check.empty()) {
     const std::string file = o.docs.empty() ? o.check : o.docs;
-    if (o.docs.empty()) protect_input(file);  // --docs rewrites it: an input and the output at once
+    if (o.docs.empty()) protect_input(file);  // --docs rewrites its input in place (atomically)
     config::SchemaBlocks b;
     try {
       b = config::update_schema_blocks(read_input_file(file, std::uintmax_t(16) << 20), tables);

@@ -23,8 +23,8 @@ set_tests_properties(Docs.ReferenceCheckFailsOnStaleReferences PROPERTIES WILL_F
 # docs/scenario.md's key tables are the options' schemas (config/schema.h) as `vsing schema --docs` writes them;
 # the check fails on a document with a stale table, and names it.
 add_test(NAME Docs.ScenarioKeyTablesAreGeneratedFromTheSchemas
-  COMMAND vsing schema --check ${PROJECT_SOURCE_DIR}/docs/scenario.md)
+  COMMAND $<TARGET_FILE:vsing> schema --check ${PROJECT_SOURCE_DIR}/docs/scenario.md)
 add_test(NAME Docs.SchemaCheckFailsOnAStaleKeyTable
-  COMMAND vsing schema --check ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/stale_keys/scenario.md)
+  COMMAND $<TARGET_FILE:vsing> schema --check ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/stale_keys/scenario.md)
 set_tests_properties(Docs.SchemaCheckFailsOnAStaleKeyTable PROPERTIES
   PASS_REGULAR_EXPRESSION "key tables differ from the options' schemas: controller \\(stale\\)")
