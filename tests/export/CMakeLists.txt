@@ -1,1 +1,3 @@
-vsing_add_test(test_point_cloud SOURCES test_point_cloud.cpp LIBS vsing::export)
+foreach(t point_cloud cloud_stream)
+  vsing_add_test(test_${t} SOURCES test_${t}.cpp LIBS vsing::export)
+endforeach()

@@ -11,8 +11,8 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
-#include <sstream>
 
+#include "vsing/export/cloud_stream.h"
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/input_error.h"
 #include "vsing/io/input_file.h"
@@ -134,12 +134,6 @@ std::pair<std::uint64_t, std::uint64_t> shard_chunks(std::uint64_t m, int i, int
           m * static_cast<std::uint64_t>(i + 1) / static_cast<std::uint64_t>(n)};
 }
 
-void put_csv_float(std::string& line, float v) {
-  char buf[32];
-  const int k = std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(v));
-  line.append(buf, static_cast<std::size_t>(k));
-}
-
 // Streams the chunks (located by `chunk_path`) into the final outputs, then writes the summary last.
 MapRun assemble(const nlohmann::json& pspec, const std::function<fs::path(std::uint64_t)>& chunk_path,
                 const fs::path& out_dir, const SweepOptions& opts) {
@@ -151,17 +145,8 @@ MapRun assemble(const nlohmann::json& pspec, const std::function<fs::path(std::u
   MapRun run;
   run.name = name, run.samples = n, run.chunks_total = m, run.chunks_present = m;
   Stats total(nf);
-  std::optional<AtomicFile> pcd, ply, csv;
-  if (opts.pcd) pcd.emplace(out_dir / (name + ".pcd"), std::ios::out | std::ios::binary), pcd->stream() << pcd_header(n, fields);
-  if (opts.ply) ply.emplace(out_dir / (name + ".ply"), std::ios::out | std::ios::binary), ply->stream() << ply_header(n, fields);
-  if (opts.csv) {
-    csv.emplace(out_dir / (name + ".csv"), std::ios::out | std::ios::binary);
-    csv->stream() << "x,y,z";
-    for (const auto& f : fields) csv->stream() << ',' << f;
-    csv->stream() << '\n';
-  }
+  CloudStreamWriter cloud(out_dir / name, n, fields, CloudFormats{opts.pcd, opts.ply, opts.csv});
   std::vector<float> buf;
-  std::string line;
   ChunkLayout layout;
   layout.fields = fields;
   for (std::uint64_t c = 0; c < m; ++c) {
@@ -176,24 +161,9 @@ MapRun assemble(const nlohmann::json& pspec, const std::function<fs::path(std::u
     total.merge(check_chunk(raw_bytes, read_json(stats), layout, bin.string(), stats.string()));
     buf.resize(static_cast<std::size_t>(count * rec));
     std::memcpy(buf.data(), raw_bytes.data(), static_cast<std::size_t>(bytes));
-    const char* raw = reinterpret_cast<const char*>(buf.data());
-    if (pcd) pcd->stream().write(raw, static_cast<std::streamsize>(bytes));
-    if (ply) ply->stream().write(raw, static_cast<std::streamsize>(bytes));
-    if (csv) {
-      for (std::uint64_t i = 0; i < count; ++i) {
-        line.clear();
-        for (std::size_t k = 0; k < rec; ++k) {
-          if (k) line += ',';
-          put_csv_float(line, buf[static_cast<std::size_t>(i * rec + k)]);
-        }
-        line += '\n';
-        csv->stream().write(line.data(), static_cast<std::streamsize>(line.size()));
-      }
-    }
+    cloud.write(buf.data(), count);
   }
-  if (pcd) pcd->commit(), run.outputs.push_back({name + ".pcd", "pcd"});
-  if (ply) ply->commit(), run.outputs.push_back({name + ".ply", "ply"});
-  if (csv) csv->commit(), run.outputs.push_back({name + ".csv", "csv"});
+  for (const auto& ext : cloud.commit()) run.outputs.push_back({name + "." + ext, ext});
   MapSummary& sm = run.summary;
   sm.map = name;
   sm.samples = n;
@@ -222,29 +192,6 @@ void check_map_outputs(const std::string& name, const fs::path& out_dir) {
   // refuses the run with nothing removed or written.
   for (const auto& f : stale_outputs(out_dir, name)) check_output_file(f);
   check_output_subdir(out_dir / (name + ".parts"));
-}
-
-std::string pcd_header(std::uint64_t n, const std::vector<std::string>& fields) {
-  std::ostringstream o;
-  o << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z";
-  for (const auto& f : fields) o << ' ' << f;
-  o << "\nSIZE 4 4 4";
-  for (std::size_t i = 0; i < fields.size(); ++i) o << " 4";
-  o << "\nTYPE F F F";
-  for (std::size_t i = 0; i < fields.size(); ++i) o << " F";
-  o << "\nCOUNT 1 1 1";
-  for (std::size_t i = 0; i < fields.size(); ++i) o << " 1";
-  o << "\nWIDTH " << n << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << n << "\nDATA binary\n";
-  return o.str();
-}
-
-std::string ply_header(std::uint64_t n, const std::vector<std::string>& fields) {
-  std::ostringstream o;
-  o << "ply\nformat binary_little_endian 1.0\ncomment written by vsing\nelement vertex " << n << "\n"
-    << "property float x\nproperty float y\nproperty float z\n";
-  for (const auto& f : fields) o << "property float scalar_" << f << "\n";
-  o << "end_header\n";
-  return o.str();
 }
 
 MapSize map_size(const MapSpec& spec, const SweepOptions& opts) {

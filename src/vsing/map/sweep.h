@@ -1,7 +1,7 @@
 // The sweep engine: a map's samples in fixed-size chunks, evaluated in parallel (oneTBB), each chunk
 // persisted as its own file so that an interrupted sweep resumes and shards (--shard i/N) merge; the final
-// PCD / PLY / CSV are assembled by streaming the chunks in order, so memory stays bounded and the bytes do
-// not depend on the thread count. The summary's and the scene's JSON: sweep_json.h.
+// PCD / PLY / CSV are assembled by streaming the chunks in order (export/cloud_stream.h), so memory stays
+// bounded and the bytes do not depend on the thread count. The summary's and the scene's JSON: sweep_json.h.
 #pragma once
 
 #include <filesystem>
@@ -89,10 +89,5 @@ std::vector<std::string> maps_with_parts(const std::filesystem::path& dir);
 /// vsing::Error when the shards disagree on the sweep or a chunk is missing (naming it).
 MapRun merge_map(const std::string& name, const std::vector<std::filesystem::path>& shard_dirs,
                  const std::filesystem::path& out_dir, const SweepOptions& opts);
-
-/// Writes a binary PCD v0.7 header (the one PCL's PCDWriter writes) for n points with fields x y z + names.
-std::string pcd_header(std::uint64_t n, const std::vector<std::string>& fields);
-/// The header write_ply writes (binary little endian, `property float scalar_<name>`).
-std::string ply_header(std::uint64_t n, const std::vector<std::string>& fields);
 
 }  // namespace vsing::map
