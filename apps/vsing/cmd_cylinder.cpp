@@ -122,7 +122,7 @@ CylinderReport reconstruct_into(const std::optional<Points3>& pts, const std::st
                                           : rec::reconstruct_from_cloud(rec::read_sample_cloud(file), file.string(), pts, o);
   const rec::Reconstruction& r = *report.reconstruction;
   make_dir();  // only once there is something to write: bad input leaves no directory
-  for (const auto& f : rec::write_reconstruction(r, dir)) manifest.add_output(prefix + f.path, f.kind, f.description);
+  for (const auto& f : rec::write_reconstruction(r, dir)) manifest.add_output(f, prefix);
   if (plots)
     run_analysis_script("reconstruct_plots.py", {dir.string()}, [&manifest, prefix] {
       manifest.add_output(prefix + "cylinder_top.png", "png", "top view: samples, fitted circle, analytic circumcircle");

@@ -218,8 +218,8 @@ void run_validate(const ValidateOptions& o) {
   manifest.json()["scenario"] = {{"name", sc.name}, {"file", std::filesystem::absolute(file).string()}};
   manifest.json()["options"] = o.options;
   const CampaignRun cr = run_and_write(c, out, eo, !o.no_pose_check);
-  for (const auto& f : cr.outputs.files) manifest.add_output(f.relative_path, f.kind, f.description);
-  if (!o.no_figures) figures(out, [&manifest](const OutputFile& f) { manifest.add_output(f.relative_path, f.kind, f.description); });
+  for (const auto& f : cr.outputs.files) manifest.add_output(f);
+  if (!o.no_figures) figures(out, [&manifest](const OutputFile& f) { manifest.add_output(f); });
   write_json_atomic(out / "validate_summary.json", to_json(cr.outputs.summary));
   manifest.add_output("validate_summary.json", "json", "validate: key numbers");
   manifest.set_timing("validate", cr.seconds);
@@ -260,8 +260,8 @@ RunStageRegistrar stage(60, "validate", [](RunContext& rc) {
     eo.threads = rc.threads;
     eo.state_dir = dir;
     const CampaignRun cr = run_and_write(c, dir, eo, true);
-    for (const auto& f : cr.outputs.files) rc.manifest.add_output("validate/" + f.relative_path, f.kind, f.description);
-    if (rc.figures) figures(dir, [&m = rc.manifest](const OutputFile& f) { m.add_output("validate/" + f.relative_path, f.kind, f.description); });
+    for (const auto& f : cr.outputs.files) rc.manifest.add_output(f, "validate/");
+    if (rc.figures) figures(dir, [&m = rc.manifest](const OutputFile& f) { m.add_output(f, "validate/"); });
     rc.summary["validate"] = to_json(cr.outputs.summary);
     rc.log << "  validate: " << c.runs() << " runs (" << c.count << " starts x " << c.controllers.size()
            << " controllers) in " << cr.seconds << " s\n";

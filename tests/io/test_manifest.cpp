@@ -22,6 +22,25 @@ TEST(Manifest, RecordsOutputsTimingsAndVersions) {
   EXPECT_EQ(j["versions"]["eigen"], "3.4.0");
 }
 
+// One OutputFile type for writers and manifests: what a writer returns is recorded (with a stage's prefix)
+// and read back by manifest_outputs as the same three strings.
+TEST(Manifest, OutputFilesRoundTripWithTheirPrefix) {
+  test::TempDir d;
+  Manifest m("run");
+  const OutputFile written{"samples.pcd", "pcd", "singular samples"};
+  m.add_output(written);
+  m.add_output(written, "cylinder/");
+  m.write(d / "manifest.json");
+  const std::vector<OutputFile> back = manifest_outputs(read_manifest(d / "manifest.json"), "manifest.json");
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].path, "samples.pcd");
+  EXPECT_EQ(back[1].path, "cylinder/samples.pcd");
+  for (const OutputFile& f : back) {
+    EXPECT_EQ(f.kind, "pcd");
+    EXPECT_EQ(f.description, "singular samples");
+  }
+}
+
 // read_manifest / manifest_outputs: a JSON object whose "outputs" is a list of {path, kind, description}
 // with relative paths inside the directory; anything else is an InputError naming the file and the field.
 TEST(Manifest, ReadsOnlyManifestsOfTheExpectedShape) {

@@ -19,6 +19,9 @@ ALLOWLIST = {
     # Type aliases and the error base classes, no behaviour of their own; BehindCameraError's text and
     # fields are checked in tests/core/test_projection.cpp where it is thrown.
     "core/types.h": "aliases and error classes: checked where they are used (test_projection.cpp)",
+    # A plain struct of three strings: written and read back by the manifest (test_manifest.cpp's
+    # OutputFilesRoundTripWithTheirPrefix) and returned by the writers (test_reconstruct.cpp, test_outputs.cpp).
+    "io/output_file.h": "plain struct: checked where it is recorded and read (tests/io/test_manifest.cpp)",
     # Pure interfaces of the servo (no code of their own): every task and constraint implementing them is run
     # through the finite-difference tester of tests/support/check_servo_rows.h.
     "servo/constraint.h": "interface: exercised by tests/servo/test_{velocity_bounds,fov_constraint,"

@@ -44,7 +44,7 @@ TEST(ValidateOutputs, FilesOfASmallCampaignAndItsSummary) {
                                              "trajectories.pcd", "trajectories.ply"};
   ASSERT_EQ(out.files.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
-    EXPECT_EQ(out.files[i].relative_path, expected[i]);
+    EXPECT_EQ(out.files[i].path, expected[i]);
     EXPECT_TRUE(std::filesystem::is_regular_file(dir / expected[i])) << expected[i];
     EXPECT_FALSE(out.files[i].description.empty());
   }
@@ -94,8 +94,8 @@ TEST(ValidateOutputs, PoseCheckFilesFollowWhenItIsOn) {
   test::TempDir dir;
   const CampaignOutputs out = write_campaign_outputs(c, r, {}, dir.path, 1);
   ASSERT_EQ(out.files.size(), 8u);
-  EXPECT_EQ(out.files[6].relative_path, "pose_check.csv");
-  EXPECT_EQ(out.files[7].relative_path, "pose_check.json");
+  EXPECT_EQ(out.files[6].path, "pose_check.csv");
+  EXPECT_EQ(out.files[7].path, "pose_check.json");
   EXPECT_TRUE(std::filesystem::is_regular_file(dir / "pose_check.csv"));
   EXPECT_TRUE(std::filesystem::is_regular_file(dir / "pose_check.json"));
   EXPECT_TRUE(out.summary.pose_check.has_value());

@@ -45,6 +45,10 @@ void Manifest::add_output(const std::string& relative_path, const std::string& k
   j_["outputs"].push_back({{"path", relative_path}, {"kind", kind}, {"description", description}});
 }
 
+void Manifest::add_output(const OutputFile& f, const std::string& prefix) {
+  add_output(prefix + f.path, f.kind, f.description);
+}
+
 void Manifest::set_timing(const std::string& stage, double seconds) { j_["timings_s"][stage] = seconds; }
 
 void write_json_atomic(const std::filesystem::path& file, const nlohmann::json& j) {
@@ -53,9 +57,9 @@ void write_json_atomic(const std::filesystem::path& file, const nlohmann::json& 
 
 void Manifest::write(const std::filesystem::path& file) const { write_json_atomic(file, j_); }
 
-std::vector<ManifestEntry> manifest_outputs(const nlohmann::json& m, const std::string& file) {
+std::vector<OutputFile> manifest_outputs(const nlohmann::json& m, const std::string& file) {
   if (!m.is_object()) throw InputError(file, 0, "", std::string("the manifest is a JSON ") + m.type_name() + ", expected an object");
-  std::vector<ManifestEntry> v;
+  std::vector<OutputFile> v;
   if (!m.contains("outputs")) return v;
   const nlohmann::json& o = m["outputs"];
   if (!o.is_array()) throw InputError(file, 0, "outputs", std::string("found a ") + o.type_name() + ", expected a list of {path, kind, description}");
@@ -63,7 +67,7 @@ std::vector<ManifestEntry> manifest_outputs(const nlohmann::json& m, const std::
     const std::string at = "outputs[" + std::to_string(i) + "]";
     const nlohmann::json& e = o[i];
     if (!e.is_object()) throw InputError(file, 0, at, std::string("found a ") + e.type_name() + ", expected {path, kind, description}");
-    ManifestEntry me;
+    OutputFile me;
     for (const auto& [key, dst] : {std::pair<const char*, std::string*>{"path", &me.path}, {"kind", &me.kind}, {"description", &me.description}}) {
       if (!e.contains(key)) {
         if (std::string(key) == "path") throw InputError(file, 0, at + ".path", "missing, expected the output's path");
@@ -93,7 +97,7 @@ int retire_previous_outputs(const std::filesystem::path& dir, const std::string&
   const std::filesystem::path file = dir / "manifest.json";
   struct stat st {};
   if (::lstat(file.c_str(), &st) != 0) return 0;
-  std::vector<ManifestEntry> old;
+  std::vector<OutputFile> old;
   if (S_ISREG(st.st_mode)) {
     try {
       const nlohmann::json m = read_manifest(file);

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "vsing/io/output_file.h"
+
 namespace vsing {
 
 class Manifest {
@@ -14,6 +16,8 @@ class Manifest {
   explicit Manifest(const std::string& command);
   /// Records an output file (path relative to the run directory), its kind (csv, pcd, ply, png, json, ...).
   void add_output(const std::string& relative_path, const std::string& kind, const std::string& description);
+  /// Records `f` with its path under `prefix` ("validate/" for a stage's outputs in a run's manifest).
+  void add_output(const OutputFile& f, const std::string& prefix = "");
   void set_timing(const std::string& stage, double seconds);
   nlohmann::json& json() { return j_; }
   const nlohmann::json& json() const { return j_; }
@@ -28,10 +32,7 @@ class Manifest {
 /// and the field ("outputs", "outputs[3].path") unless the manifest is a JSON object whose "outputs" (when
 /// present) is a list of objects with a string "path" (relative, inside the directory) and string "kind" /
 /// "description" when given.
-struct ManifestEntry {
-  std::string path, kind, description;
-};
-std::vector<ManifestEntry> manifest_outputs(const nlohmann::json& manifest, const std::string& file);
+std::vector<OutputFile> manifest_outputs(const nlohmann::json& manifest, const std::string& file);
 
 /// Reads and checks a manifest (read_input_file: a regular file of at most 64 MB; JSON; manifest_outputs()).
 /// Throws InputError naming the file and what is wrong.

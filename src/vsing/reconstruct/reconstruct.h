@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "vsing/export/point_cloud.h"
+#include "vsing/io/output_file.h"
 #include "vsing/reconstruct/compare.h"
 #include "vsing/reconstruct/cylinder_fit.h"
 #include "vsing/reconstruct/options.h"
@@ -60,9 +61,6 @@ PointCloud read_sample_cloud(const std::filesystem::path& file);
 /// a file is returned as it is. InputError naming the directory when none fits.
 std::filesystem::path find_map_samples(const std::filesystem::path& dir_or_file, const std::string& field = "");
 
-struct OutputFile {
-  std::string path, kind, description;
-};
 /// Writes report.json (reconstruct_json.h), samples.{pcd,ply,csv} (fields nx, ny, nz, dist_fitted, dist_analytic) and, when a
 /// cylinder was found, cylinder_mesh.{ply,off}. Returns what was written (relative to dir).
 std::vector<OutputFile> write_reconstruction(const Reconstruction& r, const std::filesystem::path& dir);

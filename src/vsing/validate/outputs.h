@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "vsing/io/output_file.h"
 #include "vsing/validate/aggregate.h"
 #include "vsing/validate/bisect_frontier.h"
 #include "vsing/validate/grid.h"
@@ -15,10 +16,6 @@
 #include "vsing/validate/pose_check.h"
 
 namespace vsing::validate {
-
-struct OutputFile {
-  std::string relative_path, kind, description;
-};
 
 /// The key numbers of a campaign (validate_summary.json; the `validate` entry of a run's summary.json).
 struct CampaignSummary {
