@@ -35,7 +35,10 @@ struct StartRegion {
   std::vector<Pose> poses;
 };
 
-struct OrientationPolicy {
+/// How a start's camera is turned: looking at `target`, then by a seeded random rotation of std. dev.
+/// `jitter_rad` about each camera axis; one orientation per start (not map::OrientationPolicy, which sets a
+/// map's K orientations per centre: look-at, fixed or a cone).
+struct StartOrientation {
   Vec3 target = Vec3::Zero();   ///< look-at target (world)
   double jitter_rad = 0.0;      ///< std. dev. of a random rotation about each camera axis (seeded)
 };
@@ -61,7 +64,7 @@ struct PoseCheckSpec {
 struct Campaign {
   std::string file;      ///< the scenario file (for messages)
   StartRegion region;
-  OrientationPolicy orientation;
+  StartOrientation orientation;
   long count = 0;        ///< starts per controller
   std::uint64_t seed = 1;
   servo::SimConfig sim;  ///< points, S, camera, desired pose, dt, duration, threshold (controller unset)
