@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "vsing/config/scenario.h"
 #include "vsing/servo/simulate.h"
 
 using namespace vsing;
@@ -33,6 +34,10 @@ SimConfig ring_config(int n) {
 }
 }  // namespace
 
+// The servo's bound is the task rows' (32 rows of L, two per point: 16 points), below the scene's bound.
+static_assert(kMaxServoPoints == kMaxTaskRows / 2 && kMaxServoPoints == 16);
+static_assert(static_cast<std::size_t>(kMaxServoPoints) < vsing::kMaxScenePoints);
+
 TEST(Controller, AnyNumberOfPointsWithFovAndBoundsRunsOrIsRefused) {
   const Pose start = look_at(Vec3(-0.05, 0.03, 0.55), Vec3::Zero());
   for (int n : {3, 14, 16}) {
@@ -47,6 +52,8 @@ TEST(Controller, AnyNumberOfPointsWithFovAndBoundsRunsOrIsRefused) {
     EXPECT_EQ(ctl.constraint_rows(scene), 12 + 4 * n);  // 12 bounds + 4 image borders per point
     EXPECT_EQ(ctl.task_rows(scene), 2 * n + 6);        // visual 2n + regularization 6
   }
+  // One point beyond the bound (17) is refused as 40 are.
+  EXPECT_THROW(simulate(ring_config(kMaxServoPoints + 1), start), Error);
   const SimConfig sim = ring_config(40);
   try {
     simulate(sim, start);

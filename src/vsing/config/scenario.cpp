@@ -161,9 +161,9 @@ void validate_points(const Points3& points, const std::string& file, int line, c
     throw InputError(file, line, where, std::to_string(points.size()) + " object point" + (points.size() == 1 ? "" : "s") +
                                             ", expected at least 3 (with n points L has 2n rows: rank <= " +
                                             std::to_string(2 * points.size()) + " < 6 at every pose)");
-  if (points.size() > kMaxPoints)
+  if (points.size() > kMaxScenePoints)
     throw InputError(file, line, where, std::to_string(points.size()) + " object points, expected at most " +
-                                            std::to_string(kMaxPoints) + " (L has two rows per point)");
+                                            std::to_string(kMaxScenePoints) + " (L has two rows per point)");
   for (std::size_t i = 0; i < points.size(); ++i)
     for (int k = 0; k < 3; ++k)
       if (!(std::abs(points[i][k]) <= kMaxCoordinate)) {

@@ -72,8 +72,9 @@ Scenario scenario_from_points(const Points3& points, const std::string& name, do
 /// The largest coordinate magnitude vsing accepts (points, grid extents, heights): beyond it products of
 /// lengths (areas, 1/Z², det L) leave double's range and the answers would be overflow, not geometry.
 inline constexpr double kMaxCoordinate = 1e12;
-/// The most object points a scene may have (L is 2n × 6; checks over pairs of points are O(n²)).
-inline constexpr std::size_t kMaxPoints = 1000;
+/// The most object points a scene may have (L is 2n × 6; checks over pairs of points are O(n²)). The servo
+/// takes fewer (servo::kMaxServoPoints, servo/task.h: its tasks have a fixed number of rows).
+inline constexpr std::size_t kMaxScenePoints = 1000;
 /// The smallest extent of a scene of two or more points (their largest pairwise distance).
 inline constexpr double kMinSceneExtent = 1e-12;
 

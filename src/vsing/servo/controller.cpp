@@ -27,8 +27,8 @@ std::string to_string(ControllerKind k) {
 
 void check_point_count(int n) {
   if (n < 3) throw Error("points: the servo needs at least three object points, found " + std::to_string(n));
-  if (n > kMaxPoints)
-    throw Error("points: the servo takes at most " + std::to_string(kMaxPoints) + " object points (the visual task's " +
+  if (n > kMaxServoPoints)
+    throw Error("points: the servo takes at most " + std::to_string(kMaxServoPoints) + " object points (the visual task's " +
                 std::to_string(kMaxTaskRows) + " rows of L), found " + std::to_string(n));
 }
 

@@ -76,7 +76,7 @@ class Controller {
   /// One control step at w_T_c with the measured features f (image points, depth estimates).
   /// `scratch_L` receives L at f. No heap allocation once scratch_L has held L and the first step has sized
   /// the stack (a weighted controller on up to 16 points); λ_min is warm-started from the previous step.
-  /// Throws vsing::Error when the scene has more points than the tasks' fixed capacity (kMaxPoints).
+  /// Throws vsing::Error when the scene has more points than the tasks' fixed capacity (kMaxServoPoints).
   ControlStep step(const ServoScene& scene, const Pose& w_T_c, const Features& f, MatX6& scratch_L);
   /// The stack's tasks, in configuration order (visual, active vision, position, regularization).
   const std::vector<TaskEntry>& tasks() const { return tasks_; }

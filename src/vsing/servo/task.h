@@ -13,10 +13,13 @@
 
 namespace vsing::servo {
 
-/// Rows of one task (at most kMaxTaskRows: visual servoing on up to kMaxPoints points); fixed capacity, no
-/// heap. A scene with more points is refused up front (SimConfig::check, Controller::step).
+/// Rows of one task (at most kMaxTaskRows: visual servoing on up to kMaxServoPoints points); fixed capacity,
+/// no heap. A scene with more points is refused up front (SimConfig::check, Controller::step).
 inline constexpr int kMaxTaskRows = 32;
-inline constexpr int kMaxPoints = kMaxTaskRows / 2;
+/// The most object points the servo takes: two rows of L per point in one task. A scene may hold more
+/// (vsing::kMaxScenePoints, config/scenario.h, bounds every scene; maps and reconstructions take those);
+/// the servo refuses a scene beyond this one.
+inline constexpr int kMaxServoPoints = kMaxTaskRows / 2;
 using TaskMat = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxTaskRows, 6>;
 using TaskVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxTaskRows, 1>;
 
