@@ -91,7 +91,7 @@ TEST(MapSpec, ScalesNamesAndAngleSpansAreChecked) {
 
 // A spec built in code (a library or Python user) gets the parser's checks from check(), naming the
 // member by its scenario key; every parsed spec passes it.
-TEST(MapSpec, ValidateNamesTheBadMember) {
+TEST(MapSpec, CheckNamesTheBadMember) {
   const auto field_of = [](const MapSpec& m) -> std::string {
     try {
       m.check();
@@ -128,6 +128,37 @@ TEST(MapSpec, ValidateNamesTheBadMember) {
   EXPECT_EQ(field_of(m), "orientation.half_angle_deg");
   m = parsed[0], m.orientation.kind = OrientationKind::Fixed, m.orientation.w_R_c = 2 * Mat3::Identity();
   EXPECT_EQ(field_of(m), "orientation.quaternion");
+}
+
+// A look-at map's target is read by the scenario's one look-target parser (parse_look_target, as `look_at`
+// of eval poses and campaigns): the same spellings and the same messages. Expected values: the centroid of
+// kTablePoints is their mean, (-0.02/3, 0.02/3, 0); the circumcentre is singularity_cylinder's centre.
+TEST(MapSpec, TheTargetIsTheScenariosLookTarget) {
+  const auto target_of = [](const std::string& t) {
+    return maps_of(map_scenario("  maps:\n    - {name: h, type: horizontal, height: 0.5, extent: [-0.3, 0.3, -0.3, 0.3], "
+                                "orientation: {policy: look_at, target: " + t + "}}\n"))[0].orientation.target;
+  };
+  EXPECT_TRUE(target_of("centroid").isApprox(Vec3(-0.02 / 3, 0.02 / 3, 0), 1e-15));
+  const Scenario sc = map_scenario("  maps: []\n");
+  EXPECT_TRUE(target_of("circumcentre").isApprox(singularity_cylinder(sc.points).center, 1e-15));
+  EXPECT_TRUE(target_of("circumcenter").isApprox(singularity_cylinder(sc.points).center, 1e-15));
+  EXPECT_TRUE(target_of("[0.1, 0.2, 0.3]").isApprox(Vec3(0.1, 0.2, 0.3), 1e-15));
+  const std::string bad = error_of("  maps:\n    - {name: h, type: horizontal, height: 0.5, extent: [-0.3, 0.3, -0.3, 0.3], "
+                                   "orientation: {policy: look_at, target: middle}}\n");
+  EXPECT_NE(bad.find("orientation.target"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("expected 'centroid', 'circumcentre' or a point [x, y, z], found 'middle'"), std::string::npos) << bad;
+  // Four points have no circumcentre: the parser's own message.
+  std::string four;
+  try {
+    const Scenario sc4 = parse_scenario(std::string("name: t\n") + test::kTablePoints + "  - [0.0, 0.0, 0.05]\n" +
+                                            "sweep:\n  maps:\n    - {name: h, type: horizontal, height: 0.5, extent: "
+                                            "[-0.3, 0.3, -0.3, 0.3], orientation: {policy: look_at, target: circumcentre}}\n",
+                                        "test.yaml");
+    maps_of(sc4);
+  } catch (const InputError& e) {
+    four = e.what();
+  }
+  EXPECT_NE(four.find("'circumcentre' needs exactly three points"), std::string::npos) << four;
 }
 
 }  // namespace

@@ -85,7 +85,7 @@ TEST(ReconstructOptions, SectionErrorsNameFileLineAndField) {
             "cgal, pcl, seed, plots)");
 }
 
-TEST(ReconstructOptions, ValidateNamesTheOption) {
+TEST(ReconstructOptions, CheckNamesTheOption) {
   auto bad = [](const std::function<void(ReconstructOptions&)>& change) {
     ReconstructOptions o;
     change(o);

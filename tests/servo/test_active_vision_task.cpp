@@ -98,7 +98,7 @@ TEST(AdaptiveWeight, FactorIsClampedPowerOfTheThresholdRatio) {
   EXPECT_THROW(parse_adaptive_quantity("kappa"), Error);
 }
 
-TEST(ActiveVisionOptions, ValidateNamesTheField) {
+TEST(ActiveVisionOptions, CheckNamesTheField) {
   ActiveVisionOptions o;
   o.enabled = true;
   o.adaptive.enabled = true;

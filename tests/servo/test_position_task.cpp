@@ -40,7 +40,7 @@ TEST(PositionTask, LeastSquaresVelocityMovesTheCentreTowardTheGoal) {
   EXPECT_NEAR((moved.w_c - w_T_c.w_c).norm() / 1e-3, (goal - w_T_c.w_c).norm(), 1e-6);
 }
 
-TEST(PositionOptions, ValidateNamesTheField) {
+TEST(PositionOptions, CheckNamesTheField) {
   PositionOptions o;
   o.weight = -3;
   try {

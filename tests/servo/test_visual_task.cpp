@@ -42,7 +42,7 @@ TEST(VisualTask, ModelsAndRate) {
   EXPECT_EQ(VisualTask().dim(scene), 6);
 }
 
-TEST(VisualOptions, ValidateNamesTheField) {
+TEST(VisualOptions, CheckNamesTheField) {
   VisualOptions o;
   EXPECT_NO_THROW(o.check());
   o.gain = -1;

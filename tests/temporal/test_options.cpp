@@ -117,7 +117,7 @@ TEST(TemporalOptions, SectionErrorsNameFileLineAndField) {
             "offset, half_length, radius, turns)");
 }
 
-TEST(TemporalOptions, ValidateNamesTheOption) {
+TEST(TemporalOptions, CheckNamesTheOption) {
   TemporalOptions o;
   EXPECT_EQ(error_of([&] { o.check(); }), "no error");
   o.prior.q_rot = std::numeric_limits<double>::infinity();

@@ -195,21 +195,6 @@ std::vector<std::string> select_fields(const std::vector<std::string>& requested
   return out;
 }
 
-Vec3 parse_target(const YamlSection& s, const std::string& key, const Scenario& sc) {
-  if (!s.has(key)) return sc.centroid();
-  const YamlSection t = s.child(key);
-  if (t.is_scalar()) {
-    const std::string v = t.as_string();
-    if (v == "centroid") return sc.centroid();
-    if (v == "circumcentre" || v == "circumcenter") {
-      if (sc.points.size() != 3) t.fail("'circumcentre' needs exactly three points");
-      return sc.cylinder().center;
-    }
-    t.fail("expected 'centroid', 'circumcentre' or a point [x, y, z], found '" + v + "'");
-  }
-  return t.as_vec3();
-}
-
 void cylinder_basis(const Scenario& sc, Vec3& axis, Vec3& e1, Vec3& e2) {
   const Cylinder cyl = sc.cylinder();
   axis = cyl.axis;
@@ -233,7 +218,7 @@ OrientationPolicy parse_orientation(const YamlSection& m, const Scenario& sc, bo
   if (p == "look_at" || p == "cone") {
     s.allow_only({"policy", "target", "roll_deg", "count", "half_angle_deg", "seed"});
     o.kind = p == "cone" ? OrientationKind::Cone : OrientationKind::LookAt;
-    o.target = parse_target(s, "target", sc);
+    o.target = parse_look_target(s, "target", sc);
     o.roll = s.number("roll_deg", 0.0) * kDeg;
     if (p == "cone") {
       const long k = s.integer("count", 8);
