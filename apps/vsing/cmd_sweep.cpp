@@ -13,7 +13,7 @@
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/pose_csv.h"
 #include "vsing/io/pose_io.h"
-#include "vsing/map/mpi_world.h"
+#include "vsing/runtime/mpi_world.h"
 
 namespace vsing::app {
 namespace {
@@ -177,11 +177,11 @@ void run_sweep(const SweepCli& o) {
   map::SweepOptions so = sweep_options(o.threads, o.shard, o.max_chunks, o.keep_parts, o.formats);
   const std::filesystem::path out(o.out);
   // Under MPI: rank r of K computes shard r/K into the shared directory, rank 0 assembles.
-  std::unique_ptr<map::MpiWorld> mpi;
+  std::unique_ptr<MpiWorld> mpi;
   if (use_mpi(o.mpi)) {
     if (!o.shard.empty()) throw InputError("command line", 0, "--shard", "under MPI the ranks are the shards, expected no --shard");
     if (o.max_chunks >= 0) throw InputError("command line", 0, "--max-chunks", "not supported under MPI, expected no --max-chunks");
-    mpi = std::make_unique<map::MpiWorld>();
+    mpi = std::make_unique<MpiWorld>();
     if (mpi->size() == 1) {
       mpi.reset();
     } else {

@@ -5,13 +5,15 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include "command.h"
 #include "vsing/io/atomic_file.h"
-#include "vsing/validate/mpi_shard.h"
+#include "vsing/runtime/mpi_world.h"
 #include "vsing/validate/outputs.h"
 #include "vsing/validate/outputs_json.h"
+#include "vsing/validate/campaign.h"
 
 namespace vsing::app {
 namespace {
@@ -169,12 +171,14 @@ void run_validate(const ValidateOptions& o) {
   EngineOptions eo;
   eo.threads = o.threads;
   eo.state_dir = out;
+  std::unique_ptr<MpiWorld> world;  // finalises MPI when the command returns
   if (mpi) {
-    if (!mpi_available()) throw InputError("command line", 0, "--mpi", "this vsing was built without MPI, expected a build configured with -DVSING_WITH_MPI=ON");
-    const MpiShard m = mpi_begin();
-    eo.shard = m.rank;
-    eo.shards = m.size;
-    eo.progress = m.rank == 0;
+    if (!MpiWorld::available()) throw InputError("command line", 0, "--mpi", "this vsing was built without MPI, expected a build configured with -DVSING_WITH_MPI=ON");
+    world = std::make_unique<MpiWorld>();
+    const MpiWorld& m = *world;
+    eo.shard = m.rank();
+    eo.shards = m.size();
+    eo.progress = m.rank() == 0;
     // Ranks run concurrently: blocks are disjoint, and the fingerprint file every rank may create has the
     // same content and is renamed into place atomically.
     try {
@@ -182,16 +186,13 @@ void run_validate(const ValidateOptions& o) {
       ProbeOptions po;
       po.threads = eo.threads;
       po.dir = eo.state_dir;
-      (void)explore(c, po, m.rank, m.size);  // this rank's frontier combinations (searches run on rank 0 after)
+      (void)explore(c, po, m.rank(), m.size());  // this rank's frontier combinations (searches run on rank 0 after)
     } catch (const std::exception& e) {
-      std::cerr << "vsing validate (rank " << m.rank << "): " << e.what() << "\n";
-      mpi_abort(1);
+      std::cerr << "vsing validate (rank " << m.rank() << "): " << e.what() << "\n";
+      m.abort(1);
     }
-    mpi_barrier();
-    if (m.rank != 0) {
-      mpi_end();
-      return;
-    }
+    m.barrier();
+    if (m.rank() != 0) return;
     eo.shards = 1;
     eo.shard = 0;
     eo.compute = false;  // rank 0 merges what every rank wrote
@@ -229,7 +230,6 @@ void run_validate(const ValidateOptions& o) {
             << " controllers), " << cr.engine.computed_blocks << " blocks computed, " << cr.engine.reused_blocks
             << " reused, " << cr.seconds << " s\n";
   log_summary(std::cout, "  ", cr.outputs.summary);
-  if (mpi) mpi_end();
 }
 
 CommandRegistrar reg(60, [](CLI::App& root) {

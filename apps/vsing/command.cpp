@@ -13,9 +13,7 @@
 #include "vsing/runtime/thread_count.h"
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/input_error.h"
-#ifdef VSING_HAVE_map
-#include "vsing/map/mpi_world.h"
-#endif
+#include "vsing/runtime/mpi_world.h"
 
 namespace vsing::app {
 
@@ -204,11 +202,7 @@ bool use_mpi(bool mpi_flag) {
       launched = true;
       if (std::string(v) != "PMIX_RANK") ranks = std::max(ranks, std::atoi(e));
     }
-#ifdef VSING_HAVE_map
-  const bool available = map::MpiWorld::available();
-#else
-  const bool available = false;
-#endif
+  const bool available = MpiWorld::available();
   if (available) return mpi_flag || launched;
   if (mpi_flag) throw InputError("command line", 0, "--mpi", "this vsing was built without MPI, expected a build configured with -DVSING_WITH_MPI=ON");
   if (launched && ranks != 1)

@@ -1,3 +1,6 @@
-foreach(t progress thread_count output_lock install_dir)
+foreach(t progress thread_count output_lock install_dir mpi_world)
   vsing_add_test(test_${t} SOURCES test_${t}.cpp LIBS vsing::runtime)
 endforeach()
+if(VSING_WITH_MPI)
+  target_compile_definitions(test_mpi_world PRIVATE VSING_TEST_WITH_MPI=1)
+endif()

@@ -1,8 +1,6 @@
-// Tests of vsing/validate/mpi_shard: whether this build has MPI, the one-process world (rank 0 of 1), the
+// Campaign shards as MPI ranks (runtime/mpi_world.h, whose own tests are tests/runtime/test_mpi_world.cpp): the
 // shard partition (shard i of N computes blocks b with b % N == i: every block exactly once), bad --shard and
 // --mpi combinations of `vsing validate`, and two ranks under mpirun giving the bytes of one process.
-#include "vsing/validate/mpi_shard.h"
-
 #include <gtest/gtest.h>
 
 #include "support/run_command.h"
@@ -17,25 +15,6 @@ using namespace vsing::validate;
 namespace {
 
 const char* const kScenario = kSmallCampaignYaml;
-
-TEST(MpiShard, AvailableFollowsTheBuild) {
-#ifdef VSING_TEST_WITH_MPI
-  EXPECT_TRUE(mpi_available());
-#else
-  EXPECT_FALSE(mpi_available());
-#endif
-}
-
-// Without a launcher MPI starts as a singleton (or not at all without MPI): rank 0 of 1; the barrier returns,
-// and a second mpi_end is a no-op. Only this case initialises MPI (ctest runs each case in its own process).
-TEST(MpiShard, OneProcessIsShardZeroOfOne) {
-  const MpiShard s = mpi_begin();
-  EXPECT_EQ(s.rank, 0);
-  EXPECT_EQ(s.size, 1);
-  mpi_barrier();
-  mpi_end();
-  mpi_end();
-}
 
 // 10 runs × 2 controllers in blocks of 4 tasks: 5 blocks. For N = 1..6 shards (6 > 5: one shard gets none),
 // shard i computes ceil((5 − i) / N) blocks, the shards together compute each block once (nothing is

@@ -1,18 +1,18 @@
-// MPI world (or its absence).
-#include "vsing/map/mpi_world.h"
+// The MPI world (or its absence): the only file that sees <mpi.h>.
+#include "vsing/runtime/mpi_world.h"
 
 #include <cstdlib>
 
 #include "vsing/core/types.h"
 
-#ifdef VSING_MAP_WITH_MPI
+#ifdef VSING_RUNTIME_WITH_MPI
 #include <mpi.h>
 #endif
 
-namespace vsing::map {
+namespace vsing {
 
 bool MpiWorld::available() {
-#ifdef VSING_MAP_WITH_MPI
+#ifdef VSING_RUNTIME_WITH_MPI
   return true;
 #else
   return false;
@@ -27,7 +27,7 @@ bool MpiWorld::launched() {
 }
 
 MpiWorld::MpiWorld() {
-#ifdef VSING_MAP_WITH_MPI
+#ifdef VSING_RUNTIME_WITH_MPI
   int init = 0;
   MPI_Initialized(&init);
   if (!init) MPI_Init(nullptr, nullptr);
@@ -39,7 +39,7 @@ MpiWorld::MpiWorld() {
 }
 
 MpiWorld::~MpiWorld() {
-#ifdef VSING_MAP_WITH_MPI
+#ifdef VSING_RUNTIME_WITH_MPI
   int fin = 0;
   MPI_Finalized(&fin);
   if (!fin) MPI_Finalize();
@@ -47,13 +47,20 @@ MpiWorld::~MpiWorld() {
 }
 
 void MpiWorld::barrier() const {
-#ifdef VSING_MAP_WITH_MPI
+#ifdef VSING_RUNTIME_WITH_MPI
   MPI_Barrier(MPI_COMM_WORLD);
 #endif
 }
 
+void MpiWorld::abort(int code) const {
+#ifdef VSING_RUNTIME_WITH_MPI
+  MPI_Abort(MPI_COMM_WORLD, code);
+#endif
+  std::exit(code);  // MPI_Abort does not return; without MPI no MpiWorld exists
+}
+
 bool MpiWorld::all(bool ok) const {
-#ifdef VSING_MAP_WITH_MPI
+#ifdef VSING_RUNTIME_WITH_MPI
   int in = ok ? 1 : 0, out = 0;
   MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
   return out == 1;
@@ -62,4 +69,4 @@ bool MpiWorld::all(bool ok) const {
 #endif
 }
 
-}  // namespace vsing::map
+}  // namespace vsing

@@ -1,17 +1,10 @@
-// Tests of vsing/map/mpi_world: whether this build has MPI, how a launcher is detected (environment only, so a
-// plain run never initialises MPI), the one-process world, bad --shard specs of `vsing sweep`, and two ranks
-// under mpirun giving the bytes of one process.
-#include "vsing/map/mpi_world.h"
-
+// Sweeps as MPI ranks (runtime/mpi_world.h): bad --shard specs of `vsing sweep`, and two ranks under mpirun
+// giving the bytes of one process.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <nlohmann/json.hpp>
 
 #include "support/run_command.h"
-#include "vsing/core/types.h"
-
-using vsing::map::MpiWorld;
 
 namespace {
 
@@ -23,46 +16,9 @@ using vsing::test::write_text;
 
 std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 
-const char* const kLauncherVars[] = {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"};
-
-TEST(MpiWorld, AvailableFollowsTheBuild) {
-#ifdef VSING_TEST_WITH_MPI
-  EXPECT_TRUE(MpiWorld::available());
-#else
-  EXPECT_FALSE(MpiWorld::available());
-#endif
-}
-
-// Each variable an MPI launcher sets (OpenMPI, MPICH/Hydra, PMIx) alone makes launched() true, with MPI built.
-TEST(MpiWorld, LaunchedOnlyUnderALauncherVariable) {
-  for (const char* v : kLauncherVars) unsetenv(v);
-  EXPECT_FALSE(MpiWorld::launched());
-  for (const char* v : kLauncherVars) {
-    setenv(v, "2", 1);
-    EXPECT_EQ(MpiWorld::launched(), MpiWorld::available()) << v;
-    unsetenv(v);
-  }
-  EXPECT_FALSE(MpiWorld::launched());
-}
-
-// Without a launcher, MPI starts as a singleton: rank 0 of 1, barrier returns, all() is the rank's own answer.
-// Only this case initialises MPI (it can be finalised once per process; ctest runs each case in its own).
-TEST(MpiWorld, OneProcessIsRankZeroOfOne) {
-  if (!MpiWorld::available()) {
-    EXPECT_THROW(MpiWorld{}, vsing::Error);
-    return;
-  }
-  MpiWorld w;
-  EXPECT_EQ(w.rank(), 0);
-  EXPECT_EQ(w.size(), 1);
-  w.barrier();
-  EXPECT_TRUE(w.all(true));
-  EXPECT_FALSE(w.all(false));
-}
-
 // A --shard spec is i/N with 0 <= i < N in decimal digits (sweep and validate share the parser); anything else is one line naming the option and the spec, exit 1,
 // and no output directory.
-TEST(MpiWorld, BadShardSpecsAreErrorsWithTheirText) {
+TEST(MapMpi, BadShardSpecsAreErrorsWithTheirText) {
   TempDir t;
   write_text(t / "P.csv", "X,Y,Z\n0.1,0,0\n-0.05,0.08,0\n-0.07,-0.06,0\n");
   const std::string base = "sweep --points " + q(t / "P.csv") + " --slice z=0.5 --extent=-0.3,0.3,-0.3,0.3 --resolution 5 --no-figures ";
@@ -77,7 +33,7 @@ TEST(MpiWorld, BadShardSpecsAreErrorsWithTheirText) {
 
 #ifdef VSING_TEST_MPIEXEC
 // mpirun -np 2 on localhost: each rank computes half of the chunks, rank 0 assembles; same bytes as one process.
-TEST(MpiWorld, TwoRanksEqualOneProcess) {
+TEST(MapMpi, TwoRanksEqualOneProcess) {
   TempDir t;
   write_text(t / "P.csv", "X,Y,Z\n0.1,0,0\n-0.05,0.08,0\n-0.07,-0.06,0\n");
   const std::string args = "sweep --points " + q(t / "P.csv") + " --box --extent=-0.2,0.2,-0.2,0.2,0.3,0.6 --resolution 12,10,6 "
