@@ -10,6 +10,7 @@
 #include "vsing/validate/engine.h"
 #include "vsing/validate/grid.h"
 #include "vsing/validate/pose_check.h"
+#include "vsing/validate/campaign.h"
 
 namespace vsing::py {
 namespace {

@@ -13,6 +13,7 @@
 #include "vsing/servo/controller.h"
 #include "vsing/servo/qp.h"
 #include "vsing/servo/simulate.h"
+#include "vsing/config/scenario.h"
 
 using namespace vsing;
 using namespace vsing::servo;

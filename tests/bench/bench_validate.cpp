@@ -10,6 +10,7 @@
 #include "vsing/validate/bisect_frontier.h"
 #include "vsing/validate/engine.h"
 #include "vsing/validate/search.h"
+#include "vsing/validate/campaign.h"
 
 using namespace vsing;
 using namespace vsing::validate;

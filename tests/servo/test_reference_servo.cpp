@@ -13,6 +13,7 @@
 #include "vsing/io/csv.h"
 #include "vsing/servo/config.h"
 #include "vsing/servo/simulate.h"
+#include "vsing/config/scenario.h"
 
 using namespace vsing;
 using namespace vsing::servo;

@@ -12,6 +12,7 @@
 #include "vsing/core/interaction.h"
 #include "vsing/core/metrics.h"
 #include "vsing/servo/config.h"
+#include "vsing/config/scenario.h"
 
 using namespace vsing;
 using namespace vsing::servo;

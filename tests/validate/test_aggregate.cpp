@@ -1,6 +1,7 @@
 // Tests of vsing/validate/aggregate: quantiles by hand, rates and bootstrap intervals against the normal
 // approximation, determinism of the seeded bootstrap.
 #include "vsing/validate/aggregate.h"
+#include "vsing/validate/campaign.h"
 
 #include <gtest/gtest.h>
 

@@ -10,7 +10,10 @@
 #include <nlohmann/json.hpp>
 
 #include "support/run_command.h"
+#include "vsing/validate/outputs.h"
 #include "vsing/validate/outputs_json.h"
+#include "vsing/config/scenario.h"
+#include "vsing/validate/campaign.h"
 
 using namespace vsing;
 using namespace vsing::validate;

@@ -1,6 +1,7 @@
 // Tests of vsing/validate/campaign: the validate section (defaults, every region kind, bad specs with
 // their field), deterministic counter-based starts, and the counter RNG's moments.
 #include "vsing/validate/campaign.h"
+#include "vsing/config/scenario.h"
 
 #include <gtest/gtest.h>
 

@@ -13,6 +13,8 @@
 #include "support/run_command.h"
 #include "vsing/core/cancel.h"
 #include "vsing/io/csv.h"
+#include "vsing/config/scenario.h"
+#include "vsing/validate/campaign.h"
 
 using namespace vsing;
 using namespace vsing::validate;

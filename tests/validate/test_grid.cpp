@@ -12,6 +12,8 @@
 #include "vsing/validate/engine.h"
 #include "vsing/validate/outputs.h"
 #include "vsing/validate/outputs_json.h"
+#include "vsing/config/scenario.h"
+#include "vsing/validate/campaign.h"
 
 using namespace vsing;
 using namespace vsing::validate;

@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "vsing/config/scenario.h"
+#include "vsing/validate/campaign.h"
+#include "vsing/validate/outputs.h"
 
 using namespace vsing;
 using namespace vsing::validate;

@@ -11,6 +11,8 @@
 #include "support/random_scene.h"
 #include "vsing/core/interaction.h"
 #include "vsing/core/projection.h"
+#include "vsing/config/scenario.h"
+#include "vsing/validate/campaign.h"
 
 using namespace vsing;
 using namespace vsing::validate;

@@ -2,6 +2,8 @@
 // here from the records), with Wilson intervals; a cached probe is reused with the same numbers; the
 // rates of hand-made records.
 #include "vsing/validate/probe.h"
+#include "vsing/config/scenario.h"
+#include "vsing/validate/campaign.h"
 
 #include <gtest/gtest.h>
 

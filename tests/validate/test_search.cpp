@@ -8,7 +8,10 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "vsing/validate/outputs.h"
 #include "vsing/validate/outputs_json.h"
+#include "vsing/config/scenario.h"
+#include "vsing/validate/campaign.h"
 
 using namespace vsing;
 using namespace vsing::validate;

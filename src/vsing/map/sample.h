@@ -3,10 +3,11 @@
 // det(L)·(Z1 Z2 Z3)³, `singular` and `valid`; min/max/mean over the orientations of a cone policy.
 #pragma once
 
+#include <optional>
 #include <vector>
 
+#include "vsing/core/camera.h"
 #include "vsing/core/evaluate.h"
-#include "vsing/config/scenario.h"
 #include "vsing/map/map_spec.h"
 
 namespace vsing::map {

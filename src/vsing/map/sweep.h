@@ -10,7 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "vsing/config/scenario.h"
+#include "vsing/core/camera.h"
+#include "vsing/core/evaluate.h"
 #include "vsing/map/map_spec.h"
 
 namespace vsing::map {

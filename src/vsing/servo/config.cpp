@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "vsing/core/format_number.h"
+#include "vsing/config/scenario.h"
 
 namespace vsing::servo {
 

@@ -5,8 +5,12 @@
 #include <string>
 #include <vector>
 
-#include "vsing/config/scenario.h"
 #include "vsing/servo/simulate.h"
+
+namespace vsing {
+class YamlSection;
+struct Scenario;
+}  // namespace vsing
 
 namespace vsing::servo {
 

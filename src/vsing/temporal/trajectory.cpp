@@ -7,6 +7,7 @@
 #include "vsing/core/format_number.h"
 #include "vsing/io/csv.h"
 #include "vsing/io/input_error.h"
+#include "vsing/config/yaml_section.h"
 
 namespace vsing::temporal {
 

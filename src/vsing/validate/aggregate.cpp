@@ -1,5 +1,6 @@
 // Aggregate statistics with a seeded bootstrap.
 #include "vsing/validate/aggregate.h"
+#include "vsing/validate/campaign.h"
 
 #include <algorithm>
 #include <cmath>

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "vsing/io/csv.h"
+#include "vsing/validate/campaign.h"
 
 namespace vsing::validate {
 

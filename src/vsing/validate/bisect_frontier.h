@@ -14,6 +14,8 @@
 
 namespace vsing::validate {
 
+struct FrontierSpec;  // grid.h
+
 struct BisectProbe {
   double value = 0;
   ProbeRates rates;

@@ -11,6 +11,7 @@
 #include "vsing/core/format_number.h"
 #include "vsing/servo/config.h"
 #include "vsing/servo/output_json.h"
+#include "vsing/config/scenario.h"
 
 namespace vsing::validate {
 

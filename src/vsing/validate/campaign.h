@@ -8,9 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "vsing/config/scenario.h"
+#include "vsing/core/cylinder.h"
+#include "vsing/core/pose.h"
 #include "vsing/servo/simulate.h"
 #include "vsing/validate/grid.h"
+
+namespace vsing {
+struct Scenario;
+}  // namespace vsing
 
 namespace vsing::validate {
 

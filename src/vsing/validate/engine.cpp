@@ -14,6 +14,7 @@
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/csv.h"
 #include "vsing/runtime/progress.h"
+#include "vsing/validate/campaign.h"
 
 namespace vsing::validate {
 

@@ -8,10 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "vsing/core/types.h"
 #include "vsing/export/point_cloud.h"
-#include "vsing/validate/campaign.h"
 
 namespace vsing::validate {
+
+struct Campaign;  // campaign.h
 
 /// Where a run ended.
 enum class Outcome { Desired, OtherSolution, NotConverged, BehindCamera };

@@ -15,6 +15,7 @@
 #include "vsing/servo/active_vision_task.h"
 #include "vsing/servo/visual_task.h"
 #include "vsing/validate/aggregate.h"
+#include "vsing/validate/campaign.h"
 
 namespace vsing::validate {
 

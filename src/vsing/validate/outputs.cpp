@@ -4,6 +4,7 @@
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/manifest.h"
 #include "vsing/validate/outputs_json.h"
+#include "vsing/validate/campaign.h"
 
 namespace vsing::validate {
 

@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "vsing/servo/output_json.h"
+#include "vsing/validate/campaign.h"
+#include "vsing/validate/outputs.h"
 
 namespace vsing::validate {
 

@@ -6,9 +6,17 @@
 #include <nlohmann/json_fwd.hpp>
 #include <vector>
 
-#include "vsing/validate/outputs.h"
-
 namespace vsing::validate {
+
+struct Campaign;
+struct ControllerStats;
+struct FrontierRow;
+struct FrontierSpec;
+struct BisectRow;
+struct SearchSpec;
+struct SearchResult;
+struct PoseCheckSummary;
+struct CampaignSummary;
 
 /// campaign.json: the resolved campaign (count, seed, runs, region, orientation, desired pose, cylinder,
 /// points, simulation settings, pose-check settings, controllers with their configs, grids, frontier spec).

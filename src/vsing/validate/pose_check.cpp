@@ -20,6 +20,7 @@
 #include "vsing/servo/simulate.h"
 #include "vsing/validate/aggregate.h"
 #include "vsing/validate/crb_ratio.h"
+#include "vsing/validate/campaign.h"
 
 namespace vsing::validate {
 

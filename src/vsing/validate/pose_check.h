@@ -9,10 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "vsing/validate/campaign.h"
+#include "vsing/core/pose.h"
 #include "vsing/validate/crb_ratio.h"
 
 namespace vsing::validate {
+
+struct Campaign;  // campaign.h
 
 /// J = ∂ xy(T · exp(ξ)) / ∂ξ at ξ = 0 (2n × 6): per point P_i [−I, [c_p]×] with the projection Jacobian
 /// P_i = [[1/Z, 0, −X/Z²], [0, 1/Z, −Y/Z²]]. Equal to the interaction matrix L (eq. 4). Throws

@@ -1,5 +1,6 @@
 // Probes: one controller on the campaign's starts, cached.
 #include "vsing/validate/probe.h"
+#include "vsing/validate/campaign.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "vsing/servo/controller.h"
 #include "vsing/validate/aggregate.h"
 #include "vsing/validate/engine.h"
 

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "vsing/io/csv.h"
+#include "vsing/validate/campaign.h"
 
 namespace vsing::validate {
 

@@ -14,6 +14,8 @@
 
 namespace vsing::validate {
 
+struct SearchSpec;  // grid.h
+
 struct SearchEval {
   int index = 0;               ///< 0-based, in order of evaluation
   std::string phase;           ///< "global" or "local"
