@@ -41,7 +41,7 @@ TEST(PositionTask, LeastSquaresVelocityMovesTheCentreTowardTheGoal) {
   EXPECT_NEAR((moved.w_c - w_T_c.w_c).norm() / 1e-3, (goal - w_T_c.w_c).norm(), 1e-6);
 }
 
-TEST(PositionOptions, ValidateNamesTheField) {
+TEST(PositionOptions, CheckNamesTheField) {
   PositionOptions o;
   o.enabled = true;  // the controller checks the tasks it has
   o.weight = -3;

@@ -43,7 +43,7 @@ TEST(VisualTask, ModelsAndRate) {
   EXPECT_EQ(VisualTask().dim(scene), 6);
 }
 
-TEST(VisualOptions, ValidateNamesTheField) {
+TEST(VisualOptions, CheckNamesTheField) {
   VisualOptions o;
   EXPECT_NO_THROW(test::controller_with(o).check());
   o.gain = -1;

@@ -5,6 +5,7 @@
 
 #include "vsing/config/schema_yaml.h"
 #include "vsing/core/format_number.h"
+#include "vsing/config/scenario.h"
 
 namespace vsing::servo {
 

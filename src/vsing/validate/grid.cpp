@@ -14,6 +14,7 @@
 #include "vsing/config/schema.h"
 #include "vsing/servo/controller.h"
 #include "vsing/validate/aggregate.h"
+#include "vsing/validate/campaign.h"
 
 namespace vsing::validate {
 

@@ -6,6 +6,8 @@
 
 #include "vsing/config/schema_json.h"
 #include "vsing/servo/output_json.h"
+#include "vsing/validate/campaign.h"
+#include "vsing/validate/outputs.h"
 
 namespace vsing::validate {
 
