@@ -13,6 +13,7 @@
 #include "vsing/core/format_number.h"
 #include "vsing/io/atomic_file.h"
 #include "vsing/servo/output_json.h"
+#include "vsing/servo/plan_check.h"
 
 namespace vsing::app {
 namespace {
@@ -26,24 +27,6 @@ struct ServoOptions {
   int threads = 0;
   nlohmann::json options;  ///< as given and defaulted (saved in the manifest)
 };
-
-// Every experiment (and variant) checked before anything is written: a bad dt, too few points or a start
-// behind the camera is refused up front, naming the experiment.
-void check_plan(const Scenario& sc, const ServoPlan& plan) {
-  for (const auto& ex : plan.experiments) {
-    try {
-      ex.sim.check();
-      (void)make_scene(ex.sim);
-      (void)observe(ex.w_T_start, sc.points);
-      if (ex.variants)
-        for (const auto& vc : active_vision_variants(ex.sim.controller)) vc.check();
-    } catch (const InputError&) {
-      throw;
-    } catch (const Error& e) {
-      throw InputError(sc.file.string(), 0, "servo.experiments." + ex.name, e.what());
-    }
-  }
-}
 
 nlohmann::json scene_json(const Scenario& sc, const Experiment& ex) {
   nlohmann::json j;
@@ -156,7 +139,7 @@ void run_servo(const ServoOptions& o) {
     for (const auto& ex : plan.experiments) found = found || ex.name == name;
     if (!found) throw InputError("command line", 0, "--only", "no experiment named '" + name + "' in " + file.string() + ", expected some of " + names);
   }
-  check_plan(sc, plan);
+  check_plan(plan, sc);  // every experiment (and variant) before anything is written (servo/plan_check.h)
   const std::filesystem::path out(o.out);
   const auto claim = claim_output_dir(out, "servo");
   clean_stale_temporaries(out);
@@ -205,7 +188,7 @@ RunStageRegistrar stage(40, "servo", [](RunContext& rc) {
   ensure_writable_subdir(out);
   ThreadLimit limit(rc.threads);
   rc.summary["servo"] = run_plan(rc.scenario, plan, out, o, rc.manifest, "servo/", rc.log);
-}, [](const Scenario& sc) { check_plan(sc, parse_servo_plan(sc)); });
+}, [](const Scenario& sc) { check_plan(parse_servo_plan(sc), sc); });
 
 }  // namespace
 }  // namespace vsing::app

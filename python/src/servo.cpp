@@ -6,6 +6,7 @@
 #include "vsing/servo/config.h"
 #include "vsing/core/format_number.h"
 #include "vsing/servo/output_json.h"
+#include "vsing/servo/plan_check.h"
 
 namespace vsing::py {
 namespace {
@@ -57,13 +58,7 @@ py::dict servo_experiment(const std::shared_ptr<Scenario>& sc, const py::object&
   std::string known;
   for (const auto& ex : plan.experiments) {
     if (ex.name == experiment) {
-      try {  // the checks of `vsing servo` before it runs (apps/vsing/cmd_servo.cpp), with its field
-        ex.sim.check();
-      } catch (const InputError&) {
-        throw;
-      } catch (const Error& e) {
-        throw InputError(sc->file.string(), 0, "servo.experiments." + ex.name, e.what());
-      }
+      check_experiment(ex, *sc);  // the checks of `vsing servo` before it runs: the same InputError
       py::dict d = trajectory_dict(run(ex.sim, ex.w_T_start, "start"), ex.sim);
       d["experiment"] = ex.name;
       return d;

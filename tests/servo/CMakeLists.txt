@@ -9,6 +9,7 @@ vsing_add_test(test_servo_tasks
   LIBS vsing::servo)
 vsing_add_test(test_servo_qp SOURCES test_qp.cpp LIBS vsing::servo NLopt::nlopt CGAL::CGAL)
 vsing_add_test(test_servo_simulate SOURCES test_simulate.cpp LIBS vsing::servo)
+vsing_add_test(test_servo_plan_check SOURCES test_plan_check.cpp LIBS vsing::servo)
 vsing_add_test(test_servo_cmd SOURCES test_cmd_servo.cpp LIBS vsing::servo nlohmann_json::nlohmann_json)
 add_dependencies(test_servo_cmd vsing)
 # Its own binary: it replaces the global operator new to count allocations.

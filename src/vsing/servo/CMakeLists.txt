@@ -5,6 +5,6 @@
 vsing_add_library(servo
   SOURCES options_check.cpp visual_task.cpp active_vision_task.cpp position_task.cpp regularization_task.cpp
           velocity_bounds.cpp fov_constraint.cpp lambda_min_constraint.cpp qp.cpp solver.cpp controller.cpp
-          measurement.cpp events.cpp summary.cpp simulate.cpp config.cpp output.cpp output_json.cpp
+          measurement.cpp events.cpp summary.cpp simulate.cpp config.cpp plan_check.cpp output.cpp output_json.cpp
   DEPS vsing::config vsing::export)
 install(TARGETS vsing_servo EXPORT vsingTargets)
