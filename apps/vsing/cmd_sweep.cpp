@@ -1,5 +1,6 @@
 // `vsing sweep`: singularity maps of a scenario's `sweep:` section, or one quick map from the command line;
 // and the sweep stage of `vsing run` (the default scenario's maps with their pictures).
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -14,14 +15,15 @@
 #include "vsing/io/pose_csv.h"
 #include "vsing/io/pose_io.h"
 #include "vsing/map/mpi_world.h"
+#include "vsing/map/quick_map.h"
 
 namespace vsing::app {
 namespace {
 
 struct SweepCli {
-  std::string scenario, points, out, name = "slice", slice, look_at, fixed, poses, map;
+  std::string scenario, points, out, name = "slice", slice, look_at, poses, map;
   bool vertical = false, box = false, cylindrical = false, fov = false;
-  std::vector<double> extent, r, theta, z, cone;
+  std::vector<double> extent, r, theta, z, cone, fixed;
   std::vector<long> resolution;
   std::vector<std::string> fields;
   double roll = 0, azimuth = 0, sigma = 1.0, singular_threshold = std::numeric_limits<double>::quiet_NaN();
@@ -33,105 +35,41 @@ struct SweepCli {
   nlohmann::json options;  ///< as given and defaulted (saved in the manifest)
 };
 
-std::string yaml_list(const std::vector<double>& v) {
-  std::ostringstream o;
-  o.precision(17);
-  o << '[';
-  for (std::size_t i = 0; i < v.size(); ++i) o << (i ? ", " : "") << v[i];
-  return o.str() + "]";
-}
-
-// The quick map as a `sweep:` section, so the command line and the YAML share one validation.
-std::string quick_map_yaml(const SweepCli& o) {
-  std::ostringstream y;
-  y.precision(17);
-  y << "maps:\n  - name: " << o.name << "\n";
+// The quick map's request from the flags (vsing/map/quick_map.h owns its meaning and its checks).
+map::QuickMapRequest quick_request(const SweepCli& o) {
   const int kinds = !o.slice.empty() + o.vertical + o.box + o.cylindrical + !o.poses.empty();
   if (kinds != 1) throw InputError("command line", 0, "", "give exactly one of --slice, --vertical, --box, --cylindrical, --poses");
-  auto need_extent = [&](std::size_t k, const char* what) {
-    if (o.extent.size() != k)
-      throw InputError("command line", 0, "--extent", std::string("expected ") + std::to_string(k) + " numbers (" + what + ")");
-    y << "    extent: " << yaml_list(o.extent) << "\n";
-  };
-  if (!o.slice.empty()) {
-    const auto eq = o.slice.find('=');
-    const std::string ax = o.slice.substr(0, eq);
-    double v = 0;
-    char* end = nullptr;
-    if (eq != std::string::npos) v = std::strtod(o.slice.c_str() + eq + 1, &end);
-    if (eq == std::string::npos || (ax != "x" && ax != "y" && ax != "z") || !end || *end != '\0' || end == o.slice.c_str() + eq + 1)
-      throw InputError("command line", 0, "--slice", "expected x=VALUE, y=VALUE or z=VALUE, found '" + o.slice + "'");
-    if (ax == "z") {
-      y << "    type: horizontal\n    height: " << v << "\n";
-    } else {
-      y << "    type: plane\n    origin: " << (ax == "x" ? yaml_list({v, 0, 0}) : yaml_list({0, v, 0}))
-        << "\n    u_axis: " << (ax == "x" ? "[0, 1, 0]" : "[1, 0, 0]") << "\n    v_axis: [0, 0, 1]\n";
-    }
-    need_extent(4, "u_lo,u_hi,v_lo,v_hi");
-  } else if (o.vertical) {
-    y << "    type: vertical\n    azimuth_deg: " << o.azimuth << "\n";
-    need_extent(4, "radial lo,hi, height lo,hi");
-  } else if (o.box) {
-    y << "    type: box\n";
-    need_extent(6, "x_lo,x_hi,y_lo,y_hi,z_lo,z_hi");
-  } else if (o.cylindrical) {
-    y << "    type: cylindrical\n";
-    if (o.r.size() != 2 || o.z.size() != 2) throw InputError("command line", 0, "--r/--z", "expected --r lo,hi and --z lo,hi");
-    y << "    r: " << yaml_list(o.r) << "\n    z: " << yaml_list(o.z) << "\n";
-    if (!o.theta.empty()) y << "    theta_deg: " << yaml_list(o.theta) << "\n";
-  } else {
-    y << "    type: list\n    poses_file: '" << o.poses << "'\n";
-    if (!o.pose_format.empty())  // checked here so that a bad name is reported as the option's
-      y << "    pose_format: " << pose_format_name(resolve_pose_format(o.pose_format, o.poses, "command line", "--pose-format")) << "\n";
-  }
-  if (!o.resolution.empty()) {
-    y << "    resolution: [";
-    for (std::size_t i = 0; i < o.resolution.size(); ++i) y << (i ? ", " : "") << o.resolution[i];
-    y << "]\n";
-  }
-  auto target = [&]() -> std::string {
-    if (o.look_at.empty()) return "centroid";
-    if (o.look_at == "centroid" || o.look_at == "circumcentre" || o.look_at == "circumcenter") return o.look_at;
-    return "[" + o.look_at + "]";
-  };
-  if (!o.fixed.empty()) {
-    y << "    orientation: {policy: fixed, quaternion: [" << o.fixed << "]}\n";
-  } else if (!o.cone.empty()) {
-    if (o.cone.size() != 2) throw InputError("command line", 0, "--cone", "expected K,HALF_ANGLE_DEG");
-    y << "    orientation: {policy: cone, target: " << target() << ", roll_deg: " << o.roll << ", count: " << o.cone[0]
-      << ", half_angle_deg: " << o.cone[1] << ", seed: " << o.seed << "}\n";
-  } else if (o.poses.empty() || !o.look_at.empty()) {
-    y << "    orientation: {policy: look_at, target: " << target() << ", roll_deg: " << o.roll << "}\n";
-  }
-  if (!o.fields.empty()) {
-    y << "    fields: [";
-    for (std::size_t i = 0; i < o.fields.size(); ++i) y << (i ? ", " : "") << o.fields[i];
-    y << "]\n";
-  }
-  // Any number given goes to the library's check (map::singular_threshold_ok), reported as the flag's.
-  if (!std::isnan(o.singular_threshold)) y << "    singular_threshold: " << format_number(o.singular_threshold) << "\n";
-  if (o.fov) y << "    fov: true\n";
-  return y.str();
+  map::QuickMapRequest q;
+  q.name = o.name;
+  q.slice = !o.slice.empty() ? o.slice : o.vertical ? "vertical" : o.box ? "box" : o.cylindrical ? "cylindrical" : "";
+  q.poses = o.poses;
+  q.pose_format = o.pose_format;
+  q.extent = o.extent;
+  q.resolution.assign(o.resolution.begin(), o.resolution.end());
+  q.azimuth_deg = o.azimuth;
+  q.r = o.r, q.theta_deg = o.theta, q.z = o.z;
+  if (!o.look_at.empty()) q.look_at = o.look_at;
+  q.roll_deg = o.roll;
+  q.fixed = o.fixed;
+  q.cone = o.cone;
+  q.seed = static_cast<double>(o.seed);
+  q.fields = o.fields;
+  if (!std::isnan(o.singular_threshold)) q.singular_threshold = o.singular_threshold;
+  q.fov = o.fov;
+  return q;
 }
 
-// A quick map's error is the option's, not a line of the section made from it: "'--resolution': the map
-// has 100000 x 100000 x 100000 = ... samples" rather than "command line:5: 'maps[0].resolution': ...".
-InputError as_flag_error(const InputError& e) {
-  static const std::pair<const char*, const char*> flags[] = {
-      {"resolution", "--resolution"}, {"extent", "--extent"}, {"height", "--slice"}, {"origin", "--slice"},
-      {"azimuth_deg", "--azimuth"}, {"r", "--r"}, {"z", "--z"}, {"theta_deg", "--theta"}, {"poses_file", "--poses"},
-      {"pose_format", "--pose-format"}, {"orientation.quaternion", "--fixed"}, {"orientation.count", "--cone"},
-      {"orientation.half_angle_deg", "--cone"}, {"orientation.roll_deg", "--roll"}, {"orientation.target", "--look-at"},
-      {"orientation.seed", "--seed"}, {"fields", "--fields"}, {"singular_threshold", "--singular-threshold"},
-      {"name", "--name"}, {"fov", "--fov"}};
-  const std::string prefix = "maps[0].";
-  std::string key = e.field().rfind(prefix, 0) == 0 ? e.field().substr(prefix.size()) : e.field();
-  for (const auto& [k, flag] : flags) {
-    const std::string kk = k;  // the key itself, an element "extent[1]", a member, or a part "extent (u)"
-    if (key.rfind(kk, 0) == 0 && (key.size() == kk.size() || std::string("[. ").find(key[kk.size()]) != std::string::npos))
-      return InputError("command line", 0, flag, e.message());
-  }
-  return InputError("command line", 0, key, e.message());
+// The flag of a request's member: "--" + the member with '_' as '-', but for the three flags named otherwise;
+// `slice` is the flag that gave the grid.
+std::string flag_of(const std::string& member, const SweepCli& o) {
+  if (member.empty()) return member;
+  if (member == "slice") return !o.slice.empty() ? "--slice" : o.vertical ? "--vertical" : o.box ? "--box" : "--cylindrical";
+  static const std::pair<const char*, const char*> renamed[] = {{"roll_deg", "--roll"}, {"azimuth_deg", "--azimuth"}, {"theta_deg", "--theta"}};
+  for (const auto& [m, flag] : renamed)
+    if (member == m) return flag;
+  std::string flag = "--" + member;
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  return flag;
 }
 
 void run_sweep(const SweepCli& o) {
@@ -155,10 +93,10 @@ void run_sweep(const SweepCli& o) {
   std::vector<map::MapSpec> maps;
   if (quick) {
     try {
-      maps = map::parse_sweep_section(YamlSection::parse(quick_map_yaml(o), "command line"), sc);
+      maps = {map::quick_map(quick_request(o), sc)};
     } catch (const InputError& e) {
-      if (e.file() != "command line") throw;  // e.g. the --poses file's own errors keep their file and line
-      throw as_flag_error(e);
+      if (!e.file().empty()) throw;  // e.g. the --poses file's own errors keep their file and line
+      throw InputError("command line", 0, flag_of(e.field(), o), e.message());
     }
   } else {
     const auto sw = sc.section("sweep");
@@ -280,7 +218,7 @@ CommandRegistrar reg(20, [](CLI::App& root) {
   sub->add_option("--cone", o->cone, "K,HALF_ANGLE_DEG: K seeded orientations in a cone around the look-at (min/max/mean)")
       ->delimiter(',')->check(finite_number());
   sub->add_option("--seed", o->seed, "seed of the cone orientations")->check(integer_at_least(0));
-  sub->add_option("--fixed", o->fixed, "fixed orientation qw,qx,qy,qz (w_R_c)");
+  sub->add_option("--fixed", o->fixed, "fixed orientation qw,qx,qy,qz (w_R_c)")->delimiter(',')->check(finite_number());
   sub->add_option("--fields", o->fields, "fields to record (default: all; docs/commands.md lists them)")->delimiter(',');
   sub->add_option("--singular-threshold", o->singular_threshold, "singular = σ_min/σ_max below this")
       ->check(finite_number())->default_str(default_text(map::MapSpec{}.singular_threshold));

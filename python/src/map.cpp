@@ -1,125 +1,82 @@
-// Bindings of vsing/map: one map of a `sweep:` section evaluated in memory (the engine's blocks and fields,
-// no chunk files), and its summary as `<name>.summary.json` holds it.
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
+// Bindings of vsing/map: one map of a `sweep:` section, or the quick map of vsing.sweep(points, slice=...), evaluated
+// in memory by the library's sample_map (vsing/map/sweep.h), its columns handed to numpy as they are.
 #include <cmath>
 #include <limits>
 
 #include "common.h"
-#include "vsing/core/cancel.h"
 #include "vsing/io/input_error.h"
-#include "vsing/io/memory_budget.h"
 #include "vsing/map/map_spec.h"
 #include "vsing/map/map_spec_json.h"
-#include "vsing/map/sample.h"
+#include "vsing/map/quick_map.h"
 #include "vsing/map/sweep.h"
 #include "vsing/map/sweep_json.h"
 
 namespace vsing::py {
 namespace {
 
+// A vector as a numpy array that owns it (no copy).
+template <class T>
+py::array_t<T> adopt(std::vector<T>&& v, std::vector<py::ssize_t> shape) {
+  auto* owned = new std::vector<T>(std::move(v));
+  py::capsule owner(owned, [](void* p) { delete static_cast<std::vector<T>*>(p); });
+  return py::array_t<T>(std::move(shape), owned->data(), owner);
+}
+
+py::object number_or_none(double v) { return std::isfinite(v) ? py::object(py::float_(v)) : py::object(py::none()); }
+
+// <name>.summary.json's numbers (map/sweep_json.h) from the typed summary.
+py::dict summary_dict(const map::MapSummary& s) {
+  py::dict d;
+  d["map"] = s.map, d["samples"] = s.samples, d["valid"] = s.valid, d["singular"] = s.singular;
+  d["singular_threshold"] = s.singular_threshold;
+  if (const auto& m = s.min_sigma_min) {
+    py::dict mm;
+    mm["value"] = m->value, mm["index"] = m->index;
+    mm["position"] = py::list(py::make_tuple(m->position.x(), m->position.y(), m->position.z()));
+    d["min_sigma_min"] = mm;
+  } else {
+    d["min_sigma_min"] = py::none();
+  }
+  py::dict ranges;
+  py::list fields;
+  for (std::size_t f = 0; f < s.fields.size(); ++f) {
+    fields.append(s.fields[f]);
+    if (f < s.ranges.size()) ranges[py::str(s.fields[f])] = py::list(py::make_tuple(number_or_none(s.ranges[f].first), number_or_none(s.ranges[f].second)));
+  }
+  d["ranges"] = ranges, d["fields"] = fields;
+  return d;
+}
+
 py::dict run_spec(const map::MapSpec& spec, const Scenario& sc, int threads) {
   const EvalContext ctx = make_eval_context(sc);
-  const map::SampleEvaluator ev(spec, ctx, sc.camera);
-  const std::uint64_t N = spec.grid.size();
-  const std::size_t nf = ev.field_count();
-  if (N > (1ull << 31)) throw ArgumentError("resolution: " + std::to_string(N) + " samples do not fit in memory here");
-  // The rows, the field arrays, the keys and the centres, all doubles: refused before a std::bad_alloc (or the
-  // kernel's OOM killer) does it less kindly. The same limit as the commands' ($VSING_MEMORY_LIMIT lowers it).
-  const double bytes = static_cast<double>(N) * static_cast<double>(2 * nf + 6) * sizeof(double);
+  map::MapSamples s;
   try {
-    check_memory("arguments", "resolution", bytes, std::to_string(N) + " samples of " + std::to_string(nf) + " fields",
-                 "fewer samples or fields (vsing sweep writes a large map to disk in chunks)");
+    // Always in a worker thread: a small grid can be long (a cone of 10⁵ orientations per sample).
+    interruptible([&] { s = map::sample_map(spec, ctx, sc.camera, threads); });
   } catch (const InputError& e) {
-    throw ArgumentError(e.field() + ": " + e.message());
+    if (!e.file().empty() || e.field() != "resolution") throw;
+    throw ArgumentError(e.field() + ": " + e.message());  // beyond memory: a ValueError naming the argument
   }
-  std::vector<double> rows(N * nf), keys(3 * N);
-  py::array_t<double> centres({static_cast<py::ssize_t>(N), py::ssize_t(3)});
-  double* cp = centres.mutable_data();
-  constexpr std::uint64_t kBlock = 256;  // the engine's block: the batched metrics see as many poses
-  const std::uint64_t blocks = (N + kBlock - 1) / kBlock;
-  const std::size_t per = spec.orientation.kind == map::OrientationKind::Cone ? static_cast<std::size_t>(spec.orientation.count) : 1;
-  const std::size_t sub = std::max<std::size_t>(1, std::min<std::size_t>(kBlock, 4096 / per));
-  interruptible([&] {
-    const CancelToken* cancel = current_cancel_token();
-    tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
-    arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, blocks, 4), [&](const tbb::blocked_range<std::uint64_t>& r) {
-        std::vector<Vec3> c(kBlock);
-        for (std::uint64_t b = r.begin(); b != r.end(); ++b) {
-          const std::uint64_t lo = b * kBlock;
-          const std::size_t count = static_cast<std::size_t>(std::min(kBlock, N - lo));
-          // A cone map evaluates K orientations per sample: a block of 256 samples of 10⁵ orientations is
-          // a minute of work. Its samples go by sub-blocks of ~4096 orientations, the cancel token polled
-          // between them (the bytes do not depend on the grouping: the batched kernels give one matrix's bytes).
-          for (std::size_t s0 = 0; s0 < count; s0 += sub) {
-            throw_if_cancelled(cancel);
-            const std::size_t m = std::min(sub, count - s0);
-            ev.evaluate(lo + s0, m, rows.data() + (lo + s0) * nf, c.data() + s0, keys.data() + 3 * (lo + s0));
-          }
-          for (std::size_t s = 0; s < count; ++s)
-            for (int k = 0; k < 3; ++k) cp[3 * (lo + s) + k] = c[s][k];
-        }
-      });
-    });
-  });  // always in a worker thread: a small grid can be long (a cone of 10⁵ orientations per sample)
-  // The summary the engine writes, from the same doubles (the files hold floats, the ranges doubles).
-  const nlohmann::json mj = map::to_json(spec);
-  const std::vector<std::string> names = mj.at("fields");
-  std::uint64_t valid = 0, singular = 0, min_index = 0;
-  double min_sigma = std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> fmin(nf, std::numeric_limits<double>::quiet_NaN()), fmax = fmin;
-  for (std::uint64_t i = 0; i < N; ++i) {
-    const double* key = &keys[3 * i];
-    if (key[0] == 0) continue;
-    ++valid;
-    singular += key[1] != 0;
-    if (std::isfinite(key[2]) && !(key[2] >= min_sigma)) min_sigma = key[2], min_index = i;
-    for (std::size_t f = 0; f < nf; ++f) {
-      const double v = rows[i * nf + f];
-      if (!std::isfinite(v)) continue;
-      if (!(v >= fmin[f])) fmin[f] = v;
-      if (!(v <= fmax[f])) fmax[f] = v;
-    }
-  }
-  // The engine's typed summary and its writer; only outputs stays empty (nothing is written).
-  map::MapSummary sm;
-  sm.map = spec.name;
-  sm.samples = N;
-  sm.valid = valid;
-  sm.singular = singular;
-  sm.singular_threshold = mj.at("singular_threshold").get<double>();
-  sm.planar = mj.at("grid").contains("u");
-  if (std::isfinite(min_sigma))
-    sm.min_sigma_min = map::SigmaMinimum{min_sigma, min_index, Vec3(cp[3 * min_index], cp[3 * min_index + 1], cp[3 * min_index + 2])};
-  sm.fields = names;
-  for (std::size_t f = 0; f < nf; ++f) sm.ranges.emplace_back(fmin[f], fmax[f]);
-  nlohmann::json s = map::to_json(sm);
-  s.erase("outputs");
-  s["grid"] = mj.at("grid");
-  s["orientation"] = mj.at("orientation");
-  s["scene"] = map::scene_json(ctx, sc.camera);
-
+  const auto n = static_cast<py::ssize_t>(s.summary.samples);
   py::dict fields;
-  for (std::size_t f = 0; f < nf; ++f) {
-    py::array_t<double> col(static_cast<py::ssize_t>(N));
-    double* d = col.mutable_data();
-    for (std::uint64_t i = 0; i < N; ++i) d[i] = rows[i * nf + f];
-    fields[py::str(names[f])] = col;
-  }
+  for (std::size_t f = 0; f < s.fields.size(); ++f) fields[py::str(spec.fields[f])] = adopt(std::move(s.fields[f]), {n});
   py::tuple shape;
   const auto& g = spec.grid;
   switch (g.kind) {
     case map::GridKind::Plane: shape = py::make_tuple(g.b.n, g.a.n); break;
     case map::GridKind::Box:
     case map::GridKind::Cylindrical: shape = py::make_tuple(g.c.n, g.b.n, g.a.n); break;
-    case map::GridKind::List: shape = py::make_tuple(static_cast<long>(N)); break;
+    case map::GridKind::List: shape = py::make_tuple(static_cast<long>(n)); break;
   }
+  // What <name>.summary.json adds to the summary's numbers: the spec's grid and orientation, and the scene.
+  const nlohmann::json mj = map::to_json(spec);
+  py::dict summary = summary_dict(s.summary);
+  summary["grid"] = from_json(mj.at("grid"));
+  summary["orientation"] = from_json(mj.at("orientation"));
+  summary["scene"] = from_json(map::scene_json(ctx, sc.camera));
   py::dict d;
-  d["name"] = spec.name, d["centres"] = centres, d["fields"] = fields, d["summary"] = from_json(s), d["shape"] = shape;
-  d["spec"] = from_json(mj);
+  d["name"] = spec.name, d["centres"] = adopt(std::move(s.centres), {n, py::ssize_t(3)}), d["fields"] = fields;
+  d["summary"] = summary, d["shape"] = shape, d["spec"] = from_json(mj);
   return d;
 }
 
@@ -145,6 +102,78 @@ py::dict sweep_section(const std::shared_ptr<Scenario>& sc, const py::object& se
   throw ArgumentError("name: no map named '" + name + "' in the sweep section (maps: " + known + ")");
 }
 
+// Numbers of a keyword (a number or a sequence of them), as given: the library checks how many and which.
+std::vector<double> numbers_arg(const py::handle& obj, const std::string& name) {
+  const Array a = as_array(obj, name);
+  return std::vector<double>(a.data(), a.data() + a.size());
+}
+std::vector<double> optional_numbers(const py::handle& obj, const std::string& name) {
+  return obj.is_none() ? std::vector<double>() : numbers_arg(obj, name);
+}
+
+// A Python integer (int or numpy integer) as a double: the library checks its range (a too large one is
+// refused there, as an out-of-range flag is).
+double whole(const py::handle& k) {
+  const py::object i = py::reinterpret_steal<py::object>(PyNumber_Index(k.ptr()));
+  if (!i) throw py::error_already_set();
+  double v = PyLong_AsDouble(i.ptr());
+  if (v == -1.0 && PyErr_Occurred()) PyErr_Clear(), v = std::numeric_limits<double>::infinity();
+  return v;
+}
+
+// vsing.sweep(points, slice=..., ...): the keywords are the members of map::QuickMapRequest; only their
+// Python types are checked here (TypeError / ValueError), their values by the library (vsing.InputError with
+// the keyword as its field, the message `vsing sweep` prints after the keyword's flag).
+py::dict quick_sweep(const std::shared_ptr<Scenario>& sc, const py::object& slice_obj, const py::object& extent_obj,
+                     const py::object& resolution_obj, const py::object& fields_obj, const py::object& look_at_obj,
+                     const py::object& roll_deg_obj, const py::object& name_obj, const py::object& azimuth_deg_obj,
+                     const py::object& r_obj, const py::object& theta_deg_obj, const py::object& z_obj,
+                     const py::object& cone_obj, const py::object& seed_obj, const py::object& fixed_obj,
+                     const py::object& singular_threshold_obj, const py::object& fov_obj,
+                     const py::object& threads_obj) {
+  map::QuickMapRequest q;
+  q.name = name_obj.is_none() ? std::nullopt : std::optional<std::string>(str_arg(name_obj, "name"));
+  q.slice = str_arg(slice_obj, "slice");
+  q.extent = numbers_arg(extent_obj, "extent");
+  const py::object res = resolution_obj;
+  const py::sequence seq = py::isinstance<py::sequence>(res) && !py::isinstance<py::str>(res) ? py::sequence(res) : py::sequence(py::make_tuple(res));
+  for (const py::handle k : seq) {
+    if (py::isinstance<py::bool_>(k) || !PyIndex_Check(k.ptr()) || py::isinstance<py::float_>(k))
+      throw ArgumentError("resolution: expected a whole number N or (N_u, N_v[, N_w]), got " + std::string(py::repr(res)));
+    q.resolution.push_back(whole(k));
+  }
+  if (q.resolution.empty()) throw ArgumentError("resolution: expected a whole number N or (N_u, N_v[, N_w]), got " + std::string(py::repr(res)));
+  const py::object look = look_at_obj;
+  if (py::isinstance<py::str>(look))
+    q.look_at = look.cast<std::string>();
+  else
+    q.look_at = numbers_arg(look, "look_at");
+  q.roll_deg = real_arg(roll_deg_obj, "roll_deg");
+  q.azimuth_deg = real_arg(azimuth_deg_obj, "azimuth_deg");
+  q.r = optional_numbers(r_obj, "r"), q.theta_deg = optional_numbers(theta_deg_obj, "theta_deg"), q.z = optional_numbers(z_obj, "z");
+  q.cone = optional_numbers(cone_obj, "cone");
+  if (py::isinstance<py::bool_>(seed_obj) || !PyIndex_Check(seed_obj.ptr()))
+    throw py::type_error("seed: expected an integer, got " + std::string(py::str(py::type::of(seed_obj).attr("__name__"))) + " " +
+                         std::string(py::repr(seed_obj)));
+  q.seed = whole(seed_obj);
+  q.fixed = optional_numbers(fixed_obj, "fixed");
+  const py::object fields = fields_obj;
+  if (py::isinstance<py::str>(fields)) {
+    q.fields = {fields.cast<std::string>()};
+  } else if (py::isinstance<py::list>(fields) || py::isinstance<py::tuple>(fields)) {
+    for (const py::handle f : fields) {
+      if (!py::isinstance<py::str>(f)) throw py::type_error("fields: expected a field name or a list of names, got " + std::string(py::repr(fields)));
+      q.fields.push_back(f.cast<std::string>());
+    }
+  } else if (!fields.is_none()) {
+    throw py::type_error("fields: expected a field name or a list of names, got " + std::string(py::repr(fields)));
+  }
+  if (!singular_threshold_obj.is_none()) q.singular_threshold = real_arg(singular_threshold_obj, "singular_threshold");
+  q.fov = bool_arg(fov_obj, "fov");
+  const int threads = threads_arg(threads_obj);
+  return run_spec(map::quick_map(q, *sc), *sc, threads);
+}
+
 py::list map_names(const std::shared_ptr<Scenario>& sc) {
   py::list l;
   const auto sw = sc->section("sweep");
@@ -158,6 +187,11 @@ py::list map_names(const std::shared_ptr<Scenario>& sc) {
 void bind_map(py::module_& m) {
   m.def("sweep", &sweep_section, py::arg("scenario"), py::arg("section") = py::none(), py::arg("name") = "",
         py::arg("threads") = 0, "One map of a sweep section (dict or the scenario's), evaluated in memory.");
+  m.def("quick_sweep", &quick_sweep, py::arg("scenario"), py::arg("slice"), py::arg("extent"), py::arg("resolution"),
+        py::arg("fields"), py::arg("look_at"), py::arg("roll_deg"), py::arg("name"), py::arg("azimuth_deg"),
+        py::arg("r"), py::arg("theta_deg"), py::arg("z"), py::arg("cone"), py::arg("seed"), py::arg("fixed"),
+        py::arg("singular_threshold"), py::arg("fov"), py::arg("threads"),
+        "The quick map of vsing.sweep (keywords: the members of vsing::map::QuickMapRequest, and threads), in memory.");
   m.def("map_names", &map_names, py::arg("scenario"), "Names of the maps of the scenario's sweep section.");
 }
 

@@ -12,7 +12,6 @@ vsing.InputError (a ValueError) with ``.field`` and ``.line``.
 """
 from __future__ import annotations
 
-import numbers
 import os
 from typing import Any, Dict, Optional, Sequence, Tuple, Union
 
@@ -98,114 +97,6 @@ def data_dir() -> str:
     return os.environ.get("VSING_DATA_DIR") or _layout.data_dir()
 
 
-def _floats(v: Any, name: str, what: str) -> np.ndarray:
-    """v as a flat float64 array; ValueError naming the argument when it holds no numbers."""
-    try:
-        return np.asarray(v, dtype=float).ravel()
-    except (TypeError, ValueError):
-        raise ValueError(f"{name}: expected {what}, got {v!r}") from None
-
-
-def _number(v: Any, name: str) -> float:
-    if isinstance(v, (str, bytes)) or not isinstance(v, numbers.Real):
-        raise TypeError(f"{name}: expected a number, got {type(v).__name__} {v!r}")
-    return float(v)
-
-
-def _integer(v: Any, name: str) -> int:
-    if isinstance(v, bool) or not isinstance(v, numbers.Integral):
-        raise TypeError(f"{name}: expected an integer, got {type(v).__name__} {v!r}")
-    return int(v)
-
-
-def _target(look_at_: Any) -> Any:
-    if isinstance(look_at_, str):
-        return look_at_
-    t = _floats(look_at_, "look_at", "'centroid', 'circumcentre' or a point [x, y, z]")
-    if t.shape != (3,) or not np.isfinite(t).all():
-        raise ValueError(f"look_at: expected 'centroid', 'circumcentre' or a point [x, y, z], got {look_at_!r}")
-    return t.tolist()
-
-
-def _pair(v: Any, name: str) -> list:
-    a = _floats(v, name, "two finite numbers (lo, hi)")
-    if a.shape != (2,) or not np.isfinite(a).all():
-        raise ValueError(f"{name}: expected two finite numbers (lo, hi), got {v!r}")
-    return a.tolist()
-
-
-def _extent(extent: Any, k: int, what: str, kind: str) -> list:
-    ext = _floats(extent, "extent", f"{k} numbers ({what})")
-    if ext.shape != (k,):
-        raise ValueError(f"extent: expected {k} numbers ({what}) for slice={kind!r}, got {extent!r}")
-    return ext.tolist()
-
-
-def _quick_map(slice: str, extent, resolution, fields, look_at_, roll_deg: float, name: str, azimuth_deg: float,
-               r, theta_deg, z, cone, seed: int, fixed, singular_threshold, fov: bool) -> Dict[str, Any]:
-    """The quick map of ``vsing sweep --slice/--vertical/--box/--cylindrical`` as a ``sweep:`` section (the same
-    parser validates both, so the two give the same samples)."""
-    if name is not None and not isinstance(name, str):
-        raise TypeError(f"name: expected a string, got {type(name).__name__} {name!r}")
-    m: Dict[str, Any] = {"name": name}
-    kind = str(slice)
-    if kind == "vertical":
-        m.update(type="vertical", azimuth_deg=_number(azimuth_deg, "azimuth_deg"))
-        m["extent"] = _extent(extent, 4, "radial lo, hi, height lo, hi", kind)
-    elif kind == "box":
-        m["type"] = "box"
-        m["extent"] = _extent(extent, 6, "x_lo, x_hi, y_lo, y_hi, z_lo, z_hi", kind)
-    elif kind == "cylindrical":
-        if r is None or z is None:
-            raise ValueError("r, z: slice='cylindrical' needs r=(lo, hi) and z=(lo, hi) (radius and height along the axis)")
-        m.update(type="cylindrical", r=_pair(r, "r"), z=_pair(z, "z"))
-        if theta_deg is not None:
-            m["theta_deg"] = _pair(theta_deg, "theta_deg")
-    else:
-        ax, eq, val = kind.partition("=")
-        try:
-            v = float(val)
-        except ValueError:
-            v = None
-        if not eq or ax not in ("x", "y", "z") or v is None:
-            raise ValueError("slice: expected 'x=VALUE', 'y=VALUE', 'z=VALUE', 'vertical', 'box' or 'cylindrical', "
-                             f"found {slice!r}")
-        if ax == "z":
-            m.update(type="horizontal", height=v)
-        else:
-            m.update(type="plane", origin=[v, 0.0, 0.0] if ax == "x" else [0.0, v, 0.0],
-                     u_axis=[0, 1, 0] if ax == "x" else [1, 0, 0], v_axis=[0, 0, 1])
-        m["extent"] = _extent(extent, 4, "u_lo, u_hi, v_lo, v_hi", kind)
-    res = resolution.tolist() if isinstance(resolution, np.ndarray) else resolution
-    res = list(res) if isinstance(res, (list, tuple)) else [res]
-    if not res or any(isinstance(k, bool) or not isinstance(k, numbers.Integral) for k in res):
-        raise ValueError(f"resolution: expected a whole number N or (N_u, N_v[, N_w]), got {resolution!r}")
-    m["resolution"] = [int(k) for k in res]
-    if fixed is not None:
-        q = _floats(fixed, "fixed", "a quaternion (qw, qx, qy, qz) of w_R_c")
-        if q.shape != (4,):
-            raise ValueError(f"fixed: expected a quaternion (qw, qx, qy, qz) of w_R_c, got {fixed!r}")
-        m["orientation"] = {"policy": "fixed", "quaternion": q.tolist()}
-    elif cone is not None:
-        c = _floats(cone, "cone", "(K, half_angle_deg)")
-        if c.shape != (2,) or not np.isfinite(c).all() or c[0] != int(c[0]):
-            raise ValueError(f"cone: expected (K, half_angle_deg), K orientations per centre, got {cone!r}")
-        m["orientation"] = {"policy": "cone", "target": _target(look_at_), "roll_deg": _number(roll_deg, "roll_deg"),
-                            "count": int(c[0]), "half_angle_deg": float(c[1]), "seed": _integer(seed, "seed")}
-    else:
-        m["orientation"] = {"policy": "look_at", "target": _target(look_at_), "roll_deg": _number(roll_deg, "roll_deg")}
-    if fields is not None:
-        f = [fields] if isinstance(fields, str) else fields
-        if not isinstance(f, (list, tuple)) or not all(isinstance(x, str) for x in f):
-            raise TypeError(f"fields: expected a field name or a list of names, got {fields!r}")
-        m["fields"] = list(f)
-    if singular_threshold is not None:
-        m["singular_threshold"] = _number(singular_threshold, "singular_threshold")
-    if fov:
-        m["fov"] = True
-    return {"maps": [m]}
-
-
 def sweep(points, slice: str = "z=0.5", extent=(-0.3, 0.3, -0.3, 0.3), resolution: Union[int, Sequence[int]] = 301,
           fields: Optional[Sequence[str]] = None, look_at: Any = "centroid", sigma: float = 1.0, roll_deg: float = 0.0,
           name: str = "slice", threads: int = 0, azimuth_deg: float = 0.0, r: Optional[Sequence[float]] = None,
@@ -236,9 +127,12 @@ def sweep(points, slice: str = "z=0.5", extent=(-0.3, 0.3, -0.3, 0.3), resolutio
         sc = points._sc
     else:
         sc = _vsing.Scenario.from_points(points, sigma)
-    section = _quick_map(slice, extent, resolution, fields, look_at, roll_deg, name, azimuth_deg, r, theta_deg, z,
-                         cone, seed, fixed, singular_threshold, fov)
-    return Map(_vsing.sweep(sc, section, "", threads))
+    # The library's quick map (vsing/map/quick_map.h) checks the request, as for `vsing sweep`'s flags: a bad
+    # value is a vsing.InputError whose field is the keyword, with the message the command prints.
+    return Map(_vsing.quick_sweep(sc, slice=slice, extent=extent, resolution=resolution, fields=fields, look_at=look_at,
+                                  roll_deg=roll_deg, name=name, azimuth_deg=azimuth_deg, r=r, theta_deg=theta_deg, z=z,
+                                  cone=cone, seed=seed, fixed=fixed, singular_threshold=singular_threshold, fov=fov,
+                                  threads=threads))
 
 
 def reconstruct_cylinder(points=None, samples: Optional[Map] = None, seed: int = 1, field: str = "") -> Reconstruction:

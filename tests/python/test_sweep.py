@@ -1,6 +1,7 @@
 # vsing.sweep and Scenario.sweep against `vsing sweep`: the same samples (the map files hold float32, here
 # float64: float32(ours) equals theirs exactly), the same summary numbers.
 import json
+import subprocess
 
 import numpy as np
 import pytest
@@ -134,40 +135,28 @@ def test_quick_map_of_a_scenario_equals_cli(tmp_path, vsing_bin, data_dir):
 
 
 def test_bad_sweep_arguments():
-    with pytest.raises(ValueError, match=r"slice: expected 'x=VALUE', 'y=VALUE', 'z=VALUE', 'vertical', 'box' or"):
-        vsing.sweep(POINTS, slice="w=1")
-    with pytest.raises(ValueError, match=r"extent: expected 4 numbers"):
-        vsing.sweep(POINTS, extent=(0, 1))
-    with pytest.raises(ValueError, match=r"extent: expected 6 numbers \(x_lo, x_hi, y_lo, y_hi, z_lo, z_hi\) for slice='box'"):
-        vsing.sweep(POINTS, slice="box")  # the default extent is a plane's
-    with pytest.raises(ValueError, match=r"r, z: slice='cylindrical' needs r=\(lo, hi\)"):
-        vsing.sweep(POINTS, slice="cylindrical", z=(0, 1))
-    with pytest.raises(ValueError, match=r"theta_deg: expected two finite numbers"):
-        vsing.sweep(POINTS, slice="cylindrical", r=(0.1, 0.2), z=(0, 1), theta_deg=(0, np.inf))
-    with pytest.raises(vsing.InputError) as e:
-        vsing.sweep(POINTS, slice="cylindrical", r=(0.2, 0.1), z=(0, 1), resolution=3)
-    assert e.value.field.startswith("sweep.maps[0]"), e.value.field
-    with pytest.raises(ValueError, match=r"cone: expected \(K, half_angle_deg\)"):
-        vsing.sweep(POINTS, cone=(2.5, 10), resolution=3)
-    with pytest.raises(vsing.InputError) as e:
-        vsing.sweep(POINTS, cone=(0, 10), resolution=3)
-    assert e.value.field == "sweep.maps[0].orientation.count", e.value.field
-    with pytest.raises(ValueError, match=r"fixed: expected a quaternion"):
-        vsing.sweep(POINTS, fixed=(1, 0, 0), resolution=3)
-    with pytest.raises(vsing.InputError) as e:
-        vsing.sweep(POINTS, fixed=(2, 0, 0, 0), resolution=3)
-    assert "quaternion" in e.value.field, e.value.field
-    with pytest.raises(vsing.InputError) as e:
-        vsing.sweep(POINTS, singular_threshold=0, resolution=3)
-    assert e.value.field == "sweep.maps[0].singular_threshold", e.value.field
-    with pytest.raises(vsing.InputError) as e:
-        vsing.sweep(POINTS, fields=["sigma_7"], resolution=5)
-    assert "sigma_7" in str(e.value) and e.value.field.startswith("sweep.maps[0].fields")
-    with pytest.raises(vsing.InputError) as e:
-        vsing.sweep(POINTS, extent=(0.3, -0.3, -0.3, 0.3), resolution=5)
-    assert e.value.field.startswith("sweep.maps[0]")
-    with pytest.raises(ValueError, match=r"look_at: expected"):
-        vsing.sweep(POINTS, look_at=[0, 0])
+    # The quick map's checks are the library's (vsing/map/quick_map.h): the field is the keyword.
+    def field_of(**kw):
+        with pytest.raises(vsing.InputError) as e:
+            vsing.sweep(POINTS, **kw)
+        return e.value.field, e.value.message
+    assert field_of(slice="w=1") == ("slice", "expected x=VALUE, y=VALUE, z=VALUE, vertical, box or cylindrical, found 'w=1'")
+    assert field_of(extent=(0, 1)) == ("extent", "expected 4 numbers (u_lo, u_hi, v_lo, v_hi), found 2: [0, 1]")
+    assert field_of(slice="box") == ("extent", "expected 6 numbers (x_lo, x_hi, y_lo, y_hi, z_lo, z_hi), found 4: "
+                                               "[-0.3, 0.3, -0.3, 0.3]")  # the default extent is a plane's
+    assert field_of(slice="cylindrical", z=(0, 1))[0] == "r"
+    assert field_of(slice="cylindrical", r=(0.1, 0.2), z=(0, 1), theta_deg=(0, np.inf)) == \
+        ("theta_deg", "expected a finite number, found 'inf'")
+    assert field_of(slice="cylindrical", r=(0.2, 0.1), z=(0, 1), resolution=3)[0] == "r"
+    assert field_of(cone=(2.5, 10), resolution=3)[0] == "cone"
+    assert field_of(cone=(0, 10), resolution=3) == ("cone", "expected an integer in [1, 100000]")
+    assert field_of(fixed=(1, 0, 0), resolution=3)[0] == "fixed"
+    assert field_of(fixed=(2, 0, 0, 0), resolution=3)[0] == "fixed"
+    assert field_of(singular_threshold=0, resolution=3)[0] == "singular_threshold"
+    f, msg = field_of(fields=["sigma_7"], resolution=5)
+    assert f == "fields" and "sigma_7" in msg
+    assert field_of(extent=(0.3, -0.3, -0.3, 0.3), resolution=5) == ("extent", "inverted range [0.3, -0.3]: expected lo < hi")
+    assert field_of(look_at=[0, 0])[0] == "look_at"
     with pytest.raises(ValueError, match=r"name: no map named 'nope'"):
         vsing.Scenario.load(vsing_data() / "scenarios" / "default.yaml").sweep("nope")
 
@@ -175,3 +164,37 @@ def test_bad_sweep_arguments():
 def vsing_data():
     from conftest import DATA
     return DATA
+
+
+QUICK_MAP_ERRORS = [
+    # (vsing.sweep keywords, the same request as `vsing sweep` flags, the member = the keyword)
+    (dict(slice="w=1"), ["--slice", "w=1", "--extent=-0.3,0.3,-0.3,0.3"], "slice"),
+    (dict(extent=(0, 1)), ["--slice", "z=0.5", "--extent=0,1"], "extent"),
+    (dict(cone=(2.5, 10), resolution=3), ["--slice", "z=0.5", "--extent=-0.3,0.3,-0.3,0.3", "--resolution", "3",
+                                          "--cone", "2.5,10"], "cone"),
+    (dict(look_at="nowhere", resolution=3), ["--slice", "z=0.5", "--extent=-0.3,0.3,-0.3,0.3", "--resolution", "3",
+                                             "--look-at", "nowhere"], "look_at"),
+    (dict(singular_threshold=2, resolution=3), ["--slice", "z=0.5", "--extent=-0.3,0.3,-0.3,0.3", "--resolution",
+                                                "3", "--singular-threshold", "2"], "singular_threshold"),
+    (dict(slice="cylindrical", z=(0, 1), resolution=3), ["--cylindrical", "--z", "0,1", "--resolution", "3"], "r"),
+    (dict(slice="box", extent=(0, 1, 0, 1), resolution=3), ["--box", "--extent=0,1,0,1", "--resolution", "3"], "extent"),
+    (dict(roll_deg=float("nan"), resolution=3), None, "roll_deg"),
+]
+
+
+@pytest.mark.parametrize("kwargs,flags,member", QUICK_MAP_ERRORS, ids=[c[2] + "-" + str(i) for i, c in enumerate(QUICK_MAP_ERRORS)])
+def test_quick_map_errors_are_the_clis(tmp_path, vsing_bin, kwargs, flags, member):
+    """One owner of the quick map (vsing/map/quick_map.h): the same bad request is a vsing.InputError whose
+    field is the keyword, with the message `vsing sweep` prints after the flag of that keyword."""
+    with pytest.raises(vsing.InputError) as e:
+        vsing.sweep(POINTS, **kwargs)
+    assert e.value.field == member, e.value.field
+    if flags is None:  # no flag takes a NaN (CLI11 refuses it before the library sees it)
+        return
+    write_points_csv(tmp_path / "p.csv", POINTS)
+    r = subprocess.run([vsing_bin, "sweep", "--points", str(tmp_path / "p.csv"), *flags, "--no-figures", "-o",
+                        str(tmp_path / "out")], capture_output=True, text=True)
+    flag = {"roll_deg": "--roll", "azimuth_deg": "--azimuth", "theta_deg": "--theta"}.get(member, "--" + member.replace("_", "-"))
+    assert r.returncode == 1, r.stderr
+    assert r.stderr == f"vsing: error: command line: '{flag}': {e.value.message}\n"
+    assert not (tmp_path / "out").exists()

@@ -18,6 +18,7 @@
 #include "vsing/io/input_file.h"
 #include "vsing/io/manifest.h"
 #include "vsing/io/memory_budget.h"
+#include "vsing/core/cancel.h"
 #include "vsing/runtime/progress.h"
 #include "vsing/runtime/thread_count.h"
 #include "vsing/map/map_spec_json.h"
@@ -106,13 +107,7 @@ void compute_chunk(const SampleEvaluator& ev, const MapSpec& spec, std::uint64_t
       float* r = &buf[static_cast<std::size_t>(i - lo) * rec];
       r[0] = static_cast<float>(p.x()), r[1] = static_cast<float>(p.y()), r[2] = static_cast<float>(p.z());
       for (std::size_t f = 0; f < nf; ++f) r[3 + f] = static_cast<float>(row[f]);
-      ++st.count;
-      if (key[0] != 0) {
-        ++st.valid;
-        st.singular += key[1] != 0;
-        if (std::isfinite(key[2]) && !(key[2] >= st.min_sigma)) st.min_sigma = key[2], st.min_index = i, st.min_pos = p;
-        for (std::size_t f = 0; f < nf; ++f) st.add_field(f, row[f]);
-      }
+      st.add_sample(i, p, row, key);
     }
     since += count;
     if (since >= 4096) progress.add(since), since = 0;
@@ -132,6 +127,22 @@ void compute_chunk(const SampleEvaluator& ev, const MapSpec& spec, std::uint64_t
 std::pair<std::uint64_t, std::uint64_t> shard_chunks(std::uint64_t m, int i, int n) {
   return {m * static_cast<std::uint64_t>(i) / static_cast<std::uint64_t>(n),
           m * static_cast<std::uint64_t>(i + 1) / static_cast<std::uint64_t>(n)};
+}
+
+// A map's summary from the statistics of all its samples (no outputs): what assemble writes and sample_map returns.
+MapSummary summary_of(const std::string& name, std::uint64_t samples, double singular_threshold, bool planar,
+                      const std::vector<std::string>& fields, const Stats& total) {
+  MapSummary sm;
+  sm.map = name;
+  sm.samples = samples;
+  sm.valid = total.valid;
+  sm.singular = total.singular;
+  sm.singular_threshold = singular_threshold;
+  sm.planar = planar;
+  if (std::isfinite(total.min_sigma)) sm.min_sigma_min = SigmaMinimum{total.min_sigma, total.min_index, total.min_pos};
+  sm.fields = fields;
+  for (std::size_t f = 0; f < fields.size(); ++f) sm.ranges.emplace_back(total.fmin[f], total.fmax[f]);
+  return sm;
 }
 
 void put_csv_float(std::string& line, float v) {
@@ -195,15 +206,7 @@ MapRun assemble(const nlohmann::json& pspec, const std::function<fs::path(std::u
   if (ply) ply->commit(), run.outputs.push_back({name + ".ply", "ply"});
   if (csv) csv->commit(), run.outputs.push_back({name + ".csv", "csv"});
   MapSummary& sm = run.summary;
-  sm.map = name;
-  sm.samples = n;
-  sm.valid = total.valid;
-  sm.singular = total.singular;
-  sm.singular_threshold = mj.at("singular_threshold").get<double>();
-  sm.planar = mj.at("grid").contains("u");
-  if (std::isfinite(total.min_sigma)) sm.min_sigma_min = SigmaMinimum{total.min_sigma, total.min_index, total.min_pos};
-  sm.fields = fields;
-  for (std::size_t f = 0; f < nf; ++f) sm.ranges.emplace_back(total.fmin[f], total.fmax[f]);
+  sm = summary_of(name, n, mj.at("singular_threshold").get<double>(), mj.at("grid").contains("u"), fields, total);
   for (const auto& o : run.outputs) sm.outputs.push_back(o.first);
   // The file also records what the map was (from the spec the chunks were made with) for its readers.
   nlohmann::json s = to_json(sm);
@@ -356,6 +359,64 @@ MapRun run_map(const MapSpec& spec, const EvalContext& ctx, const std::optional<
   run.chunks_computed = pending.size();
   if (!opts.keep_parts) fs::remove_all(parts);
   return run;
+}
+
+MapSamples sample_map(const MapSpec& spec, const EvalContext& ctx, const std::optional<Intrinsics>& camera, int threads) {
+  spec.check();  // a spec built in code gets the parser's checks, as run_map's
+  if (spec.fov && !camera) throw Error("map '" + spec.name + "': a field-of-view check needs camera intrinsics");
+  const SampleEvaluator ev(spec, ctx, camera);
+  const std::uint64_t n = spec.grid.size();
+  const std::size_t nf = ev.field_count();
+  if (n > kMaxInMemorySamples)
+    throw InputError("", 0, "resolution", std::to_string(n) + " samples do not fit in memory here, expected at most " +
+                                              std::to_string(kMaxInMemorySamples) + " (vsing sweep writes a large map to disk in chunks)");
+  // The columns and the centres (doubles), refused before a std::bad_alloc (or the kernel's OOM killer) does
+  // it less kindly: the commands' limit ($VSING_MEMORY_LIMIT lowers it).
+  check_memory("", "resolution", static_cast<double>(n) * static_cast<double>(nf + 3) * sizeof(double),
+               std::to_string(n) + " samples of " + std::to_string(nf) + " fields",
+               "fewer samples or fields (vsing sweep writes a large map to disk in chunks)");
+  MapSamples out;
+  out.centres.resize(3 * n);
+  out.fields.assign(nf, std::vector<double>(n));
+  // Groups of kGroup samples, evaluated by blocks of the engine's size (the batched metrics see as many
+  // poses), each group's statistics merged in sample order: the values and the summary do not depend on
+  // the thread count. A cone map evaluates K orientations per sample, so its blocks are cut to about 4096
+  // orientations, the cancel token polled between them.
+  constexpr std::uint64_t kBlock = 256, kGroup = 4096;
+  const std::uint64_t groups = (n + kGroup - 1) / kGroup;
+  const std::size_t per = spec.orientation.kind == OrientationKind::Cone ? static_cast<std::size_t>(spec.orientation.count) : 1;
+  const std::size_t sub = std::max<std::size_t>(1, std::min<std::size_t>(kBlock, 4096 / per));
+  std::vector<ChunkStats> stats(groups, ChunkStats(nf));
+  const CancelToken* cancel = current_cancel_token();
+  const int workers = clamp_threads(threads);
+  tbb::task_arena arena(workers > 0 ? workers : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, groups, 1), [&](const tbb::blocked_range<std::uint64_t>& r) {
+      std::vector<double> rows(kBlock * nf), keys(3 * kBlock);
+      std::vector<Vec3> centres(kBlock);
+      for (std::uint64_t g = r.begin(); g != r.end(); ++g) {
+        ChunkStats& st = stats[g];
+        for (std::uint64_t lo = g * kGroup; lo < std::min(n, (g + 1) * kGroup); lo += kBlock) {
+          const std::size_t count = static_cast<std::size_t>(std::min(kBlock, n - lo));
+          for (std::size_t s0 = 0; s0 < count; s0 += sub) {
+            throw_if_cancelled(cancel);
+            const std::size_t m = std::min(sub, count - s0);
+            ev.evaluate(lo + s0, m, rows.data() + s0 * nf, centres.data() + s0, keys.data() + 3 * s0);
+          }
+          for (std::size_t s = 0; s < count; ++s) {
+            const std::uint64_t i = lo + s;
+            st.add_sample(i, centres[s], &rows[s * nf], &keys[3 * s]);
+            for (int k = 0; k < 3; ++k) out.centres[3 * i + k] = centres[s][k];
+            for (std::size_t f = 0; f < nf; ++f) out.fields[f][i] = rows[s * nf + f];
+          }
+        }
+      }
+    });
+  });
+  ChunkStats total(nf);
+  for (const auto& st : stats) total.merge(st);
+  out.summary = summary_of(spec.name, n, spec.singular_threshold, spec.grid.planar(), spec.fields, total);
+  return out;
 }
 
 std::vector<std::string> maps_with_parts(const fs::path& dir) {

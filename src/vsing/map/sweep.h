@@ -71,6 +71,23 @@ struct MapRun {
 MapRun run_map(const MapSpec& spec, const EvalContext& ctx, const std::optional<Intrinsics>& camera,
                const std::filesystem::path& out_dir, const SweepOptions& opts);
 
+/// A map evaluated in memory (vsing.sweep): every sample's camera centre and fields in doubles (the files of
+/// run_map hold the same values as float32) and the summary run_map writes for it (no outputs).
+struct MapSamples {
+  std::vector<double> centres;              ///< x, y, z per sample, first grid axis fastest
+  std::vector<std::vector<double>> fields;  ///< one column per field of spec.fields, one value per sample
+  MapSummary summary;
+};
+
+/// The most samples sample_map holds (the columns' indices and their consumers' are 32-bit safe below it).
+inline constexpr std::uint64_t kMaxInMemorySamples = 1ull << 31;
+
+/// Evaluates every sample of `spec` in memory with `threads` workers (0: all cores; the values and the
+/// summary do not depend on it), polling the calling thread's cancel token (vsing/core/cancel.h). Throws
+/// InputError("", 0, "resolution", ...) beyond kMaxInMemorySamples or when the columns would exceed the
+/// memory budget of the commands (vsing/io/memory_budget.h); the spec's own check first, as run_map.
+MapSamples sample_map(const MapSpec& spec, const EvalContext& ctx, const std::optional<Intrinsics>& camera, int threads);
+
 /// Throws vsing::Error when out_dir/<name>.parts holds chunks of a different sweep of this map (another
 /// grid, fields, scene or chunk size): the check run_map makes before it removes or writes anything, for
 /// callers that check every map before running the first.

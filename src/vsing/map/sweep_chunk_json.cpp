@@ -34,6 +34,15 @@ void ChunkStats::add_field(std::size_t f, double v) {
   if (!(v <= fmax[f])) fmax[f] = v;
 }
 
+void ChunkStats::add_sample(std::uint64_t index, const Vec3& p, const double* row, const double* key) {
+  ++count;
+  if (key[0] == 0) return;
+  ++valid;
+  singular += key[1] != 0;
+  if (std::isfinite(key[2]) && !(key[2] >= min_sigma)) min_sigma = key[2], min_index = index, min_pos = p;
+  for (std::size_t f = 0; f < fmin.size(); ++f) add_field(f, row[f]);
+}
+
 void ChunkStats::merge(const ChunkStats& o) {
   count += o.count, valid += o.valid, singular += o.singular;
   if (std::isfinite(o.min_sigma) && !(o.min_sigma >= min_sigma)) {

@@ -25,6 +25,9 @@ struct ChunkStats {
 
   explicit ChunkStats(std::size_t nf = 0);
   void add_field(std::size_t f, double v);
+  /// Sample `index` at camera centre `p`: its field values `row` (as many as fmin) and its key (valid,
+  /// singular, σ_min) as SampleEvaluator gives them; only valid samples count in the minimum and the ranges.
+  void add_sample(std::uint64_t index, const Vec3& p, const double* row, const double* key);
   /// `o` covers later samples: ties keep the earlier one.
   void merge(const ChunkStats& o);
   nlohmann::json to_json() const;
