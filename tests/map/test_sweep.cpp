@@ -1,6 +1,12 @@
 // The sweep engine: the same bytes for any thread count, resume after an interruption, merged shards equal
-// the whole sweep, the streamed PCD/PLY/CSV equal the export library's writers and reload with their fields.
+// the whole sweep, the streamed PCD/PLY/CSV equal the export library's writers and reload with their fields; the
+// in-memory sweep (sample_map) gives the files' values and summary.
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
 
 #include "map_test_util.h"
 #include "support/run_command.h"
@@ -146,6 +152,82 @@ TEST(MapSweep, StreamedFilesEqualTheExportWritersAndReloadWithTheirFields) {
   ASSERT_TRUE(r.summary.min_sigma_min.has_value());
   EXPECT_NEAR(r.summary.min_sigma_min->value, mn, 1e-7 * mn);
   EXPECT_EQ(r.summary.samples, 41u * 37u);
+}
+
+}  // namespace
+}  // namespace vsing::map
+
+namespace vsing::map {
+namespace {
+
+// The in-memory sweep (vsing.sweep's) is the engine's: its summary is run_map's to the bit, its columns are
+// the doubles the files hold as float32, and it does not depend on the thread count. Its statistics are also
+// recounted here from its own columns (valid, singular, σ_min of the valid samples, the ranges).
+TEST(MapSweep, InMemorySamplesAreTheFilesValuesAndTheirSummary) {
+  Fixture f;
+  for (std::size_t m = 0; m < f.maps.size(); ++m) {
+    const MapSpec& spec = f.maps[m];
+    TempDir dir;
+    const MapRun r = f.run(m, dir.path);
+    ASSERT_TRUE(r.complete);
+    const MapSamples one = sample_map(spec, f.ctx, f.sc.camera, 1), two = sample_map(spec, f.ctx, f.sc.camera, 2);
+    const MapSummary& s = one.summary;
+    EXPECT_EQ(s.map, r.summary.map);
+    EXPECT_EQ(s.samples, r.summary.samples);
+    EXPECT_EQ(s.valid, r.summary.valid);
+    EXPECT_EQ(s.singular, r.summary.singular);
+    EXPECT_EQ(s.singular_threshold, r.summary.singular_threshold);
+    EXPECT_EQ(s.planar, r.summary.planar);
+    EXPECT_EQ(s.fields, r.summary.fields);
+    ASSERT_TRUE(s.min_sigma_min && r.summary.min_sigma_min);
+    EXPECT_EQ(s.min_sigma_min->value, r.summary.min_sigma_min->value);
+    EXPECT_EQ(s.min_sigma_min->index, r.summary.min_sigma_min->index);
+    EXPECT_EQ(s.min_sigma_min->position, r.summary.min_sigma_min->position);
+    ASSERT_EQ(s.ranges.size(), r.summary.ranges.size());
+    for (std::size_t k = 0; k < s.ranges.size(); ++k) {
+      EXPECT_TRUE(s.ranges[k] == r.summary.ranges[k] || (std::isnan(s.ranges[k].first) && std::isnan(r.summary.ranges[k].first)))
+          << s.fields[k];
+    }
+    EXPECT_TRUE(one.centres == two.centres);
+    ASSERT_EQ(one.fields.size(), spec.fields.size());
+    for (std::size_t k = 0; k < one.fields.size(); ++k)
+      EXPECT_EQ(std::memcmp(one.fields[k].data(), two.fields[k].data(), one.fields[k].size() * sizeof(double)), 0) << spec.fields[k];
+    // The PCD's float32 records: x, y, z, then the fields, sample after sample.
+    const std::string pcd = slurp(dir / (spec.name + ".pcd"));
+    const std::size_t body = pcd.find("DATA binary\n") + 12, rec = 3 + spec.fields.size();
+    ASSERT_EQ(pcd.size() - body, s.samples * rec * sizeof(float));
+    std::vector<float> file(s.samples * rec);
+    std::memcpy(file.data(), pcd.data() + body, file.size() * sizeof(float));
+    for (std::uint64_t i = 0; i < s.samples; ++i) {
+      for (int c = 0; c < 3; ++c) ASSERT_EQ(static_cast<float>(one.centres[3 * i + c]), file[i * rec + c]) << i;
+      for (std::size_t k = 0; k < one.fields.size(); ++k) {
+        const float v = static_cast<float>(one.fields[k][i]), w = file[i * rec + 3 + k];
+        ASSERT_TRUE(v == w || (std::isnan(v) && std::isnan(w))) << spec.fields[k] << " at " << i;
+      }
+    }
+    // Recounted from the columns: `valid`, `singular` and the σ_min minimum (sigma_6, or the cone's
+    // sigma_min_min) over the valid samples, the first one at ties.
+    auto column = [&](const std::string& name) -> const std::vector<double>& {
+      const auto it = std::find(spec.fields.begin(), spec.fields.end(), name);
+      EXPECT_NE(it, spec.fields.end()) << name;
+      return one.fields[static_cast<std::size_t>(it - spec.fields.begin())];
+    };
+    const auto& valid = column("valid");
+    const auto& singular = column("singular");
+    const auto& smin = column(spec.orientation.kind == OrientationKind::Cone ? "sigma_min_min" : "sigma_6");
+    std::uint64_t nv = 0, ns = 0, at = 0;
+    double lo = std::numeric_limits<double>::infinity();
+    for (std::uint64_t i = 0; i < s.samples; ++i) {
+      if (valid[i] == 0) continue;
+      ++nv, ns += singular[i] != 0;
+      if (smin[i] < lo) lo = smin[i], at = i;
+    }
+    EXPECT_EQ(s.valid, nv);
+    EXPECT_EQ(s.singular, ns);
+    EXPECT_EQ(s.min_sigma_min->value, lo);
+    EXPECT_EQ(s.min_sigma_min->index, at);
+    EXPECT_GT(nv, 0u);
+  }
 }
 
 }  // namespace

@@ -90,3 +90,31 @@ def test_bad_simulate_arguments():
         vsing.servo(vsing.Scenario.from_dict({"name": "s", "points": POINTS.tolist(), "servo": {
             "start": {"centre": [0.3, 0.04, 0.5]}, "desired": {"centre": [-0.28, -0.04, 0.5]},
             "experiments": [{"name": "x", "controller": {}}]}}), "nope")
+
+
+def test_plan_check_is_the_clis(tmp_path, vsing_bin):
+    """One owner of the checks before a servo run (vsing/servo/plan_check.h): a start the simulator cannot project
+    (every point 1e-10 m in front of the camera, accepted by the scenario's eval.z_min = 1e-12 but not by the
+    simulator's 1e-9) is the same vsing.InputError, with the same text, in vsing.servo as in `vsing servo` (it
+    was a ValueError "start: ..." here); and so is an experiment of more than 1e7 steps."""
+    import subprocess
+    import yaml
+
+    def scenario(start, dt):
+        return {"name": "plan", "points": POINTS.tolist(), "eval": {"z_min": 1.0e-12},
+                "servo": {"dt": dt, "duration": 0.5, "start": start, "desired": {"centre": [-0.28, -0.04, 0.5]},
+                          "experiments": [{"name": "x", "controller": {"visual": {"weight": 1.0, "gain": 1.0}}}]}}
+
+    for start, dt, part in (({"centre": [0.0, 0.0, -1.0e-10], "quaternion": [1, 0, 0, 0]}, 0.01, "behind the camera"),
+                            ({"centre": [0.3, 0.04, 0.5]}, 1.0e-9, "duration / dt exceeds 1e7 steps")):
+        f = tmp_path / "plan.yaml"
+        f.write_text(yaml.safe_dump(scenario(start, dt)))
+        with pytest.raises(vsing.InputError) as e:
+            vsing.servo(vsing.Scenario.load(f), "x")
+        assert e.value.field == "servo.experiments.x" and e.value.file == str(f), (e.value.field, e.value.file)
+        assert part in e.value.message, e.value.message
+        r = subprocess.run([vsing_bin, "servo", str(f), "--no-figures", "-o", str(tmp_path / "out")], capture_output=True,
+                           text=True)
+        assert r.returncode == 1, r.stderr
+        assert r.stderr == f"vsing: error: {e.value}\n"
+        assert not (tmp_path / "out").exists()
