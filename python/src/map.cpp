@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "common.h"
+#include "schema_py.h"
 #include "vsing/io/input_error.h"
 #include "vsing/map/map_spec.h"
 #include "vsing/map/map_spec_json.h"
@@ -24,11 +25,9 @@ py::array_t<T> adopt(std::vector<T>&& v, std::vector<py::ssize_t> shape) {
 
 py::object number_or_none(double v) { return std::isfinite(v) ? py::object(py::float_(v)) : py::object(py::none()); }
 
-// <name>.summary.json's numbers (map/sweep_json.h) from the typed summary.
+// <name>.summary.json's numbers (map/sweep_json.h) from the typed summary, without outputs (nothing is written).
 py::dict summary_dict(const map::MapSummary& s) {
-  py::dict d;
-  d["map"] = s.map, d["samples"] = s.samples, d["valid"] = s.valid, d["singular"] = s.singular;
-  d["singular_threshold"] = s.singular_threshold;
+  py::dict d = to_dict(s);  // the schema's members (map/sweep.h MapSummary::schema); its custom ones below
   if (const auto& m = s.min_sigma_min) {
     py::dict mm;
     mm["value"] = m->value, mm["index"] = m->index;

@@ -1,9 +1,11 @@
 // Bindings of vsing/validate: a scenario's campaign run in memory (no blocks persisted), its per-run records
-// as the columns of runs.csv and its aggregate as aggregate.json.
+// as the columns of runs.csv (numpy arrays made from the records by their schema) and its aggregate as
+// aggregate.json.
 #include <cstdlib>
 #include <sstream>
 
 #include "common.h"
+#include "schema_py.h"
 #include "vsing/validate/aggregate.h"
 #include "vsing/validate/outputs.h"
 #include "vsing/validate/outputs_json.h"
@@ -74,14 +76,13 @@ py::dict run_validate(const std::shared_ptr<Scenario>& sc, const py::object& thr
   o.threads = threads;
   o.progress = false;
   EngineResult r;
-  std::string csv, pc_csv, grid;
+  std::string pc_csv, grid;
   std::vector<ControllerStats> stats;
   std::vector<PoseCheckPoint> pc;
   nlohmann::json front, search;
   std::string search_trace;
   interruptible([&] {
     r = run_campaign(c, o);
-    csv = records_csv(c, r.records);
     stats = aggregate(c, r.records, threads);
     // What `vsing validate` writes besides runs.csv and aggregate.json (validate/outputs.cpp): the pose check
     // (pose_check.csv, pose_check.json) and, for campaign grids, grid.csv and frontier.json.
@@ -104,7 +105,8 @@ py::dict run_validate(const std::shared_ptr<Scenario>& sc, const py::object& thr
     }
   });
   py::dict d;
-  d["records"] = columns(csv);
+  // The records straight from the typed runs, by RunRecord's schema (runs.csv's columns, no CSV in between).
+  d["records"] = columns_of(r.records, [&c](const std::string& key, const RunRecord& rec) { return record_column(c, rec, key); });
   d["aggregate"] = from_json(aggregate_json(c, stats));
   d["pose_check"] = c.pose_check.enabled ? py::object(columns(pc_csv)) : py::object(py::none());
   d["pose_check_summary"] = c.pose_check.enabled ? from_json(to_json(pose_check_summary(pc))) : py::object(py::none());

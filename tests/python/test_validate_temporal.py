@@ -298,3 +298,26 @@ def test_reconstruct_cylinder_from_points_and_from_a_map():
         vsing.reconstruct_cylinder(samples={"x": 1})
     with pytest.raises(ValueError, match="give points"):
         vsing.reconstruct_cylinder()
+
+
+def test_validate_records_are_typed_by_the_schema(tmp_path, vsing_bin):
+    """The records come from the typed runs by RunRecord's schema (validate/engine.h), not from the CSV's text:
+    each column has its declared type whatever its values. Here no run converges in 0.1 s, so convergence_time
+    is -1 for every run: a number column all the same (float64; read back from runs.csv's text it was int64),
+    with runs.csv's values."""
+    text = GRID_CAMPAIGN.replace("duration: 4.0", "duration: 0.1").split("  frontier:")[0] + """  controllers:
+    - name: eq7
+      controller: {visual: {weight: 1.0, gain: 1.0}}
+"""
+    f = tmp_path / "short.yaml"
+    f.write_text(text)
+    run_cli(vsing_bin, "validate", f, "-o", tmp_path / "out", "--no-figures")
+    v = vsing.validate(f)
+    cli = read_csv(tmp_path / "out" / "runs.csv")
+    assert_columns_equal(v.records, cli, "runs.csv")
+    assert cli["convergence_time"] == ["-1"] * 6 and cli["converged"] == ["0"] * 6
+    kinds = {k: a.dtype.kind for k, a in v.records.items()}
+    assert kinds["convergence_time"] == "f" and kinds["final_error"] == "f" and kinds["cx"] == "f"
+    assert kinds["converged"] == "i" and kinds["run"] == "i" and kinds["left_fov"] == "i" and kinds["steps"] == "i"
+    assert kinds["controller"] == "U" and kinds["outcome"] == "U"
+    assert set(v.records["outcome"]) == {"not_converged"}

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "vsing/config/scenario.h"
+#include "vsing/config/schema.h"
 #include "vsing/map/map_spec.h"
 
 namespace vsing::map {
@@ -55,6 +56,21 @@ struct MapSummary {
   /// Per field (same order): the smallest and largest finite value; NaN when the field has none.
   std::vector<std::pair<double, double>> ranges;
   std::vector<std::string> outputs;     ///< data files written (pcd, ply, csv), not the summary itself
+
+  /// The members of <name>.summary.json (sweep_json.h) and of vsing.sweep's Map.summary, declared once; the
+  /// custom ones are written by hand by each writer. `planar` is the figures' (not written).
+  template <class Self, class V>
+  static void schema(Self& o, V& v) {
+    v.text("map", o.map, "the map's name");
+    v.integer("samples", o.samples, config::at_least(0), "", "samples of the grid");
+    v.integer("valid", o.valid, config::at_least(0), "", "samples with every point in front of the camera (and in the image with fov)");
+    v.integer("singular", o.singular, config::at_least(0), "", "valid samples with sigma_min/sigma_max below singular_threshold");
+    v.number("singular_threshold", o.singular_threshold, config::above_up_to(0, 1), "", "the ratio below which a sample is singular");
+    v.custom("min_sigma_min", "{value, index, position} or null", "the valid sample of smallest sigma_min(L)");
+    v.custom("ranges", "{field: [min, max]}", "per field, its smallest and largest finite value (null for none)");
+    v.custom("fields", "list of names", "the recorded fields, in output order");
+    v.custom("outputs", "list of file names", "the data files written");
+  }
 };
 
 struct MapRun {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "vsing/config/schema_json.h"
+
 namespace vsing::map {
 
 namespace {
@@ -11,12 +13,7 @@ nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlo
 }  // namespace
 
 nlohmann::json to_json(const MapSummary& s) {
-  nlohmann::json j;
-  j["map"] = s.map;
-  j["samples"] = s.samples;
-  j["valid"] = s.valid;
-  j["singular"] = s.singular;
-  j["singular_threshold"] = s.singular_threshold;
+  nlohmann::json j = config::to_json(s);  // the schema's members; its custom ones below
   if (const auto& m = s.min_sigma_min)
     j["min_sigma_min"] = {{"value", m->value}, {"index", m->index}, {"position", {m->position.x(), m->position.y(), m->position.z()}}};
   else

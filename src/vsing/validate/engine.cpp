@@ -29,17 +29,50 @@ std::string to_string(Outcome o) {
   return "?";
 }
 
-namespace {
 Outcome parse_outcome(const std::string& s) {
   for (Outcome o : {Outcome::Desired, Outcome::OtherSolution, Outcome::NotConverged, Outcome::BehindCamera})
     if (to_string(o) == s) return o;
   throw Error("unknown outcome '" + s + "'");
 }
 
-const char* kHeader =
-    "controller,controller_id,run,cx,cy,cz,qw,qx,qy,qz,start_distance,converged,convergence_time,final_error,"
-    "outcome,final_solution,desired_solution,crossings,min_abs_distance,min_sigma_min,peak_v_classical,peak_v,"
-    "fov_exits,left_fov,steps,nonfinite";
+const config::Choices<Outcome>& outcome_choices() {
+  static const config::Choices<Outcome> c = config::choices<Outcome>(
+      {Outcome::Desired, Outcome::OtherSolution, Outcome::NotConverged, Outcome::BehindCamera}, &to_string, &parse_outcome);
+  return c;
+}
+
+std::variant<std::string, long long> record_column(const Campaign& c, const RunRecord& r, const std::string& key) {
+  if (key == "controller") return c.controllers.at(static_cast<std::size_t>(r.controller)).name;
+  if (key == "left_fov") return static_cast<long long>(r.fov_exits > 0);
+  throw Error("no derived records column '" + key + "'");
+}
+
+namespace {
+// The records CSV's header: the schema's keys.
+std::vector<std::string> record_header() { return config::keys_of<RunRecord>(); }
+
+// One row of the records CSV, 17 significant digits (non-finite numbers as nan / inf / -inf).
+struct CsvRow {
+  const Campaign& c;
+  const RunRecord& r;
+  std::ostream& os;
+  bool first = true;
+  std::ostream& next() {
+    if (!first) os << ',';
+    first = false;
+    return os;
+  }
+  void number(const char*, const double& x, config::Bounds, const char*, const char*) { next() << format_double(x); }
+  template <class I>
+  void integer(const char*, const I& x, config::Bounds, const char*, const char*) { next() << x; }
+  void flag(const char*, const bool& x, const char*) { next() << int(x); }
+  template <class E>
+  void choice(const char*, const E& x, const config::Choices<E>& ch, const char*) { next() << ch.name(x); }
+  void text(const char*, const std::string& x, const char*) { next() << x; }
+  void custom(const char* key, const char*, const char*) {
+    std::visit([&](const auto& v) { next() << v; }, record_column(c, r, key));
+  }
+};
 
 std::uint64_t fnv1a(const std::string& s) {
   std::uint64_t h = 1469598103934665603ULL;
@@ -105,28 +138,20 @@ long block_count(const Campaign& c) { return (c.runs() + c.block_size - 1) / c.b
 
 std::string records_csv(const Campaign& c, const std::vector<RunRecord>& records) {
   std::ostringstream os;
-  os << kHeader << "\n";
-  auto d = [](double v) { return format_double(v); };
+  const std::vector<std::string> header = record_header();
+  for (std::size_t i = 0; i < header.size(); ++i) os << (i ? "," : "") << header[i];
+  os << "\n";
   for (const auto& r : records) {
-    os << c.controllers.at(static_cast<std::size_t>(r.controller)).name << ',' << r.controller << ',' << r.run << ','
-       << d(r.start_centre.x()) << ',' << d(r.start_centre.y()) << ',' << d(r.start_centre.z()) << ',' << d(r.start_q[0])
-       << ',' << d(r.start_q[1]) << ',' << d(r.start_q[2]) << ',' << d(r.start_q[3]) << ',' << d(r.start_distance) << ','
-       << int(r.converged) << ',' << d(r.convergence_time) << ',' << d(r.final_error) << ',' << to_string(r.outcome)
-       << ',' << r.final_solution << ',' << r.desired_solution << ',' << r.crossings << ',' << d(r.min_abs_distance)
-       << ',' << d(r.min_sigma_min) << ',' << d(r.peak_v_classical) << ',' << d(r.peak_v) << ',' << r.fov_exits << ','
-       << int(r.fov_exits > 0) << ',' << r.steps << ',' << int(r.nonfinite) << "\n";
+    CsvRow row{c, r, os};
+    RunRecord::schema(r, row);
+    os << "\n";
   }
   return os.str();
 }
 
 std::vector<RunRecord> parse_records_csv(const Campaign& c, const std::string& text, const std::string& source) {
   const CsvTable t = CsvTable::parse(text, source);
-  std::vector<std::string> want;
-  {
-    std::string h = kHeader;
-    want = split_csv_line(h);
-  }
-  if (t.header() != want) throw InputError(source, 1, "", "not a vsing validate records file (unexpected header)");
+  if (t.header() != record_header()) throw InputError(source, 1, "", "not a vsing validate records file (unexpected header)");
   std::vector<RunRecord> out;
   out.reserve(t.rows());
   for (std::size_t i = 0; i < t.rows(); ++i) {

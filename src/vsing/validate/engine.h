@@ -6,7 +6,10 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <variant>
 #include <vector>
+
+#include "vsing/config/schema.h"
 
 #include "vsing/export/point_cloud.h"
 #include "vsing/validate/campaign.h"
@@ -16,6 +19,10 @@ namespace vsing::validate {
 /// Where a run ended.
 enum class Outcome { Desired, OtherSolution, NotConverged, BehindCamera };
 std::string to_string(Outcome o);
+/// The inverse of to_string (vsing::Error naming the outcomes otherwise).
+Outcome parse_outcome(const std::string& s);
+/// The outcomes by name, for RunRecord's schema.
+const config::Choices<Outcome>& outcome_choices();
 
 /// One run: controller `controller`, start `run`; task index = controller · count + run.
 struct RunRecord {
@@ -34,7 +41,45 @@ struct RunRecord {
   int fov_exits = 0;
   int steps = 0;
   bool nonfinite = false;
+
+  /// The columns of the records CSV (runs.csv; docs/conventions.md) in their order, declared once: records_csv,
+  /// its header check and the Python binding's numpy columns (python/src/schema_py.h) are visitors of this list.
+  /// "controller" and "left_fov" are derived from the record (record_column).
+  template <class Self, class V>
+  static void schema(Self& o, V& v) {
+    using config::any_number;
+    v.custom("controller", "text", "the controller's name");
+    v.integer("controller_id", o.controller, config::at_least(0), "", "the controller's index in the campaign");
+    v.integer("run", o.run, config::at_least(0), "", "the start's index (the same starts for every controller)");
+    v.number("cx", o.start_centre.x(), any_number(), "m", "start camera centre, world frame");
+    v.number("cy", o.start_centre.y(), any_number(), "m", "");
+    v.number("cz", o.start_centre.z(), any_number(), "m", "");
+    v.number("qw", o.start_q[0], any_number(), "", "start orientation w_R_c, unit quaternion");
+    v.number("qx", o.start_q[1], any_number(), "", "");
+    v.number("qy", o.start_q[2], any_number(), "", "");
+    v.number("qz", o.start_q[3], any_number(), "", "");
+    v.number("start_distance", o.start_distance, any_number(), "m", "signed distance of the start centre to the cylinder");
+    v.flag("converged", o.converged, "max |e| fell below the convergence threshold");
+    v.number("convergence_time", o.convergence_time, any_number(), "s", "when it converged (-1: never)");
+    v.number("final_error", o.final_error, any_number(), "", "max |e| at the end (normalized units)");
+    v.choice("outcome", o.outcome, outcome_choices(), "desired, other_solution, not_converged or behind_camera");
+    v.integer("final_solution", o.final_solution, any_number(), "", "the P3P solution the run ended at (-1: none)");
+    v.integer("desired_solution", o.desired_solution, any_number(), "", "the desired pose's P3P solution");
+    v.integer("crossings", o.crossings, config::at_least(0), "", "sign changes of the distance to the cylinder");
+    v.number("min_abs_distance", o.min_abs_distance, any_number(), "m", "closest approach to the cylinder");
+    v.number("min_sigma_min", o.min_sigma_min, any_number(), "", "smallest sigma_min(L) along the run");
+    v.number("peak_v_classical", o.peak_v_classical, any_number(), "", "largest |v| of the classical law");
+    v.number("peak_v", o.peak_v, any_number(), "", "largest |v| applied");
+    v.integer("fov_exits", o.fov_exits, config::at_least(0), "", "steps with a point outside the image");
+    v.custom("left_fov", "0/1", "1 when fov_exits > 0");
+    v.integer("steps", o.steps, config::at_least(0), "", "simulated steps");
+    v.flag("nonfinite", o.nonfinite, "the run met a non-finite number");
+  }
 };
+
+/// A derived column of the records (declared custom in RunRecord::schema): "controller", the controller's name,
+/// and "left_fov", 1 when fov_exits > 0, else 0. vsing::Error for another key.
+std::variant<std::string, long long> record_column(const Campaign& c, const RunRecord& r, const std::string& key);
 
 /// Runs one task alone (pure: the same record for the same campaign and index); appends every
 /// cloud_stride-th step (and the last one) to `cloud` when non-null (fields of campaign_cloud_fields()).
