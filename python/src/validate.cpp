@@ -76,7 +76,7 @@ py::dict run_validate(const std::shared_ptr<Scenario>& sc, const py::object& thr
   o.threads = threads;
   o.progress = false;
   EngineResult r;
-  std::string pc_csv, grid;
+  std::string grid;
   std::vector<ControllerStats> stats;
   std::vector<PoseCheckPoint> pc;
   nlohmann::json front, search;
@@ -88,7 +88,6 @@ py::dict run_validate(const std::shared_ptr<Scenario>& sc, const py::object& thr
     // (pose_check.csv, pose_check.json) and, for campaign grids, grid.csv and frontier.json.
     if (c.pose_check.enabled) {
       pc = run_pose_check(c, threads);
-      pc_csv = pose_check_csv(c, pc);
     }
     if (!c.grids.empty()) {
       grid = grid_csv(c.grids, stats);
@@ -108,7 +107,10 @@ py::dict run_validate(const std::shared_ptr<Scenario>& sc, const py::object& thr
   // The records straight from the typed runs, by RunRecord's schema (runs.csv's columns, no CSV in between).
   d["records"] = columns_of(r.records, [&c](const std::string& key, const RunRecord& rec) { return record_column(c, rec, key); });
   d["aggregate"] = from_json(aggregate_json(c, stats));
-  d["pose_check"] = c.pose_check.enabled ? py::object(columns(pc_csv)) : py::object(py::none());
+  d["pose_check"] = c.pose_check.enabled ? py::object(columns_of(pc, [&c](const std::string& key, const PoseCheckPoint& p) {
+                                              return pose_check_column(c, p, key);
+                                            }))
+                                          : py::object(py::none());
   d["pose_check_summary"] = c.pose_check.enabled ? from_json(to_json(pose_check_summary(pc))) : py::object(py::none());
   d["grid"] = grid.empty() ? py::object(py::none()) : py::object(columns(grid));
   d["frontier"] = grid.empty() ? py::object(py::none()) : from_json(front);

@@ -9,6 +9,7 @@
 #include <limits>
 #include <sstream>
 
+#include "vsing/config/schema_csv.h"
 #include "vsing/core/cancel.h"
 #include "vsing/io/input_file.h"
 #include "vsing/io/atomic_file.h"
@@ -51,28 +52,6 @@ namespace {
 // The records CSV's header: the schema's keys.
 std::vector<std::string> record_header() { return config::keys_of<RunRecord>(); }
 
-// One row of the records CSV, 17 significant digits (non-finite numbers as nan / inf / -inf).
-struct CsvRow {
-  const Campaign& c;
-  const RunRecord& r;
-  std::ostream& os;
-  bool first = true;
-  std::ostream& next() {
-    if (!first) os << ',';
-    first = false;
-    return os;
-  }
-  void number(const char*, const double& x, config::Bounds, const char*, const char*) { next() << format_double(x); }
-  template <class I>
-  void integer(const char*, const I& x, config::Bounds, const char*, const char*) { next() << x; }
-  void flag(const char*, const bool& x, const char*) { next() << int(x); }
-  template <class E>
-  void choice(const char*, const E& x, const config::Choices<E>& ch, const char*) { next() << ch.name(x); }
-  void text(const char*, const std::string& x, const char*) { next() << x; }
-  void custom(const char* key, const char*, const char*) {
-    std::visit([&](const auto& v) { next() << v; }, record_column(c, r, key));
-  }
-};
 
 std::uint64_t fnv1a(const std::string& s) {
   std::uint64_t h = 1469598103934665603ULL;
@@ -138,12 +117,9 @@ long block_count(const Campaign& c) { return (c.runs() + c.block_size - 1) / c.b
 
 std::string records_csv(const Campaign& c, const std::vector<RunRecord>& records) {
   std::ostringstream os;
-  const std::vector<std::string> header = record_header();
-  for (std::size_t i = 0; i < header.size(); ++i) os << (i ? "," : "") << header[i];
-  os << "\n";
+  os << config::csv_header<RunRecord>() << "\n";
   for (const auto& r : records) {
-    CsvRow row{c, r, os};
-    RunRecord::schema(r, row);
+    config::write_csv_row(os, r, [&](const std::string& key) { return record_column(c, r, key); });
     os << "\n";
   }
   return os.str();

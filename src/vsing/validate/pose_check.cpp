@@ -10,6 +10,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "vsing/config/schema_csv.h"
 #include "vsing/core/cancel.h"
 #include "vsing/core/metrics.h"
 #include "vsing/core/projection.h"
@@ -187,18 +188,30 @@ std::vector<PoseCheckPoint> run_pose_check(const Campaign& c, int threads) {
   return out;
 }
 
+const config::Choices<CrbVerdict>& verdict_choices() {
+  static const config::Choices<CrbVerdict> c{
+      {CrbVerdict::Consistent, CrbVerdict::Above, CrbVerdict::Below, CrbVerdict::Undefined},
+      [](CrbVerdict v) { return std::string(verdict_token(v)); },
+      [](const std::string& s) {
+        for (CrbVerdict v : {CrbVerdict::Consistent, CrbVerdict::Above, CrbVerdict::Below, CrbVerdict::Undefined})
+          if (s == verdict_token(v)) return v;
+        throw Error("unknown verdict '" + s + "', expected consistent, above, below or undefined");
+      }};
+  return c;
+}
+
+std::variant<std::string, long long> pose_check_column(const Campaign& c, const PoseCheckPoint& p, const std::string& key) {
+  if (key == "controller") return c.controllers.at(static_cast<std::size_t>(p.controller)).name;
+  throw Error("no derived pose check column '" + key + "'");
+}
+
 std::string pose_check_csv(const Campaign& c, const std::vector<PoseCheckPoint>& pts) {
   std::ostringstream os;
-  os << "controller,run,step,t,distance,sigma_min,samples,converged,other_solution,crb_trace,crb_dims,empirical_trace,"
-        "trace_ratio,ratio_lo,ratio_hi,verdict,empirical_trace_all,trace_ratio_all,ratio_all_lo,ratio_all_hi,verdict_all\n";
-  for (const auto& p : pts)
-    os << c.controllers.at(static_cast<std::size_t>(p.controller)).name << ',' << p.run << ',' << p.step << ','
-       << format_double(p.t) << ',' << format_double(p.distance) << ',' << format_double(p.sigma_min) << ','
-       << p.samples << ',' << p.converged << ',' << p.other_solution << ',' << format_double(p.crb_trace) << ','
-       << format_double(p.crb_dims) << ',' << format_double(p.empirical_trace) << ',' << format_double(p.trace_ratio) << ','
-       << format_double(p.ci.lo) << ',' << format_double(p.ci.hi) << ',' << verdict_token(p.verdict) << ','
-       << format_double(p.empirical_trace_all) << ',' << format_double(p.trace_ratio_all) << ','
-       << format_double(p.ci_all.lo) << ',' << format_double(p.ci_all.hi) << ',' << verdict_token(p.verdict_all) << "\n";
+  os << config::csv_header<PoseCheckPoint>() << "\n";
+  for (const auto& p : pts) {
+    config::write_csv_row(os, p, [&](const std::string& key) { return pose_check_column(c, p, key); });
+    os << "\n";
+  }
   return os.str();
 }
 

@@ -7,12 +7,18 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
+
+#include "vsing/config/schema.h"
 
 #include "vsing/validate/campaign.h"
 #include "vsing/validate/crb_ratio.h"
 
 namespace vsing::validate {
+
+/// The verdicts by their tokens (verdict_token), for PoseCheckPoint's schema.
+const config::Choices<CrbVerdict>& verdict_choices();
 
 /// J = ∂ xy(T · exp(ξ)) / ∂ξ at ξ = 0 (2n × 6): per point P_i [−I, [c_p]×] with the projection Jacobian
 /// P_i = [[1/Z, 0, −X/Z²], [0, 1/Z, −Y/Z²]]. Equal to the interaction matrix L (eq. 4). Throws
@@ -56,7 +62,40 @@ struct PoseCheckPoint {
   double empirical_trace_all = 0, trace_ratio_all = 0;
   CrbRatioInterval ci_all;
   CrbVerdict verdict_all = CrbVerdict::Undefined;
+
+  /// The columns of pose_check.csv in their order, declared once: pose_check_csv and vsing.validate's numpy
+  /// columns are visitors of this list; "controller" (the controller's name) is derived (pose_check_column).
+  template <class Self, class V>
+  static void schema(Self& o, V& v) {
+    using config::any_number;
+    using config::at_least;
+    v.custom("controller", "text", "the controller's name");
+    v.integer("run", o.run, at_least(0), "", "the run (start) index");
+    v.integer("step", o.step, at_least(0), "", "the step along the run");
+    v.number("t", o.t, any_number(), "s", "its time");
+    v.number("distance", o.distance, any_number(), "m", "signed distance of the camera centre to the cylinder");
+    v.number("sigma_min", o.sigma_min, any_number(), "", "sigma_min(L) there");
+    v.integer("samples", o.samples, at_least(0), "", "Monte Carlo samples");
+    v.integer("converged", o.converged, at_least(0), "", "Gauss-Newton estimates that converged");
+    v.integer("other_solution", o.other_solution, at_least(0), "", "converged to another P3P branch");
+    v.number("crb_trace", o.crb_trace, any_number(), "", "tr(F^-1)");
+    v.number("crb_dims", o.crb_dims, any_number(), "", "effective dimensions of F^-1");
+    v.number("empirical_trace", o.empirical_trace, any_number(), "", "tr(E[xi xi^T]) of the estimates near the pose");
+    v.number("trace_ratio", o.trace_ratio, any_number(), "", "empirical / CRB");
+    v.number("ratio_lo", o.ci.lo, any_number(), "", "the ratio's interval");
+    v.number("ratio_hi", o.ci.hi, any_number(), "", "");
+    v.choice("verdict", o.verdict, verdict_choices(), "consistent, above, below or undefined");
+    v.number("empirical_trace_all", o.empirical_trace_all, any_number(), "", "the same with the non-converged runs");
+    v.number("trace_ratio_all", o.trace_ratio_all, any_number(), "", "");
+    v.number("ratio_all_lo", o.ci_all.lo, any_number(), "", "");
+    v.number("ratio_all_hi", o.ci_all.hi, any_number(), "", "");
+    v.choice("verdict_all", o.verdict_all, verdict_choices(), "");
+  }
 };
+
+/// The derived column of pose_check.csv (declared custom in PoseCheckPoint::schema): "controller", the
+/// controller's name. vsing::Error for another key.
+std::variant<std::string, long long> pose_check_column(const Campaign& c, const PoseCheckPoint& p, const std::string& key);
 
 /// The check at one true pose: `estimates.size()` Monte Carlo samples, sample j measured with noise drawn from
 /// counters (seed, stream, j) and estimated by Gauss–Newton from estimates[j], which is replaced by the new
