@@ -47,9 +47,12 @@ def main():
     sweep = lambda: vsing.sweep(POINTS, slice="z=0.5", extent=(-0.3, 0.3, -0.3, 0.3), resolution=a.resolution,
                            threads=a.threads)
     validate = lambda: vsing.validate(sc, threads=a.threads)
-    m = sweep()
-    v = validate()
-    print(f"sweep: {len(m.centres)} samples, {len(m.fields)} fields; validate: {v.runs} runs, {v.total_steps} steps")
+    if a.only != "validate":
+        m = sweep()
+        print(f"sweep: {len(m.centres)} samples, {len(m.fields)} fields")
+    if a.only != "sweep":
+        v = validate()
+        print(f"validate: {v.runs} runs, {v.total_steps} steps")
     for name, fn in (("vsing.sweep %dx%d" % (a.resolution, a.resolution), sweep), ("vsing.validate default count=%d" % a.count, validate)):
         if a.only and not name.startswith("vsing." + a.only):
             continue
