@@ -1,9 +1,11 @@
 // Bindings of vsing/validate: a scenario's campaign run in memory (no blocks persisted), its per-run records
-// as the columns of runs.csv and its aggregate as aggregate.json.
+// as the columns of runs.csv (numpy arrays made from the records by their schema) and its aggregate as
+// aggregate.json.
 #include <cstdlib>
 #include <sstream>
 
 #include "common.h"
+#include "schema_py.h"
 #include "vsing/validate/aggregate.h"
 #include "vsing/validate/outputs.h"
 #include "vsing/validate/outputs_json.h"
@@ -75,20 +77,18 @@ py::dict run_validate(const std::shared_ptr<Scenario>& sc, const py::object& thr
   o.threads = threads;
   o.progress = false;
   EngineResult r;
-  std::string csv, pc_csv, grid;
+  std::string grid;
   std::vector<ControllerStats> stats;
   std::vector<PoseCheckPoint> pc;
   nlohmann::json front, search;
   std::string search_trace;
   interruptible([&] {
     r = run_campaign(c, o);
-    csv = records_csv(c, r.records);
     stats = aggregate(c, r.records, threads);
     // What `vsing validate` writes besides runs.csv and aggregate.json (validate/outputs.cpp): the pose check
     // (pose_check.csv, pose_check.json) and, for campaign grids, grid.csv and frontier.json.
     if (c.pose_check.enabled) {
       pc = run_pose_check(c, threads);
-      pc_csv = pose_check_csv(c, pc);
     }
     if (!c.grids.empty()) {
       grid = grid_csv(c.grids, stats);
@@ -105,9 +105,13 @@ py::dict run_validate(const std::shared_ptr<Scenario>& sc, const py::object& thr
     }
   });
   py::dict d;
-  d["records"] = columns(csv);
+  // The records straight from the typed runs, by RunRecord's schema (runs.csv's columns, no CSV in between).
+  d["records"] = columns_of(r.records, [&c](const std::string& key, const RunRecord& rec) { return record_column(c, rec, key); });
   d["aggregate"] = from_json(aggregate_json(c, stats));
-  d["pose_check"] = c.pose_check.enabled ? py::object(columns(pc_csv)) : py::object(py::none());
+  d["pose_check"] = c.pose_check.enabled ? py::object(columns_of(pc, [&c](const std::string& key, const PoseCheckPoint& p) {
+                                              return pose_check_column(c, p, key);
+                                            }))
+                                          : py::object(py::none());
   d["pose_check_summary"] = c.pose_check.enabled ? from_json(to_json(pose_check_summary(pc))) : py::object(py::none());
   d["grid"] = grid.empty() ? py::object(py::none()) : py::object(columns(grid));
   d["frontier"] = grid.empty() ? py::object(py::none()) : from_json(front);

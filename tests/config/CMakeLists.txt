@@ -1,4 +1,4 @@
-foreach(t yaml_section scenario)
+foreach(t yaml_section scenario schema_csv)
   vsing_add_test(test_${t} SOURCES test_${t}.cpp LIBS vsing::config)
 endforeach()
 vsing_add_test(test_config_schema SOURCES test_schema.cpp LIBS vsing::config)

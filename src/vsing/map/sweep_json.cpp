@@ -13,7 +13,7 @@ nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlo
 }  // namespace
 
 nlohmann::json to_json(const MapSummary& s) {
-  nlohmann::json j = config::to_json(s);  // map, samples, valid, singular, singular_threshold
+  nlohmann::json j = config::to_json(s);  // the schema's members; its custom ones below
   if (const auto& m = s.min_sigma_min)
     j["min_sigma_min"] = {{"value", m->value}, {"index", m->index}, {"position", {m->position.x(), m->position.y(), m->position.z()}}};
   else
