@@ -128,8 +128,7 @@ py::dict quick_sweep(const std::shared_ptr<Scenario>& sc, const py::object& slic
                      const py::object& roll_deg_obj, const py::object& name_obj, const py::object& azimuth_deg_obj,
                      const py::object& r_obj, const py::object& theta_deg_obj, const py::object& z_obj,
                      const py::object& cone_obj, const py::object& seed_obj, const py::object& fixed_obj,
-                     const py::object& singular_threshold_obj, const py::object& fov_obj,
-                     const py::object& threads_obj) {
+                     const py::object& threads_obj, const py::kwargs& sampling_kwargs) {
   map::QuickMapRequest q;
   q.name = name_obj.is_none() ? std::nullopt : std::optional<std::string>(str_arg(name_obj, "name"));
   q.slice = str_arg(slice_obj, "slice");
@@ -167,8 +166,11 @@ py::dict quick_sweep(const std::shared_ptr<Scenario>& sc, const py::object& slic
   } else if (!fields.is_none()) {
     throw py::type_error("fields: expected a field name or a list of names, got " + std::string(py::repr(fields)));
   }
-  if (!singular_threshold_obj.is_none()) q.singular_threshold = real_arg(singular_threshold_obj, "singular_threshold");
-  q.fov = bool_arg(fov_obj, "fov");
+  // The map's sampling keys (MapSampling's schema: singular_threshold, fov) as keywords; quick_map checks them.
+  map::MapSampling sampling;
+  read_kwargs(sampling_kwargs, sampling, {"chunk_size"}, false);
+  q.singular_threshold = sampling.singular_threshold;
+  q.fov = sampling.fov;
   const int threads = threads_arg(threads_obj);
   return run_spec(map::quick_map(q, *sc), *sc, threads);
 }
@@ -189,8 +191,9 @@ void bind_map(py::module_& m) {
   m.def("quick_sweep", &quick_sweep, py::arg("scenario"), py::arg("slice"), py::arg("extent"), py::arg("resolution"),
         py::arg("fields"), py::arg("look_at"), py::arg("roll_deg"), py::arg("name"), py::arg("azimuth_deg"),
         py::arg("r"), py::arg("theta_deg"), py::arg("z"), py::arg("cone"), py::arg("seed"), py::arg("fixed"),
-        py::arg("singular_threshold"), py::arg("fov"), py::arg("threads"),
-        "The quick map of vsing.sweep (keywords: the members of vsing::map::QuickMapRequest, and threads), in memory.");
+        py::arg("threads"),
+        "The quick map of vsing.sweep (keywords: the members of vsing::map::QuickMapRequest, and threads; the sampling "
+        "keys of a map as **keywords), in memory.");
   m.def("map_names", &map_names, py::arg("scenario"), "Names of the maps of the scenario's sweep section.");
 }
 

@@ -90,6 +90,7 @@ struct KwargsReader {
   py::dict d;
   std::string prefix;
   std::vector<std::string>* used;
+  bool bounds = true;  ///< false: types only, the library checks the values (and names them as it does for the CLI)
   std::string at(const char* key) const { return prefix.empty() ? key : prefix + "." + key; }
   py::object get(const char* key) const {
     if (!d.contains(key)) return py::object();
@@ -133,7 +134,7 @@ struct KwargsReader {
     if (!o) return;
     if (!py::isinstance<py::dict>(o)) throw py::type_error(at(key) + ": expected a dict");
     std::vector<std::string> inner_used;
-    KwargsReader r{o.cast<py::dict>(), at(key), &inner_used};
+    KwargsReader r{o.cast<py::dict>(), at(key), &inner_used, bounds};
     Sub::schema(x, r);
     check_keys(r.d, config::keys_of<Sub>(), at(key));
     if (presence) *presence = true;
@@ -141,7 +142,7 @@ struct KwargsReader {
   void custom(const char*, const char*, const char*) {}
 
   double checked(const char* key, double v, const config::Bounds& b) const {
-    if (!b.contains(v)) throw ArgumentError(at(key) + ": " + config::bounds_message(b, v, false));
+    if (bounds && !b.contains(v)) throw ArgumentError(at(key) + ": " + config::bounds_message(b, v, false));
     return v;
   }
   static void check_keys(const py::dict& d, const std::vector<std::string>& allowed, const std::string& where) {
@@ -205,10 +206,12 @@ py::dict columns_of(const std::vector<T>& rows, const Custom& custom) {
 /// Reads the keyword arguments `kwargs` into `out` by T's schema (absent keys keep their values). `custom`
 /// keys of the schema are not read (the caller binds them); a key T does not declare is a TypeError listing
 /// the ones it does.
+/// With `check_bounds` false only the types are checked: the values go to a library function that checks them
+/// (and reports them as it does for the CLI).
 template <class T>
-void read_kwargs(const py::dict& kwargs, T& out, const std::vector<std::string>& not_keywords = {}) {
+void read_kwargs(const py::dict& kwargs, T& out, const std::vector<std::string>& not_keywords = {}, bool check_bounds = true) {
   std::vector<std::string> used;
-  detail::KwargsReader r{kwargs, "", &used};
+  detail::KwargsReader r{kwargs, "", &used, check_bounds};
   T::schema(out, r);
   std::vector<std::string> allowed;
   for (const auto& f : config::fields_of<T>())

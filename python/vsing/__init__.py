@@ -130,10 +130,11 @@ def sweep(points, slice: str = "z=0.5", extent=(-0.3, 0.3, -0.3, 0.3), resolutio
         sc = _vsing.Scenario.from_points(points, sigma)
     # The library's quick map (vsing/map/quick_map.h) checks the request, as for `vsing sweep`'s flags: a bad
     # value is a vsing.InputError whose field is the keyword, with the message the command prints.
+    # A map's sampling keys (singular_threshold, fov) go as keywords, read by their declaration (MapSampling).
+    sampling = dict(fov=fov) if singular_threshold is None else dict(fov=fov, singular_threshold=singular_threshold)
     return Map(_vsing.quick_sweep(sc, slice=slice, extent=extent, resolution=resolution, fields=fields, look_at=look_at,
                                   roll_deg=roll_deg, name=name, azimuth_deg=azimuth_deg, r=r, theta_deg=theta_deg, z=z,
-                                  cone=cone, seed=seed, fixed=fixed, singular_threshold=singular_threshold, fov=fov,
-                                  threads=threads))
+                                  cone=cone, seed=seed, fixed=fixed, threads=threads, **sampling))
 
 
 def reconstruct_cylinder(points=None, samples: Optional[Map] = None, seed: int = 1, field: str = "") -> Reconstruction:

@@ -31,7 +31,7 @@ TEST(CliQuickMap, ABadRequestNamesTheFlagWithTheLibrarysMessage) {
       {"--slice z=0.5 --extent=-0.3,0.3,-0.3,0.3 --resolution 3 --look-at nowhere",
        "command line: '--look-at': expected 'centroid', 'circumcentre' or a point [x, y, z], found 'nowhere'"},
       {"--slice z=0.5 --extent=-0.3,0.3,-0.3,0.3 --resolution 3 --singular-threshold 2",
-       "command line: '--singular-threshold': expected a number in (0, 1] (the ratio sigma_min/sigma_max is at most 1)"},
+       "command line: '--singular-threshold': expected a number in (0, 1], found 2"},
       {"--cylindrical --z 0,1 --resolution 3",
        "command line: '--r': expected 2 numbers (lo, hi: radii about the cylinder's axis), found none"},
       {"--box --extent=0,1,0,1 --resolution 3",

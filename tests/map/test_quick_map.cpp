@@ -147,7 +147,7 @@ TEST(QuickMap, ErrorsNameTheRequestsMembers) {
   q.cone = {2.5, 10};
   EXPECT_EQ(error_of(q), E("cone", "expected K, the orientations per centre, a whole number, found 2.5"));
   q.cone = {0, 10};
-  EXPECT_EQ(error_of(q), E("cone", "expected an integer in [1, 100000]"));
+  EXPECT_EQ(error_of(q), E("cone", "expected an integer in [1, 100000], found 0"));
   q = plane();
   q.fixed = {2, 0, 0, 0};
   EXPECT_EQ(error_of(q).first, "fixed");
@@ -161,7 +161,7 @@ TEST(QuickMap, ErrorsNameTheRequestsMembers) {
   EXPECT_EQ(error_of(q).first, "roll_deg");
   q = plane();
   q.singular_threshold = 0;
-  EXPECT_EQ(error_of(q), E("singular_threshold", "expected a number in (0, 1] (the ratio sigma_min/sigma_max is at most 1)"));
+  EXPECT_EQ(error_of(q), E("singular_threshold", "expected a number in (0, 1], found 0"));
   q = plane();
   q.fields = {"sigma_7"};
   EXPECT_EQ(error_of(q).first, "fields");

@@ -149,7 +149,7 @@ def test_bad_sweep_arguments():
         ("theta_deg", "expected a finite number, found 'inf'")
     assert field_of(slice="cylindrical", r=(0.2, 0.1), z=(0, 1), resolution=3)[0] == "r"
     assert field_of(cone=(2.5, 10), resolution=3)[0] == "cone"
-    assert field_of(cone=(0, 10), resolution=3) == ("cone", "expected an integer in [1, 100000]")
+    assert field_of(cone=(0, 10), resolution=3) == ("cone", "expected an integer in [1, 100000], found 0")
     assert field_of(fixed=(1, 0, 0), resolution=3)[0] == "fixed"
     assert field_of(fixed=(2, 0, 0, 0), resolution=3)[0] == "fixed"
     assert field_of(singular_threshold=0, resolution=3)[0] == "singular_threshold"

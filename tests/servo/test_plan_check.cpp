@@ -56,11 +56,12 @@ TEST(ServoPlanCheck, AStartTheSimulatorCannotProjectIsRefusedNamingTheExperiment
 }
 
 TEST(ServoPlanCheck, ThePlanReportsItsFirstBadExperiment) {
-  // Experiment b alone has dt = 1e-9: 0.5 s is 5e8 steps, beyond the simulator's 1e7 (SimConfig::check).
+  // Experiment b alone has dt = 1e-9: 0.5 s is 5e8 steps, beyond the simulator's 1e7 (SimConfig::check, run
+  // when the experiment is read: the error has b's line and the key).
   const std::string text = "name: t\npoints:\n  - [0.10, 0.00, 0.0]\n  - [-0.05, 0.08, 0.0]\n  - [-0.07, -0.06, 0.0]\n"
                            "servo:\n  dt: 0.01\n  duration: 0.5\n  start: {centre: [0.3, 0.04, 0.5]}\n"
                            "  desired: {centre: [-0.28, -0.04, 0.5]}\n  experiments:\n"
                            "    - name: a\n      controller: {visual: {weight: 1, gain: 1}}\n"
                            "    - name: b\n      dt: 1.0e-9\n      controller: {visual: {weight: 1, gain: 1}}\n";
-  EXPECT_EQ(plan_error(parse_scenario(text, "plan.yaml")), "plan.yaml: 'servo.experiments.b': duration / dt exceeds 1e7 steps");
+  EXPECT_EQ(plan_error(parse_scenario(text, "plan.yaml")), "plan.yaml:14: 'servo.experiments[1].duration': duration / dt = 5e+08 steps, expected at most 1e7");
 }
