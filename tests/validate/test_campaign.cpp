@@ -155,3 +155,18 @@ TEST(ValidateCampaign, BadSpecsAreRejectedWithTheirField) {
   m = error_of("  count: 5\n  region: {kind: shell, distance: [-0.5, 0.1], height: [0.3, 0.6]}\n" + des);
   EXPECT_TRUE(has(m, "-radius"));
 }
+
+// The persisted blocks' fingerprint is what makes the runs: a setting that only reads them (bootstrap, the
+// pose check, the frontier) may change between a run and its resume; one that makes them (dt, the seed) may not.
+TEST(Campaign, FingerprintHoldsWhatMakesTheRunsOnly) {
+  const std::string base = kShell + "  dt: 0.02\n  duration: 1.0\n";
+  const std::string f = campaign_fingerprint(parse(base));
+  EXPECT_EQ(campaign_fingerprint(parse(base + "  bootstrap: 10\n")), f);
+  EXPECT_EQ(campaign_fingerprint(parse(base + "  pose_check: {samples: 50, stride: 5}\n")), f);
+  EXPECT_EQ(campaign_fingerprint(parse(base + "  frontier: {min_success: 0.5}\n")), f);
+  EXPECT_NE(campaign_fingerprint(parse(kShell + "  dt: 0.01\n  duration: 1.0\n")), f);
+  EXPECT_NE(campaign_fingerprint(parse(base + "  block_size: 8\n")), f);
+  std::string other_seed = base;
+  other_seed.replace(other_seed.find("seed: 3"), 7, "seed: 4");
+  EXPECT_NE(campaign_fingerprint(parse(other_seed)), f);
+}

@@ -274,11 +274,10 @@ Pose start_pose(const Campaign& c, long i) {
 }
 
 std::string campaign_fingerprint(const Campaign& c) {
-  // The schema's keys (seed, dt, duration, ...) and the custom ones below; not the pose check's or the
-  // frontier's settings, which read the runs and do not make them.
+  // The schema's keys (seed, dt, duration, ...) and the custom ones below; not the bootstrap's, the pose
+  // check's or the frontier's settings, which read the runs and do not make them.
   nlohmann::json j = config::to_json(c);
-  j.erase("pose_check");
-  j.erase("frontier");
+  for (const char* reads_the_runs : {"bootstrap", "pose_check", "frontier"}) j.erase(reads_the_runs);
   j["count"] = c.count;
   j["region"] = {{"kind", c.region.kind == RegionKind::Box ? "box" : c.region.kind == RegionKind::Shell ? "shell" : "list"}};
   for (long i = 0; i < c.count && i < 4096; ++i) {  // the starts themselves (enough to tell regions apart)
