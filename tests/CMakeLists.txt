@@ -8,13 +8,15 @@ function(vsing_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "VSING_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
 endfunction()
 
-add_library(vsing_test_support INTERFACE)
-target_include_directories(vsing_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(vsing_test_support INTERFACE
-  VSING_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-  VSING_BINARY="$<TARGET_FILE:vsing>"
-  VSING_TEST_PYTHON="${VSING_PYTHON}"
-  VSING_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# The shared testers are headers; the build's paths are compiled into support/test_paths.cpp alone, so that no
+# other test object depends on where the checkout lies.
+add_library(vsing_test_support STATIC support/test_paths.cpp)
+target_include_directories(vsing_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(vsing_test_support PRIVATE
+  VSING_PATH_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  VSING_PATH_BINARY="$<TARGET_FILE:vsing>"
+  VSING_PATH_PYTHON="${VSING_PYTHON}"
+  VSING_PATH_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 foreach(area core runtime io config export apps package map reconstruct servo validate temporal docs layering layout fuzz faults report reference)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)

@@ -8,8 +8,11 @@ foreach(lib export map reconstruct servo validate temporal)
     target_compile_definitions(vsing PRIVATE VSING_HAVE_${lib})
   endif()
 endforeach()
-target_compile_definitions(vsing PRIVATE VSING_VERSION="${PROJECT_VERSION}"
-  VSING_ANALYSIS_DIR="${PROJECT_SOURCE_DIR}/analysis" VSING_PYTHON="${VSING_PYTHON}")
-# Only analysis_dir() needs it (the installed analysis scripts, relative to bin/: VsingInstallLayout.cmake).
-set_source_files_properties(figures.cpp PROPERTIES COMPILE_DEFINITIONS VSING_INSTALL_ANALYSIS_REL="${VSING_INSTALL_ANALYSIS_REL}")
+target_compile_definitions(vsing PRIVATE VSING_VERSION="${PROJECT_VERSION}")
+# Only figures.cpp needs the paths (the source tree's analysis scripts, the interpreter, and the installed scripts
+# relative to bin/: VsingInstallLayout.cmake); on that file alone, no other object depends on the checkout's place.
+set_property(SOURCE figures.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  VSING_INSTALL_ANALYSIS_REL="${VSING_INSTALL_ANALYSIS_REL}"
+  VSING_ANALYSIS_DIR="${PROJECT_SOURCE_DIR}/analysis"
+  VSING_PYTHON="${VSING_PYTHON}")
 install(TARGETS vsing)

@@ -4,6 +4,7 @@
 
 #include "support/run_command.h"
 #include "vsing/io/csv.h"
+#include "support/test_paths.h"
 
 using namespace vsing;
 using test::run_vsing;

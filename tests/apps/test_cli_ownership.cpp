@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/run_command.h"
+#include "support/test_paths.h"
 
 namespace fs = std::filesystem;
 using vsing::test::run_shell;

@@ -11,6 +11,7 @@
 #include <map>
 
 #include "support/run_command.h"
+#include "support/test_paths.h"
 
 namespace fs = std::filesystem;
 using vsing::test::run_shell;

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "support/run_command.h"
+#include "support/test_paths.h"
 
 namespace fs = std::filesystem;
 using vsing::test::run_vsing;

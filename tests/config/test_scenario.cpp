@@ -1,5 +1,6 @@
 // Tests of vsing/config/scenario: the bundled default scenario, the schema's field-level errors.
 #include "vsing/config/scenario.h"
+#include "support/test_paths.h"
 
 #include <gtest/gtest.h>
 

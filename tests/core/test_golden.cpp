@@ -8,6 +8,7 @@
 #include "vsing/core/interaction.h"
 #include "vsing/io/csv.h"
 #include "vsing/io/pose_csv.h"
+#include "support/test_paths.h"
 
 using namespace vsing;
 

@@ -10,6 +10,7 @@
 #include "support/run_command.h"
 #include "vsing/io/csv.h"
 #include "vsing/io/input_error.h"
+#include "support/test_paths.h"
 
 using namespace vsing;
 

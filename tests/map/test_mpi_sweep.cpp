@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/run_command.h"
+#include "support/test_paths.h"
 
 namespace {
 

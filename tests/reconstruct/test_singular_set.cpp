@@ -16,6 +16,7 @@
 #include "vsing/core/interaction.h"
 #include "vsing/core/pose.h"
 #include "vsing/reconstruct/isolated.h"
+#include "support/test_paths.h"
 
 
 namespace vsing::reconstruct {

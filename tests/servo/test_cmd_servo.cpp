@@ -6,6 +6,7 @@
 
 #include "support/run_command.h"
 #include "vsing/export/point_cloud.h"
+#include "support/test_paths.h"
 
 using namespace vsing;
 

@@ -14,6 +14,7 @@
 #include "vsing/servo/config.h"
 #include "vsing/servo/simulate.h"
 #include "vsing/config/scenario.h"
+#include "support/test_paths.h"
 
 using namespace vsing;
 using namespace vsing::servo;

@@ -13,6 +13,7 @@
 #include "vsing/core/metrics.h"
 #include "vsing/servo/config.h"
 #include "vsing/config/scenario.h"
+#include "support/test_paths.h"
 
 using namespace vsing;
 using namespace vsing::servo;

@@ -11,6 +11,8 @@
 #include <sstream>
 #include <string>
 
+#include "support/test_paths.h"
+
 namespace vsing::test {
 
 struct CommandResult {

@@ -15,6 +15,7 @@
 #include "vsing/io/csv.h"
 #include "vsing/config/scenario.h"
 #include "vsing/validate/campaign.h"
+#include "support/test_paths.h"
 
 using namespace vsing;
 using namespace vsing::validate;

@@ -8,6 +8,7 @@
 #include "vsing/config/scenario.h"
 #include "vsing/validate/campaign.h"
 #include "vsing/validate/engine.h"
+#include "support/test_paths.h"
 
 using namespace vsing::test;
 using namespace vsing::validate;

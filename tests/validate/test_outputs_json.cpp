@@ -11,6 +11,7 @@
 #include "vsing/config/scenario.h"
 #include "vsing/validate/campaign.h"
 #include "vsing/validate/outputs.h"
+#include "support/test_paths.h"
 
 using namespace vsing;
 using namespace vsing::validate;

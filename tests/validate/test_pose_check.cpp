@@ -13,6 +13,7 @@
 #include "vsing/core/projection.h"
 #include "vsing/config/scenario.h"
 #include "vsing/validate/campaign.h"
+#include "support/test_paths.h"
 
 using namespace vsing;
 using namespace vsing::validate;

@@ -3,7 +3,8 @@
 vsing_add_library(config
   SOURCES yaml_section.cpp scenario.cpp schema.cpp
   DEPS vsing::io yaml-cpp nlohmann_json::nlohmann_json)
-target_compile_definitions(vsing_config PRIVATE VSING_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-# Only data_dir() needs it (an installed program's data directory, relative to bin/: VsingInstallLayout.cmake).
-set_source_files_properties(scenario.cpp PROPERTIES COMPILE_DEFINITIONS VSING_INSTALL_DATA_REL="${VSING_INSTALL_DATA_REL}")
+# Only data_dir() needs them (an installed program's data directory relative to bin/, VsingInstallLayout.cmake, and
+# the source tree's data/): on scenario.cpp alone, so that no other object depends on where the checkout lies.
+set_property(SOURCE scenario.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  VSING_INSTALL_DATA_REL="${VSING_INSTALL_DATA_REL}" VSING_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 install(TARGETS vsing_config EXPORT vsingTargets)
