@@ -45,6 +45,14 @@ foreach(t ${VSING_FUZZ_TARGETS})
     add_executable(fuzz_${t} fuzz_${t}.cpp ${_srcs_${t}})
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
     target_link_libraries(fuzz_${t} PRIVATE ${_libs_${t}})
+    if(VSING_BUILD_TESTS)
+      # The `sanitize` tree (fuzz targets and the tests in one clang ASan + UBSan build, what CI runs): the
+      # libFuzzer program itself replays the seed corpus and the regressions, once each, as a ctest test.
+      add_test(NAME fuzz_replay_${t}
+               COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:fuzz_${t}> -DCORPUS=${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t}
+                       -DREGRESSIONS=${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t} -P ${CMAKE_CURRENT_SOURCE_DIR}/replay_inputs.cmake)
+      set_tests_properties(fuzz_replay_${t} PROPERTIES ENVIRONMENT "VSING_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+    endif()
   else()
     add_executable(fuzz_${t} fuzz_${t}.cpp replay_main.cpp ${_replay_srcs_${t}})
     target_link_libraries(fuzz_${t} PRIVATE ${_replay_${t}})
