@@ -22,6 +22,17 @@ if(VSING_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${VSING_CCACHE})
 endif()
 
+# lld, where installed (.ci/packages.txt lists it), links in a fifth of GNU ld's CPU time (the ~150 test programs
+# each link the libraries with CGAL, PCL and Boost); the programs are the same. -DVSING_USE_LLD=OFF keeps GNU ld.
+option(VSING_USE_LLD "Link with lld when the compiler can use it" ON)
+if(VSING_USE_LLD)
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX "-fuse-ld=lld" VSING_HAVE_LLD)
+  if(VSING_HAVE_LLD)
+    add_link_options(-fuse-ld=lld)
+  endif()
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)  # before the libraries: their INSTALL_INTERFACE include dir needs it
 include(VsingInstallLayout)  # where the installed programs find data/ and analysis/

@@ -17,7 +17,7 @@ import sys
 QUICK_START = [
     "bash .ci/install-deps && cmake --preset release && cmake --build --preset release && "
     "build/release/apps/vsing/vsing run",
-    "cmake --build --preset release && ctest --preset release",
+    "cmake --build --preset all && ctest --preset release",
 ]
 HISTORY = re.compile(r"this session|\bissue #?\d+|\bsee the note\b", re.IGNORECASE)
 LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
