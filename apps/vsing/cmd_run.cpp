@@ -22,7 +22,7 @@ struct RunOptions {
 };
 
 void run_main(const RunOptions& o) {
-  const std::filesystem::path file = o.scenario.empty() ? default_scenario_path() : std::filesystem::path(o.scenario);
+  const std::filesystem::path file = o.scenario.empty() ? default_scenario_path() : resolve_scenario(o.scenario);
   const auto stages = run_stages();
   std::string names;
   for (const auto& st : stages) names += (names.empty() ? "" : ", ") + st.name;
@@ -91,7 +91,7 @@ void run_main(const RunOptions& o) {
 CommandRegistrar reg(0, [](CLI::App& root) {
   auto opts = std::make_shared<RunOptions>();
   auto* sub = root.add_subcommand("run", "the main job: every stage on a scenario (default: the bundled one)");
-  sub->add_option("scenario", opts->scenario, "scenario YAML (default: data/scenarios/default.yaml)");
+  sub->add_option("scenario", opts->scenario, "scenario YAML, or the NAME of a bundled one (`vsing scenarios` lists them; default: default)");
   sub->add_option("-o,--output", opts->out, "output DIRECTORY")->default_str("./vsing-out/<scenario name>");
   std::string names;
   for (const auto& st : run_stages()) names += (names.empty() ? "" : ", ") + st.name;

@@ -126,7 +126,7 @@ nlohmann::json run_plan(const Scenario& sc, const ServoPlan& plan, const std::fi
 
 void run_servo(const ServoOptions& o) {
   const std::filesystem::path file =
-      o.scenario.empty() ? data_dir() / "scenarios" / "paper_servo.yaml" : std::filesystem::path(o.scenario);
+      o.scenario.empty() ? data_dir() / "scenarios" / "paper_servo.yaml" : resolve_scenario(o.scenario);
   protect_input(file);
   const Scenario sc = load_scenario(file);
   const ServoPlan plan = parse_servo_plan(sc);
@@ -162,7 +162,7 @@ void run_servo(const ServoOptions& o) {
 CommandRegistrar reg(40, [](CLI::App& root) {
   auto opts = std::make_shared<ServoOptions>();
   auto* sub = root.add_subcommand("servo", "closed-loop servo experiments of the paper (eq. 7, 19) and variants");
-  sub->add_option("scenario", opts->scenario, "scenario YAML with a servo section (default: data/scenarios/paper_servo.yaml)");
+  sub->add_option("scenario", opts->scenario, "scenario YAML with a servo section, or the NAME of a bundled one (`vsing scenarios`; default: paper_servo)");
   sub->add_option("-o,--output", opts->out, "output DIRECTORY")->required();
   sub->add_option("--only", opts->only, "run only these experiments");
   add_no_figures_flag(sub, opts->no_figures);

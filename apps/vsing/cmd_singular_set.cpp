@@ -48,7 +48,9 @@ void run_one(const SingularSetOptions& o) {
     src = o.points;
   } else {
     protect_input(o.scenario);
-    pts = load_scenario(o.scenario).points;
+    const auto file = resolve_scenario(o.scenario);
+    protect_input(file);
+    pts = load_scenario(file).points;
     src = o.scenario;
   }
   if (pts.size() < 3)
@@ -159,7 +161,7 @@ CommandRegistrar reg(35, [](CLI::App& root) {
   auto o = std::make_shared<SingularSetOptions>();
   auto* sub = root.add_subcommand("singular-set", "every real singular camera centre of n points, exact and certified (no search box)");
   sub->add_option("--points", o->points, "object points CSV (X,Y,Z)");
-  sub->add_option("scenario", o->scenario, "a scenario YAML: its object points (or --points)");
+  sub->add_option("scenario", o->scenario, "a scenario YAML or a bundled scenario's NAME (`vsing scenarios`): its object points (or --points)");
   sub->add_option("--random", o->random, "a study over N random four-point objects instead")->check(integer_in(1, 100000000));
   sub->add_option("--seed", o->seed, "seed of --random")->check(integer_in(0, 4294967295LL));
   sub->add_option("--distribution", o->distribution, "vertices of --random: uniform in [-1,1]^3 or normal")

@@ -79,7 +79,9 @@ void run_sweep(const SweepCli& o) {
   Scenario sc;
   if (!o.scenario.empty()) {
     if (!o.points.empty()) throw InputError("command line", 0, "--points", "give a scenario or --points, not both");
-    sc = load_scenario(o.scenario);
+    const auto file = resolve_scenario(o.scenario);
+    protect_input(file);
+    sc = load_scenario(file);
   } else if (!o.points.empty()) {
     const Points3 pts = read_points_csv(o.points);
     validate_points(pts, o.points, 0, "points");
@@ -195,7 +197,7 @@ void run_sweep(const SweepCli& o) {
 CommandRegistrar reg(20, [](CLI::App& root) {
   auto o = std::make_shared<SweepCli>();
   auto* sub = root.add_subcommand("sweep", "singularity maps: metrics of L and F over a grid of camera poses");
-  sub->add_option("scenario", o->scenario, "scenario YAML with a 'sweep:' section (default: the bundled one)");
+  sub->add_option("scenario", o->scenario, "scenario YAML with a 'sweep:' section, or a bundled scenario's NAME (`vsing scenarios`; default: default)");
   sub->add_option("--points", o->points, "object points CSV (X,Y,Z), instead of a scenario");
   sub->add_option("-o,--output", o->out, "output DIRECTORY")->required();
   sub->add_option("--map", o->map, "run only this map of the scenario");

@@ -44,7 +44,9 @@ Scenario load_scene(const std::string& points, const std::string& scenario) {
     validate_points(pts, points, 0, "points");
     return scenario_from_points(pts, "points", 1.0);
   }
-  return load_scenario(scenario.empty() ? default_scenario_path() : std::filesystem::path(scenario));
+  const auto file = scenario.empty() ? default_scenario_path() : resolve_scenario(scenario);
+  protect_input(file);
+  return load_scenario(file);
 }
 
 EvalContext scene_context(const Scenario& sc, double sigma) {
@@ -143,7 +145,7 @@ CommandRegistrar reg(50, [](CLI::App& root) {
   auto o = std::make_shared<TemporalCliOptions>();
   auto* sub = root.add_subcommand("temporal", "single-image vs temporal pose uncertainty along a trajectory (batch "
                                               "information with a motion prior, CHOLMOD)");
-  sub->add_option("scenario", o->scenario, "scenario YAML (default: the bundled one); its temporal section gives the defaults");
+  sub->add_option("scenario", o->scenario, "scenario YAML or a bundled scenario's NAME (`vsing scenarios`; default: default); its temporal section gives the defaults");
   sub->add_option("--trajectory", o->trajectory, "TUM (t tx ty tz qx qy qz qw) or pose CSV ([id,][t,]cx,cy,cz,qw,qx,qy,qz)")->required();
   sub->add_option("--points", o->points, "object points CSV (X,Y,Z), exactly three, instead of a scenario");
   reject_option(sub, "--scenario", "the scenario as the first argument (vsing temporal SCENARIO --trajectory FILE)", true);
@@ -178,7 +180,7 @@ CommandRegistrar reg(50, [](CLI::App& root) {
   auto g = std::make_shared<GenOptions>();
   auto* gen = root.add_subcommand("temporal-trajectory", "generate a TUM trajectory: a line crossing the singularity "
                                                          "cylinder twice, or a circle around it");
-  gen->add_option("scenario", g->scenario, "scenario YAML (default: the bundled one)");
+  gen->add_option("scenario", g->scenario, "scenario YAML or a bundled scenario's NAME (`vsing scenarios`; default: default)");
   gen->add_option("--kind", g->kind, "line or circle")->check(one_of(config::find_field<TrajectorySpec>("kind")->choices));
   gen->add_option("--points", g->points, "object points CSV (X,Y,Z), instead of a scenario");
   reject_option(gen, "--scenario", "the scenario as the first argument (vsing temporal-trajectory SCENARIO -o FILE)", true);

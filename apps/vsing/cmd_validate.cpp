@@ -141,7 +141,7 @@ void log_summary(std::ostream& os, const std::string& prefix, const CampaignSumm
 }
 
 void run_validate(const ValidateOptions& o) {
-  const std::filesystem::path file = o.scenario.empty() ? default_scenario_path() : std::filesystem::path(o.scenario);
+  const std::filesystem::path file = o.scenario.empty() ? default_scenario_path() : resolve_scenario(o.scenario);
   protect_input(file);
   const Scenario sc = load_scenario(file);
   Campaign c = parse_campaign(sc);
@@ -235,7 +235,7 @@ void run_validate(const ValidateOptions& o) {
 CommandRegistrar reg(60, [](CLI::App& root) {
   auto o = std::make_shared<ValidateOptions>();
   auto* sub = root.add_subcommand("validate", "validation campaign: many starts x many controllers, one report");
-  sub->add_option("scenario", o->scenario, "scenario YAML with a validate section (default: the bundled one)");
+  sub->add_option("scenario", o->scenario, "scenario YAML with a validate section, or the NAME of a bundled one (`vsing scenarios`; default: default)");
   sub->add_option("-o,--output", o->out, "output DIRECTORY (also the resume state: blocks/)")->required();
   sub->add_option("--shard", o->shard, "compute only shard i of N (i/N) into DIR/blocks; then --merge");
   sub->add_flag("--merge", o->merge, "write the outputs from the blocks already in DIR (every block must exist)");

@@ -1,6 +1,7 @@
 # The fixed campaign of tests/validate/test_engine.cpp (a copy of the default scenario's validate section,
 # frozen here so that editing default.yaml cannot change what the tests assert).
 name: validate_small
+description: the frozen 40-start campaign of the validate tests (a copy of the default scenario's validate section)
 points:
   - [0.10, 0.00, 0.0]
   - [-0.05, 0.08, 0.0]

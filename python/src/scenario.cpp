@@ -62,6 +62,18 @@ void bind_scenario(py::module_& m) {
                                return l;
                              })
       .def("resolved_yaml", &Scenario::resolved_yaml);
+  // The bundled scenarios of the package's own data directory (vsing.data_dir(), given by the Python layer:
+  // the C++ data_dir() of an imported module knows no install prefix), by the rule of the command line.
+  m.def("resolve_scenario",
+        [](const std::string& arg, const std::string& data) { return resolve_scenario(arg, "path", data).string(); },
+        py::arg("name_or_path"), py::arg("data_dir"));
+  m.def("bundled_scenarios",
+        [](const std::string& data) {
+          py::dict d;
+          for (const auto& b : bundled_scenarios(data)) d[py::str(b.name)] = b.description;
+          return d;
+        },
+        py::arg("data_dir"));
 }
 
 }  // namespace vsing::py

@@ -12,10 +12,8 @@ vsing.InputError (a ValueError) with ``.field`` and ``.line``.
 """
 from __future__ import annotations
 
-import os
-from typing import Any, Dict, Optional, Sequence, Tuple, Union
-
-import numpy as np
+import os as _os
+import typing as _typing
 
 from . import _vsing
 from ._errors import InputError
@@ -26,9 +24,15 @@ __all__ = [
     "InputError", "Evaluation", "MetricGradient", "Cylinder", "Map", "Trajectory", "Validation", "Temporal",
     "Reconstruction", "Scenario", "evaluate", "interaction_matrix", "fisher", "metric_gradient",
     "singularity_cylinder", "look_at", "sweep", "reconstruct_cylinder", "servo", "simulate", "validate", "temporal",
-    "temporal_trajectories", "data_dir", "SingularSet", "singular_set",
+    "temporal_trajectories", "data_dir", "scenarios", "SingularSet", "singular_set",
 ]
 __version__ = "0.1.0"
+
+if _typing.TYPE_CHECKING:  # the annotations' names, for type checkers only: not in dir(vsing)
+    import os
+    from typing import Any, Dict, Optional, Sequence, Tuple, Union
+
+    import numpy as np
 
 
 def evaluate(points, poses, sigma: float = 1.0, rank_rtol: float = 1e-10, threads: int = 0,
@@ -92,10 +96,17 @@ def look_at(centres, target, roll: float = 0.0) -> np.ndarray:
 def data_dir() -> str:
     """The bundled data (``scenarios/``, ``points/``): $VSING_DATA_DIR, else the directory this copy of the
     package was built or installed with (the source tree's data/; ``<prefix>/share/vsing/data`` installed, as
-    ``vsing run`` finds it). ``vsing.Scenario.load(os.path.join(vsing.data_dir(), "scenarios", "paper_servo.yaml"))``."""
+    ``vsing run`` finds it). The bundled scenarios are its ``scenarios/*.yaml``: ``vsing.scenarios()`` lists them,
+    ``vsing.Scenario.load("paper_servo")`` reads one by name."""
     from . import _layout
 
-    return os.environ.get("VSING_DATA_DIR") or _layout.data_dir()
+    return _os.environ.get("VSING_DATA_DIR") or _layout.data_dir()
+
+
+def scenarios() -> Dict[str, str]:
+    """The bundled scenarios (``vsing scenarios``): {name: description}, sorted by name, from
+    ``data_dir()/scenarios``. A name is what ``Scenario.load`` (and ``vsing run NAME``) takes."""
+    return dict(_vsing.bundled_scenarios(data_dir()))
 
 
 def sweep(points, slice: str = "z=0.5", extent=(-0.3, 0.3, -0.3, 0.3), resolution: Union[int, Sequence[int]] = 301,
@@ -116,12 +127,12 @@ def sweep(points, slice: str = "z=0.5", extent=(-0.3, 0.3, -0.3, 0.3), resolutio
       - "box": a 3-D box, extent (x_lo, x_hi, y_lo, y_hi, z_lo, z_hi);
       - "cylindrical": (r, θ, z) around the cylinder's axis: ``r`` (lo, hi) metres, ``z`` (lo, hi) height along
         the axis, ``theta_deg`` (lo, hi) (default 0, 360); extent is not used.
-    resolution: samples per axis, N or (N_u, N_v[, N_w]); fields: names to record (None: all; aliases sigma_min,
-    sigma_max); orientation: look_at ("centroid", "circumcentre" or [x, y, z]) rolled by ``roll_deg`` about the
+    resolution: samples per axis, N or (N_u, N_v[, N_w]); fields: names to record (None: all; sigma_6 and sigma_1
+    are aliases of sigma_min and sigma_max; an unknown name is an InputError listing the fields); orientation: look_at ("centroid", "circumcentre" or [x, y, z]) rolled by ``roll_deg`` about the
     optical axis, or ``cone`` = (K, half_angle_deg) K seeded orientations around the look-at (``seed``; fields
     gain min/max/mean), or ``fixed`` = (qw, qx, qy, qz) one w_R_c everywhere. singular_threshold: a sample is
     singular when σ_min/σ_max is below it (default 1e-3); fov: valid also needs the points inside the camera's
-    image. Returns a Map; ``m.grid("sigma_6")`` is an array of shape ``m.shape`` (plane (N_v, N_u); box and
+    image. Returns a Map; ``m.grid("sigma_min")`` is an array of shape ``m.shape`` (plane (N_v, N_u); box and
     cylindrical (N_w, N_v, N_u), first axis fastest in ``centres``).
     """
     if isinstance(points, Scenario):
@@ -254,7 +265,7 @@ def temporal_trajectories(points, options: Optional[Dict[str, Any]] = None) -> D
 def _scenario(s: Any) -> Any:
     if isinstance(s, Scenario):
         return s._sc
-    if isinstance(s, (str, os.PathLike)):
+    if isinstance(s, (str, _os.PathLike)):
         return Scenario.load(s)._sc
     raise ValueError(f"scenario: expected a vsing.Scenario or a path, got {type(s).__name__}")
 
@@ -268,10 +279,16 @@ class Scenario:
 
     @classmethod
     def load(cls, path: Union[str, os.PathLike]) -> "Scenario":
-        """Reads a scenario YAML file. InputError (``.file``, ``.line``, ``.field``) on bad input."""
-        if not isinstance(path, (str, os.PathLike)):
+        """Reads a scenario YAML file, or the bundled scenario of that name (``"paper_servo"``: a name without a
+        path separator or .yaml that is not an existing file names ``data_dir()/scenarios/<name>.yaml``;
+        ``vsing.scenarios()`` lists them). InputError (``.file``, ``.line``, ``.field``) on bad input, and for
+        an unknown name (its message lists the bundled names)."""
+        if not isinstance(path, (str, _os.PathLike)):
             raise TypeError(f"path: expected a str or os.PathLike, got {type(path).__name__} {path!r}")
-        return cls(_vsing.Scenario.load(os.fsdecode(path)))
+        p = _os.fsdecode(path)
+        if "\0" in p:
+            raise ValueError("path: expected a file name without NUL characters")
+        return cls(_vsing.Scenario.load(_vsing.resolve_scenario(p, data_dir())))
 
     @classmethod
     def from_dict(cls, d: Dict[str, Any]) -> "Scenario":
@@ -340,3 +357,6 @@ class Scenario:
 
     def __repr__(self) -> str:
         return f"Scenario({self.name!r}, {len(self.points)} points, sections={self.sections})"
+
+
+del annotations  # the __future__ import's name (the flag is the compiler's): not part of the namespace

@@ -3,6 +3,9 @@
 #include "support/test_paths.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
 
 using namespace vsing;
 
@@ -99,4 +102,63 @@ TEST(Scenario, ProbeCountsAreBounded) {
   const std::string many = kPts + "eval:\n  cylinder_probe: {height: 0.4, distances: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10], azimuths: 100000}\n";
   EXPECT_NE(error_of(many).find("100000 azimuths × 11 distances make more than 1e6 probe poses"), std::string::npos);
   EXPECT_EQ(error_of(probe + "4}\n"), "");
+}
+
+// Bundled scenarios by name (resolve_scenario, bundled_scenarios) over a data directory made here: a bare
+// name reads <data>/scenarios/<name>.yaml, an existing file comes first, a path is left to load_scenario, and
+// an unknown name is refused with the names that exist.
+TEST(Scenario, BundledScenariosByName) {
+  namespace fs = std::filesystem;
+  const fs::path data = fs::temp_directory_path() / ("vsing_bundled_" + std::to_string(::getpid()));
+  fs::remove_all(data);
+  fs::create_directories(data / "scenarios");
+  auto write = [](const fs::path& p, const std::string& text) { std::ofstream(p) << text; };
+  write(data / "scenarios" / "beta.yaml", "name: beta\ndescription: the second one\n" + kPts);
+  write(data / "scenarios" / "alpha.yaml", "name: alpha\n" + kPts);
+  write(data / "scenarios" / "broken.yaml", "name: [unclosed\n");
+  write(data / "scenarios" / "notes.txt", "not a scenario\n");
+  const auto all = bundled_scenarios(data);
+  ASSERT_EQ(all.size(), 3u);  // the .txt is not one
+  EXPECT_EQ(all[0].name, "alpha");
+  EXPECT_EQ(all[0].description, "");
+  EXPECT_EQ(all[1].name, "beta");
+  EXPECT_EQ(all[1].description, "the second one");
+  EXPECT_EQ(all[2].name, "broken");
+  EXPECT_NE(all[2].description.find("does not parse"), std::string::npos) << all[2].description;
+
+  EXPECT_EQ(resolve_scenario("beta", "SCENARIO", data), data / "scenarios" / "beta.yaml");
+  EXPECT_EQ(load_scenario(resolve_scenario("beta", "SCENARIO", data)).description, "the second one");
+  // An existing file is taken as given, even without a separator (here: a relative path that exists).
+  const fs::path here = fs::current_path();
+  fs::current_path(data / "scenarios");
+  EXPECT_EQ(resolve_scenario("notes.txt", "SCENARIO", data), fs::path("notes.txt"));
+  fs::current_path(here);
+  // A path (a separator, a YAML extension) is not a name: load_scenario reports the missing file.
+  EXPECT_EQ(resolve_scenario("beta.yaml", "SCENARIO", data), fs::path("beta.yaml"));
+  EXPECT_EQ(resolve_scenario("sub/beta", "SCENARIO", data), fs::path("sub/beta"));
+  try {
+    resolve_scenario("gamma", "SCENARIO", data);
+    ADD_FAILURE() << "an unknown name was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'SCENARIO'"), std::string::npos) << m;
+    EXPECT_NE(m.find("no file 'gamma' and no bundled scenario of that name in " + (data / "scenarios").string()),
+              std::string::npos) << m;
+    EXPECT_NE(m.find("one of: alpha, beta, broken"), std::string::npos) << m;
+  }
+  fs::remove_all(data);
+}
+
+// The bundled data directory of the build: every scenario there parses and has a description (what
+// `vsing scenarios` prints), and the names resolve to their files.
+TEST(Scenario, EveryBundledScenarioHasADescription) {
+  const auto all = bundled_scenarios(VSING_TEST_DATA_DIR);
+  ASSERT_GE(all.size(), 7u);
+  for (const auto& b : all) {
+    SCOPED_TRACE(b.name);
+    EXPECT_EQ(resolve_scenario(b.name, "SCENARIO", VSING_TEST_DATA_DIR), b.file);
+    const Scenario sc = load_scenario(b.file);
+    EXPECT_EQ(sc.description, b.description);
+    EXPECT_FALSE(b.description.empty()) << b.file;
+  }
 }

@@ -92,3 +92,54 @@ def test_controller_dict_goes_through_the_servo_parser(data_dir):
     with pytest.raises(vsing.InputError) as e4:
         vsing.simulate(POINTS, start, desired, controller={"visul": {}})
     assert "visul" in str(e4.value)
+
+
+def test_scenario_by_name(tmp_path, monkeypatch, data_dir):
+    # vsing.scenarios() lists data_dir()/scenarios/*.yaml with their descriptions (read here with a regex, not
+    # with vsing's parser); Scenario.load("NAME") reads the bundled file from any working directory.
+    import re
+    files = sorted(data_dir.glob("scenarios/*.yaml"))
+    want = {}
+    for f in files:
+        m = re.search(r"^description:\s*(.*\S)\s*$", f.read_text(), re.M)
+        want[f.stem] = m.group(1) if m else ""
+    assert vsing.scenarios() == want and list(vsing.scenarios()) == sorted(want)
+    assert {"paper_servo", "four_points", "default"} <= set(want)
+    monkeypatch.chdir(tmp_path)
+    sc = vsing.Scenario.load("paper_servo")
+    assert sc.name == "paper_servo" and sc.file == str(data_dir / "scenarios" / "paper_servo.yaml")
+    assert sc.experiments[:3] == ["eq7", "eq19_no_av", "eq19"]
+    assert vsing.Scenario.load("four_points").points.shape == (4, 3)
+    # An unknown name: vsing.InputError listing the bundled names.
+    with pytest.raises(vsing.InputError, match=r"no bundled scenario of that name .*one of: default, four_points") as e:
+        vsing.Scenario.load("paper_sevro")
+    assert e.value.field == "path"
+    # A path stays a path (a missing file is named as such); an existing file of that name comes first.
+    with pytest.raises(vsing.InputError, match="no such file"):
+        vsing.Scenario.load("paper_servo.yaml")
+    (tmp_path / "paper_servo").write_text("name: mine\n" + textwrap.dedent(f"points: {POINTS.tolist()}\n"))
+    assert vsing.Scenario.load("paper_servo").name == "mine"
+    # $VSING_DATA_DIR moves the bundle (as for the command line).
+    other = tmp_path / "data" / "scenarios"
+    other.mkdir(parents=True)
+    (other / "solo.yaml").write_text("name: solo\ndescription: just one\n" + f"points: {POINTS.tolist()}\n")
+    monkeypatch.setenv("VSING_DATA_DIR", str(tmp_path / "data"))
+    assert vsing.scenarios() == {"solo": "just one"}
+    assert vsing.Scenario.load("solo").description == "just one"
+    # Functions that take a scenario take a name too (vsing.servo resolves through Scenario.load).
+    monkeypatch.delenv("VSING_DATA_DIR")
+    with pytest.raises(vsing.InputError, match="one of: default"):
+        vsing.servo("no_such_scenario")
+
+
+def test_namespace_is_clean():
+    # dir(vsing): __all__, the submodules and dunders; no helpers imported for the implementation.
+    import types
+    public = {n for n in dir(vsing) if not n.startswith("_")}
+    modules = {n for n in public if isinstance(getattr(vsing, n), types.ModuleType)}
+    assert public - modules == set(vsing.__all__), (public - modules) ^ set(vsing.__all__)
+    for name in ("np", "os", "Any", "Dict", "Optional", "Union", "Sequence", "Tuple", "annotations"):
+        assert name not in dir(vsing), name
+    assert modules <= {"plots"}, modules
+    for name in vsing.__all__:
+        assert hasattr(vsing, name), name

@@ -1,6 +1,7 @@
 // Scenario loading and validation.
 #include "vsing/config/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -346,5 +347,43 @@ std::filesystem::path data_dir() {
 }
 
 std::filesystem::path default_scenario_path() { return data_dir() / "scenarios" / "default.yaml"; }
+
+std::vector<BundledScenario> bundled_scenarios(const std::filesystem::path& data) {
+  std::vector<BundledScenario> out;
+  const std::filesystem::path dir = data / "scenarios";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) return out;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    if (e.path().extension() != ".yaml" || !e.is_regular_file(ec)) continue;
+    BundledScenario b;
+    b.name = e.path().stem().string();
+    b.file = e.path();
+    try {
+      b.description = YamlSection::load_file(e.path()).string("description", "");
+    } catch (const Error& err) {
+      b.description = std::string("(does not parse: ") + err.what() + ")";
+    }
+    out.push_back(std::move(b));
+  }
+  std::sort(out.begin(), out.end(), [](const BundledScenario& a, const BundledScenario& b) { return a.name < b.name; });
+  return out;
+}
+
+std::filesystem::path resolve_scenario(const std::string& arg, const std::string& where, const std::filesystem::path& data) {
+  const std::filesystem::path given(arg);
+  std::error_code ec;
+  if (std::filesystem::exists(given, ec)) return given;
+  const bool bare = !arg.empty() && arg.find('/') == std::string::npos && arg.find('\\') == std::string::npos &&
+                    given.extension() != ".yaml" && given.extension() != ".yml" && arg != "." && arg != "..";
+  if (!bare) return given;
+  const std::filesystem::path bundled = data / "scenarios" / (arg + ".yaml");
+  if (std::filesystem::is_regular_file(bundled, ec)) return bundled;
+  std::string names;
+  for (const auto& b : bundled_scenarios(data)) names += (names.empty() ? "" : ", ") + b.name;
+  throw InputError("command line", 0, where,
+                   "no file '" + arg + "' and no bundled scenario of that name in " + (data / "scenarios").string() +
+                       ", expected a scenario file or one of: " + (names.empty() ? std::string("(none found)") : names) +
+                       " (`vsing scenarios` lists them)");
+}
 
 }  // namespace vsing

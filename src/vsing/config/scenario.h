@@ -89,4 +89,21 @@ std::filesystem::path default_scenario_path();
 /// <prefix>/bin (vsing::installed_dir, vsing/runtime/install_dir.h); else the source tree's data/ of the build.
 std::filesystem::path data_dir();
 
+/// A scenario bundled with vsing: a file data_dir()/scenarios/<name>.yaml.
+struct BundledScenario {
+  std::string name;                ///< the file's stem (what `vsing run NAME` takes)
+  std::string description;         ///< its `description` key ("" when it has none)
+  std::filesystem::path file;
+};
+/// The bundled scenarios, sorted by name. Each file's description is read from its YAML; a file that does not
+/// parse is listed with the parser's message as its description (so that the list never hides a file).
+/// `data` is the data directory (the Python package passes its own, vsing.data_dir()).
+std::vector<BundledScenario> bundled_scenarios(const std::filesystem::path& data = data_dir());
+/// The file a scenario argument names: an existing file as given; else a bare name (no '/' or '\\', not
+/// ending in .yaml or .yml) names the bundled data_dir()/scenarios/<name>.yaml. A bare name with no such
+/// file is an InputError at `where` listing the bundled names and their directory; a path (with a separator
+/// or a YAML extension) is returned as given, for load_scenario to report ("no such file").
+std::filesystem::path resolve_scenario(const std::string& name_or_file, const std::string& where = "SCENARIO",
+                                       const std::filesystem::path& data = data_dir());
+
 }  // namespace vsing
