@@ -39,12 +39,25 @@ def read_pcd(path):
 
 
 PLOTS = [  # (file tag, candidate fields, transform, label)
-    ("log10_sigma_min", ["sigma_6", "sigma_min_min"], "log", r"$\log_{10}\sigma_{min}(L)$"),
+    ("log10_sigma_min", ["sigma_min", "sigma_6", "sigma_min_min"], "log", r"$\log_{10}\sigma_{min}(L)$"),
     ("log10_lambda_min", ["lambda_min_F", "lambda_min_F_min"], "log", r"$\log_{10}\lambda_{min}(F)$"),
     ("log10_det_F", ["det_F", "det_F_min"], "log", r"$\log_{10}\det F$"),
     ("trace_F", ["trace_F", "trace_F_mean"], "lin", r"$\mathrm{tr}\,F$"),
     ("log10_cond", ["cond", "cond_max"], "log", r"$\log_{10}\mathrm{cond}(L)$"),
 ]
+
+
+TITLES = {"log10_sigma_min": "smallest singular value of L", "log10_lambda_min": "smallest eigenvalue of F",
+          "log10_det_F": "determinant of F", "trace_F": "trace of F", "log10_cond": "condition number of L"}
+
+
+def axis_text(a):
+    """A grid axis in words: "world x" for a unit axis, else its components."""
+    a = np.asarray(a, float)
+    for k, n in enumerate("xyz"):
+        if abs(abs(a[k]) - 1) < 1e-12:
+            return ("−" if a[k] < 0 else "") + "world " + n
+    return "(%.3g, %.3g, %.3g)" % tuple(a)
 
 
 def figures(f, s, tags=None):
@@ -88,9 +101,9 @@ def figures(f, s, tags=None):
             ax.contour(conic[0], conic[1], conic[2], levels=[0.0], colors="red", linewidths=1.0)
             ax.plot([], [], color="red", label="analytic cylinder")
             ax.legend(loc="upper right", fontsize=8)
-        ax.set_xlabel("u")
-        ax.set_ylabel("v")
-        ax.set_title(f"map '{s['map']}' ({g['shape']}): {name}")
+        ax.set_xlabel("u (m)" + (" along " + axis_text(g["u_axis"]) if "u_axis" in g else ""))
+        ax.set_ylabel("v (m)" + (" along " + axis_text(g["v_axis"]) if "v_axis" in g else ""))
+        ax.set_title(f"{TITLES[tag]} on map '{s['map']}' ({g['shape']} slice, field {name})", fontsize=9)
         # fixed margins: tight_layout() would draw the figure once more just to measure it
         fig.subplots_adjust(left=0.1, right=0.96, bottom=0.1, top=0.93)
         figs[tag] = fig

@@ -139,25 +139,53 @@ class Cylinder:
         return f"Cylinder(centre={self.centre.tolist()}, axis={self.axis.tolist()}, radius={self.radius!r})"
 
 
+class Fields(dict):
+    """A map's fields: a dict of float64 arrays (M,) named as the map's PCD/CSV columns. The aliases the command
+    line accepts resolve (``sigma_6`` → ``sigma_min``, ``sigma_1`` → ``sigma_max``, where the map has those); an
+    unknown name raises a KeyError whose message lists the fields."""
+
+    ALIASES = {"sigma_6": "sigma_min", "sigma_1": "sigma_max"}
+
+    def __missing__(self, key):
+        alias = self.ALIASES.get(key) if isinstance(key, str) else None
+        if alias is not None and dict.__contains__(self, alias):
+            return dict.__getitem__(self, alias)
+        close = [f for f in self if isinstance(key, str) and f.startswith(key + "_")]
+        cone = "n_valid" in self
+        hint = ""
+        if close:
+            hint = (f" (this map has it aggregated over orientations: {', '.join(close)})" if cone
+                    else f" (did you mean {', '.join(close)}?)")
+        raise KeyError(f"{key!r}: no such field of this map{hint}; fields: {', '.join(self)}")
+
+    def __contains__(self, key) -> bool:
+        alias = self.ALIASES.get(key) if isinstance(key, str) else None
+        return dict.__contains__(self, key) or (alias is not None and dict.__contains__(self, alias))
+
+    def get(self, key, default=None):
+        return self[key] if key in self else default
+
+
 class Map:
     """One singularity map evaluated in memory.
 
     ``name``; ``centres`` (M, 3) camera centres (world frame, metres), first grid axis fastest; ``shape`` the grid
-    as a C-order shape (plane: (n_v, n_u); box: (n_z, n_y, n_x)), so ``m.fields["sigma_6"].reshape(m.shape)`` is an
-    image; ``fields`` dict of float64 arrays (M,) named as the map's PCD/CSV columns; ``summary`` the dict of
-    ``<name>.summary.json`` (without ``outputs``); ``spec`` the resolved map specification.
+    as a C-order shape (plane: (n_v, n_u); box: (n_z, n_y, n_x)), so ``m.fields["sigma_min"].reshape(m.shape)`` is
+    an image; ``fields`` (vsing._results.Fields, a dict) of float64 arrays (M,) named as the map's PCD/CSV columns
+    (the aliases sigma_6 and sigma_1 resolve; an unknown name is a KeyError listing the fields); ``summary`` the
+    dict of ``<name>.summary.json`` (without ``outputs``); ``spec`` the resolved map specification.
     """
 
     def __init__(self, d: Dict[str, Any]):
         self.name = d["name"]
         self.centres = d["centres"]
         self.shape = tuple(d["shape"])
-        self.fields = d["fields"]
+        self.fields = Fields(d["fields"]) if isinstance(d["fields"], dict) else d["fields"]  # checked where used
         self.summary = d["summary"]
         self.spec = d["spec"]
 
     def grid(self, field: str) -> np.ndarray:
-        """``fields[field]`` reshaped to ``shape``."""
+        """``fields[field]`` reshaped to ``shape`` (aliases resolve; KeyError listing the fields otherwise)."""
         return self.fields[field].reshape(self.shape)
 
     def __repr__(self) -> str:

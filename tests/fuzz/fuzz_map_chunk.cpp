@@ -15,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   vsing::map::ChunkLayout l;
   l.count = 1 + (data[0] & 3);
   l.first = (data[0] >> 2) & 7;
-  l.fields = (data[0] & 0x20) ? std::vector<std::string>{"sigma_6", "singular", "valid"} : std::vector<std::string>{"cond"};
+  l.fields = (data[0] & 0x20) ? std::vector<std::string>{"sigma_min", "singular", "valid"} : std::vector<std::string>{"cond"};
   const nlohmann::json j = nlohmann::json::parse(stats, nullptr, false);
   try {
     const vsing::map::ChunkStats s = vsing::map::check_chunk(bytes, j, l, "chunk.bin", "chunk.stats.json");

@@ -156,7 +156,7 @@ TEST(MapCli, GoldenMapMatchesAndCompareCatchesADifference) {
     std::istringstream h(header);
     std::string name;
     for (std::size_t k = 0; std::getline(h, name, ','); ++k)
-      if (name == "sigma_6") col = k;
+      if (name == "sigma_min") col = k;
   }
   while (std::getline(in, line)) {
     if (++row == 60) {
@@ -173,7 +173,7 @@ TEST(MapCli, GoldenMapMatchesAndCompareCatchesADifference) {
   write_text(t / "bad.csv", out);
   const auto d = run_vsing("compare " + q(golden) + " " + q(t / "bad.csv") + " --rtol 1e-6 --atol 1e-12");
   EXPECT_EQ(d.exit_code, 1) << d.out << d.err;
-  EXPECT_NE(d.out.find("row 60  sigma_6"), std::string::npos) << d.out;
+  EXPECT_NE(d.out.find("row 60  sigma_min"), std::string::npos) << d.out;
   EXPECT_NE(d.out.find("1 beyond"), std::string::npos) << d.out;
 }
 

@@ -1,6 +1,7 @@
 // Pose sets and the `sweep:` section: grid geometry, and field-level errors for bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "map_test_util.h"
@@ -61,6 +62,27 @@ TEST(MapSpec, BadInputGetsAFieldLevelMessage) {
             std::string::npos);
 }
 
+// One name per quantity: σ_min and σ_max of L are sigma_min and sigma_max in a plain map as in a cone map's aggregates
+// (sigma_min_min, ...) and in the servo's and singular set's outputs; sigma_6 and sigma_1 (the spectrum's
+// indices, as `vsing eval` numbers them) resolve to them; a name that is not a field is refused with the list,
+// and the hint is true for the map: "aggregated over orientations" only in a cone map.
+TEST(MapSpec, FieldNamesHaveOneNameAndTrueHints) {
+  const std::string h = "  maps:\n    - {name: h, type: horizontal, height: 0.5, extent: [-0.3, 0.3, -0.3, 0.3], ";
+  auto fields = [&](const std::string& f) { return maps_of(map_scenario(h + "fields: [" + f + "]}\n"))[0].fields; };
+  EXPECT_EQ(fields("sigma_min"), std::vector<std::string>({"sigma_min"}));
+  EXPECT_EQ(fields("sigma_6"), std::vector<std::string>({"sigma_min"}));
+  EXPECT_EQ(fields("sigma_1, sigma_min"), std::vector<std::string>({"sigma_max", "sigma_min"}));
+  const auto all = maps_of(map_scenario(h + "}\n"))[0].fields;
+  EXPECT_EQ(std::count(all.begin(), all.end(), "sigma_min"), 1);
+  EXPECT_EQ(std::count(all.begin(), all.end(), "sigma_6"), 0);
+  const std::string plain = error_of(h + "fields: [lambda_min]}\n");
+  EXPECT_NE(plain.find("unknown metric 'lambda_min' (did you mean lambda_min_F?); available: "), std::string::npos) << plain;
+  EXPECT_EQ(plain.find("aggregated"), std::string::npos) << plain;
+  EXPECT_NE(plain.find("sigma_min, rank"), std::string::npos) << plain;  // the list of fields
+  const std::string cone = error_of(h + "orientation: {policy: cone, count: 2, half_angle_deg: 5}, fields: [lambda_min]}\n");
+  EXPECT_NE(cone.find("(this map has it aggregated over orientations: lambda_min_F_min, lambda_min_F_max, lambda_min_F_mean)"),
+            std::string::npos) << cone;
+}
 
 // Sizes a user controls, with their products checked for overflow: 4194304³ wraps 2⁶⁴ (to 0), and
 // 769546 × 494770 × 48448661 wraps to exactly 4; both were once accepted as tiny maps.

@@ -16,7 +16,7 @@ namespace {
 const char* kMaps =
     "  maps:\n"
     "    - {name: h, type: horizontal, height: 0.5, extent: [-0.3, 0.3, -0.2, 0.2], resolution: [7, 5], chunk_size: 10,"
-    " fields: [det_F, sigma_min]}\n"
+    " fields: [det_F, sigma_6]}\n"
     "    - {name: k, type: box, extent: [-0.2, 0.2, -0.2, 0.2, 0.3, 0.5], resolution: [5, 4, 3],"
     " orientation: {policy: cone, count: 4, half_angle_deg: 10, seed: 3}}\n";
 
@@ -28,7 +28,7 @@ TEST(MapSpecJson, PlaneGridKeysAndValues) {
   EXPECT_EQ(j["chunk_size"], 10u);
   EXPECT_EQ(j["fov"], false);
   EXPECT_DOUBLE_EQ(j["singular_threshold"].get<double>(), h.singular_threshold);
-  EXPECT_EQ(j["fields"], nlohmann::json({"sigma_6", "det_F"}));  // the alias resolved, in output order
+  EXPECT_EQ(j["fields"], nlohmann::json({"sigma_min", "det_F"}));  // the alias sigma_6 resolved, in output order
   const auto& g = j["grid"];
   EXPECT_EQ(g["shape"], "horizontal");
   EXPECT_EQ(g["samples"], 35u);  // 7 × 5

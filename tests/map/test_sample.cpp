@@ -36,8 +36,12 @@ TEST(MapSample, MatchesEvaluatePoseAndTheDetIdentity) {
     ASSERT_TRUE(ref.valid);
     // Map samples and `vsing eval` share compute_metrics3; they differ only in how the pose is built (grid
     // position vs look_at here): equal to rounding (σ's to ε σ_max, det F to a few ε relative).
-    for (int k = 0; k < 6; ++k)
-      EXPECT_NEAR(v[col(m, "sigma_" + std::to_string(k + 1))], ref.metrics.sigma[k], 1e-12 * ref.metrics.sigma[0]);
+    // The map's names of σ_1 ... σ_6 (sigma_max, sigma_2 ... sigma_5, sigma_min: one name per quantity).
+    const char* const names[] = {"sigma_max", "sigma_2", "sigma_3", "sigma_4", "sigma_5", "sigma_min"};
+    for (int k = 0; k < 6; ++k) {
+      ASSERT_GE(col(m, names[k]), 0) << names[k];
+      EXPECT_NEAR(v[col(m, names[k])], ref.metrics.sigma[k], 1e-12 * ref.metrics.sigma[0]);
+    }
     EXPECT_DOUBLE_EQ(v[col(m, "trace_F")], ref.metrics.trace_F);
     EXPECT_DOUBLE_EQ(v[col(m, "Z2")], ref.features.Z[1]);
     EXPECT_DOUBLE_EQ(v[col(m, "cyl_distance")], ref.cyl_distance);
@@ -198,7 +202,7 @@ TEST(MapSample, FieldOfViewMarksSamplesInvalid) {
   const EvalContext ctx = make_eval_context(sc);
   SampleEvaluator ev(m, ctx, sc.camera);
   double v[3];
-  const int fov = col(m, "in_fov"), valid = col(m, "valid"), smin = col(m, "sigma_6");
+  const int fov = col(m, "in_fov"), valid = col(m, "valid"), smin = col(m, "sigma_min");
   ev.evaluate(0, v);
   EXPECT_EQ(v[fov], 1.0);
   EXPECT_EQ(v[valid], 1.0);

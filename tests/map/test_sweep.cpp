@@ -128,7 +128,7 @@ TEST(MapSweep, StreamedFilesEqualTheExportWritersAndReloadWithTheirFields) {
   const PointCloud p = read_ply(d / "h.ply");
   EXPECT_EQ(p.field_names, f.maps[0].fields);
   EXPECT_EQ(p.xyz, c.xyz);
-  EXPECT_EQ(slurp(d / "h.ply").find("property float scalar_sigma_6\n") != std::string::npos, true);
+  EXPECT_EQ(slurp(d / "h.ply").find("property float scalar_sigma_min\n") != std::string::npos, true);
   write_pcd(d / "re.pcd", c);
   write_ply(d / "re.ply", c);
   write_cloud_csv(d / "re.csv", c);
@@ -143,10 +143,10 @@ TEST(MapSweep, StreamedFilesEqualTheExportWritersAndReloadWithTheirFields) {
   // Sample 41·18 + 20 is the slice's centre (0, 0, 0.5): its σ's as stored (float) vs evaluate_pose.
   const std::size_t i = 41 * 18 + 20;
   const PoseEvaluation ev = evaluate_pose(look_at(Vec3(0, 0, 0.5), f.sc.centroid()), f.ctx);
-  EXPECT_NEAR(c.field(i, static_cast<std::size_t>(c.field_index("sigma_6"))), ev.metrics.sigma_min(), 1e-7 * ev.metrics.sigma_min());
+  EXPECT_NEAR(c.field(i, static_cast<std::size_t>(c.field_index("sigma_min"))), ev.metrics.sigma_min(), 1e-7 * ev.metrics.sigma_min());
   EXPECT_FLOAT_EQ(c.xyz[3 * i + 2], 0.5f);
   // The summary's minimum of σ_min is the minimum over the stored samples.
-  const int s6 = c.field_index("sigma_6");
+  const int s6 = c.field_index("sigma_min");
   float mn = 1e30f;
   for (std::size_t k = 0; k < c.size(); ++k) mn = std::min(mn, c.field(k, static_cast<std::size_t>(s6)));
   ASSERT_TRUE(r.summary.min_sigma_min.has_value());
@@ -205,7 +205,7 @@ TEST(MapSweep, InMemorySamplesAreTheFilesValuesAndTheirSummary) {
         ASSERT_TRUE(v == w || (std::isnan(v) && std::isnan(w))) << spec.fields[k] << " at " << i;
       }
     }
-    // Recounted from the columns: `valid`, `singular` and the σ_min minimum (sigma_6, or the cone's
+    // Recounted from the columns: `valid`, `singular` and the σ_min minimum (sigma_min, or the cone's
     // sigma_min_min) over the valid samples, the first one at ties.
     auto column = [&](const std::string& name) -> const std::vector<double>& {
       const auto it = std::find(spec.fields.begin(), spec.fields.end(), name);
@@ -214,7 +214,7 @@ TEST(MapSweep, InMemorySamplesAreTheFilesValuesAndTheirSummary) {
     };
     const auto& valid = column("valid");
     const auto& singular = column("singular");
-    const auto& smin = column(spec.orientation.kind == OrientationKind::Cone ? "sigma_min_min" : "sigma_6");
+    const auto& smin = column(spec.orientation.kind == OrientationKind::Cone ? "sigma_min_min" : "sigma_min");
     std::uint64_t nv = 0, ns = 0, at = 0;
     double lo = std::numeric_limits<double>::infinity();
     for (std::uint64_t i = 0; i < s.samples; ++i) {

@@ -18,14 +18,14 @@ namespace {
 
 constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
 
-// Two samples (indices 10 and 11) of a map with fields sigma_6, singular, valid: the first valid and
+// Two samples (indices 10 and 11) of a map with fields sigma_min, singular, valid: the first valid and
 // singular, the second invalid (NaN metric, as the sampler writes).
 struct Chunk {
   ChunkLayout layout;
   std::string bytes;
   nlohmann::json stats;
   Chunk() {
-    layout.first = 10, layout.count = 2, layout.fields = {"sigma_6", "singular", "valid"};
+    layout.first = 10, layout.count = 2, layout.fields = {"sigma_min", "singular", "valid"};
     const float recs[2][6] = {{0.1f, 0.2f, 0.5f, 1e-4f, 1.f, 1.f}, {0.3f, 0.2f, 0.5f, kNaNf, 0.f, 0.f}};
     bytes.assign(reinterpret_cast<const char*>(recs), sizeof recs);
     stats = {{"count", 2}, {"valid", 1}, {"singular", 1}, {"min_sigma_min", 1e-4}, {"min_index", 10},
@@ -93,7 +93,7 @@ TEST(SweepChunk, CountsOutsideTheChunkAreRefused) {
   expect_error(c, "expected a count (an integer >= 0)");
   c = Chunk();
   c.stats["field_min"][0] = 1.0;  // above its maximum 1e-4
-  expect_error(c, "field 'sigma_6': its minimum and maximum do not form a range");
+  expect_error(c, "field 'sigma_min': its minimum and maximum do not form a range");
   c = Chunk();
   c.stats.erase("fnv1a64");  // a chunk of the earlier format without a checksum
   expect_error(c, "fnv1a64");

@@ -20,7 +20,7 @@ TEST(SweepJson, SummaryKeysAndValues) {
   s.map = "m";
   s.samples = 10, s.valid = 8, s.singular = 2;
   s.singular_threshold = 1e-3;
-  s.fields = {"sigma_6", "det_F"};
+  s.fields = {"sigma_min", "det_F"};
   s.ranges = {{0.5, 2.0}, {std::nan(""), std::nan("")}};
   s.outputs = {"m.pcd", "m.csv"};
   nlohmann::json j = to_json(s);
@@ -30,9 +30,9 @@ TEST(SweepJson, SummaryKeysAndValues) {
   EXPECT_EQ(j["singular"], 2u);
   EXPECT_DOUBLE_EQ(j["singular_threshold"].get<double>(), 1e-3);
   EXPECT_TRUE(j["min_sigma_min"].is_null());
-  EXPECT_EQ(j["ranges"]["sigma_6"], nlohmann::json({0.5, 2.0}));
+  EXPECT_EQ(j["ranges"]["sigma_min"], nlohmann::json({0.5, 2.0}));
   EXPECT_TRUE(j["ranges"]["det_F"][0].is_null() && j["ranges"]["det_F"][1].is_null());
-  EXPECT_EQ(j["fields"], nlohmann::json({"sigma_6", "det_F"}));
+  EXPECT_EQ(j["fields"], nlohmann::json({"sigma_min", "det_F"}));
   EXPECT_EQ(j["outputs"], nlohmann::json({"m.pcd", "m.csv"}));
   EXPECT_EQ(j.size(), 9u);
   s.min_sigma_min = SigmaMinimum{1e-6, 7, Vec3(0.1, 0.2, 0.3)};

@@ -431,7 +431,7 @@ def build():
     bad("sweep-resolution-4", lambda: sw(resolution=(3, 3, 3, 3)), "InputError", "resolution")
     bad("sweep-resolution-empty", lambda: sw(resolution=()), "ValueError", "resolution: expected a whole number")
     bad("sweep-fields-unknown", lambda: sw(fields=["sigma_mni"]), "InputError", "sigma_mni")
-    ok("sweep-fields-empty", lambda: sw(fields=[]), lambda m: "sigma_6" in m.fields)  # an empty list: every field
+    ok("sweep-fields-empty", lambda: sw(fields=[]), lambda m: "sigma_min" in m.fields)  # an empty list: every field
     bad("sweep-fields-int", lambda: sw(fields=5), "TypeError", "fields: expected a field name or a list of names")
     bad("sweep-fields-list-int", lambda: sw(fields=["sigma_min", 5]), "TypeError", "fields: expected a field name")
     bad("sweep-look_at-name", lambda: sw(look_at="nowhere"), "InputError", "'look_at': expected 'centroid', 'circumcentre' or a point")
@@ -474,7 +474,7 @@ def build():
     bad("sweep-singular_threshold-nan", lambda: sw(singular_threshold=float("nan")), "InputError", "'singular_threshold': expected a number in (0, 1]")
     bad("sweep-singular_threshold-str", lambda: sw(singular_threshold="a"), "TypeError", "singular_threshold: expected a number")
     ok("sweep-resolution-numpy", lambda: sw(resolution=np.array([4, 3])), lambda m: m.shape == (3, 4))
-    ok("sweep-fields-tuple", lambda: sw(fields=("sigma_min",)), lambda m: list(m.fields) == ["sigma_6"])
+    ok("sweep-fields-tuple", lambda: sw(fields=("sigma_min",)), lambda m: list(m.fields) == ["sigma_min"])
 
     # Scenario.load / from_dict / from_points
     S = lambda: v().Scenario
@@ -709,7 +709,7 @@ def build():
     bad("reconstruct_cylinder-fields-str", lambda: rc(samples=map_with(fields={"sigma_6": "abc"})), "ValueError",
         "samples.fields['sigma_6']: expected an array of real numbers")
     bad("reconstruct_cylinder-fields-allnan", lambda: rc(samples=map_with(fields={"sigma_6": np.full(49, np.nan)})), "InputError", "'sigma_6': no finite value")
-    bad("reconstruct_cylinder-field-unknown", lambda: rc(samples=small_map(), field="nope"), "InputError", "'nope': no such field in the samples (fields: sigma_6)")
+    bad("reconstruct_cylinder-field-unknown", lambda: rc(samples=small_map(), field="nope"), "InputError", "'nope': no such field in the samples (fields: sigma_min)")
     bad("reconstruct_cylinder-field-int", lambda: rc(samples=small_map(), field=5), "TypeError", "field: expected a string")
     bad("reconstruct_cylinder-samples-points-bad", lambda: rc(samples=small_map(), points=np.zeros((3, 2))), "ValueError", "points: expected")
     # Degenerate samples: no fit ("none"), no crash in CGAL's or PCL's RANSAC.

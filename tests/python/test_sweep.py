@@ -31,13 +31,13 @@ def test_quick_slice_equals_cli(tmp_path, vsing_bin):
         assert m.fields[f].dtype == np.float64 and m.fields[f].shape == (41 * 31,)
         np.testing.assert_array_equal(m.fields[f].astype(np.float32), data[:, 3 + i], err_msg=f)
     csv = read_csv(tmp_path / "out" / "slice.csv")
-    np.testing.assert_array_equal(np.float32(m.fields["sigma_6"]), np.array(csv["sigma_6"], dtype=np.float32))
+    np.testing.assert_array_equal(np.float32(m.fields["sigma_min"]), np.array(csv["sigma_min"], dtype=np.float32))
     s = json.loads((tmp_path / "out" / "slice.summary.json").read_text())
     for k in ("map", "samples", "valid", "singular", "singular_threshold", "min_sigma_min", "ranges", "fields",
               "grid", "orientation", "scene"):
         assert m.summary[k] == s[k], k
     # The grid: first axis fastest, so reshape gives [v, u].
-    g = m.grid("sigma_6")
+    g = m.grid("sigma_min")
     assert g.shape == (31, 41)
     u = -0.3 + 0.6 * np.arange(41) / 40  # lo + (hi - lo) i / (n - 1), the grid's formula
     np.testing.assert_array_equal(m.centres.reshape(31, 41, 3)[0, :, 0], u)
@@ -52,8 +52,9 @@ def test_field_selection_and_vertical_slice(tmp_path, vsing_bin):
     m = vsing.sweep(POINTS, slice="x=0.05", extent=(-0.3, 0.3, 0.1, 0.6), resolution=25,
                     fields=["sigma_min", "lambda_min_F"], look_at="circumcentre")
     names, data = read_pcd(tmp_path / "out" / "slice.pcd")
-    assert list(m.fields) == names[3:] == ["sigma_6", "lambda_min_F"]
-    np.testing.assert_array_equal(np.float32(m.fields["sigma_6"]), data[:, 3])
+    assert list(m.fields) == names[3:] == ["sigma_min", "lambda_min_F"]  # asked sigma_min, got sigma_min
+    np.testing.assert_array_equal(np.float32(m.fields["sigma_min"]), data[:, 3])
+    np.testing.assert_array_equal(m.fields["sigma_6"], m.fields["sigma_min"])  # the alias reads the same array
 
 
 def test_scenario_sweep_equals_cli(tmp_path, vsing_bin, data_dir):
@@ -198,3 +199,31 @@ def test_quick_map_errors_are_the_clis(tmp_path, vsing_bin, kwargs, flags, membe
     assert r.returncode == 1, r.stderr
     assert r.stderr == f"vsing: error: command line: '{flag}': {e.value.message}\n"
     assert not (tmp_path / "out").exists()
+
+
+def test_map_fields_one_name():
+    # Asking for sigma_min gives a field named sigma_min (not sigma_6); the alias reads it; an unknown name is
+    # a KeyError listing the fields; the hints are true for the map (no "aggregated over orientations" on a
+    # single-orientation map).
+    m = vsing.sweep(POINTS, slice="z=0.5", extent=(-0.2, 0.2, -0.2, 0.2), resolution=5, fields=["sigma_min"])
+    assert list(m.fields) == ["sigma_min"]
+    ev = vsing.evaluate(POINTS, vsing.look_at(m.centres, POINTS.mean(axis=0)))
+    # σ_min = the 6th singular value (a sample next to the cylinder, σ_min ~ 1e-14, differs by rounding: atol)
+    np.testing.assert_allclose(m.fields["sigma_min"], ev.sigma[:, 5], rtol=1e-12, atol=1e-12)
+    assert m.fields["sigma_6"] is m.fields["sigma_min"] and "sigma_6" in m.fields and m.fields.get("sigma_6") is not None
+    with pytest.raises(KeyError, match=r"'lambda_min': no such field of this map; fields: sigma_min"):
+        m.fields["lambda_min"]
+    full = vsing.sweep(POINTS, slice="z=0.5", extent=(-0.2, 0.2, -0.2, 0.2), resolution=3)
+    assert "sigma_6" not in list(full.fields) and "sigma_1" not in list(full.fields)
+    assert {"sigma_min", "sigma_max"} <= set(full.fields)
+    with pytest.raises(KeyError, match=r"did you mean lambda_min_F\?\); fields: u, v, qw") as e:
+        full.fields["lambda_min"]
+    assert "aggregated" not in str(e.value)
+    with pytest.raises(vsing.InputError, match=r"unknown metric 'lambda_min' \(did you mean lambda_min_F\?\); available: ") as e:
+        vsing.sweep(POINTS, resolution=3, fields=["lambda_min"])
+    assert "aggregated" not in str(e.value)
+    cone = vsing.sweep(POINTS, resolution=3, cone=(2, 5))
+    with pytest.raises(KeyError, match="aggregated over orientations: sigma_min_min, sigma_min_max, sigma_min_mean"):
+        cone.fields["sigma_min"]
+    with pytest.raises(vsing.InputError, match="aggregated over orientations: lambda_min_F_min"):
+        vsing.sweep(POINTS, resolution=3, cone=(2, 5), fields=["lambda_min"])

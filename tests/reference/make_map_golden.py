@@ -5,7 +5,7 @@ A horizontal look-at map of data/points/default.csv: camera centres on z = 0.4, 
 (11 x 11, x fastest), each looking at the centroid and rolled by 20 degrees about its optical axis; every
 field of docs/conventions.md "Maps" for the look-at policy: u, v (the plane coordinates: x, y), the quaternion
 of w_R_c (qw >= 0), the image points and depths (eqs. 1-2), the singular values of L (eq. 4) from LAPACK's
-SVD, rank (sigma_i > 1e-10 sigma_1), cond, det L and its sign, det_identity = (2A)^2 (r^2 - rho^2) from the
+SVD (sigma_max, sigma_2 ... sigma_5, sigma_min: the map's names of sigma_1 ... sigma_6), rank (sigma_i > 1e-10 sigma_1), cond, det L and its sign, det_identity = (2A)^2 (r^2 - rho^2) from the
 geometry, the metrics of F = L^T L (eq. 8, S = I: det F = det(L)^2, log det F = 2 log|det L|, lambda_min =
 sigma_6^2, lambda_max = sigma_1^2), the signed distance to the cylinder, singular (sigma_6 / sigma_1 < 1e-3)
 and valid. Values are stored as float32 printed with 9 significant digits, as vsing's map CSVs are, so the
@@ -26,7 +26,7 @@ import servo_reference as ref  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(HERE))
 FIELDS = ["x", "y", "z", "u", "v", "qw", "qx", "qy", "qz", "x1", "y1", "x2", "y2", "x3", "y3", "Z1", "Z2", "Z3",
-          "sigma_1", "sigma_2", "sigma_3", "sigma_4", "sigma_5", "sigma_6", "rank", "cond", "det_L", "sign_det_L",
+          "sigma_max", "sigma_2", "sigma_3", "sigma_4", "sigma_5", "sigma_min", "rank", "cond", "det_L", "sign_det_L",
           "det_identity", "trace_F", "det_F", "logdet_F", "lambda_min_F", "lambda_max_F", "cyl_distance",
           "singular", "valid"]
 

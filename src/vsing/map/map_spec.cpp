@@ -175,24 +175,29 @@ std::vector<std::string> select_fields(const std::vector<std::string>& requested
   std::vector<bool> take(available.size(), false);
   auto has = [&](const std::string& n) { return std::find(available.begin(), available.end(), n) != available.end(); };
   for (const std::string& asked : requested) {
-    // sigma_min / sigma_max name sigma_6 / sigma_1 where the map has those (not in a cone map, whose fields are
-    // aggregates such as sigma_min_min): the message names what the user wrote, never the alias.
+    // One name per quantity: sigma_6 / sigma_1 (the spectrum's index, as `vsing eval` numbers it) are aliases of a
+    // map's sigma_min / sigma_max (not in a cone map, whose fields are aggregates such as sigma_min_min): the
+    // message names what the user wrote, never the alias.
     std::string r = asked;
-    if (r == "sigma_min" && has("sigma_6")) r = "sigma_6";
-    if (r == "sigma_max" && has("sigma_1")) r = "sigma_1";
+    if (r == "sigma_6" && has("sigma_min")) r = "sigma_min";
+    if (r == "sigma_1" && has("sigma_max")) r = "sigma_max";
     bool found = false;
     for (std::size_t i = 0; i < available.size(); ++i)
       if (available[i] == r) take[i] = found = true;
     if (!found) {
+      // A cone map records orientation-dependent metrics as aggregates (n_valid is its own field): only there
+      // are "sigma_min_min, ..." the asked name aggregated over orientations; elsewhere they are other fields
+      // whose names start alike (lambda_min -> lambda_min_F).
+      const bool cone = has("n_valid");
       std::string list, close;
       for (const auto& a : available) {
         list += (list.empty() ? "" : ", ") + a;
         if (a.rfind(asked + "_", 0) == 0) close += (close.empty() ? "" : ", ") + a;
       }
-      throw InputError(file, line, where,
-                       "unknown metric '" + asked + "'" +
-                           (close.empty() ? "" : " (this map has it aggregated over orientations: " + close + ")") +
-                           "; available: " + list);
+      std::string hint;
+      if (!close.empty())
+        hint = cone ? " (this map has it aggregated over orientations: " + close + ")" : " (did you mean " + close + "?)";
+      throw InputError(file, line, where, "unknown metric '" + asked + "'" + hint + "; available: " + list);
     }
   }
   std::vector<std::string> out;

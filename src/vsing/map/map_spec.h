@@ -165,7 +165,7 @@ struct SweepDefaults : MapSampling {
 std::vector<std::string> available_fields(const PositionGrid& grid, const OrientationPolicy& o, bool with_fov, int n,
                                           bool with_cylinder);
 
-/// Resolves the user's field names (aliases sigma_min → sigma_6, sigma_max → sigma_1) into output order.
+/// Resolves the user's field names (aliases sigma_6 → sigma_min, sigma_1 → sigma_max) into output order.
 /// Throws InputError naming the unknown field and listing the available ones.
 std::vector<std::string> select_fields(const std::vector<std::string>& requested, const std::vector<std::string>& available,
                                        const std::string& file,

@@ -68,7 +68,9 @@ std::vector<std::string> available_fields(const PositionGrid& grid, const Orient
     f.push_back("y" + std::to_string(i));
   }
   for (int i = 1; i <= n; ++i) f.push_back("Z" + std::to_string(i));
-  for (int i = 1; i <= 6; ++i) f.push_back("sigma_" + std::to_string(i));
+  // The singular values of L, descending: the largest and the smallest under the names every other output
+  // gives them (the cone's sigma_min_min, the servo's sigma_min, ...); sigma_1 and sigma_6 are their aliases.
+  f.insert(f.end(), {"sigma_max", "sigma_2", "sigma_3", "sigma_4", "sigma_5", "sigma_min"});
   f.insert(f.end(), {"rank", "cond", "det_L", "sign_det_L", "det_identity", "trace_F", "det_F", "logdet_F",
                      "lambda_min_F", "lambda_max_F"});
   if (cyl) f.push_back("cyl_distance");
