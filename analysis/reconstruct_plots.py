@@ -49,7 +49,7 @@ def figures(rep, xyz, dist):
     ax = fig.subplots()
     sc = ax.scatter(pu, pv, c=dist, s=4, cmap="coolwarm", label="singular samples")
     if len(xyz):
-        fig.colorbar(sc, ax=ax, label="signed distance to the fitted cylinder")
+        fig.colorbar(sc, ax=ax, label="signed distance to the fitted cylinder (m)")
     th = np.linspace(0, 2 * np.pi, 400)
     for cyl, style, name in ((fit, "k-", "fitted (%s)" % rep["result"]["fit"]), (ana, "g--", "analytic circumcircle")):
         if cyl is None:
@@ -60,8 +60,8 @@ def figures(rep, xyz, dist):
     if len(pts):
         ax.plot((pts - o) @ u, (pts - o) @ v, "k^", ms=7, label="object points")
     ax.set_aspect("equal")
-    ax.set_xlabel("u (world x projected on the plane normal to the axis)")
-    ax.set_ylabel("v = axis × u")
+    ax.set_xlabel("u (m): world x projected on the plane normal to the axis")
+    ax.set_ylabel("v (m) = axis × u")
     title = "singular samples, top view (%d)" % len(pu)
     if "vs_analytic" in rep["result"]:
         e = rep["result"]["vs_analytic"]
@@ -74,7 +74,10 @@ def figures(rep, xyz, dist):
     fig = Figure(figsize=(6.4, 6), dpi=110)
     ax3 = fig.add_subplot(projection="3d")
     step = max(1, len(xyz) // 4000)
-    ax3.scatter(xyz[::step, 0], xyz[::step, 1], xyz[::step, 2], s=2, c=dist[::step], cmap="coolwarm")
+    sc3 = ax3.scatter(xyz[::step, 0], xyz[::step, 1], xyz[::step, 2], s=2, c=dist[::step], cmap="coolwarm",
+                      label="singular samples (colour: signed distance to the fit; red outside, blue inside)")
+    if len(xyz):
+        fig.colorbar(sc3, ax=ax3, shrink=0.6, pad=0.1, label="signed distance to the fitted cylinder (m)")
     if fit is not None:
         fa, fu, fv = frame(fit["axis_direction"])
         fo = np.asarray(fit["axis_point"], float)
@@ -82,10 +85,11 @@ def figures(rep, xyz, dist):
         for t in np.linspace(0, 2 * np.pi, 24, endpoint=False):
             p0 = fo + fit["radius"] * (np.cos(t) * fu + np.sin(t) * fv)
             seg = np.stack([p0 + s.min() * fa, p0 + s.max() * fa])
-            ax3.plot(seg[:, 0], seg[:, 1], seg[:, 2], "k-", lw=0.4)
-    ax3.set_xlabel("x")
-    ax3.set_ylabel("y")
-    ax3.set_zlabel("z")
+            ax3.plot(seg[:, 0], seg[:, 1], seg[:, 2], "k-", lw=0.4, label="fitted cylinder" if t == 0 else None)
+    ax3.set_xlabel("x (m)")
+    ax3.set_ylabel("y (m)")
+    ax3.set_zlabel("z (m)")
+    ax3.legend(loc="upper left", fontsize=7)
     ax3.set_title("singular samples and the fitted cylinder", fontsize=9)
     fig.tight_layout()
     figs["cylinder_3d"] = fig

@@ -30,10 +30,11 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # vsing_files beside this script
 from vsing_files import InputError, open_input, remove_output, write_atomic  # noqa: E402
 import vsing_files  # noqa: E402
+from top_view import cylinder_circle, project, top_view_frame  # noqa: E402
 
 MAX_POINTS = 200000
 METRICS = [  # key, label, candidate fields (first present wins), transform
-    ("sigma_min", "σ_min(L)", ["sigma_6", "sigma_min", "sigma_min_min"], "log"),
+    ("sigma_min", "σ_min(L)", ["sigma_min", "sigma_6", "sigma_min_min"], "log"),
     ("cond", "cond(L)", ["cond", "cond_max"], "log"),
     ("lambda_min", "λ_min(F)", ["lambda_min_F", "lambda_min_F_min"], "log"),
     ("logdet", "det F", ["logdet_F", "det_F", "det_F_min"], "log"),
@@ -572,9 +573,12 @@ def servo_section(page, found, cyl, points):
                 ("v (m/s, rad/s)", [(k, k) for k in ("vx", "vy", "vz", "wx", "wy", "wz")], "linear"),
                 ("‖v_classical‖", [("vc_norm", "‖v_classical‖"), ("v_norm", "‖v‖ applied")], "log"),
                 ("σ_min(L)", [("sigma_min", "σ_min(L)")], "log"),
+                ("d (m)", [("cyl_distance", "signed distance to the cylinder (m)")], "distance"),
                 ("metric", [("av_metric", "active-vision metric (%s)" % sc.get("metric", "")) if "metric" in sc and np.isfinite(s.get("av_metric", np.array([np.nan]))).any()
                             else ("trace_F", "trace F")], "log")]
-        data, layout = [], {"title": {"text": "%s: %s" % (name, sc.get("title", ""))}, "hovermode": "x unified",
+        # scene.json's title is "<experiment>: <description>": the name once, not "eq19: eq19: ...".
+        full = sc.get("title") or name
+        data, layout = [], {"title": {"text": full if full.split(":")[0] == name else "%s: %s" % (name, full)}, "hovermode": "x unified",
                             "legend": {"font": {"size": 10}}, "showlegend": True}
         n = len(rows)
         gap = 0.03
@@ -582,7 +586,10 @@ def servo_section(page, found, cyl, points):
         for r, (label, series, scale) in enumerate(rows):
             ax = "" if r == 0 else str(r + 1)
             top = 1 - r * (hgt + gap)
-            layout["yaxis" + ax] = {"domain": [top - hgt, top], "title": {"text": label, "font": {"size": 10}}, "type": scale}
+            layout["yaxis" + ax] = {"domain": [top - hgt, top], "title": {"text": label, "font": {"size": 10}},
+                                    "type": "linear" if scale == "distance" else scale}
+            if scale == "distance":  # the zero line (the cylinder) always in view, not an auto-scale around the data
+                layout["yaxis" + ax].update({"zeroline": True, "zerolinecolor": "purple", "zerolinewidth": 1.5, "rangemode": "tozero"})
             layout["xaxis" + ax] = {"anchor": "y" + ax, "matches": "x" if r else None, "showticklabels": r == n - 1}
             if r == n - 1:
                 layout["xaxis" + ax]["title"] = {"text": "t (s)"}
@@ -616,27 +623,34 @@ def validate_section(page, found):
         if not runs or not names:
             continue
         cyl = cylinder_from(camp.get("cylinder"))
-        data, layout = [], {"title": {"text": "start positions by outcome (top view)"}, "legend": {"orientation": "h", "y": -0.12}}
+        # The view down the cylinder's axis (world x-y for a horizontal plane): the cylinder is the circle drawn.
+        frame = top_view_frame(camp.get("cylinder") if cyl is not None else None)
+        data, layout = [], {"title": {"text": "start positions by outcome: " + frame["title"]},
+                            "legend": {"orientation": "h", "y": -0.25}, "margin": {"t": 90}}
         n = len(names)
         for q, name in enumerate(names):
             ax = "" if q == 0 else str(q + 1)
             x0, x1 = q / n + 0.01, (q + 1) / n - 0.01
-            layout["xaxis" + ax] = {"domain": [x0, x1], "anchor": "y" + ax, "title": {"text": name}}
-            layout["yaxis" + ax] = {"anchor": "x" + ax, "scaleanchor": "x" + ax}
+            layout["xaxis" + ax] = {"domain": [x0, x1], "anchor": "y" + ax, "title": {"text": frame["xlabel"], "font": {"size": 10}}}
+            layout["yaxis" + ax] = {"anchor": "x" + ax, "scaleanchor": "x" + ax,
+                                    "title": {"text": frame["ylabel"], "font": {"size": 10}} if q == 0 else None}
+            # The controller's name over its panel (an annotation: the axis title holds the unit).
+            layout.setdefault("annotations", []).append({"text": name, "xref": "paper", "yref": "paper", "x": (x0 + x1) / 2,
+                                                         "y": 1.02, "xanchor": "center", "yanchor": "bottom", "showarrow": False})
             sel = [r for r in runs if r["controller"] == name]
             for oc, colour in OUTCOME_COLOURS.items():
                 pts = [r for r in sel if r["outcome"] == oc]
                 if not pts:
                     continue
-                data.append({"type": "scatter", "mode": "markers", "x": [float(r["cx"]) for r in pts], "y": [float(r["cy"]) for r in pts],
+                pu, pw = project(frame, np.array([[float(r[k]) for k in ("cx", "cy", "cz")] for r in pts]))
+                data.append({"type": "scatter", "mode": "markers", "x": page.A(pu, 5), "y": page.A(pw, 5),
                              "marker": {"color": colour, "size": 7, "line": {"width": [1.5 if int(r["crossings"]) > 0 else 0 for r in pts], "color": "black"}},
                              "name": oc, "legendgroup": oc, "showlegend": q == 0, "xaxis": "x" + ax, "yaxis": "y" + ax,
                              "text": ["run %s, crossings %s, peak ‖v_cl‖ %.3g" % (r["run"], r["crossings"], float(r["peak_v_classical"])) for r in pts],
                              "hovertemplate": "%{text}<extra>" + name + "</extra>"})
             if cyl is not None:
-                c, a, rr = cyl
-                th = np.linspace(0, 2 * np.pi, 121)
-                data.append({"type": "scatter", "mode": "lines", "x": page.A(c[0] + rr * np.cos(th), 5), "y": page.A(c[1] + rr * np.sin(th), 5),
+                cu, cw = cylinder_circle(frame, camp["cylinder"], 121)
+                data.append({"type": "scatter", "mode": "lines", "x": page.A(cu, 5), "y": page.A(cw, 5),
                              "line": {"color": "black", "width": 1}, "name": "cylinder", "legendgroup": "cyl", "showlegend": q == 0,
                              "xaxis": "x" + ax, "yaxis": "y" + ax, "hoverinfo": "skip"})
         page.plot(data, layout, "Start positions seen from above, one panel per controller, coloured by outcome; a black ring marks "
@@ -780,7 +794,9 @@ def temporal_section(page, found):
                    "line": {"color": "purple", "dash": "dash", "width": 1}} for c in summ.get("crossings", [])]
         layout = {"title": {"text": "trajectory '%s': %d crossing(s)" % (name, len(shapes))}, "shapes": shapes,
                   "xaxis": {"title": {"text": "t (s)"}}, "yaxis": {"type": "log", "title": {"text": "trace of the covariance"}, "domain": [0.3, 1]},
-                  "yaxis2": {"domain": [0, 0.22], "anchor": "x", "title": {"text": "d (m)"}}, "hovermode": "x unified"}
+                  # The distance with its zero line (the cylinder) in view: a constant 0.048 m reads as 0.048, not 0.
+                  "yaxis2": {"domain": [0, 0.22], "anchor": "x", "title": {"text": "d (m)"}, "zeroline": True,
+                             "zerolinecolor": "purple", "rangemode": "tozero"}, "hovermode": "x unified"}
         page.plot(data, layout, "Trajectory '%s': single-image versus temporal pose uncertainty; %d crossing(s) of the cylinder (dashed)." % (name, len(shapes)), height=560)
 
 

@@ -17,6 +17,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # vsing_files beside this script
+from top_view import cylinder_circle, project, top_view_frame  # noqa: E402
 from vsing_files import open_input, save_figure  # noqa: E402
 
 COLOURS = {"desired": "tab:green", "other_solution": "tab:orange", "not_converged": "tab:gray",
@@ -37,35 +38,43 @@ def outcomes_by_start(d, camp, runs):
     rows = int(math.ceil(n / cols))
     fig, axes = plt.subplots(rows, cols, figsize=(3.6 * cols, 3.6 * rows), squeeze=False)
     cyl = camp["cylinder"]
-    cx, cy, r = cyl["center"][0], cyl["center"][1], cyl["radius"]
-    t = np.linspace(0, 2 * np.pi, 200)
-    des = camp["desired_centre"]
+    # The view down the cylinder's axis (world x-y for a horizontal plane of points): there the cylinder is
+    # the circle drawn, whatever the tilt of the points' plane (analysis/top_view.py).
+    frame = top_view_frame(cyl)
+    circle = cylinder_circle(frame, cyl, 200)
+    des = project(frame, camp["desired_centre"])
+    pts = project(frame, np.array(camp["points"]))
+
+    def starts(rows):
+        if not rows:
+            return np.zeros(0), np.zeros(0)
+        return project(frame, np.array([[float(row[k]) for k in ("cx", "cy", "cz")] for row in rows]))
+
     for k, name in enumerate(names):
         ax = axes[k // cols][k % cols]
-        ax.plot(cx + r * np.cos(t), cy + r * np.sin(t), "k-", lw=1, label="cylinder (circumcircle)")
-        pts = np.array(camp["points"])
-        ax.plot(pts[:, 0], pts[:, 1], "k^", ms=5)
+        ax.plot(*circle, "k-", lw=1, label="singularity cylinder")
+        ax.plot(*pts, "k^", ms=5, label="object points")
         sel = [row for row in runs if row["controller"] == name]
         for oc, colour in COLOURS.items():
-            xs = [float(row["cx"]) for row in sel if row["outcome"] == oc]
-            ys = [float(row["cy"]) for row in sel if row["outcome"] == oc]
-            if xs:
+            xs, ys = starts([row for row in sel if row["outcome"] == oc])
+            if len(xs):
                 ax.scatter(xs, ys, s=14, c=colour, label="reached " + oc if oc in ("desired", "other_solution") else oc)
-        xs = [float(row["cx"]) for row in sel if int(row["crossings"]) > 0]
-        ys = [float(row["cy"]) for row in sel if int(row["crossings"]) > 0]
-        if xs:
+        xs, ys = starts([row for row in sel if int(row["crossings"]) > 0])
+        if len(xs):
             ax.scatter(xs, ys, s=40, facecolors="none", edgecolors="k", lw=0.7, label="crossed the cylinder")
-        ax.plot(des[0], des[1], "b*", ms=10, label="desired pose")
+        ax.plot(*des, "b*", ms=10, label="desired pose")
         ax.set_aspect("equal")
         ax.set_title(name, fontsize=9)
+        ax.set_xlabel(frame["xlabel"], fontsize=7)
+        ax.set_ylabel(frame["ylabel"], fontsize=7)
         ax.tick_params(labelsize=7)
         if k == 0:
             ax.legend(fontsize=6, loc="upper right")
     for k in range(n, rows * cols):
         axes[k // cols][k % cols].axis("off")
-    fig.suptitle("start positions (top view, x-y) by outcome", fontsize=10)
+    fig.suptitle("start positions by outcome: " + frame["title"], fontsize=10)
     # fixed margins: tight_layout() would draw the figure once more just to measure it
-    fig.subplots_adjust(left=0.05, right=0.98, bottom=0.06, top=0.9, wspace=0.25, hspace=0.25)
+    fig.subplots_adjust(left=0.07, right=0.98, bottom=0.09, top=0.9, wspace=0.3, hspace=0.35)
     save_figure(fig, os.path.join(d, "outcomes_by_start.png"), dpi=110)
     plt.close(fig)
 

@@ -12,6 +12,7 @@
 #include "command.h"
 #include "vsing/core/format_number.h"
 #include "vsing/io/atomic_file.h"
+#include "vsing/reconstruct/singular_set.h"
 #include "vsing/servo/output_json.h"
 #include "vsing/servo/plan_check.h"
 
@@ -36,6 +37,14 @@ nlohmann::json scene_json(const Scenario& sc, const Experiment& ex) {
     j["cylinder"] = {{"center", {c.center.x(), c.center.y(), c.center.z()}},
                      {"axis", {c.axis.x(), c.axis.y(), c.axis.z()}},
                      {"radius", c.radius}};
+  } else if (sc.points.size() >= 4) {
+    // The isolated singular centres (the top view draws them): every real one, exact (vsing singular-set); a
+    // degenerate scene (repeated points, a collinear triple) has none to draw.
+    try {
+      for (const auto& s : reconstruct::singular_set(sc.points).centres)
+        j["singular_centres"].push_back({s.position.x(), s.position.y(), s.position.z()});
+    } catch (const GeometryError&) {
+    }
   }
   const Features fd = observe(ex.sim.w_T_desired, sc.points);
   for (int i = 0; i < fd.xy.size(); ++i) j["desired_xy"].push_back(fd.xy[i]);

@@ -4,7 +4,8 @@ the same picture of the same numbers. Each function returns ``{name: matplotlib.
 Figure displays inline in Jupyter and saves with ``fig.savefig(path)``. matplotlib and numpy are needed
 (Debian: python3-matplotlib).
 
-- ``servo(trajectory, points, ...)``: top view with the circumcircle, image trajectories, errors,
+- ``servo(trajectory, points, ...)``: the view down the cylinder's axis (a circle there) with the path and
+  its crossings (isolated singular centres for n >= 4), image trajectories, errors,
   ‖v_classical‖ and the metric (``vsing servo``'s five PNGs; analysis/servo_figures.py).
 - ``map_heatmaps(map)``: heat maps of a planar map with the cylinder's trace (analysis/map_heatmaps.py).
 - ``cylinder(reconstruction)``: the singular samples and the fitted cylinder, top view and 3-D
@@ -60,7 +61,7 @@ def _script(name: str) -> Any:
 
 def servo_columns(trajectory: Trajectory) -> Dict[str, np.ndarray]:
     """The columns of steps.csv that the servo figures read, from a Trajectory: t, cx, cy, cz, x1, y1, ...,
-    e_x1, e_y1, ..., vc_x .. vc_wz, vc_norm (‖v_classical‖), av_metric, trace_F, sigma_min."""
+    e_x1, e_y1, ..., vc_x .. vc_wz, vc_norm (‖v_classical‖), av_metric, trace_F, sigma_min, cyl_distance."""
     tr = trajectory
     s = {"t": tr.t, "cx": tr.pose[:, 0], "cy": tr.pose[:, 1], "cz": tr.pose[:, 2]}
     for i in range(tr.x.shape[1] // 2):
@@ -70,12 +71,14 @@ def servo_columns(trajectory: Trajectory) -> Dict[str, np.ndarray]:
         s[name] = tr.v_classical[:, k]
     s["vc_norm"] = np.linalg.norm(tr.v_classical, axis=1)
     s["av_metric"], s["trace_F"], s["sigma_min"] = tr.av_metric, tr.trace_F, tr.sigma_min
+    s["cyl_distance"] = tr.cyl_distance
     return s
 
 
 def servo_scene(trajectory: Trajectory, points, desired=None, camera: Optional[Dict[str, float]] = None,
                 title: str = "") -> Dict[str, Any]:
-    """The scene.json dict of the servo figures: points, the cylinder (three points), the start (the first
+    """The scene.json dict of the servo figures: points, the cylinder (three points) or the isolated singular
+    centres (n >= 4, vsing.singular_set, as ``vsing servo`` writes them), the start (the first
     pose), the desired image (x − e at the first step), the desired pose's centre (``desired``: a pose (7,)
     or a centre (3,); else the position task's goal when there is one), the goal, the active-vision metric,
     the camera (fx, fy, u0, v0, width, height: the image border) and a title."""
@@ -88,6 +91,12 @@ def servo_scene(trajectory: Trajectory, points, desired=None, camera: Optional[D
     if len(pts) == 3:
         cyl = singularity_cylinder(pts)
         sc["cylinder"] = {"center": cyl.centre.tolist(), "axis": cyl.axis.tolist(), "radius": float(cyl.radius)}
+    elif len(pts) >= 4:
+        from . import singular_set
+        try:
+            sc["singular_centres"] = np.asarray(singular_set(pts).positions, float).reshape(-1, 3).tolist()
+        except ValueError:  # repeated points, a collinear triple: no centres to draw
+            pass
     c = tr.controller if isinstance(tr.controller, dict) else {}
     pos = c.get("position") or {}
     goal = pos.get("goal") if pos.get("enabled", True) and pos.get("weight", 0) else None

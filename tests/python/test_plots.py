@@ -85,7 +85,7 @@ def test_map_heatmap_shows_log10_sigma_min():
     assert "log10_sigma_min" in figs
     img = figs["log10_sigma_min"].axes[0].get_images()[0].get_array()
     with np.errstate(divide="ignore"):
-        want = np.log10(np.abs(m.grid("sigma_6")))
+        want = np.log10(np.abs(m.grid("sigma_min")))
     want[~np.isfinite(want)] = np.nan  # a sample exactly on the cylinder (σ_min = 0) is left blank
     np.testing.assert_allclose(np.ma.filled(img, np.nan), want, rtol=1e-12, equal_nan=True)
     with pytest.raises(ValueError, match="planar"):
@@ -141,3 +141,97 @@ def test_singular_set_figure_draws_every_centre():
     np.testing.assert_allclose(line.get_xdata(), t)
     with pytest.raises(TypeError, match="SingularSet"):
         vsing.plots.singular_set(pts, pts)
+
+
+def segment_crossings(path, polygon):
+    """Points where the polyline `path` (K, 2) meets the closed polygon `polygon` (M, 2), both in plotted
+    coordinates: proper segment-segment intersections, by orientation tests (plain numpy, independent of vsing
+    and of the figure code)."""
+    p0, p1 = path[:-1], path[1:]
+    q0, q1 = polygon[:-1], polygon[1:]
+
+    def orient(a, b, c):  # sign of (b - a) x (c - a), broadcast over (K, M)
+        return (b[..., 0] - a[..., 0]) * (c[..., 1] - a[..., 1]) - (b[..., 1] - a[..., 1]) * (c[..., 0] - a[..., 0])
+
+    P0, P1 = p0[:, None, :], p1[:, None, :]
+    Q0, Q1 = q0[None, :, :], q1[None, :, :]
+    d1, d2 = orient(Q0, Q1, P0), orient(Q0, Q1, P1)
+    d3, d4 = orient(P0, P1, Q0), orient(P0, P1, Q1)
+    hit = (d1 * d2 < 0) & (d3 * d4 < 0)
+    return np.argwhere(hit)
+
+
+@pytest.fixture(scope="module")
+def tilted(vsing_bin):
+    sc = vsing.Scenario.load("tilted_servo")
+    return sc, {name: sc.servo(name) for name in ("eq7", "eq19_no_av", "eq19")}
+
+
+def test_tilted_top_view_is_true_to_the_summary(tilted):
+    # The bundled tilted scenario: its cylinder's axis leans 35° from the vertical.
+    sc, runs = tilted
+    p = sc.points
+    n = np.cross(p[1] - p[0], p[2] - p[0])
+    assert abs(np.degrees(np.arccos(abs(n[2]) / np.linalg.norm(n))) - 35) < 1e-3  # the file rounds to 1e-6 m
+    crossings = {name: tr.summary["crossings"] for name, tr in runs.items()}
+    assert crossings["eq19"] == 0 and crossings["eq19_no_av"] >= 2, crossings  # one that goes around, one across
+    for name, tr in runs.items():
+        figs = vsing.plots.servo(tr, sc, title=name)
+        ax = figs["top_view"].axes[0]
+        lines = {ln.get_label(): ln for ln in ax.get_lines()}
+        circle = np.column_stack(lines["singularity cylinder"].get_data())
+        path = np.column_stack(lines["camera centre"].get_data())
+        # The drawn circle is the cylinder seen down its axis: every path point's distance to the drawn circle's
+        # centre, minus the drawn radius, is its distance to the cylinder (vsing's cyl_distance of each step).
+        centre = circle[:-1].mean(axis=0)  # the closed polygon repeats its first point
+        radius = np.linalg.norm(circle - centre, axis=1)
+        np.testing.assert_allclose(radius, radius[0], rtol=1e-12)
+        np.testing.assert_allclose(np.linalg.norm(path - centre, axis=1) - radius[0], tr.cyl_distance, atol=1e-9)
+        # The crossings visible in the plotted data are the summary's, and a path that never crossed does not
+        # meet the drawn circle.
+        hits = segment_crossings(path, circle)
+        assert len(hits) == tr.summary["crossings"], (name, len(hits), tr.summary["crossings"])
+        if tr.summary["crossings"] == 0:
+            assert "crossing (0)" not in lines and not any(k.startswith("crossing") for k in lines)
+            # and it keeps clear of it by the summary's min |d| (the plotted geometry, no tolerance games)
+            gap = np.abs(np.linalg.norm(path - centre, axis=1) - radius[0]).min()
+            assert abs(gap - tr.summary["min_abs_distance"]) < 1e-9
+        else:
+            marks = np.column_stack(lines["crossing (%d)" % tr.summary["crossings"]].get_data())
+            assert len(marks) == tr.summary["crossings"]
+            np.testing.assert_allclose(np.linalg.norm(marks - centre, axis=1), radius[0], rtol=1e-3)
+        # Every marker has its legend entry; the axes have units; the title is the experiment's once.
+        legend = [t.get_text() for t in ax.get_legend().get_texts()]
+        for label in lines:
+            if not label.startswith("_"):
+                assert label in legend, label
+        assert "(m)" in ax.get_xlabel() and "(m)" in ax.get_ylabel()
+        assert "35.0° from vertical" in ax.get_title() and ax.get_title().count(name) == 1
+
+
+def test_world_xy_circumcircle_would_have_lied(tilted):
+    # What the old top view drew (the points' circumcircle in world x-y): for this scenario it misses the
+    # crossings of eq19_no_av, so the test above can fail for the drawing it replaced.
+    sc, runs = tilted
+    tr = runs["eq19_no_av"]
+    cyl = vsing.singularity_cylinder(sc.points)
+    a = np.linspace(0, 2 * np.pi, 721)
+    # circumcircle in the world plane of the points, seen from above (its x-y projection is an ellipse; the old
+    # figure drew the circle of that radius around the centre's x-y)
+    old = np.column_stack([cyl.centre[0] + cyl.radius * np.cos(a), cyl.centre[1] + cyl.radius * np.sin(a)])
+    assert len(segment_crossings(tr.pose[:, :2], old)) != tr.summary["crossings"]
+
+
+def test_four_point_top_view_shows_the_isolated_centres(vsing_bin):
+    sc = vsing.Scenario.load("four_points")
+    tr = sc.servo(sc.experiments[0])
+    figs = vsing.plots.servo(tr, sc)
+    ax = figs["top_view"].axes[0]
+    lines = {ln.get_label(): ln for ln in ax.get_lines()}
+    want = vsing.singular_set(sc.points).positions
+    drawn = np.array([ln.get_data() for ln in ax.get_lines() if ln.get_marker() == "*"]).reshape(-1, 2)
+    np.testing.assert_allclose(drawn, want[:, :2], atol=1e-12)
+    assert "isolated singular centre" in lines
+    # The published centre of IJCV 2021 scene 1 (data/scenarios/four_points.yaml) is among them.
+    assert np.min(np.linalg.norm(drawn - [1.009595331, -0.082319529], axis=1)) < 1e-8
+    assert "singularity cylinder" not in lines
