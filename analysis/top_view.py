@@ -3,7 +3,14 @@
 singularity cylinder's axis, where the cylinder is a circle (for a horizontal plane of points: world x-y), so
 that a camera path meets the drawn circle exactly where its signed distance to the cylinder changes sign.
 Drawing the points' circumcircle in world x-y instead is wrong as soon as their plane is tilted: the
-cylinder's section at the camera's height is elsewhere (issue 35)."""
+cylinder's section at the camera's height is elsewhere (issue 35).
+
+Usage: top_view.py FILE.json   (a servo scene.json or a validation campaign.json: prints the view's frame)
+"""
+import json
+import os
+import sys
+
 import numpy as np
 
 
@@ -47,3 +54,25 @@ def cylinder_circle(frame, cylinder, n=721):
     cu, cw = project(frame, cylinder["center"])
     a = np.linspace(0, 2 * np.pi, n)
     return cu + cylinder["radius"] * np.cos(a), cw + cylinder["radius"] * np.sin(a)
+
+
+def main(argv):
+    if len(argv) != 1:
+        sys.stderr.write(__doc__)
+        return 2
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # vsing_files beside this script
+    from vsing_files import InputError, open_input
+    try:
+        with open_input(argv[0]) as f:
+            sc = json.load(f)
+    except (InputError, OSError, ValueError) as e:
+        sys.stderr.write("top_view.py: %s\n" % e)
+        return 1
+    fr = top_view_frame(sc.get("cylinder"), bool(sc.get("singular_centres")))
+    print("%s\n  horizontal axis: %s, e1 = %s\n  vertical axis: %s, e2 = %s" %
+          (fr["title"], fr["xlabel"], np.round(fr["e1"], 12).tolist(), fr["ylabel"], np.round(fr["e2"], 12).tolist()))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
