@@ -62,8 +62,15 @@ def main(argv):
     axes[0].legend(loc="best", fontsize=8, framealpha=0.85)
     d = col("cyl_distance")
     axes[2].plot(t, d, color="black", lw=1.2)
-    axes[2].axhline(0.0, color="gray", lw=0.8)
-    axes[2].set_ylabel("signed distance\nto cylinder")
+    axes[2].axhline(0.0, color="purple", lw=0.8, label="the cylinder (d = 0)")
+    # An honest scale: the axis always holds the zero line, so a constant 0.048 m reads as 0.048 m, not as 0.
+    fin = [v for v in d if v == v]
+    if fin:
+        lo, hi = min(0.0, min(fin)), max(0.0, max(fin))
+        pad = 0.05 * (hi - lo or 1.0)
+        axes[2].set_ylim(lo - pad, hi + pad)
+    axes[2].set_ylabel("signed distance d\nto the cylinder (m)")
+    axes[2].legend(loc="best", fontsize=7)
     axes[2].set_xlabel("t [s]")
     for c in summary.get("crossings", []):
         for ax in axes:
