@@ -153,3 +153,25 @@ def test_plan_check_is_the_clis(tmp_path, vsing_bin):
         assert r.returncode == 1, r.stderr
         assert r.stderr == f"vsing: error: {e.value}\n"
         assert not (tmp_path / "out").exists()
+
+
+def test_docs_cover_every_summary_key_and_the_classical_law(points):
+    # docs/python.md documents every key of Trajectory.summary (a table row each), SingularSet's attributes and
+    # the classical law: a key added to the summary without its row fails here.
+    from pathlib import Path
+    doc = (Path(__file__).resolve().parents[2] / "docs" / "python.md").read_text()
+    c = points.mean(axis=0)
+    start = vsing.look_at(np.array([[0.30, 0.04, 0.5]]), c)[0]
+    desired = vsing.look_at(np.array([[0.25, 0.02, 0.5]]), c)[0]
+    tr = vsing.simulate(points, start, desired, duration=0.2, controller={"kind": "classical", "visual": {"gain": 1}})
+    assert tr.controller["kind"] == "classical"
+    # The classical law is v = -λ L⁺ e: the applied velocity equals the logged classical one.
+    np.testing.assert_allclose(tr.v, tr.v_classical, rtol=1e-12, atol=1e-15)
+    for key in tr.summary:
+        assert f"| `{key}` |" in doc, f"Trajectory.summary['{key}'] is not in docs/python.md"
+    s = vsing.singular_set([[0, 0, 0], [1, 0, 0], [0.6, 0.4, 0], [0.3, 0.9, 0.3]])
+    for attr in ("kind", "certified", "certificate", "degeneracy", "warnings", "sphere_centre", "cylinder", "positions",
+                 "sigma_min", "sigma_ratio", "admissible", "mirror", "pair", "residual"):
+        assert hasattr(s, attr), attr
+        assert f"| `{attr}` |" in doc, f"SingularSet.{attr} is not in docs/python.md"
+    assert '"classical"' in doc and "kind" in doc
