@@ -12,6 +12,7 @@
 #include "command.h"
 #include "vsing/core/format_number.h"
 #include "vsing/io/atomic_file.h"
+#include "vsing/reconstruct/singular_set.h"
 #include "vsing/servo/output_json.h"
 #include "vsing/servo/plan_check.h"
 
@@ -36,6 +37,14 @@ nlohmann::json scene_json(const Scenario& sc, const Experiment& ex) {
     j["cylinder"] = {{"center", {c.center.x(), c.center.y(), c.center.z()}},
                      {"axis", {c.axis.x(), c.axis.y(), c.axis.z()}},
                      {"radius", c.radius}};
+  } else if (sc.points.size() >= 4) {
+    // The isolated singular centres (the top view draws them): every real one, exact (vsing singular-set); a
+    // degenerate scene (repeated points, a collinear triple) has none to draw.
+    try {
+      for (const auto& s : reconstruct::singular_set(sc.points).centres)
+        j["singular_centres"].push_back({s.position.x(), s.position.y(), s.position.z()});
+    } catch (const GeometryError&) {
+    }
   }
   const Features fd = observe(ex.sim.w_T_desired, sc.points);
   for (int i = 0; i < fd.xy.size(); ++i) j["desired_xy"].push_back(fd.xy[i]);
@@ -126,7 +135,7 @@ nlohmann::json run_plan(const Scenario& sc, const ServoPlan& plan, const std::fi
 
 void run_servo(const ServoOptions& o) {
   const std::filesystem::path file =
-      o.scenario.empty() ? data_dir() / "scenarios" / "paper_servo.yaml" : std::filesystem::path(o.scenario);
+      o.scenario.empty() ? data_dir() / "scenarios" / "paper_servo.yaml" : resolve_scenario(o.scenario);
   protect_input(file);
   const Scenario sc = load_scenario(file);
   const ServoPlan plan = parse_servo_plan(sc);
@@ -162,7 +171,7 @@ void run_servo(const ServoOptions& o) {
 CommandRegistrar reg(40, [](CLI::App& root) {
   auto opts = std::make_shared<ServoOptions>();
   auto* sub = root.add_subcommand("servo", "closed-loop servo experiments of the paper (eq. 7, 19) and variants");
-  sub->add_option("scenario", opts->scenario, "scenario YAML with a servo section (default: data/scenarios/paper_servo.yaml)");
+  sub->add_option("scenario", opts->scenario, "scenario YAML with a servo section, or the NAME of a bundled one (`vsing scenarios`; default: paper_servo)");
   sub->add_option("-o,--output", opts->out, "output DIRECTORY")->required();
   sub->add_option("--only", opts->only, "run only these experiments");
   add_no_figures_flag(sub, opts->no_figures);
