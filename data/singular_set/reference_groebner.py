@@ -7,6 +7,7 @@ input, exactly); sympy's lex Groebner basis of the four cylinders gives a univar
 real roots are back-substituted through the basis. Prints CSV: scene, index, x, y, z (17 digits).
 
 Usage: /usr/bin/python3 data/singular_set/reference_groebner.py data/singular_set/ijcv_published.csv 1 2
+       /usr/bin/python3 data/singular_set/reference_groebner.py --points P.csv NAME   (an X,Y,Z CSV of four points)
 """
 import csv
 import itertools
@@ -48,6 +49,12 @@ def centres(points):
 
 
 def main():
+    if sys.argv[1] == "--points":
+        pts = [tuple(float(t) for t in r) for r in list(csv.reader(open(sys.argv[2])))[1:] if r]
+        print("scene,index,x,y,z")
+        for i, c in enumerate(sorted(centres(pts), key=lambda c: float(c[0]))):
+            print(f"{sys.argv[3]},{i}," + ",".join(f"{float(v):.17g}" for v in c))
+        return
     rows = [r for r in csv.reader(l for l in open(sys.argv[1]) if not l.startswith("#"))]
     head, rows = rows[0], rows[1:]
     want = set(sys.argv[2:])

@@ -255,7 +255,8 @@ class SingularSet:
     """Every real singular camera centre of n points (``vsing singular-set``'s singular_set.json): ``kind``
     ("points", "cylinder" for n = 3, "none"), ``certified``, ``certificate``, ``degeneracy``, ``warnings``;
     per centre (K rows) ``positions`` (K, 3), ``sigma_min``, ``sigma_ratio`` (K,; NaN where a depth is 0),
-    ``admissible`` (K,) bool, ``mirror`` (K, 3) = 2O − C, ``pair`` (K,) int (−1: none), ``residual`` (K,);
+    ``admissible`` (K,) bool, ``mirror`` (K, 3) = 2O − C, ``pair`` (K,) int (−1: none), ``residual`` (K,),
+    ``error_bound`` (K,) (proven distance to the exact centre), ``centre_certified`` (K,) bool;
     ``sphere_centre`` (3,) for n >= 4; ``cylinder`` (dict) for n = 3; ``report`` is the whole dict."""
 
     def __init__(self, report: Dict[str, Any]):
@@ -276,6 +277,8 @@ class SingularSet:
         self.mirror = np.array([r["mirror"] for r in c], dtype=float).reshape(-1, 3)
         self.pair = np.array([r["pair"] for r in c], dtype=int)
         self.residual = np.array([r["residual"] for r in c], dtype=float)
+        self.error_bound = np.array([r["error_bound"] for r in c], dtype=float)
+        self.centre_certified = np.array([r["certified"] for r in c], dtype=bool)
 
     def __len__(self) -> int:
         return len(self.positions)

@@ -115,3 +115,32 @@ def test_three_points_and_degenerate_inputs():
         vsing.singular_set([[0, 0, 0], [1, 0, 0], [2, 0, 0], [0, 1, 1]])
     sq = vsing.singular_set([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]])
     assert sq.kind == "none" and sq.degeneracy == "concyclic" and not sq.certified
+
+
+def cylinder_distances(points, c):
+    """Distance from c to every triple cylinder (axis normal to the triple's plane through its circumcentre),
+    numpy float64 only."""
+    import itertools
+    out = []
+    for i, j, k in itertools.combinations(range(len(points)), 3):
+        a, u, v = points[i], points[j] - points[i], points[k] - points[i]
+        w = np.cross(u, v)
+        cc = a + (u @ u * np.cross(v, w) + v @ v * np.cross(w, u)) / (2 * (w @ w))
+        d = c - cc
+        out.append(abs(np.linalg.norm(d - w * (w @ d) / (w @ w)) - np.linalg.norm(a - cc)))
+    return np.array(out)
+
+
+def test_near_collinear_triple_centres_are_proved():
+    # Issue 33: a triple 2.5e-8 from collinear (cylinder radius ~1e7) gave centres ~120 m off, "certified".
+    # Reference: sympy Groebner, data/singular_set/near_collinear_reference.csv (30 digits).
+    p = np.array([[0, 0, 0], [1, 0, 0], [2, 0, 1e-7], [0.3, 0.9, 0.3]], dtype=float)
+    s = vsing.singular_set(p)
+    assert s.certified and s.centre_certified.all(), s.certificate
+    d = np.linalg.norm(s.positions - [0.3000000314500007, 1.0000000148333328, -1.0500000628999905e-08], axis=1)
+    assert d.min() <= 1e-12
+    near = s.positions[d.argmin()]
+    # independent float64 check on every cylinder: radius 1e7 rounds to ~1e-9 here
+    assert cylinder_distances(p, near).max() <= 1e-8
+    assert (s.residual <= s.error_bound * (1 + 1e-9)).all()
+    assert (s.error_bound <= 1e-9 * (2 + np.linalg.norm(s.positions - s.sphere_centre, axis=1)) + 4e-16 * np.linalg.norm(s.positions, axis=1)).all()

@@ -73,6 +73,28 @@ TEST(CmdCylinder, FourPointsReportInsteadOfAFit) {
   EXPECT_FALSE(std::filesystem::exists(tmp / "out" / "cylinder_mesh.ply"));
 }
 
+TEST(CmdCylinder, FourPointsExactCentresAreProved) {
+  // Issue 33: the exact set `vsing cylinder` reports for four points shares singular-set's certificate; with a
+  // triple 2.5e-8 from collinear both centres were ~120 m off and "certified". Reference: sympy Gröbner basis,
+  // data/singular_set/near_collinear_reference.csv.
+  TempDir tmp;
+  write_text(tmp / "c.csv", "X,Y,Z\n0,0,0\n1,0,0\n2,0,1e-7\n0.3,0.9,0.3\n");
+  const auto r = run_vsing("cylinder --points '" + (tmp / "c.csv").string() + "' -o '" + (tmp / "out").string() + "' --cells 10");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = read_json(tmp / "out" / "report.json")["exact"];
+  ASSERT_TRUE(j["certified"].get<bool>()) << j.dump();
+  ASSERT_EQ(j["count"].get<int>(), 2);
+  double best = 1e300;
+  for (const auto& c : j["centres"]) {
+    EXPECT_TRUE(c["certified"].get<bool>());
+    const double dx = c["position"][0].get<double>() - 0.3000000314500007,
+                 dy = c["position"][1].get<double>() - 1.0000000148333328,
+                 dz = c["position"][2].get<double>() + 1.0500000628999905e-08;
+    best = std::min(best, std::sqrt(dx * dx + dy * dy + dz * dz));
+  }
+  EXPECT_LE(best, 1e-12);
+}
+
 TEST(CmdCylinder, CollinearPointsFailClearly) {
   TempDir tmp;
   write_text(tmp / "p.csv", "X,Y,Z\n0,0,0\n1,1,0\n2,2,0\n");

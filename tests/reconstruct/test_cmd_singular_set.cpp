@@ -33,6 +33,32 @@ TEST(CmdSingularSet, PublishedSceneOne) {
   EXPECT_NE(r.out.find("2 real singular centre(s)"), std::string::npos) << r.out;
 }
 
+TEST(CmdSingularSet, NearCollinearTripleIsCertifiedOnlyWhereItIsRight) {
+  // Issue 33: "certified" with both centres ~120 m off and residual 119.7 in centres.csv. Now the certified
+  // centres carry a proven error bound and are re-checked on every cylinder. Reference: sympy Gröbner basis,
+  // data/singular_set/near_collinear_reference.csv.
+  TempDir tmp;
+  write_text(tmp / "c.csv", "X,Y,Z\n0,0,0\n1,0,0\n2,0,1e-7\n0.3,0.9,0.3\n");
+  const auto r = run_vsing("singular-set --points '" + (tmp / "c.csv").string() + "' -o '" + (tmp / "S").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = read_json(tmp / "S" / "singular_set.json");
+  ASSERT_TRUE(j["certified"].get<bool>()) << j["certificate"];
+  ASSERT_EQ(j["count"].get<int>(), 2);
+  const auto& c = j["centres"][0];
+  EXPECT_NEAR(c["position"][0].get<double>(), 0.3000000314500007, 1e-12);
+  EXPECT_NEAR(c["position"][1].get<double>(), 1.0000000148333328, 1e-12);
+  EXPECT_NEAR(c["position"][2].get<double>(), -1.0500000628999905e-08, 1e-12);
+  for (const auto& k : j["centres"]) {
+    EXPECT_TRUE(k["certified"].get<bool>());
+    EXPECT_LE(k["residual"].get<double>(), k["error_bound"].get<double>() * (1 + 1e-9));
+  }
+  const std::string csv = slurp(tmp / "S" / "centres.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "x,y,z,sigma_min,sigma_ratio,admissible,pair,mirror_x,mirror_y,mirror_z,residual,coincides_with_point,"
+            "certified,error_bound");
+  EXPECT_NE(r.out.find("exact interval enclosure"), std::string::npos) << r.out;
+}
+
 TEST(CmdSingularSet, BundledFourPointScenario) {
   // data/scenarios/four_points.yaml holds scene 1 of the IJCV 2021 paper: the published centre is returned.
   TempDir tmp;

@@ -49,7 +49,7 @@ void expect_pairs_symmetric(const SingularSet& s) {
     ASSERT_GE(c.pair, 0);
     const SingularCentre& m = s.centres[static_cast<std::size_t>(c.pair)];
     EXPECT_EQ(m.pair, static_cast<int>(i));
-    // C + C' = 2O to rounding: both come from ±y of one exact root, then a polish of ~1 ulp.
+    // C + C' = 2O to rounding: both come from ±y of one exact root, each rounded to double.
     EXPECT_LE((c.position + m.position - 2 * s.sphere_centre).norm(), 1e-12 * (1 + s.sphere_centre.norm()));
     EXPECT_LE((c.mirror - m.position).norm(), 1e-12 * (1 + s.sphere_centre.norm()));
   }
@@ -294,6 +294,94 @@ TEST(SingularSet, DegenerateInputsAreNamed) {
   const SingularSet s = singular_set(ijcv_scene(0.6, 0.4, 0.3, 0.9, 3e-11));
   EXPECT_EQ(s.degeneracy, "near-coplanar");
   ASSERT_FALSE(s.warnings.empty());
+}
+
+// Distance from x to every triple cylinder, in long double from the points alone (independent of the library's
+// exact code): the largest one. A centre is on every cylinder, so this is at most its distance to the exact centre.
+long double farthest_cylinder(const Points3& p, const Vec3& x) {
+  using V = Eigen::Matrix<long double, 3, 1>;
+  long double worst = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = i + 1; j < p.size(); ++j)
+      for (std::size_t k = j + 1; k < p.size(); ++k) {
+        const V a = p[i].cast<long double>(), u = p[j].cast<long double>() - a, v = p[k].cast<long double>() - a;
+        const V w = u.cross(v);
+        const V cc = a + (u.squaredNorm() * v.cross(w) + v.squaredNorm() * w.cross(u)) / (2 * w.squaredNorm());
+        const V d = x.cast<long double>() - cc;
+        const long double rho = (d - w * (w.dot(d) / w.squaredNorm())).norm();
+        worst = std::max(worst, std::abs(rho - (a - cc).norm()));
+      }
+  return worst;
+}
+
+TEST(SingularSet, NearCollinearTripleCentresAreWhereTheCertificateSays) {
+  // Red-team case (issue 33): a triple 2.5e-8 from collinear has a cylinder of radius ~1e7; the old long-double
+  // back-substitution put both centres ~120 m off and still said "certified". Reference: sympy Gröbner basis at
+  // 30 digits, data/singular_set/reference_groebner.py --points near_collinear_points.csv near_collinear.
+  const Points3 p{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 1e-7), Vec3(0.3, 0.9, 0.3)};
+  const SingularSet s = singular_set(p);
+  ASSERT_TRUE(s.certified) << s.certificate;
+  ASSERT_EQ(s.centres.size(), 2u);
+  const Vec3 ref0(0.3000000314500007, 1.0000000148333328, -1.0500000628999905e-08);
+  const Vec3 ref1(0.69999996854999935, -6666666.9000000479, 20000000.000000112);
+  EXPECT_LE(nearest(s, ref0), 1e-12);
+  EXPECT_LE(nearest(s, ref1), 1e-7);  // 17 digits of a coordinate of 2e7
+  for (const SingularCentre& c : s.centres) {
+    EXPECT_TRUE(c.certified);
+    // position_tol × (longest edge 2 + distance from the sphere centre) + the double rounding
+    EXPECT_LE(c.error_bound, 1e-9 * (2 + (c.position - s.sphere_centre).norm()) + 4e-16 * c.position.norm());
+    EXPECT_LE(c.residual, c.error_bound * (1 + 1e-9));
+  }
+}
+
+TEST(SingularSet, EveryCertifiedCentreIsOnEveryCylinderForNearCollinearFamilies) {
+  // The class, not the example: third point lifted by 1e-4 ... 1e-8 (above the 1e-9 collinearity refusal), a
+  // fifth point on the sphere of the other cases left out: every certified centre must be within its proven
+  // bound of every cylinder (checked independently in long double, slack 1e-10 x the cylinder radius scale).
+  for (double h : {1e-4, 1e-5, 1e-6, 1e-7, 3e-8}) {
+    for (const Vec3& q : {Vec3(0.3, 0.9, 0.3), Vec3(-0.4, 0.7, 0.5), Vec3(1.7, -0.6, 0.2)}) {
+      const Points3 p{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, h), q};
+      const SingularSet s = singular_set(p);
+      for (const SingularCentre& c : s.centres) {
+        const long double far = farthest_cylinder(p, c.position);
+        // long double rounding of a cylinder of radius R = 1/h (no cancellation in w): ~1e-19 R, times 100
+        const long double slack = 1e-17L / h;
+        if (c.certified) {
+          EXPECT_LE(far, c.error_bound + slack) << h << " " << c.position.transpose();
+        }
+        EXPECT_LE(c.residual, c.error_bound * (1 + 1e-9) + 1e-300) << h;
+      }
+      EXPECT_EQ(s.certified, std::all_of(s.centres.begin(), s.centres.end(), [](const SingularCentre& c) {
+        return c.certified;
+      })) << s.certificate;
+    }
+  }
+}
+
+TEST(SingularSet, APositionNotProvedIsNotCertifiedAndSaysWhy) {
+  // A root box refined to 8 bits only (what an ill-conditioned centre gets when 4096 are not enough) proves the
+  // position only to ~1e-3: the centres exist (the count is exact) but are labelled not certified, with their
+  // bound, and the set's certificate says which check failed.
+  SingularSetOptions o;
+  o.max_root_bits = 8;
+  const SingularSet s = singular_set(ijcv_scene(0.6, 0.4, 0.3, 0.9, 0.3), o);
+  ASSERT_EQ(s.centres.size(), 2u);
+  EXPECT_FALSE(s.certified);
+  EXPECT_EQ(s.certificate.rfind("not certified: 2 centre(s) failed the position check", 0), 0u) << s.certificate;
+  EXPECT_NE(s.certificate.find("the count itself is exact"), std::string::npos) << s.certificate;
+  for (const SingularCentre& c : s.centres) {
+    EXPECT_FALSE(c.certified);
+    EXPECT_GT(c.error_bound, 1e-6);
+    EXPECT_LT(c.error_bound, 1.0);
+  }
+  // Published centre (config.yaml scene 1) still within the (now loose) proven bound.
+  const Vec3 pub(1.009595331, -0.08231952894, 2.504038525);
+  const auto it = std::min_element(s.centres.begin(), s.centres.end(), [&](const auto& a, const auto& b) {
+    return (a.position - pub).norm() < (b.position - pub).norm();
+  });
+  EXPECT_LE((it->position - pub).norm(), it->error_bound + 1e-9);
+  // The default refines further and certifies the same scene.
+  EXPECT_TRUE(singular_set(ijcv_scene(0.6, 0.4, 0.3, 0.9, 0.3)).certified);
 }
 
 TEST(SingularSet, ReferenceFileMatchesTheTestValues) {

@@ -143,6 +143,7 @@ nlohmann::json to_json(const SingularSet& s) {
                   {"pair", c.pair},
                   {"mirror", ss_vec_json(c.mirror)},
                   {"residual", c.residual},
+                  {"error_bound", c.error_bound},
                   {"coincides_with_point", c.coincides_with_point},
                   {"certified", c.certified}});
   }

@@ -1,6 +1,7 @@
 // Exact singular set of n object points: triple cylinders as rational quadrics, elimination to one
-// univariate polynomial over Q (GMP), Sturm isolation of its real roots, back-substitution, Gauss–Newton
-// polish in double and σ_min(L) at a look-at pose.
+// univariate polynomial over Q (GMP), Sturm isolation of its real roots, back-substitution in exact interval
+// arithmetic over the refined root box (a proven error bound per centre), an independent re-check of every
+// centre on every triple cylinder, and σ_min(L) at a look-at pose.
 //
 // The elimination (n >= 4, base four non-coplanar points, coordinates y = x − O with O their sphere centre):
 // every base cylinder is the central quadric yᵀ(N I − w wᵀ)y = N r² (w the triple normal, N = |w|²), linear
@@ -190,33 +191,6 @@ void isolate(const Poly& p, const Sturm& st, const Q& lo, const Q& hi, int vlo, 
   const int vm = st.changes(m);
   isolate(p, st, lo, m, vlo, vm, out);
   isolate(p, st, m, hi, vm, vhi, out);
-}
-
-// The root in a sign-changing box of a simple root, to long-double accuracy: bisection on the long-double
-// polynomial inside the exact box (the box, not this value, is the certificate; the centre is polished later).
-long double root_value(const Poly& p, const RootBox& b) {
-  if (b.lo == b.hi) return static_cast<long double>(b.lo.get_d());
-  std::vector<long double> c;
-  for (const Q& q : p) c.push_back(static_cast<long double>(q.get_d()));
-  auto f = [&](long double x) {
-    long double r = 0;
-    for (std::size_t i = c.size(); i-- > 0;) r = r * x + c[i];
-    return r;
-  };
-  long double lo = b.lo.get_d(), hi = b.hi.get_d();
-  const int slo = psign(p, b.lo);
-  for (int it = 0; it < 200 && hi - lo > 0; ++it) {
-    const long double m = 0.5L * (lo + hi);
-    if (m <= lo || m >= hi) break;
-    const long double fm = f(m);
-    if (fm == 0) return m;
-    if ((fm > 0) == (slo > 0)) {
-      lo = m;
-    } else {
-      hi = m;
-    }
-  }
-  return 0.5L * (lo + hi);
 }
 
 Q cauchy_bound(const Poly& p) {
@@ -522,35 +496,208 @@ std::vector<TripleCyl> all_cylinders(const Points3& p) {
   return out;
 }
 
-double max_residual(const std::vector<TripleCyl>& cyl, const Vec3& x) {
-  double m = 0;
-  for (const TripleCyl& c : cyl) {
-    const Vec3 d = x - c.c;
-    m = std::max(m, std::abs((d - c.a * c.a.dot(d)).norm() - c.r));
-  }
-  return m;
+
+// ---------------------------------------------------------------- proven centre positions
+// A centre is x = O ± T y'(s) with y' = (XZ(s, t)/√s, t/√s, √s), t = −S0(s)/S1(s), s the root isolated by an exact
+// box. Exact rational interval arithmetic over the (refined) box encloses every coordinate of the exact centre;
+// the reported double position is the enclosure's midpoint and error_bound the proven distance to the exact one.
+struct QI {  // a closed rational interval [lo, hi]
+  Q lo, hi;
+};
+QI qi(const Q& a) { return {a, a}; }
+QI qadd(const QI& a, const QI& b) { return {a.lo + b.lo, a.hi + b.hi}; }
+QI qneg(const QI& a) { return {-a.hi, -a.lo}; }
+QI qmul(const QI& a, const QI& b) {
+  const std::array<Q, 4> p = {Q(a.lo * b.lo), Q(a.lo * b.hi), Q(a.hi * b.lo), Q(a.hi * b.hi)};
+  return {*std::min_element(p.begin(), p.end()), *std::max_element(p.begin(), p.end())};
+}
+QI qscale(const QI& a, const Q& k) { return sgn(k) >= 0 ? QI{a.lo * k, a.hi * k} : QI{a.hi * k, a.lo * k}; }
+QI qinv(const QI& a) { return {Q(1) / a.hi, Q(1) / a.lo}; }  // precondition: 0 ∉ a
+bool contains_zero(const QI& a) { return sgn(a.lo) <= 0 && sgn(a.hi) >= 0; }
+QI peval_i(const Poly& p, const QI& x) {  // Horner: encloses p over x
+  QI r = qi(Q(0));
+  for (std::size_t i = p.size(); i-- > 0;) r = qadd(qmul(r, x), qi(p[i]));
+  return r;
 }
 
-// Gauss–Newton on f_k = ρ_k² − r_k² over every triple cylinder; a step is kept only if it lowers the residual.
-Vec3 polish(const std::vector<TripleCyl>& cyl, Vec3 x) {
-  double best = max_residual(cyl, x);
-  for (int it = 0; it < 4; ++it) {
-    Eigen::MatrixXd J(cyl.size(), 3);
-    Eigen::VectorXd f(cyl.size());
-    for (std::size_t k = 0; k < cyl.size(); ++k) {
-      const Vec3 d = x - cyl[k].c;
-      const Vec3 perp = d - cyl[k].a * cyl[k].a.dot(d);
-      f[static_cast<Eigen::Index>(k)] = perp.squaredNorm() - cyl[k].r * cyl[k].r;
-      J.row(static_cast<Eigen::Index>(k)) = 2 * perp.transpose();
+// A rational lower (upper) bound of √a, a ≥ 0, within a relative 2^−bits: an mpf square root, then proved by squaring.
+Q sqrt_bound(const Q& a, int bits, bool upper) {
+  if (sgn(a) == 0) return Q(0);
+  const mp_bitcnt_t prec = static_cast<mp_bitcnt_t>(bits + 64);
+  const mpf_class fa(a, prec);
+  const mpf_class f(sqrt(fa), prec);
+  Q q;
+  mpq_set_f(q.get_mpq_t(), f.get_mpf_t());
+  mpz_class den = 1;
+  den <<= static_cast<mp_bitcnt_t>(bits);
+  const Q eps(mpz_class(1), den);
+  const Q step = upper ? Q(1 + eps) : Q(1 - eps);
+  q *= step;
+  for (int it = 0; it < 64 && (upper ? q * q < a : q * q > a); ++it) q *= step;  // exact check
+  if (upper ? q * q < a : q * q > a) throw std::logic_error("singular_set: square-root bound not proved");
+  return q;
+}
+
+// Bisect the box of the (simple) root of p until hi − lo <= 2^−bits · hi (exact signs; an exact root ends it).
+void refine_box(const Poly& p, RootBox& b, int bits) {
+  if (b.lo == b.hi) return;
+  const int slo = psign(p, b.lo);
+  mpz_class den = 1;
+  den <<= static_cast<mp_bitcnt_t>(bits);
+  for (int it = 0; it < 20000; ++it) {
+    const Q w = b.hi - b.lo;
+    if (w <= abs(b.hi) / den && sgn(b.lo) > 0) return;
+    const Q m = (b.lo + b.hi) / 2;
+    const int sm = psign(p, m);
+    if (sm == 0) {
+      b.lo = b.hi = m;
+      return;
     }
-    const Vec3 step = J.colPivHouseholderQr().solve(-f);
-    const Vec3 y = x + step;
-    const double r = max_residual(cyl, y);
-    if (!(r < best)) break;
-    best = r;
-    x = y;
+    if (sm == slo) {
+      b.lo = m;
+    } else {
+      b.hi = m;
+    }
   }
-  return x;
+}
+
+struct Enclosure {
+  Vec3 position = Vec3::Zero();
+  double bound = std::numeric_limits<double>::infinity();
+  bool ok = false;
+  std::string why;
+};
+
+Enclosure enclose_once(const Elimination& el, const RootBox& rb, int sign, const QVec& O, int bits, bool& done) {
+  Enclosure e;
+  done = false;
+  if (sgn(rb.lo) <= 0) return e;  // the box still reaches s <= 0: refine more
+  const QI s{rb.lo, rb.hi};
+  const QI s1 = peval_i(el.S1, s);
+  if (contains_zero(s1)) return e;  // S1 ≠ 0 at the root (proved in eliminate()): refine more
+  const QI t = qneg(qmul(peval_i(el.S0, s), qinv(s1)));
+  const QI xz = qadd(qadd(qi(el.XZ.c0), qscale(s, el.XZ.cs)), qscale(t, el.XZ.ct));
+  const QI r{sqrt_bound(rb.lo, bits, false), sqrt_bound(rb.hi, bits, true)};
+  const QI ir = qinv(r);
+  const std::array<QI, 3> yp = {qmul(xz, ir), qmul(t, ir), r};
+  double sum = 0;
+  for (int i = 0; i < 3; ++i) {
+    QI y = qadd(qadd(qscale(yp[0], el.T[i][0]), qscale(yp[1], el.T[i][1])), qscale(yp[2], el.T[i][2]));
+    if (sign < 0) y = qneg(y);
+    const QI x = qadd(qi(O[static_cast<std::size_t>(i)]), y);
+    const Q mid = (x.lo + x.hi) / 2;
+    const double d = mid.get_d();
+    e.position[i] = d;
+    const Q dd(d);
+    const Q dev = std::max(Q(dd - x.lo), Q(x.hi - dd));
+    const double dv = dev.get_d();
+    sum += dv * dv;
+  }
+  e.bound = std::sqrt(sum) * (1 + 1e-12);  // get_d and sqrt round: inflate past their error
+  done = true;
+  return e;
+}
+
+// The centre of branch `sign` at the root in rb, with a proven error bound: refine until the bound is at the
+// double rounding of the position (or tiny next to the tolerance); ok iff bound <= tol · (scale + |x − O|) plus
+// the double rounding of x.
+Enclosure certified_centre(const Elimination& el, RootBox rb, int sign, const QVec& O, double scale, double tol,
+                           int max_bits) {
+  Enclosure best;
+  int bits = std::min(64, max_bits);
+  for (; bits <= max_bits; bits *= 2) {
+    refine_box(el.gsf, rb, bits);
+    bool done = false;
+    const Enclosure e = enclose_once(el, rb, sign, O, bits, done);
+    if (!done) continue;
+    best = e;
+    const double floor = std::max(1e-6 * tol * scale, 1e-15 * (e.position.norm() + scale));
+    if (e.bound <= floor || rb.lo == rb.hi) break;
+  }
+  if (!std::isfinite(best.bound)) {
+    best.position = to_d(O);
+    best.why = "no enclosure of the centre with its root refined to " + std::to_string(max_bits) +
+               " bits (S1 or s not yet separated from 0)";
+    return best;
+  }
+  // Relative to the object (longest edge) and to the centre's distance from O (a far centre cannot be stated
+  // finer than its own size), plus the double rounding of the position itself.
+  const Vec3 Od = to_d(O);
+  const double allowed = tol * (scale + (best.position - Od).norm()) + 4e-16 * best.position.norm();
+  best.ok = best.bound <= allowed;
+  if (!best.ok) {
+    std::ostringstream os;
+    os.precision(3);
+    os << "the centre near (" << best.position.x() << ", " << best.position.y() << ", " << best.position.z()
+       << ") is proved only within " << best.bound << " (more than " << allowed << " = " << tol
+       << " x (longest edge + its distance from the sphere centre)) after refining its root to "
+       << std::min(bits, max_bits) << " bits";
+    best.why = os.str();
+  }
+  return best;
+}
+
+/// An exactly represented triple cylinder: ρ²(x) = |x − cc|² − (w·(x − cc))²/N, radius² r2.
+struct ExactCyl {
+  QVec w, cc;
+  Q N, r2;
+  bool exact = false;  // false: checked in double only (n > kExactCheckPoints, not a base cylinder)
+};
+constexpr std::size_t kExactCheckPoints = 19;  // up to C(19, 3) = 969 cylinders checked exactly per centre
+
+std::vector<ExactCyl> exact_cylinders(const std::vector<QVec>& P, const std::array<std::size_t, 4>& base) {
+  std::vector<ExactCyl> out;
+  const std::size_t n = P.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      for (std::size_t k = j + 1; k < n; ++k) {
+        ExactCyl c;
+        const int in_base = static_cast<int>(std::count(base.begin(), base.end(), i) +
+                                             std::count(base.begin(), base.end(), j) +
+                                             std::count(base.begin(), base.end(), k));
+        c.exact = n <= kExactCheckPoints || in_base == 3;
+        if (c.exact) {
+          c.w = cross(sub(P[j], P[i]), sub(P[k], P[i]));
+          c.N = dot(c.w, c.w);
+          c.cc = circumcentre(P[i], P[j], P[k]);
+          c.r2 = dot(sub(P[i], c.cc), sub(P[i], c.cc));
+        }
+        out.push_back(std::move(c));
+      }
+  return out;
+}
+
+// Independent re-check of a reported centre on every triple cylinder: its distance |ρ − r| to each cylinder is
+// at most |x − exact centre| <= bound (the exact centre lies on all of them). Exact distances (rational ρ² − r²)
+// on the cylinders marked exact, double ones with a rounding slack on the others. Returns the largest distance;
+// sets `why` (if empty) on the first violation.
+double verify_on_cylinders(const std::vector<ExactCyl>& ex, const std::vector<TripleCyl>& cyl, const Vec3& x,
+                           double bound, const std::string& where, std::string& why) {
+  const QVec X = qv(x);
+  double worst = 0;
+  for (std::size_t k = 0; k < ex.size(); ++k) {
+    double res = 0, allowed = bound * (1 + 1e-9);
+    if (ex[k].exact) {
+      const QVec d = sub(X, ex[k].cc);
+      const Q wd = dot(ex[k].w, d);
+      const Q rho2 = dot(d, d) - wd * wd / ex[k].N;
+      const Q f = rho2 - ex[k].r2;
+      res = std::abs(f.get_d()) / (std::sqrt(std::max(0.0, rho2.get_d())) + std::sqrt(ex[k].r2.get_d()));
+    } else {
+      const Vec3 d = x - cyl[k].c;
+      res = std::abs((d - cyl[k].a * cyl[k].a.dot(d)).norm() - cyl[k].r);
+      allowed += 1e-8 * (d.norm() + cyl[k].r);
+    }
+    worst = std::max(worst, res);
+    if (!(res <= allowed) && why.empty()) {
+      std::ostringstream os;
+      os.precision(3);
+      os << where << " is " << res << " from triple cylinder " << k + 1 << " (" << (ex[k].exact ? "exact" : "double")
+         << " distance), more than its proven error bound " << bound;
+      why = os.str();
+    }
+  }
+  return worst;
 }
 
 Vec3 centroid(const Points3& p) {
@@ -784,12 +931,14 @@ SingularSet singular_set(const Points3& pts, const SingularSetOptions& opt) {
       }
 
   const std::vector<TripleCyl> cyl = all_cylinders(pts);
+  const std::vector<ExactCyl> exact_cyl = exact_cylinders(P, base);
   std::ostringstream cert;
   cert << "certified: base points " << idx_list({base[0], base[1], base[2], base[3]}) << ", eliminant of degree "
        << deg(el.g) << " (" << distinct << " distinct roots, Sturm: " << roots.size() << " real, "
        << out.real_pairs << " with a real centre pair)";
   if (distinct < deg(el.g)) cert << ", multiple roots: tangential intersection";
   int excluded_pairs = 0, kept_single = 0;
+  std::vector<std::string> failures;  // centres whose position could not be proved (not certified)
   for (RootBox rb : roots) {
     if (sgn(rb.lo) < 0) continue;  // imaginary pair (s = y3'² < 0)
     // Branch signs that survive every other cylinder: +1 for y' = v/√s, −1 for −v/√s.
@@ -827,40 +976,34 @@ SingularSet singular_set(const Points3& pts, const SingularSetOptions& opt) {
       ++excluded_pairs;
       continue;
     }
-    // Back-substitution in long double (s0 from the exact box), then y' = (y1y3, y2y3, y3²)/y3.
-    const long double s0 = root_value(el.gsf, rb);
-    auto ld = [](const Q& q) { return static_cast<long double>(q.get_d()); };
-    auto pev = [&](const Poly& p) {
-      long double r = 0;
-      for (std::size_t i = p.size(); i-- > 0;) r = r * s0 + ld(p[i]);
-      return r;
-    };
-    const long double t0 = -pev(el.S0) / pev(el.S1);
-    const long double z3 = std::sqrt(s0);
-    const long double xz = ld(el.XZ.c0) + ld(el.XZ.cs) * s0 + ld(el.XZ.ct) * t0;
-    const Vec3 yp(static_cast<double>(xz / z3), static_cast<double>(t0 / z3), static_cast<double>(z3));
-    Mat3 Td;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) Td(i, j) = el.T[i][j].get_d();
-    const Vec3 y = Td * yp;
-    const Vec3 Od = out.sphere_centre;
+    // The centre from the exact root box, with a proven enclosure (exact interval arithmetic, see enclose()).
     const int first = static_cast<int>(out.centres.size());
     for (int sign : {+1, -1}) {
       if ((sign > 0 && !keep_plus) || (sign < 0 && !keep_minus)) continue;
       SingularCentre c;
-      c.position = polish(cyl, Od + sign * y);
-      c.mirror = 2 * Od - c.position;
-      c.residual = max_residual(cyl, c.position);
+      const Enclosure e = certified_centre(el, rb, sign, O, L, opt.position_tol, opt.max_root_bits);
+      c.position = e.position;
+      c.error_bound = e.bound;
+      c.mirror = 2 * out.sphere_centre - c.position;
+      std::string why = e.ok ? "" : e.why;
+      std::ostringstream where;
+      where.precision(6);
+      where << "centre (" << c.position.x() << ", " << c.position.y() << ", " << c.position.z() << ")";
+      c.residual = verify_on_cylinders(exact_cyl, cyl, c.position, c.error_bound, where.str(), why);
       std::tie(c.sigma_min, c.sigma_ratio) = sigma_at(pts, c.position);
       c.admissible = admissible(pts, c.position);
       for (std::size_t i = 0; i < n; ++i)
         if ((pts[i] - c.position).norm() <= 1e-9 * L) c.coincides_with_point = static_cast<int>(i);
-      c.certified = true;
+      c.certified = why.empty();
+      if (!c.certified) failures.push_back(why);
       out.centres.push_back(c);
     }
     if (keep_plus && keep_minus) {
-      out.centres[static_cast<std::size_t>(first)].pair = first + 1;
-      out.centres[static_cast<std::size_t>(first + 1)].pair = first;
+      SingularCentre &a = out.centres[static_cast<std::size_t>(first)], &b = out.centres[static_cast<std::size_t>(first + 1)];
+      a.pair = first + 1;
+      b.pair = first;
+      a.mirror = b.position;  // 2O − C exactly, each proved (2O − C in double loses digits when |O| >> |C|)
+      b.mirror = a.position;
     } else {
       ++kept_single;
     }
@@ -868,8 +1011,20 @@ SingularSet singular_set(const Points3& pts, const SingularSetOptions& opt) {
   if (!others.empty())
     cert << "; other " << others.size() << " triple cylinders: " << excluded_pairs << " pair(s) excluded, "
          << kept_single << " kept on one side only (exact sign tests)";
-  out.certified = true;
-  out.certificate = cert.str();
+  cert << "; every centre within " << opt.position_tol
+       << " x (longest edge + distance from the sphere centre) of the exact one (exact interval enclosure) and "
+          "re-checked on every triple cylinder";
+  out.certified = failures.empty();
+  if (out.certified) {
+    out.certificate = cert.str();
+  } else {
+    // The count is exact; a position is not: the set is not certified, and says which check failed.
+    std::string c = cert.str();
+    c = "not certified: " + std::to_string(failures.size()) + " centre(s) failed the position check (" +
+        failures.front() + "); the count itself is exact: " + c.substr(std::string("certified: ").size());
+    out.certificate = c;
+    out.warnings.push_back(failures.front());
+  }
   // Deterministic order, independent of the coordinate change: by x, y, z.
   std::vector<std::size_t> order(out.centres.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -898,12 +1053,12 @@ std::string centres_csv(const SingularSet& s) {
   std::ostringstream o;
   o.precision(17);
   o << "x,y,z,sigma_min,sigma_ratio,admissible,pair,mirror_x,mirror_y,mirror_z,residual,coincides_with_point,"
-       "certified\n";
+       "certified,error_bound\n";
   for (const SingularCentre& c : s.centres)
     o << c.position.x() << ',' << c.position.y() << ',' << c.position.z() << ',' << c.sigma_min << ','
       << c.sigma_ratio << ',' << (c.admissible ? 1 : 0) << ',' << c.pair << ',' << c.mirror.x() << ','
       << c.mirror.y() << ',' << c.mirror.z() << ',' << c.residual << ',' << c.coincides_with_point << ','
-      << (c.certified ? 1 : 0) << '\n';
+      << (c.certified ? 1 : 0) << ',' << c.error_bound << '\n';
   return o.str();
 }
 

@@ -22,11 +22,17 @@ struct SingularCentre {
   double sigma_min = 0;
   double sigma_ratio = 0;          ///< σ_min / σ_max at the same pose (NaN as sigma_min)
   bool admissible = false;         ///< some orientation sees every point strictly in front (C ∉ conv(points))
-  double residual = 0;             ///< largest |ρ_k − r_k| over all triple cylinders, after the polish
+  /// Largest distance |ρ_k − r_k| to a triple cylinder (exact rational for n <= 19 and the base four's
+  /// cylinders, double for the others); never above error_bound for a certified centre.
+  double residual = 0;
+  /// Proven: |position − the exact centre| <= error_bound (exact interval arithmetic over the root box).
+  double error_bound = 0;
   int pair = -1;                   ///< index of the mirror partner in SingularSet::centres (−1: none)
   Vec3 mirror = Vec3::Zero();      ///< 2O − C, O the centre of the sphere through the four base points
   int coincides_with_point = -1;   ///< index of an object point at this centre (L undefined there), else −1
-  bool certified = false;          ///< existence and isolation proved exactly (see SingularSet::certificate)
+  /// Existence and isolation proved exactly, error_bound within position_tol (SingularSetOptions), and the position
+  /// re-checked on every triple cylinder; false: the centre exists but this position is not proved.
+  bool certified = false;
 };
 
 /// The singular set of n object points.
@@ -43,7 +49,8 @@ struct SingularSet {
   int eliminant_degree = 0;
   int real_pairs = 0;      ///< real roots with a real centre pair
   int complex_pairs = 0;   ///< roots whose centre pair is not real
-  bool certified = false;  ///< the count is exact: every step below was decided in exact arithmetic
+  /// The count is exact (every step decided in exact arithmetic) and every centre is certified.
+  bool certified = false;
   /// What was proved or why not: e.g. "certified: eliminant of degree 3, Sturm count 3 real roots, 3 > 0".
   std::string certificate;
   std::string degeneracy;             ///< "" or the named degenerate configuration (coplanar, concyclic, ...)
@@ -61,6 +68,11 @@ struct SingularSetOptions {
   double degenerate_tol = 1e-9;
   /// Samples of the common cylinder checked with σ_min/σ_max when all points are concyclic.
   int concyclic_samples = 2000;
+  /// A centre is certified only if its proven error bound is at most position_tol × (longest edge + its
+  /// distance from the sphere centre O), plus the double rounding of its coordinates.
+  double position_tol = 1e-9;
+  /// Most bits (relative width 2^−bits) the exact root box of a centre is refined to before giving up.
+  int max_root_bits = 4096;
 };
 
 /// Every real singular camera centre of the stacked L of `points` (n >= 3), exact and certified:
@@ -75,7 +87,7 @@ struct SingularSetOptions {
 SingularSet singular_set(const Points3& points, const SingularSetOptions& options = {});
 
 /// One CSV row per centre: `x,y,z,sigma_min,sigma_ratio,admissible,pair,mirror_x,mirror_y,mirror_z,residual,
-/// coincides_with_point,certified` (17 significant digits; pair and point indices 0-based, −1 for none).
+/// coincides_with_point,certified,error_bound` (17 significant digits; pair and point indices 0-based, −1 for none).
 std::string centres_csv(const SingularSet& s);
 
 /// A study over random four-point objects: vertices uniform in [−1, 1]³ or standard normal, object i drawn
