@@ -159,6 +159,11 @@ void run_validate(const ValidateOptions& o) {
     throw InputError("command line", 0, "--merge", "given with --shard, expected the shards first, then --merge alone");
   if (!o.shard.empty()) (void)parse_shard(o.shard);
   const std::filesystem::path out(o.out);
+  // Every check of the state in DIR before the first output is touched (claim_output_dir retires the previous
+  // run's outputs): another campaign's blocks, a FIFO or link among them, damaged blocks when merging, a link
+  // at probes/ or probes/<hash>/.
+  check_campaign_state(c, out, !o.merge);
+  check_probe_dirs(out);
   ensure_writable_dir(out);
   // One writer per directory and no stale outputs (pose_check.* of an earlier run with the check): shards
   // of one campaign may share a directory, so --shard (and MPI, whose ranks are shards) takes no lock.

@@ -170,3 +170,24 @@ TEST(Campaign, FingerprintHoldsWhatMakesTheRunsOnly) {
   other_seed.replace(other_seed.find("seed: 3"), 7, "seed: 4");
   EXPECT_NE(campaign_fingerprint(parse(other_seed)), f);
 }
+
+// Issue 33: the camera and noise.sigma (S) make the runs (field-of-view events, the weighted task) but were
+// not in the fingerprint, so blocks and probes of another camera or sigma were reused. Every scenario key
+// outside the validate section that the campaign reads is checked here.
+TEST(Campaign, FingerprintHoldsTheCameraTheNoiseAndThePoints) {
+  auto with = [](const std::string& head) {
+    const std::string y = head + "validate:\n" + kShell + "  dt: 0.02\n  duration: 1.0\n" + kControllers;
+    return campaign_fingerprint(parse_campaign(parse_scenario(y, "camp.yaml")));
+  };
+  const std::string cam = "camera: {fx: 800, fy: 800, u0: 320, v0: 240, width: 640, height: 480}\n";
+  const std::string f = with(std::string(kPoints) + "noise: {sigma: 1.0}\n" + cam);
+  EXPECT_EQ(with(std::string(kPoints) + "noise: {sigma: 1.0}\n" + cam), f);  // deterministic
+  EXPECT_NE(with(std::string(kPoints) + "noise: {sigma: 0.5}\n" + cam), f);
+  EXPECT_NE(with(std::string(kPoints) + "noise: {sigma: 1.0}\n" +
+                 "camera: {fx: 801, fy: 800, u0: 320, v0: 240, width: 640, height: 480}\n"), f);
+  EXPECT_NE(with(std::string(kPoints) + "noise: {sigma: 1.0}\n" +
+                 "camera: {fx: 800, fy: 800, u0: 320, v0: 240, width: 641, height: 480}\n"), f);
+  EXPECT_NE(with(std::string(kPoints) + "noise: {sigma: 1.0}\n"), f);  // no camera at all
+  EXPECT_NE(with("name: t\npoints:\n  - [0.10, 0.00, 0.0]\n  - [-0.05, 0.08, 0.0]\n  - [-0.07, -0.061, 0.0]\n"
+                 "noise: {sigma: 1.0}\n" + cam), f);
+}

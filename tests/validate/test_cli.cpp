@@ -1,7 +1,10 @@
 // End-to-end tests of `vsing validate` and the validate stage of `vsing run`: outputs and manifest, shards +
 // merge equal to one run, resume, bad input with its field and no output.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
+#include <fstream>
+#include <map>
 #include <set>
 #include <nlohmann/json.hpp>
 
@@ -14,6 +17,63 @@ using namespace vsing::test;
 
 namespace {
 const char* const kScenario = kSmallCampaignYaml;
+// Every regular file under `dir` (relative path -> bytes).
+std::map<std::string, std::string> snapshot(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> m;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    if (e.is_regular_file() && !e.is_symlink()) m[std::filesystem::relative(e.path(), dir).string()] = slurp(e.path());
+  return m;
+}
+
+// Issue 33: a rerun that is refused destroyed the first run's outputs (runs.csv, aggregate.*, campaign.json,
+// manifest.json, pose_check.*, trajectories.*), and a rerun after changing the camera or noise.sigma reused the
+// old blocks ("0 computed"). Now every check runs before the first output is touched: the directory is
+// byte-for-byte what the first run left, and the other camera / sigma is another campaign.
+TEST(ValidateCli, ARefusedRerunDestroysNothingAndAnotherCameraOrSigmaIsAnotherCampaign) {
+  TempDir dir;
+  write_text(dir / "s.yaml", kScenario);
+  const std::string d = (dir / "D").string();
+  auto r = run_vsing("validate '" + (dir / "s.yaml").string() + "' -o '" + d + "' --no-figures --count 8");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto before = snapshot(dir / "D");
+  ASSERT_TRUE(before.count("runs.csv") && before.count("manifest.json") && before.count("campaign.json"));
+  r = run_vsing("validate '" + (dir / "s.yaml").string() + "' -o '" + d + "' --no-figures --count 9");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("holds blocks of another campaign"), std::string::npos) << r.err;
+  EXPECT_EQ(snapshot(dir / "D"), before);
+  // The camera and noise.sigma make the runs: refused the same way, nothing touched.
+  for (const char* head : {"camera: {fx: 400, fy: 400, u0: 320, v0: 240, width: 640, height: 480}\n",
+                           "noise: {sigma: 0.5}\n"}) {
+    write_text(dir / "t.yaml", std::string(head) + kScenario);
+    r = run_vsing("validate '" + (dir / "t.yaml").string() + "' -o '" + d + "' --no-figures --count 8");
+    EXPECT_EQ(r.exit_code, 1) << head << r.out;
+    EXPECT_NE(r.err.find("holds blocks of another campaign"), std::string::npos) << r.err;
+    EXPECT_EQ(snapshot(dir / "D"), before) << head;
+  }
+  // A FIFO among the blocks, and a damaged block when merging: refused before any output is touched.
+  const auto blocks = dir / "D" / "blocks";
+  ASSERT_EQ(mkfifo((blocks / "block_000009.csv").c_str(), 0600), 0);
+  r = run_vsing("validate '" + (dir / "s.yaml").string() + "' -o '" + d + "' --no-figures --count 8");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("block_000009.csv: is a FIFO (named pipe)"), std::string::npos) << r.err;
+  EXPECT_EQ(snapshot(dir / "D"), before);
+  std::filesystem::remove(blocks / "block_000009.csv");
+  {
+    std::ofstream f(blocks / "block_000001.csv", std::ios::app);
+    f << "x";
+  }
+  const auto damaged = snapshot(dir / "D");
+  r = run_vsing("validate '" + (dir / "s.yaml").string() + "' -o '" + d + "' --no-figures --count 8 --merge");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("block_000001.csv: its bytes do not match their checksum"), std::string::npos) << r.err;
+  EXPECT_EQ(snapshot(dir / "D"), damaged);
+  // Without --merge the damaged block is computed again (never reused): the same runs.csv as the first run.
+  r = run_vsing("validate '" + (dir / "s.yaml").string() + "' -o '" + d + "' --no-figures --count 8");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("1 blocks computed"), std::string::npos) << r.out;
+  EXPECT_EQ(slurp(dir / "D" / "runs.csv"), before.at("runs.csv"));
+}
+
 }  // namespace
 
 TEST(ValidateCli, WritesEveryOutputAndShardsMergeToTheSameBytes) {

@@ -3,6 +3,7 @@
 #include "vsing/validate/engine.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <chrono>
 #include <cmath>
@@ -101,16 +102,60 @@ TEST(ValidateEngine, ResumeRecomputesOnlyMissingBlocks) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("another campaign"), std::string::npos) << e.what();
   }
-  // A truncated block is an error naming the file.
+  // A truncated block no longer matches its seal: computed again, never reused (and when merging, refused).
   {
     std::ofstream f(dir.path / "blocks" / "block_000001.csv", std::ios::trunc);
     f << "controller,controller_id\n";
   }
+  EngineOptions merge = o;
+  merge.compute = false;
   try {
-    run_campaign(c, o);
+    run_campaign(c, merge);
     ADD_FAILURE() << "no error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("block_000001.csv"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("block_000001.csv: its bytes do not match their checksum"), std::string::npos)
+        << e.what();
+  }
+  const EngineResult third = run_campaign(c, o);
+  EXPECT_EQ(third.computed_blocks, 1);
+  EXPECT_EQ(records_csv(c, third.records), records_csv(c, first.records));
+}
+
+// Issue 33: a block file edited by one byte, or another block's files copied over it (seal included), was
+// trusted. Each is recomputed now (same bytes as the first run), a FIFO among the blocks is refused naming it.
+TEST(ValidateEngine, EditedCopiedOrSpecialBlocksAreNeverReused) {
+  namespace fs = std::filesystem;
+  const Campaign c = small();
+  vsing::test::TempDir dir;
+  EngineOptions o;
+  o.state_dir = dir.path;
+  o.progress = false;
+  const EngineResult first = run_campaign(c, o);
+  const fs::path b = dir.path / "blocks";
+  auto flip = [](const fs::path& f) {
+    std::string t = vsing::test::slurp(f);
+    const auto i = t.find_last_of("0123456789");
+    t[i] = t[i] == '1' ? '2' : '1';
+    vsing::test::write_text(f, t);
+  };
+  flip(b / "block_000003.csv");
+  flip(b / "block_000004.cloud.csv");
+  for (const char* ext : {".csv", ".cloud.csv", ".sum"})
+    fs::copy_file(b / (std::string("block_000000") + ext), b / (std::string("block_000002") + ext),
+                  fs::copy_options::overwrite_existing);
+  const EngineResult second = run_campaign(c, o);
+  EXPECT_EQ(second.computed_blocks, 3);
+  EXPECT_EQ(second.reused_blocks, 2);
+  EXPECT_EQ(records_csv(c, second.records), records_csv(c, first.records));
+  EXPECT_EQ(cloud_bytes(second.cloud), cloud_bytes(first.cloud));
+  // A FIFO at a block's name: refused, naming it, before anything is read or written.
+  fs::remove(b / "block_000001.csv");
+  ASSERT_EQ(mkfifo((b / "block_000001.csv").c_str(), 0600), 0);
+  try {
+    check_campaign_state(c, dir.path, true);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("block_000001.csv: is a FIFO (named pipe)"), std::string::npos) << e.what();
   }
 }
 

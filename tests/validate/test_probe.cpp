@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <filesystem>
 
 #include "support/run_command.h"
@@ -81,4 +83,50 @@ TEST(ValidateProbe, IsTheEngineOnTheControllerAloneAndIsReusedFromTheCache) {
   servo::ControllerConfig other = c.controllers[0].config;
   other.active_vision.weight = 0.002;
   EXPECT_THROW(run_probe(c, other, o), Error);
+}
+
+// Issue 33: probes/ or probes/<hash>/ as a link put the probe blocks (and left them) outside -o; a probe
+// block edited in place was trusted. Links are refused, naming the path; an edited block is computed again.
+TEST(ValidateProbe, LinkedProbeDirectoriesAreRefusedAndEditedBlocksRecomputed) {
+  namespace fs = std::filesystem;
+  const Campaign c = parse_campaign(parse_scenario(kScenario, "p.yaml"));
+  vsing::test::TempDir dir, elsewhere;
+  ProbeOptions o;
+  o.dir = dir.path;
+  o.threads = 1;
+  const ProbeRates a = run_probe(c, c.controllers[0].config, o);
+  fs::path probe;
+  for (const auto& e : fs::directory_iterator(dir.path / "probes")) probe = e.path();
+  {  // one byte of a reused probe block changed: not reused
+    std::ofstream f(probe / "blocks" / "block_000000.csv", std::ios::app);
+    f << "\n";
+  }
+  const ProbeRates b = run_probe(c, c.controllers[0].config, o);
+  EXPECT_FALSE(b.reused);
+  EXPECT_DOUBLE_EQ(b.success.value, a.success.value);
+  // probes/<hash> as a link to a directory elsewhere
+  fs::rename(probe, elsewhere.path / "moved");
+  fs::remove(elsewhere.path / "moved" / "blocks" / "block_000001.sum");  // so a followed link would rewrite it
+  auto entries = [&] {
+    std::size_t n = 0;
+    for (const auto& e : fs::recursive_directory_iterator(elsewhere.path)) n += e.is_regular_file();
+    return n;
+  };
+  const std::size_t outside = entries();
+  fs::create_directory_symlink(elsewhere.path / "moved", probe);
+  EXPECT_THROW(run_probe(c, c.controllers[0].config, o), Error);
+  EXPECT_THROW(check_probe_dirs(dir.path), Error);
+  fs::remove(probe);
+  // probes/ itself as a link
+  fs::remove_all(dir.path / "probes");
+  fs::create_directory_symlink(elsewhere.path, dir.path / "probes");
+  try {
+    run_probe(c, c.controllers[0].config, o);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("probes"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(check_probe_dirs(dir.path), Error);
+  EXPECT_EQ(entries(), outside);  // nothing written outside -o
+  EXPECT_FALSE(fs::exists(elsewhere.path / "moved" / "blocks" / "block_000001.sum"));
 }

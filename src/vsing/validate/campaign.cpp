@@ -274,10 +274,22 @@ Pose start_pose(const Campaign& c, long i) {
 }
 
 std::string campaign_fingerprint(const Campaign& c) {
-  // The schema's keys (seed, dt, duration, ...) and the custom ones below; not the bootstrap's, the pose
-  // check's or the frontier's settings, which read the runs and do not make them.
+  // Everything that makes the runs: the campaign's schema keys (seed, dt, duration, ...), the whole simulation
+  // by its schema (noise, classical gain, stop at convergence: a key added there is in the fingerprint without
+  // a change here), and the members no schema covers: the points, S (from the scenario's noise.sigma), the
+  // camera (field-of-view events and constraints), the starts, the desired pose, the controllers. Not the
+  // bootstrap's, the pose check's or the frontier's settings, which read the runs and do not make them.
   nlohmann::json j = config::to_json(c);
   for (const char* reads_the_runs : {"bootstrap", "pose_check", "frontier"}) j.erase(reads_the_runs);
+  j["sim"] = config::to_json(c.sim);
+  for (const Vec3& p : c.sim.points) j["points"].push_back({p.x(), p.y(), p.z()});
+  for (Eigen::Index i = 0; i < c.sim.s.size(); ++i) j["s"].push_back(c.sim.s[i]);
+  if (c.sim.camera) {
+    const Intrinsics& k = *c.sim.camera;
+    j["camera"] = {k.fx, k.fy, k.u0, k.v0, k.width, k.height};
+  } else {
+    j["camera"] = nullptr;
+  }
   j["count"] = c.count;
   j["region"] = {{"kind", c.region.kind == RegionKind::Box ? "box" : c.region.kind == RegionKind::Shell ? "shell" : "list"}};
   for (long i = 0; i < c.count && i < 4096; ++i) {  // the starts themselves (enough to tell regions apart)

@@ -13,6 +13,7 @@
 #include "vsing/core/cancel.h"
 #include "vsing/io/input_file.h"
 #include "vsing/io/atomic_file.h"
+#include "vsing/io/checksum.h"
 #include "vsing/io/csv.h"
 #include "vsing/runtime/progress.h"
 #include "vsing/validate/campaign.h"
@@ -54,21 +55,83 @@ namespace {
 std::vector<std::string> record_header() { return config::keys_of<RunRecord>(); }
 
 
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char ch : s) {
-    h ^= ch;
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
-
 std::string block_name(long b, const char* ext) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "block_%06ld%s", b, ext);
   return buf;
 }
+
+std::string campaign_hash(const Campaign& c) { return hex64(fnv1a64(campaign_fingerprint(c))); }
+
+// A block's seal, written after its files: the campaign's hash, the block's index and task range and the
+// FNV-1a 64 of each file. Only a sealed block whose files match is reused.
+std::string block_seal(const Campaign& c, const std::string& hash, long b, const std::string& records,
+                       const std::string* cloud) {
+  const long lo = b * c.block_size, hi = std::min<long>(c.runs(), lo + c.block_size);
+  return "vsing-block 1 campaign=" + hash + " index=" + std::to_string(b) + " tasks=" + std::to_string(lo) + "-" +
+         std::to_string(hi) + " records=" + hex64(fnv1a64(records)) +
+         " cloud=" + (cloud ? hex64(fnv1a64(*cloud)) : std::string("none")) + "\n";
+}
+
+// A file vsing wrote must be a regular file (not a link, FIFO, device or directory): named, refused.
+void require_regular(const fs::path& f) {
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(f, ec);
+  if (ec || !fs::exists(st) || fs::is_regular_file(st)) return;
+  const char* what = fs::is_symlink(st) ? "a symbolic link" : fs::is_fifo(st) ? "a FIFO (named pipe)"
+                     : fs::is_directory(st) ? "a directory" : "a special file";
+  throw Error(f.string() + ": is " + what + ", expected a regular file vsing wrote (remove it to recompute)");
+}
+
+// Why block b in `blocks` cannot be reused ("" when it can): unsealed, another campaign's, another index,
+// a file whose checksum does not match its seal.
+std::string block_problem(const Campaign& c, const fs::path& blocks, const std::string& hash, long b) {
+  const fs::path seal = blocks / block_name(b, ".sum"), rec = blocks / block_name(b, ".csv"),
+                 cl = blocks / block_name(b, ".cloud.csv");
+  for (const fs::path& f : {seal, rec, cl}) require_regular(f);
+  if (!fs::exists(seal)) return fs::exists(rec) ? "not sealed (no " + seal.filename().string() + ")" : "missing";
+  if (!fs::exists(rec)) return "its records file is missing";
+  const std::string have = read_input_file(seal, 4096);
+  const std::string records = read_input_file(rec);
+  std::string cloud;
+  const bool with_cloud = c.cloud_stride > 0;
+  if (with_cloud) {
+    if (!fs::exists(cl)) return "its cloud file is missing";
+    cloud = read_input_file(cl);
+  }
+  const std::string want = block_seal(c, hash, b, records, with_cloud ? &cloud : nullptr);
+  if (have == want) return "";
+  if (have.find("campaign=" + hash + " ") == std::string::npos) return "sealed for another campaign";
+  if (have.find(" index=" + std::to_string(b) + " ") == std::string::npos) return "sealed as another block";
+  return "its bytes do not match their checksum (edited or damaged)";
+}
 }  // namespace
+
+void check_campaign_state(const Campaign& c, const fs::path& state_dir, bool compute) {
+  const fs::path blocks = state_dir / "blocks";
+  check_output_subdir(blocks);  // a link there would put the blocks, and leave them, elsewhere
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(blocks, ec))) return;
+  const fs::path fp = blocks / "fingerprint.txt";
+  require_regular(fp);
+  const std::string hex = campaign_hash(c);
+  const std::string want = hex + " runs=" + std::to_string(c.runs()) + " block_size=" + std::to_string(c.block_size) + "\n";
+  if (fs::exists(fp)) {
+    const std::string have = read_input_file(fp, 4096);  // a FIFO or a huge file here is not a fingerprint
+    if (have != want)
+      throw Error(blocks.string() + " holds blocks of another campaign (fingerprint " + have.substr(0, 16) +
+                  ", this campaign " + hex + "): use a fresh output directory (nothing was changed)");
+  }
+  // Every entry vsing would read or replace is a regular file; without compute every block must be reusable.
+  for (const auto& e : fs::directory_iterator(blocks, ec)) require_regular(e.path());
+  const long nb = block_count(c);
+  for (long b = 0; b < nb; ++b) {
+    const std::string why = block_problem(c, blocks, hex, b);
+    if (!compute && !why.empty() && why != "missing")
+      throw Error((blocks / block_name(b, ".csv")).string() + ": " + why +
+                  ": not merged (compute it again: rerun the shard without --merge)");
+  }
+}
 
 std::vector<std::string> campaign_cloud_fields() { return {"run", "controller", "t", "sigma_min", "distance"}; }
 
@@ -204,35 +267,31 @@ EngineResult run_campaign(const Campaign& c, const EngineOptions& o) {
   res.cloud.field_names = campaign_cloud_fields();
   const long nb = block_count(c);
   fs::path blocks;
+  std::string hash;
   if (!o.state_dir.empty()) {
     blocks = o.state_dir / "blocks";
     ensure_writable_subdir(blocks);  // a link there would put the blocks, and leave them, elsewhere
-    char hex[32];
-    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a(campaign_fingerprint(c))));
+    check_campaign_state(c, o.state_dir, o.compute);
+    hash = campaign_hash(c);
     const fs::path fp = blocks / "fingerprint.txt";
-    const std::string want = std::string(hex) + " runs=" + std::to_string(c.runs()) + " block_size=" +
-                             std::to_string(c.block_size) + "\n";
-    if (fs::exists(fp)) {
-      const std::string have = read_input_file(fp, 4096);  // a FIFO or a huge file here is not a fingerprint
-      if (have != want)
-        throw Error(blocks.string() + " holds blocks of another campaign (fingerprint " + have.substr(0, 16) +
-                    ", this campaign " + hex + "): use a fresh output directory");
-    } else {
-      write_file_atomic(fp, want);
-    }
+    if (!fs::exists(fp))
+      write_file_atomic(fp, hash + " runs=" + std::to_string(c.runs()) + " block_size=" + std::to_string(c.block_size) + "\n");
   }
   std::vector<long> mine;
   for (long b = 0; b < nb; ++b)
     if (b % o.shards == o.shard) mine.push_back(b);
-  // Which blocks are done already (the records file is written last: its presence marks a complete block).
+  // Which blocks are done already: sealed (the seal is written last), of this campaign, this index, and with
+  // every byte as sealed; any other is computed again (or, when merging, reported).
   std::vector<long> todo;
+  std::vector<std::string> why_todo;
   for (long b : mine) {
-    const bool have = !blocks.empty() && fs::exists(blocks / block_name(b, ".csv"));
-    if (!have) todo.push_back(b);
+    const std::string why = blocks.empty() ? "missing" : block_problem(c, blocks, hash, b);
+    if (!why.empty()) todo.push_back(b), why_todo.push_back(why);
   }
   if (!o.compute && !todo.empty()) {
     std::string list;
-    for (std::size_t i = 0; i < todo.size() && i < 8; ++i) list += (i ? ", " : "") + block_name(todo[i], ".csv");
+    for (std::size_t i = 0; i < todo.size() && i < 8; ++i)
+      list += (i ? ", " : "") + block_name(todo[i], ".csv") + (why_todo[i] == "missing" ? "" : " (" + why_todo[i] + ")");
     throw Error("merge: " + std::to_string(todo.size()) + " of " + std::to_string(nb) + " blocks missing in " +
                 blocks.string() + " (" + list + (todo.size() > 8 ? ", ..." : "") + "): run the missing shards first");
   }
@@ -265,8 +324,15 @@ EngineResult run_campaign(const Campaign& c, const EngineOptions& o) {
       });
       for (const auto& pc : clouds) append(cloud, pc);
       if (!blocks.empty()) {
+        const fs::path seal = blocks / block_name(b, ".sum");
+        std::error_code ec;
+        fs::remove(seal, ec);  // unsealed while its files change (a regular file: checked above)
         write_cloud_csv(blocks / block_name(b, ".cloud.csv"), cloud);
-        write_file_atomic(blocks / block_name(b, ".csv"), records_csv(c, recs));
+        const std::string records = records_csv(c, recs);
+        write_file_atomic(blocks / block_name(b, ".csv"), records);
+        std::string cloud_bytes;
+        if (c.cloud_stride > 0) cloud_bytes = read_input_file(blocks / block_name(b, ".cloud.csv"));
+        write_file_atomic(seal, block_seal(c, hash, b, records, c.cloud_stride > 0 ? &cloud_bytes : nullptr));
       }
       ++res.computed_blocks;
     } else {
@@ -275,6 +341,13 @@ EngineResult run_campaign(const Campaign& c, const EngineOptions& o) {
       if (static_cast<long>(recs.size()) != hi - lo)
         throw Error(f.string() + ": " + std::to_string(recs.size()) + " records, expected " + std::to_string(hi - lo) +
                     " (delete it to recompute the block)");
+      for (long t = lo; t < hi; ++t) {  // the tasks of this block, in order (a seal covers bytes, not meaning)
+        const RunRecord& r = recs[static_cast<std::size_t>(t - lo)];
+        if (r.controller != static_cast<int>(t / c.count) || r.run != t % c.count)
+          throw Error(f.string() + ": record " + std::to_string(t - lo + 1) + " is run " + std::to_string(r.run) +
+                      " of controller " + std::to_string(r.controller) + ", expected run " + std::to_string(t % c.count) +
+                      " of controller " + std::to_string(t / c.count) + " (delete it to recompute the block)");
+      }
       if (c.cloud_stride > 0) cloud = read_block_cloud(blocks / block_name(b, ".cloud.csv"));
       ++res.reused_blocks;
     }
@@ -286,7 +359,7 @@ EngineResult run_campaign(const Campaign& c, const EngineOptions& o) {
   res.missing_blocks = 0;
   if (o.shards > 1 && !blocks.empty())
     for (long b = 0; b < nb; ++b)
-      if (!fs::exists(blocks / block_name(b, ".csv"))) ++res.missing_blocks;
+      if (!fs::exists(blocks / block_name(b, ".sum"))) ++res.missing_blocks;
   res.complete = o.shards == 1 || (!blocks.empty() && res.missing_blocks == 0);
   return res;
 }

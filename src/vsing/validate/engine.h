@@ -113,6 +113,12 @@ long block_count(const Campaign& c);
 /// is an error naming it.
 EngineResult run_campaign(const Campaign& c, const EngineOptions& o);
 
+/// The checks run_campaign makes on state_dir/blocks before it writes anything, for a command to run before it
+/// touches any output: the campaign's fingerprint (another campaign's blocks: an Error, nothing changed), every
+/// entry a regular file (a FIFO, link or directory: an Error naming it), and without compute every present
+/// block sealed, of this campaign and index, with its checksums (a damaged one: an Error naming it).
+void check_campaign_state(const Campaign& c, const std::filesystem::path& state_dir, bool compute);
+
 /// Per-run CSV (header documented in docs/conventions.md), 17 significant digits.
 std::string records_csv(const Campaign& c, const std::vector<RunRecord>& records);
 /// Parses a records CSV written by records_csv (controller names resolved against the campaign).

@@ -1,6 +1,8 @@
 // Probes: one controller on the campaign's starts, cached.
 #include "vsing/validate/probe.h"
 #include "vsing/validate/campaign.h"
+#include "vsing/io/atomic_file.h"
+#include "vsing/io/checksum.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -42,16 +44,23 @@ Campaign probe_campaign(const Campaign& base, const servo::ControllerConfig& cfg
   return c;
 }
 
-namespace {
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char ch : s) {
-    h ^= ch;
-    h *= 1099511628211ULL;
+void check_probe_dirs(const std::filesystem::path& dir) {
+  const std::filesystem::path probes = dir / "probes";
+  check_output_subdir(probes);
+  std::error_code ec;
+  if (!std::filesystem::is_directory(std::filesystem::symlink_status(probes, ec))) return;
+  for (const auto& e : std::filesystem::directory_iterator(probes, ec)) {
+    check_output_subdir(e.path());
+    check_output_subdir(e.path() / "blocks");
+    std::error_code ec2;
+    if (std::filesystem::is_directory(std::filesystem::symlink_status(e.path() / "blocks", ec2)))
+      for (const auto& f : std::filesystem::directory_iterator(e.path() / "blocks", ec2)) {
+        const auto st = std::filesystem::symlink_status(f.path(), ec2);
+        if (!std::filesystem::is_regular_file(st))
+          throw Error(f.path().string() + ": is not a regular file, expected a probe block vsing wrote (remove it)");
+      }
   }
-  return h;
 }
-}  // namespace
 
 ProbeRates run_probe(const Campaign& base, const servo::ControllerConfig& cfg, const ProbeOptions& o) {
   const Campaign c = probe_campaign(base, cfg);
@@ -66,9 +75,10 @@ ProbeRates run_probe(const Campaign& base, const servo::ControllerConfig& cfg, c
   if (!o.dir.empty()) {
     named.controllers[0].name = "probe";
     named.controllers[0].config.name = "probe";
-    char hex[32];
-    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a(campaign_fingerprint(named))));
-    eo.state_dir = o.dir / "probes" / hex;
+    // probes/ and probes/<hash>/ are vsing's own: a link there would put (and leave) blocks outside -o.
+    ensure_writable_subdir(o.dir / "probes");
+    eo.state_dir = o.dir / "probes" / hex64(fnv1a64(campaign_fingerprint(named)));
+    ensure_writable_subdir(eo.state_dir);
   }
   const EngineResult r = run_campaign(named, eo);
   ProbeRates p = probe_rates(r.records, base.cylinder.radius, cfg.name);

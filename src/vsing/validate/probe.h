@@ -35,6 +35,10 @@ struct ProbeOptions {
   bool compute = true;        ///< false (merge): every probe's blocks must be cached already
 };
 
+/// The checks of DIR/probes before any output is touched: probes/, probes/<hash>/ and their blocks/ are
+/// directories (not links: nothing is written outside -o), every entry of a probe's blocks/ a regular file.
+void check_probe_dirs(const std::filesystem::path& dir);
+
 /// The campaign `base` with `cfg` as its only controller (no grids, no pose check, no cloud).
 Campaign probe_campaign(const Campaign& base, const servo::ControllerConfig& cfg);
 /// Runs (or reloads) the probe; its directory is probes/<16 hex digits of FNV-1a of the probe campaign's
