@@ -63,7 +63,9 @@ void run_one(const SingularSetOptions& o) {
     throw InputError(src, 0, "points", std::string(e.what()) + "; expected no repeated points and no collinear triple");
   }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  ensure_writable_dir(dir);
+  // One writer per directory (a second run waits for none: it is refused), the previous run's outputs retired
+  // (a study's objects.csv / study.json do not stay beside a points run's centres, and the reverse).
+  const auto claim = claim_output_dir(dir, "singular-set");
   Manifest manifest("singular-set");
   write_file_atomic(dir / "centres.csv", rec::centres_csv(s));
   manifest.add_output("centres.csv", "csv", "real singular camera centres: position, sigma_min, admissible, mirror, pair");
@@ -97,7 +99,9 @@ void run_study(const SingularSetOptions& o) {
   std::sort(t.begin(), t.end());
   std::sort(cpu.begin(), cpu.end());
   auto q = [&](double f) { return t.empty() ? 0.0 : t[std::min(t.size() - 1, static_cast<std::size_t>(f * static_cast<double>(t.size())))]; };
-  ensure_writable_dir(dir);
+  // One writer per directory (a second run waits for none: it is refused), the previous run's outputs retired
+  // (a study's objects.csv / study.json do not stay beside a points run's centres, and the reverse).
+  const auto claim = claim_output_dir(dir, "singular-set");
   Manifest manifest("singular-set");
   std::ostringstream csv;
   csv.precision(17);

@@ -253,8 +253,12 @@ TEST(CliOwnership, RunTakesTheOutputLock) {
   fs::create_directories(s.d / "out");
   const std::string holder = "/usr/bin/python3 -c \"import fcntl,subprocess,sys; f=open(sys.argv[1],'a'); fcntl.flock(f, fcntl.LOCK_EX); "
                              "sys.exit(subprocess.call(sys.argv[2:]))\" " + q(s.d / "out" / ".vsing.lock") + " '" + VSING_BINARY + "' ";
+  // singular-set took no lock before issue 33 (two runs into one directory interleaved).
+  write_text(s.d / "p4.csv", "X,Y,Z\n0,0,0\n1,0,0\n0.6,0.4,0\n0.3,0.9,0.3\n");
   for (const std::string cmd : {"run " + q(s.d / "r.yaml") + " --only eval --no-figures -o " + q(s.d / "out"),
-                                "validate " + q(s.d / "v.yaml") + " --no-figures -o " + q(s.d / "out")}) {
+                                "validate " + q(s.d / "v.yaml") + " --no-figures -o " + q(s.d / "out"),
+                                "singular-set --points " + q(s.d / "p4.csv") + " -o " + q(s.d / "out"),
+                                std::string("singular-set --random 3 -o ") + q(s.d / "out")}) {
     write_text(s.d / "v.yaml", kCampaign);
     const auto r = run_shell(holder + cmd);
     expect_one_error_line(r, "another vsing run is writing into this directory");

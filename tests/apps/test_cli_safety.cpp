@@ -247,6 +247,40 @@ TEST(CliSafety, ARefusedSweepRerunLeavesThePreviousMapUntouched) {
   EXPECT_EQ(snapshot(s.d.path), before);
 }
 
+// Issue 33: a chunk of another sweep of the same grid (another σ) was trusted (its stats carried no spec
+// fingerprint), and a damaged chunk with --keep-parts was refused only after the map's outputs were removed.
+// Both are refused now, naming the chunk, before anything is touched.
+TEST(CliSafety, AForeignOrDamagedChunkIsRefusedBeforeTheMapIsTouched) {
+  Scene s;
+  const std::string common = "sweep --points " + q(s.d / "P.csv") +
+                             " --slice z=0.3 --extent=-0.2,0.2,-0.2,0.2 --no-figures --keep-parts --resolution 9 ";
+  ASSERT_EQ(run_vsing(common + "-o " + q(s.d / "out")).exit_code, 0);
+  ASSERT_EQ(run_vsing(common + "--sigma 2 -o " + q(s.d / "other")).exit_code, 0);
+  const fs::path parts = s.d / "out" / "slice.parts", bin = parts / "chunk-00000000.bin",
+                 stats = parts / "chunk-00000000.stats.json";
+  ASSERT_TRUE(fs::exists(bin) && fs::exists(stats));
+  const std::string good_bin = slurp(bin), good_stats = slurp(stats);
+  // The other sweep's chunk, bytes and stats together (its own checksum matches).
+  fs::copy_file(s.d / "other" / "slice.parts" / "chunk-00000000.bin", bin, fs::copy_options::overwrite_existing);
+  fs::copy_file(s.d / "other" / "slice.parts" / "chunk-00000000.stats.json", stats, fs::copy_options::overwrite_existing);
+  auto before = snapshot(s.d.path);
+  expect_one_error_line(run_vsing(common + "-o " + q(s.d / "out")), "made by another sweep");
+  EXPECT_EQ(snapshot(s.d.path), before);
+  // One flipped byte in the chunk itself.
+  std::string damaged = good_bin;
+  damaged[damaged.size() / 2] ^= 0x10;
+  write_text(bin, damaged);
+  write_text(stats, good_stats);
+  before = snapshot(s.d.path);
+  expect_one_error_line(run_vsing(common + "-o " + q(s.d / "out")), "does not match its checksum");
+  EXPECT_EQ(snapshot(s.d.path), before);
+  // Repaired: the same map as the first run.
+  write_text(bin, good_bin);
+  const std::string csv = slurp(s.d / "out" / "slice.csv");
+  ASSERT_EQ(run_vsing(common + "-o " + q(s.d / "out")).exit_code, 0);
+  EXPECT_EQ(slurp(s.d / "out" / "slice.csv"), csv);
+}
+
 // Temporaries of a killed run (their process is gone) are removed by the next run; a live writer's stays.
 TEST(CliSafety, StaleTemporariesOfTheCommandsOwnOutputsAreRemoved) {
   Scene s;

@@ -27,6 +27,28 @@ TEST(AtomicFile, AppearsOnlyOnCommit) {
   EXPECT_EQ(test::slurp(d / "b.txt"), "whole\n");
 }
 
+// Issue 33: `vsing schema --docs f.md` and `vsing eval -o f` over an existing 0600 file left it 0644 (every
+// command writes through AtomicFile). The replaced file keeps its mode (and owner where permitted); another
+// hard link to it keeps the old content (documented: the rename gives the name a new inode).
+TEST(AtomicFile, AReplacedFileKeepsItsModeAndHardLinksKeepTheOldContent) {
+  vsing::test::TempDir d;
+  const auto f = d.path / "f.md", link = d.path / "g.md";
+  vsing::test::write_text(f, "old\n");
+  ASSERT_EQ(::chmod(f.c_str(), 0600), 0);
+  ASSERT_EQ(::link(f.c_str(), link.c_str()), 0);
+  vsing::write_file_atomic(f, "new\n");
+  struct stat st {};
+  ASSERT_EQ(::stat(f.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 07777, 0600u);
+  EXPECT_EQ(st.st_uid, ::getuid());
+  EXPECT_EQ(vsing::test::slurp(f), "new\n");
+  EXPECT_EQ(vsing::test::slurp(link), "old\n");
+  ASSERT_EQ(::chmod(f.c_str(), 0640), 0);
+  vsing::write_file_atomic(f, "newer\n");
+  ASSERT_EQ(::stat(f.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 07777, 0640u);
+}
+
 TEST(AtomicFile, UnwritableDirectoryIsAClearError) {
   EXPECT_THROW(AtomicFile("/nonexistent-dir/x.txt"), Error);
   test::TempDir d;

@@ -139,3 +139,18 @@ TEST(SweepChunk, StatsCombineInSampleOrder) {
   EXPECT_DOUBLE_EQ(t.fmin[0], 1.0);
   EXPECT_DOUBLE_EQ(t.fmax[0], 7.0);
 }
+
+// Issue 33: the stats carry the hash of the sweep's spec; a chunk whose hash is another sweep's (or absent)
+// is refused when the layout names one.
+TEST(SweepChunk, AChunkOfAnotherSweepIsRefused) {
+  Chunk c;
+  c.layout.spec = "00000000000000aa";
+  c.stats["spec"] = "00000000000000aa";
+  EXPECT_EQ(c.error(), "");
+  c.stats["spec"] = "00000000000000bb";
+  expect_error(c, "made by another sweep (spec 00000000000000bb, this sweep 00000000000000aa");
+  c.stats.erase("spec");
+  expect_error(c, "'spec'");
+  c.layout.spec.clear();  // no spec to check against (a reader of bytes alone, the fuzz target)
+  EXPECT_EQ(c.error(), "");
+}

@@ -90,6 +90,21 @@ TEST(CmdSingularSet, RandomStudyIsDeterministicAcrossThreads) {
   EXPECT_EQ(j["certified"].get<int>(), 40);
 }
 
+TEST(CmdSingularSet, APointsRunAfterAStudyLeavesNoStudyFilesBehind) {
+  // Issue 33: --random then --points into one directory left objects.csv / study.json beside the new centres
+  // (and no lock was taken). The directory is claimed: the previous run's listed outputs are retired.
+  TempDir tmp;
+  write_text(tmp / "p.csv", "X,Y,Z\n0,0,0\n1,0,0\n0.6,0.4,0\n0.3,0.9,0.3\n");
+  const std::string out = (tmp / "D").string();
+  ASSERT_EQ(run_vsing("singular-set --random 3 -o '" + out + "'").exit_code, 0);
+  ASSERT_TRUE(std::filesystem::exists(tmp / "D" / "objects.csv"));
+  const auto r = run_vsing("singular-set --points '" + (tmp / "p.csv").string() + "' -o '" + out + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(tmp / "D" / "objects.csv"));
+  EXPECT_FALSE(std::filesystem::exists(tmp / "D" / "study.json"));
+  EXPECT_TRUE(std::filesystem::exists(tmp / "D" / "centres.csv"));
+}
+
 TEST(CmdSingularSet, BadInputIsNamedAndWritesNothing) {
   TempDir tmp;
   write_text(tmp / "col.csv", "X,Y,Z\n0,0,0\n1,0,0\n2,0,0\n0,1,1\n");

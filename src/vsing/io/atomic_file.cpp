@@ -152,6 +152,17 @@ void AtomicFile::commit() {
   out_.close();
   if (out_.fail()) throw Error("write to '" + tmp_.string() + "' failed: " + reason(errno));
   check_output_file(path_);  // something may have appeared there meanwhile
+  // A file replaced keeps its permission bits and, where the process may set it, its owner and group (a
+  // 0600 file does not become 0644 root). Its other hard links, if any, keep the old content: the rename
+  // gives this name a new inode (docs/robustness.md).
+  struct stat old {};
+  if (::lstat(path_.c_str(), &old) == 0 && S_ISREG(old.st_mode)) {
+    if (::chmod(tmp_.c_str(), old.st_mode & 07777) != 0)
+      throw Error("cannot give '" + tmp_.string() + "' the mode of '" + path_.string() + "': " + reason(errno));
+    if (::lchown(tmp_.c_str(), old.st_uid, old.st_gid) != 0) {
+      // not permitted for another owner: the mode still holds
+    }
+  }
   std::error_code ec;
   std::filesystem::rename(tmp_, path_, ec);
   if (ec) throw Error("cannot rename '" + tmp_.string() + "' to '" + path_.string() + "': " + ec.message());

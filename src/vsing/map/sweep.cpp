@@ -34,7 +34,8 @@ namespace fs = std::filesystem;
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr const char* kPartsFormat = "vsing-map-parts 2";  // 2: each chunk's stats carry its FNV-1a 64
+// 2: each chunk's stats carry its FNV-1a 64; 3: and the hash of the parts spec it was made for
+constexpr const char* kPartsFormat = "vsing-map-parts 3";
 
 std::string chunk_stem(std::uint64_t c) {
   char buf[32];
@@ -58,6 +59,9 @@ nlohmann::json parts_spec(const MapSpec& spec, const EvalContext& ctx, const std
   return {{"format", kPartsFormat}, {"map", to_json(spec)}, {"scene", scene_json(ctx, camera)}, {"samples", n},
           {"chunks", (n + spec.chunk_size - 1) / spec.chunk_size}};
 }
+
+// The hash every chunk's stats carry: the whole parts spec (map, scene, chunking), as spec.json holds it.
+std::string spec_hash(const nlohmann::json& pspec) { return hex64(fnv1a64(pspec.dump())); }
 
 // The final outputs of a map, by file name.
 std::vector<std::string> final_names(const std::string& name) {
@@ -86,8 +90,8 @@ void remove_stale_outputs(const fs::path& dir, const std::string& name) {
 bool chunk_done(const fs::path& parts, std::uint64_t c) { return fs::exists(parts / (chunk_stem(c) + ".stats.json")); }
 
 // Computes chunk c and persists it: records first, then the stats file that marks it finished.
-void compute_chunk(const SampleEvaluator& ev, const MapSpec& spec, std::uint64_t c, const fs::path& parts,
-                   Progress& progress) {
+void compute_chunk(const SampleEvaluator& ev, const MapSpec& spec, const std::string& hash, std::uint64_t c,
+                   const fs::path& parts, Progress& progress) {
   const std::uint64_t n = spec.grid.size(), lo = c * spec.chunk_size, hi = std::min(n, lo + spec.chunk_size);
   const std::size_t nf = ev.field_count(), rec = 3 + nf;
   std::vector<float> buf(static_cast<std::size_t>(hi - lo) * rec);
@@ -121,6 +125,7 @@ void compute_chunk(const SampleEvaluator& ev, const MapSpec& spec, std::uint64_t
     f.commit();
     st.checksum = hex64(fnv1a64(bytes));
   }
+  st.spec = hash;
   write_json_atomic(parts / (chunk_stem(c) + ".stats.json"), st.to_json());
 }
 
@@ -164,6 +169,7 @@ MapRun assemble(const nlohmann::json& pspec, const std::function<fs::path(std::u
   std::vector<float> buf;
   ChunkLayout layout;
   layout.fields = fields;
+  layout.spec = spec_hash(pspec);
   for (std::uint64_t c = 0; c < m; ++c) {
     const fs::path bin = chunk_path(c);
     const std::uint64_t count = std::min(n, (c + 1) * cs) - c * cs;
@@ -247,9 +253,24 @@ void check_resumable(const MapSpec& spec, const EvalContext& ctx, const std::opt
   check_map_outputs(spec.name, out_dir);
   const fs::path parts = out_dir / (spec.name + ".parts");
   const fs::path spec_file = parts / "spec.json";
-  if (fs::exists(spec_file) && read_json(spec_file) != parts_spec(spec, ctx, camera))
+  const nlohmann::json pspec = parts_spec(spec, ctx, camera);
+  if (!fs::exists(spec_file)) return;
+  if (read_json(spec_file) != pspec)
     throw Error("'" + parts.string() + "' holds chunks of a different sweep of map '" + spec.name +
                 "' (other grid, fields, scene or chunk size): remove that directory to start over");
+  // Every finished chunk is checked (size, checksum, spec hash, counts) before the first output is removed:
+  // a refusal leaves the previous map as it was.
+  ChunkLayout layout;
+  layout.fields = pspec.at("map").at("fields").get<std::vector<std::string>>();
+  layout.spec = spec_hash(pspec);
+  const std::uint64_t n = pspec.at("samples"), mc = pspec.at("chunks"), cs = spec.chunk_size;
+  for (std::uint64_t c = 0; c < mc; ++c) {
+    if (!chunk_done(parts, c)) continue;
+    const fs::path bin = parts / (chunk_stem(c) + ".bin"), stats = parts / (chunk_stem(c) + ".stats.json");
+    layout.first = c * cs, layout.count = std::min(n, (c + 1) * cs) - c * cs;
+    const std::string raw = read_input_file(bin, layout.count * (3 + layout.fields.size()) * sizeof(float));
+    (void)check_chunk(raw, read_json(stats), layout, bin.string(), stats.string());
+  }
 }
 
 MapRun run_map(const MapSpec& spec, const EvalContext& ctx, const std::optional<Intrinsics>& camera,
@@ -268,6 +289,7 @@ MapRun run_map(const MapSpec& spec, const EvalContext& ctx, const std::optional<
   const fs::path parts = out_dir / (spec.name + ".parts");
   const fs::path spec_file = parts / "spec.json";
   const bool resuming = fs::exists(spec_file);  // its fingerprint was checked by check_resumable above
+  const std::string hash = spec_hash(pspec);
   remove_stale_outputs(out_dir, spec.name);
   ensure_writable_subdir(parts);
   if (!resuming) write_json_atomic(spec_file, pspec);
@@ -291,7 +313,7 @@ MapRun run_map(const MapSpec& spec, const EvalContext& ctx, const std::optional<
     try {
       arena.execute([&] {
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pending.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
-          for (std::size_t k = r.begin(); k != r.end(); ++k) compute_chunk(ev, spec, pending[k], parts, progress);
+          for (std::size_t k = r.begin(); k != r.end(); ++k) compute_chunk(ev, spec, hash, pending[k], parts, progress);
         });
       });
     } catch (const GeometryError&) {

@@ -59,7 +59,7 @@ nlohmann::json ChunkStats::to_json() const {
   for (std::size_t f = 0; f < fmin.size(); ++f) a.push_back(num(fmin[f])), b.push_back(num(fmax[f]));
   return {{"count", count}, {"valid", valid}, {"singular", singular}, {"min_sigma_min", num(min_sigma)},
           {"min_index", min_index}, {"min_position", {min_pos.x(), min_pos.y(), min_pos.z()}},
-          {"field_min", a}, {"field_max", b}, {"fnv1a64", checksum}};
+          {"field_min", a}, {"field_max", b}, {"fnv1a64", checksum}, {"spec", spec}};
 }
 
 ChunkStats check_chunk(std::string_view bytes, const nlohmann::json& j, const ChunkLayout& l, const std::string& bin_name,
@@ -90,6 +90,14 @@ ChunkStats check_chunk(std::string_view bytes, const nlohmann::json& j, const Ch
     const auto& sum = j.at("fnv1a64");
     if (!sum.is_string()) throw Error("expected 'fnv1a64' as 16 hex digits");
     s.checksum = sum.get<std::string>();
+    if (!l.spec.empty()) {
+      const auto it = j.find("spec");
+      if (it == j.end() || !it->is_string()) throw Error("expected 'spec' as 16 hex digits (the sweep's spec hash)");
+      s.spec = it->get<std::string>();
+      if (s.spec != l.spec)
+        throw Error("made by another sweep (spec " + s.spec.substr(0, 16) + ", this sweep " + l.spec +
+                    ": other grid, fields, scene, noise or camera)");
+    }
     if (s.count != l.count) throw Error("'count' is " + std::to_string(s.count) + ", expected the chunk's " + std::to_string(l.count) + " samples");
     if (s.valid > s.count) throw Error("'valid' is " + std::to_string(s.valid) + ", expected at most the chunk's " + std::to_string(s.count) + " samples");
     if (s.singular > s.valid) throw Error("'singular' is " + std::to_string(s.singular) + ", expected at most 'valid' (" + std::to_string(s.valid) + ")");

@@ -22,6 +22,7 @@ struct ChunkStats {
   Vec3 min_pos = Vec3::Zero();
   std::vector<double> fmin, fmax;
   std::string checksum;  ///< FNV-1a 64 of the chunk's bytes, 16 hex digits
+  std::string spec;      ///< FNV-1a 64 of the sweep's parts spec (map, scene with S and camera, chunking)
 
   explicit ChunkStats(std::size_t nf = 0);
   void add_field(std::size_t f, double v);
@@ -37,12 +38,14 @@ struct ChunkStats {
 struct ChunkLayout {
   std::uint64_t first = 0, count = 0;  ///< its samples: [first, first + count)
   std::vector<std::string> fields;     ///< the map's fields (each record: x, y, z, then these)
+  std::string spec;                    ///< the sweep's spec hash the stats must carry ("": not checked)
 };
 
 /// Checks a chunk's bytes and stats against its layout and returns the stats: the stats must have the
 /// spec's shape and a checksum equal to the bytes'; the bytes must be count records; positions finite;
 /// count, valid <= count, singular <= valid, the minimum's index inside the chunk, agree with the spec and
-/// with the records' own `valid` / `singular` fields when the map records them. Throws vsing::Error
+/// with the records' own `valid` / `singular` fields when the map records them; the stats' spec hash equal
+/// to the layout's (a chunk of another sweep of the same grid, e.g. another σ, is refused). Throws vsing::Error
 /// naming `bin_name` or `stats_name` and what is wrong, ending "remove it to recompute that chunk".
 ChunkStats check_chunk(std::string_view bytes, const nlohmann::json& stats, const ChunkLayout& layout,
                        const std::string& bin_name, const std::string& stats_name);

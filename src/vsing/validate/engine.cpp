@@ -124,10 +124,11 @@ void check_campaign_state(const Campaign& c, const fs::path& state_dir, bool com
   }
   // Every entry vsing would read or replace is a regular file; without compute every block must be reusable.
   for (const auto& e : fs::directory_iterator(blocks, ec)) require_regular(e.path());
+  if (compute) return;  // a damaged block is computed again (run_campaign), never reused
   const long nb = block_count(c);
   for (long b = 0; b < nb; ++b) {
     const std::string why = block_problem(c, blocks, hex, b);
-    if (!compute && !why.empty() && why != "missing")
+    if (!why.empty() && why != "missing")
       throw Error((blocks / block_name(b, ".csv")).string() + ": " + why +
                   ": not merged (compute it again: rerun the shard without --merge)");
   }
