@@ -17,6 +17,8 @@
 #include "vsing/core/noise_range.h"
 #include "vsing/core/interaction.h"
 #include "vsing/core/metric_gradient.h"
+#include "vsing/core/p3p.h"
+#include "vsing/core/projection.h"
 
 namespace vsing::py {
 namespace {
@@ -252,6 +254,55 @@ py::dict cylinder(const py::object& points_obj) {
   return d;
 }
 
+// vsing.p3p: every real P3P solution of three points and an image (given, or a pose's), as arrays.
+py::dict p3p_py(const py::object& points_obj, const py::object& image, const py::object& pose, const py::object& certified_obj) {
+  const Points3 pts = points_arg(points_obj);
+  if (pts.size() != 3) throw ArgumentError("points: P3P needs exactly three points, got " + std::to_string(pts.size()));
+  const bool certified = bool_arg(certified_obj, "certified");
+  if (image.is_none() == pose.is_none()) throw ArgumentError("expected exactly one of image= (3, 2) or pose= (7,) / (4, 4)");
+  VecX xy(6);
+  if (!image.is_none()) {
+    const Array a = as_array(image, "image");
+    if (!((a.ndim() == 2 && a.shape(0) == 3 && a.shape(1) == 2) || (a.ndim() == 1 && a.shape(0) == 6)))
+      throw ArgumentError("image: expected shape (3, 2) of normalized coordinates x = X/Z, y = Y/Z (or (6,))");
+    for (int i = 0; i < 6; ++i) xy[i] = a.data()[i];  // non-finite: p3p's own error (a point at infinity)
+  } else {
+    Features f;
+    if (!try_observe(pose_arg(pose, "pose"), pts, f)) throw ArgumentError("pose: a point is behind the camera (Z <= 0): no image");
+    xy = f.xy;
+  }
+  P3PResult r;
+  {
+    py::gil_scoped_release release;
+    r = certified ? p3p_certified(pts, xy) : p3p_fast(pts, xy);
+  }
+  const py::ssize_t K = static_cast<py::ssize_t>(r.solutions.size());
+  auto poses = empty<double>({K, 7}), depths = empty<double>({K, 3}), v = empty<double>({K}),
+       box = empty<double>({K, 2}), residual = empty<double>({K});
+  auto mult = empty<std::int64_t>({K});
+  auto positive = empty<bool>({K}), shared = empty<bool>({K});
+  auto quartic = empty<double>({5});
+  for (int i = 0; i < 5; ++i) quartic.mutable_data()[i] = r.quartic[i];
+  for (py::ssize_t k = 0; k < K; ++k) {
+    const P3PSolution& s = r.solutions[static_cast<std::size_t>(k)];
+    pose_row(s.w_T_c, poses.mutable_data() + 7 * k);
+    for (int i = 0; i < 3; ++i) depths.mutable_data()[3 * k + i] = s.depths[i];
+    v.mutable_data()[k] = s.ratio;
+    box.mutable_data()[2 * k] = s.v_lo;
+    box.mutable_data()[2 * k + 1] = s.v_hi;
+    residual.mutable_data()[k] = s.residual;
+    mult.mutable_data()[k] = s.multiplicity;
+    positive.mutable_data()[k] = s.positive;
+    shared.mutable_data()[k] = s.shared_ratio;
+  }
+  py::dict d;
+  d["certified"] = r.certified, d["degenerate"] = r.degenerate, d["real"] = r.real_count(),
+  d["positive_count"] = r.positive_count(), d["quartic"] = quartic;
+  d["poses"] = poses, d["depths"] = depths, d["v"] = v, d["v_box"] = box, d["multiplicity"] = mult;
+  d["positive"] = positive, d["shared_ratio"] = shared, d["residual"] = residual;
+  return d;
+}
+
 py::object cylinder_distance(const py::object& centre, const py::object& axis, const py::object& radius, const py::object& centres) {
   const Array c = as_array(centre, "centre"), a = as_array(axis, "axis");
   for (const auto& [v, name] : {std::pair<const Array&, const char*>{c, "centre"}, {a, "axis"}}) {
@@ -313,6 +364,8 @@ void bind_core(py::module_& m) {
   m.def("metric_keys", [] { return fields_list<MetricSpec>({"metric"}); },
         "The metric's keywords of metric_gradient(): key, type, default, allowed, unit, doc.");
   m.def("singularity_cylinder", &cylinder, py::arg("points"), "centre, axis, radius of the analytic cylinder (dict).");
+  m.def("p3p", &p3p_py, py::arg("points"), py::arg("image") = py::none(), py::arg("pose") = py::none(),
+        py::arg("certified") = true, "Every real P3P solution (dict of arrays); see vsing.p3p.");
   m.def("cylinder_distance", &cylinder_distance, py::arg("centre"), py::arg("axis"), py::arg("radius"), py::arg("centres"),
         "Signed distance ρ − r of camera centres to a cylinder.");
   m.def("look_at", &look_at_poses, py::arg("centres"), py::arg("target"), py::arg("roll") = 0.0,

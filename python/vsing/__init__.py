@@ -26,7 +26,7 @@ __all__ = [
     "InputError", "Evaluation", "MetricGradient", "Cylinder", "Map", "Trajectory", "Validation", "Temporal",
     "Reconstruction", "Scenario", "evaluate", "interaction_matrix", "fisher", "metric_gradient",
     "singularity_cylinder", "look_at", "sweep", "reconstruct_cylinder", "servo", "simulate", "validate", "temporal",
-    "temporal_trajectories", "data_dir", "SingularSet", "singular_set",
+    "temporal_trajectories", "data_dir", "SingularSet", "singular_set", "p3p",
 ]
 __version__ = "0.1.0"
 
@@ -81,6 +81,18 @@ def singularity_cylinder(points) -> Cylinder:
     circumcentre, radius the circumradius. ``.distance(centres)`` gives signed distances (M,)."""
     d = _vsing.singularity_cylinder(points)
     return Cylinder(d["centre"], d["axis"], d["radius"])
+
+
+def p3p(points, image=None, pose=None, certified: bool = True) -> Dict[str, Any]:
+    """Every real P3P solution of three points (3, 3) and their image: ``image`` (3, 2) normalized
+    coordinates x = X/Z, y = Y/Z, or the image of ``pose`` (7,) / (4, 4). Solutions of the distance equations
+    with depth λ₁ > 0, ascending in v = λ₃/λ₁ (docs/python.md): ``poses`` (K, 7) [cx, cy, cz, qw, qx, qy, qz],
+    ``depths`` (K, 3) camera-frame Z, ``positive`` (K,) all depths > 0, ``multiplicity`` (K,) (2 on the danger
+    cylinder), ``v`` (K,), ``v_box`` (K, 2) the certified box of v, ``shared_ratio``, ``residual``; ``real``,
+    ``positive_count``, ``degenerate`` (infinitely many: nothing listed), ``certified``, ``quartic`` (5,).
+    ``certified=False``: the fast floating path. ValueError on collinear or coincident points, coincident image
+    points, a non-finite image point."""
+    return _vsing.p3p(points, image, pose, certified)
 
 
 def look_at(centres, target, roll: float = 0.0) -> np.ndarray:

@@ -1,5 +1,5 @@
 # End-to-end tests of the vsing binary.
-foreach(t cli_eval cli_run cli_safety cli_surface cli_ownership cli_quick_map)
+foreach(t cli_eval cli_run cli_safety cli_surface cli_ownership cli_quick_map cli_p3p)
   vsing_add_test(test_${t} SOURCES test_${t}.cpp LIBS vsing::io nlohmann_json::nlohmann_json)
   add_dependencies(test_${t} vsing)
 endforeach()

@@ -23,7 +23,7 @@ std::vector<std::string> commands() {
   std::istringstream in(r.out.substr(at));
   std::string line;
   std::getline(in, line);
-  const std::regex row(R"(^  ([a-z][a-z-]*)\s)");
+  const std::regex row(R"(^  ([a-z][a-z0-9-]*)\s)");
   while (std::getline(in, line)) {
     std::smatch m;
     if (std::regex_search(line, m, row)) c.push_back(m[1]);
@@ -41,16 +41,16 @@ TEST(CliSurface, EveryCommandsHelpHasTheSharedFlags) {
   const auto cmds = commands();
   const std::set<std::string> expected = {"run", "eval", "sweep", "compare", "merge", "cylinder",
                                           "servo", "temporal", "temporal-trajectory", "validate", "report",
-                                          "singular-set", "schema"};
+                                          "singular-set", "schema", "p3p"};
   ASSERT_EQ(std::set<std::string>(cmds.begin(), cmds.end()), expected);
   // Which commands write a directory, write one file, draw figures, take a scenario first.
   const std::set<std::string> writes_dir = {"run", "sweep", "merge", "cylinder", "servo", "temporal", "validate",
                                             "singular-set"};
-  const std::set<std::string> writes_file = {"eval", "temporal-trajectory"};
+  const std::set<std::string> writes_file = {"eval", "temporal-trajectory", "p3p"};
   const std::set<std::string> figures = {"run", "sweep", "merge", "cylinder", "servo", "temporal", "validate"};
   const std::set<std::string> scenario_first = {"run", "sweep", "servo", "temporal", "temporal-trajectory", "validate",
                                                 "singular-set"};
-  const std::set<std::string> no_threads = {"compare", "temporal-trajectory", "report", "schema"};
+  const std::set<std::string> no_threads = {"compare", "temporal-trajectory", "report", "schema", "p3p"};
   for (const auto& c : cmds) {
     SCOPED_TRACE(c);
     const auto r = run_vsing(c + " --help");

@@ -4,7 +4,7 @@ if(vsing_no_pytest)
   message(STATUS "vsing: pytest not found for ${Python3_EXECUTABLE}: the Python tests are not registered")
   return()
 endif()
-foreach(t evaluate scenario sweep servo validate_temporal runtime stubs examples install bad_arguments plots singular_set analysis_files)
+foreach(t evaluate scenario sweep servo validate_temporal runtime stubs examples install bad_arguments plots singular_set analysis_files p3p)
   add_test(NAME python_${t}
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.py)
   set_tests_properties(python_${t} PROPERTIES

@@ -1,9 +1,13 @@
 # The core model: Eigen only, fixed-size in the hot paths.
 vsing_add_library(core
   SOURCES schema.cpp pose.cpp projection.cpp interaction.cpp fisher.cpp metrics.cpp metric_gradient.cpp cylinder.cpp evaluate.cpp eigen6.cpp
-          p3p.cpp camera.cpp cancel.cpp format_number.cpp noise_range.cpp
+          p3p.cpp exact_poly.cpp camera.cpp cancel.cpp format_number.cpp noise_range.cpp
   DEPS Eigen3::Eigen)
 install(TARGETS vsing_core EXPORT vsingTargets)
+# exact_poly.cpp (the certified P3P, the singular set): GMP's C++ interface (libgmp-dev, already needed by CGAL).
+find_library(VSING_GMPXX_LIBRARY gmpxx REQUIRED)
+find_library(VSING_GMP_LIBRARY gmp REQUIRED)
+target_link_libraries(vsing_core PUBLIC ${VSING_GMPXX_LIBRARY} ${VSING_GMP_LIBRARY})
 
 # The 6×6 kernels must give the same bytes for one matrix and for a vectorised batch: no contraction into
 # FMA, and no errno side effect on sqrt (which keeps it out of vector code).

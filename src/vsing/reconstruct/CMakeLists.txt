@@ -7,7 +7,4 @@ vsing_add_library(reconstruct
   PRIVATE_DEPS TBB::tbb NLopt::nlopt CGAL::CGAL vsing_pcl::segmentation vsing_pcl::features vsing_pcl::search
                vsing_pcl::kdtree vsing_pcl::sample_consensus vsing_pcl::common)
 install(TARGETS vsing_reconstruct EXPORT vsingTargets)
-# singular_set.cpp: exact rational arithmetic with GMP's C++ interface (libgmp-dev, already needed by CGAL).
-find_library(VSING_GMPXX_LIBRARY gmpxx REQUIRED)
-find_library(VSING_GMP_LIBRARY gmp REQUIRED)
-target_link_libraries(vsing_reconstruct PRIVATE ${VSING_GMPXX_LIBRARY} ${VSING_GMP_LIBRARY})
+# singular_set.cpp's exact arithmetic (GMP) comes with vsing::core (core/exact_poly.h).

@@ -11,7 +11,7 @@ namespace vsing::servo {
 
 namespace {
 // The P3P solutions depend only on the points and the desired image: a campaign's runs share them, and the
-// 4,000-sample scan costs more than hundreds of control steps. Cached per thread, keyed on the exact inputs
+// certified solve (exact arithmetic, about a millisecond) costs more than hundreds of control steps. Cached per thread, keyed on the exact inputs
 // (so the results are those of a fresh solve).
 const std::vector<Pose>& p3p_cached(const Points3& points, const VecX& xy) {
   thread_local bool have = false;
