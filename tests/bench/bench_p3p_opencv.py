@@ -7,10 +7,11 @@ rounding) from the danger cylinder (the circumcylinder, axis normal to the point
 certified set of positive solutions (vsing.p3p, certified=True; a double root counts once). For each solver:
   missed     certified positive solutions with no returned pose within TOL of them,
   duplicate  returned poses that match a certified solution another returned pose already matched,
-  spurious   returned poses that match no certified solution (beyond TOL).
+  spurious   returned poses that match no certified solution (beyond TOL); 'spur reproducing' counts those
+             that nonetheless reproduce the image to 1e-9 (a solution the certified set would have missed).
 TOL = 1e-6 relative to the camera's distance to the centroid, on the centre (and the same count at 1e-3:
 'missed@1e-3'). vsing's fast path (certified=False) is counted the same way.
-Usage: PYTHONPATH=build/release/python python3 tests/bench/bench_p3p_opencv.py [--cases N] [--seed S] [--json F]
+Usage: PYTHONPATH=build/release/python /usr/bin/python3 tests/bench/bench_p3p_opencv.py [--cases N] [--seed S] [--json F]
 """
 import argparse
 import json
@@ -75,24 +76,43 @@ def opencv_centres(P, img, flag):
     return out
 
 
+FALLBACKS = [0]  # fast-path calls that the exact path answered (roots merging at floating-point level)
+
+
 def vsing_fast_centres(P, img):
     r = vsing.p3p(P, image=img, certified=False)
+    FALLBACKS[0] += bool(r["certified"])
     return list(r["poses"][r["positive"]][:, :3])
 
 
-def count(truth, got, tol):
+def genuine(P, img, c, tol=1e-9):
+    """Whether some pose with centre c reproduces the image: the rotation from the centre alone (Kabsch on the
+    bearings scaled to the distances from c), so that a spurious return is told from a solution vsing missed."""
+    X = P - c
+    B = np.column_stack([img, np.ones(3)])
+    B /= np.linalg.norm(B, axis=1)[:, None]
+    Y = B * np.linalg.norm(X, axis=1)[:, None]
+    U, _, Vt = np.linalg.svd(Y.T @ X)
+    D = np.diag([1.0, 1.0, np.sign(np.linalg.det(U @ Vt))])
+    Rcw = U @ D @ Vt
+    cp = X @ Rcw.T
+    return bool(np.all(cp[:, 2] > 0) and np.max(np.abs(cp[:, :2] / cp[:, 2:] - img)) < tol)
+
+
+def count(truth, got, tol, P=None, img=None):
     used = [0] * len(truth)
-    spurious = 0
+    spurious = unmatched_genuine = 0
     for c in got:
         d = [np.linalg.norm(c - t) for t in truth]
         k = int(np.argmin(d)) if d else -1
         if k < 0 or d[k] > tol:
             spurious += 1
+            unmatched_genuine += P is not None and genuine(P, img, c)
         else:
             used[k] += 1
     missed = sum(u == 0 for u in used)
     duplicate = sum(max(u - 1, 0) for u in used)
-    return missed, duplicate, spurious
+    return missed, duplicate, spurious, unmatched_genuine
 
 
 def main():
@@ -108,7 +128,8 @@ def main():
     families = [("random", None)] + [(f"cylinder eps={e:g}", e) for e in (1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 0.0)]
     table = {}
     for name, eps in families:
-        tot = {s: [0, 0, 0, 0] for s in solvers}
+        tot = {s: [0, 0, 0, 0, 0] for s in solvers}
+        FALLBACKS[0] = 0
         cases = doubles = truth_n = 0
         while cases < args.cases:
             P = random_triangle(rng)
@@ -136,14 +157,18 @@ def main():
             scale = np.linalg.norm(c - P.mean(axis=0))
             for s, f in solvers.items():
                 got = f(P, img)
-                m, d, sp = count(truth, got, 1e-6 * scale)
-                m3, _, _ = count(truth, got, 1e-3 * scale)
-                for i, v in enumerate((m, d, sp, m3)):
+                m, d, sp, g = count(truth, got, 1e-6 * scale, P, img)
+                m3 = count(truth, got, 1e-3 * scale)[0]
+                for i, v in enumerate((m, d, sp, m3, g)):
                     tot[s][i] += v
         table[name] = {"cases": cases, "certified_positive": truth_n, "double_roots": doubles,
-                       **{s: dict(zip(("missed", "duplicate", "spurious", "missed@1e-3"), v)) for s, v in tot.items()}}
-        row = ", ".join(f"{s}: miss {v[0]} dup {v[1]} spur {v[2]} (miss@1e-3 {v[3]})" for s, v in tot.items())
-        print(f"{name:22s} cases {cases}, certified positive {truth_n} (double {doubles}); {row}", flush=True)
+                       "fast_exact_fallbacks": FALLBACKS[0],
+                       **{s: dict(zip(("missed", "duplicate", "spurious", "missed@1e-3", "spurious_reproducing_image"), v))
+                          for s, v in tot.items()}}
+        row = ", ".join(f"{s}: miss {v[0]} dup {v[1]} spur {v[2]} (miss@1e-3 {v[3]}, spur reproducing {v[4]})"
+                        for s, v in tot.items())
+        print(f"{name:22s} cases {cases}, certified positive {truth_n} (double {doubles}, fast->exact "
+              f"{FALLBACKS[0]}); {row}", flush=True)
     if args.json:
         with open(args.json, "w") as f:
             json.dump({"seed": args.seed, "opencv": cv2.__version__, "families": table}, f, indent=2)

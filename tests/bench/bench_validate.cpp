@@ -57,7 +57,7 @@ BENCHMARK(BM_CampaignEq19)->Args({200, 1})->Args({200, 2})->Unit(benchmark::kMil
 BENCHMARK(BM_CampaignEq19)->Name("BM_Target10kRuns")->Args({10000, 2})->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_CampaignEq19Cloud)->Args({200, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The P3P solve that servo::simulate does once per run (4,000-sample scan of the first depth).
+// The P3P solve that servo::simulate does once per run (the certified path: exact eliminant, Sturm).
 void BM_P3PPerRun(benchmark::State& state) {
   const Points3 pts = {Vec3(0.1, 0, 0), Vec3(-0.05, 0.08, 0), Vec3(-0.07, -0.06, 0)};
   const VecX xy = observe(look_at(Vec3(-0.28, -0.04, 0.5), (pts[0] + pts[1] + pts[2]) / 3.0), pts).xy;

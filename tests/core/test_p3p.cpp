@@ -154,6 +154,35 @@ TEST(P3P, FastAndCertifiedAgreeOnRandomPoses) {
   EXPECT_EQ(counts[0], 0);  // the true pose is always there
 }
 
+TEST(P3P, NearTheDangerCylinderTheFastPathMissesNoSolution) {
+  // Within 1e-5 … 1e-8 of the cylinder two roots nearly merge: where double and long double cannot tell them
+  // apart the fast path defers to the exact one, so it returns exactly the certified positive set.
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> u(0, 1);
+  int deferred = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Points3 pts = test::random_triangle(rng);
+    const double eps = std::pow(10.0, -5 - 3 * u(rng));
+    const Vec3 c = test::centre_at_distance(pts, eps * singularity_cylinder(pts).radius,
+                                            singularity_cylinder(pts).radius * (0.8 + 2 * u(rng)), 2 * M_PI * u(rng));
+    const Vec3 centroid = (pts[0] + pts[1] + pts[2]) / 3.0;
+    Features f;
+    if (!try_observe(look_at(c, centroid, 2 * M_PI * u(rng)), pts, f, 0.1 * singularity_cylinder(pts).radius)) continue;
+    const P3PResult ex = p3p_certified(pts, f.xy), q = p3p_fast(pts, f.xy);
+    deferred += q.certified;
+    ASSERT_EQ(q.positive_count(), ex.positive_count()) << trial;
+    const double scale = (c - centroid).norm();
+    for (const auto& s : ex.solutions) {
+      if (!s.positive) continue;
+      double best = 1e9;
+      for (const auto& t : q.solutions)
+        if (t.positive) best = std::min(best, (t.w_T_c.w_c - s.w_T_c.w_c).norm());
+      EXPECT_LT(best, 1e-6 * scale) << trial;
+    }
+  }
+  EXPECT_GT(deferred, 0);  // the filter is exercised
+}
+
 TEST(P3P, CertifiedPositiveSolutionsMatchAnIndependentBruteForce) {
   std::mt19937 rng(77);
   int compared = 0;

@@ -55,7 +55,7 @@ def test_positive_solutions_match_an_independent_grunert_solver():
             Rq = quat_to_R(row[3:])
             assert np.max(np.abs(ref.observe(Rq, row[:3], pts)[0] - xy)) < 1e-9
         fast = vsing.p3p(pts, image=xy.reshape(3, 2), certified=False)
-        assert not fast["certified"] and fast["real"] == r["real"] and fast["positive_count"] == r["positive_count"]
+        assert fast["real"] == r["real"] and fast["positive_count"] == r["positive_count"]
     assert compared > 150
 
 

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <array>
 #include <sstream>
 
 #include "vsing/core/exact_poly.h"
@@ -77,6 +78,27 @@ struct Eliminant {
     for (int i = 0; i < 2; ++i)
       for (int j = 0; j < 4; ++j) R[i + j] += Dn[i] * M[j];
   }
+  // The same sums with every term's absolute value: Rabs[i] bounds the magnitudes that cancel in R[i], so
+  // that R[i] computed in T is within about 16 ε Rabs[i] of the exact coefficient.
+  void bounds(T Rabs[5]) const {
+    using std::abs;
+    const T g00 = abs(g[0][0]), g02 = abs(g[0][2]), g22 = abs(g[2][2]);
+    const T P0a[3] = {(b2 + c2) * g00, 2 * c2 * g02, c2 * g22};
+    const T Q0a[3] = {a2 * g00, 2 * a2 * g02, (b2 + a2) * g22};
+    const T p1a = abs(p1), q1a = abs(q1), ka = abs(k);
+    T Na[3], Ma[4];
+    for (int i = 0; i < 3; ++i) Na[i] = Q0a[i] + P0a[i];
+    Ma[0] = p1a * Q0a[0];
+    Ma[1] = p1a * Q0a[1] + q1a * P0a[0];
+    Ma[2] = p1a * Q0a[2] + q1a * P0a[1];
+    Ma[3] = q1a * P0a[2];
+    const T Dna[2] = {p1a, q1a};
+    for (int i = 0; i < 5; ++i) Rabs[i] = 0;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) Rabs[i + j] += ka * Na[i] * Na[j];
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 4; ++j) Rabs[i + j] += Dna[i] * Ma[j];
+  }
 };
 
 void check_inputs(const Points3& w, const VecX& xy) {
@@ -129,52 +151,60 @@ void fill(Eliminant<T>& e, const Points3& w, const VecX& xy) {
   e.build();
 }
 
-double horner(const double* c, int n, double x) {
-  double r = c[n];
+template <class T>
+T horner(const T* c, int n, T x) {
+  T r = c[n];
   for (int i = n - 1; i >= 0; --i) r = r * x + c[i];
   return r;
 }
-double horner_abs(const double* c, int n, double x) {
-  double r = std::abs(c[n]);
-  const double ax = std::abs(x);
+template <class T>
+T horner_abs(const T* c, int n, T x) {
+  T r = std::abs(c[n]);
+  const T ax = std::abs(x);
   for (int i = n - 1; i >= 0; --i) r = r * ax + std::abs(c[i]);
   return r;
 }
 
 // Real roots of c[0] + ... + c[n] xⁿ (c[n] ≠ 0, n ≤ 4): the intervals between the derivative's roots and
 // ±the Cauchy bound, a safeguarded Newton in each sign change; a critical point where |p| is at rounding
-// level is a double root (mult 2) and no sign change is taken next to it.
-int real_roots_fp(const double* c, int n, double* out, int* mult) {
+// level is a double root (mult 2) and no sign change is taken next to it. `err`, when given, bounds the
+// magnitudes cancelling in each coefficient (their rounding is then part of "rounding level").
+template <class T>
+int real_roots_fp(const T* c, int n, T* out, int* mult, const T* err = nullptr) {
+  const T eps = std::numeric_limits<T>::epsilon();
   if (n == 1) {
     out[0] = -c[0] / c[1];
     mult[0] = 1;
     return 1;
   }
-  double d[4] = {0, 0, 0, 0};
-  for (int i = 1; i <= n; ++i) d[i - 1] = i * c[i];
-  double crit[4];
+  T d[4] = {0, 0, 0, 0};
+  for (int i = 1; i <= n; ++i) d[i - 1] = static_cast<T>(i) * c[i];
+  T crit[4];
   int cm[4];
-  const int nc = real_roots_fp(d, n - 1, crit, cm);
-  double bound = 0;
+  const int nc = real_roots_fp<T>(d, n - 1, crit, cm);
+  T bound = 0;
   for (int i = 0; i < n; ++i) bound = std::max(bound, std::abs(c[i] / c[n]));
   bound = 1 + bound;
-  double xs[6], fs[6];
+  T xs[6], fs[6];
   bool tangent[6];
   int m = 0;
   xs[m] = -bound;
   tangent[m] = false;
-  fs[m++] = horner(c, n, -bound);
+  fs[m++] = horner<T>(c, n, -bound);
   for (int i = 0; i < nc; ++i) {
     if (!(crit[i] > -bound && crit[i] < bound)) continue;
     xs[m] = crit[i];
-    const double f = horner(c, n, crit[i]);
-    tangent[m] = std::abs(f) <= 16 * kEps * horner_abs(c, n, crit[i]);
-    fs[m] = tangent[m] ? 0.0 : f;
+    const T f = horner<T>(c, n, crit[i]);
+    // At rounding level: the evaluation's error, plus the coefficients' own (err: bounds on what cancels).
+    T level = 16 * eps * horner_abs<T>(c, n, crit[i]);
+    if (err) level += 16 * eps * horner_abs<T>(err, n, crit[i]);
+    tangent[m] = std::abs(f) <= level;
+    fs[m] = tangent[m] ? T(0) : f;
     ++m;
   }
   xs[m] = bound;
   tangent[m] = false;
-  fs[m++] = horner(c, n, bound);
+  fs[m++] = horner<T>(c, n, bound);
   int r = 0;
   for (int i = 0; i < m; ++i) {
     if (tangent[i]) {
@@ -183,26 +213,41 @@ int real_roots_fp(const double* c, int n, double* out, int* mult) {
       mult[r++] = 2;
     }
     if (i + 1 == m) break;
-    const double fa = fs[i], fb = fs[i + 1];
+    const T fa = fs[i], fb = fs[i + 1];
     if (fa == 0 || fb == 0 || (fa > 0) == (fb > 0)) continue;
-    double a = xs[i], b = xs[i + 1], x = 0.5 * (a + b);
+    T a = xs[i], b = xs[i + 1], x = (a + b) / 2;
     const bool a_neg = fa < 0;
-    for (int it = 0; it < 80; ++it) {
-      const double f = horner(c, n, x);
+    for (int it = 0; it < 100; ++it) {
+      const T f = horner<T>(c, n, x);
       if (f == 0) break;
       if ((f < 0) == a_neg) a = x;
       else b = x;
-      const double df = horner(d, n - 1, x);
-      double xn = df != 0 ? x - f / df : 0.5 * (a + b);
-      if (!(xn > a && xn < b)) xn = 0.5 * (a + b);
-      const double step = std::abs(xn - x);
+      const T df = horner<T>(d, n - 1, x);
+      T xn = df != 0 ? x - f / df : (a + b) / 2;
+      if (!(xn > a && xn < b)) xn = (a + b) / 2;
+      const T step = std::abs(xn - x);
       x = xn;
-      if (step <= 2 * kEps * std::abs(x) || b - a <= 2 * kEps * std::abs(x)) break;
+      if (step <= 2 * eps * std::abs(x) || b - a <= 2 * eps * std::abs(x)) break;
     }
     out[r] = x;
     mult[r++] = 1;
   }
   return r;
+}
+
+// The rigid motion between two congruent triangles from their edge frames (Gram–Schmidt on the first two
+// edges): exact for three points, and cheaper than an SVD.
+Pose pose_from_triangles(const Points3& c, const Points3& w) {
+  auto frame = [](const Points3& p) {
+    const Vec3 e1 = (p[1] - p[0]).normalized();
+    const Vec3 e3 = e1.cross(p[2] - p[0]).normalized();
+    Mat3 F;
+    F << e1, e3.cross(e1), e3;
+    return F;
+  };
+  const Mat3 R = frame(w) * frame(c).transpose();
+  const Vec3 mc = (c[0] + c[1] + c[2]) / 3, mw = (w[0] + w[1] + w[2]) / 3;
+  return Pose(R, mw - R * mc);
 }
 
 // Depths from v and u, polished by Newton on the three distance equations (a step is kept only when it
@@ -220,25 +265,35 @@ P3PSolution make_solution(const E& e, const Points3& w, const VecX& xy, double v
                 l[1] * l[1] * e.g[1][1] - 2 * l[1] * l[2] * e.g[1][2] + l[2] * l[2] * e.g[2][2] - e.a2);
   };
   Vec3 f = F(lam);
-  for (int it = 0; it < 4; ++it) {
+  // Newton with backtracking: near a double root the Jacobian is nearly singular and a full step may
+  // overshoot; a step is kept only when it lowers the residual.
+  const double res_floor = 8 * kEps * std::max({e.a2, e.b2, e.c2});
+  for (int it = 0; it < 12 && f.cwiseAbs().maxCoeff() > res_floor; ++it) {
     Mat3 J;
     J << 2 * (lam[0] * e.g[0][0] - lam[1] * e.g[0][1]), 2 * (lam[1] * e.g[1][1] - lam[0] * e.g[0][1]), 0,
         2 * (lam[0] * e.g[0][0] - lam[2] * e.g[0][2]), 0, 2 * (lam[2] * e.g[2][2] - lam[0] * e.g[0][2]), 0,
         2 * (lam[1] * e.g[1][1] - lam[2] * e.g[1][2]), 2 * (lam[2] * e.g[2][2] - lam[1] * e.g[1][2]);
     const Vec3 step = J.partialPivLu().solve(f);
     if (!step.allFinite()) break;
-    const Vec3 next = lam - step;
-    const Vec3 fn = F(next);
-    if (!(fn.norm() < f.norm())) break;
-    lam = next;
-    f = fn;
+    bool better = false;
+    double t = 1;
+    for (int h = 0; h < 6 && !better; ++h, t /= 2) {
+      const Vec3 next = lam - t * step;
+      const Vec3 fn = F(next);
+      if (fn.norm() < f.norm()) {
+        lam = next;
+        f = fn;
+        better = true;
+      }
+    }
+    if (!better) break;
   }
   P3PSolution s;
   s.depths = lam;
   s.ratio = lam[2] / lam[0];  // polished (the certified path puts back its certified v)
   Points3 c_pts(3);
   for (int i = 0; i < 3; ++i) c_pts[static_cast<std::size_t>(i)] = lam[i] * Vec3(xy[2 * i], xy[2 * i + 1], 1.0);
-  s.w_T_c = absolute_orientation(c_pts, w);
+  s.w_T_c = pose_from_triangles(c_pts, w);
   const int pairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
   double dmax = 0, res = 0;
   for (const auto& p : pairs) {
@@ -253,6 +308,27 @@ P3PSolution make_solution(const E& e, const Points3& w, const VecX& xy, double v
 
 void sort_by_ratio(std::vector<P3PSolution>& s) {
   std::stable_sort(s.begin(), s.end(), [](const P3PSolution& a, const P3PSolution& b) { return a.ratio < b.ratio; });
+}
+
+// The roots of R and their u, in T; false when a root is tangent at T's rounding level (mult 2).
+template <class T>
+bool fast_roots(const Eliminant<T>& e, std::vector<std::array<double, 3>>& roots) {
+  int n = 4;
+  while (n > 0 && e.R[n] == 0) --n;
+  T v[4], rabs[5];
+  int mult[4];
+  e.bounds(rabs);
+  const int nr = n >= 1 ? real_roots_fp<T>(e.R, n, v, mult, rabs) : 0;
+  bool simple = true;
+  roots.clear();
+  for (int r = 0; r < nr; ++r) {
+    const T num = e.N[0] + v[r] * (e.N[1] + v[r] * e.N[2]);
+    const T den = e.Dn[0] + v[r] * e.Dn[1];
+    roots.push_back({static_cast<double>(v[r]), static_cast<double>(num / den), static_cast<double>(mult[r])});
+    if (!(std::abs(den) > T(1e-9) * (std::abs(e.Dn[0]) + std::abs(e.Dn[1] * v[r])))) roots.back()[1] = NAN;
+    simple = simple && mult[r] == 1;
+  }
+  return simple;
 }
 
 }  // namespace
@@ -271,18 +347,22 @@ P3PResult p3p_fast(const Points3& w_points, const VecX& xy) {
     out.degenerate = true;
     return out;
   }
-  int n = 4;
-  while (n > 0 && std::abs(e.R[n]) <= 1e-300) --n;
-  double roots[4];
-  int mult[4];
-  const int nr = n >= 1 ? real_roots_fp(e.R, n, roots, mult) : 0;
-  for (int r = 0; r < nr; ++r) {
-    const double v = roots[r];
-    const double num = e.N[0] + v * (e.N[1] + v * e.N[2]);
-    const double den = e.Dn[0] + v * e.Dn[1];
-    if (std::abs(den) > 1e-9 * (std::abs(e.Dn[0]) + std::abs(e.Dn[1] * v))) {
-      P3PSolution s = make_solution(e, w_points, xy, v, num / den);
-      s.multiplicity = mult[r];
+  std::vector<std::array<double, 3>> roots;
+  if (!fast_roots(e, roots)) {
+    // Two roots too close for double (a camera near the danger cylinder): R again in long double, which
+    // separates roots closer by a factor of about 2^(11/2) before calling them one double root.
+    Eliminant<long double> el;
+    fill(el, w_points, xy);
+    // Still a tangent: the floating verdict (one double root, or two close simple ones, or none) is not
+    // decidable in floating point; the exact path decides it (a filter: exact only where floats cannot tell).
+    if (!fast_roots(el, roots)) return p3p_certified(w_points, xy);
+  }
+  for (const auto& rt : roots) {
+    const double v = rt[0];
+    const int mult = static_cast<int>(rt[2]);
+    if (!std::isnan(rt[1])) {
+      P3PSolution s = make_solution(e, w_points, xy, v, rt[1]);
+      s.multiplicity = mult;
       out.solutions.push_back(s);
       continue;
     }
@@ -294,7 +374,7 @@ P3PResult p3p_fast(const Points3& w_points, const VecX& xy) {
     const bool two = sq > 1e-9 * std::abs(e.p1);
     for (int t = 0; t < (two ? 2 : 1); ++t) {
       P3PSolution s = make_solution(e, w_points, xy, v, (-e.p1 + (t ? -sq : sq)) / (2 * e.k));
-      s.multiplicity = mult[r];
+      s.multiplicity = mult;
       s.shared_ratio = two;
       out.solutions.push_back(s);
     }
@@ -344,7 +424,7 @@ P3PResult p3p_certified(const Points3& w_points, const VecX& xy) {
     for (int i = 0; i <= deg(f); ++i) fd[i] = Q(f[static_cast<std::size_t>(i)] / big).get_d();
     double guess[4];
     int gm[4];
-    const int ng = real_roots_fp(fd, deg(f), guess, gm);
+    const int ng = real_roots_fp<double>(fd, deg(f), guess, gm);
     const Sturm st_f = square_free_r ? Sturm(Poly{Q(1)}) : Sturm(f);
     const Sturm& st = square_free_r ? st_r : st_f;
     for (RootBox b : real_roots_near(f, st, std::vector<double>(guess, guess + ng))) {

@@ -35,9 +35,11 @@ struct P3PResult {
   int real_count() const { return static_cast<int>(solutions.size()); }
 };
 
-/// Fast floating path: R in double, its real roots by derivative brackets with safeguarded Newton (a
-/// critical point where |R| is at rounding level is reported as a double root), the depths polished by
-/// Newton on the distance equations. Throws vsing::GeometryError on bad input (see p3p_certified).
+/// Fast floating path: R in double, its real roots by derivative brackets with safeguarded Newton, the
+/// depths polished by Newton on the distance equations. A critical point where |R| is at rounding level
+/// (two roots merging: a camera near the danger cylinder) is retried with R in long double, and if still
+/// undecided answered by p3p_certified (then `certified` is true): a filter, exact only where floats cannot
+/// tell. Throws vsing::GeometryError on bad input (see p3p_certified).
 P3PResult p3p_fast(const Points3& w_points, const VecX& xy);
 
 /// Certified path: R with exact rational coefficients computed from the (double) inputs, its square-free
