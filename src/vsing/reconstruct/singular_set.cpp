@@ -28,6 +28,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "vsing/core/exact_poly.h"
 #include "vsing/core/interaction.h"
 #include "vsing/core/pose.h"
 
@@ -50,176 +51,10 @@ double SingularSet::largest_sigma_ratio() const {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-using Q = mpq_class;
+// Polynomials over Q, Sturm isolation, signs at roots: vsing/core/exact_poly.h.
+using namespace ::vsing::exact;
 using QVec = std::array<Q, 3>;
 using QMat = std::array<std::array<Q, 3>, 3>;
-
-// ---------------------------------------------------------------- univariate polynomials over Q
-using Poly = std::vector<Q>;  // ascending powers; the zero polynomial is empty
-
-void trim(Poly& p) {
-  while (!p.empty() && sgn(p.back()) == 0) p.pop_back();
-}
-int deg(const Poly& p) { return static_cast<int>(p.size()) - 1; }
-Poly padd(const Poly& a, const Poly& b) {
-  Poly r(std::max(a.size(), b.size()));
-  for (std::size_t i = 0; i < a.size(); ++i) r[i] += a[i];
-  for (std::size_t i = 0; i < b.size(); ++i) r[i] += b[i];
-  trim(r);
-  return r;
-}
-Poly pneg(Poly a) {
-  for (Q& c : a) c = -c;
-  return a;
-}
-Poly psub(const Poly& a, const Poly& b) { return padd(a, pneg(b)); }
-Poly pmul(const Poly& a, const Poly& b) {
-  if (a.empty() || b.empty()) return {};
-  Poly r(a.size() + b.size() - 1);
-  for (std::size_t i = 0; i < a.size(); ++i)
-    for (std::size_t j = 0; j < b.size(); ++j) r[i + j] += a[i] * b[j];
-  trim(r);
-  return r;
-}
-Poly pscale(Poly a, const Q& k) {
-  for (Q& c : a) c *= k;
-  trim(a);
-  return a;
-}
-Poly lin(const Q& c0, const Q& c1) {  // c0 + c1 s
-  Poly p{c0, c1};
-  trim(p);
-  return p;
-}
-Poly prem(Poly a, const Poly& b) {  // remainder of a / b, b ≠ 0
-  while (deg(a) >= deg(b) && !a.empty()) {
-    const Q k = a.back() / b.back();
-    const int sh = deg(a) - deg(b);
-    for (int i = 0; i <= deg(b); ++i) a[static_cast<std::size_t>(i + sh)] -= k * b[static_cast<std::size_t>(i)];
-    trim(a);
-  }
-  return a;
-}
-Poly pdiv(Poly a, const Poly& b) {  // exact quotient
-  if (deg(a) < deg(b)) return {};
-  Poly q(static_cast<std::size_t>(deg(a) - deg(b) + 1));
-  while (!a.empty() && deg(a) >= deg(b)) {
-    const Q k = a.back() / b.back();
-    const int sh = deg(a) - deg(b);
-    q[static_cast<std::size_t>(sh)] = k;
-    for (int i = 0; i <= deg(b); ++i) a[static_cast<std::size_t>(i + sh)] -= k * b[static_cast<std::size_t>(i)];
-    a.pop_back();
-    trim(a);
-  }
-  trim(q);
-  return q;
-}
-Poly monic(Poly a) {
-  if (a.empty()) return a;
-  const Q k = a.back();
-  for (Q& c : a) c /= k;
-  return a;
-}
-Poly pgcd(Poly a, Poly b) {
-  while (!b.empty()) {
-    Poly r = prem(a, b);
-    a = std::move(b);
-    b = monic(std::move(r));
-  }
-  return monic(a);
-}
-Poly deriv(const Poly& p) {
-  Poly d;
-  for (std::size_t i = 1; i < p.size(); ++i) d.push_back(p[i] * static_cast<long>(i));
-  trim(d);
-  return d;
-}
-Q peval(const Poly& p, const Q& x) {
-  Q r = 0;
-  for (std::size_t i = p.size(); i-- > 0;) r = r * x + p[i];
-  return r;
-}
-int psign(const Poly& p, const Q& x) { return sgn(peval(p, x)); }
-
-// Sturm sequence of a square-free p; roots counted in (a, b] by V(a) − V(b).
-struct Sturm {
-  std::vector<Poly> seq;
-  explicit Sturm(const Poly& p) {
-    seq.push_back(p);
-    seq.push_back(deriv(p));
-    while (!seq.back().empty()) {
-      Poly r = pneg(prem(seq[seq.size() - 2], seq.back()));
-      if (r.empty()) break;
-      seq.push_back(std::move(r));
-    }
-    if (seq.back().empty()) seq.pop_back();
-  }
-  int changes(const Q& x) const {
-    int v = 0, last = 0;
-    for (const Poly& p : seq) {
-      const int s = psign(p, x);
-      if (s == 0) continue;
-      if (last != 0 && s != last) ++v;
-      last = s;
-    }
-    return v;
-  }
-};
-
-struct RootBox {  // an open interval (lo, hi) holding exactly one root of the square-free eliminant
-  Q lo, hi;
-};
-
-// Split points that are not roots: try a few fractions of the interval.
-Q split_point(const Poly& p, const Q& lo, const Q& hi) {
-  static const int num[] = {1, 3, 5, 7, 9, 11, 13, 15};
-  for (int k : num) {
-    const Q m = lo + (hi - lo) * Q(k, 16) + (hi - lo) * Q(1, 1000003);
-    if (psign(p, m) != 0) return m;
-  }
-  return (lo + hi) / 2;  // p has at most deg(p) roots: unreachable for the degrees here
-}
-
-void isolate(const Poly& p, const Sturm& st, const Q& lo, const Q& hi, int vlo, int vhi, std::vector<RootBox>& out) {
-  const int n = vlo - vhi;
-  if (n <= 0) return;
-  if (n == 1) {
-    out.push_back({lo, hi});
-    return;
-  }
-  const Q m = split_point(p, lo, hi);
-  const int vm = st.changes(m);
-  isolate(p, st, lo, m, vlo, vm, out);
-  isolate(p, st, m, hi, vm, vhi, out);
-}
-
-Q cauchy_bound(const Poly& p) {
-  Q m = 0;
-  for (int i = 0; i < deg(p); ++i) m = std::max(m, Q(abs(p[static_cast<std::size_t>(i)] / p.back())));
-  return m + 1;
-}
-
-// Exact sign of q at the root of the square-free p isolated by b (b refined in place as needed).
-int sign_at_root(const Poly& q, const Poly& p, RootBox& b) {
-  if (q.empty()) return 0;
-  if (b.lo == b.hi) return psign(q, b.lo);  // an exact rational root
-  const Poly g = pgcd(p, q);
-  // g | p, so g has at most the one root of p in (lo, hi): a sign change of g there means q(root) = 0.
-  if (deg(g) >= 1 && psign(g, b.lo) * psign(g, b.hi) < 0) return 0;
-  // q(root) ≠ 0: bisect until q has no root in [lo, hi] (its Sturm count), then its sign at lo is the answer.
-  const Poly qs = pdiv(q, pgcd(q, deriv(q)));  // square-free part: same roots, Sturm applies
-  const Sturm sq(qs);
-  for (int it = 0; it < 400; ++it) {
-    if (psign(qs, b.lo) != 0 && psign(qs, b.hi) != 0 && sq.changes(b.lo) == sq.changes(b.hi)) return psign(q, b.lo);
-    const Q m = split_point(p, b.lo, b.hi);
-    if (psign(p, b.lo) * psign(p, m) < 0) {
-      b.hi = m;
-    } else {
-      b.lo = m;
-    }
-  }
-  throw std::logic_error("singular_set: sign at an algebraic root not decided in 400 bisections");
-}
 
 // ---------------------------------------------------------------- exact vectors and quadrics
 QVec qv(const Vec3& p) { return {Q(p.x()), Q(p.y()), Q(p.z())}; }
