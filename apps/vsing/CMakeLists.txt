@@ -15,4 +15,4 @@ set_property(SOURCE figures.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   VSING_INSTALL_ANALYSIS_REL="${VSING_INSTALL_ANALYSIS_REL}"
   VSING_ANALYSIS_DIR="${PROJECT_SOURCE_DIR}/analysis"
   VSING_PYTHON="${VSING_PYTHON}")
-install(TARGETS vsing)
+install(TARGETS vsing COMPONENT vsing)  # the Debian package vsing (cmake/VsingPackage.cmake)

@@ -11,9 +11,11 @@ add_test(NAME Package.FindPackageConsumer
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package-test -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 set_tests_properties(Package.FindPackageConsumer PROPERTIES TIMEOUT 300 RESOURCE_LOCK vsing_install)
 
-# The Debian package (cmake/VsingPackage.cmake): cpack -G DEB from this build, its control fields and files,
-# the unpacked copy's vsing run, import vsing and find_package(vsing), and lintian (check_deb.py says why
-# each step's environment is what it is).
+# The Debian packages vsing, python3-vsing and libvsing-dev (cmake/VsingPackage.cmake): cpack -G DEB from this
+# build (after `all`, which writes the manual pages), their control fields and files, the manual pages against
+# the commands' --help, the unpacked copies' vsing run and import vsing, find_package(vsing) from libvsing-dev
+# alone with its Depends checked against what the consumer found, and lintian with no error and no warning
+# (check_deb.py says why each step's environment is what it is).
 if(VSING_BUILD_PYTHON AND CMAKE_BUILD_TYPE STREQUAL "Release")
   add_test(NAME Package.DebianPackage
     COMMAND ${VSING_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_deb.py ${PROJECT_BINARY_DIR} ${PROJECT_VERSION}
