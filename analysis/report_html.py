@@ -10,28 +10,20 @@ shows what it finds there (searched up to three levels deep):
   servo     steps.csv + scene.json                        camera paths in 3-D; the paper's time plots
   validate  runs.csv + campaign.json (+ pose_check.csv)   outcomes by start, distributions, pose check
   temporal  temporal.csv + temporal_summary.json          single image vs batch / filter / window, log scale
-plotly.js is inlined (Debian's python3-plotly), so the page loads nothing from the network; it and the
-plotted data are deflated and base64-encoded (the page inflates them with the browser's DecompressionStream),
-numbers carry the digits their plot can show and each distinct array is stored once. When every
-Plotly.newPlot promise has resolved the page sets window.vsingReady = true and fills #vsing-status (with
-the milliseconds it took, data-ms); a JavaScript error is recorded in #vsing-errors. Maps with more than
---max-points samples (default 200000 in all) are decimated by a stride, and the page says so; a line with
-more than 4 samples per pixel column (LINE_BUCKETS) keeps per column its first, last, smallest and largest
-samples and both ends of every zero crossing (line_keep). A directory with none of these is an error, or
+plotly.js is inlined (Debian's python3-plotly), so the page loads nothing from the network. When every
+Plotly.newPlot promise has resolved the page sets window.vsingReady = true and fills #vsing-status; a
+JavaScript error is recorded in #vsing-errors. Maps with more than --max-points samples (default 200000
+in all) are decimated by a stride, and the page says so. A directory with none of these is an error, or
 with --allow-empty (vsing run --only ...) a page that says so.
 """
-import base64
-import concurrent.futures
 import csv
 import html
-import importlib.util
 import json
 import math
 import os
 import re
 import sys
 import time
-import zlib
 
 import numpy as np
 
@@ -101,12 +93,9 @@ def read_csv_columns(path):
     for i, h in enumerate(header):
         vals = [r[i] if i < len(r) else "" for r in body]
         try:
-            cols[h] = np.array(vals, dtype=float)  # numpy parses the column in C (10x the loop below)
+            cols[h] = np.array([float(v) if v not in ("", "nan", "inf", "-inf") else float(v or "nan") for v in vals])
         except ValueError:
-            try:  # empty cells are NaN
-                cols[h] = np.array([float(v) if v not in ("", "nan", "inf", "-inf") else float(v or "nan") for v in vals])
-            except ValueError:
-                cols[h] = np.array(vals, dtype=object)
+            cols[h] = np.array(vals, dtype=object)
     return cols, len(body)
 
 
@@ -203,17 +192,16 @@ def cylinder_mesh(cyl, s0, s1, n=64):
 
 # --- compact JSON --------------------------------------------------------------------------------------------
 
+_TOKEN = re.compile(r'"@@A(\d+)@@"')
+
+
 class Arrays:
-    """Numeric arrays of the page, each distinct one stored once (the servo plots' 17 traces share one time
-    axis) and written as a short decimal list with the significant digits its plot can show: 5 for
-    coordinates and times, 4 for values on a plot's y axis, 3 for colours (a colour scale has 256 levels).
-    A call returns the reference {"$a": k}; the page resolves it to the k-th array before plotting."""
+    """Numeric arrays written as short decimal lists (7 significant digits: float32 data loses nothing)."""
 
     def __init__(self):
         self.items = []
-        self.index = {}
 
-    def __call__(self, arr, digits=5):
+    def __call__(self, arr, digits=7):
         a = np.asarray(arr)
         if a.dtype.kind in "iub":
             text = "[" + ",".join(map(str, a.astype(np.int64).ravel().tolist())) + "]"
@@ -221,63 +209,17 @@ class Arrays:
             a = a.astype(float)
             if a.ndim == 2:
                 return [self(row, digits) for row in a]
-            fmt = "%." + str(digits) + "g"
-            s = [fmt % v for v in a.ravel().tolist()]  # printf's %g, 10x np.char.mod
-            for k in np.flatnonzero(~np.isfinite(a.ravel())):
-                s[k] = "null"
-            text = "[" + ",".join(s) + "]"
+            s = np.char.mod("%." + str(digits) + "g", a).astype(object)
+            s[~np.isfinite(a)] = "null"
+            text = "[" + ",".join(s.tolist()) + "]"
         else:
             return [str(x) for x in a.tolist()]
-        k = self.index.setdefault(text, len(self.items))
-        if k == len(self.items):
-            self.items.append(text)
-        return {"$a": k}
+        self.items.append(text)
+        return "@@A%d@@" % (len(self.items) - 1)
 
-    def payload(self, specs):
-        """The page's data as one JSON text: {"arrays": [...], "specs": [{"div", "data", "layout"}, ...]}."""
-        return '{"arrays":[%s],"specs":%s}' % (",".join(self.items), json.dumps(specs, separators=(",", ":"), allow_nan=False,
-                                                                                  default=_default, ensure_ascii=False))
-
-
-def resolve(obj, arrays):
-    """The plotted objects of a page payload with every {"$a": k} replaced by its array (what the page's
-    script does; the tests read the plotted data through this)."""
-    if isinstance(obj, dict):
-        if len(obj) == 1 and "$a" in obj:
-            return arrays[obj["$a"]]
-        return {k: resolve(v, arrays) for k, v in obj.items()}
-    if isinstance(obj, list):
-        return [resolve(v, arrays) for v in obj]
-    return obj
-
-
-def packed(data):
-    """deflate (zlib format, what the browser's DecompressionStream("deflate") reads) and base64."""
-    return base64.b64encode(zlib.compress(data, 6)).decode("ascii")
-
-
-def read_page_payload(text):
-    """The plotted data of a report.html (the specs with their arrays resolved) and plotly.js's source."""
-    blocks = dict(re.findall(r'<script type="application/octet-stream" id="(vsing-[a-z]+)" data-encoding="deflate\+base64">([^<]*)</script>', text))
-    data = json.loads(zlib.decompress(base64.b64decode(blocks["vsing-data"])).decode("utf-8"))
-    return resolve(data["specs"], data["arrays"]), zlib.decompress(base64.b64decode(blocks["vsing-plotly"])).decode("utf-8")
-
-
-def plotly_js_source():
-    """A function returning plotly.js's bytes as plotly.offline.get_plotlyjs() would, without importing
-    plotly.offline (which imports IPython: a second of the run); ImportError when plotly is not installed."""
-    spec = importlib.util.find_spec("plotly")
-    if spec is None:
-        raise ImportError("plotly")
-    for path in ("/usr/share/python3-plotly/plotly.js",  # Debian's python3-plotly (its get_plotlyjs reads this)
-                 os.path.join(os.path.dirname(spec.origin), "package_data", "plotly.min.js")):  # pip's plotly
-        if os.path.isfile(path):
-            return lambda: open(path, encoding="utf-8").read().encode("utf-8")  # text mode, as get_plotlyjs reads it
-
-    def fallback():
-        import plotly.offline
-        return plotly.offline.get_plotlyjs().encode("utf-8")
-    return fallback
+    def dumps(self, obj):
+        text = json.dumps(obj, separators=(",", ":"), allow_nan=False, default=_default)
+        return _TOKEN.sub(lambda m: self.items[int(m.group(1))], text)
 
 
 def _default(o):
@@ -292,42 +234,6 @@ def _default(o):
 
 def finite_float(x):
     return float(x) if x is not None and np.isfinite(x) else None
-
-
-# --- line decimation -----------------------------------------------------------------------------------------
-
-LINE_BUCKETS = 1000  # a time plot's drawing area is about 1000 px wide on the page (max-width 1200 px)
-
-
-def line_keep(series, buckets=LINE_BUCKETS):
-    """Indices of the samples a line plot draws of series (arrays of one length, sharing an x axis in
-    order): all of them when there are at most 4 per pixel column; otherwise, per column (a run of
-    consecutive samples), its first and last sample and the smallest and largest of every series, and both
-    ends of every sign change (a zero crossing) and of every NaN gap. The drawn line then reaches every
-    extreme the full one reaches at that pixel and crosses zero exactly where it does (the same two samples
-    interpolate each crossing)."""
-    ys = [np.asarray(y, float) for y in series]
-    n = len(ys[0]) if ys else 0
-    if n <= 4 * buckets:
-        return np.arange(n)
-    edges = np.linspace(0, n, buckets + 1).astype(np.int64)
-    bid = np.repeat(np.arange(buckets), np.diff(edges))
-    keep = np.zeros(n, bool)
-    keep[edges[:-1]] = True
-    keep[edges[1:] - 1] = True
-    for y in ys:
-        fin = np.isfinite(y)
-        for v, red in ((np.where(fin, y, np.inf), np.minimum), (np.where(fin, y, -np.inf), np.maximum)):
-            best = red.reduceat(v, edges[:-1])
-            idx = np.flatnonzero((v == best[bid]) & fin)
-            if len(idx):  # the first sample of each column reaching its extreme (not every tie of a flat run)
-                b = bid[idx]
-                keep[idx[np.r_[True, b[1:] != b[:-1]]]] = True
-        s = np.sign(np.where(fin, y, 0.0))
-        k = np.flatnonzero((s[:-1] * s[1:] < 0) | (fin[:-1] != fin[1:]))
-        keep[k] = True
-        keep[k + 1] = True
-    return np.flatnonzero(keep)
 
 
 # --- the page ----------------------------------------------------------------------------------------------
@@ -352,8 +258,7 @@ class Page:
         layout.setdefault("template", None)
         self.sections[-1][2].append(("plot", "vsing-plot-%d" % self.figures, data, layout, caption))
 
-    def render(self, title, header_html, plotly_packed):
-        """The page; plotly_packed is packed(plotly.js) (the largest part: computed once, beside the reading)."""
+    def render(self, title, header_html, plotly_js):
         toc = "".join('<li><a href="#%s">%s</a></li>' % (a, html.escape(t)) for a, t, _ in self.sections)
         body, specs = [], []
         for anchor, t, blocks in self.sections:
@@ -364,10 +269,10 @@ class Page:
                 else:
                     _, div, data, layout, caption = b
                     body.append('<figure><div id="%s" class="vsing-plot"></div><figcaption>%s</figcaption></figure>' % (div, html.escape(caption)))
-                    specs.append({"div": div, "data": data, "layout": layout})
+                    specs.append('{"div":"%s","data":%s,"layout":%s}' % (div, self.A.dumps(data), self.A.dumps(layout)))
             body.append("</section>")
         return PAGE.format(title=html.escape(title), header=header_html, toc=toc, body="\n".join(body),
-                           plotly=plotly_packed, data=packed(self.A.payload(specs).encode("utf-8")), count=self.figures)
+                           plotly=plotly_js.replace("</script", "<\\/script"), specs=",\n".join(specs), count=self.figures)
 
 
 PAGE = """<!DOCTYPE html>
@@ -389,11 +294,7 @@ window.onerror = function (msg, src, line, col) {{
 }};
 window.addEventListener("unhandledrejection", function (ev) {{ window.onerror(String(ev.reason), "promise", 0, 0); }});
 </script>
-<!-- plotly.js (Debian's python3-plotly) and the plotted data, deflated and base64-encoded: the browser
-     inflates them with DecompressionStream (Chrome 80, Firefox 113, Safari 16.4 or later); nothing is
-     loaded from the network. The full data are the run's files this page names. -->
-<script type="application/octet-stream" id="vsing-plotly" data-encoding="deflate+base64">{plotly}</script>
-<script type="application/octet-stream" id="vsing-data" data-encoding="deflate+base64">{data}</script>
+<script>{plotly}</script>
 </head><body>
 <h1>{title}</h1>
 {header}
@@ -402,46 +303,20 @@ window.addEventListener("unhandledrejection", function (ev) {{ window.onerror(St
 {body}
 <script>
 (function () {{
-  if (typeof DecompressionStream === "undefined" || typeof Response === "undefined") {{
-    window.onerror("this browser cannot inflate the page's data (DecompressionStream: Chrome 80, Firefox 113, Safari 16.4 or later)", "report", 0, 0);
-    return;
-  }}
-  function inflate(id) {{
-    var bin = atob(document.getElementById(id).textContent), bytes = new Uint8Array(bin.length);
-    for (var i = 0; i < bin.length; ++i) bytes[i] = bin.charCodeAt(i);
-    return new Response(new Blob([bytes]).stream().pipeThrough(new DecompressionStream("deflate"))).text();
-  }}
-  function resolve(o, arrays) {{
-    if (Array.isArray(o)) return o.map(function (v) {{ return resolve(v, arrays); }});
-    if (o === null || typeof o !== "object") return o;
-    var keys = Object.keys(o);
-    if (keys.length === 1 && keys[0] === "$a") return arrays[o.$a];
-    var r = {{}};
-    keys.forEach(function (k) {{ r[k] = resolve(o[k], arrays); }});
-    return r;
-  }}
-  Promise.all([inflate("vsing-plotly"), inflate("vsing-data")]).then(function (texts) {{
-    var s = document.createElement("script");
-    s.text = texts[0];
-    document.head.appendChild(s);  // runs plotly.js now, in the page's global scope
-    var payload = JSON.parse(texts[1]);
-    var specs = resolve(payload.specs, payload.arrays);
-    var config = {{responsive: true, displaylogo: false, typesetMath: false}};
-    var jobs = specs.map(function (s) {{ return Plotly.newPlot(s.div, s.data, s.layout, config); }});
-    return Promise.all(jobs).then(function () {{
-      // Anything the page fetched beyond itself (there should be nothing) is named here.
-      var ext = performance.getEntriesByType("resource").map(function (r) {{ return r.name; }})
-        .filter(function (n) {{ return !/^(data|blob|about):/.test(n); }});
-      var st = document.getElementById("vsing-status");
-      st.textContent = "rendered " + jobs.length + " of {count} plots in " + (performance.now() / 1000).toFixed(1) +
-        " s; external requests: " + ext.length + (ext.length ? " (" + ext.join(", ") + ")" : "");
-      st.setAttribute("data-rendered", String(jobs.length));
-      st.setAttribute("data-external", String(ext.length));
-      st.setAttribute("data-ms", String(Math.round(performance.now())));
-      window.vsingReady = true;
-      document.documentElement.setAttribute("data-vsing-ready", "1");
-    }});
-  }}).catch(function (err) {{ window.onerror("drawing the plots failed: " + err, "report", 0, 0); }});
+  var specs = [{specs}];
+  var config = {{responsive: true, displaylogo: false, typesetMath: false}};
+  var jobs = specs.map(function (s) {{ return Plotly.newPlot(s.div, s.data, s.layout, config); }});
+  Promise.all(jobs).then(function () {{
+    // Anything the page fetched beyond itself (there should be nothing) is named here.
+    var ext = performance.getEntriesByType("resource").map(function (r) {{ return r.name; }})
+      .filter(function (n) {{ return !/^(data|blob|about):/.test(n); }});
+    var st = document.getElementById("vsing-status");
+    st.textContent = "rendered " + jobs.length + " of {count} plots; external requests: " + ext.length + (ext.length ? " (" + ext.join(", ") + ")" : "");
+    st.setAttribute("data-rendered", String(jobs.length));
+    st.setAttribute("data-external", String(ext.length));
+    window.vsingReady = true;
+    document.documentElement.setAttribute("data-vsing-ready", "1");
+  }}, function (err) {{ window.onerror("Plotly.newPlot failed: " + err, "report", 0, 0); }});
 }})();
 </script>
 </body></html>
@@ -498,7 +373,7 @@ def scene_section(page, found, scene_info, stride_note):
         sample_traces.append(len(data))
         data.append({"type": "scatter3d", "mode": "markers", "name": "map '%s' (%d samples)" % (name, len(x)),
                      "x": page.A(x), "y": page.A(y), "z": page.A(z),
-                     "marker": {"size": 2, "opacity": 0.55, "color": page.A(zs["sigma_min"], 3), "colorscale": "Viridis",
+                     "marker": {"size": 2, "opacity": 0.55, "color": page.A(zs["sigma_min"], 4), "colorscale": "Viridis",
                                 "showscale": len(sample_traces) == 1},
                      "hovertemplate": "x %{x:.3f}, y %{y:.3f}, z %{z:.3f}<br>log10 value %{marker.color:.3f}<extra>" + name + "</extra>"})
     # Metric limits over every map: 1 % / 99.5 % percentiles so the few exact zeros on the cylinder do not
@@ -517,7 +392,7 @@ def scene_section(page, found, scene_info, stride_note):
         if tr == "log":
             cb.update(log_ticks(lo, hi) or {})
         buttons.append({"label": label, "method": "restyle",
-                        "args": [{"marker.color": [page.A(c, 3) for c in zs_by_metric[key]], "marker.cmin": lo, "marker.cmax": hi,
+                        "args": [{"marker.color": [page.A(c, 4) for c in zs_by_metric[key]], "marker.cmin": lo, "marker.cmax": hi,
                                   "marker.colorbar": cb}, sample_traces]})
     if "sigma_min" in limits:
         lo, hi = limits["sigma_min"]
@@ -600,11 +475,11 @@ def heatmap_section(page, planar, cyl):
             continue
         first = "sigma_min" if "sigma_min" in grids else next(iter(grids))
         zz, lo, hi, lab = grids[first]
-        data = [{"type": "heatmap", "x": page.A(u), "y": page.A(v), "z": page.A(zz, 3), "zmin": lo, "zmax": hi, "colorscale": "Viridis",
+        data = [{"type": "heatmap", "x": page.A(u), "y": page.A(v), "z": page.A(zz, 4), "zmin": lo, "zmax": hi, "colorscale": "Viridis",
                  "colorbar": {"title": {"text": lab}}, "hovertemplate": "u %{x:.3f}, v %{y:.3f}: %{z:.3f}<extra></extra>"}]
         for key, (z2, l2, h2, lab2) in grids.items():
             buttons.append({"label": lab2, "method": "restyle",
-                            "args": [{"z": [page.A(z2, 3)], "zmin": l2, "zmax": h2, "colorbar.title.text": lab2}, [0]]})
+                            "args": [{"z": [page.A(z2, 4)], "zmin": l2, "zmax": h2, "colorbar.title.text": lab2}, [0]]})
         if cyl is not None and all(k in g for k in ("origin", "u_axis", "v_axis")):
             c, a, r = cyl
             o, eu, ev = (np.asarray(g[k], float) for k in ("origin", "u_axis", "v_axis"))
@@ -621,10 +496,9 @@ def heatmap_section(page, planar, cyl):
                   "singularity cylinder." % name, height=600)
 
 
-def conic_trace(o, eu, ev, cyl, ur, vr, n=200):
+def conic_trace(o, eu, ev, cyl, ur, vr, n=500):
     """Points where the plane o + u eu + v ev cuts the cylinder: zero crossings of rho^2 - r^2 along the rows
-    and columns of an n x n grid, linearly interpolated (about 4 n points, 2 to 3 px apart on the page's
-    ~500 px heat map: every marker is an SVG element the browser draws, 2000 of them cost a second)."""
+    and columns of an n x n grid, linearly interpolated (a few thousand points, not a dense grid)."""
     c, a, r = cyl
     uu, vv = np.linspace(ur[0], ur[1], n), np.linspace(vr[0], vr[1], n)
     U, V = np.meshgrid(uu, vv)
@@ -663,9 +537,8 @@ def servo_section(page, found, cyl, points):
     data = []
     for q, (rel, name, s, sc) in enumerate(runs):
         col = COLOURS[q % len(COLOURS)]
-        kp = line_keep([s["cx"], s["cy"], s["cz"]] + ([s["cyl_distance"]] if "cyl_distance" in s else []))
-        data.append({"type": "scatter3d", "mode": "lines", "name": name, "x": page.A(s["cx"][kp]), "y": page.A(s["cy"][kp]),
-                     "z": page.A(s["cz"][kp]), "line": {"color": col, "width": 5}, "customdata": page.A(s["t"][kp], 5),
+        data.append({"type": "scatter3d", "mode": "lines", "name": name, "x": page.A(s["cx"]), "y": page.A(s["cy"]), "z": page.A(s["cz"]),
+                     "line": {"color": col, "width": 5}, "customdata": page.A(s["t"], 5),
                      "hovertemplate": "t %{customdata:.2f} s<br>x %{x:.3f}, y %{y:.3f}, z %{z:.3f}<extra>" + name + "</extra>"})
         cr = crossings_from(s["t"], s["cyl_distance"]) if "cyl_distance" in s else []
         if cr:
@@ -724,8 +597,7 @@ def servo_section(page, found, cyl, points):
                 if key not in s:
                     continue
                 yv = np.abs(s[key]) if scale == "log" else s[key]
-                kp = line_keep([yv])  # every extreme and zero crossing of the full series (all samples up to 4 per px)
-                data.append({"type": "scatter", "mode": "lines", "x": page.A(t[kp], 5), "y": page.A(yv[kp], 4), "name": lab,
+                data.append({"type": "scatter", "mode": "lines", "x": page.A(t, 5), "y": page.A(yv, 5), "name": lab,
                              "xaxis": "x" + ax, "yaxis": "y" + ax, "line": {"width": 1.3, "color": COLOURS[q % len(COLOURS)]},
                              "legendgroup": str(r)})
         shapes = []
@@ -909,16 +781,14 @@ def temporal_section(page, found):
             if g + "_trace" not in cols:
                 continue
             y = np.where(np.isfinite(cols[g + "_trace"]), cols[g + "_trace"], cap)
-            kp = line_keep([y])
-            data.append({"type": "scatter", "mode": "lines", "x": page.A(t[kp], 5), "y": page.A(y[kp], 4), "name": lab,
+            data.append({"type": "scatter", "mode": "lines", "x": page.A(t, 5), "y": page.A(y, 5), "name": lab,
                          "line": {"color": ["#d62728", "#ff7f0e", "#2ca02c", "#1f77b4"][q]}})
         if "mc_trace" in cols:
             mc = np.where(cols["mc_trace"] > 0, cols["mc_trace"], np.nan)
-            data.append({"type": "scatter", "mode": "markers", "x": page.A(t, 5), "y": page.A(mc, 4), "name": "Monte Carlo smoother",
+            data.append({"type": "scatter", "mode": "markers", "x": page.A(t, 5), "y": page.A(mc, 5), "name": "Monte Carlo smoother",
                          "marker": {"size": 3, "color": "black"}})
         if "cyl_distance" in cols:
-            kp = line_keep([cols["cyl_distance"]])
-            data.append({"type": "scatter", "mode": "lines", "x": page.A(t[kp], 5), "y": page.A(cols["cyl_distance"][kp], 4), "name": "signed distance to the cylinder",
+            data.append({"type": "scatter", "mode": "lines", "x": page.A(t, 5), "y": page.A(cols["cyl_distance"], 5), "name": "signed distance to the cylinder",
                          "yaxis": "y2", "line": {"color": "gray", "width": 1}})
         shapes = [{"type": "line", "xref": "x", "yref": "paper", "x0": c["t"], "x1": c["t"], "y0": 0, "y1": 1,
                    "line": {"color": "purple", "dash": "dash", "width": 1}} for c in summ.get("crossings", [])]
@@ -984,16 +854,12 @@ def make_page(argv):
     out = out or os.path.join(root, "report.html")
     vsing_files.check_output(out)  # before any work: a link at report.html is refused, not replaced
     try:
-        js_source = plotly_js_source()
+        import plotly.offline
     except ImportError:
         remove_output(out)  # a page of an earlier run would describe other results (a link there: refused)
         sys.stderr.write("report_html.py: python3-plotly is not installed: report.html skipped\n")
         return 0
     t0 = time.perf_counter()
-    # plotly.js deflated beside the reading of the data (zlib releases the GIL): 0.2 s off the run's end.
-    pool = concurrent.futures.ThreadPoolExecutor(1)
-    plotly_packed = pool.submit(lambda: packed(js_source()))
-    pool.shutdown(wait=False)
     found = discover(root)
     summary = read_json(os.path.join(root, "summary.json")) if os.path.exists(os.path.join(root, "summary.json")) else {}
 
@@ -1051,7 +917,7 @@ def make_page(argv):
     header = "<p>vsing output directory <code>%s</code>%s. Numbers: <code>summary.json</code>, curated tables: " \
              "<a href=\"report.md\">report.md</a>.</p>" % (html.escape(os.path.basename(os.path.abspath(root))),
                                                           (", scenario <b>%s</b>" % html.escape(str(name))) if summary else "")
-    text = page.render("vsing report: %s" % name, header, plotly_packed.result())
+    text = page.render("vsing report: %s" % name, header, plotly.offline.get_plotlyjs())
     write_atomic(out, text)  # through a vsing temporary; a link or FIFO at report.html is refused
     print("report_html: %s (%d plots, %.1f MB, %.1f s)" % (out, page.figures, len(text.encode()) / 1e6, time.perf_counter() - t0), file=sys.stderr)
     return 0

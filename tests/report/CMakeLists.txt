@@ -10,15 +10,11 @@ set_tests_properties(Report.DefaultRun PROPERTIES FIXTURES_SETUP vsing_report_ru
 # trajectories (crossing, around) -- data/scenarios/default.yaml.
 add_test(NAME Report.HtmlRendersInChromium
   COMMAND ${VSING_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_report_html.py ${VSING_REPORT_RUN} 15)
-# What the page plots (inflated, references resolved) against the run's files: every extreme and crossing of
-# the distance kept, the page at most 5 MB; and line_keep's decimation on series long enough to use it.
-add_test(NAME Report.PlottedDataMatchRun
-  COMMAND ${VSING_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_report_data.py ${PROJECT_SOURCE_DIR}/analysis ${VSING_REPORT_RUN})
 add_test(NAME Report.MapPlyLoadsInCloudCompare
   COMMAND ${VSING_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_cloudcompare.py
           ${VSING_REPORT_RUN}/maps/horizontal.ply ${VSING_REPORT_RUN}/maps/horizontal.csv)
 add_test(NAME Report.FigureScriptsAreImportable
   COMMAND ${VSING_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_analysis_scripts.py ${PROJECT_SOURCE_DIR}/analysis ${VSING_REPORT_RUN})
-set_tests_properties(Report.HtmlRendersInChromium Report.PlottedDataMatchRun Report.MapPlyLoadsInCloudCompare Report.FigureScriptsAreImportable
+set_tests_properties(Report.HtmlRendersInChromium Report.MapPlyLoadsInCloudCompare Report.FigureScriptsAreImportable
   PROPERTIES FIXTURES_REQUIRED vsing_report_run SKIP_RETURN_CODE 77 TIMEOUT 600)
 set_tests_properties(Report.HtmlRendersInChromium PROPERTIES RUN_SERIAL TRUE)

@@ -3,21 +3,18 @@
 
 usage: check_report_html.py RUN_DIR EXPECTED_PLOTS
 
-Checks: the page is under 20 MB (check_report_data.py holds the default run to 5 MB), carries plotly.js
-(deflated, base64) and references nothing outside itself (no src/href/url()/@import to
+Checks: the page is under 20 MB and references nothing outside itself (no src/href/url()/@import to
 http(s)); Chromium, with every host name unresolvable, renders EXPECTED_PLOTS plotly figures (the DOM
 holds that many `plot-container plotly` elements), the page's ready flag is set with no JavaScript error
 and no external request (the page lists performance resource entries), and a screenshot is not blank.
 Exit 77 (ctest: skipped) only when no chromium binary is installed.
 """
-import base64
 import os
 import re
 import shutil
 import subprocess
 import sys
 import tempfile
-import zlib
 
 CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-dev-shm-usage", "--use-angle=swiftshader",
                   "--enable-unsafe-swiftshader", "--no-first-run", "--disable-background-networking",
@@ -54,20 +51,13 @@ def main(argv):
     if size >= 20e6:
         fail("report.html is %.1f MB, expected < 20 MB for the default run" % (size / 1e6))
     text = open(page, encoding="utf-8").read()
-    # plotly.js is inlined deflated and base64-encoded (analysis/report_html.py): decoded here, it must be
-    # plotly.js. Its own comments name URLs (map attributions) a page without maps never fetches; the page's
-    # markup and scripts (the encoded blocks are base64 letters only) are checked here, and the browser run
-    # below checks that nothing at all is fetched.
-    blocks = dict(re.findall(r'<script type="application/octet-stream" id="(vsing-[a-z]+)" data-encoding="deflate\+base64">([^<]*)</script>', text))
-    if "vsing-plotly" not in blocks or "vsing-data" not in blocks:
-        fail("report.html has no encoded plotly.js and data blocks")
-    try:
-        js = zlib.decompress(base64.b64decode(blocks["vsing-plotly"], validate=True))[:2000].decode("utf-8", "replace")
-    except (ValueError, zlib.error) as e:
-        fail("report.html's plotly.js block does not decode (%s)" % e)
-    if "plotly.js v" not in js:
+    # The inlined plotly.js (the largest script) names URLs in its comments and in map attributions that a
+    # page without maps never fetches; the page's own markup and scripts are checked here, and the browser
+    # run below checks that nothing at all is fetched.
+    scripts = re.findall(r"<script>(.*?)</script>", text, re.S)
+    if not scripts or "plotly.js" not in max(scripts, key=len)[:2000].lower():
         fail("report.html does not inline plotly.js")
-    own = text
+    own = text.replace(max(scripts, key=len), "")
     # Nothing the browser would load from outside: attributes, CSS url() and @import. (plotly.js's own
     # comments and the SVG namespace string contain URLs that are never fetched; the browser run below
     # checks that nothing is.)
