@@ -4,7 +4,7 @@
 pybind11_add_module(vsing_python MODULE NO_EXTRAS
   src/module.cpp src/common.cpp src/core.cpp src/scenario.cpp src/map.cpp src/reconstruct.cpp src/singular_set.cpp src/servo.cpp
   src/validate.cpp src/temporal.cpp)
-target_link_libraries(vsing_python PRIVATE vsing::core vsing::runtime vsing::io vsing::config vsing::map vsing::reconstruct vsing::servo
+target_link_libraries(vsing_python PRIVATE vsing::core vsing::runtime vsing::io vsing::config vsing::map vsing::singular vsing::reconstruct vsing::servo
   vsing::validate vsing::temporal TBB::tbb vsing_warnings)
 set(VSING_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/vsing)
 set_target_properties(vsing_python PROPERTIES OUTPUT_NAME _vsing LIBRARY_OUTPUT_DIRECTORY ${VSING_PYTHON_PACKAGE_DIR})

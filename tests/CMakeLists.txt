@@ -18,7 +18,7 @@ target_compile_definitions(vsing_test_support PRIVATE
   VSING_PATH_PYTHON="${VSING_PYTHON}"
   VSING_PATH_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-foreach(area core runtime io config export apps package map reconstruct servo validate temporal docs layering layout fuzz faults report reference)
+foreach(area core runtime io singular config export apps package map reconstruct servo validate temporal docs layering layout fuzz faults report reference)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

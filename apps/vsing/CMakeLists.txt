@@ -2,7 +2,7 @@
 file(GLOB VSING_CMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(vsing main.cpp command.cpp figures.cpp run_report.cpp ${VSING_CMD_SOURCES})
 target_link_libraries(vsing PRIVATE vsing::runtime vsing::io vsing::config CLI11::CLI11 TBB::tbb vsing_warnings)
-foreach(lib export map reconstruct servo validate temporal)
+foreach(lib export singular map reconstruct servo validate temporal)
   if(TARGET vsing::${lib})
     target_link_libraries(vsing PRIVATE vsing::${lib})
     target_compile_definitions(vsing PRIVATE VSING_HAVE_${lib})

@@ -16,12 +16,14 @@
 #include "vsing/reconstruct/options.h"
 #include "vsing/reconstruct/reconstruct.h"
 #include "vsing/reconstruct/reconstruct_json.h"
-#include "vsing/reconstruct/singular_set.h"
+#include "vsing/singular/singular_set.h"
+#include "vsing/singular/singular_set_json.h"
 
 namespace vsing::app {
 namespace {
 
 namespace rec = vsing::reconstruct;
+namespace sing = vsing::singular;
 
 struct CylinderOptions {
   std::string points, samples, out, field, frame = rec::box_frame_name(rec::ReconstructOptions{}.box.frame);
@@ -55,7 +57,7 @@ struct CylinderReport {
   std::optional<rec::Reconstruction> reconstruction;
   std::optional<rec::IsolatedReport> isolated;
   std::optional<Points3> exact_points;
-  std::optional<rec::SingularSet> exact;  ///< n >= 4: the exact singular set (the grid search cross-checks it)
+  std::optional<sing::SingularSet> exact;  ///< n >= 4: the exact singular set (the grid search cross-checks it)
   int grid_misses = 0;                    ///< exact centres in the box, points in front, no grid minimum near
   int grid_spurious = 0;                  ///< singular grid minima with no exact centre near
 };
@@ -63,11 +65,11 @@ struct CylinderReport {
 /// The exact set's JSON with the grid search's agreement: which exact centres (inside the box, every point
 /// well in front) the grid missed, and which singular grid minima are not exact centres.
 nlohmann::json exact_json(CylinderReport& rep) {
-  nlohmann::json j = rec::to_json(*rep.exact);
+  nlohmann::json j = sing::to_json(*rep.exact);
   const rec::IsolatedReport& iso = *rep.isolated;
   const double tol = iso.box.step.maxCoeff();
   nlohmann::json missed = nlohmann::json::array();
-  for (const rec::SingularCentre& c : rep.exact->centres) {
+  for (const sing::SingularCentre& c : rep.exact->centres) {
     if (!iso.box.contains(c.position) || !std::isfinite(rec::sigma_ratio(*rep.exact_points, c.position))) continue;
     double d = std::numeric_limits<double>::infinity();
     for (const auto& m : iso.minima) d = std::min(d, (m.position - c.position).norm());
@@ -77,7 +79,7 @@ nlohmann::json exact_json(CylinderReport& rep) {
   for (const auto& m : iso.minima) {
     if (!m.singular) continue;
     double d = std::numeric_limits<double>::infinity();
-    for (const rec::SingularCentre& c : rep.exact->centres) d = std::min(d, (m.position - c.position).norm());
+    for (const sing::SingularCentre& c : rep.exact->centres) d = std::min(d, (m.position - c.position).norm());
     spurious += d > tol;
   }
   rep.grid_misses = static_cast<int>(missed.size());
@@ -106,7 +108,7 @@ CylinderReport reconstruct_into(const std::optional<Points3>& pts, const std::st
     report.isolated = rec::find_isolated_singularities(*pts, box);
     nlohmann::json j = rec::to_json(*report.isolated);
     try {
-      report.exact = rec::singular_set(*pts);
+      report.exact = sing::singular_set(*pts);
       report.exact_points = *pts;
       j["exact"] = exact_json(report);
     } catch (const GeometryError& e) {  // a collinear triple or repeated points: named, the grid still runs
@@ -224,7 +226,7 @@ RunStageRegistrar stage(30, "cylinder", [](RunContext& rc) {
   const rec::ReconstructSection rs = stage_section(sc);
   const CylinderReport rep = reconstruct_into(sc.points, "", rs.options, rc.out_dir / "cylinder", "cylinder/", rc.manifest, rs.plots && rc.figures);
   nlohmann::json summary = rep.reconstruction ? rec::result_json(*rep.reconstruction) : rec::to_json(*rep.isolated);
-  if (rep.exact) summary["exact"] = rec::to_json(*rep.exact);
+  if (rep.exact) summary["exact"] = sing::to_json(*rep.exact);
   rc.summary["cylinder"] = summary;
   rc.log << "  cylinder: " << summary_line(rep) << "\n";
 }, [](const Scenario& sc) {

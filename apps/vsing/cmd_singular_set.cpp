@@ -1,5 +1,5 @@
 // `vsing singular-set`: every real singular camera centre of n object points, exact and certified
-// (reconstruct/singular_set.h); or, with --random N, a study over random four-point objects.
+// (singular/singular_set.h); or, with --random N, a study over random four-point objects.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,12 +10,14 @@
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/pose_csv.h"
 #include "vsing/reconstruct/reconstruct_json.h"
-#include "vsing/reconstruct/singular_set.h"
+#include "vsing/singular/singular_set.h"
+#include "vsing/singular/singular_set_json.h"
 
 namespace vsing::app {
 namespace {
 
 namespace rec = vsing::reconstruct;
+namespace sing = vsing::singular;
 
 struct SingularSetOptions {
   std::string points, scenario, out, distribution = "uniform";
@@ -25,14 +27,14 @@ struct SingularSetOptions {
   nlohmann::json options;
 };
 
-std::string ply_of(const rec::SingularSet& s) {
+std::string ply_of(const sing::SingularSet& s) {
   std::ostringstream o;
   o.precision(9);
   o << "ply\nformat ascii 1.0\ncomment vsing singular-set: real singular camera centres\nelement vertex "
     << s.centres.size()
     << "\nproperty float x\nproperty float y\nproperty float z\nproperty float scalar_sigma_min\n"
        "property float scalar_admissible\nend_header\n";
-  for (const rec::SingularCentre& c : s.centres)
+  for (const sing::SingularCentre& c : s.centres)
     o << c.position.x() << ' ' << c.position.y() << ' ' << c.position.z() << ' '
       << (std::isfinite(c.sigma_min) ? c.sigma_min : -1.0) << ' ' << (c.admissible ? 1 : 0) << '\n';
   return o.str();
@@ -58,9 +60,9 @@ void run_one(const SingularSetOptions& o) {
   const std::filesystem::path dir(o.out);
   check_output_dir(dir);
   const auto t0 = std::chrono::steady_clock::now();
-  rec::SingularSet s;
+  sing::SingularSet s;
   try {
-    s = rec::singular_set(pts);
+    s = sing::singular_set(pts);
   } catch (const GeometryError& e) {
     throw InputError(src, 0, "points", std::string(e.what()) + "; expected no repeated points and no collinear triple");
   }
@@ -69,19 +71,19 @@ void run_one(const SingularSetOptions& o) {
   // (a study's objects.csv / study.json do not stay beside a points run's centres, and the reverse).
   const auto claim = claim_output_dir(dir, "singular-set");
   Manifest manifest("singular-set");
-  write_file_atomic(dir / "centres.csv", rec::centres_csv(s));
+  write_file_atomic(dir / "centres.csv", sing::centres_csv(s));
   manifest.add_output("centres.csv", "csv", "real singular camera centres: position, sigma_min, admissible, mirror, pair");
   write_file_atomic(dir / "centres.ply", ply_of(s));
   manifest.add_output("centres.ply", "ply", "the centres as a point cloud (scalar_sigma_min, scalar_admissible)");
-  nlohmann::json j = rec::to_json(s);
+  nlohmann::json j = sing::to_json(s);
   write_json_atomic(dir / "singular_set.json", j);
   manifest.add_output("singular_set.json", "json", "the singular set: kind, certificate, counts, centres");
   manifest.set_timing("singular_set", secs);
   manifest.json()["options"] = o.options;
   manifest.write(dir / "manifest.json");
   std::cout << "vsing singular-set: " << pts.size() << " points, ";
-  if (s.kind == "cylinder") {
-    std::cout << "the cylinder (radius " << s.cylinder->radius << ")";
+  if (s.locus.kind == SingularLocus::Kind::Cylinder) {
+    std::cout << "the cylinder (radius " << s.locus.cylinder.radius << ")";
   } else {
     int adm = 0;
     for (const auto& c : s.centres) adm += c.admissible;
@@ -95,7 +97,7 @@ void run_study(const SingularSetOptions& o) {
   const std::filesystem::path dir(o.out);
   check_output_dir(dir);
   ThreadLimit limit(o.threads);
-  const rec::SingularSetStudy st = rec::singular_set_study(o.random, static_cast<std::uint64_t>(o.seed), o.distribution);
+  const sing::SingularSetStudy st = sing::singular_set_study(o.random, static_cast<std::uint64_t>(o.seed), o.distribution);
   std::vector<double> t, cpu;
   for (const auto& r : st.rows) t.push_back(r.seconds), cpu.push_back(r.cpu_seconds);
   std::sort(t.begin(), t.end());

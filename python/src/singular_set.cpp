@@ -1,8 +1,8 @@
-// Binding of vsing/reconstruct/singular_set: every real singular camera centre of n points, exact and
+// Binding of vsing/singular/singular_set: every real singular camera centre of n points, exact and
 // certified, as the JSON `vsing singular-set` writes (singular_set.json).
 #include "common.h"
-#include "vsing/reconstruct/reconstruct_json.h"
-#include "vsing/reconstruct/singular_set.h"
+#include "vsing/singular/singular_set_json.h"
+#include "vsing/singular/singular_set.h"
 
 namespace vsing::py {
 namespace {
@@ -13,7 +13,7 @@ py::object singular_set(const py::object& points) {
   nlohmann::json j;
   {
     py::gil_scoped_release nogil;
-    j = reconstruct::to_json(reconstruct::singular_set(pts));
+    j = singular::to_json(singular::singular_set(pts));
   }
   return from_json(j);
 }

@@ -1,4 +1,4 @@
-# One library per area, in data-flow order: core → runtime → io → config → export → map / reconstruct / servo →
+# One library per area, in data-flow order: core → runtime → io → singular → config → export → map / reconstruct / servo →
 # validate / temporal.
 # vsing_add_library(NAME SOURCES ... DEPS ...) makes vsing_NAME with the alias vsing::NAME.
 function(vsing_add_library name)
@@ -11,7 +11,7 @@ function(vsing_add_library name)
   target_link_libraries(vsing_${name} PUBLIC ${A_DEPS} PRIVATE ${A_PRIVATE_DEPS} $<BUILD_INTERFACE:vsing_warnings>)
 endfunction()
 
-foreach(area core runtime io config export map reconstruct servo validate temporal)
+foreach(area core runtime io singular config export map reconstruct servo validate temporal)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

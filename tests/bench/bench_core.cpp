@@ -13,12 +13,14 @@
 #include <cstdlib>
 #include <memory>
 #include <optional>
+#include <random>
 #include <vector>
 
 #include "vsing/core/eigen6.h"
 #include "vsing/core/evaluate.h"
 #include "vsing/core/interaction.h"
 #include "vsing/core/metric_gradient.h"
+#include "vsing/core/singular_locus.h"
 
 using namespace vsing;
 
@@ -222,3 +224,56 @@ void BM_EvaluatePosesBatched(benchmark::State& st) { evaluate_poses_batched<fals
 void BM_EvaluatePosesBatchedFresh(benchmark::State& st) { evaluate_poses_batched<true>(st); }
 BENCHMARK(BM_EvaluatePosesBatched)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EvaluatePosesBatchedFresh)->Arg(1000000)->Unit(benchmark::kMillisecond);
+
+// The singular locus's queries (core/singular_locus.h), per query over 4096 random camera centres: the
+// baseline is the cylinder's own signed_distance in the same run; the locus adds its kind's switch.
+namespace {
+struct LocusQueries {
+  std::vector<Vec3> c;
+  SingularLocus cyl, pts;
+  LocusQueries() {
+    std::mt19937 rng(7);
+    std::normal_distribution<double> g;
+    for (int i = 0; i < 4096; ++i) c.emplace_back(g(rng), g(rng), g(rng));
+    Cylinder cy;
+    cy.center = Vec3(0.1, 0.2, 0);
+    cy.axis = Vec3(0.3, 0.1, 1).normalized();
+    cy.radius = 0.4;
+    cyl = SingularLocus::of_cylinder(cy);
+    pts = SingularLocus::of_points({Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1), Vec3(-1, 0, 0), Vec3(0, -1, 0),
+                                    Vec3(0, 0, -1)});
+  }
+};
+const LocusQueries& locus_queries() {
+  static const LocusQueries q;
+  return q;
+}
+}  // namespace
+
+static void BM_CylinderSignedDistance_Baseline(benchmark::State& st) {
+  const auto& q = locus_queries();
+  for (auto _ : st)
+    for (const Vec3& c : q.c) benchmark::DoNotOptimize(q.cyl.cylinder.signed_distance(c));
+  st.SetItemsProcessed(st.iterations() * static_cast<std::int64_t>(q.c.size()));
+}
+BENCHMARK(BM_CylinderSignedDistance_Baseline);
+
+static void BM_LocusDistance(benchmark::State& st) {
+  const auto& q = locus_queries();
+  const SingularLocus& s = st.range(0) ? q.pts : q.cyl;
+  for (auto _ : st)
+    for (const Vec3& c : q.c) benchmark::DoNotOptimize(s.distance(c));
+  st.SetItemsProcessed(st.iterations() * static_cast<std::int64_t>(q.c.size()));
+  st.SetLabel(st.range(0) ? "6 centres" : "cylinder");
+}
+BENCHMARK(BM_LocusDistance)->Arg(0)->Arg(1);
+
+static void BM_LocusSegment(benchmark::State& st) {
+  const auto& q = locus_queries();
+  const SingularLocus& s = st.range(0) ? q.pts : q.cyl;
+  for (auto _ : st)
+    for (std::size_t i = 1; i < q.c.size(); ++i) benchmark::DoNotOptimize(s.closest_approach(q.c[i - 1], q.c[i]));
+  st.SetItemsProcessed(st.iterations() * static_cast<std::int64_t>(q.c.size() - 1));
+  st.SetLabel(st.range(0) ? "6 centres" : "cylinder");
+}
+BENCHMARK(BM_LocusSegment)->Arg(0)->Arg(1);

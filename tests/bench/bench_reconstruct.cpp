@@ -6,12 +6,13 @@
 
 #include "vsing/reconstruct/isolated.h"
 #include "vsing/reconstruct/reconstruct.h"
-#include "vsing/reconstruct/singular_set.h"
+#include "vsing/singular/singular_set.h"
 
 namespace {
 
 using namespace vsing;
 using namespace vsing::reconstruct;
+using namespace vsing::singular;
 
 const Points3 kPoints = {Vec3(0.10, 0.00, 0.0), Vec3(-0.05, 0.08, 0.0), Vec3(-0.07, -0.06, 0.0)};
 
@@ -92,7 +93,7 @@ void BM_ReconstructFromPoints(benchmark::State& st) {
 }
 BENCHMARK(BM_ReconstructFromPoints)->Arg(32)->Arg(48)->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-/// The exact singular set of one four-point object (reconstruct/singular_set), over 64 random uniform objects
+/// The exact singular set of one four-point object (singular/singular_set), over 64 random uniform objects
 /// in turn: the target is <= 10 ms per object.
 void BM_SingularSetFourPoints(benchmark::State& st) {
   std::vector<Points3> objs;

@@ -1,3 +1,3 @@
-foreach(t schema pose projection interaction fisher metrics metric_gradient cylinder evaluate golden eigen6 p3p exact_poly camera cancel format_number noise_range)
+foreach(t schema pose projection interaction fisher metrics metric_gradient cylinder singular_locus evaluate golden eigen6 p3p exact_poly camera cancel format_number noise_range)
   vsing_add_test(test_${t} SOURCES test_${t}.cpp LIBS vsing::core vsing::io)
 endforeach()

@@ -1,6 +1,6 @@
 # The core model: Eigen only, fixed-size in the hot paths.
 vsing_add_library(core
-  SOURCES schema.cpp pose.cpp projection.cpp interaction.cpp fisher.cpp metrics.cpp metric_gradient.cpp cylinder.cpp evaluate.cpp eigen6.cpp
+  SOURCES schema.cpp pose.cpp projection.cpp interaction.cpp fisher.cpp metrics.cpp metric_gradient.cpp cylinder.cpp singular_locus.cpp evaluate.cpp eigen6.cpp
           p3p.cpp exact_poly.cpp camera.cpp cancel.cpp format_number.cpp noise_range.cpp
   DEPS Eigen3::Eigen)
 install(TARGETS vsing_core EXPORT vsingTargets)

@@ -1,5 +1,5 @@
 // Exact univariate polynomials over Q: the arithmetic, Yun's square-free decomposition, Sturm sequences,
-// root isolation and refinement (docs/design.md; used by core/p3p and reconstruct/singular_set).
+// root isolation and refinement (docs/design.md; used by core/p3p and singular/singular_set).
 #include "vsing/core/exact_poly.h"
 
 #include <algorithm>

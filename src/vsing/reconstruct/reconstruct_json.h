@@ -8,13 +8,8 @@
 #include "vsing/reconstruct/compare.h"
 #include "vsing/reconstruct/isolated.h"
 #include "vsing/reconstruct/reconstruct.h"
-#include "vsing/reconstruct/singular_set.h"
 
 namespace vsing::reconstruct {
-
-/// singular_set.json: kind, certificate, counts, and one object per centre (position, sigma_min, admissible,
-/// mirror, pair, residual, certified).
-nlohmann::json to_json(const SingularSet& s);
 
 /// {axis_point: [x, y, z], axis_direction: [x, y, z], radius} (world frame, scene units).
 nlohmann::json to_json(const Cylinder& c);

@@ -1,7 +1,7 @@
-// Tests of vsing/reconstruct/singular_set: the exact singular set of n points against a hand-derived case,
+// Tests of vsing/singular/singular_set: the exact singular set of n points against a hand-derived case,
 // two published IJCV 2021 scenes, an independent sympy Gröbner computation, a dense grid of σ_min/σ_max,
 // permutations of the points, and the degenerate inputs it must name.
-#include "vsing/reconstruct/singular_set.h"
+#include "vsing/singular/singular_set.h"
 
 #include <gtest/gtest.h>
 
@@ -19,7 +19,12 @@
 #include "support/test_paths.h"
 
 
-namespace vsing::reconstruct {
+namespace vsing::singular {
+using reconstruct::find_isolated_singularities;
+using reconstruct::IsolatedReport;
+using reconstruct::SingularCandidate;
+using reconstruct::sigma_ratio;
+using reconstruct::SweepBox;
 namespace {
 
 Points3 ijcv_scene(double d1, double d2, double d3, double d4, double d5) {
@@ -63,11 +68,17 @@ TEST(SingularSet, RegularTetrahedronHasSixCentresOnTheAxes) {
   // So exactly six centres, (±2,0,0), (0,±2,0), (0,0,±2), all outside the tetrahedron (admissible).
   const Points3 p = {Vec3(1, 1, 1), Vec3(1, -1, -1), Vec3(-1, 1, -1), Vec3(-1, -1, 1)};
   const SingularSet s = singular_set(p);
-  EXPECT_EQ(s.kind, "points");
+  EXPECT_STREQ(s.kind(), "points");
   EXPECT_TRUE(s.certified) << s.certificate;
   EXPECT_EQ(s.eliminant_degree, 3);
   EXPECT_EQ(s.real_pairs, 3);
   ASSERT_EQ(s.centres.size(), 6u);
+  // The value's geometry is its centres: distance() is the distance to the nearest, 0 at each (by hand:
+  // from the origin every centre is 2 away).
+  ASSERT_EQ(s.locus.centres.size(), 6u);
+  for (const SingularCentre& c : s.centres) EXPECT_NEAR(s.distance(c.position), 0.0, 1e-12);
+  EXPECT_NEAR(s.distance(Vec3::Zero()), 2.0, 1e-12);
+  EXPECT_NEAR(s.closest_approach(Vec3(-5, 0, 0), Vec3(5, 0, 0)).distance, 0.0, 1e-12);
   EXPECT_LE(s.sphere_centre.norm(), 1e-15);
   for (int a = 0; a < 3; ++a)
     for (double sg : {-2.0, 2.0}) {
@@ -208,11 +219,14 @@ TEST(SingularSet, SameAnswerWhateverThePointOrder) {
 TEST(SingularSet, ThreePointsReturnTheCylinder) {
   const Points3 p = {Vec3(0.1, 0, 0), Vec3(-0.05, 0.08, 0), Vec3(-0.07, -0.06, 0)};
   const SingularSet s = singular_set(p);
-  EXPECT_EQ(s.kind, "cylinder");
-  ASSERT_TRUE(s.cylinder.has_value());
+  EXPECT_STREQ(s.kind(), "cylinder");
+  ASSERT_EQ(s.locus.kind, SingularLocus::Kind::Cylinder);
   const Cylinder c = singularity_cylinder(p);  // the closed form
-  EXPECT_NEAR(s.cylinder->radius, c.radius, 1e-15);
+  EXPECT_NEAR(s.locus.cylinder.radius, c.radius, 1e-15);
   EXPECT_TRUE(s.centres.empty());
+  // distance() is the signed cylinder distance: −r on the axis, 0 at an object point.
+  EXPECT_NEAR(s.distance(c.center + 0.3 * c.axis), -c.radius, 1e-15);
+  EXPECT_NEAR(s.distance(p[1]), 0.0, 1e-15);
 }
 
 TEST(SingularSet, CoplanarNonConcyclicHasNoCentre) {
@@ -220,7 +234,7 @@ TEST(SingularSet, CoplanarNonConcyclicHasNoCentre) {
   // resp. 234, so the cylinders (all normal to the plane) share no point: empty and certified exactly.
   const Points3 p = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1.2, 0), Vec3(0, 1, 0)};
   const SingularSet s = singular_set(p);
-  EXPECT_EQ(s.kind, "none");
+  EXPECT_STREQ(s.kind(), "none");
   EXPECT_EQ(s.degeneracy, "coplanar");
   EXPECT_TRUE(s.certified);
   EXPECT_TRUE(s.centres.empty());
@@ -236,7 +250,7 @@ TEST(SingularSet, SquareCylindersCoincideButLKeepsFullRank) {
   // that cylinder off the plane (σ_min of an SVD at a look-at pose), and reported as not certified.
   const Points3 p = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)};
   const SingularSet s = singular_set(p);
-  EXPECT_EQ(s.kind, "none");
+  EXPECT_STREQ(s.kind(), "none");
   EXPECT_EQ(s.degeneracy, "concyclic");
   EXPECT_FALSE(s.certified);
   EXPECT_NE(s.certificate.find("concyclic"), std::string::npos);
@@ -405,4 +419,4 @@ TEST(SingularSet, ReferenceFileMatchesTheTestValues) {
 }
 
 }  // namespace
-}  // namespace vsing::reconstruct
+}  // namespace vsing::singular

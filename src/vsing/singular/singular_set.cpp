@@ -11,7 +11,7 @@
 // back-substitution t = −S0(s)/S1(s) into c3 give g(s) whose roots are, one to one, the solutions m:
 // real s > 0 is a real pair ±y', s < 0 an imaginary pair. Every step is exact; a coordinate change that is
 // not generic (s = 0 a root, S1 = 0 at a root, a singular block) is detected exactly and another is tried.
-#include "vsing/reconstruct/singular_set.h"
+#include "vsing/singular/singular_set.h"
 
 #include <gmpxx.h>
 #include <time.h>
@@ -32,7 +32,7 @@
 #include "vsing/core/interaction.h"
 #include "vsing/core/pose.h"
 
-namespace vsing::reconstruct {
+namespace vsing::singular {
 
 double SingularSet::largest_sigma_min() const {
   double m = 0;
@@ -629,8 +629,7 @@ SingularSet singular_set(const Points3& pts, const SingularSetOptions& opt) {
     if (!p.allFinite()) throw GeometryError("an object point is not finite");
   check_degenerate_input(pts, opt.degenerate_tol);
   if (pts.size() == 3) {
-    out.kind = "cylinder";
-    out.cylinder = singularity_cylinder(pts);
+    out.locus = SingularLocus::of_cylinder(singularity_cylinder(pts));
     out.certified = true;
     out.certificate = "certified: three points, the analytic cylinder (closed form)";
     return out;
@@ -655,7 +654,6 @@ SingularSet singular_set(const Points3& pts, const SingularSetOptions& opt) {
         }
   if (best < 0) {
     // Every point in one plane: all cylinders are perpendicular to it, over the circumcircles.
-    out.kind = "none";
     out.degeneracy = "coplanar";
     const QVec cc = circumcentre(P[0], P[1], P[2]);
     const Q r2 = dot(sub(P[0], cc), sub(P[0], cc));
@@ -732,7 +730,6 @@ SingularSet singular_set(const Points3& pts, const SingularSetOptions& opt) {
       throw std::logic_error("singular_set: a base cylinder axis misses the sphere centre (exact check failed)");
 
   const Elimination el = eliminate(bq, out.warnings, out.projection_tries);
-  out.kind = "points";
   if (!el.ok) {
     out.certificate = "not certified: " + el.why;
     return out;
@@ -876,13 +873,21 @@ SingularSet singular_set(const Points3& pts, const SingularSetOptions& opt) {
     sorted.push_back(c);
   }
   out.centres = std::move(sorted);
+  std::vector<Vec3> positions;
+  for (const SingularCentre& c : out.centres) positions.push_back(c.position);
+  out.locus = SingularLocus::of_points(std::move(positions));
   return out;
 }
 
-}  // namespace vsing::reconstruct
+}  // namespace vsing::singular
 
-namespace vsing::reconstruct {
+namespace vsing::singular {
 
+
+SingularLocus singular_locus(const Points3& points, const SingularSetOptions& options) {
+  if (points.size() == 3) return SingularLocus::of_cylinder(singularity_cylinder(points, options.degenerate_tol));
+  return singular_set(points, options).locus;
+}
 
 std::string centres_csv(const SingularSet& s) {
   std::ostringstream o;
@@ -955,4 +960,4 @@ SingularSetStudy singular_set_study(int objects, std::uint64_t seed, const std::
   return st;
 }
 
-}  // namespace vsing::reconstruct
+}  // namespace vsing::singular

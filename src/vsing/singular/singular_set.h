@@ -10,9 +10,10 @@
 #include <vector>
 
 #include "vsing/core/cylinder.h"
+#include "vsing/core/singular_locus.h"
 #include "vsing/core/types.h"
 
-namespace vsing::reconstruct {
+namespace vsing::singular {
 
 /// One real singular camera centre.
 struct SingularCentre {
@@ -38,11 +39,11 @@ struct SingularCentre {
 /// The singular set of n object points.
 struct SingularSet {
   std::size_t n_points = 0;
-  /// "cylinder" (n = 3), "points" (isolated centres, possibly none), or "none" (a degenerate input whose
-  /// answer is the empty set, e.g. coplanar non-concyclic points).
-  std::string kind;
-  std::optional<Cylinder> cylinder;  ///< n = 3 only
-  std::vector<SingularCentre> centres;
+  /// Its geometry, what distances are measured to: the cylinder (n = 3), the centres' positions (n >= 4,
+  /// kind Points), or nothing (kind None: no real centre, e.g. generic n >= 5 or coplanar non-concyclic
+  /// points; `degeneracy` and `certificate` say which).
+  SingularLocus locus;
+  std::vector<SingularCentre> centres;  ///< in the order of locus.centres
   Vec3 sphere_centre = Vec3::Zero();  ///< O of the base four points (n >= 4, non-coplanar)
   std::vector<int> base;              ///< the four points the elimination used (indices), n >= 4
   /// Degree of the univariate eliminant (number of complex centre pairs of the base four points).
@@ -56,6 +57,12 @@ struct SingularSet {
   std::string degeneracy;             ///< "" or the named degenerate configuration (coplanar, concyclic, ...)
   std::vector<std::string> warnings;  ///< near-degeneracies within tolerance, non-generic projections retried
   int projection_tries = 0;           ///< random rational coordinate changes tried before one was generic
+  /// "cylinder", "points" or "none" (singular_set.json's `kind`).
+  const char* kind() const { return to_string(locus.kind); }
+  /// locus.distance: signed ρ − r for the cylinder, the distance to the nearest centre, +inf for none.
+  double distance(const Vec3& w_c) const { return locus.distance(w_c); }
+  /// The closest approach of the segment [a, b] (a servo step) to the set.
+  SegmentApproach closest_approach(const Vec3& a, const Vec3& b) const { return locus.closest_approach(a, b); }
   double largest_sigma_min() const;
   /// Largest σ_min/σ_max at a returned centre: scale-free (σ_min alone grows as a centre nears an object
   /// point, where entries of L grow as 1/Z).
@@ -85,6 +92,10 @@ struct SingularSetOptions {
 /// singular on sets the cylinder argument does not describe. Deterministic, independent of the point order
 /// up to rounding of the positions.
 SingularSet singular_set(const Points3& points, const SingularSetOptions& options = {});
+
+/// The geometry of singular_set(points): the cylinder for three points (closed form, no exact algebra),
+/// else the exact centres (none for an empty set). Throws GeometryError as singular_set does.
+SingularLocus singular_locus(const Points3& points, const SingularSetOptions& options = {});
 
 /// One CSV row per centre: `x,y,z,sigma_min,sigma_ratio,admissible,pair,mirror_x,mirror_y,mirror_z,residual,
 /// coincides_with_point,certified,error_bound` (17 significant digits; pair and point indices 0-based, −1 for none).
@@ -116,4 +127,4 @@ SingularSetStudy singular_set_study(int objects, std::uint64_t seed, const std::
 /// The objects of the study: object i's four vertices.
 Points3 study_object(std::uint64_t seed, int index, const std::string& distribution);
 
-}  // namespace vsing::reconstruct
+}  // namespace vsing::singular
