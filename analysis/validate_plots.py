@@ -37,11 +37,13 @@ def outcomes_by_start(d, camp, runs):
     cols = min(4, n)
     rows = int(math.ceil(n / cols))
     fig, axes = plt.subplots(rows, cols, figsize=(3.6 * cols, 3.6 * rows), squeeze=False)
-    cyl = camp["cylinder"]
+    cyl = camp.get("cylinder")  # three points; n >= 4: the isolated centres (campaign.json's singular_centres)
+    centres = np.array(camp.get("singular_centres", []), float).reshape(-1, 3)
     # The view down the cylinder's axis (world x-y for a horizontal plane of points): there the cylinder is
-    # the circle drawn, whatever the tilt of the points' plane (analysis/top_view.py).
-    frame = top_view_frame(cyl)
-    circle = cylinder_circle(frame, cyl, 200)
+    # the circle drawn, whatever the tilt of the points' plane (analysis/top_view.py). Without: world x-y.
+    frame = top_view_frame(cyl, singular_centres=len(centres) > 0)
+    circle = cylinder_circle(frame, cyl, 200) if cyl else None
+    near = "crossed the cylinder" if cyl else "came within the near-miss radius of a centre"
     des = project(frame, camp["desired_centre"])
     pts = project(frame, np.array(camp["points"]))
 
@@ -52,7 +54,10 @@ def outcomes_by_start(d, camp, runs):
 
     for k, name in enumerate(names):
         ax = axes[k // cols][k % cols]
-        ax.plot(*circle, "k-", lw=1, label="singularity cylinder")
+        if circle is not None:
+            ax.plot(*circle, "k-", lw=1, label="singularity cylinder")
+        if len(centres):
+            ax.plot(*project(frame, centres), "rx", ms=7, mew=1.5, label="singular centres")
         ax.plot(*pts, "k^", ms=5, label="object points")
         sel = [row for row in runs if row["controller"] == name]
         for oc, colour in COLOURS.items():
@@ -61,7 +66,7 @@ def outcomes_by_start(d, camp, runs):
                 ax.scatter(xs, ys, s=14, c=colour, label="reached " + oc if oc in ("desired", "other_solution") else oc)
         xs, ys = starts([row for row in sel if int(row["crossings"]) > 0])
         if len(xs):
-            ax.scatter(xs, ys, s=40, facecolors="none", edgecolors="k", lw=0.7, label="crossed the cylinder")
+            ax.scatter(xs, ys, s=40, facecolors="none", edgecolors="k", lw=0.7, label=near)
         ax.plot(*des, "b*", ms=10, label="desired pose")
         ax.set_aspect("equal")
         ax.set_title(name, fontsize=9)
@@ -84,7 +89,7 @@ def distributions(d, camp, runs):
     if not names:
         return
     keys = [("peak_v_classical", True, "peak |v_classical|"), ("peak_v", True, "peak |v|"),
-            ("min_abs_distance", True, "min |distance to cylinder| (m)"), ("min_sigma_min", True, "min sigma_min(L)")]
+            ("min_abs_distance", True, "closest approach to the singular set (m)"), ("min_sigma_min", True, "min sigma_min(L)")]
     fig, axes = plt.subplots(1, 4, figsize=(16, 3.6))
     for ax, (key, logx, label) in zip(axes, keys):
         allv = [float(r[key]) for r in runs if float(r[key]) > 0]
@@ -138,7 +143,7 @@ def pose_check(d):
     ax.axhline(1.0, color="k", lw=0.8)
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel("|distance to the cylinder| (m)")
+    ax.set_xlabel("|distance to the singular set| (m)")
     ax.set_ylabel("tr(MSE) / tr(F^-1), 95 % interval")
     ax.legend(fontsize=6)
     ax.set_title("pose estimation vs the Cramer-Rao bound", fontsize=9)

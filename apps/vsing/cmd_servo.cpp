@@ -12,7 +12,7 @@
 #include "command.h"
 #include "vsing/core/format_number.h"
 #include "vsing/io/atomic_file.h"
-#include "vsing/reconstruct/singular_set.h"
+#include "vsing/singular/singular_set.h"
 #include "vsing/servo/output_json.h"
 #include "vsing/servo/plan_check.h"
 
@@ -32,20 +32,18 @@ struct ServoOptions {
 nlohmann::json scene_json(const Scenario& sc, const Experiment& ex) {
   nlohmann::json j;
   for (const auto& p : sc.points) j["points"].push_back({p.x(), p.y(), p.z()});
-  if (sc.points.size() == 3) {
-    const Cylinder c = sc.cylinder();
+  // The singular set the run was measured against (the top view draws it): the cylinder, or every real
+  // isolated centre (exact, vsing singular-set).
+  const SingularLocus& s = ex.sim.singular ? *ex.sim.singular : singular::singular_locus(sc.points);
+  j["singular_kind"] = to_string(s.kind);
+  if (s.kind == SingularLocus::Kind::Cylinder) {
+    const Cylinder& c = s.cylinder;
     j["cylinder"] = {{"center", {c.center.x(), c.center.y(), c.center.z()}},
                      {"axis", {c.axis.x(), c.axis.y(), c.axis.z()}},
                      {"radius", c.radius}};
-  } else if (sc.points.size() >= 4) {
-    // The isolated singular centres (the top view draws them): every real one, exact (vsing singular-set); a
-    // degenerate scene (repeated points, a collinear triple) has none to draw.
-    try {
-      for (const auto& s : reconstruct::singular_set(sc.points).centres)
-        j["singular_centres"].push_back({s.position.x(), s.position.y(), s.position.z()});
-    } catch (const GeometryError&) {
-    }
   }
+  for (const Vec3& c : s.centres) j["singular_centres"].push_back({c.x(), c.y(), c.z()});
+  if (s.kind == SingularLocus::Kind::Points) j["near_miss_radius"] = ex.sim.near_miss_radius;
   const Features fd = observe(ex.sim.w_T_desired, sc.points);
   for (int i = 0; i < fd.xy.size(); ++i) j["desired_xy"].push_back(fd.xy[i]);
   const Features fs = observe(ex.w_T_start, sc.points);
@@ -114,12 +112,18 @@ nlohmann::json run_plan(const Scenario& sc, const ServoPlan& plan, const std::fi
     const Summary& s = r.summary;
     log << "  servo " << ex.name << ": " << (s.converged ? "converged" : "not converged") << " (|e| "
         << s.final_error << "), "
-        << (!std::isnan(s.min_abs_distance) ? std::to_string(s.crossings) + " cylinder crossings, min |d| " + format_number(s.min_abs_distance)
-                           : std::string("no cylinder (") + std::to_string(s.steps) + " steps, n != 3)")
+        << (s.singular_kind == SingularLocus::Kind::Cylinder
+                ? std::to_string(s.crossings) + " cylinder crossings, min |d| " + format_number(s.min_abs_distance)
+            : s.singular_kind == SingularLocus::Kind::Points
+                ? "closest approach " + format_number(s.min_singular_distance) + " m to the singular centres (" +
+                      (s.avoids_singular_set() ? "avoided" : "within") + " the near-miss radius " +
+                      format_number(s.near_miss_radius) + " m)"
+                : std::string("no singular centre"))
+        << ", min sigma ratio " << format_number(s.min_sigma_ratio)
         << ", peak |v_classical| " << s.peak_v_classical << ", peak |v| " << s.peak_v
-        << (s.at_desired_pose ? ", at the desired pose" : s.converged ? ", at another P3P solution" : "");
+        << (s.at_desired_pose ? ", at the desired pose" : s.converged ? ", at another pose with the desired image" : "");
     if (report.variants)
-      log << "; " << report.variants_avoiding() << "/20 active-vision variants avoid the cylinder (0 crossings), "
+      log << "; " << report.variants_avoiding() << "/20 active-vision variants avoid the singular set, "
           << report.variants_succeeding() << "/20 also reach the desired pose";
     log << "\n";
     nlohmann::json brief = js["summary"];

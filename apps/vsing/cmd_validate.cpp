@@ -91,7 +91,7 @@ void log_summary(std::ostream& os, const std::string& prefix, const CampaignSumm
   for (const auto& st : s.per_controller) per[st.name] = &st;
   for (const auto& [name, v] : per)
     os << prefix << name << ": success " << 100 * v->success.value << "%, avoidance " << 100 * v->avoidance.value
-       << "%, other P3P solution " << 100 * v->other_solution << "%, median peak |v_classical| "
+       << "%, converged at another solution " << 100 * v->other_solution << "%, median peak |v_classical| "
        << v->median_peak_v_classical.value << "\n";
   if (s.grid_cells && !s.frontier.empty()) {
     const FrontierSpec& f = s.frontier_spec;

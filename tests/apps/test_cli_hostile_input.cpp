@@ -169,7 +169,9 @@ TEST(CliHostileInput, ASingularThresholdAboveOneIsRefusedEverywhere) {
   expect_one_error_line(z, "'--singular-threshold'");
 }
 
-// W9. Before: a 16-point servo (no cylinder) reported min_abs_distance 0 and avoids_cylinder true. Now null.
+// W9. Before: a 16-point servo (no cylinder) reported min_abs_distance 0 and avoids_cylinder true. Now the
+// cylinder's numbers are null, and the singular set's verdict is its own: 16 coplanar, non-concyclic points
+// have no singular centre (certified: singular/singular_set), so the path avoids it, at no distance.
 TEST(CliHostileInput, AServoWithoutACylinderReportsItsNumbersAsNull) {
   TempDir d;
   std::string pts = "points:\n";
@@ -183,10 +185,13 @@ TEST(CliHostileInput, AServoWithoutACylinderReportsItsNumbersAsNull) {
   const auto r = run_vsing("servo " + q(d / "s.yaml") + " -o " + q(d / "o") + " --no-variants --no-clouds --no-figures");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto s = nlohmann::json::parse(slurp(d / "o" / "x" / "summary.json"))["summary"];
-  for (const char* k : {"crossings", "crossing_times", "min_abs_distance", "avoids_cylinder", "success"})
+  for (const char* k : {"crossings", "crossing_times", "min_abs_distance", "avoids_cylinder", "min_singular_distance"})
     EXPECT_TRUE(s[k].is_null()) << k << " = " << s[k].dump();
+  EXPECT_EQ(s["singular_kind"], "none");
+  EXPECT_EQ(s["avoids_singular_set"], true);
+  EXPECT_TRUE(s["success"].is_boolean());
   EXPECT_GT(s["steps"].get<int>(), 0);  // it ran: 0.5 s at dt = 0.01
-  EXPECT_NE(r.out.find("no cylinder"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no singular centre"), std::string::npos) << r.out;
 }
 
 // W10. Before: eval and sweep accepted one or two points (rank <= 2n < 6 at every pose: every sample

@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <limits>
+
 using namespace vsing;
 using namespace vsing::servo;
 
@@ -22,6 +24,8 @@ ExperimentReport report() {
   r.sim.noise.depth_bias = 0.1;
   r.sim.noise.depth_sigma = 0.05;
   r.sim.noise.seed = 77;
+  r.summary.singular_kind = SingularLocus::Kind::Cylinder;  // a three-point experiment
+  r.summary.min_singular_distance = 0;  // it crossed
   r.summary.converged = true;
   r.summary.steps = 175;
   r.summary.crossings = 2;
@@ -34,6 +38,7 @@ ExperimentReport report() {
 VariantRow row(const std::string& name, int crossings, bool at_desired) {
   VariantRow v;
   v.variant = name;
+  v.summary.singular_kind = SingularLocus::Kind::Cylinder;
   v.summary.crossings = crossings;
   v.summary.converged = at_desired;
   v.summary.at_desired_pose = at_desired;
@@ -60,6 +65,10 @@ TEST(ServoOutputJson, ExperimentJsonKeysAndValuesWithoutVariants) {
   EXPECT_EQ(j["summary"]["crossings"], 2);
   EXPECT_DOUBLE_EQ(j["summary"]["crossing_times"][1].get<double>(), 1.25);
   EXPECT_DOUBLE_EQ(j["summary"]["peak_v_classical"].get<double>(), 98.5);
+  EXPECT_EQ(j["summary"]["singular_kind"], "cylinder");
+  EXPECT_EQ(j["summary"]["avoids_cylinder"], false);
+  EXPECT_EQ(j["summary"]["avoids_singular_set"], false);  // the cylinder's verdict: two crossings
+  EXPECT_EQ(j["summary"]["min_singular_distance"], 0.0);
   ASSERT_EQ(j["events"].size(), 2u);
   EXPECT_DOUBLE_EQ(j["events"][0]["t"].get<double>(), 0.5);
   EXPECT_EQ(j["events"][0]["kind"], "cylinder_crossing");
@@ -91,4 +100,24 @@ TEST(ServoOutputJson, VariantsTableAndCounts) {
   EXPECT_EQ(j["variants"][2]["crossings"], 1);
   EXPECT_EQ(j["variants"][2]["avoids_cylinder"], false);
   EXPECT_EQ(j["variants"][2]["at_desired_pose"], true);
+}
+
+TEST(ServoOutputJson, IsolatedCentresHaveTheirVerdictAndNullCylinderKeys) {
+  ExperimentReport r = report();
+  Summary& s = r.summary;
+  s.singular_kind = SingularLocus::Kind::Points;
+  s.crossings = 0, s.crossing_times.clear();
+  s.min_abs_distance = std::numeric_limits<double>::quiet_NaN();
+  s.min_singular_distance = 0.004, s.near_miss_radius = 0.01, s.near_misses = 1;
+  s.at_desired_pose = true;
+  const nlohmann::json j = summary_json(s);
+  for (const char* k : {"crossings", "crossing_times", "min_abs_distance", "avoids_cylinder"})
+    EXPECT_TRUE(j[k].is_null()) << k;
+  EXPECT_EQ(j["singular_kind"], "points");
+  EXPECT_DOUBLE_EQ(j["min_singular_distance"].get<double>(), 0.004);
+  EXPECT_EQ(j["near_misses"], 1);
+  EXPECT_EQ(j["avoids_singular_set"], false);  // within ε
+  EXPECT_EQ(j["success"], false);
+  s.near_misses = 0, s.min_singular_distance = 0.02;
+  EXPECT_EQ(summary_json(s)["success"], true);
 }

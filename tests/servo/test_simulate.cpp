@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/SVD>
+
 #include <chrono>
+#include <limits>
 #include <thread>
 
 #include "support/random_scene.h"
@@ -311,4 +314,53 @@ TEST(ServoSimulate, ACancelTokenStopsTheRun) {
   stopper.join();
   const CancelScope scope(&token);  // already set: not one step
   EXPECT_THROW(simulate(sim, start), Cancelled);
+}
+
+TEST(ServoSimulate, FourPointRunIsMeasuredAgainstItsIsolatedCentres) {
+  // A regular tetrahedron of half-edge 0.1 (vertices ±0.1 with an even number of minus signs): by the hand
+  // derivation of tests/singular/test_singular_set.cpp (RegularTetrahedronHasSixCentresOnTheAxes, scaled by
+  // 0.1) its singular centres are the six points (±0.2, 0, 0), (0, ±0.2, 0), (0, 0, ±0.2).
+  SimConfig sim;
+  sim.points = {Vec3(0.1, 0.1, 0.1), Vec3(0.1, -0.1, -0.1), Vec3(-0.1, 0.1, -0.1), Vec3(-0.1, -0.1, 0.1)};
+  sim.s = VecX::Ones(8);
+  sim.w_T_desired = look_at(Vec3(0.1, 0.05, 0.8), Vec3::Zero());
+  sim.controller.kind = ControllerKind::Classical;
+  sim.controller.visual.gain = 1.0;
+  sim.duration = 15;  // e falls as exp(−t): from ~0.5 to 1e-5 in ~11 s
+  sim.convergence_threshold = 1e-5;
+  const Pose start = look_at(Vec3(0.35, -0.1, 0.6), Vec3::Zero());
+  const SimResult r = simulate(sim, start);
+  const Summary& s = r.summary;
+  ASSERT_EQ(s.singular_kind, SingularLocus::Kind::Points);
+  EXPECT_TRUE(s.converged);
+  EXPECT_TRUE(s.at_desired_pose);
+  std::vector<Vec3> centres;
+  for (int a = 0; a < 3; ++a)
+    for (const double sg : {-0.2, 0.2}) centres.push_back(Vec3::Unit(a) * sg);
+  double steps_min = std::numeric_limits<double>::infinity(), longest = 0, ratio_min = steps_min;
+  for (std::size_t k = 0; k < r.trajectory.steps.size(); ++k) {
+    const StepRecord& st = r.trajectory.steps[k];
+    for (const Vec3& c : centres) steps_min = std::min(steps_min, (st.w_T_c.w_c - c).norm());
+    if (k > 0) longest = std::max(longest, (st.w_T_c.w_c - r.trajectory.steps[k - 1].w_T_c.w_c).norm());
+    // σ_min/σ_max from an SVD of L at the logged features (every step is logged: log_stride 1).
+    const Eigen::JacobiSVD<MatX6> svd(interaction_matrix(observe(st.w_T_c, sim.points)));
+    ratio_min = std::min(ratio_min, svd.singularValues()(5) / svd.singularValues()(0));
+  }
+  // The segments' closest approach is at most the steps' and at least it minus the longest step.
+  EXPECT_LE(s.min_singular_distance, steps_min + 1e-15);
+  EXPECT_GE(s.min_singular_distance, steps_min - longest);
+  EXPECT_NEAR(s.min_sigma_ratio, ratio_min, 1e-12);
+  EXPECT_EQ(s.avoids_singular_set(), s.min_singular_distance > sim.near_miss_radius);
+  EXPECT_TRUE(std::isnan(s.min_abs_distance));
+}
+
+TEST(ServoSimulate, NearMissRadiusMustBePositive) {
+  SimConfig sim = simple_config();
+  sim.near_miss_radius = 0;
+  try {
+    sim.check();
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("near_miss_radius"), std::string::npos) << e.what();
+  }
 }

@@ -66,8 +66,10 @@ TEST(ValidateCampaign, ShellStartsLieInTheShellAndLookAtTheCentroid) {
   const Vec3 centroid = (c.sim.points[0] + c.sim.points[1] + c.sim.points[2]) / 3.0;
   for (long i = 0; i < c.count; ++i) {
     const Pose T = start_pose(c, i);
-    const double d = c.cylinder.signed_distance(T.w_c);
-    const double h = (T.w_c - c.cylinder.center).dot(c.cylinder.axis.normalized());
+    ASSERT_EQ(c.singular.kind, SingularLocus::Kind::Cylinder);
+    const Cylinder& cy = c.singular.cylinder;
+    const double d = cy.signed_distance(T.w_c);
+    const double h = (T.w_c - cy.center).dot(cy.axis.normalized());
     EXPECT_GE(d, 0.02 - 1e-12);
     EXPECT_LE(d, 0.2 + 1e-12);
     EXPECT_GE(std::abs(h), 0.3 - 1e-12);  // the axis may point either way; the scene is above z = 0
@@ -190,4 +192,63 @@ TEST(Campaign, FingerprintHoldsTheCameraTheNoiseAndThePoints) {
   EXPECT_NE(with(std::string(kPoints) + "noise: {sigma: 1.0}\n"), f);  // no camera at all
   EXPECT_NE(with("name: t\npoints:\n  - [0.10, 0.00, 0.0]\n  - [-0.05, 0.08, 0.0]\n  - [-0.07, -0.061, 0.0]\n"
                  "noise: {sigma: 1.0}\n" + cam), f);
+}
+
+namespace {
+// IJCV 2021 scene 1 (data/scenarios/four_points.yaml): two real singular centres, C = (1.009595331,
+// -0.082319529, 2.504038525) as published by Pascual-Escudero et al. (oKermorgant/singularity_4points) and its
+// mirror 2O - C = (-0.009595331, -0.117680471, 0.395961475); both outside the points' hull (admissible).
+const char* kFourPoints =
+    "name: t4\npoints:\n  - [0.0, 0.0, 0.0]\n  - [1.0, 0.0, 0.0]\n  - [0.6, 0.4, 0.0]\n  - [0.3, 0.9, 0.3]\n";
+Campaign parse4(const std::string& validate_body) {
+  const std::string y = std::string(kFourPoints) + "validate:\n" + validate_body + kControllers;
+  return parse_campaign(parse_scenario(y, "camp4.yaml"));
+}
+std::string error4(const std::string& points, const std::string& validate_body) {
+  try {
+    parse_campaign(parse_scenario(points + "validate:\n" + validate_body + kControllers, "camp4.yaml"));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+}  // namespace
+
+TEST(ValidateCampaign, FourPointShellStartsAroundTheAdmissibleCentres) {
+  const Campaign c = parse4("  seed: 5\n  count: 40\n  region: {kind: shell, distance: [0.05, 0.3]}\n"
+                            "  desired: {centre: [0.2, 0.9, 2.0]}\n  near_miss_radius: 0.02\n");
+  ASSERT_EQ(c.singular.kind, SingularLocus::Kind::Points);
+  ASSERT_EQ(c.shell_centres.size(), 2u);
+  const Vec3 C(1.009595331, -0.082319529, 2.504038525), M(-0.009595331, -0.117680471, 0.395961475);
+  // The published centre and its mirror, to the 9 decimals published.
+  EXPECT_LT(std::min((c.shell_centres[0] - C).norm(), (c.shell_centres[1] - C).norm()), 1e-8);
+  EXPECT_LT(std::min((c.shell_centres[0] - M).norm(), (c.shell_centres[1] - M).norm()), 1e-8);
+  EXPECT_EQ(c.sim.near_miss_radius, 0.02);
+  ASSERT_TRUE(c.sim.singular.has_value());
+  int around[2] = {0, 0};
+  for (long i = 0; i < c.count; ++i) {
+    const Pose T = start_pose(c, i);
+    // Start i is drawn around centre i mod 2, at a distance in [0.05, 0.3].
+    const double d = (T.w_c - c.shell_centres[static_cast<std::size_t>(i % 2)]).norm();
+    EXPECT_GE(d, 0.05 - 1e-12) << i;
+    EXPECT_LE(d, 0.3 + 1e-12) << i;
+    ++around[i % 2];
+    // The start's distance to the set is to the nearest centre: at most d.
+    EXPECT_LE(c.singular.distance(T.w_c), d + 1e-15);
+  }
+  EXPECT_EQ(around[0], 20);
+}
+
+TEST(ValidateCampaign, FourPointBadShellsAndEmptySetsAreRefused) {
+  const std::string base = "  count: 4\n  desired: {centre: [0.2, 0.9, 2.0]}\n";
+  EXPECT_NE(error4(kFourPoints, base + "  region: {kind: shell, distance: [0.05, 0.3], height: [0, 1]}\n")
+                .find("'validate.region.height'"), std::string::npos);
+  EXPECT_NE(error4(kFourPoints, base + "  region: {kind: shell, distance: [-0.1, 0.3]}\n").find("is >= 0"),
+            std::string::npos);
+  EXPECT_NE(error4(kFourPoints, base + "  region: {kind: shell, distance: [0.05, 0.3]}\n  near_miss_radius: 0\n")
+                .find("near_miss_radius"), std::string::npos);
+  // Five generic points: no real singular centre (certified): nothing to avoid.
+  const std::string five = std::string(kFourPoints) + "  - [0.2, 0.7, 0.8]\n";
+  EXPECT_NE(error4(five, base + "  region: {kind: box, min: [0, 0, 1], max: [1, 1, 2]}\n").find("no real singular centre"),
+            std::string::npos);
 }

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/run_command.h"
+#include "support/test_paths.h"
 #include "small_campaign.h"
 #include "vsing/export/point_cloud.h"
 #include "vsing/io/csv.h"
@@ -204,4 +205,38 @@ TEST(ValidateCli, FrontierBisectionAndSearchEndToEnd) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(slurp(sh / "frontier.csv"), front);
   EXPECT_EQ(slurp(sh / "search.csv"), search);
+}
+
+// Issue 30: a four-point campaign end to end (the bundled data/scenarios/four_points.yaml, IJCV 2021 scene 1):
+// starts around its two admissible singular centres, every run measured against them, one and two threads
+// giving the same bytes, the figures drawn.
+TEST(ValidateCli, FourPointCampaignRunsEndToEnd) {
+  TempDir dir;
+  const std::string scen = std::string(VSING_TEST_DATA_DIR) + "/scenarios/four_points.yaml";
+  const auto a = dir / "a", b = dir / "b";
+  auto r = run_vsing("validate '" + scen + "' -o '" + a.string() + "' --threads 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_vsing("validate '" + scen + "' -o '" + b.string() + "' --threads 2 --no-figures");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(slurp(a / "runs.csv"), slurp(b / "runs.csv"));
+  EXPECT_TRUE(std::filesystem::exists(a / "outcomes_by_start.png"));
+  const auto camp = nlohmann::json::parse(slurp(a / "campaign.json"));
+  EXPECT_EQ(camp["singular_kind"], "points");
+  EXPECT_EQ(camp["singular_centres"].size(), 2u);
+  EXPECT_FALSE(camp.contains("cylinder"));
+  const auto runs = vsing::CsvTable::read(a / "runs.csv");
+  ASSERT_EQ(runs.rows(), 32u);  // 16 starts x 2 controllers
+  const int d0 = runs.require("start_distance"), dmin = runs.require("min_abs_distance"), cr = runs.require("crossings");
+  int avoided = 0;
+  for (std::size_t i = 0; i < runs.rows(); ++i) {
+    // The path begins at the start: its closest approach is at most the start's distance (to the nearest
+    // centre, <= the drawn 0.05 .. 0.3 from its own), and avoidance (0 entries) is "never within ε = 0.01".
+    EXPECT_LE(runs.number(i, dmin), runs.number(i, d0) + 1e-12) << i;
+    EXPECT_LE(runs.number(i, d0), 0.3 + 1e-12) << i;
+    EXPECT_EQ(runs.number(i, cr) == 0, runs.number(i, dmin) > 0.01) << i;
+    avoided += runs.number(i, cr) == 0;
+  }
+  EXPECT_GT(avoided, 0);
+  const auto summary = nlohmann::json::parse(slurp(a / "validate_summary.json"));
+  EXPECT_TRUE(summary.is_object());
 }

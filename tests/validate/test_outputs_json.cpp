@@ -146,7 +146,7 @@ TEST(ValidateJson, CampaignOfTheBundledScenario) {
   EXPECT_EQ(j["runs"], c.runs());
   EXPECT_EQ(j["seed"], c.seed);
   EXPECT_DOUBLE_EQ(j["dt"].get<double>(), c.sim.dt);
-  EXPECT_DOUBLE_EQ(j["cylinder"]["radius"].get<double>(), c.cylinder.radius);
+  EXPECT_DOUBLE_EQ(j["cylinder"]["radius"].get<double>(), c.singular.cylinder.radius);
   EXPECT_EQ(j["points"].size(), c.sim.points.size());
   std::size_t plain = 0;
   for (const auto& nc : c.controllers) plain += nc.grid < 0;

@@ -54,7 +54,7 @@ TEST(ValidateProbe, IsTheEngineOnTheControllerAloneAndIsReusedFromTheCache) {
   EngineOptions eo;
   eo.progress = false;
   const auto recs = run_campaign(c, eo).records;
-  const ProbeRates want = probe_rates(recs, c.cylinder.radius, "av");
+  const ProbeRates want = probe_rates(recs, c.singular.cylinder.radius, "av");
   vsing::test::TempDir dir;
   ProbeOptions o;
   o.dir = dir.path;

@@ -6,5 +6,5 @@ vsing_add_library(servo
   SOURCES visual_task.cpp active_vision_task.cpp position_task.cpp regularization_task.cpp
           velocity_bounds.cpp fov_constraint.cpp lambda_min_constraint.cpp qp.cpp solver.cpp controller.cpp
           measurement.cpp events.cpp summary.cpp simulate.cpp config.cpp plan_check.cpp output.cpp output_json.cpp
-  DEPS vsing::config vsing::export)
+  DEPS vsing::config vsing::export vsing::singular)
 install(TARGETS vsing_servo EXPORT vsingTargets)

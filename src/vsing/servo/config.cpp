@@ -6,6 +6,7 @@
 #include "vsing/config/schema_yaml.h"
 #include "vsing/core/format_number.h"
 #include "vsing/config/scenario.h"
+#include "vsing/singular/singular_set.h"
 
 namespace vsing::servo {
 
@@ -62,6 +63,12 @@ ServoPlan parse_servo_plan(const Scenario& sc) {
   base.sim.s = sc.noise.information_diagonal();
   base.sim.camera = sc.camera;
   config::read_yaml(*sec, base);
+  // The singular set, once for every experiment and variant (exact for n >= 4: milliseconds).
+  try {
+    base.sim.singular = singular::singular_locus(sc.points);
+  } catch (const GeometryError& e) {
+    sec->fail(std::string("the object points have no singular set to measure runs against: ") + e.what());
+  }
   Pose base_start;
   bool has_start = false, has_desired = false;
   parse_poses(*sec, sc, base.sim, base_start, has_start, has_desired);

@@ -20,8 +20,8 @@ void FeatureMeasurement::measure(const Features& truth, Features& fm) {
       fm.Z[i] *= std::max(1e-3, 1.0 + noise_.depth_bias + noise_.depth_sigma * gauss_(rng_));
 }
 
-StepReference::StepReference(const ServoScene& scene, std::optional<Cylinder> cylinder, double classical_gain)
-    : scene_(scene), cyl_(cylinder), gain_(classical_gain), L_(2 * static_cast<int>(scene.points.size()), 6) {
+StepReference::StepReference(const ServoScene& scene, double classical_gain)
+    : scene_(scene), gain_(classical_gain), L_(2 * static_cast<int>(scene.points.size()), 6) {
   s_max_ = scene.s.size() ? scene.s.cwiseAbs().maxCoeff() : 0.0;
 }
 
@@ -48,7 +48,7 @@ double StepReference::sigma_min_lower_bound() {
 }
 
 void StepReference::record(double t, const Pose& T, const Features& f, StepRecord& rec, Detail detail,
-                           double min_sigma_so_far) {
+                           double min_sigma_so_far, double min_ratio_so_far) {
   const int n = f.size();
   rec.t = t;
   rec.w_T_c = T;
@@ -57,13 +57,19 @@ void StepReference::record(double t, const Pose& T, const Features& f, StepRecor
   rec.e_norm = rec.e.norm();
   rec.e_max = rec.e.cwiseAbs().maxCoeff();
   for (int i = 0; i < n; ++i) L_.middleRows<2>(2 * i) = interaction_point(f.xy[2 * i], f.xy[2 * i + 1], f.Z[i]);
-  rec.cyl_distance = cyl_ ? cyl_->signed_distance(T.w_c) : std::numeric_limits<double>::quiet_NaN();
+  rec.singular_distance = scene_.singular.distance(T.w_c);
+  rec.cyl_distance = has_cylinder() ? scene_.singular.cylinder.signed_distance(T.w_c)
+                                    : std::numeric_limits<double>::quiet_NaN();
   if (detail == Detail::Summary) {
     const double lo = sigma_min_lower_bound();
-    if (lo > 0 && lo > min_sigma_so_far) {
-      // σ_min ≥ lo > the run's minimum: this step cannot lower it. Finite placeholders (see the bound).
+    // σ_max ≤ ‖L‖_F, so σ_min / σ_max ≥ lo / ‖L‖_F: a proven lower bound of the step's ratio too.
+    const double ratio_lo = lo > 0 ? lo / L_.norm() : 0.0;
+    if (lo > 0 && lo > min_sigma_so_far && ratio_lo > min_ratio_so_far) {
+      // σ_min ≥ lo > the run's minimum and the ratio above the run's smallest: this step cannot lower
+      // either. Finite placeholders (see the bound).
       ++skipped_;
       rec.sigma_min = lo;
+      rec.sigma_ratio = ratio_lo;
       rec.det_L = rec.trace_F = rec.det_F = rec.lambda_min_F = 0;
       // rcond(L) ≥ σ_min / (6 σ_max) and σ_max ≤ ‖L‖_F.
       rec.v_classical = classical_velocity(L_, rec.e, gain_, 1e-12, lo / (6 * L_.norm()));
@@ -73,6 +79,7 @@ void StepReference::record(double t, const Pose& T, const Features& f, StepRecor
   ++exact_;
   const Metrics mt = compute_metrics(L_, scene_.s);
   rec.sigma_min = mt.sigma_min();
+  rec.sigma_ratio = mt.sigma_max() > 0 ? mt.sigma_min() / mt.sigma_max() : 0.0;
   rec.det_L = mt.det_L;
   rec.trace_F = mt.trace_F;
   rec.det_F = mt.det_F;

@@ -55,7 +55,12 @@ struct StepRecord {
   double e_norm = 0, e_max = 0;
   Vec6 v = Vec6::Zero();            ///< applied
   Vec6 v_classical = Vec6::Zero();  ///< −λ L⁺ e at the true features (reference, Figs. 4 and 7)
+  /// σ_min / σ_max of L (scale-free; a proven lower bound on a Summary step whose metrics were skipped).
+  double sigma_ratio = 0;
   double sigma_min = 0, det_L = 0, trace_F = 0, det_F = 0, lambda_min_F = 0, cyl_distance = 0;
+  /// SingularLocus::distance of the camera centre: the signed cylinder distance (three points), the distance
+  /// to the nearest isolated centre (n >= 4), +inf without a singular set.
+  double singular_distance = 0;
   double av_metric = 0, av_weight = 0;
   SolveStatus solve_status = SolveStatus::Ok;
 };
@@ -69,13 +74,14 @@ class StepReference {
   /// the metrics being otherwise placeholders known to be finite: a campaign's steps, the per-step log
   /// being off, skip the full singular values of L on most steps.
   enum class Detail { Full, Summary };
-  StepReference(const ServoScene& scene, std::optional<Cylinder> cylinder, double classical_gain);
+  StepReference(const ServoScene& scene, double classical_gain);
   /// Fills rec's t, pose, features, errors, metrics, distance and v_classical (no allocation once rec's
   /// vectors have their size). With Detail::Summary, `min_sigma_so_far` is the run's smallest σ_min yet:
   /// σ_min (and every metric) is computed exactly unless a proven lower bound of σ_min exceeds it.
+  /// `min_ratio_so_far` likewise for σ_min / σ_max.
   void record(double t, const Pose& w_T_c, const Features& f, StepRecord& rec, Detail detail = Detail::Full,
-              double min_sigma_so_far = 0);
-  bool has_cylinder() const { return cyl_.has_value(); }
+              double min_sigma_so_far = 0, double min_ratio_so_far = 0);
+  bool has_cylinder() const { return scene_.singular.kind == SingularLocus::Kind::Cylinder; }
   /// Steps whose metrics were computed exactly / skipped (Detail::Summary), for tests and benchmarks.
   long exact_steps() const { return exact_; }
   long skipped_steps() const { return skipped_; }
@@ -86,7 +92,6 @@ class StepReference {
   double sigma_min_lower_bound();
 
   const ServoScene& scene_;
-  std::optional<Cylinder> cyl_;
   double gain_;
   MatX6 L_;
   EigenWarmStart warm_;

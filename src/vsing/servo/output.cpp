@@ -62,7 +62,7 @@ PointCloud trajectory_cloud(const Trajectory& tr) {
 int ExperimentReport::variants_avoiding() const {
   int n = 0;
   if (variants)
-    for (const auto& v : *variants) n += v.summary.avoids_cylinder();
+    for (const auto& v : *variants) n += v.summary.avoids_singular_set();
   return n;
 }
 

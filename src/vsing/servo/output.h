@@ -36,7 +36,7 @@ struct ExperimentReport {
   Summary summary;
   std::vector<Event> events;
   std::optional<std::vector<VariantRow>> variants;
-  int variants_avoiding() const;    ///< variants with 0 crossings
+  int variants_avoiding() const;    ///< variants that avoid the singular set (Summary::avoids_singular_set)
   int variants_succeeding() const;  ///< variants that avoid and reach the desired pose
 };
 

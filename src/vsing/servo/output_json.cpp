@@ -18,14 +18,17 @@ nlohmann::json pose_json(const Pose& p) {
 
 nlohmann::json summary_json(const Summary& s) {
   nlohmann::json j = config::to_json(s);  // Summary::schema's fields; the custom ones below
-  // Without a cylinder (n != 3; SummaryBuilder leaves the distance NaN) the cylinder's numbers do not apply:
-  // null, not "0 crossings at distance 0, avoids the cylinder".
-  const bool cylinder = !std::isnan(s.min_abs_distance);
+  // Without a cylinder (n != 3) the cylinder's numbers do not apply: null, not "0 crossings at distance 0,
+  // avoids the cylinder". The singular set's verdict is defined for every kind (distance null for none).
+  const bool cylinder = s.singular_kind == SingularLocus::Kind::Cylinder;
   const nlohmann::json na = nullptr;
   if (!cylinder) j["crossings"] = j["min_abs_distance"] = na;
   j["crossing_times"] = cylinder ? nlohmann::json(s.crossing_times) : na;
   j["avoids_cylinder"] = cylinder ? nlohmann::json(s.avoids_cylinder()) : na;
-  j["success"] = cylinder ? nlohmann::json(s.success()) : na;
+  j["singular_kind"] = to_string(s.singular_kind);
+  if (!std::isfinite(s.min_singular_distance)) j["min_singular_distance"] = na;
+  j["avoids_singular_set"] = s.avoids_singular_set();
+  j["success"] = s.success();
   j["final_pose"] = pose_json(s.final_pose);
   return j;
 }
@@ -58,18 +61,22 @@ nlohmann::json experiment_json(const ExperimentReport& r) {
     nlohmann::json table = nlohmann::json::array();
     for (const VariantRow& v : *r.variants) {
       const Summary& s = v.summary;
+      const bool cyl = s.singular_kind == SingularLocus::Kind::Cylinder;
       table.push_back({{"variant", v.variant},
                        {"metric", to_string(v.spec.metric.kind)},
                        {"derivative", to_string(v.spec.derivative)},
                        {"normalization", to_string(v.spec.normalization)},
-                       {"crossings", !std::isnan(s.min_abs_distance) ? nlohmann::json(s.crossings) : nlohmann::json(nullptr)},
+                       {"crossings", cyl ? nlohmann::json(s.crossings) : nlohmann::json(nullptr)},
                        {"converged", s.converged},
                        {"at_desired_pose", s.at_desired_pose},
                        {"behind_camera", s.behind_camera},
-                       {"avoids_cylinder", !std::isnan(s.min_abs_distance) ? nlohmann::json(s.avoids_cylinder()) : nlohmann::json(nullptr)},
-                       {"success", !std::isnan(s.min_abs_distance) ? nlohmann::json(s.success()) : nlohmann::json(nullptr)},
-                       {"min_abs_distance", !std::isnan(s.min_abs_distance) ? nlohmann::json(s.min_abs_distance) : nlohmann::json(nullptr)},
+                       {"avoids_cylinder", cyl ? nlohmann::json(s.avoids_cylinder()) : nlohmann::json(nullptr)},
+                       {"avoids_singular_set", s.avoids_singular_set()},
+                       {"success", s.success()},
+                       {"min_abs_distance", cyl ? nlohmann::json(s.min_abs_distance) : nlohmann::json(nullptr)},
+                       {"min_singular_distance", std::isfinite(s.min_singular_distance) ? nlohmann::json(s.min_singular_distance) : nlohmann::json(nullptr)},
                        {"min_sigma_min", s.min_sigma_min},
+                       {"min_sigma_ratio", s.min_sigma_ratio},
                        {"peak_v_classical", s.peak_v_classical},
                        {"peak_v", s.peak_v},
                        {"final_error", s.final_error},

@@ -1,6 +1,8 @@
 // The closed-loop servo simulation: measure, control, move; events and the summary on every step.
 #include "vsing/servo/simulate.h"
 
+#include "vsing/singular/singular_set.h"
+
 #include <cmath>
 #include <cstdio>
 
@@ -37,6 +39,8 @@ ServoScene make_scene(const SimConfig& cfg) {
   sc.s = cfg.s;
   sc.w_T_desired = cfg.w_T_desired;
   sc.desired = observe(cfg.w_T_desired, cfg.points);  // throws BehindCameraError
+  sc.singular = cfg.singular ? *cfg.singular : singular::singular_locus(cfg.points);
+  sc.near_miss_radius = cfg.near_miss_radius;
   return sc;
 }
 
@@ -45,13 +49,12 @@ SimResult simulate(const SimConfig& cfg, const Pose& w_T_start) {
   const ServoScene scene = make_scene(cfg);
   Controller ctl(cfg.controller, cfg.camera);
   const int n = static_cast<int>(cfg.points.size());
-  std::optional<Cylinder> cyl;
-  if (n == 3) cyl = singularity_cylinder(cfg.points);
+  const bool cyl = scene.singular.kind == SingularLocus::Kind::Cylinder;
   const double classical_gain = cfg.classical_gain ? *cfg.classical_gain : cfg.controller.visual.gain;
-  StepReference reference(scene, cyl, classical_gain);
+  StepReference reference(scene, classical_gain);
   FeatureMeasurement measurement(cfg.noise);
   EventDetector events(n, cfg.camera, cfg.convergence_threshold);
-  SummaryBuilder summary;
+  SummaryBuilder summary(scene.singular, scene.near_miss_radius);
 
   SimResult res;
   Trajectory& tr = res.trajectory;
@@ -74,7 +77,7 @@ SimResult simulate(const SimConfig& cfg, const Pose& w_T_start) {
     }
     const bool logged = cfg.log_stride > 0 && k % cfg.log_stride == 0;
     const auto detail = logged ? StepReference::Detail::Full : StepReference::Detail::Summary;
-    reference.record(t, T, f, rec, detail, summary.min_sigma_min());
+    reference.record(t, T, f, rec, detail, summary.min_sigma_min(), summary.min_sigma_ratio());
     rec_exact = logged;
     events.field_of_view(t, f.xy);
     const bool converged_now = events.convergence(t, rec.e_max);

@@ -30,6 +30,11 @@ struct SimConfig {
   /// Per-step log: every log_stride-th step (k % log_stride == 0) and the last one; 0: only the last.
   /// Events and the summary see every step whatever the stride (campaigns keep only what they store).
   int log_stride = 1;
+  /// The singular set of `points`, when the caller already has it (a campaign computes it once); absent:
+  /// make_scene computes it (singular::singular_locus: closed form for three points, exact for more).
+  std::optional<SingularLocus> singular;
+  /// Isolated singular centres (n >= 4): a run avoids them when its path stays farther than this (m).
+  double near_miss_radius = 0.01;
   /// Throws vsing::Error (too few or too many points, S of the wrong size) or InputError (no file) naming the
   /// key: a value outside its schema's bounds, more than 1e7 steps, a bad controller option ("controller.KEY").
   void check() const;
@@ -41,6 +46,8 @@ struct SimConfig {
     v.number("duration", o.duration, config::greater_than(0), "s", "simulated time at most (duration / dt <= 1e7 steps)");
     v.number("convergence_threshold", o.convergence_threshold, config::greater_than(0), "normalized image units",
              "converged once max_i |e_i| is below it");
+    v.number("near_miss_radius", o.near_miss_radius, config::greater_than(0), "m",
+             "n >= 4: a run avoids the isolated singular centres when its path stays farther than this from each");
   }
   /// The simulation keys of a scenario's `servo` section and of each experiment (which overrides them).
   template <class Self, class V>

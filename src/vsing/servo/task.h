@@ -10,6 +10,7 @@
 
 #include "vsing/core/pose.h"
 #include "vsing/core/projection.h"
+#include "vsing/core/singular_locus.h"
 
 namespace vsing::servo {
 
@@ -29,6 +30,11 @@ struct ServoScene {
   VecX s;             ///< diagonal of S (eq. 12), size 2n
   Features desired;   ///< p* and Z* (observed at the desired pose)
   Pose w_T_desired;
+  /// Where L loses rank (make_scene: the cylinder for three points, the exact centres for more): what the
+  /// run's closest approach, crossings and avoidance are measured against.
+  SingularLocus singular;
+  /// A run avoids isolated singular centres when its path stays farther than this from every one (m).
+  double near_miss_radius = 0.01;
 };
 
 /// What a task sees at one control step: the pose (for the position task), the features the controller

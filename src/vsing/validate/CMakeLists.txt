@@ -4,7 +4,7 @@
 vsing_add_library(validate
   SOURCES campaign.cpp grid.cpp engine.cpp aggregate.cpp crb_ratio.cpp pose_check.cpp probe.cpp bisect_frontier.cpp
           search.cpp outputs.cpp outputs_json.cpp
-  DEPS vsing::servo vsing::export vsing::config TBB::tbb
+  DEPS vsing::servo vsing::export vsing::config vsing::singular TBB::tbb
   PRIVATE_DEPS NLopt::nlopt)
 # Boost.Math (header-only, found with PCL's dependencies) for the χ² quantile of crb_ratio.cpp.
 target_link_libraries(vsing_validate PRIVATE Boost::headers)

@@ -163,7 +163,7 @@ std::vector<ControllerStats> aggregate(const Campaign& c, const std::vector<RunR
 
 std::string aggregate_markdown(const std::vector<ControllerStats>& stats) {
   std::ostringstream os;
-  os << "| controller | runs | success (desired pose) | avoidance (no crossing) | other P3P solution | not converged | "
+  os << "| controller | runs | success (desired pose) | avoidance (no crossing; n >= 4: no near miss) | other solution (converged elsewhere) | not converged | "
         "median peak v_classical | p95 peak v_classical | median peak v | p95 peak v | median min d | p05 min d | "
         "median min sigma | p05 min sigma |\n";
   os << "|---|---:|---|---|---:|---:|---|---|---|---|---|---|---|---|\n";

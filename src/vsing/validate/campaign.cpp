@@ -14,6 +14,7 @@
 #include "vsing/servo/config.h"
 #include "vsing/servo/output_json.h"
 #include "vsing/config/scenario.h"
+#include "vsing/singular/singular_set.h"
 
 namespace vsing::validate {
 
@@ -57,8 +58,17 @@ void parse_region(const YamlSection& r, const Scenario& sc, Campaign& c) {
     r.allow_only({"kind", "distance", "height", "azimuth_deg"});
     c.region.kind = RegionKind::Shell;
     std::tie(c.region.d_lo, c.region.d_hi) = range(r, "distance");
-    if (c.region.d_lo < -c.cylinder.radius)
-      r.fail("distance", "a signed distance below -radius (" + format_number(-c.cylinder.radius) + ") is not a place");
+    if (c.singular.kind == SingularLocus::Kind::Points) {
+      // Around isolated centres: a distance, no axis to measure a height or an azimuth along.
+      for (const char* k : {"height", "azimuth_deg"})
+        if (r.has(k)) r.fail(k, std::string("a shell around isolated singular centres (n >= 4) takes no '") + k + "'");
+      if (c.region.d_lo < 0) r.fail("distance", "a distance to isolated centres is >= 0, found " + format_number(c.region.d_lo));
+      if (c.shell_centres.empty())
+        r.fail("kind", "no singular centre is admissible (each lies inside the points' convex hull): no shell to draw around");
+      return;
+    }
+    if (c.region.d_lo < -c.singular.cylinder.radius)
+      r.fail("distance", "a signed distance below -radius (" + format_number(-c.singular.cylinder.radius) + ") is not a place");
     std::tie(c.region.h_lo, c.region.h_hi) = range(r, "height");
     if (r.has("azimuth_deg")) {
       std::tie(c.region.az_lo, c.region.az_hi) = range(r, "azimuth_deg", kDeg);
@@ -84,8 +94,27 @@ Campaign parse_campaign(const Scenario& sc) {
   const auto sec = sc.section("validate");
   if (!sec) return c;
   config::read_yaml(*sec, c);  // the keys the schema reads (Campaign::schema); the custom ones below
-  if (sc.points.size() != 3) sec->fail("a validation campaign needs exactly three object points (the cylinder)");
-  c.cylinder = sc.cylinder();
+  // The singular set: the cylinder (three points) or the exact centres (n >= 4; the servo's limit on n).
+  try {
+    servo::check_point_count(static_cast<int>(sc.points.size()));
+    const singular::SingularSet set = singular::singular_set(sc.points);
+    c.singular = set.locus;
+    for (const singular::SingularCentre& k : set.centres)
+      if (k.admissible) c.shell_centres.push_back(k.position);
+  } catch (const Error& e) {
+    sec->fail(std::string("the object points: ") + e.what());
+  }
+  if (c.singular.empty())
+    sec->fail("the object points have no real singular centre (" + std::to_string(sc.points.size()) +
+              " points): a campaign has nothing to avoid (vsing singular-set shows why)");
+  c.sim.singular = c.singular;
+  if (c.singular.kind == SingularLocus::Kind::Cylinder) {
+    c.distance_scale = c.singular.cylinder.radius;
+  } else {
+    const Vec3 g = sc.centroid();
+    c.distance_scale = 0;
+    for (const Vec3& p : sc.points) c.distance_scale = std::max(c.distance_scale, (p - g).norm());
+  }
   parse_region(sec->child("region"), sc, c);
   if (c.region.kind == RegionKind::List) {
     if (sec->has("count") && sec->integer("count") != static_cast<long>(c.region.poses.size()))
@@ -248,8 +277,15 @@ Pose start_pose(const Campaign& c, long i) {
     if (c.region.kind == RegionKind::Box) {
       for (int k = 0; k < 3; ++k)
         centre[k] = c.region.lo[k] + (c.region.hi[k] - c.region.lo[k]) * uniform01(c.seed, idx, st, k);
+    } else if (c.singular.kind == SingularLocus::Kind::Points) {
+      // Around admissible centre i mod K: a uniform direction (three normals, normalized) at a uniform distance.
+      const Vec3& o = c.shell_centres[static_cast<std::size_t>(i) % c.shell_centres.size()];
+      Vec3 u(gaussian(c.seed, idx, st, 0), gaussian(c.seed, idx, st, 1), gaussian(c.seed, idx, st, 2));
+      if (!(u.norm() > 1e-12)) continue;
+      const double d = c.region.d_lo + (c.region.d_hi - c.region.d_lo) * uniform01(c.seed, idx, st, 3);
+      centre = o + d * u.normalized();
     } else {
-      const Cylinder& cy = c.cylinder;
+      const Cylinder& cy = c.singular.cylinder;
       const Vec3 ax = cy.axis.normalized();
       const Vec3 e1 = (std::abs(ax.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(ax).normalized();
       const Vec3 e2 = ax.cross(e1);

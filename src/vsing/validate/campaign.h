@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "vsing/core/cylinder.h"
 #include "vsing/core/pose.h"
+#include "vsing/core/singular_locus.h"
 #include "vsing/servo/simulate.h"
 #include "vsing/validate/grid.h"
 
@@ -33,8 +33,10 @@ struct StartRegion {
   RegionKind kind = RegionKind::Shell;
   // Box: camera centres uniform in [lo, hi].
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
-  // Shell around the singularity cylinder: signed distance d (ρ = r + d) uniform in [d_lo, d_hi], height
-  // along the axis (from the circumcentre) uniform in [h_lo, h_hi], azimuth uniform in [az_lo, az_hi] (rad).
+  // Shell around the singular set. The cylinder (three points): signed distance d (ρ = r + d) uniform in
+  // [d_lo, d_hi], height along the axis (from the circumcentre) uniform in [h_lo, h_hi], azimuth uniform in
+  // [az_lo, az_hi] (rad). Isolated centres (n >= 4): start i around admissible centre i mod K, at a distance
+  // uniform in [d_lo, d_hi] (>= 0) in a uniformly random direction.
   double d_lo = 0, d_hi = 0, h_lo = 0, h_hi = 0, az_lo = 0, az_hi = 2 * M_PI;
   // List: explicit start poses (count = their number; the orientation policy is not applied).
   std::vector<Pose> poses;
@@ -88,7 +90,13 @@ struct Campaign {
   int cloud_stride = 10; ///< every cloud_stride-th step of a trajectory goes to the point cloud
   int bootstrap = 1000;  ///< bootstrap resamples of the aggregate table
   PoseCheckSpec pose_check;
-  Cylinder cylinder;
+  /// The singular set the runs are measured against (the cylinder for three points, else the exact centres).
+  SingularLocus singular;
+  /// Isolated centres a shell is drawn around: the admissible ones (a camera there can see every point).
+  std::vector<Vec3> shell_centres;
+  /// The length that scales clearance (probe.h): the cylinder's radius, or the largest distance from the
+  /// points' centroid to a point (n >= 4).
+  double distance_scale = 1;
   std::vector<ControllerGrid> grids;  ///< controllers with `grid:` or `variants: true` (their cells are controllers)
   FrontierSpec frontier;
   std::vector<SearchSpec> searches;   ///< controllers with `search:` (search.h; they are not campaign controllers)
@@ -103,7 +111,7 @@ struct Campaign {
   static void schema(Self& o, V& v) {
     v.integer("seed", o.seed, config::at_least(0), "", "seed of the starts (and of the bootstrap)");
     v.custom("count", "integer in [1, 100000000]", "starts per controller (a list region: as many as its poses)");
-    v.custom("region", "mapping", "where the starts are drawn: kind box, shell (around the cylinder) or list");
+    v.custom("region", "mapping", "where the starts are drawn: kind box, shell (around the singular set) or list");
     v.custom("orientation", "mapping", "look_at: the starts' target (centroid, circumcentre or [x, y, z]); jitter_deg");
     v.custom("desired", "pose", "the pose whose image is p*");
     servo::SimConfig::loop_schema(o.sim, v);
@@ -112,7 +120,7 @@ struct Campaign {
     v.integer("cloud_stride", o.cloud_stride, config::at_least(0), "", "every cloud_stride-th step to the trajectory cloud (0: none)");
     v.integer("bootstrap", o.bootstrap, config::in_range(0, 100000), "", "bootstrap resamples of the aggregate table");
     v.section("pose_check", o.pose_check, "the Cramér–Rao check of pose estimates along trajectories");
-    v.section("frontier", o.frontier, "the smallest value of an axis that avoids the cylinder and still succeeds");
+    v.section("frontier", o.frontier, "the smallest value of an axis that avoids the singular set and still succeeds");
   }
 };
 

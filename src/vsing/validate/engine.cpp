@@ -148,7 +148,7 @@ RunRecord run_one(const Campaign& c, long task, PointCloud* cloud) {
   r.start_centre = start.w_c;
   const auto q = start.quaternion();
   r.start_q = Eigen::Vector4d(q.w(), q.x(), q.y(), q.z());
-  r.start_distance = c.cylinder.signed_distance(start.w_c);
+  r.start_distance = c.singular.distance(start.w_c);
   const servo::SimResult res = servo::simulate(sim, start);
   const servo::Summary& s = res.summary;
   r.converged = s.converged;
@@ -160,8 +160,11 @@ RunRecord run_one(const Campaign& c, long task, PointCloud* cloud) {
                             : Outcome::NotConverged;
   r.final_solution = s.final_solution;
   r.desired_solution = s.desired_solution;
-  r.crossings = s.crossings;
-  r.min_abs_distance = s.min_abs_distance;
+  // The cylinder: sign changes and min |ρ − r|; isolated centres: entries into a centre's near-miss ball and
+  // the path's distance to the nearest centre (servo::Summary).
+  const bool cyl = s.singular_kind == SingularLocus::Kind::Cylinder;
+  r.crossings = cyl ? s.crossings : s.near_misses;
+  r.min_abs_distance = cyl ? s.min_abs_distance : s.min_singular_distance;
   r.min_sigma_min = s.min_sigma_min;
   r.peak_v_classical = s.peak_v_classical;
   r.peak_v = s.peak_v;
@@ -171,7 +174,7 @@ RunRecord run_one(const Campaign& c, long task, PointCloud* cloud) {
   if (cloud && c.cloud_stride > 0) {
     for (const auto& step : res.trajectory.steps) {
       const double v[5] = {static_cast<double>(r.run), static_cast<double>(r.controller), step.t, step.sigma_min,
-                           step.cyl_distance};
+                           step.singular_distance};
       cloud->add(step.w_T_c.w_c, v);
     }
   }

@@ -59,15 +59,15 @@ struct RunRecord {
     v.number("qx", o.start_q[1], any_number(), "", "");
     v.number("qy", o.start_q[2], any_number(), "", "");
     v.number("qz", o.start_q[3], any_number(), "", "");
-    v.number("start_distance", o.start_distance, any_number(), "m", "signed distance of the start centre to the cylinder");
+    v.number("start_distance", o.start_distance, any_number(), "m", "distance of the start centre to the singular set (signed for the cylinder)");
     v.flag("converged", o.converged, "max |e| fell below the convergence threshold");
     v.number("convergence_time", o.convergence_time, any_number(), "s", "when it converged (-1: never)");
     v.number("final_error", o.final_error, any_number(), "", "max |e| at the end (normalized units)");
     v.choice("outcome", o.outcome, outcome_choices(), "desired, other_solution, not_converged or behind_camera");
     v.integer("final_solution", o.final_solution, any_number(), "", "the P3P solution the run ended at (-1: none)");
     v.integer("desired_solution", o.desired_solution, any_number(), "", "the desired pose's P3P solution");
-    v.integer("crossings", o.crossings, config::at_least(0), "", "sign changes of the distance to the cylinder");
-    v.number("min_abs_distance", o.min_abs_distance, any_number(), "m", "closest approach to the cylinder");
+    v.integer("crossings", o.crossings, config::at_least(0), "", "cylinder: sign changes of its distance; isolated centres: entries into a near-miss ball");
+    v.number("min_abs_distance", o.min_abs_distance, any_number(), "m", "closest approach to the singular set (cylinder: min |ρ − r|; centres: to the nearest)");
     v.number("min_sigma_min", o.min_sigma_min, any_number(), "", "smallest sigma_min(L) along the run");
     v.number("peak_v_classical", o.peak_v_classical, any_number(), "", "largest |v| of the classical law");
     v.number("peak_v", o.peak_v, any_number(), "", "largest |v| applied");

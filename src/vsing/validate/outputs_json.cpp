@@ -22,6 +22,8 @@ nlohmann::json campaign_json(const Campaign& c) {
   const auto& r = c.region;
   if (r.kind == RegionKind::Box) {
     j["region"] = {{"kind", "box"}, {"min", {r.lo.x(), r.lo.y(), r.lo.z()}}, {"max", {r.hi.x(), r.hi.y(), r.hi.z()}}};
+  } else if (r.kind == RegionKind::Shell && c.singular.kind == SingularLocus::Kind::Points) {
+    j["region"] = {{"kind", "shell"}, {"distance", {r.d_lo, r.d_hi}}, {"around", c.shell_centres.size()}};
   } else if (r.kind == RegionKind::Shell) {
     j["region"] = {{"kind", "shell"},
                    {"distance", {r.d_lo, r.d_hi}},
@@ -34,9 +36,16 @@ nlohmann::json campaign_json(const Campaign& c) {
                       {"jitter_deg", c.orientation.jitter_rad * 180 / M_PI}};
   const Pose& D = c.sim.w_T_desired;
   j["desired_centre"] = {D.w_c.x(), D.w_c.y(), D.w_c.z()};
-  j["cylinder"] = {{"center", {c.cylinder.center.x(), c.cylinder.center.y(), c.cylinder.center.z()}},
-                   {"axis", {c.cylinder.axis.x(), c.cylinder.axis.y(), c.cylinder.axis.z()}},
-                   {"radius", c.cylinder.radius}};
+  j["singular_kind"] = to_string(c.singular.kind);
+  if (c.singular.kind == SingularLocus::Kind::Cylinder) {
+    const Cylinder& cy = c.singular.cylinder;
+    j["cylinder"] = {{"center", {cy.center.x(), cy.center.y(), cy.center.z()}},
+                     {"axis", {cy.axis.x(), cy.axis.y(), cy.axis.z()}},
+                     {"radius", cy.radius}};
+  }
+  for (const Vec3& k : c.singular.centres) j["singular_centres"].push_back({k.x(), k.y(), k.z()});
+  for (const Vec3& k : c.shell_centres) j["shell_centres"].push_back({k.x(), k.y(), k.z()});
+  j["distance_scale"] = c.distance_scale;
   for (const auto& p : c.sim.points) j["points"].push_back({p.x(), p.y(), p.z()});
   j["pose_check"]["controllers"] = c.pose_check.controllers;
   // Grid cells are listed under their grid (the per-controller figures draw the other controllers).

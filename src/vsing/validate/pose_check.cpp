@@ -144,7 +144,7 @@ std::vector<PoseCheckPoint> pose_check_run(const Campaign& c, int controller, lo
     p.run = run;
     p.step = static_cast<int>(k);
     p.t = st.t;
-    p.distance = st.cyl_distance;
+    p.distance = st.singular_distance;
     p.sigma_min = st.sigma_min;
     out.push_back(p);
   }

@@ -74,7 +74,7 @@ struct PoseCheckPoint {
     v.integer("run", o.run, at_least(0), "", "the run (start) index");
     v.integer("step", o.step, at_least(0), "", "the step along the run");
     v.number("t", o.t, any_number(), "s", "its time");
-    v.number("distance", o.distance, any_number(), "m", "signed distance of the camera centre to the cylinder");
+    v.number("distance", o.distance, any_number(), "m", "distance of the camera centre to the singular set (signed for the cylinder)");
     v.number("sigma_min", o.sigma_min, any_number(), "", "sigma_min(L) there");
     v.integer("samples", o.samples, at_least(0), "", "Monte Carlo samples");
     v.integer("converged", o.converged, at_least(0), "", "Gauss-Newton estimates that converged");

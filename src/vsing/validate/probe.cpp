@@ -81,7 +81,7 @@ ProbeRates run_probe(const Campaign& base, const servo::ControllerConfig& cfg, c
     ensure_writable_subdir(eo.state_dir);
   }
   const EngineResult r = run_campaign(named, eo);
-  ProbeRates p = probe_rates(r.records, base.cylinder.radius, cfg.name);
+  ProbeRates p = probe_rates(r.records, base.distance_scale, cfg.name);
   p.reused = r.computed_blocks == 0;
   return p;
 }
