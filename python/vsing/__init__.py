@@ -176,15 +176,16 @@ def reconstruct_cylinder(points=None, samples: Optional[Map] = None, seed: int =
     return Reconstruction(_vsing.reconstruct_from_samples(samples.centres, samples.fields, points, seed, field))
 
 
-def singular_set(points) -> SingularSet:
+def singular_set(points, near_tau: float = 1e-5) -> SingularSet:
     """Every real singular camera centre of the stacked L of ``points`` ((n, 3), n >= 3), exact and certified:
     what ``vsing singular-set`` writes to singular_set.json. n = 3 gives the cylinder; four non-coplanar points
     2 to 6 centres in pairs C, 2O − C; coplanar points none. Repeated points and collinear triples raise
-    ValueError naming them.
+    ValueError naming them. For n >= 4 also the near-singular centres (``near``): local minima of
+    σ_min/σ_max below ``near_tau`` (0: skip), what measured (rounded) points have where the exact set is empty.
 
     >>> s = vsing.singular_set([[0, 0, 0], [1, 0, 0], [0.6, 0.4, 0], [0.3, 0.9, 0.3]]); s.positions
     """
-    return SingularSet(_vsing.singular_set(points))
+    return SingularSet(_vsing.singular_set(points, near_tau))
 
 
 def servo(scenario: "Scenario", experiment: str = "eq19") -> Trajectory:

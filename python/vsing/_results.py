@@ -284,8 +284,12 @@ class SingularSet:
     ("points", "cylinder" for n = 3, "none"), ``certified``, ``certificate``, ``degeneracy``, ``warnings``;
     per centre (K rows) ``positions`` (K, 3), ``sigma_min``, ``sigma_ratio`` (K,; NaN where a depth is 0),
     ``admissible`` (K,) bool, ``mirror`` (K, 3) = 2O − C, ``pair`` (K,) int (−1: none), ``residual`` (K,),
-    ``error_bound`` (K,) (proven distance to the exact centre), ``centre_certified`` (K,) bool;
-    ``sphere_centre`` (3,) for n >= 4; ``cylinder`` (dict) for n = 3; ``report`` is the whole dict."""
+    ``error_bound`` (K,) (proven distance to the exact centre), ``centre_certified`` (K,) bool,
+    ``cone_half_angle_deg`` (K,) the field of view a camera at the centre needs (NaN: inadmissible);
+    ``visibility`` (dict: admissible, within_30deg, within_60deg); ``near`` (dict or None: tau, count,
+    smallest_ratio, centres with position, sigma_ratio, subset, admissible, cone_half_angle_deg) and
+    ``near_positions`` (M, 3), ``near_ratio`` (M,); ``sphere_centre`` (3,) for n >= 4; ``cylinder`` (dict) for
+    n = 3; ``report`` is the whole dict."""
 
     def __init__(self, report: Dict[str, Any]):
         self.report = report
@@ -307,6 +311,13 @@ class SingularSet:
         self.residual = np.array([r["residual"] for r in c], dtype=float)
         self.error_bound = np.array([r["error_bound"] for r in c], dtype=float)
         self.centre_certified = np.array([r["certified"] for r in c], dtype=bool)
+        self.cone_half_angle_deg = np.array([nan if r.get("cone_half_angle_deg") is None else r["cone_half_angle_deg"]
+                                             for r in c], dtype=float)
+        self.visibility = report.get("visibility")
+        self.near = report.get("near")
+        nc = self.near["centres"] if self.near else []
+        self.near_positions = np.array([r["position"] for r in nc], dtype=float).reshape(-1, 3)
+        self.near_ratio = np.array([r["sigma_ratio"] for r in nc], dtype=float)
 
     def __len__(self) -> int:
         return len(self.positions)

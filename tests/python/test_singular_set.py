@@ -144,3 +144,51 @@ def test_near_collinear_triple_centres_are_proved():
     assert cylinder_distances(p, near).max() <= 1e-8
     assert (s.residual <= s.error_bound * (1 + 1e-9)).all()
     assert (s.error_bound <= 1e-9 * (2 + np.linalg.norm(s.positions - s.sphere_centre, axis=1)) + 4e-16 * np.linalg.norm(s.positions, axis=1)).all()
+
+
+def look_at_ratio(points, c):
+    """σ_min/σ_max of the stacked L at the look-at pose from c to the centroid, numpy only (the measure of
+    vsing's near-singular search, docs/design.md)."""
+    z = points.mean(0) - c
+    z /= np.linalg.norm(z)
+    x = np.cross([0.0, 1.0, 0.0] if abs(z[1]) < 0.9 else [1.0, 0.0, 0.0], z)
+    x /= np.linalg.norm(x)
+    R = np.stack([x, np.cross(z, x), z], 1)
+    rows = []
+    for p in points:
+        X, Y, Z = R.T @ (p - c)
+        u, v = X / Z, Y / Z
+        rows += [[-1 / Z, 0, u / Z, u * v, -(1 + u * u), v], [0, -1 / Z, v / Z, 1 + v * v, -u * v, -u]]
+    s = np.linalg.svd(np.array(rows), compute_uv=False)
+    return s[-1] / s[0]
+
+
+def test_near_singular_centre_of_rounded_points_and_visibility():
+    # Issue 30: scene 1 plus two points of the horopter through its mirror centre, written to 6 decimals: no
+    # exact centre (certified), one near-singular centre where numpy's SVD gives a ratio ~1e-8 (generic
+    # points: ~1e-2).
+    pts = np.vstack([SCENE1, [[1.005084, -0.006314, -0.001671], [0.585464, 0.556386, 0.260497]]])
+    s = vsing.singular_set(pts)
+    assert len(s) == 0 and s.kind == "none" and s.certified
+    assert s.near is not None and s.near["count"] == 1
+    c = s.near_positions[0]
+    assert look_at_ratio(pts, c) == pytest.approx(s.near_ratio[0], rel=1e-6)
+    assert s.near_ratio[0] < 1e-7
+    assert np.linalg.norm(c - vsing.singular_set(SCENE1).positions[0]) < 1e-5
+    # near_tau = 0: no search
+    assert vsing.singular_set(pts, near_tau=0).near is None
+    with pytest.raises(ValueError, match="near_tau"):
+        vsing.singular_set(pts, near_tau=2)
+    # visibility of scene 1's two centres: the cone at each, checked against the directions by numpy
+    s1 = vsing.singular_set(SCENE1)
+    for k in range(len(s1)):
+        d = SCENE1 - s1.positions[k]
+        d /= np.linalg.norm(d, axis=1)[:, None]
+        # the cone's axis lies in the directions' hull: a fine search over their convex combinations
+        w = np.random.default_rng(k).dirichlet(np.ones(len(d)), 20000)
+        a = w @ d
+        a /= np.linalg.norm(a, axis=1)[:, None]
+        best = np.degrees(np.arccos((a @ d.T).min(1).max()))
+        assert s1.cone_half_angle_deg[k] <= best + 1e-9
+        assert s1.cone_half_angle_deg[k] == pytest.approx(best, abs=0.5)
+    assert s1.visibility["admissible"] == 2

@@ -2,6 +2,8 @@
 // and 2 threads), and bad input (one message per mistake, nothing written).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "support/run_command.h"
@@ -31,6 +33,48 @@ TEST(CmdSingularSet, PublishedSceneOne) {
   const std::string csv = slurp(tmp / "out" / "centres.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);  // header + 2 centres
   EXPECT_NE(r.out.find("2 real singular centre(s)"), std::string::npos) << r.out;
+}
+
+// Issue 30: six points written to 6 decimals near the horopter through the mirror centre C of scene 1
+// (two points of the horopter of L's kernel at C added to scene 1, built as in test_near_singular.cpp):
+// exactly, no centre (certified); near, the centre at C with σ_min/σ_max ~1e-8 (an independent SVD at C gives
+// 1.9e-8 for these points: tests/singular/test_near_singular.cpp). The visibility counts and the cone at C.
+TEST(CmdSingularSet, RoundedPointsNearAHoropterReportANearCentre) {
+  TempDir tmp;
+  write_text(tmp / "h.csv", "X,Y,Z\n0,0,0\n1,0,0\n0.6,0.4,0\n0.3,0.9,0.3\n1.005084,-0.006314,-0.001671\n"
+                            "0.585464,0.556386,0.260497\n");
+  const auto r = run_vsing("singular-set --points '" + (tmp / "h.csv").string() + "' -o '" + (tmp / "out").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = read_json(tmp / "out" / "singular_set.json");
+  EXPECT_EQ(j["count"].get<int>(), 0);
+  EXPECT_EQ(j["kind"], "none");
+  EXPECT_TRUE(j["certified"].get<bool>());
+  ASSERT_EQ(j["near"]["count"].get<int>(), 1);
+  const auto& c = j["near"]["centres"][0];
+  const double C[3] = {-0.009595330574, -0.117680471060, 0.395961474528};  // scene 1's mirror centre
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(c["position"][k].get<double>(), C[k], 1e-5) << k;
+  EXPECT_LT(c["sigma_ratio"].get<double>(), 1e-7);
+  EXPECT_GT(c["sigma_ratio"].get<double>(), 1e-10);
+  EXPECT_NEAR(c["cone_half_angle_deg"].get<double>(), 39.75, 0.05);  // the four base points' cone at C: 39.66
+  EXPECT_NE(r.out.find("near-singular (sigma ratio < 1e-05): 1 centre(s)"), std::string::npos) << r.out;
+  // --near-tau 0 skips the search.
+  const auto r0 = run_vsing("singular-set --points '" + (tmp / "h.csv").string() + "' --near-tau 0 -o '" + (tmp / "o0").string() + "'");
+  ASSERT_EQ(r0.exit_code, 0) << r0.err;
+  EXPECT_FALSE(read_json(tmp / "o0" / "singular_set.json").contains("near"));
+}
+
+// The bundled scene's visibility: two admissible centres needing 13.9° and 39.7° cones; the scenario's camera
+// (640 × 480, f = 800: inscribed cone atan(240 / 800) = 16.7°) sees the points whole from one of them.
+TEST(CmdSingularSet, VisibilityCountsWithTheScenarioCamera) {
+  TempDir tmp;
+  const auto r = run_vsing("singular-set four_points -o '" + (tmp / "out").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto v = read_json(tmp / "out" / "singular_set.json")["visibility"];
+  EXPECT_EQ(v["admissible"].get<int>(), 2);
+  EXPECT_EQ(v["within_30deg"].get<int>(), 1);
+  EXPECT_EQ(v["within_60deg"].get<int>(), 2);
+  EXPECT_EQ(v["camera_sees_all"].get<int>(), 1);
+  EXPECT_NEAR(v["camera_inscribed_half_angle_deg"].get<double>(), std::atan(0.3) * 180 / M_PI, 1e-12);
 }
 
 TEST(CmdSingularSet, NearCollinearTripleIsCertifiedOnlyWhereItIsRight) {

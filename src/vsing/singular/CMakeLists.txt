@@ -2,7 +2,7 @@
 # core/exact_poly.h), the SingularSet type (kind, certificate, centres, distance), its JSON. Below map,
 # reconstruct, servo and validate, above core.
 vsing_add_library(singular
-  SOURCES singular_set.cpp singular_set_json.cpp
+  SOURCES singular_set.cpp near_singular.cpp visibility.cpp singular_set_json.cpp
   DEPS vsing::core vsing::io
-  PRIVATE_DEPS TBB::tbb)
+  PRIVATE_DEPS TBB::tbb NLopt::nlopt)
 install(TARGETS vsing_singular EXPORT vsingTargets)

@@ -31,6 +31,7 @@
 #include "vsing/core/exact_poly.h"
 #include "vsing/core/interaction.h"
 #include "vsing/core/pose.h"
+#include "vsing/singular/visibility.h"
 
 namespace vsing::singular {
 
@@ -548,9 +549,9 @@ double scale_of(const Points3& p) {
   return s;
 }
 
-// σ_min and σ_min/σ_max of L at the look-at pose from w_c to the centroid. Points behind are allowed (the
-// rank of L does not depend on the orientation); a depth ≈ 0 gives NaN.
-std::pair<double, double> sigma_at(const Points3& pts, const Vec3& w_c) {
+}  // namespace
+
+std::pair<double, double> look_at_sigma(const Points3& pts, const Vec3& w_c) {
   const double scale = scale_of(pts);
   Vec3 target = centroid(pts);
   if ((target - w_c).norm() < 1e-9 * scale) target = w_c + Vec3::UnitZ();
@@ -565,6 +566,8 @@ std::pair<double, double> sigma_at(const Points3& pts, const Vec3& w_c) {
   const auto& s = svd.singularValues();
   return {s[5], s[0] > 0 ? s[5] / s[0] : kNaN};
 }
+
+namespace {
 
 // Some direction sees every point strictly in front iff w_c ∉ conv(points) (a strictly separating plane).
 // Carathéodory: a point of the hull of a non-coplanar set lies in one of its non-degenerate tetrahedra.
@@ -685,7 +688,7 @@ SingularSet singular_set(const Points3& pts, const SingularSetOptions& opt) {
       for (int it = 0; it < nt; ++it) {
         const double th = 2 * M_PI * (it + 0.5) / nt;
         const Vec3 x = cyl.center + cyl.radius * (std::cos(th) * u + std::sin(th) * v) + h * cyl.axis;
-        const double r = sigma_at(pts, x).second;
+        const double r = look_at_sigma(pts, x).second;
         if (!std::isfinite(r)) continue;
         ++used;
         if (r < min_ratio) {
@@ -822,8 +825,9 @@ SingularSet singular_set(const Points3& pts, const SingularSetOptions& opt) {
       where.precision(6);
       where << "centre (" << c.position.x() << ", " << c.position.y() << ", " << c.position.z() << ")";
       c.residual = verify_on_cylinders(exact_cyl, cyl, c.position, c.error_bound, where.str(), why);
-      std::tie(c.sigma_min, c.sigma_ratio) = sigma_at(pts, c.position);
+      std::tie(c.sigma_min, c.sigma_ratio) = look_at_sigma(pts, c.position);
       c.admissible = admissible(pts, c.position);
+      c.cone_half_angle = c.admissible ? enclosing_cone_half_angle(pts, c.position) : kNaN;
       for (std::size_t i = 0; i < n; ++i)
         if ((pts[i] - c.position).norm() <= 1e-9 * L) c.coincides_with_point = static_cast<int>(i);
       c.certified = why.empty();
@@ -938,7 +942,14 @@ SingularSetStudy singular_set_study(int objects, std::uint64_t seed, const std::
     try {
       const SingularSet s = singular_set(p);
       r.centres = static_cast<int>(s.centres.size());
-      for (const SingularCentre& c : s.centres) r.admissible += c.admissible;
+      for (const SingularCentre& c : s.centres) {
+        r.admissible += c.admissible;
+        if (!c.admissible) continue;
+        const double deg = c.cone_half_angle * 180 / M_PI;
+        r.cone_half_angles_deg.push_back(deg);
+        r.within_30deg += deg <= 30;
+        r.within_60deg += deg <= 60;
+      }
       r.certified = s.certified;
       r.largest_sigma_min = s.largest_sigma_min();
       r.largest_sigma_ratio = s.largest_sigma_ratio();
@@ -954,6 +965,7 @@ SingularSetStudy singular_set_study(int objects, std::uint64_t seed, const std::
     ++st.centres_histogram[r.centres];
     if (r.centres >= 0) ++st.admissible_histogram[r.admissible];
     st.certified += r.certified;
+    st.cone_half_angles_deg.insert(st.cone_half_angles_deg.end(), r.cone_half_angles_deg.begin(), r.cone_half_angles_deg.end());
     st.largest_sigma_min = std::max(st.largest_sigma_min, r.largest_sigma_min);
     st.largest_sigma_ratio = std::max(st.largest_sigma_ratio, r.largest_sigma_ratio);
   }

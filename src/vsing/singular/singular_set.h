@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vsing/core/cylinder.h"
@@ -23,6 +24,9 @@ struct SingularCentre {
   double sigma_min = 0;
   double sigma_ratio = 0;          ///< σ_min / σ_max at the same pose (NaN as sigma_min)
   bool admissible = false;         ///< some orientation sees every point strictly in front (C ∉ conv(points))
+  /// The half-angle (rad) of the smallest cone at the centre holding every point: the field of view a camera
+  /// there needs (visibility.h); NaN when not admissible.
+  double cone_half_angle = 0;
   /// Largest distance |ρ_k − r_k| to a triple cylinder (exact rational for n <= 19 and the base four's
   /// cylinders, double for the others); never above error_bound for a certified centre.
   double residual = 0;
@@ -93,6 +97,11 @@ struct SingularSetOptions {
 /// up to rounding of the positions.
 SingularSet singular_set(const Points3& points, const SingularSetOptions& options = {});
 
+/// σ_min and σ_min/σ_max of the stacked L at the look-at pose from w_c to the points' centroid: the measure
+/// of every centre, exact or near (points behind are allowed: the rank does not depend on the orientation);
+/// NaN when a depth vanishes (a centre in the plane through an object point normal to the view).
+std::pair<double, double> look_at_sigma(const Points3& points, const Vec3& w_c);
+
 /// The geometry of singular_set(points): the cylinder for three points (closed form, no exact algebra),
 /// else the exact centres (none for an empty set). Throws GeometryError as singular_set does.
 SingularLocus singular_locus(const Points3& points, const SingularSetOptions& options = {});
@@ -105,6 +114,8 @@ std::string centres_csv(const SingularSet& s);
 /// from its own generator seeded by (seed, i), so results do not depend on the thread count.
 struct SingularSetStudyRow {
   int centres = 0, admissible = 0;
+  int within_30deg = 0, within_60deg = 0;  ///< admissible centres whose cone half-angle is at most 30° / 60°
+  std::vector<double> cone_half_angles_deg;  ///< of the admissible centres, in the set's order
   bool certified = false;
   double largest_sigma_min = 0;
   double largest_sigma_ratio = 0;
@@ -117,6 +128,8 @@ struct SingularSetStudy {
   std::vector<SingularSetStudyRow> rows;      ///< by object index
   std::map<int, int> centres_histogram;       ///< centre count → objects
   std::map<int, int> admissible_histogram;    ///< admissible centre count → objects
+  /// Every admissible centre's cone half-angle (degrees), by object then centre: the field of view it needs.
+  std::vector<double> cone_half_angles_deg;
   int certified = 0;
   double largest_sigma_min = 0;
   double largest_sigma_ratio = 0;
