@@ -60,6 +60,25 @@ def axis_text(a):
     return "(%.3g, %.3g, %.3g)" % tuple(a)
 
 
+def centres_in_slice(s):
+    """The exact singular centres (n >= 4: the summary's scene.singular_centres) that lie in a planar map's
+    slice: (u, w) in the map's coordinates of those within its extent and at most two grid steps off its plane
+    (arrays, possibly empty)."""
+    g = s["grid"]
+    cs = np.asarray(s["scene"].get("singular_centres", []), float).reshape(-1, 3)
+    if not len(cs) or not all(k in g for k in ("origin", "u_axis", "v_axis")):
+        return np.zeros(0), np.zeros(0)
+    o, eu, ev = (np.array(g[k], float) for k in ("origin", "u_axis", "v_axis"))
+    n = np.cross(eu, ev)
+    n /= np.linalg.norm(n)
+    u, v, off = (cs - o) @ eu, (cs - o) @ ev, (cs - o) @ n
+    du = (g["u"]["hi"] - g["u"]["lo"]) / max(1, g["u"]["n"] - 1)
+    dv = (g["v"]["hi"] - g["v"]["lo"]) / max(1, g["v"]["n"] - 1)
+    keep = ((np.abs(off) <= 2 * max(du, dv)) & (u >= g["u"]["lo"]) & (u <= g["u"]["hi"]) &
+            (v >= g["v"]["lo"]) & (v <= g["v"]["hi"]))
+    return u[keep], v[keep]
+
+
 def figures(f, s, tags=None):
     """{tag: Figure} of a planar map: f the fields by name (arrays of n_u * n_v samples, u fastest), s the
     summary (its grid, scene.cylinder and map name); tags: a subset of the PLOTS tags (None: all present)."""
@@ -100,6 +119,10 @@ def figures(f, s, tags=None):
         if conic is not None and np.nanmin(conic[2]) < 0 < np.nanmax(conic[2]):
             ax.contour(conic[0], conic[1], conic[2], levels=[0.0], colors="red", linewidths=1.0)
             ax.plot([], [], color="red", label="analytic cylinder")
+            ax.legend(loc="upper right", fontsize=8)
+        cu, cv = centres_in_slice(s)
+        if len(cu):
+            ax.plot(cu, cv, "rx", ms=9, mew=2, label="singular centre (exact)")
             ax.legend(loc="upper right", fontsize=8)
         ax.set_xlabel("u (m)" + (" along " + axis_text(g["u_axis"]) if "u_axis" in g else ""))
         ax.set_ylabel("v (m)" + (" along " + axis_text(g["v_axis"]) if "v_axis" in g else ""))

@@ -106,7 +106,7 @@ void run_temporal(const TemporalCliOptions& o) {
   if (std::filesystem::is_directory(o.out)) claim = claim_output_dir(o.out, "temporal");
   ThreadLimit limit(o.threads);
   const double sigma = sigma_in > 0 ? sigma_in : 1.0 / std::sqrt(ctx.s[0]);
-  const double excl = o.exclusion > 0 ? o.exclusion : 0.1 * ctx.cylinder->radius;
+  const double excl = o.exclusion > 0 ? o.exclusion : 0.1 * ctx.cylinder()->radius;
   Manifest manifest("temporal");
   manifest.json()["options"] = o.options;
   nlohmann::json resolved = config::to_json(opt);  // prior, process_noise(_rot), window, monte_carlo, seed
@@ -215,7 +215,7 @@ RunStageRegistrar stage(50, "temporal", [](RunContext& rc) {
   for (const auto& nt : trajs) {
     const Trajectory tr = generate_trajectory(nt.spec, sc.cylinder(), sc.points[0], sc.centroid());
     const std::string rel = "temporal/" + nt.name + "/";
-    const auto s = analyze_to_dir(tr, ctx, opt, sig, 0.1 * ctx.cylinder->radius, rc.out_dir / rel, rc.figures, &rc.manifest, rel);
+    const auto s = analyze_to_dir(tr, ctx, opt, sig, 0.1 * ctx.cylinder()->radius, rc.out_dir / rel, rc.figures, &rc.manifest, rel);
     all[nt.name] = to_json(s);
     rc.log << "  temporal " << nt.name << ": " << tr.size() << " steps, " << s.crossings.size()
            << " crossings, max tr(F^-1) finite " << s.single.max_trace.value_or(0.0) << " ("

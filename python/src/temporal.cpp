@@ -160,7 +160,7 @@ py::dict run_temporal(const py::object& t_obj, const py::object& poses_obj, cons
   EvalContext ctx = make_eval_context(*sc);
   if (sigma_in > 0) ctx.s = VecX::Constant(2 * static_cast<int>(sc->points.size()), 1.0 / (sigma_in * sigma_in));
   sigma = sigma_in > 0 ? sigma_in : 1.0 / std::sqrt(ctx.s[0]);
-  const double excl = exclusion > 0 ? exclusion : 0.1 * ctx.cylinder->radius;
+  const double excl = exclusion > 0 ? exclusion : 0.1 * ctx.cylinder()->radius;
   TemporalResult r;
   interruptible([&] {
     try {

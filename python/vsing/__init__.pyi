@@ -134,6 +134,13 @@ class SingularSet:
     mirror: NDArray[np.float64]
     pair: NDArray[np.int_]
     residual: NDArray[np.float64]
+    error_bound: NDArray[np.float64]
+    centre_certified: NDArray[np.bool_]
+    cone_half_angle_deg: NDArray[np.float64]
+    visibility: Optional[Dict[str, Any]]
+    near: Optional[Dict[str, Any]]
+    near_positions: NDArray[np.float64]
+    near_ratio: NDArray[np.float64]
     def __len__(self) -> int: ...
 
 class Scenario:
@@ -183,7 +190,7 @@ def sweep(points: Union[ArrayLike, Scenario], slice: str = "z=0.5", extent: Sequ
           fov: bool = False) -> Map: ...
 def reconstruct_cylinder(points: Optional[ArrayLike] = None, samples: Optional[Map] = None, seed: int = 1,
                          field: str = "") -> Reconstruction: ...
-def singular_set(points: ArrayLike) -> SingularSet: ...
+def singular_set(points: ArrayLike, near_tau: float = 1e-05) -> SingularSet: ...
 def servo(scenario: Union[Scenario, str, os.PathLike], experiment: str = "eq19") -> Trajectory: ...
 def simulate(points: ArrayLike, start: ArrayLike, desired: ArrayLike, controller: Optional[Dict[str, Any]] = None,
              sigma: float = 1.0, **sim: Any) -> Trajectory:

@@ -31,7 +31,7 @@ struct Grid {
   Grid() {
     ctx.points = {Vec3(0.1, 0, 0), Vec3(-0.05, 0.08, 0), Vec3(-0.07, -0.06, 0)};
     ctx.s = VecX::Ones(6);
-    ctx.cylinder = singularity_cylinder(ctx.points);
+    ctx.singular = SingularLocus::of_cylinder(singularity_cylinder(ctx.points));
     for (int i = 0; i < 64; ++i)
       for (int j = 0; j < 64; ++j)
         poses.push_back(look_at(Vec3(-0.3 + 0.6 * i / 63.0, -0.3 + 0.6 * j / 63.0, 0.5), Vec3::Zero()));

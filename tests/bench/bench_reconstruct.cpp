@@ -93,21 +93,6 @@ void BM_ReconstructFromPoints(benchmark::State& st) {
 }
 BENCHMARK(BM_ReconstructFromPoints)->Arg(32)->Arg(48)->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-/// The exact singular set of one four-point object (singular/singular_set), over 64 random uniform objects
-/// in turn: the target is <= 10 ms per object.
-void BM_SingularSetFourPoints(benchmark::State& st) {
-  std::vector<Points3> objs;
-  for (int i = 0; i < 64; ++i) objs.push_back(study_object(1, i, "uniform"));
-  std::size_t k = 0, centres = 0, runs = 0;
-  for (auto _ : st) {
-    const SingularSet s = singular_set(objs[k++ % objs.size()]);
-    centres += s.centres.size();
-    ++runs;
-    benchmark::DoNotOptimize(s.centres.data());
-  }
-  st.counters["centres_per_object"] = static_cast<double>(centres) / static_cast<double>(runs);
-}
-BENCHMARK(BM_SingularSetFourPoints)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /// Baseline: the numeric search it replaces for n >= 4 (grid local minima of σ_min/σ_max, BOBYQA polish) on
 /// a 32-cell automatic box, which sees only its box.

@@ -14,6 +14,7 @@
 #include "vsing/servo/qp.h"
 #include "vsing/servo/simulate.h"
 #include "vsing/config/scenario.h"
+#include "vsing/singular/singular_set.h"
 
 using namespace vsing;
 using namespace vsing::servo;
@@ -156,6 +157,26 @@ void BM_SimulateRunEq19LambdaMin(benchmark::State& st) {
   for (auto _ : st) steps += simulate(sim, s.w_T_c).summary.steps;
   st.counters["steps/s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
+// The same run with four points (the paper's three plus one 5 cm above their plane; its singular set, two
+// isolated centres, computed once as a campaign does): issue 30's target is within 1.3x of the three-point
+// run above, measured in the same program.
+void BM_SimulateRunEq19LambdaMinFourPoints(benchmark::State& st) {
+  Setup s;
+  SimConfig sim;
+  sim.points = s.scene.points;
+  sim.points.push_back(Vec3(0.0, 0.0, 0.05));
+  sim.s = VecX::Ones(8);
+  sim.w_T_desired = s.scene.w_T_desired;
+  sim.singular = singular::singular_locus(sim.points);
+  sim.controller = eq19(MetricKind::LambdaMin);
+  sim.dt = 0.01;
+  sim.duration = 9.99;
+  sim.stop_at_convergence = false;
+  sim.log_stride = 0;
+  long steps = 0;
+  for (auto _ : st) steps += simulate(sim, s.w_T_c).summary.steps;
+  st.counters["steps/s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
 void BM_StepEq19LambdaMinBounded(benchmark::State& st) {
   ControllerConfig c = eq19(MetricKind::LambdaMin);
   c.velocity_bounds.linear = 0.05;
@@ -254,6 +275,7 @@ BENCHMARK(BM_LdltStackedBaselineAlong);
 BENCHMARK(BM_LambdaMinGradientWarm);
 BENCHMARK(BM_LambdaMinGradientFullEigen);
 BENCHMARK(BM_SimulateRunEq19LambdaMin)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SimulateRunEq19LambdaMinFourPoints)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StepEq7Bounded);
 BENCHMARK(BM_StepEq19LambdaMinBounded);
 BENCHMARK(BM_QpBounds);

@@ -16,14 +16,14 @@ TEST(Evaluate, ValidPoseMatchesTheMetrics) {
   EvalContext ctx;
   ctx.points = {Vec3(0.1, 0, 0), Vec3(-0.05, 0.08, 0), Vec3(-0.07, -0.06, 0)};
   ctx.s = VecX::Ones(6);
-  ctx.cylinder = singularity_cylinder(ctx.points);
+  ctx.singular = SingularLocus::of_cylinder(singularity_cylinder(ctx.points));
   const Pose p = look_at(Vec3(0.2, 0.1, 0.5), Vec3::Zero());
   const PoseEvaluation ev = evaluate_pose(p, ctx);
   ASSERT_TRUE(ev.valid);
   const Metrics m = compute_metrics3(interaction_matrix3(observe(p, ctx.points)), Vec6::Ones());
   EXPECT_EQ(ev.metrics.sigma, m.sigma);
   EXPECT_NEAR(ev.cyl_distance, Vec2(0.2, 0.1).norm() - 0, 1.0);  // sanity: a finite distance
-  EXPECT_NEAR(ev.cyl_distance, ctx.cylinder->signed_distance(p.w_c), 0.0);
+  EXPECT_NEAR(ev.cyl_distance, ctx.cylinder()->signed_distance(p.w_c), 0.0);
 }
 
 TEST(Evaluate, PointBehindTheCameraIsInvalidNotAnException) {
@@ -41,7 +41,7 @@ TEST(Evaluate, ManyPosesGiveTheBitsOfOnePoseAtATime) {
   EvalContext ctx;
   ctx.points = {Vec3(0.1, 0, 0), Vec3(-0.05, 0.08, 0), Vec3(-0.07, -0.06, 0)};
   ctx.s = VecX::Constant(6, 4.0);
-  ctx.cylinder = singularity_cylinder(ctx.points);
+  ctx.singular = SingularLocus::of_cylinder(singularity_cylinder(ctx.points));
   std::vector<Pose> poses;
   for (int k = 0; k < 37; ++k) {
     const Vec3 c(0.3 * std::cos(0.7 * k), 0.25 * std::sin(1.3 * k), k % 5 == 2 ? -0.4 : 0.2 + 0.02 * k);
@@ -89,7 +89,7 @@ TEST(Evaluate, ACameraAtAnObjectPointOrInTheObjectPlane) {
   EvalContext ctx;
   ctx.points = {Vec3(0.1, 0, 0), Vec3(-0.05, 0.08, 0), Vec3(-0.07, -0.06, 0)};
   ctx.s = VecX::Ones(6);
-  ctx.cylinder = singularity_cylinder(ctx.points);
+  ctx.singular = SingularLocus::of_cylinder(singularity_cylinder(ctx.points));
   const Vec3 centroid = (ctx.points[0] + ctx.points[1] + ctx.points[2]) / 3;
   for (const Vec3& c : {ctx.points[0], ctx.points[2]}) {
     const PoseEvaluation at = evaluate_pose(look_at(c, centroid), ctx);

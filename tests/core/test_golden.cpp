@@ -26,7 +26,7 @@ TEST(Golden, CoreMatchesTheIndependentNumpyImplementation) {
   EvalContext ctx;
   ctx.points = pts;
   ctx.s = VecX::Ones(6);
-  ctx.cylinder = singularity_cylinder(pts);
+  ctx.singular = SingularLocus::of_cylinder(singularity_cylinder(pts));
   int on_cylinder = 0, regular = 0;
   for (std::size_t r = 0; r < ref.rows(); ++r) {
     SCOPED_TRACE(poses[r].id);
@@ -83,7 +83,7 @@ TEST(Golden, EquilateralTriangleSeenFromItsAxisByHand) {
   EvalContext ctx;
   ctx.points = pts;
   ctx.s = VecX::Ones(6);
-  ctx.cylinder = singularity_cylinder(pts);
+  ctx.singular = SingularLocus::of_cylinder(singularity_cylinder(pts));
   const PoseEvaluation ev = evaluate_pose(look_at(Vec3(0, 0, h), Vec3::Zero()), ctx);
   ASSERT_TRUE(ev.valid);
   EXPECT_NEAR(ev.metrics.trace_F, 30.8448, 1e-12);

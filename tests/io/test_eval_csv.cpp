@@ -22,7 +22,7 @@ TEST(EvalCsv, InvalidPosesAreNanRowsAndTheRunGoesOn) {
   EvalContext ctx;
   ctx.points = {Vec3(0.1, 0, 0), Vec3(-0.05, 0.08, 0), Vec3(-0.07, -0.06, 0)};
   ctx.s = VecX::Ones(6);
-  ctx.cylinder = singularity_cylinder(ctx.points);
+  ctx.singular = SingularLocus::of_cylinder(singularity_cylinder(ctx.points));
   const std::vector<Pose> poses = {look_at(Vec3(0, 0, 0.5), Vec3(0, 0, 1)), look_at(Vec3(0, 0, 0.5), Vec3::Zero())};
   write_eval_csv(d / "e.csv", ctx, poses, nullptr);
   const CsvTable t = CsvTable::read(d / "e.csv");
@@ -45,7 +45,7 @@ TEST(EvalCsv, APoseWhoseNumbersOverflowIsInvalidWithItsReason) {
   EvalContext ctx;
   ctx.points = {Vec3(0.1, 0, 0), Vec3(-0.05, 0.08, 0), Vec3(-0.07, -0.06, 0)};
   ctx.s = VecX::Ones(6);
-  ctx.cylinder = singularity_cylinder(ctx.points);
+  ctx.singular = SingularLocus::of_cylinder(singularity_cylinder(ctx.points));
   const std::vector<Pose> poses = {look_at(Vec3(0, 0, 1e150), Vec3::Zero()), look_at(Vec3(0, 0, 0.5), Vec3::Zero())};
   const auto evs = write_eval_csv(d / "e.csv", ctx, poses, nullptr);
   const CsvTable t = CsvTable::read(d / "e.csv");

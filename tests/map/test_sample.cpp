@@ -214,3 +214,36 @@ TEST(MapSample, FieldOfViewMarksSamplesInvalid) {
 
 }  // namespace
 }  // namespace vsing::map
+
+namespace vsing::map {
+namespace {
+
+// Issue 30: a four-point map carries the distance to the singular set: the IJCV 2021 scene 1's two exact
+// centres (Pascual-Escudero et al.: C = (1.009595331, -0.082319529, 2.504038525) and its mirror 2O − C =
+// (-0.009595331, -0.117680471, 0.395961475)); the field is the distance to the nearer, checked by hand.
+TEST(MapSample, FourPointMapsCarryTheDistanceToTheSingularCentres) {
+  const Scenario sc = parse_scenario(
+      "name: t4\npoints:\n  - [0.0, 0.0, 0.0]\n  - [1.0, 0.0, 0.0]\n  - [0.6, 0.4, 0.0]\n  - [0.3, 0.9, 0.3]\n"
+      "sweep:\n  maps:\n    - {name: h, type: horizontal, height: 2.5, extent: [0.5, 1.5, -0.5, 0.5], resolution: 5,"
+      " fields: [sigma_min, singular_distance]}\n",
+      "t4.yaml");
+  const MapSpec m = maps_of(sc).at(0);
+  const EvalContext ctx = make_eval_context(sc);
+  ASSERT_EQ(ctx.singular.kind, SingularLocus::Kind::Points);
+  ASSERT_EQ(ctx.singular.centres.size(), 2u);
+  const Vec3 C(1.009595331, -0.082319529, 2.504038525), M(-0.009595331, -0.117680471, 0.395961475);
+  SampleEvaluator ev(m, ctx, std::nullopt);
+  std::vector<double> v(ev.field_count());
+  ASSERT_EQ(col(m, "singular_distance"), 1);
+  for (std::uint64_t i = 0; i < m.grid.size(); ++i) {
+    const Vec3 c = ev.evaluate(i, v.data());
+    EXPECT_NEAR(v[1], std::min((c - C).norm(), (c - M).norm()), 1e-8) << i;  // centres published to 9 decimals
+  }
+  // Three points keep the signed cylinder distance under its own name; n >= 4 has no cyl_distance.
+  const auto f4 = available_fields(m.grid, m.orientation, false, 4, true);
+  EXPECT_NE(std::find(f4.begin(), f4.end(), "singular_distance"), f4.end());
+  EXPECT_EQ(std::find(f4.begin(), f4.end(), "cyl_distance"), f4.end());
+}
+
+}  // namespace
+}  // namespace vsing::map

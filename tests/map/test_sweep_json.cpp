@@ -49,7 +49,7 @@ TEST(SweepJson, SceneNumbers) {
   EXPECT_EQ(j["points"].size(), 3u);
   EXPECT_DOUBLE_EQ(j["points"][1][1].get<double>(), 0.08);
   EXPECT_EQ(j["information_diagonal"].size(), 6u);
-  EXPECT_DOUBLE_EQ(j["cylinder"]["radius"].get<double>(), ctx.cylinder->radius);
+  EXPECT_DOUBLE_EQ(j["cylinder"]["radius"].get<double>(), ctx.cylinder()->radius);
   EXPECT_FALSE(j.contains("camera"));
   Intrinsics cam;
   cam.fx = 500;

@@ -235,3 +235,21 @@ def test_four_point_top_view_shows_the_isolated_centres(vsing_bin):
     # The published centre of IJCV 2021 scene 1 (data/scenarios/four_points.yaml) is among them.
     assert np.min(np.linalg.norm(drawn - [1.009595331, -0.082319529], axis=1)) < 1e-8
     assert "singularity cylinder" not in lines
+
+
+def test_map_heatmap_marks_the_exact_singular_centres_of_four_points():
+    # Issue 30: a slice through the IJCV 2021 scene 1's published centre C (Pascual-Escudero et al.) marks it
+    # where it is, and the map's singular_distance field is the distance to the nearer of the two centres.
+    pts = [[0, 0, 0], [1, 0, 0], [0.6, 0.4, 0], [0.3, 0.9, 0.3]]
+    C = np.array([1.009595331, -0.082319529, 2.504038525])
+    m = vsing.sweep(pts, slice="z=%.9f" % C[2], extent=(0.8, 1.2, -0.3, 0.1), resolution=21,
+                    fields=["sigma_min", "singular_distance", "valid"])
+    figs = vsing.plots.map_heatmaps(m)
+    lines = {ln.get_label(): ln for ln in figs["log10_sigma_min"].axes[0].get_lines()}
+    mark = np.column_stack(lines["singular centre (exact)"].get_data())
+    np.testing.assert_allclose(mark, [C[:2]], atol=1e-8)
+    s = vsing.singular_set(pts)
+    xy = np.stack(np.meshgrid(np.linspace(0.8, 1.2, 21), np.linspace(-0.3, 0.1, 21)), -1).reshape(-1, 2)
+    centres = np.column_stack([xy, np.full(len(xy), C[2])])
+    want = np.linalg.norm(centres[:, None, :] - s.positions[None], axis=2).min(1)
+    np.testing.assert_allclose(m.grid("singular_distance").reshape(-1), want, atol=1e-12)

@@ -2,7 +2,7 @@
 # options' schemas (schema.h: one declaration per option; its YAML and JSON visitors).
 vsing_add_library(config
   SOURCES yaml_section.cpp scenario.cpp schema.cpp
-  DEPS vsing::io yaml-cpp nlohmann_json::nlohmann_json)
+  DEPS vsing::io vsing::singular yaml-cpp nlohmann_json::nlohmann_json)
 # Only data_dir() needs them (an installed program's data directory relative to bin/, VsingInstallLayout.cmake, and
 # the source tree's data/): on scenario.cpp alone, so that no other object depends on where the checkout lies.
 set_property(SOURCE scenario.cpp APPEND PROPERTY COMPILE_DEFINITIONS

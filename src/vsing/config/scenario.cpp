@@ -1,6 +1,8 @@
 // Scenario loading and validation.
 #include "vsing/config/scenario.h"
 
+#include "vsing/singular/singular_set.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -330,7 +332,13 @@ EvalContext make_eval_context(const Scenario& sc) {
   EvalContext ctx;
   ctx.points = sc.points;
   ctx.s = sc.noise.information_diagonal();
-  if (sc.points.size() == 3) ctx.cylinder = sc.cylinder();
+  // The singular set the distance columns measure to: the cylinder, or (n >= 4) the exact centres; points
+  // the exact solver refuses (a collinear triple, repeated points) have none here — the evaluations flag them.
+  try {
+    if (sc.points.size() >= 3) ctx.singular = singular::singular_locus(sc.points);
+  } catch (const GeometryError&) {
+    ctx.singular = SingularLocus::none();
+  }
   ctx.rank_rtol = sc.rank_rtol;
   ctx.z_min = sc.z_min;
   return ctx;

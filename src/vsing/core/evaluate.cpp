@@ -28,7 +28,7 @@ bool metrics_finite(const Metrics& m, int n_points) {
 
 PoseEvaluation evaluate_pose(const Pose& w_T_c, const EvalContext& ctx) {
   PoseEvaluation ev;
-  if (ctx.cylinder) ev.cyl_distance = ctx.cylinder->signed_distance(w_T_c.w_c);
+  if (ctx.cylinder()) ev.cyl_distance = ctx.cylinder()->signed_distance(w_T_c.w_c);
   const int n = static_cast<int>(ctx.points.size());
   ev.features.xy.resize(2 * n);
   ev.features.Z.resize(n);
@@ -94,7 +94,7 @@ void store_invalid(std::size_t k, int n, const EvalColumns& o, InvalidReason why
 void evaluate_poses(const Pose* poses, std::size_t count, const EvalContext& ctx, const EvalColumns& out) {
   const int n = static_cast<int>(ctx.points.size());
   for (std::size_t k = 0; k < count; ++k)
-    out.cyl_distance[k] = ctx.cylinder ? ctx.cylinder->signed_distance(poses[k].w_c) : std::numeric_limits<double>::quiet_NaN();
+    out.cyl_distance[k] = ctx.cylinder() ? ctx.cylinder()->signed_distance(poses[k].w_c) : std::numeric_limits<double>::quiet_NaN();
   if (n != 3) {
     for (std::size_t k = 0; k < count; ++k) {
       const PoseEvaluation ev = evaluate_pose(poses[k], ctx);

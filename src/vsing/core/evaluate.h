@@ -9,6 +9,7 @@
 #include "vsing/core/cylinder.h"
 #include "vsing/core/metrics.h"
 #include "vsing/core/projection.h"
+#include "vsing/core/singular_locus.h"
 
 namespace vsing {
 
@@ -38,7 +39,11 @@ struct PoseEvaluation {
 struct EvalContext {
   Points3 points;
   VecX s;  ///< diagonal of S, size 2n
-  std::optional<Cylinder> cylinder;
+  /// The singular set (config::make_eval_context: the cylinder for three points, the exact centres for more;
+  /// none by default): the distance columns measure to it.
+  SingularLocus singular;
+  /// The three-point cylinder, when the singular set is one (else null).
+  const Cylinder* cylinder() const { return singular.kind == SingularLocus::Kind::Cylinder ? &singular.cylinder : nullptr; }
   double rank_rtol = kDefaultRankRtol;
   double z_min = 1e-9;
 };

@@ -51,7 +51,7 @@ std::string eval_row(const PoseEvaluation& ev, int n, const std::string* id, boo
 std::vector<PoseEvaluation> write_eval_csv(const std::filesystem::path& out, const EvalContext& ctx,
                                            const std::vector<Pose>& poses, const std::vector<std::string>* ids) {
   const int n = static_cast<int>(ctx.points.size());
-  const bool cyl = ctx.cylinder.has_value();
+  const bool cyl = (ctx.cylinder() != nullptr);
   AtomicFile f(out);
   auto& o = f.stream();
   const auto cols = eval_columns(n, ids != nullptr, cyl);

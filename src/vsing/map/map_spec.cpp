@@ -377,7 +377,7 @@ MapSpec parse_map(const YamlSection& m, const Scenario& sc, const SweepDefaults&
     fline = fs.line();
     for (const auto& it : fs.items()) req.push_back(it.as_string());
   }
-  const auto avail = available_fields(g, spec.orientation, spec.fov, static_cast<int>(sc.points.size()), sc.points.size() == 3);
+  const auto avail = available_fields(g, spec.orientation, spec.fov, static_cast<int>(sc.points.size()), true);
   spec.fields = select_fields(req, avail, f, fline, m.path() + ".fields");
   m.check([&] { spec.check(); });  // every check above was made at its key; this one guards the struct
   return spec;

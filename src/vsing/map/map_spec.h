@@ -161,9 +161,14 @@ struct SweepDefaults : MapSampling {
   }
 };
 
-/// Every field a map of this policy can record for n points, in output order (see docs/conventions.md).
+/// Every field a map of this policy can record for n points, in output order (see docs/conventions.md); with
+/// `with_distance` the distance to the singular set under distance_field(n).
 std::vector<std::string> available_fields(const PositionGrid& grid, const OrientationPolicy& o, bool with_fov, int n,
-                                          bool with_cylinder);
+                                          bool with_distance);
+
+/// The map field of the distance to the singular set: "cyl_distance" (three points: signed, to the cylinder)
+/// or "singular_distance" (n >= 4: to the nearest exact singular centre; NaN when the set is empty).
+const char* distance_field(int n);
 
 /// Resolves the user's field names (aliases sigma_6 → sigma_min, sigma_1 → sigma_max) into output order.
 /// Throws InputError naming the unknown field and listing the available ones.

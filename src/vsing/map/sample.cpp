@@ -50,13 +50,15 @@ struct Layout {
 };
 }  // namespace
 
+const char* distance_field(int n) { return n == 3 ? "cyl_distance" : "singular_distance"; }
+
 std::vector<std::string> available_fields(const PositionGrid& grid, const OrientationPolicy& o, bool with_fov, int n,
                                           bool cyl) {
   std::vector<std::string> f;
   if (grid.planar()) f = {"u", "v"};
   if (o.kind == OrientationKind::Cone) {
     f.insert(f.end(), {"det_identity", "sign_det_L"});
-    if (cyl) f.push_back("cyl_distance");
+    if (cyl) f.push_back(distance_field(n));
     for (const char* m : kConeMetrics)
       for (const char* a : {"_min", "_max", "_mean"}) f.push_back(std::string(m) + a);
     f.insert(f.end(), {"rank_min", "rank_max", "n_valid", "singular", "valid"});
@@ -73,7 +75,7 @@ std::vector<std::string> available_fields(const PositionGrid& grid, const Orient
   f.insert(f.end(), {"sigma_max", "sigma_2", "sigma_3", "sigma_4", "sigma_5", "sigma_min"});
   f.insert(f.end(), {"rank", "cond", "det_L", "sign_det_L", "det_identity", "trace_F", "det_F", "logdet_F",
                      "lambda_min_F", "lambda_max_F"});
-  if (cyl) f.push_back("cyl_distance");
+  if (cyl) f.push_back(distance_field(n));
   f.push_back("singular");
   if (with_fov) f.push_back("in_fov");
   f.push_back("valid");
@@ -82,7 +84,7 @@ std::vector<std::string> available_fields(const PositionGrid& grid, const Orient
 
 SampleEvaluator::SampleEvaluator(const MapSpec& spec, const EvalContext& ctx, const std::optional<Intrinsics>& camera)
     : spec_(spec), ctx_(ctx), camera_(camera), n_points_(static_cast<int>(ctx.points.size())) {
-  all_ = available_fields(spec.grid, spec.orientation, spec.fov, n_points_, ctx.cylinder.has_value());
+  all_ = available_fields(spec.grid, spec.orientation, spec.fov, n_points_, true);
   for (const auto& name : spec.fields) {
     int idx = -1;
     for (std::size_t i = 0; i < all_.size(); ++i)
@@ -93,12 +95,12 @@ SampleEvaluator::SampleEvaluator(const MapSpec& spec, const EvalContext& ctx, co
     // cylinder.
     if (spec.orientation.kind != OrientationKind::Cone && (name == "qw" || name == "qx" || name == "qy" || name == "qz"))
       need_quaternion_ = true;
-    if (name.rfind("cyl_distance", 0) == 0) need_cylinder_ = true;
+    if (name.rfind(distance_field(n_points_), 0) == 0) need_cylinder_ = true;
   }
   // Without a cone, each field is one slot of the orientation's record (or u, v): the rows are read from
   // the records directly, in the order of available_fields().
   if (spec.orientation.kind != OrientationKind::Cone) {
-    const Layout L(n_points_, ctx.cylinder.has_value(), spec.fov);
+    const Layout L(n_points_, true, spec.fov);
     std::vector<int> slot;
     if (spec.grid.planar()) slot = {kSlotU, kSlotV};
     for (int i = 0; i < 4; ++i) slot.push_back(L.q + i);
@@ -147,19 +149,20 @@ Pose SampleEvaluator::orientation_at(std::uint64_t index, int k, const Vec3& w_c
 }
 
 void SampleEvaluator::pose_fields(const Pose& w_T_c, double* v) const {
-  const Layout L(n_points_, ctx_.cylinder.has_value(), spec_.fov);
+  const Layout L(n_points_, true, spec_.fov);
   for (int k = 0; k < 4; ++k) v[L.q + k] = kNaN;
   if (need_quaternion_) {
     const auto qq = w_T_c.quaternion();
     v[L.q] = qq.w(), v[L.q + 1] = qq.x(), v[L.q + 2] = qq.y(), v[L.q + 3] = qq.z();
   }
-  v[L.cyld] = ctx_.cylinder && need_cylinder_ ? ctx_.cylinder->signed_distance(w_T_c.w_c) : kNaN;
+  // The singular set's distance (signed for the cylinder); NaN without one (+inf is no distance to write).
+  v[L.cyld] = need_cylinder_ && !ctx_.singular.empty() ? ctx_.singular.distance(w_T_c.w_c) : kNaN;
   for (int k = L.xy; k < L.cyld; ++k) v[k] = kNaN;
   v[L.singular] = 0, v[L.in_fov] = 0, v[L.valid] = 0, v[L.ratio] = kNaN;
 }
 
 bool SampleEvaluator::geometry(const Pose& w_T_c, double* v, Mat6& Lm) const {
-  const Layout L(n_points_, ctx_.cylinder.has_value(), spec_.fov);
+  const Layout L(n_points_, true, spec_.fov);
   pose_fields(w_T_c, v);
   bool in_fov = true;
   for (int i = 0; i < 3; ++i) {
@@ -175,7 +178,7 @@ bool SampleEvaluator::geometry(const Pose& w_T_c, double* v, Mat6& Lm) const {
 }
 
 void SampleEvaluator::store_metrics(const Metrics& m, double* v) const {
-  const Layout L(n_points_, ctx_.cylinder.has_value(), spec_.fov);
+  const Layout L(n_points_, true, spec_.fov);
   if (n_points_ == 3) {
     double zprod = 1.0;
     for (int i = 0; i < 3; ++i) zprod *= v[L.Z + i];
@@ -193,7 +196,7 @@ void SampleEvaluator::store_metrics(const Metrics& m, double* v) const {
 }
 
 void SampleEvaluator::eval_orientations(const Pose* poses, std::size_t count, double* records) const {
-  const Layout L(n_points_, ctx_.cylinder.has_value(), spec_.fov);
+  const Layout L(n_points_, true, spec_.fov);
   const std::size_t rs = static_cast<std::size_t>(L.size);
   if (n_points_ != 3) {
     for (std::size_t r = 0; r < count; ++r) {
@@ -253,7 +256,7 @@ Vec3 SampleEvaluator::evaluate(std::uint64_t index, double* out, double* key) co
 
 void SampleEvaluator::evaluate(std::uint64_t first, std::size_t count, double* out, Vec3* centres,
                                double* keys) const {
-  const Layout L(n_points_, ctx_.cylinder.has_value(), spec_.fov);
+  const Layout L(n_points_, true, spec_.fov);
   const bool cone = spec_.orientation.kind == OrientationKind::Cone;
   const std::size_t per = cone ? static_cast<std::size_t>(spec_.orientation.count) : 1;
   const std::size_t rs = static_cast<std::size_t>(L.size);

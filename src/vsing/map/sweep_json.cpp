@@ -32,10 +32,13 @@ nlohmann::json scene_json(const EvalContext& ctx, const std::optional<Intrinsics
   for (const auto& p : ctx.points) pts.push_back({p.x(), p.y(), p.z()});
   for (int i = 0; i < ctx.s.size(); ++i) s.push_back(ctx.s[i]);
   nlohmann::json j = {{"points", pts}, {"information_diagonal", s}, {"rank_rtol", ctx.rank_rtol}, {"z_min", ctx.z_min}};
-  if (ctx.cylinder)
-    j["cylinder"] = {{"centre", {ctx.cylinder->center.x(), ctx.cylinder->center.y(), ctx.cylinder->center.z()}},
-                     {"axis", {ctx.cylinder->axis.x(), ctx.cylinder->axis.y(), ctx.cylinder->axis.z()}},
-                     {"radius", ctx.cylinder->radius}};
+  if (ctx.cylinder())
+    j["cylinder"] = {{"centre", {ctx.cylinder()->center.x(), ctx.cylinder()->center.y(), ctx.cylinder()->center.z()}},
+                     {"axis", {ctx.cylinder()->axis.x(), ctx.cylinder()->axis.y(), ctx.cylinder()->axis.z()}},
+                     {"radius", ctx.cylinder()->radius}};
+  j["singular_kind"] = to_string(ctx.singular.kind);
+  // n >= 4: the exact singular centres (the map figures mark them; the singular_distance field measures to them).
+  for (const Vec3& c : ctx.singular.centres) j["singular_centres"].push_back({c.x(), c.y(), c.z()});
   if (camera)
     j["camera"] = {{"fx", camera->fx}, {"fy", camera->fy}, {"u0", camera->u0}, {"v0", camera->v0},
                    {"width", camera->width}, {"height", camera->height}};

@@ -26,13 +26,14 @@ StepReference::StepReference(const ServoScene& scene, double classical_gain)
 }
 
 double StepReference::sigma_min_lower_bound() {
-  // Only square L (three points) with moderate entries: then every metric of compute_metrics is finite
-  // (|det L| ≤ ∏ ‖row‖ and the products below stay far from overflow) and the placeholders are honest.
-  if (L_.rows() != 6) return -1;
+  // Moderate entries only: then every metric of compute_metrics is finite (|det L| ≤ ∏ ‖row‖ for three points,
+  // NaN by definition for n >= 4 and not logged on a Summary step; the products below stay far from
+  // overflow) and the placeholders are honest. LᵀL is 6 × 6 for every n.
+  if (L_.rows() < 6) return -1;
   const double lmax = L_.cwiseAbs().maxCoeff();
   if (!(lmax < 1e15) || !(s_max_ < 1e15) || !(s_max_ > 0)) return -1;
   Mat6 G = Mat6::Zero();  // LᵀL: its smallest eigenvalue is σ_min(L)²
-  for (int r = 0; r < 6; ++r) G.noalias() += L_.row(r).transpose() * L_.row(r);
+  for (Eigen::Index r = 0; r < L_.rows(); ++r) G.noalias() += L_.row(r).transpose() * L_.row(r);
   double lambda = 0;
   Vec6 u;
   smallest_eigenpair(G, warm_, lambda, u);
@@ -42,6 +43,10 @@ double StepReference::sigma_min_lower_bound() {
   // is accurate to ~ε·σ_max: take 1e3·ε·σ_max off again.
   const double eps = std::numeric_limits<double>::epsilon();
   const double scale = G.cwiseAbs().maxCoeff();
+  // λ_max(G) ≤ min(tr G, ‖G‖∞): an upper bound of σ_max² for the ratio's bound (record()).
+  double row_max = 0;
+  for (int r = 0; r < 6; ++r) row_max = std::max(row_max, G.row(r).cwiseAbs().sum());
+  sigma_max_upper_ = std::sqrt(std::min(G.trace(), row_max)) * (1 + 1e-12);
   const double lo = lambda * (1 - 1e-6) - 1e4 * eps * 6 * scale;
   if (!(lo > 0)) return 0;
   return std::sqrt(lo) - 1e3 * eps * std::sqrt(6 * scale);
@@ -62,8 +67,9 @@ void StepReference::record(double t, const Pose& T, const Features& f, StepRecor
                                     : std::numeric_limits<double>::quiet_NaN();
   if (detail == Detail::Summary) {
     const double lo = sigma_min_lower_bound();
-    // σ_max ≤ ‖L‖_F, so σ_min / σ_max ≥ lo / ‖L‖_F: a proven lower bound of the step's ratio too.
-    const double ratio_lo = lo > 0 ? lo / L_.norm() : 0.0;
+    // σ_max ≤ sigma_max_upper_ (set by the bound), so σ_min / σ_max ≥ lo / that: a proven lower bound of the
+    // step's ratio too.
+    const double ratio_lo = lo > 0 ? lo / sigma_max_upper_ : 0.0;
     if (lo > 0 && lo > min_sigma_so_far && ratio_lo > min_ratio_so_far) {
       // σ_min ≥ lo > the run's minimum and the ratio above the run's smallest: this step cannot lower
       // either. Finite placeholders (see the bound).

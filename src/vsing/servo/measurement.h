@@ -96,6 +96,7 @@ class StepReference {
   MatX6 L_;
   EigenWarmStart warm_;
   double s_max_ = 0;
+  double sigma_max_upper_ = 0;  ///< the last sigma_min_lower_bound()'s proven upper bound of σ_max(L)
   long exact_ = 0, skipped_ = 0;
 };
 

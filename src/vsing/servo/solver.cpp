@@ -3,6 +3,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <Eigen/QR>
 #include <Eigen/SVD>
 #include <cassert>
 #include <cmath>
@@ -188,6 +189,13 @@ Vec6 classical_velocity(const MatX6& L, const VecX& e, double gain, double rtol,
       const Vec6 v = -gain * lu.solve(Vec6(e));
       if (v.allFinite()) return v;
     }
+  }
+  if (L.rows() > 6 && rcond_lower_bound > 2 * rtol) {
+    // Tall L (n >= 4) of full column rank with σ_min ≥ 6·rcond_lower_bound·σ_max > rtol·σ_max (a margin of
+    // 12): no singular value is truncated, so L⁺ e is the least-squares solution, which Householder QR gives
+    // backward stably at a fraction of the SVD's cost (bench_servo: BM_SimulateRunEq19LambdaMinFourPoints).
+    const Vec6 v = -gain * L.householderQr().solve(e);
+    if (v.allFinite()) return v;
   }
   // SVD of Lᵀ (6 × 2n, dynamic columns: thin factors allowed): L = V Σ Uᵀ, L⁺ e = U Σ⁺ Vᵀ e.
   const Eigen::Matrix<double, 6, Eigen::Dynamic> Lt = L.transpose();

@@ -72,7 +72,7 @@ NearSingularSet near_singular_set(const Points3& pts, const NearSingularOptions&
   if (!(opt.max_angle > 0 && opt.max_angle < M_PI / 2))
     throw GeometryError("near_singular_set: max_angle must be in (0, 90) degrees");
   // Validate the whole set as the exact solver does (repeated points, collinear triples: GeometryError).
-  (void)singular_set(pts);
+  check_singular_input(pts);
   double edge = 0;
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) edge = std::max(edge, (pts[i] - pts[j]).norm());

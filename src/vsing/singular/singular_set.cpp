@@ -551,6 +551,7 @@ double scale_of(const Points3& p) {
 
 }  // namespace
 
+
 std::pair<double, double> look_at_sigma(const Points3& pts, const Vec3& w_c) {
   const double scale = scale_of(pts);
   Vec3 target = centroid(pts);
@@ -595,7 +596,10 @@ std::string idx_list(std::initializer_list<std::size_t> l) {
   return s;
 }
 
-void check_degenerate_input(const Points3& p, double tol) {
+
+}  // namespace
+
+void check_singular_input(const Points3& p, double tol) {
   const double L = scale_of(p);
   if (!(L > 0)) throw GeometryError("all object points coincide");
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -622,15 +626,13 @@ void check_degenerate_input(const Points3& p, double tol) {
       }
 }
 
-}  // namespace
-
 SingularSet singular_set(const Points3& pts, const SingularSetOptions& opt) {
   SingularSet out;
   out.n_points = pts.size();
   if (pts.size() < 3) throw GeometryError("need at least three object points, got " + std::to_string(pts.size()));
   for (const Vec3& p : pts)
     if (!p.allFinite()) throw GeometryError("an object point is not finite");
-  check_degenerate_input(pts, opt.degenerate_tol);
+  check_singular_input(pts, opt.degenerate_tol);
   if (pts.size() == 3) {
     out.locus = SingularLocus::of_cylinder(singularity_cylinder(pts));
     out.certified = true;

@@ -97,6 +97,10 @@ struct SingularSetOptions {
 /// up to rounding of the positions.
 SingularSet singular_set(const Points3& points, const SingularSetOptions& options = {});
 
+/// Throws GeometryError naming them for repeated points or a collinear triple (exactly, or within the
+/// relative tolerance `tol`, SingularSetOptions::degenerate_tol): what singular_set refuses.
+void check_singular_input(const Points3& points, double tol = 1e-9);
+
 /// σ_min and σ_min/σ_max of the stacked L at the look-at pose from w_c to the points' centroid: the measure
 /// of every centre, exact or near (points behind are allowed: the rank does not depend on the orientation);
 /// NaN when a depth vanishes (a centre in the plane through an object point normal to the view).

@@ -67,13 +67,13 @@ TemporalResult analyze_trajectory(const Trajectory& traj, const EvalContext& ctx
     const Pose& p = traj.w_T_c[k];
     const PoseEvaluation ev = evaluate_pose(p, ctx);
     r.centre.push_back(p.w_c);
-    r.cyl_distance.push_back(ctx.cylinder ? ctx.cylinder->signed_distance(p.w_c) : std::nan(""));
+    r.cyl_distance.push_back(ctx.cylinder() ? ctx.cylinder()->signed_distance(p.w_c) : std::nan(""));
     r.observed.push_back(bi.observed[k]);
     r.single.push_back(single_image_metrics(ev, bi.F[k]));
     r.batch.push_back(covariance_metrics(r.batch_cov[k]));
     r.filter.push_back(covariance_metrics(filt[k]));
     r.window.push_back(covariance_metrics(win[k]));
-    if (k > 0 && ctx.cylinder && (r.cyl_distance[k] == 0 || (r.cyl_distance[k] > 0) != (r.cyl_distance[k - 1] > 0)))
+    if (k > 0 && ctx.cylinder() && (r.cyl_distance[k] == 0 || (r.cyl_distance[k] > 0) != (r.cyl_distance[k - 1] > 0)))
       r.crossings.push_back(k);
   }
   if (opt.monte_carlo > 0) {
