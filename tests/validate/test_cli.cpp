@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <set>
@@ -239,4 +240,46 @@ TEST(ValidateCli, FourPointCampaignRunsEndToEnd) {
   EXPECT_GT(avoided, 0);
   const auto summary = nlohmann::json::parse(slurp(a / "validate_summary.json"));
   EXPECT_TRUE(summary.is_object());
+}
+
+// Issue 30: the bundled IJCV 2021 protocol scenarios (scenes 1 and 2; docs/results.md). Their singular centre
+// is the published one (config.yaml of oKermorgant/singularity_4points, 10 digits); all six starts avoid it;
+// and the claim docs/results.md makes: from m2, 0.028 m from S, the λ_min task's peak |v| is below the
+// classical law's (5.58 / 3.80 against 0.32 / 0.30 measured), the classical law's peak there being the runs'
+// largest (the velocity grows as 1/σ_min near S).
+TEST(ValidateCli, IjcvProtocolScenariosRunAroundThePublishedCentre) {
+  TempDir dir;
+  const double S[2][3] = {{1.009595331, -0.08231952894, 2.504038525}, {1.019461993, -0.3419832309, 2.546854000}};
+  for (int k = 1; k <= 2; ++k) {
+    const std::string scen = std::string(VSING_TEST_DATA_DIR) + "/scenarios/ijcv2021_scene" + std::to_string(k) + ".yaml";
+    const auto out = dir / ("s" + std::to_string(k));
+    const auto r = run_vsing("validate '" + scen + "' -o '" + out.string() + "' --no-figures --no-pose-check");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto camp = nlohmann::json::parse(slurp(out / "campaign.json"));
+    double best = 1e9;
+    for (const auto& c : camp["singular_centres"]) {
+      double d2 = 0;
+      for (int a = 0; a < 3; ++a) d2 += std::pow(c[a].get<double>() - S[k - 1][a], 2);
+      best = std::min(best, std::sqrt(d2));
+    }
+    EXPECT_LT(best, 1e-8) << k;  // the published centre, to its 10 digits
+    const auto runs = vsing::CsvTable::read(out / "runs.csv");
+    ASSERT_EQ(runs.rows(), 12u);
+    const int ctl = runs.require("controller_id"), run = runs.require("run"), pv = runs.require("peak_v"),
+              cr = runs.require("crossings"), d0 = runs.require("start_distance");
+    double classical_m2 = 0, task_m2 = 0, classical_max = 0;
+    for (std::size_t i = 0; i < runs.rows(); ++i) {
+      EXPECT_EQ(runs.number(i, cr), 0) << k << " " << i;  // every path avoids the centres (never within 0.01 m)
+      const bool m2 = runs.number(i, run) == 1;
+      if (m2) EXPECT_NEAR(runs.number(i, d0), 0.02 * std::sqrt(2.0), 1e-9);
+      if (runs.number(i, ctl) == 0) {
+        classical_max = std::max(classical_max, runs.number(i, pv));
+        if (m2) classical_m2 = runs.number(i, pv);
+      } else if (m2) {
+        task_m2 = runs.number(i, pv);
+      }
+    }
+    EXPECT_EQ(classical_m2, classical_max) << k;
+    EXPECT_LT(task_m2, 0.2 * classical_m2) << k;
+  }
 }
