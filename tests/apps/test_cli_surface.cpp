@@ -140,7 +140,7 @@ TEST(CliSurface, BundledScenariosByName) {
   const auto bad = vsing::test::run_shell("cd '" + t.path.string() + "' && '" + VSING_BINARY + "' run paper_sevro -o bad");
   EXPECT_EQ(bad.exit_code, 1) << bad.err;
   EXPECT_NE(bad.err.find("'SCENARIO': no file 'paper_sevro' and no bundled scenario of that name in "), std::string::npos) << bad.err;
-  EXPECT_NE(bad.err.find("default, four_points, frontier_wF, paper_claim, paper_servo"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("default, four_points, frontier_wF, ijcv2021_scene1, ijcv2021_scene2, paper_claim, paper_servo"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(t / "bad"));
   // A path is a path: a missing file is named as such, not looked up among the bundled scenarios.
   const auto missing = vsing::test::run_shell("cd '" + t.path.string() + "' && '" + VSING_BINARY + "' run paper_servo.yaml -o bad");
