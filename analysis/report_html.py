@@ -624,7 +624,8 @@ def validate_section(page, found):
             continue
         cyl = cylinder_from(camp.get("cylinder"))
         # The view down the cylinder's axis (world x-y for a horizontal plane): the cylinder is the circle drawn.
-        frame = top_view_frame(camp.get("cylinder") if cyl is not None else None)
+        centres = np.asarray(camp.get("singular_centres", []), float).reshape(-1, 3)  # n >= 4: isolated centres
+        frame = top_view_frame(camp.get("cylinder") if cyl is not None else None, len(centres) > 0)
         data, layout = [], {"title": {"text": "start positions by outcome: " + frame["title"]},
                             "legend": {"orientation": "h", "y": -0.25}, "margin": {"t": 90}}
         n = len(names)
@@ -653,8 +654,14 @@ def validate_section(page, found):
                 data.append({"type": "scatter", "mode": "lines", "x": page.A(cu, 5), "y": page.A(cw, 5),
                              "line": {"color": "black", "width": 1}, "name": "cylinder", "legendgroup": "cyl", "showlegend": q == 0,
                              "xaxis": "x" + ax, "yaxis": "y" + ax, "hoverinfo": "skip"})
+            if len(centres):
+                cu, cw = project(frame, centres)
+                data.append({"type": "scatter", "mode": "markers", "x": page.A(cu, 5), "y": page.A(cw, 5),
+                             "marker": {"color": "#d62728", "symbol": "x", "size": 10}, "name": "singular centres",
+                             "legendgroup": "centres", "showlegend": q == 0, "xaxis": "x" + ax, "yaxis": "y" + ax})
         page.plot(data, layout, "Start positions seen from above, one panel per controller, coloured by outcome; a black ring marks "
-                  "a run that crossed the cylinder.", height=420)
+                  "a run that crossed the cylinder" + (" (n >= 4: that came within the near-miss radius of a singular centre, "
+                  "marked x)" if len(centres) else "") + ".", height=420)
         keys = [("peak_v_classical", "peak ‖v_classical‖"), ("peak_v", "peak ‖v‖"), ("min_abs_distance", "min |d| (m)"), ("min_sigma_min", "min σ_min(L)")]
         data, layout = [], {"title": {"text": "distributions (log₁₀ of the value)"}, "barmode": "overlay"}
         for q, (key, label) in enumerate(keys):

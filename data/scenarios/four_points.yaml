@@ -49,8 +49,8 @@ validate:                         # a small four-point campaign (vsing validate 
     centre: [0.2, 0.9, 2.0]
     look_at: centroid
   dt: 0.01
-  duration: 10.0
-  convergence_threshold: 1.0e-4
+  duration: 20.0
+  convergence_threshold: 1.0e-3        # max |e_i|: eq. 19 with the position task converges more slowly
   near_miss_radius: 0.01          # m: a run avoids the centres when its path stays farther than this
   block_size: 8
   bootstrap: 200

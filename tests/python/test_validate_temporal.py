@@ -321,3 +321,16 @@ def test_validate_records_are_typed_by_the_schema(tmp_path, vsing_bin):
     assert kinds["converged"] == "i" and kinds["run"] == "i" and kinds["left_fov"] == "i" and kinds["steps"] == "i"
     assert kinds["controller"] == "U" and kinds["outcome"] == "U"
     assert set(v.records["outcome"]) == {"not_converged"}
+
+
+def test_four_point_validate_equals_cli(tmp_path, vsing_bin, data_dir):
+    # Issue 30: a campaign around isolated singular centres (four_points.yaml, IJCV 2021 scene 1) from Python
+    # gives the CLI's runs; its crossings count entries into a centre's near-miss ball (0: avoided).
+    f = data_dir / "scenarios" / "four_points.yaml"
+    run_cli(vsing_bin, "validate", f, "-o", tmp_path, "--no-figures", "--no-pose-check")
+    v = vsing.validate(vsing.Scenario.load(f), threads=2, pose_check=False)
+    cli = read_csv(tmp_path / "runs.csv")
+    assert_columns_equal(v.records, cli, "runs.csv")
+    assert v.runs == 32
+    d = np.asarray(v.records["min_abs_distance"], float)
+    assert ((np.asarray(v.records["crossings"]) == 0) == (d > 0.01)).all()
