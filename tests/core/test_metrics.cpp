@@ -190,3 +190,39 @@ TEST(Metrics, NonSquareLUsesTheGeneralPath) {
   EXPECT_EQ(m2.lambda_min_F, 0.0);
   EXPECT_TRUE(std::isinf(m2.cond));
 }
+
+TEST(Metrics, TallLThroughQrMatchesJacobiSvdAndKeepsSigmaMinNearASingularCentre) {
+  // n >= 4: σ(L) from the 6 × 6 R of L = QR. Against Eigen's Jacobi SVD of L itself on random scenes (4 to
+  // 16 points, uniform and non-uniform S), and next to IJCV 2021 scene 1's published singular centre
+  // C = (1.009595331, -0.08231952894, 2.504038525), where σ_min → 0 linearly with the distance: σ_min keeps
+  // its relative accuracy there (the determinant route of singular_values6), as the SVD's.
+  std::mt19937 rng(4);
+  std::normal_distribution<double> g;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = 4 + trial % 13;
+    Points3 pts;
+    for (int i = 0; i < n; ++i) pts.emplace_back(0.1 * g(rng), 0.1 * g(rng), 0.05 * g(rng));
+    const Pose p = look_at(Vec3(0.3 * g(rng), 0.3 * g(rng), 0.8), Vec3::Zero());
+    const MatX6 L = interaction_matrix(observe(p, pts));
+    VecX s = VecX::Constant(2 * n, 4.0);
+    if (trial % 2) s = VecX::Random(2 * n).cwiseAbs() + VecX::Constant(2 * n, 0.5);
+    const Metrics m = compute_metrics(L, s);
+    const auto ref = Eigen::JacobiSVD<Eigen::MatrixXd>(Eigen::MatrixXd(L)).singularValues();
+    for (int i = 0; i < 6; ++i) EXPECT_NEAR(m.sigma[i], ref[i], 1e-12 * ref[0]) << trial << " " << i;
+    EXPECT_NEAR(m.sigma_min(), ref[5], 1e-9 * ref[5]) << trial;
+    // F = Lᵀ S L: λ_min and λ_max against a symmetric eigen-solver of the matrix itself.
+    const Mat6 F = L.transpose() * s.asDiagonal() * L;
+    const Eigen::SelfAdjointEigenSolver<Mat6> es(F);
+    EXPECT_NEAR(m.lambda_max_F, es.eigenvalues()[5], 1e-12 * es.eigenvalues()[5]) << trial;
+    EXPECT_NEAR(m.lambda_min_F, es.eigenvalues()[0], 1e-8 * es.eigenvalues()[0]) << trial;
+  }
+  const Points3 scene1 = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.6, 0.4, 0), Vec3(0.3, 0.9, 0.3)};
+  const Vec3 C(1.009595331, -0.08231952894, 2.504038525);
+  for (const double d : {1e-2, 1e-4, 1e-6}) {
+    const Pose p = look_at(C + Vec3(d, 0, 0), Vec3(0.475, 0.325, 0.075));
+    const MatX6 L = interaction_matrix(observe(p, scene1));
+    const Metrics m = compute_metrics(L, VecX::Ones(8));
+    const auto ref = Eigen::JacobiSVD<Eigen::MatrixXd>(Eigen::MatrixXd(L)).singularValues();
+    EXPECT_NEAR(m.sigma_min(), ref[5], 1e-6 * ref[5]) << d;  // both carry ~ε σ_max / σ_min relative error
+  }
+}

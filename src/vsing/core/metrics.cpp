@@ -3,6 +3,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <Eigen/QR>
 #include <Eigen/SVD>
 #include <cmath>
 #include <limits>
@@ -116,15 +117,35 @@ Metrics compute_metrics(const MatX6& L, const VecX& s, double rank_rtol) {
   if (L.rows() == 6) return compute_metrics3(Mat6(L), Vec6(s), rank_rtol);
   Metrics m;
   const int k = std::min<int>(static_cast<int>(L.rows()), 6);
-  Eigen::JacobiSVD<MatX6> svd(L);
   m.sigma.setZero();
-  m.sigma.head(k) = svd.singularValues().head(k);
+  if (L.rows() > 6) {
+    // Tall L (n >= 4): σ(L) = σ(R) for L = QR (Householder, backward stable: the same ε‖L‖ accuracy as an SVD
+    // of L), and R is 6 × 6: the square kernel (eigen6.h) instead of a dynamic-size Jacobi SVD.
+    Mat6 R;
+    if (L.rows() <= 32) {  // up to 16 points (the servo's limit): on the stack, no allocation per pose
+      using Tall = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 32, 6>;
+      const Eigen::HouseholderQR<Tall> qr{Tall(L)};
+      R = qr.matrixQR().topRows<6>().triangularView<Eigen::Upper>();
+    } else {
+      const Eigen::HouseholderQR<MatX6> qr(L);
+      R = qr.matrixQR().topRows<6>().triangularView<Eigen::Upper>();
+    }
+    m.sigma = singular_values6(R);
+  } else {
+    Eigen::JacobiSVD<MatX6> svd(L);
+    m.sigma.head(k) = svd.singularValues().head(k);
+  }
   m.det_L = kNaN;
   m.trace_F = (L.rowwise().squaredNorm().transpose() * s).value();
-  const MatX6 W = s.cwiseSqrt().asDiagonal() * L;
-  Eigen::JacobiSVD<MatX6> svdw(W);
   Vec6 sw = Vec6::Zero();
-  sw.head(k) = svdw.singularValues().head(k);
+  if (s.size() > 0 && (s.array() == s[0]).all() && s[0] > 0) {
+    // S = s0 I (the usual uniform image noise): the singular values of √S L are √s0 σ(L), no second SVD.
+    sw = std::sqrt(s[0]) * m.sigma;
+  } else {
+    const MatX6 W = s.cwiseSqrt().asDiagonal() * L;
+    Eigen::JacobiSVD<MatX6> svdw(W);
+    sw.head(k) = svdw.singularValues().head(k);
+  }
   m.lambda_min_F = sw[5] * sw[5];
   m.lambda_max_F = sw[0] * sw[0];
   double logdet = 0.0;
