@@ -573,7 +573,8 @@ def servo_section(page, found, cyl, points):
                 ("v (m/s, rad/s)", [(k, k) for k in ("vx", "vy", "vz", "wx", "wy", "wz")], "linear"),
                 ("‖v_classical‖", [("vc_norm", "‖v_classical‖"), ("v_norm", "‖v‖ applied")], "log"),
                 ("σ_min(L)", [("sigma_min", "σ_min(L)")], "log"),
-                ("d (m)", [("cyl_distance", "signed distance to the cylinder (m)")], "distance"),
+                ("d (m)", [("cyl_distance", "signed distance to the cylinder (m)")] if "cylinder" in sc or "singular_distance" not in s
+                 else [("singular_distance", "distance to the nearest singular centre (m)")], "distance"),
                 ("metric", [("av_metric", "active-vision metric (%s)" % sc.get("metric", "")) if "metric" in sc and np.isfinite(s.get("av_metric", np.array([np.nan]))).any()
                             else ("trace_F", "trace F")], "log")]
         # scene.json's title is "<experiment>: <description>": the name once, not "eq19: eq19: ...".

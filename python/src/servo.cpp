@@ -1,6 +1,7 @@
 // Bindings of vsing/servo: a scenario's experiment, or one closed loop from arrays and a controller dict
 // (parsed by the `servo` section's controller parser), as per-step arrays and the summary.json numbers.
 #include <cmath>
+#include <limits>
 
 #include "common.h"
 #include "schema_py.h"
@@ -19,7 +20,7 @@ py::dict trajectory_dict(const SimResult& r, const SimConfig& cfg) {
   const py::ssize_t K = static_cast<py::ssize_t>(st.size());
   const py::ssize_t n2 = K ? static_cast<py::ssize_t>(st[0].xy.size()) : 2 * static_cast<py::ssize_t>(cfg.points.size());
   py::array_t<double> t(K), pose({K, py::ssize_t(7)}), v({K, py::ssize_t(6)}), vc({K, py::ssize_t(6)}), xy({K, n2}), e({K, n2});
-  py::array_t<double> e_norm(K), e_max(K), smin(K), det_L(K), trace_F(K), det_F(K), lmin(K), cyl(K), avm(K), avw(K);
+  py::array_t<double> e_norm(K), e_max(K), smin(K), det_L(K), trace_F(K), det_F(K), lmin(K), cyl(K), avm(K), avw(K), sd(K);
   py::array_t<int> status(K);
   for (py::ssize_t k = 0; k < K; ++k) {
     const StepRecord& s = st[static_cast<std::size_t>(k)];
@@ -31,11 +32,13 @@ py::dict trajectory_dict(const SimResult& r, const SimConfig& cfg) {
     det_L.mutable_at(k) = s.det_L, trace_F.mutable_at(k) = s.trace_F, det_F.mutable_at(k) = s.det_F;
     lmin.mutable_at(k) = s.lambda_min_F, cyl.mutable_at(k) = s.cyl_distance, avm.mutable_at(k) = s.av_metric;
     avw.mutable_at(k) = s.av_weight, status.mutable_at(k) = static_cast<int>(s.solve_status);
+    sd.mutable_at(k) = std::isfinite(s.singular_distance) ? s.singular_distance : std::numeric_limits<double>::quiet_NaN();
   }
   py::dict d;
   d["t"] = t, d["pose"] = pose, d["v"] = v, d["v_classical"] = vc, d["x"] = xy, d["e"] = e, d["e_norm"] = e_norm;
   d["e_max"] = e_max, d["sigma_min"] = smin, d["det_L"] = det_L, d["trace_F"] = trace_F, d["det_F"] = det_F;
   d["lambda_min_F"] = lmin, d["cyl_distance"] = cyl, d["av_metric"] = avm, d["av_weight"] = avw, d["solve_status"] = status;
+  d["singular_distance"] = sd;
   d["summary"] = from_json(summary_json(r.summary));
   d["events"] = from_json(events_json(r.trajectory));
   d["controller"] = from_json(controller_json(cfg.controller));

@@ -83,6 +83,7 @@ class Trajectory:
     av_metric: NDArray[np.float64]
     av_weight: NDArray[np.float64]
     solve_status: NDArray[np.int32]
+    singular_distance: NDArray[np.float64]
     summary: Dict[str, Any]
     events: List[Dict[str, Any]]
     controller: Dict[str, Any]

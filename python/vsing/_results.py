@@ -199,12 +199,13 @@ class Trajectory:
     camera velocity (vx, vy, vz in m/s, wx, wy, wz in rad/s, camera frame); ``v_classical`` (K, 6) −λ L⁺ e;
     ``x`` (K, 2n) image points; ``e`` (K, 2n) their error to the desired image; ``e_norm``, ``e_max``,
     ``sigma_min``, ``det_L``, ``trace_F``, ``det_F``, ``lambda_min_F``, ``cyl_distance`` (metres), ``av_metric``,
-    ``av_weight``, ``solve_status`` (K,). ``summary``: the numbers of summary.json's ``summary``; ``events``:
+    ``av_weight``, ``solve_status``, ``singular_distance`` (K,; the distance to the singular set: signed for the
+    cylinder, to the nearest isolated centre for n >= 4, NaN without one). ``summary``: the numbers of summary.json's ``summary``; ``events``:
     list of dicts (t, kind, detail); ``controller``: the resolved controller.
     """
 
     ARRAYS = ("t", "pose", "v", "v_classical", "x", "e", "e_norm", "e_max", "sigma_min", "det_L", "trace_F",
-              "det_F", "lambda_min_F", "cyl_distance", "av_metric", "av_weight", "solve_status")
+              "det_F", "lambda_min_F", "cyl_distance", "av_metric", "av_weight", "solve_status", "singular_distance")
 
     def __init__(self, d: Dict[str, Any]):
         for k in self.ARRAYS:

@@ -24,7 +24,7 @@ def compare_steps(tr, cli):
     for i, c in enumerate(("vc_x", "vc_y", "vc_z", "vc_wx", "vc_wy", "vc_wz")):
         cols[c] = tr.v_classical[:, i]
     for c in ("e_norm", "sigma_min", "det_L", "trace_F", "det_F", "lambda_min_F", "cyl_distance", "av_metric",
-              "av_weight", "solve_status"):
+              "av_weight", "solve_status", "singular_distance"):
         cols[c] = getattr(tr, c)
     assert len(tr) == len(cli["t"])
     for c, v in cols.items():

@@ -52,6 +52,7 @@ Trajectory two_steps() {
     s.v_classical << 0, 0, 0, 0, 3, 4;       // ‖v_classical‖ = 5
     s.sigma_min = 0.125, s.det_L = -2.5, s.trace_F = 7, s.det_F = 1e-9, s.lambda_min_F = 0.0625;
     s.cyl_distance = -0.03 * (k + 1);
+    s.singular_distance = k == 0 ? 0.25 : std::numeric_limits<double>::infinity();  // +inf: no set, written nan
     s.av_metric = 0.5, s.av_weight = 2;
     s.solve_status = k == 0 ? SolveStatus::Ok : SolveStatus::Infeasible;  // written as 0 and 1
     tr.steps.push_back(s);
@@ -67,7 +68,8 @@ TEST(ServoOutput, StepsCsvHeaderAndCells) {
   ASSERT_EQ(lines.size(), 3u);
   EXPECT_EQ(lines[0],
             "t,cx,cy,cz,qw,qx,qy,qz,x1,y1,e_x1,e_y1,e_norm,vx,vy,vz,wx,wy,wz,vc_x,vc_y,vc_z,vc_wx,vc_wy,vc_wz,"
-            "vc_norm,v_norm,sigma_min,det_L,trace_F,det_F,lambda_min_F,cyl_distance,av_metric,av_weight,solve_status");
+            "vc_norm,v_norm,sigma_min,det_L,trace_F,det_F,lambda_min_F,cyl_distance,av_metric,av_weight,solve_status,"
+            "singular_distance");
   const auto head = cells_of(lines[0], ',');
   for (int k = 0; k < 2; ++k) {
     const auto c = cells_of(lines[1 + k], ',');
@@ -87,6 +89,8 @@ TEST(ServoOutput, StepsCsvHeaderAndCells) {
     EXPECT_DOUBLE_EQ(at("det_F"), 1e-9);
     EXPECT_DOUBLE_EQ(at("cyl_distance"), -0.03 * (k + 1));
     EXPECT_DOUBLE_EQ(at("solve_status"), k);
+    if (k == 0) EXPECT_DOUBLE_EQ(at("singular_distance"), 0.25);
+    else EXPECT_TRUE(std::isnan(at("singular_distance")));
     // The quaternion of a rotation of 90° about z: (cos 45°, 0, 0, sin 45°).
     EXPECT_NEAR(at("qw"), k == 1 ? std::sqrt(0.5) : 1.0, 1e-15);
     EXPECT_NEAR(at("qz"), k == 1 ? std::sqrt(0.5) : 0.0, 1e-15);

@@ -1,6 +1,9 @@
 // Writers of servo runs.
 #include "vsing/servo/output.h"
 
+#include <cmath>
+#include <limits>
+
 #include "vsing/io/atomic_file.h"
 #include "vsing/io/csv.h"
 
@@ -14,7 +17,7 @@ void write_steps_csv(const std::filesystem::path& file, const Trajectory& tr) {
   for (int i = 1; i <= n; ++i) o << ",x" << i << ",y" << i;
   for (int i = 1; i <= n; ++i) o << ",e_x" << i << ",e_y" << i;
   o << ",e_norm,vx,vy,vz,wx,wy,wz,vc_x,vc_y,vc_z,vc_wx,vc_wy,vc_wz,vc_norm,v_norm,sigma_min,det_L,trace_F,det_F,"
-       "lambda_min_F,cyl_distance,av_metric,av_weight,solve_status\n";
+       "lambda_min_F,cyl_distance,av_metric,av_weight,solve_status,singular_distance\n";
   for (const auto& s : tr.steps) {
     const auto q = s.w_T_c.quaternion();
     o << format_double(s.t);
@@ -29,7 +32,8 @@ void write_steps_csv(const std::filesystem::path& file, const Trajectory& tr) {
     o << ',' << format_double(s.v_classical.norm()) << ',' << format_double(s.v.norm()) << ','
       << format_double(s.sigma_min) << ',' << format_double(s.det_L) << ',' << format_double(s.trace_F) << ','
       << format_double(s.det_F) << ',' << format_double(s.lambda_min_F) << ',' << format_double(s.cyl_distance) << ','
-      << format_double(s.av_metric) << ',' << format_double(s.av_weight) << ',' << static_cast<int>(s.solve_status) << '\n';
+      << format_double(s.av_metric) << ',' << format_double(s.av_weight) << ',' << static_cast<int>(s.solve_status) << ','
+      << format_double(std::isfinite(s.singular_distance) ? s.singular_distance : std::numeric_limits<double>::quiet_NaN()) << '\n';
   }
   f.commit();
 }
